@@ -256,6 +256,12 @@ static int run_lesson(const char *path, const struct run_opts *o)
         }
         double prior[KICK_STRIDE_MAX_CARRY];
         int n_prior = 0;
+        char ferr[512];
+        if (kick_feedback_resolve(&params[i], ferr, sizeof ferr)) {
+            fprintf(stderr, "%s:%d: [run %s]: %s\n", path, runs[i]->line, runs[i]->name, ferr);
+            status = KICK_EXIT_FAILED;
+            break;
+        }
         if (p->run.start == KICK_START_FIXPOINT) {
             char err[512];
             if (kick_fixpoint_start_prior(&params[i], prior, &n_prior, NULL, err, sizeof err)) {

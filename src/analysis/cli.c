@@ -113,7 +113,9 @@ static int fixpoint_one(const struct kick_lesson *L, const struct kick_run *r,
 
     printf("%s/%s: ", L->stem, r->name);
     fflush(stdout);
-    if (kick_stride_init(&m, &r->params, err, sizeof err)) {
+    struct kick_params params = r->params;
+    if (kick_feedback_resolve(&params, err, sizeof err)
+        || kick_stride_init(&m, &params, err, sizeof err)) {
         printf("cannot search a gait: %s\n", err);
         return KICK_EXIT_FAILED;
     }

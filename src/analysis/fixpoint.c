@@ -395,12 +395,42 @@ done:
     return rc;
 }
 
-int kick_fixpoint_find(const struct kick_params *p, const struct kick_fixpoint_options *o,
+int kick_feedback_resolve(struct kick_params *p, char *err, size_t errlen)
+{
+    struct kick_feedback_target *tg = &p->feedback.target;
+    if (p->feedback.setting == KICK_FEEDBACK_NONE || tg->resolved)
+        return 0;
+    struct kick_params q = *p;
+    struct kick_fixpoint fp;
+    q.feedback.setting = KICK_FEEDBACK_NONE;
+    if (kick_fixpoint_find(&q, NULL, &fp) != 0 || !fp.found) {
+        snprintf(err, errlen,
+                 "feedback.target = fixpoint, but the open-loop gait (feedback off) was not "
+                 "found: %s; give the target as three numbers (feedback.target = ALPHA DPHI1 "
+                 "DPHI2) or start nearer a gait",
+                 fp.message);
+        return -1;
+    }
+    tg->value[0] = fp.alpha;
+    tg->value[1] = fp.dphi1;
+    tg->value[2] = fp.dphi2;
+    tg->resolved = 1;
+    return 0;
+}
+
+int kick_fixpoint_find(const struct kick_params *p_in, const struct kick_fixpoint_options *o,
                        struct kick_fixpoint *out)
 {
     struct kick_stride_map m;
     double x0[KICK_STRIDE_MAX_DIM];
+    struct kick_params resolved = *p_in;
+    const struct kick_params *p = &resolved;
     memset(out, 0, sizeof *out);
+    if (kick_feedback_resolve(&resolved, out->message, sizeof out->message)) {
+        out->residual = NAN;
+        out->lambda_max = NAN;
+        return -1;
+    }
     if (kick_stride_init(&m, p, out->message, sizeof out->message)) {
         out->residual = NAN;
         out->lambda_max = NAN;
@@ -419,7 +449,7 @@ int kick_fixpoint_start_prior(struct kick_params *p, double *prior, int *n_prior
     struct kick_params q;
 
     *n_prior = 0;
-    if (kick_stride_init(&m, p, err, errlen))
+    if (kick_feedback_resolve(p, err, errlen) || kick_stride_init(&m, p, err, errlen))
         return -1;
     kick_stride_guess(&m, x0);
     const int rc = kick_fixpoint_solve(&m, x0, NULL, &fp);

@@ -94,6 +94,14 @@ int kick_stride_jacobian(const struct kick_stride_map *m, const double *x, doubl
  * Returns 0, or -1 when the eigenvalues could not be computed. */
 int kick_fixpoint_stability(struct kick_fixpoint *fp);
 
+/* With feedback.target = fixpoint: finds the open-loop gait (the run with
+ * feedback off) and puts its post-strike state into p->feedback.target, so
+ * that the closed loop has the same gait. Does nothing when there is no
+ * feedback or the target is given or already resolved. Every command calls
+ * it before it simulates (the simulator refuses an unresolved target).
+ * Returns 0, or -1 with a message. */
+int kick_feedback_resolve(struct kick_params *p, char *err, size_t errlen);
+
 /* For `start = fixpoint`: finds the gait of the run p and puts p->run on it
  * (phi1, phi2, dphi1, dphi2; for the sine actuation.phase; run.start
  * becomes initial). Returns 0, or -1 with a message (not found, with the

@@ -5,7 +5,7 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "model/actuation.h"
+#include "model/drive.h"
 #include "sim/sim.h"
 
 /* Carried durations are sized so that K steps this much shorter than the
@@ -20,9 +20,10 @@ double kick_wrap_angle(double a)
     return w;
 }
 
+/* Pulses whose bumps may outlast their step (the drives say what they carry). */
 static int pulses(const struct kick_params *p)
 {
-    return p->actuation.profile == KICK_PROFILE_PULSE && p->actuation.amplitude != 0.0;
+    return kick_drives_carry(p) == KICK_CARRY_DURATIONS;
 }
 
 int kick_stride_is_phase(const struct kick_stride_map *m, int i)
@@ -67,11 +68,20 @@ int kick_stride_init_k(struct kick_stride_map *m, const struct kick_params *p, i
     m->p = *p;
     m->n = 3;
     m->carry = KICK_CARRY_NONE;
-    if (p->actuation.profile == KICK_PROFILE_SINE && p->actuation.amplitude != 0.0
-        && p->actuation.omega != 0.0) {
+    const enum kick_carry carry = kick_drives_carry(p);
+    if (carry == KICK_CARRY_PHASE) {
         m->carry = KICK_CARRY_PHASE;
         m->n = 4;
-    } else if (pulses(p) && k > 0) {
+    } else if (carry == KICK_CARRY_DURATIONS && k > 0) {
+        if (p->feedback.setting == KICK_FEEDBACK_AMPLITUDE) {
+            snprintf(err, errlen,
+                     "feedback on actuation.amplitude with kicks that outlast their step "
+                     "(delay + width = %.3g s): the stride map would have to carry each "
+                     "earlier kick's amplitude; shorten the delay or the width so that each "
+                     "kick ends within its step",
+                     p->actuation.delay + p->actuation.width);
+            return -1;
+        }
         if (k > KICK_STRIDE_MAX_CARRY) {
             snprintf(err, errlen,
                      "the kicks last %.3g s (actuation.delay + width), longer than %d steps: "
@@ -163,18 +173,19 @@ int kick_stride_start(const struct kick_stride_map *m, const double *x,
     /* The lengths at t = 0 as the simulator will have them: the earlier
      * strikes' bumps (the stance legs alternate; the strike at t = 0 leaves
      * physical leg 0 as the stance leg), then this strike's. */
-    struct kick_actuator a;
+    struct kick_drives a;
     struct kick_leg_lengths L;
-    kick_actuator_init(&a, &m->p.actuation, m->p.model.leg_length);
+    const struct kick_state st0 = {.phi1 = x[0], .phi2 = x[0], .dphi1 = x[1], .dphi2 = x[2]};
+    kick_drives_init(&a, &m->p, m->p.model.leg_length);
     for (int i = *n_prior - 1; i >= 0; i--)
         /* prior[0..n_prior) was filled above */
-        if (kick_actuator_strike(&a, prior[i], (i + 1) % 2)) { // NOLINT(clang-analyzer-core.CallAndMessage)
+        if (kick_drives_strike(&a, prior[i], (i + 1) % 2, NULL)) { // NOLINT(clang-analyzer-core.CallAndMessage)
             snprintf(err, errlen, "too many kicks overlap");
             return -1;
         }
-    kick_actuator_strike(&a, 0.0, 0);
-    kick_actuator_prune(&a, 0.0);
-    kick_actuator_lengths(&a, 0.0, 0, &L);
+    kick_drives_strike(&a, 0.0, 0, &st0);
+    kick_drives_restart(&a, 0.0);
+    kick_drives_lengths(&a, 0.0, 0, &L);
     if (L.l1 != L.l2) {
         const double c = L.l1 * cos(x[0]) / L.l2;
         if (!(fabs(c) <= 1.0)) {

@@ -33,16 +33,12 @@
 #define KICK_STRIDE_H
 
 #include "lesson/params.h"
+#include "model/drive.h" /* enum kick_carry: what the drives carry */
 #include "sim/trajectory.h"
 
 #define KICK_STRIDE_MAX_CARRY 4                      /* step durations carried */
 #define KICK_STRIDE_MAX_DIM (3 + KICK_STRIDE_MAX_CARRY) /* phi1, dphi1, dphi2, carry */
 
-enum kick_carry {
-    KICK_CARRY_NONE,      /* constant legs, or kicks that end within their step */
-    KICK_CARRY_PHASE,     /* sine: x[3] = its phase at the strike, rad */
-    KICK_CARRY_DURATIONS  /* pulse: x[3..3+K) = durations of the K previous steps, s */
-};
 
 struct kick_stride_map {
     struct kick_params p; /* the run's settings */

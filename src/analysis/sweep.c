@@ -262,6 +262,10 @@ long kick_sweep_compute_cell(const struct kick_sweep_result *r,
         c->status = KICK_CELL_INVALID;
         return 0;
     }
+    if (kick_feedback_resolve(&q, err, sizeof err)) {
+        c->status = KICK_CELL_NO_GAIT;
+        return 0;
+    }
     if (r->start == KICK_START_FIXPOINT) {
         if (kick_fixpoint_start_prior(&q, prior, &n_prior, &fp, err, sizeof err)) {
             c->status = KICK_CELL_NO_GAIT;

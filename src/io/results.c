@@ -94,7 +94,9 @@ static int write_summary(const char *dir, const char *lesson, const char *run,
     fprintf(f, "energy_start = %.9g\n", tr->energy_start);
     fprintf(f, "energy_end = %.9g\n", e_end);
     fprintf(f, "impact_loss = %.9g\n", loss);
-    fprintf(f, "actuator_work = %.9g\n", tr->actuator_work);
+    fprintf(f, "actuator_work = %.9g\n", tr->actuator_work + tr->work_unfinished);
+    if (tr->work_unfinished != 0.0)
+        fprintf(f, "actuator_work_unfinished_step = %.9g\n", tr->work_unfinished);
     fprintf(f, "equations = %s\n", p->model.equations == KICK_EQ_PAPER ? "paper" : "derived");
     fprintf(f, "cvode_steps = %ld\n", tr->cvode_steps);
     fprintf(f, "rhs_evals = %ld\n", tr->rhs_evals);

@@ -61,6 +61,9 @@
       "a heel strike counts only once the stance angle phi1 <= -min_step")                      \
     P("events", "max_step_time", NUMBER, events.max_step_time, GT_LE, 0, 1000, "", "3", "s",    \
       "no heel strike within this long counts as a fall")                                       \
+    P("events", "backward", CHOICE, events.backward, CHOICE, 0, 0, "fall | allow", "fall", "",  \
+      "fall: the stance leg rotating back past its starting angle ends the run; allow: it "     \
+      "may rock back and walk on")                                                              \
     P("actuation", "profile", CHOICE, actuation.profile, CHOICE, 0, 0, "none | sine | pulse",   \
       "none", "",                                                                               \
       "none: constant legs; sine: l0 + A sin(omega t + phase) on both legs; "                   \
@@ -78,6 +81,37 @@
     P("actuation", "legs", CHOICE, actuation.legs, CHOICE, 0, 0, "both | stance | swing",       \
       "both", "",                                                                               \
       "pulse: the legs that get the bump, by their role just after the strike")                 \
+    P("pushoff", "impulse", NUMBER, pushoff.impulse, GE, 0, 0, "", "0", "N s",                  \
+      "P, the push along the trailing leg at each heel strike (Kuo 2002)")                      \
+    P("pushoff", "timing", CHOICE, pushoff.timing, CHOICE, 0, 0, "before | after", "before",    \
+      "", "before: just before the strike, the leading foot still in the air; after: just "     \
+      "after it, the new stance foot pinned")                                                   \
+    P("hip", "stiffness", NUMBER, hip.stiffness, GE, 0, 0, "", "0", "N m/rad",                  \
+      "k, a spring between the legs: torque -k (theta - rest_angle), theta = phi1 + phi2")      \
+    P("hip", "rest_angle", NUMBER, hip.rest_angle, ABS_LT, 0, 3.1416, "", "0", "rad",          \
+      "theta0, the angle between the legs at which the spring is slack")                        \
+    P("hip", "torque", NUMBER, hip.torque, ANY, 0, 0, "", "0", "N m",                           \
+      "peak of a sin^2 torque pulse after each strike; > 0 swings the swing leg forward")       \
+    P("hip", "delay", NUMBER, hip.delay, GE, 0, 0, "", "0", "s",                                \
+      "time from the heel strike to the start of the torque pulse")                             \
+    P("hip", "width", NUMBER, hip.width, GT, 0, 0, "", "0.2", "s",                              \
+      "how long the torque pulse lasts (the next strike cuts it short)")                        \
+    P("feedback", "setting", CHOICE, feedback.setting, CHOICE, 0, 0,                            \
+      "none | pushoff.impulse | actuation.amplitude | hip.torque", "none", "",                  \
+      "the setting that feedback changes after each strike (none: no feedback)")                \
+    P("feedback", "gain_alpha", NUMBER, feedback.gain_alpha, ANY, 0, 0, "", "0", "per rad",     \
+      "change of the setting per rad of the post-strike stance angle off target")               \
+    P("feedback", "gain_dphi1", NUMBER, feedback.gain_dphi1, ANY, 0, 0, "", "0", "per rad/s",   \
+      "change of the setting per rad/s of the post-strike stance rate off target")              \
+    P("feedback", "gain_dphi2", NUMBER, feedback.gain_dphi2, ANY, 0, 0, "", "0", "per rad/s",   \
+      "change of the setting per rad/s of the post-strike swing rate off target")               \
+    P("feedback", "target", TARGET, feedback.target, TARGET, 0, 0, "", "fixpoint", "",          \
+      "fixpoint: the open-loop periodic gait's post-strike state; or three numbers "            \
+      "alpha dphi1 dphi2")                                                                      \
+    P("feedback", "min", NUMBER, feedback.min, ANY, 0, 0, "", "0", "",                          \
+      "the setting is kept >= min (in the setting's unit)")                                     \
+    P("feedback", "max", NUMBER, feedback.max, ANY, 0, 0, "", "1000", "",                       \
+      "the setting is kept <= max (in the setting's unit)")                                     \
     P("solver", "rtol", NUMBER, solver.rtol, IN, 1e-14, 1e-2, "", "1e-9", "",                   \
       "CVODE's relative tolerance")                                                             \
     P("solver", "atol", NUMBER, solver.atol, IN, 1e-16, 1e-2, "", "1e-9", "",                   \
@@ -152,6 +186,7 @@ struct key_desc {
 #define BOUNDS_LIST(L, H) .lo_kind = B_NONE, .hi_kind = B_NONE
 #define BOUNDS_TEXT(L, H) .lo_kind = B_NONE, .hi_kind = B_NONE
 #define BOUNDS_AXIS(L, H) .lo_kind = B_NONE, .hi_kind = B_NONE
+#define BOUNDS_TARGET(L, H) .lo_kind = B_NONE, .hi_kind = B_NONE
 
 /* The same ranges as text for the documentation. */
 #define RANGE_ANY(K, L, H, C) "any finite number"
@@ -165,6 +200,7 @@ struct key_desc {
 #define RANGE_LIST(K, L, H, C) "any of " C " (separated by spaces)"
 #define RANGE_TEXT(K, L, H, C) "text"
 #define RANGE_AXIS(K, L, H, C) "SECTION.KEY FROM TO COUNT | SECTION.KEY VALUE..."
+#define RANGE_TARGET(K, L, H, C) "fixpoint | ALPHA DPHI1 DPHI2"
 
 #define DESC_P(S, K, T, F, R, L, H, C, D, U, DOC) \
     { .section = S, .key = K, .type = KICK_KEY_##T, .in_params = 1, \
@@ -190,6 +226,9 @@ static_assert(sizeof(enum kick_scuffing) == sizeof(int), "enum as int");
 static_assert(sizeof(enum kick_profile) == sizeof(int), "enum as int");
 static_assert(sizeof(enum kick_legs) == sizeof(int), "enum as int");
 static_assert(sizeof(enum kick_start_kind) == sizeof(int), "enum as int");
+static_assert(sizeof(enum kick_pushoff_timing) == sizeof(int), "enum as int");
+static_assert(sizeof(enum kick_events_backward) == sizeof(int), "enum as int");
+static_assert(sizeof(enum kick_feedback_setting) == sizeof(int), "enum as int");
 
 #define MAX_WORDS 16 /* choices of one key, sections of the table */
 #define WORD_LEN 32
@@ -468,6 +507,33 @@ static int parse_number(const struct key_desc *d, const char *v, size_t n, doubl
     return 0;
 }
 
+/* Three finite numbers separated by spaces: alpha dphi1 dphi2. */
+static int parse_target(const struct key_desc *d, const char *v, size_t n, double out[3],
+                        struct msg *m)
+{
+    char buf[256];
+    if (n >= sizeof buf)
+        n = sizeof buf - 1;
+    memcpy(buf, v, n);
+    buf[n] = '\0';
+    const char *s = buf;
+    for (int i = 0; i < 3; i++) {
+        char *end;
+        out[i] = strtod(s, &end);
+        if (end == s || !isfinite(out[i]) || (*end && !isspace((unsigned char)*end)))
+            goto bad;
+        s = end;
+    }
+    if (blank_from(s))
+        return 0;
+bad:
+    msg_add(m, "%s.%s = `%s` is neither `fixpoint` nor three numbers: write `%s = fixpoint` "
+               "(the open-loop gait) or `%s = ALPHA DPHI1 DPHI2`, for example "
+               "`%s = 0.2 -1.1 -0.3`",
+            d->section, d->key, buf, d->key, d->key, d->key);
+    return -1;
+}
+
 /* Index of v[0..n) among d's choices, or -1. */
 static int choice_index(const struct key_desc *d, const char *v, size_t n)
 {
@@ -642,6 +708,18 @@ int kick_params_set(struct kick_params *p, const char *section, const char *key,
         if (parse_list(d, v, n, &bits, &m))
             return -1;
         memcpy(field, &bits, sizeof bits);
+        return 0;
+    }
+    case KICK_KEY_TARGET: {
+        struct kick_feedback_target tg = {.fixpoint = 0};
+        if (n == 8 && !strncmp(v, "fixpoint", 8)) {
+            tg.fixpoint = 1;
+        } else if (parse_target(d, v, n, tg.value, &m)) {
+            return -1;
+        } else {
+            tg.resolved = 1;
+        }
+        memcpy(field, &tg, sizeof tg);
         return 0;
     }
     case KICK_KEY_TEXT:

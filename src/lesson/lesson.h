@@ -126,7 +126,8 @@ enum kick_key_type {
     KICK_KEY_CHOICE,  /* one word of a fixed list */
     KICK_KEY_TEXT,    /* free text, continuation lines joined with "\n" */
     KICK_KEY_LIST,    /* words of a fixed list separated by spaces */
-    KICK_KEY_AXIS     /* [sweep] x, y: SECTION.KEY FROM TO COUNT | VALUE... */
+    KICK_KEY_AXIS,    /* [sweep] x, y: SECTION.KEY FROM TO COUNT | VALUE... */
+    KICK_KEY_TARGET   /* feedback.target: `fixpoint` or three numbers */
 };
 
 /* The type of SECTION.KEY (any section of a lesson, "run" for the keys of

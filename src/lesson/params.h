@@ -38,6 +38,24 @@ enum kick_legs {
     KICK_LEGS_SWING   /* the leg that is the swing leg after the strike */
 };
 
+enum kick_pushoff_timing {
+    KICK_PUSH_BEFORE, /* just before the heel strike, the leading foot still in the air */
+    KICK_PUSH_AFTER   /* just after it, the new stance foot pinned */
+};
+
+enum kick_events_backward {
+    KICK_BACKWARD_FALL, /* the stance leg rotating back past its start ends the run */
+    KICK_BACKWARD_ALLOW /* it may rock back and walk on */
+};
+
+/* The setting a feedback drive sets after each strike. */
+enum kick_feedback_setting {
+    KICK_FEEDBACK_NONE,            /* no feedback */
+    KICK_FEEDBACK_PUSHOFF_IMPULSE, /* pushoff.impulse */
+    KICK_FEEDBACK_AMPLITUDE,       /* actuation.amplitude of the pulses */
+    KICK_FEEDBACK_HIP_TORQUE       /* hip.torque */
+};
+
 enum kick_start_kind {
     KICK_START_INITIAL, /* start from phi1, dphi1, phi2, dphi2 as given */
     KICK_START_FIXPOINT /* search the periodic gait first, start on it */
@@ -70,6 +88,7 @@ struct kick_events {
     enum kick_scuffing scuffing;
     double min_step;      /* rad: a strike counts when phi1 <= -min_step */
     double max_step_time; /* s: no heel strike within this long is a fall */
+    enum kick_events_backward backward; /* what tipping back past the start means */
 };
 
 struct kick_actuation {
@@ -80,6 +99,38 @@ struct kick_actuation {
     double delay;     /* pulse: s after the strike the bump starts, >= 0 */
     double width;     /* pulse: s the bump lasts, > 0 */
     enum kick_legs legs; /* pulse: which role gets the bump */
+};
+
+/* A push along the trailing leg at each heel strike (Kuo 2002). */
+struct kick_pushoff {
+    double impulse; /* P, N s, >= 0: delivered along the trailing leg */
+    enum kick_pushoff_timing timing;
+};
+
+/* Torques between the legs: a spring and a sin^2 pulse after each strike. */
+struct kick_hip {
+    double stiffness;  /* k, N m/rad, >= 0: torque -k (theta - rest_angle) */
+    double rest_angle; /* theta0, rad: the spring's rest angle between the legs */
+    double torque;     /* N m, peak of the pulse; > 0 swings the swing leg forward */
+    double delay;      /* s from the heel strike to the pulse's start, >= 0 */
+    double width;      /* s the pulse lasts, > 0 (cut short by the next strike) */
+};
+
+/* The target of a feedback: the open-loop gait, or a given post-strike state. */
+struct kick_feedback_target {
+    int fixpoint;    /* 1: the open-loop periodic gait's post-strike state */
+    double value[3]; /* alpha (rad), dphi1, dphi2 (rad/s) when not fixpoint, or once resolved */
+    int resolved;    /* 1: value[] holds the target (set by analysis for fixpoint) */
+};
+
+/* Step-to-step feedback: after each strike one setting becomes its lesson
+ * value plus the gains times the post-strike state's distance from target. */
+struct kick_feedback {
+    enum kick_feedback_setting setting;
+    double gain_alpha;             /* setting's unit per rad */
+    double gain_dphi1, gain_dphi2; /* setting's unit per rad/s */
+    struct kick_feedback_target target;
+    double min, max;               /* the setting is clamped to [min, max] */
 };
 
 struct kick_solver {
@@ -110,6 +161,9 @@ struct kick_params {
     struct kick_impact impact;
     struct kick_events events;
     struct kick_actuation actuation;
+    struct kick_pushoff pushoff;
+    struct kick_hip hip;
+    struct kick_feedback feedback;
     struct kick_solver solver;
     struct kick_render render;
     struct kick_start run;

@@ -32,7 +32,7 @@ struct kick_state {
     double dphi1, dphi2; /* rad/s */
 };
 
-/* Leg lengths by role at one instant, with exact rates (from actuation.c). */
+/* Leg lengths by role at one instant, with exact rates (from the drives, model/drive.h). */
 struct kick_leg_lengths {
     double l1, dl1, ddl1; /* stance leg: m, m/s, m/s^2 */
     double l2, dl2, ddl2; /* swing leg */
@@ -65,6 +65,11 @@ double kick_potential_energy(const struct kick_biped *b, const struct kick_state
  * (derived from the Lagrangian, or the paper's as printed). */
 void kick_biped_accel(const struct kick_biped *b, const struct kick_state *s,
                       const struct kick_leg_lengths *L, double acc[2]);
+
+/* The same with a generalised force Q (N m) on (phi1, phi2) from the drives
+ * (model/drive.h); Q = NULL is no force. */
+void kick_biped_accel_forced(const struct kick_biped *b, const struct kick_state *s,
+                             const struct kick_leg_lengths *L, const double Q[2], double acc[2]);
 
 /* Power (W) the two leg actuators deliver, f1 dl1 + f2 dl2, with the axial
  * leg forces found from Newton's second law for each mass given the

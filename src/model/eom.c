@@ -37,6 +37,7 @@
 #include "model/biped.h"
 
 #include <math.h>
+#include <stddef.h>
 
 static void accel_derived(const struct kick_biped *b, const struct kick_state *s,
                           const struct kick_leg_lengths *L, double *M11, double *M12,
@@ -96,11 +97,22 @@ static void accel_paper(const struct kick_biped *b, const struct kick_state *s,
 void kick_biped_accel(const struct kick_biped *b, const struct kick_state *s,
                       const struct kick_leg_lengths *L, double acc[2])
 {
+    kick_biped_accel_forced(b, s, L, NULL, acc);
+}
+
+void kick_biped_accel_forced(const struct kick_biped *b, const struct kick_state *s,
+                             const struct kick_leg_lengths *L, const double Q[2], double acc[2])
+{
     double M11, M12, M22, r1, r2;
     if (b->equations == KICK_EQ_PAPER)
         accel_paper(b, s, L, &M11, &M12, &M22, &r1, &r2);
     else
         accel_derived(b, s, L, &M11, &M12, &M22, &r1, &r2);
+    if (Q) {
+        /* a generalised force enters Lagrange's equations on the right */
+        r1 += Q[0];
+        r2 += Q[1];
+    }
     /* det = m l1^2 l2^2 (M + m S^2) > 0 for positive masses and lengths */
     const double det = M11 * M22 - M12 * M12;
     acc[0] = (r1 * M22 - M12 * r2) / det;

@@ -37,9 +37,12 @@ static void solve_small(int n, double A[4][4], double *b)
     }
 }
 
-void kick_impact_apply(const struct kick_biped *b, double restitution,
-                       const struct kick_state *pre, const struct kick_leg_lengths *L,
-                       struct kick_impact_result *out)
+/* The strike proper. dl1_pre is the stance leg's rate just before the
+ * impulse: L->dl1 but after a push-off before the strike, when it is the
+ * push's u and returns to L->dl1 through the strike. */
+static void strike(const struct kick_biped *b, double restitution,
+                   const struct kick_state *pre, const struct kick_leg_lengths *L,
+                   double dl1_pre, struct kick_impact_result *out)
 {
     const double M = b->hip_mass, m = b->foot_mass;
     const double s1 = sin(pre->phi1), c1 = cos(pre->phi1);
@@ -80,9 +83,11 @@ void kick_impact_apply(const struct kick_biped *b, double restitution,
     /* velocity of F before: J_F u- + w_F, w_F = dl1 e1 + dl2 e2 */
     const double u_pre[4] = {0, 0, pre->dphi1, pre->dphi2};
     const double wF[2] = {L->dl1 * s1 + L->dl2 * s2, L->dl1 * c1 - L->dl2 * c2};
+    const int pushed = dl1_pre != L->dl1;
+    const double wFpre[2] = {dl1_pre * s1 + L->dl2 * s2, dl1_pre * c1 - L->dl2 * c2};
     double vF[2];
     for (int k = 0; k < 2; k++) {
-        vF[k] = wF[k];
+        vF[k] = pushed ? wFpre[k] : wF[k];
         for (int i = 0; i < 4; i++)
             vF[k] += JF[k][i] * u_pre[i];
     }
@@ -90,6 +95,28 @@ void kick_impact_apply(const struct kick_biped *b, double restitution,
 
     /* (J_F D^-1 J_F^T) Lambda = target - vF */
     double A2[4][4] = {{0}}, lam[4] = {target[0] - vF[0], target[1] - vF[1], 0, 0};
+    /* After a push the stance leg's prescribed rate changes through the
+     * strike (u before, L->dl1 after), and so does the momentum its rate
+     * carries, B = sum_k m_k J_k^T w_k: D u+ + B+ = D u- + B- + J_F^T Lambda
+     * (physics.md). With y = D^-1 (B+ - B-),
+     *   u+ = u- - y + X Lambda,  J_F X Lambda = target - (J_F u- + w_F+) + J_F y. */
+    double y[4] = {0, 0, 0, 0};
+    if (pushed) {
+        const double dd = L->dl1 - dl1_pre;
+        double A[4][4];
+        for (int i = 0; i < 4; i++) {
+            y[i] = dd * (M * (JH[0][i] * s1 + JH[1][i] * c1) + m * (JF[0][i] * s1 + JF[1][i] * c1));
+            for (int j = 0; j < 4; j++)
+                A[i][j] = D[i][j];
+        }
+        solve_small(4, A, y);
+        for (int k = 0; k < 2; k++) {
+            double r = target[k] - wF[k];
+            for (int i = 0; i < 4; i++)
+                r += JF[k][i] * (y[i] - u_pre[i]);
+            lam[k] = r;
+        }
+    }
     for (int r = 0; r < 2; r++)
         for (int c = 0; c < 2; c++) {
             double a = 0;
@@ -101,7 +128,8 @@ void kick_impact_apply(const struct kick_biped *b, double restitution,
 
     double u[4];
     for (int i = 0; i < 4; i++)
-        u[i] = u_pre[i] + X[0][i] * lam[0] + X[1][i] * lam[1];
+        u[i] = pushed ? u_pre[i] - y[i] + X[0][i] * lam[0] + X[1][i] * lam[1]
+                      : u_pre[i] + X[0][i] * lam[0] + X[1][i] * lam[1];
 
     /* after the impulse: F moves with target (its rebound), S with (u0, u1).
      * Pinning the new stance foot removes F's velocity from every mass. */
@@ -130,4 +158,88 @@ void kick_impact_apply(const struct kick_biped *b, double restitution,
     const struct kick_leg_lengths swapped = {L->l2, L->dl2, L->ddl2, L->l1, L->dl1, L->ddl1};
     out->kinetic_pre = kick_kinetic_energy(b, pre, L);
     out->kinetic_post = kick_kinetic_energy(b, &out->post, &swapped);
+}
+
+void kick_impact_apply(const struct kick_biped *b, double restitution,
+                       const struct kick_state *pre, const struct kick_leg_lengths *L,
+                       struct kick_impact_result *out)
+{
+    strike(b, restitution, pre, L, L->dl1, out);
+    out->push_work_before = out->push_work_after = 0.0;
+    out->trailing_rate = L->dl1;
+}
+
+/* Solves the 3 x 3 system D3 x = (P, 0, 0) of the push before the strike. */
+static void push_before(const struct kick_biped *b, const struct kick_state *s,
+                        const struct kick_leg_lengths *L, double P, double x[3])
+{
+    const double M = b->hip_mass, m = b->foot_mass;
+    const double s1 = sin(s->phi1), c1 = cos(s->phi1);
+    const double s2 = sin(s->phi2), c2 = cos(s->phi2);
+    /* q = (l1, phi1, phi2): columns of dH/dq and dF/dq */
+    const double JH[2][3] = {{s1, L->l1 * c1, 0}, {c1, -L->l1 * s1, 0}};
+    const double JF[2][3] = {{s1, L->l1 * c1, L->l2 * c2}, {c1, -L->l1 * s1, L->l2 * s2}};
+    double A[4][4] = {{0}};
+    for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 3; j++)
+            for (int k = 0; k < 2; k++)
+                A[i][j] += M * JH[k][i] * JH[k][j] + m * JF[k][i] * JF[k][j];
+    x[0] = P;
+    x[1] = 0.0;
+    x[2] = 0.0;
+    double r[4] = {x[0], x[1], x[2], 0};
+    solve_small(3, A, r);
+    x[0] = r[0];
+    x[1] = r[1];
+    x[2] = r[2];
+}
+
+void kick_impact_apply_push(const struct kick_biped *b, double restitution,
+                            const struct kick_state *pre, const struct kick_leg_lengths *L,
+                            const struct kick_impact_push *push,
+                            struct kick_impact_result *out)
+{
+    struct kick_state s = *pre;
+    double u = L->dl1, w_before = 0.0;
+    if (push->before > 0.0) {
+        double x[3];
+        push_before(b, pre, L, push->before, x);
+        u = L->dl1 + x[0];
+        s.dphi1 += x[1];
+        s.dphi2 += x[2];
+        w_before = push->before * 0.5 * (L->dl1 + u);
+    }
+    strike(b, restitution, &s, L, u, out);
+    out->kinetic_pre = kick_kinetic_energy(b, pre, L);
+    out->trailing_rate = u;
+    out->push_work_before = w_before;
+    out->push_work_after = 0.0;
+    if (!(push->after > 0.0))
+        return;
+
+    /* After the strike: the new stance foot is pinned and the lengths keep
+     * their rates. The push reaches the hip along the trailing leg (the new
+     * swing leg), e_t = -e2 from the trailing foot to the hip; on (phi1,
+     * phi2) it is Q = (l1 n1 . e_t P, 0) = (-P l1 S, 0), S = sin(phi1 + phi2),
+     * and the stance leg takes its part along itself. dq = D2^-1 Q with
+     * eom.c's mass matrix. Its work is P times the mean rate at which the
+     * hip recedes from the trailing foot's contact point,
+     * v_H . e_t = dl1 C - l1 dphi1 S, before and after. */
+    const double M = b->hip_mass, m = b->foot_mass, P = push->after;
+    struct kick_state *q = &out->post;
+    const double l1 = L->l2, l2 = L->l1, dl1 = L->dl2; /* by role after the swap */
+    const double C = cos(q->phi1 + q->phi2), S = sin(q->phi1 + q->phi2);
+    const double M11 = (M + m) * l1 * l1, M12 = m * l1 * l2 * C, M22 = m * l2 * l2;
+    const double det = M11 * M22 - M12 * M12;
+    const double Q1 = -P * l1 * S;
+    const double rate_pre = dl1 * C - l1 * q->dphi1 * S;
+    q->dphi1 += Q1 * M22 / det;
+    q->dphi2 += -M12 * Q1 / det;
+    const double rate_post = dl1 * C - l1 * q->dphi1 * S;
+    out->push_work_after = P * 0.5 * (rate_pre + rate_post);
+    const struct kick_leg_lengths swapped = {L->l2, L->dl2, L->ddl2, L->l1, L->dl1, L->ddl1};
+    struct kick_points pt;
+    kick_biped_points(q, &swapped, &pt);
+    out->trailing_vy = pt.dfoot[1];
+    out->kinetic_post = kick_kinetic_energy(b, q, &swapped);
 }

@@ -17,6 +17,30 @@
 
 #include "model/biped.h"
 
+/* Push-off impulses at a strike (model/drive_pushoff.c), N s, >= 0.
+ *   before: along the trailing (stance) leg just before the strike, the
+ *     leading foot still in the air. The stance foot stays pinned and the
+ *     swing leg keeps its rate: a 3-DOF impulse on (l1, phi1, phi2) with
+ *     generalised impulse (P, 0, 0), D3 dq = (P, 0, 0). The stance leg's
+ *     rate jumps from its profile's dl1 to u; the strike follows at once and
+ *     its impulse-momentum balance carries the prescribed velocity parts
+ *     before (rate u) and after (rate dl1): D u+ + B+ = D u- + B- + J_F^T
+ *     Lambda (physics.md, "Push-off"). Work: P (dl1 + u) / 2.
+ *   after: just after the strike and the pin, along the trailing leg (the
+ *     new swing leg, whose foot is still at the floor): the hip receives P
+ *     along the leg from its foot to the hip, the pinned stance leg takes
+ *     the part along itself. Work: P times the mean, before and after, of
+ *     the rate at which the hip recedes from the trailing foot's contact
+ *     point (the trailing leg's extension rate with its foot at rest).
+ * In the point-mass limit on level ground both give P = M v tan(alpha) on a
+ * periodic gait, with work P^2 / 2M before and M v^2 sin^2(2 alpha) / 2
+ * after (ratio 4 cos^4 alpha); the tests hold kick to these. The rest of
+ * the event's energy change is the strike's loss. */
+struct kick_impact_push {
+    double before; /* N s */
+    double after;  /* N s */
+};
+
 struct kick_impact_result {
     struct kick_state post;  /* after the swap, paper's convention */
     double foot_step[2];     /* m, the new stance foot relative to the old one */
@@ -24,7 +48,9 @@ struct kick_impact_result {
     double impulse[2];       /* N s, the impulse on the striking foot */
     double v_free[3][2];     /* m/s, velocities of old stance foot, hip, striking
                                 foot right after the impulse, before pinning */
-    double kinetic_pre, kinetic_post; /* J, before the strike, after pinning */
+    double kinetic_pre, kinetic_post; /* J, before the strike (and any push), after it all */
+    double push_work_before, push_work_after; /* J, the pushes' work */
+    double trailing_rate;    /* m/s, the stance leg's rate just before the impulse (u) */
 };
 
 /* Applies the heel strike to state pre with leg lengths L (by role before
@@ -33,5 +59,13 @@ struct kick_impact_result {
 void kick_impact_apply(const struct kick_biped *b, double restitution,
                        const struct kick_state *pre, const struct kick_leg_lengths *L,
                        struct kick_impact_result *out);
+
+/* The same with push-off impulses (see struct kick_impact_push); with both
+ * zero it is kick_impact_apply. After a push after the strike,
+ * trailing_vy is the new swing foot's normal velocity after the push. */
+void kick_impact_apply_push(const struct kick_biped *b, double restitution,
+                            const struct kick_state *pre, const struct kick_leg_lengths *L,
+                            const struct kick_impact_push *push,
+                            struct kick_impact_result *out);
 
 #endif

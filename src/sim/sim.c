@@ -6,10 +6,17 @@
  * so W integrates the actuator work over the step independently of the
  * energy. CVODE (Adams-Moulton, fixed-point iteration: the problem is not
  * stiff) integrates each step with three root functions:
- *   g0 = swing foot height, falling through zero:  heel strike when the foot
- *        is ahead with phi1 <= -min_step, else scuffing near mid-stance;
+ *   g0 = swing foot height, falling through zero: a heel strike when the
+ *        foot is ahead of the stance foot (x < 0), the swing angle past
+ *        vertical (phi2 < 0) and phi1 <= -min_step; anywhere else the foot
+ *        scuffs (ignored, or a fall: events.scuffing);
  *   g1 = hip height l1 cos phi1, falling through zero: the hip is on the floor;
- *   g2 = phi1 - phi1(step start), rising through zero: tipped backwards.
+ *   g2 = phi1 - phi1(step start), rising through zero: tipped backwards
+ *        (only with events.backward = fall).
+ * The drives (model/drive.h) give the leg lengths and a generalised force;
+ * W integrates the leg actuators' power plus the force's, Q . dphi. At a
+ * strike the drives' push-off impulses act (model/impact.h) and their work
+ * is booked into the step that the strike ends.
  * The integrator also restarts where a kick begins or ends (the lengths'
  * second derivative jumps there) and stops at the run's duration and at
  * max_step_time after the step began (no heel strike in time is a fall).
@@ -29,7 +36,7 @@
 #include <sundials/sundials_context.h>
 #include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
 
-#include "model/actuation.h"
+#include "model/drive.h"
 #include "model/biped.h"
 #include "model/impact.h"
 
@@ -38,7 +45,7 @@
 
 struct sim {
     struct kick_biped biped;
-    struct kick_actuator act;
+    struct kick_drives drv;
     const struct kick_params *p;
     int stance_leg;  /* physical leg 0 or 1 */
     double stance_x; /* m, floor frame */
@@ -56,14 +63,22 @@ static int rhs(sunrealtype t, N_Vector yv, N_Vector ydotv, void *user)
     struct kick_leg_lengths L;
     double acc[2];
 
-    kick_actuator_lengths(&s->act, t, s->stance_leg, &L);
-    kick_biped_accel(&s->biped, &st, &L, acc);
+    kick_drives_lengths(&s->drv, t, s->stance_leg, &L);
+    double Q[2] = {0.0, 0.0};
+    if (s->drv.has_force) {
+        kick_drives_force(&s->drv, t, &st, Q);
+        kick_biped_accel_forced(&s->biped, &st, &L, Q, acc);
+    } else {
+        kick_biped_accel(&s->biped, &st, &L, acc);
+    }
     yd[0] = st.dphi1;
     yd[1] = st.dphi2;
     yd[2] = acc[0];
     yd[3] = acc[1];
     yd[4] = (L.dl1 != 0.0 || L.dl2 != 0.0)
           ? kick_actuator_power(&s->biped, &st, &L, acc) : 0.0;
+    if (s->drv.has_force)
+        yd[4] += Q[0] * st.dphi1 + Q[1] * st.dphi2; /* the generalised force's power */
     return isfinite(acc[0]) && isfinite(acc[1]) ? 0 : 1;
 }
 
@@ -74,7 +89,7 @@ static int roots(sunrealtype t, N_Vector yv, sunrealtype *g, void *user)
     const struct kick_state st = {y[0], y[1], y[2], y[3]};
     struct kick_leg_lengths L;
 
-    kick_actuator_lengths(&s->act, t, s->stance_leg, &L);
+    kick_drives_lengths(&s->drv, t, s->stance_leg, &L);
     g[0] = kick_swing_foot_height(&st, &L);
     g[1] = L.l1 * cos(st.phi1);
     g[2] = st.phi1 - s->phi1_start - TIP_MARGIN;
@@ -145,7 +160,7 @@ static int record(struct sim *s, struct kick_trajectory *tr, double t, long tick
         return -1;
     struct kick_leg_lengths L;
     struct kick_points pt;
-    kick_actuator_lengths(&s->act, t, s->stance_leg, &L);
+    kick_drives_lengths(&s->drv, t, s->stance_leg, &L);
     kick_biped_points(st, &L, &pt);
     struct kick_sample *o = &tr->samples[tr->n_samples++];
     o->t = t;
@@ -173,7 +188,7 @@ static int record(struct sim *s, struct kick_trajectory *tr, double t, long tick
 static double total_energy(struct sim *s, double t, const struct kick_state *st)
 {
     struct kick_leg_lengths L;
-    kick_actuator_lengths(&s->act, t, s->stance_leg, &L);
+    kick_drives_lengths(&s->drv, t, s->stance_leg, &L);
     return kick_kinetic_energy(&s->biped, st, &L)
          + kick_potential_energy(&s->biped, st, &L, s->stance_x);
 }
@@ -207,6 +222,7 @@ static int cvode_setup(struct sim *s, SUNContext ctx, N_Vector y, void **mem_out
                        SUNNonlinearSolver *nls_out)
 {
     static const int dirs[3] = {-1, -1, +1};
+    const int n_roots = s->p->events.backward == KICK_BACKWARD_ALLOW ? 2 : 3;
     void *mem = CVodeCreate(CV_ADAMS, ctx);
     *mem_out = mem;
     if (!mem)
@@ -221,7 +237,7 @@ static int cvode_setup(struct sim *s, SUNContext ctx, N_Vector y, void **mem_out
          * own first-step estimate looks at the first output time */
         || CVodeSetInitStep(mem, KICK_FIRST_STEP) != CV_SUCCESS)
         return -1;
-    if (!s->no_events && (CVodeRootInit(mem, 3, roots) != CV_SUCCESS
+    if (!s->no_events && (CVodeRootInit(mem, n_roots, roots) != CV_SUCCESS
                           || CVodeSetRootDirection(mem, (int *)dirs) != CV_SUCCESS))
         return -1;
     *nls_out = SUNNonlinSol_FixedPoint(y, 0, ctx);
@@ -230,199 +246,277 @@ static int cvode_setup(struct sim *s, SUNContext ctx, N_Vector y, void **mem_out
     return 0;
 }
 
-/* Integrates the whole run. Returns 0, or -1 on solver failure / no memory. */
-static int run_steps(struct sim *s, void *mem, N_Vector yv, const struct kick_sim_options *o,
-                     struct kick_trajectory *tr)
+/* What ended an integration stretch of a step. */
+enum stretch_end {
+    STRETCH_ON,     /* nothing: integrate on */
+    STRETCH_STRIKE, /* a heel strike at t */
+    STRETCH_DONE,   /* the run ended (tr says how) */
+    STRETCH_FAILED  /* solver failure or out of memory (tr says which) */
+};
+
+/* Ends the run at t with outcome o. The work of a step that the end cuts
+ * short goes into the run's total (so energy_end - energy_start balances
+ * against the work and the losses), as does the energy at the end. */
+static void finish(struct sim *s, void *mem, struct kick_trajectory *tr, const sunrealtype *y,
+                   double t, enum kick_outcome o, const char *fmt, ...)
+    __attribute__((format(printf, 7, 8)));
+static void finish(struct sim *s, void *mem, struct kick_trajectory *tr, const sunrealtype *y,
+                   double t, enum kick_outcome o, const char *fmt, ...)
+{
+    va_list ap;
+    tr->outcome = o;
+    tr->t_end = t;
+    va_start(ap, fmt);
+    vsnprintf(tr->reason, sizeof tr->reason, fmt, ap);
+    va_end(ap);
+    if (mem)
+        add_stats(mem, tr);
+    const struct kick_state st = {y[0], y[1], y[2], y[3]};
+    tr->work_unfinished = y[4]; /* actuator_work stays the sum over the strikes */
+    tr->energy_end = total_energy(s, t, &st);
+}
+
+static enum stretch_end failed(struct sim *s, void *mem, struct kick_trajectory *tr,
+                               double t, int no_memory)
+{
+    if (mem)
+        add_stats(mem, tr);
+    if (no_memory)
+        end_run(tr, KICK_OUTCOME_SOLVER_FAILED, t, "out of memory while recording the run");
+    else
+        end_run(tr, KICK_OUTCOME_SOLVER_FAILED, t, "solver failure: CVODE: %s",
+                s->cvode_msg[0] ? s->cvode_msg : "unknown error");
+    return STRETCH_FAILED;
+}
+
+/* A root at t: a fall, a heel strike, or a scuff that is ignored. */
+static enum stretch_end classify_root(struct sim *s, void *mem, const struct kick_sim_options *o,
+                                      struct kick_trajectory *tr, const sunrealtype *y,
+                                      double t, int step)
+{
+    const struct kick_params *p = s->p;
+    const struct kick_state st = {y[0], y[1], y[2], y[3]};
+    int info[3] = {0, 0, 0};
+    if (CVodeGetRootInfo(mem, info) != CV_SUCCESS)
+        return failed(s, mem, tr, t, 0);
+    if (info[1] || info[2]) {
+        if (o->record_samples && record(s, tr, t, -1, step, &st))
+            return failed(s, mem, tr, t, 1);
+        if (info[1])
+            finish(s, mem, tr, y, t, KICK_OUTCOME_FELL,
+                   "fell: the hip hit the floor at t = %.3f s", t);
+        else
+            finish(s, mem, tr, y, t, KICK_OUTCOME_FELL,
+                   "fell: tipped backwards at t = %.3f s (the stance leg rotated back past "
+                   "its starting angle %.3f rad)",
+                   t, s->phi1_start);
+        return STRETCH_DONE;
+    }
+    if (!info[0])
+        return STRETCH_ON;
+    /* The swing foot reached the floor: a heel strike when it is ahead of
+     * the stance foot, both angles past vertical and the stance angle past
+     * -min_step; anywhere else it scuffs. */
+    struct kick_leg_lengths L;
+    struct kick_points pt;
+    kick_drives_lengths(&s->drv, t, s->stance_leg, &L);
+    kick_biped_points(&st, &L, &pt);
+    if (pt.foot[0] < 0.0 && st.phi2 < 0.0 && st.phi1 <= -p->events.min_step)
+        return STRETCH_STRIKE;
+    if (p->events.scuffing == KICK_SCUFF_FALL) {
+        if (o->record_samples && record(s, tr, t, -1, step, &st))
+            return failed(s, mem, tr, t, 1);
+        finish(s, mem, tr, y, t, KICK_OUTCOME_FELL,
+               "fell: the swing foot scuffed the floor at t = %.3f s "
+               "(phi1 = %.3f rad, not a step ahead; events.scuffing = fall)",
+               t, st.phi1);
+        return STRETCH_DONE;
+    }
+    return STRETCH_ON; /* scuffing ignored: the foot passes through */
+}
+
+/* Integrates one step from t until its heel strike, a fall or the end of
+ * the run, sampling on the frame clock and restarting at the drives'
+ * breaks. */
+static enum stretch_end integrate_step(struct sim *s, void *mem, N_Vector yv,
+                                       const struct kick_sim_options *o,
+                                       struct kick_trajectory *tr, double *tp, long *k_sample,
+                                       int step)
 {
     const struct kick_params *p = s->p;
     sunrealtype *y = N_VGetArrayPointer(yv);
     const double t_run_end = fmin(p->run.duration, p->solver.max_time);
     const double dt = o->sample_dt;
     const int sampling = o->record_samples && dt > 0.0;
+    const double t_fail = s->no_events ? INFINITY : *tp + p->events.max_step_time;
+    double t = *tp;
+
+    for (;;) {
+        if (o->stop && *o->stop) {
+            finish(s, mem, tr, y, t, KICK_OUTCOME_INTERRUPTED, "interrupted by a signal");
+            return STRETCH_DONE;
+        }
+        const double t_break = kick_drives_next_break(&s->drv, t);
+        const double t_limit = fmin(fmin(t_fail, t_run_end), t_break);
+        double tout = t_limit;
+        if (sampling && *k_sample * dt < tout)
+            tout = *k_sample * dt;
+        if (CVodeSetStopTime(mem, t_limit) != CV_SUCCESS)
+            return failed(s, mem, tr, t, 0);
+        sunrealtype tret;
+        const int flag = CVode(mem, tout, yv, &tret, CV_NORMAL);
+        if (flag < 0)
+            return failed(s, mem, tr, t, 0);
+        t = *tp = tret;
+
+        if (flag == CV_ROOT_RETURN) {
+            const enum stretch_end e = classify_root(s, mem, o, tr, y, t, step);
+            if (e != STRETCH_ON)
+                return e;
+            continue;
+        }
+        /* samples due now (a kick's start may fall on the frame clock
+         * within rounding: take it here rather than ask CVODE for a tout
+         * a few ulps ahead) */
+        const struct kick_state st = {y[0], y[1], y[2], y[3]};
+        while (sampling && *k_sample * dt <= t + 1e-9 * dt) {
+            if (record(s, tr, t, *k_sample, step, &st))
+                return failed(s, mem, tr, t, 1);
+            (*k_sample)++;
+        }
+        if (t < t_limit)
+            continue;
+        if (t_limit == t_run_end) {
+            finish(s, mem, tr, y, t, KICK_OUTCOME_WALKING,
+                   "walking: reached the run's duration of %g s after %d step%s",
+                   p->run.duration, step, step == 1 ? "" : "s");
+            return STRETCH_DONE;
+        }
+        if (t_limit == t_fail) {
+            finish(s, mem, tr, y, t, KICK_OUTCOME_FELL,
+                   "fell: no heel strike within events.max_step_time = %g s "
+                   "of the step's start", p->events.max_step_time);
+            return STRETCH_DONE;
+        }
+        /* a drive's piece starts or ends: restart the integrator there */
+        add_stats(mem, tr);
+        kick_drives_restart(&s->drv, t);
+        if (CVodeReInit(mem, t, yv) != CV_SUCCESS)
+            return failed(s, mem, tr, t, 0);
+    }
+}
+
+/* The heel strike at t: pushes, the strike's map, the books, the swap and
+ * the drives' hooks. Returns STRETCH_ON to go on with the next step. */
+static enum stretch_end heel_strike(struct sim *s, void *mem, sunrealtype *y,
+                                    const struct kick_sim_options *o,
+                                    struct kick_trajectory *tr, double t, int step)
+{
+    const struct kick_params *p = s->p;
+    add_stats(mem, tr);
+    const struct kick_state pre = {y[0], y[1], y[2], y[3]};
+    struct kick_leg_lengths L;
+    struct kick_impact_result res;
+    kick_drives_lengths(&s->drv, t, s->stance_leg, &L);
+    const double e_pre = total_energy(s, t, &pre);
+    if (o->record_samples && record(s, tr, t, -1, step, &pre))
+        return failed(s, NULL, tr, t, 1);
+    double push_work = 0.0;
+    if (s->drv.has_pushoff) {
+        const struct kick_impact_push push = {
+            .before = kick_drives_pushoff(&s->drv, KICK_PUSH_BEFORE),
+            .after = kick_drives_pushoff(&s->drv, KICK_PUSH_AFTER),
+        };
+        kick_impact_apply_push(&s->biped, p->impact.restitution, &pre, &L, &push, &res);
+        push_work = res.push_work_before + res.push_work_after;
+    } else {
+        kick_impact_apply(&s->biped, p->impact.restitution, &pre, &L, &res);
+    }
+    if (res.trailing_vy <= 0.0) {
+        finish(s, NULL, tr, y, t, KICK_OUTCOME_DOUBLE_SUPPORT,
+               "double support needed at t = %.3f s: the strike would push the "
+               "trailing foot into the floor (%.3f m/s downward); the model has "
+               "no double-support phase", t, -res.trailing_vy);
+        return STRETCH_DONE;
+    }
+    if (grow((void **)&tr->strikes, &tr->cap_strikes, tr->n_strikes + 1, sizeof *tr->strikes))
+        return failed(s, NULL, tr, t, 1);
+    struct kick_strike *ks = &tr->strikes[tr->n_strikes++];
+    *ks = (struct kick_strike){
+        .step = step + 1,
+        .t = t,
+        .pre = {pre.phi1, pre.phi2, pre.dphi1, pre.dphi2},
+        .actuator_work = y[4] + push_work,
+        .push_work = push_work,
+        .step_length = -res.foot_step[0],
+        .impulse_normal = res.impulse[1],
+        .friction_needed = res.impulse[1] > 0.0 ? fabs(res.impulse[0]) / res.impulse[1] : INFINITY,
+    };
+    tr->actuator_work += y[4] + push_work;
+    s->stance_x += res.foot_step[0];
+    s->stance_leg = 1 - s->stance_leg;
+    ks->stance_x = s->stance_x;
+    ks->post[0] = res.post.phi1;
+    ks->post[1] = res.post.phi2;
+    ks->post[2] = res.post.dphi1;
+    ks->post[3] = res.post.dphi2;
+    ks->energy_pre = e_pre;
+    ks->energy_post = total_energy(s, t, &res.post);
+    /* what the event put in (the pushes) less what it took out */
+    ks->impact_loss = push_work != 0.0 ? ks->energy_pre + push_work - ks->energy_post
+                                       : ks->energy_pre - ks->energy_post;
+    tr->distance = -s->stance_x;
+
+    y[0] = res.post.phi1;
+    y[1] = res.post.phi2;
+    y[2] = res.post.dphi1;
+    y[3] = res.post.dphi2;
+    y[4] = 0.0;
+    if (o->record_samples && record(s, tr, t, -1, step + 1, &res.post))
+        return failed(s, NULL, tr, t, 1);
+    if (kick_drives_strike(&s->drv, t, s->stance_leg, &res.post)) {
+        end_run(tr, KICK_OUTCOME_SOLVER_FAILED, t,
+                "more than %d kicks overlap: shorten actuation.width", KICK_MAX_BUMPS);
+        return STRETCH_FAILED;
+    }
+    kick_drives_restart(&s->drv, t);
+    const double t_run_end = fmin(p->run.duration, p->solver.max_time);
+    if (step + 1 >= p->run.steps) {
+        finish(s, NULL, tr, y, t, KICK_OUTCOME_WALKING, "walking: took its %d step%s",
+               p->run.steps, p->run.steps == 1 ? "" : "s");
+        return STRETCH_DONE;
+    }
+    if (t >= t_run_end) {
+        finish(s, NULL, tr, y, t, KICK_OUTCOME_WALKING,
+               "walking: reached the run's duration of %g s after %d step%s",
+               p->run.duration, step + 1, step == 0 ? "" : "s");
+        return STRETCH_DONE;
+    }
+    return STRETCH_ON;
+}
+
+/* Integrates the whole run, step by step. Returns 0, or -1 on solver
+ * failure or no memory. */
+static int run_steps(struct sim *s, void *mem, N_Vector yv, const struct kick_sim_options *o,
+                     struct kick_trajectory *tr)
+{
+    sunrealtype *y = N_VGetArrayPointer(yv);
     long k_sample = 1; /* the next sample on the frame clock is k_sample * dt */
     double t = 0.0;
 
     for (int step = 0;; step++) {
-        const double t_step = t;
-        const double t_fail = s->no_events ? INFINITY : t_step + p->events.max_step_time;
         s->phi1_start = y[0];
         y[4] = 0.0;
         if (step > 0 && CVodeReInit(mem, t, yv) != CV_SUCCESS)
-            goto solver_failed;
-
-        for (;;) {
-            if (o->stop && *o->stop) {
-                end_run(tr, KICK_OUTCOME_INTERRUPTED, t, "interrupted by a signal");
-                add_stats(mem, tr);
-                return 0;
-            }
-            const double t_break = kick_actuator_next_break(&s->act, t);
-            const double t_limit = fmin(fmin(t_fail, t_run_end), t_break);
-            double tout = t_limit;
-            if (sampling && k_sample * dt < tout)
-                tout = k_sample * dt;
-            if (CVodeSetStopTime(mem, t_limit) != CV_SUCCESS)
-                goto solver_failed;
-            sunrealtype tret;
-            const int flag = CVode(mem, tout, yv, &tret, CV_NORMAL);
-            if (flag < 0)
-                goto solver_failed;
-            t = tret;
-            const struct kick_state st = {y[0], y[1], y[2], y[3]};
-
-            if (flag == CV_ROOT_RETURN) {
-                int info[3] = {0, 0, 0};
-                CVodeGetRootInfo(mem, info);
-                if (info[1]) {
-                    if (o->record_samples && record(s, tr, t, -1, step, &st))
-                        goto no_memory;
-                    end_run(tr, KICK_OUTCOME_FELL, t,
-                            "fell: the hip hit the floor at t = %.3f s", t);
-                    add_stats(mem, tr);
-                    return 0;
-                }
-                if (info[2]) {
-                    if (o->record_samples && record(s, tr, t, -1, step, &st))
-                        goto no_memory;
-                    end_run(tr, KICK_OUTCOME_FELL, t,
-                            "fell: tipped backwards at t = %.3f s (the stance leg "
-                            "rotated back past its starting angle %.3f rad)",
-                            t, s->phi1_start);
-                    add_stats(mem, tr);
-                    return 0;
-                }
-                if (info[0]) {
-                    struct kick_leg_lengths L;
-                    struct kick_points pt;
-                    kick_actuator_lengths(&s->act, t, s->stance_leg, &L);
-                    kick_biped_points(&st, &L, &pt);
-                    const int ahead = pt.foot[0] < 0.0 && st.phi2 < 0.0
-                                   && st.phi1 <= -p->events.min_step;
-                    if (ahead)
-                        break; /* heel strike */
-                    if (p->events.scuffing == KICK_SCUFF_FALL) {
-                        if (o->record_samples && record(s, tr, t, -1, step, &st))
-                            goto no_memory;
-                        end_run(tr, KICK_OUTCOME_FELL, t,
-                                "fell: the swing foot scuffed the floor at t = %.3f s "
-                                "(phi1 = %.3f rad, not a step ahead; events.scuffing = fall)",
-                                t, st.phi1);
-                        add_stats(mem, tr);
-                        return 0;
-                    }
-                    continue; /* scuffing ignored: the foot passes through */
-                }
-                continue;
-            }
-            /* samples due now (a kick's start may fall on the frame clock
-             * within rounding: take it here rather than ask CVODE for a tout
-             * a few ulps ahead) */
-            while (sampling && k_sample * dt <= t + 1e-9 * dt) {
-                if (record(s, tr, t, k_sample, step, &st))
-                    goto no_memory;
-                k_sample++;
-            }
-            if (t >= t_limit) {
-                if (t_limit == t_run_end) {
-                    end_run(tr, KICK_OUTCOME_WALKING, t,
-                            "walking: reached the run's duration of %g s after %d step%s",
-                            p->run.duration, step, step == 1 ? "" : "s");
-                    add_stats(mem, tr);
-                    return 0;
-                }
-                if (t_limit == t_fail) {
-                    end_run(tr, KICK_OUTCOME_FELL, t,
-                            "fell: no heel strike within events.max_step_time = %g s "
-                            "of the step's start", p->events.max_step_time);
-                    add_stats(mem, tr);
-                    return 0;
-                }
-                /* a kick starts or ends: restart the integrator there */
-                add_stats(mem, tr);
-                kick_actuator_prune(&s->act, t);
-                kick_actuator_segment(&s->act, t, kick_actuator_next_break(&s->act, t));
-                if (CVodeReInit(mem, t, yv) != CV_SUCCESS)
-                    goto solver_failed;
-            }
-        }
-
-        /* the heel strike at t */
-        add_stats(mem, tr);
-        const struct kick_state pre = {y[0], y[1], y[2], y[3]};
-        struct kick_leg_lengths L;
-        struct kick_impact_result res;
-        kick_actuator_lengths(&s->act, t, s->stance_leg, &L);
-        const double e_pre = total_energy(s, t, &pre);
-        if (o->record_samples && record(s, tr, t, -1, step, &pre))
-            goto no_memory;
-        kick_impact_apply(&s->biped, p->impact.restitution, &pre, &L, &res);
-        if (res.trailing_vy <= 0.0) {
-            end_run(tr, KICK_OUTCOME_DOUBLE_SUPPORT, t,
-                    "double support needed at t = %.3f s: the strike would push the "
-                    "trailing foot into the floor (%.3f m/s downward); the model has "
-                    "no double-support phase", t, -res.trailing_vy);
+            return failed(s, mem, tr, t, 0), -1;
+        enum stretch_end e = integrate_step(s, mem, yv, o, tr, &t, &k_sample, step);
+        if (e == STRETCH_STRIKE)
+            e = heel_strike(s, mem, y, o, tr, t, step);
+        if (e == STRETCH_DONE)
             return 0;
-        }
-        if (grow((void **)&tr->strikes, &tr->cap_strikes, tr->n_strikes + 1,
-                 sizeof *tr->strikes))
-            goto no_memory;
-        struct kick_strike *ks = &tr->strikes[tr->n_strikes++];
-        ks->step = step + 1;
-        ks->t = t;
-        ks->pre[0] = pre.phi1;
-        ks->pre[1] = pre.phi2;
-        ks->pre[2] = pre.dphi1;
-        ks->pre[3] = pre.dphi2;
-        ks->actuator_work = y[4];
-        tr->actuator_work += y[4];
-        ks->step_length = -res.foot_step[0];
-        s->stance_x += res.foot_step[0];
-        s->stance_leg = 1 - s->stance_leg;
-        ks->stance_x = s->stance_x;
-        ks->post[0] = res.post.phi1;
-        ks->post[1] = res.post.phi2;
-        ks->post[2] = res.post.dphi1;
-        ks->post[3] = res.post.dphi2;
-        ks->energy_pre = e_pre;
-        ks->energy_post = total_energy(s, t, &res.post);
-        ks->impact_loss = ks->energy_pre - ks->energy_post;
-        tr->distance = -s->stance_x;
-
-        y[0] = res.post.phi1;
-        y[1] = res.post.phi2;
-        y[2] = res.post.dphi1;
-        y[3] = res.post.dphi2;
-        if (o->record_samples && record(s, tr, t, -1, step + 1, &res.post))
-            goto no_memory;
-        if (kick_actuator_strike(&s->act, t, s->stance_leg)) {
-            end_run(tr, KICK_OUTCOME_SOLVER_FAILED, t,
-                    "more than %d kicks overlap: shorten actuation.width",
-                    KICK_MAX_BUMPS);
+        if (e == STRETCH_FAILED)
             return -1;
-        }
-        kick_actuator_prune(&s->act, t);
-        kick_actuator_segment(&s->act, t, kick_actuator_next_break(&s->act, t));
-        if (step + 1 >= p->run.steps) {
-            end_run(tr, KICK_OUTCOME_WALKING, t, "walking: took its %d step%s",
-                    p->run.steps, p->run.steps == 1 ? "" : "s");
-            return 0;
-        }
-        if (t >= t_run_end) {
-            end_run(tr, KICK_OUTCOME_WALKING, t,
-                    "walking: reached the run's duration of %g s after %d step%s",
-                    p->run.duration, step + 1, step == 0 ? "" : "s");
-            return 0;
-        }
     }
-
-solver_failed:
-    add_stats(mem, tr);
-    end_run(tr, KICK_OUTCOME_SOLVER_FAILED, t, "solver failure: CVODE: %s",
-            s->cvode_msg[0] ? s->cvode_msg : "unknown error");
-    return -1;
-no_memory:
-    end_run(tr, KICK_OUTCOME_SOLVER_FAILED, t, "out of memory while recording the run");
-    return -1;
 }
 
 int kick_simulate(const struct kick_params *p, const struct kick_sim_options *o,
@@ -439,11 +533,16 @@ int kick_simulate(const struct kick_params *p, const struct kick_sim_options *o,
     if (!o)
         o = &none;
     memset(tr, 0, sizeof *tr);
+    if (p->feedback.setting != KICK_FEEDBACK_NONE && !p->feedback.target.resolved) {
+        end_run(tr, KICK_OUTCOME_SOLVER_FAILED, 0.0, "internal error: feedback.target = "
+                "fixpoint was not resolved (kick_feedback_resolve) before the run");
+        return -1;
+    }
     memset(&s, 0, sizeof s);
     s.p = p;
     s.no_events = o->no_events;
     kick_biped_init(&s.biped, &p->model);
-    kick_actuator_init(&s.act, &p->actuation, p->model.leg_length);
+    kick_drives_init(&s.drv, p, p->model.leg_length);
     /* earlier strikes first, oldest first, so bumps keep their order */
     for (int k = o->n_prior_strikes - 1; k >= 0; k--) {
         if (!(o->prior_strikes[k] < 0.0)) {
@@ -452,17 +551,17 @@ int kick_simulate(const struct kick_params *p, const struct kick_sim_options *o,
                     o->prior_strikes[k]);
             return -1;
         }
-        if (kick_actuator_strike(&s.act, o->prior_strikes[k], (k % 2 == 0) ? 1 : 0)) {
+        if (kick_drives_strike(&s.drv, o->prior_strikes[k], (k % 2 == 0) ? 1 : 0, NULL)) {
             end_run(tr, KICK_OUTCOME_SOLVER_FAILED, 0.0, "more than %d kicks overlap: "
                     "shorten actuation.width", KICK_MAX_BUMPS);
             return -1;
         }
     }
-    kick_actuator_prune(&s.act, 0.0);
-    kick_actuator_strike(&s.act, 0.0, 0); /* the start of the run counts as a strike */
-    kick_actuator_segment(&s.act, 0.0, kick_actuator_next_break(&s.act, 0.0));
-
     const struct kick_state st0 = {p->run.phi1, p->run.phi2, p->run.dphi1, p->run.dphi2};
+    /* the start of the run counts as a strike */
+    kick_drives_strike(&s.drv, 0.0, 0, &st0);
+    kick_drives_restart(&s.drv, 0.0);
+
     tr->energy_start = total_energy(&s, 0.0, &st0);
 
     if (SUNContext_Create(NULL, &ctx) != 0) {

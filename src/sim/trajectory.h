@@ -37,7 +37,12 @@ struct kick_strike {
     double post[4];        /* the same after, roles swapped */
     double energy_pre, energy_post; /* J */
     double impact_loss;    /* J, energy_pre - energy_post */
-    double actuator_work;  /* J, done by the actuators over the step ending here */
+    double actuator_work;  /* J, done by the actuators over the step ending here,
+                              the push-offs at this strike included */
+    double push_work;      /* J, of that the push-offs' at this strike */
+    double impulse_normal; /* N s, the floor's normal impulse on the striking foot */
+    double friction_needed; /* |tangential| / normal impulse: the friction coefficient
+                               the no-slip strike needs */
     double step_length;    /* m, old stance foot to new stance foot */
     double stance_x;       /* m, where the new stance foot is */
 };
@@ -59,8 +64,11 @@ struct kick_trajectory {
     char reason[256];      /* one sentence for a person: why the run ended */
     double t_end;          /* s */
     double distance;       /* m walked forward (positive), first to last stance foot */
-    double actuator_work;  /* J over the whole run */
+    double actuator_work;  /* J over the steps that ended with a strike */
+    double work_unfinished; /* J over the step the end cut short (the run's total is
+                               actuator_work + work_unfinished) */
     double energy_start;   /* J at t = 0 */
+    double energy_end;     /* J at t_end */
     /* Solver statistics, for the benchmark and summary.txt. */
     long cvode_steps, rhs_evals, root_evals;
 };

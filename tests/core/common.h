@@ -22,15 +22,24 @@
  * level floor, constant legs, from the paper's Figure 3 start. */
 static inline void paper_biped(struct kick_params *p)
 {
-    memset(p, 0, sizeof *p);
-    p->model = (struct kick_model){0.1, 1.0, 1.0, 9.8, 0.0, KICK_EQ_DERIVED};
-    p->impact.restitution = 0.5;
-    p->events = (struct kick_events){KICK_SCUFF_IGNORE, 0.01, 3.0};
-    p->actuation = (struct kick_actuation){KICK_PROFILE_NONE, 0.1, 10.0, 0.0, 0.0, 0.2,
-                                           KICK_LEGS_BOTH};
-    p->solver = (struct kick_solver){1e-9, 1e-9, 600.0, 500000};
-    p->render = (struct kick_render){1920, 1080, 30.0, 1.0, KICK_PIC_ALL, 1};
-    p->run = (struct kick_start){0.2, -2.165, 0.2, 0.0, 10, 10.0, KICK_START_INITIAL};
+    *p = (struct kick_params){
+        .model = {.hip_mass = 0.1, .foot_mass = 1.0, .leg_length = 1.0, .gravity = 9.8,
+                  .slope = 0.0, .equations = KICK_EQ_DERIVED},
+        .impact = {.restitution = 0.5},
+        .events = {.scuffing = KICK_SCUFF_IGNORE, .min_step = 0.01, .max_step_time = 3.0,
+                   .backward = KICK_BACKWARD_FALL},
+        .actuation = {.profile = KICK_PROFILE_NONE, .amplitude = 0.1, .omega = 10.0,
+                      .phase = 0.0, .delay = 0.0, .width = 0.2, .legs = KICK_LEGS_BOTH},
+        .pushoff = {.impulse = 0.0, .timing = KICK_PUSH_BEFORE},
+        .hip = {.stiffness = 0.0, .rest_angle = 0.0, .torque = 0.0, .delay = 0.0, .width = 0.2},
+        .feedback = {.setting = KICK_FEEDBACK_NONE, .target = {.fixpoint = 1}, .min = 0.0,
+                     .max = 1000.0},
+        .solver = {.rtol = 1e-9, .atol = 1e-9, .max_time = 600.0, .max_steps = 500000},
+        .render = {.width = 1920, .height = 1080, .fps = 30.0, .slowdown = 1.0,
+                   .pictures = KICK_PIC_ALL, .compression = 1},
+        .run = {.phi1 = 0.2, .dphi1 = -2.165, .phi2 = 0.2, .dphi2 = 0.0, .steps = 10,
+                .duration = 10.0, .start = KICK_START_INITIAL},
+    };
 }
 
 /* Garcia et al.'s simplest walking model: g = l = 1, m/M = 1e-7, eta = 0,
@@ -38,10 +47,12 @@ static inline void paper_biped(struct kick_params *p)
 static inline void simplest_walker(struct kick_params *p)
 {
     paper_biped(p);
-    p->model = (struct kick_model){1.0, 1e-7, 1.0, 1.0, 0.009, KICK_EQ_DERIVED};
+    p->model = (struct kick_model){.hip_mass = 1.0, .foot_mass = 1e-7, .leg_length = 1.0,
+                                   .gravity = 1.0, .slope = 0.009, .equations = KICK_EQ_DERIVED};
     p->impact.restitution = 0.0;
     p->events.max_step_time = 10.0;
-    p->run = (struct kick_start){0.2, -0.2, 0.2, 0.18, 20, 1000.0, KICK_START_INITIAL};
+    p->run = (struct kick_start){.phi1 = 0.2, .dphi1 = -0.2, .phi2 = 0.2, .dphi2 = 0.18,
+                                 .steps = 20, .duration = 1000.0, .start = KICK_START_INITIAL};
 }
 
 /* The hip-heavy biped (M = 1 kg, m = 0.1 kg, eta as given) kicked by a

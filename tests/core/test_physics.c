@@ -9,7 +9,7 @@
 #include <cmocka.h>
 
 #include "common.h"
-#include "model/actuation.h"
+#include "model/drive.h"
 #include "model/biped.h"
 #include "model/impact.h"
 #include "sim/sim.h"
@@ -379,29 +379,32 @@ static void printed_equations_equal_derived_without_gravity_and_actuation(void *
 static void kick_bump_has_exact_rates_and_starts_and_ends_at_rest(void **state)
 {
     (void)state;
-    const struct kick_actuation a = {KICK_PROFILE_PULSE, 0.08, 0, 0, 0.1, 0.3, KICK_LEGS_STANCE};
-    struct kick_actuator act;
-    kick_actuator_init(&act, &a, 1.0);
-    kick_actuator_strike(&act, 0.0, 0);
+    struct kick_params p;
+    paper_biped(&p);
+    p.actuation = (struct kick_actuation){.profile = KICK_PROFILE_PULSE, .amplitude = 0.08,
+                                          .delay = 0.1, .width = 0.3, .legs = KICK_LEGS_STANCE};
+    struct kick_drives act;
+    kick_drives_init(&act, &p, 1.0);
+    kick_drives_strike(&act, 0.0, 0, NULL);
     double l, dl, ddl;
-    kick_actuator_leg(&act, 0.1, 0, &l, &dl, &ddl);
+    kick_drives_leg(&act, 0.1, 0, &l, &dl, &ddl);
     assert_near(l, 1.0, 1e-15);
     assert_near(dl, 0.0, 1e-15);
-    kick_actuator_leg(&act, 0.25, 0, &l, &dl, &ddl);
+    kick_drives_leg(&act, 0.25, 0, &l, &dl, &ddl);
     assert_near(l, 1.08, 1e-12); /* the middle of the bump */
-    kick_actuator_leg(&act, 0.4, 0, &l, &dl, &ddl);
+    kick_drives_leg(&act, 0.4, 0, &l, &dl, &ddl);
     assert_near(l, 1.0, 1e-12);
     assert_near(dl, 0.0, 1e-12);
     /* the other leg is untouched */
-    kick_actuator_leg(&act, 0.25, 1, &l, &dl, &ddl);
+    kick_drives_leg(&act, 0.25, 1, &l, &dl, &ddl);
     assert_near(l, 1.0, 0.0);
     /* central differences of l and dl give dl and ddl */
     const double h = 1e-6;
     for (double t = 0.11; t < 0.4; t += 0.037) {
         double lp, dlp, ddlp, lm, dlm, ddlm;
-        kick_actuator_leg(&act, t + h, 0, &lp, &dlp, &ddlp);
-        kick_actuator_leg(&act, t - h, 0, &lm, &dlm, &ddlm);
-        kick_actuator_leg(&act, t, 0, &l, &dl, &ddl);
+        kick_drives_leg(&act, t + h, 0, &lp, &dlp, &ddlp);
+        kick_drives_leg(&act, t - h, 0, &lm, &dlm, &ddlm);
+        kick_drives_leg(&act, t, 0, &l, &dl, &ddl);
         assert_near((lp - lm) / (2 * h), dl, 1e-6);
         assert_near((dlp - dlm) / (2 * h), ddl, 1e-4);
     }
@@ -475,7 +478,7 @@ static void a_run_can_start_mid_walk_with_kicks_pending(void **state)
 
 /* The step's duration is a smooth function of the start even when a kick
  * ends during the step: the integrator restarts at the kick's end and sees
- * one smooth profile on each side (kick_actuator_segment). Second
+ * one smooth profile on each side (kick_drives_restart). Second
  * differences with steps h and 2h then agree (the curvature of a smooth
  * function); a profile that flips a few ulps past the kick's end adds
  * noise of order 1e-10 s to each duration, which at h = 1e-5 rad/s shows in
