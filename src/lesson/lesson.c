@@ -33,11 +33,13 @@
 
 /* The sections a lesson file may have besides [run NAME]. */
 static const char *const base_sections[] = {
-    "lesson", "model", "impact", "events", "actuation", "solver", "render", "sweep",
+    "lesson", "model", "impact", "events", "actuation", "pushoff", "hip", "feedback",
+    "solver", "render", "sweep",
 };
 #define N_BASE_SECTIONS (sizeof base_sections / sizeof base_sections[0])
 #define SECTIONS_ALLOWED                                                                    \
-    "[lesson], [model], [impact], [events], [actuation], [solver], [render], [run NAME], "  \
+    "[lesson], [model], [impact], [events], [actuation], [pushoff], [hip], [feedback], "    \
+    "[solver], [render], [run NAME], "                                                      \
     "[sweep] or [sweep NAME]"
 /* Scope of the entries of sweep k (runs are k >= 0, the lesson's sections -1). */
 #define SWEEP_SCOPE(k) (-2 - (int)(k))

@@ -50,6 +50,33 @@ int kick_params_check(const struct kick_params *p, kick_report_fn report, void *
                "one leg length for both legs; use equations = derived for a kick on one leg",
                legs_name(a->legs));
 
+    const struct kick_feedback *fb = &p->feedback;
+    if (mo->equations == KICK_EQ_PAPER
+        && (p->pushoff.impulse != 0 || p->hip.stiffness != 0 || p->hip.torque != 0
+            || fb->setting != KICK_FEEDBACK_NONE))
+        REPORT("[pushoff], [hip] and [feedback] with model.equations = paper: the printed "
+               "equations have no place for a push-off or a hip torque; use equations = derived");
+
+    if (fb->setting != KICK_FEEDBACK_NONE && fb->min > fb->max)
+        REPORT("feedback.min = %g is more than feedback.max = %g: the setting would have no "
+               "value to take; swap them or widen the range", fb->min, fb->max);
+
+    if (fb->setting == KICK_FEEDBACK_PUSHOFF_IMPULSE && fb->min < 0)
+        REPORT("feedback.min = %g with setting = pushoff.impulse: an impulse along the leg can "
+               "only push, so the feedback must keep it >= 0; set feedback.min = 0 or more",
+               fb->min);
+
+    if (fb->setting == KICK_FEEDBACK_AMPLITUDE && a->profile != KICK_PROFILE_PULSE)
+        REPORT("feedback.setting = actuation.amplitude needs actuation.profile = pulse: only "
+               "a bump that starts and ends at rest can change its amplitude between steps "
+               "without a jump in the legs' length");
+
+    if (fb->setting == KICK_FEEDBACK_AMPLITUDE
+        && !(fabs(fb->min) < mo->leg_length && fabs(fb->max) < mo->leg_length))
+        REPORT("feedback.min = %g and max = %g with setting = actuation.amplitude: the "
+               "amplitude must stay below model.leg_length = %g m in size; narrow the range",
+               fb->min, fb->max, mo->leg_length);
+
     if (mo->equations == KICK_EQ_PAPER && mo->slope != 0)
         REPORT("model.slope = %g rad with model.equations = paper: the printed equations are "
                "for a level floor; use equations = derived or slope = 0",
