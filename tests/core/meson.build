@@ -4,3 +4,9 @@ test('physics', test_physics, env : test_env, suite : 'core', timeout : 120)
 
 bench_sim = executable('bench_sim', 'bench_sim.c', dependencies : [kickcore_dep])
 benchmark('simulator', bench_sim, suite : 'core', timeout : 300)
+
+# The drives against their laws; a suite of its own, since its gait searches
+# are too slow for the valgrind pass (ASan still runs them).
+test_drives = executable('test_drives', 'test_drives.c',
+  dependencies : [kickcore_dep, cmocka_dep])
+test('drives', test_drives, env : test_env, suite : 'drives', timeout : 300)
