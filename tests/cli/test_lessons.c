@@ -100,7 +100,7 @@ static void every_lesson_passes_check(void **state)
         n++;
     }
     closedir(d);
-    assert_int_equal(n, 7);
+    assert_int_equal(n, 9);
 }
 
 /* Lesson 1: "it scuffs near mid-stance, lands after a tiny step and the
@@ -271,6 +271,43 @@ static int teardown(void **state)
     return system(cmd) == 0 ? 0 : -1;
 }
 
+/* Lesson 8: the same gait for both timings, the push after the strike
+ * costing 4 cos^4(alpha) times the push before it; P = M v tan(alpha). */
+static void lesson8_push_before_the_strike_costs_four_cos4_less(void **state)
+{
+    (void)state;
+    assert_int_equal(kick("fixpoint lessons/08-push-off.lesson"), 0);
+    const char *b = "08-push-off/before/fixpoint.csv", *a = "08-push-off/after/fixpoint.csv";
+    const double alpha = csv(b, 1, "alpha");
+    assert_near(csv(a, 1, "alpha"), alpha, 1e-6);
+    assert_near(csv(a, 1, "speed"), csv(b, 1, "speed"), 1e-6);
+    assert_near(0.0428, fabs(csv(b, 1, "dphi1")) * tan(alpha), 1e-5);
+    assert_int_equal(kick("run lessons/08-push-off.lesson --no-frames"), 0);
+    const double wb = csv("08-push-off/before/steps.csv", 5, "actuator_work");
+    const double wa = csv("08-push-off/after/steps.csv", 5, "actuator_work");
+    assert_near(wa / wb, 4 * pow(cos(alpha), 4), 1e-4);
+    /* before the strike: the push's work is what the strike takes */
+    assert_near(csv("08-push-off/before/steps.csv", 5, "impact_loss"), wb, 1e-6 * wb);
+}
+
+/* Lesson 9: open loop the gait is unstable and the steps alternate; the
+ * feedback makes the same gait stable and the steps settle. */
+static void lesson9_feedback_makes_the_unstable_gait_stable(void **state)
+{
+    (void)state;
+    assert_int_equal(kick("fixpoint lessons/09-feedback.lesson"), 0);
+    const char *o = "09-feedback/open_loop/fixpoint.csv", *f = "09-feedback/feedback/fixpoint.csv";
+    assert_near(csv(o, 1, "stable"), 0, 0);
+    assert_true(csv(o, 1, "lambda_max") > 1.1);
+    assert_near(csv(f, 1, "stable"), 1, 0);
+    assert_true(csv(f, 1, "lambda_max") < 0.75);
+    assert_near(csv(f, 1, "alpha"), csv(o, 1, "alpha"), 1e-7);
+    assert_int_equal(kick("run lessons/09-feedback.lesson --no-frames"), 0);
+    const char *so = "09-feedback/open_loop/steps.csv", *sf = "09-feedback/feedback/steps.csv";
+    assert_true(fabs(csv(so, 30, "step_length") - csv(so, 29, "step_length")) > 0.01);
+    assert_true(fabs(csv(sf, 30, "step_length") - csv(sf, 29, "step_length")) < 1e-6);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -282,6 +319,8 @@ int main(void)
         cmocka_unit_test(lesson5_sweeps_answer_when_and_where),
         cmocka_unit_test(lesson6_agrees_with_garcia_and_doubles_its_period),
         cmocka_unit_test(lesson7_printed_equations_fall_derived_step),
+        cmocka_unit_test(lesson8_push_before_the_strike_costs_four_cos4_less),
+        cmocka_unit_test(lesson9_feedback_makes_the_unstable_gait_stable),
     };
     return cmocka_run_group_tests(tests, setup, teardown);
 }
