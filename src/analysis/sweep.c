@@ -85,7 +85,12 @@ static uint64_t fingerprint(const struct kick_params *p, const struct kick_sweep
         p->actuation.delay, p->actuation.width, p->actuation.legs, p->solver.rtol,
         p->solver.atol, p->solver.max_time, p->solver.max_steps, p->run.phi1, p->run.dphi1, p->run.phi2,
         p->run.dphi2, p->run.steps, p->run.duration, p->run.start, r->start,
-        r->n_axes, r->n_measures,
+        r->n_axes, r->n_measures, p->events.backward, p->pushoff.impulse,
+        p->pushoff.timing, p->hip.stiffness, p->hip.rest_angle, p->hip.torque,
+        p->hip.delay, p->hip.width, p->feedback.setting, p->feedback.gain_alpha,
+        p->feedback.gain_dphi1, p->feedback.gain_dphi2, p->feedback.target.fixpoint,
+        p->feedback.target.value[0], p->feedback.target.value[1],
+        p->feedback.target.value[2], p->feedback.min, p->feedback.max,
     };
     for (size_t i = 0; i < sizeof nums / sizeof nums[0]; i++)
         fnv_num(&h, nums[i]);

@@ -288,6 +288,14 @@ static void lesson8_push_before_the_strike_costs_four_cos4_less(void **state)
     assert_near(wa / wb, 4 * pow(cos(alpha), 4), 1e-4);
     /* before the strike: the push's work is what the strike takes */
     assert_near(csv("08-push-off/before/steps.csv", 5, "impact_loss"), wb, 1e-6 * wb);
+    /* the sweeps: at every impulse the same speed, and the push after costs more */
+    assert_int_equal(kick("sweep lessons/08-push-off.lesson"), 0);
+    for (int row = 1; row <= 8; row++) {
+        const char *sb = "08-push-off/sweep-before/sweep.csv";
+        const char *sa = "08-push-off/sweep-after/sweep.csv";
+        assert_near(csv(sa, row, "speed"), csv(sb, row, "speed"), 1e-6);
+        assert_true(csv(sa, row, "cost_of_transport") > 3.0 * csv(sb, row, "cost_of_transport"));
+    }
 }
 
 /* Lesson 9: open loop the gait is unstable and the steps alternate; the
