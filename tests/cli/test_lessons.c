@@ -314,6 +314,14 @@ static void lesson9_feedback_makes_the_unstable_gait_stable(void **state)
     const char *so = "09-feedback/open_loop/steps.csv", *sf = "09-feedback/feedback/steps.csv";
     assert_true(fabs(csv(so, 30, "step_length") - csv(so, 29, "step_length")) > 0.01);
     assert_true(fabs(csv(sf, 30, "step_length") - csv(sf, 29, "step_length")) < 1e-6);
+    /* the gain sweep: unstable at gain 0 (row 5), stable from 2e-7 (row 7) on */
+    assert_int_equal(kick("sweep lessons/09-feedback.lesson"), 0);
+    const char *g = "09-feedback/sweep-gain/sweep.csv";
+    assert_near(csv(g, 5, "feedback.gain_dphi1"), 0.0, 1e-12);
+    assert_near(csv(g, 5, "lambda_max"), csv(o, 1, "lambda_max"), 1e-3);
+    assert_true(csv(g, 6, "lambda_max") > 1.0);
+    for (int row = 7; row <= 17; row++)
+        assert_true(csv(g, row, "lambda_max") < 1.0);
 }
 
 int main(void)
