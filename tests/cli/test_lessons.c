@@ -165,22 +165,58 @@ static void lesson3_strikes_lose_energy_elastic_most(void **state)
     assert_true(loss[2] > loss[1] && loss[1] > loss[0]);
 }
 
-/* Lesson 4: the paper's Figure 5 setting falls after one step; the
- * hip-heavy kicked walker walks its 30 steps, putting back what it loses. */
+/* Lesson 4: the paper's Figure 5 setting falls after one step; the paper's
+ * biped with a push-off, a hip spring and a shortening swing leg walks its
+ * 30 steps on a stable gait, with steps of 0.25 m or more (1 m legs), its
+ * swing foot at least 2 cm above the floor under the hip (and never below
+ * it: scuffing = fall), putting back what it loses. */
 static void lesson4_paper_setting_falls_and_the_kicked_walker_walks_30_steps(void **state)
 {
     (void)state;
     assert_int_equal(kick("run lessons/04-actuated-gait.lesson --no-frames"), 0);
     assert_string_equal(summary("04-actuated-gait/paper_figure5", "outcome"), "fell");
     assert_string_equal(summary("04-actuated-gait/paper_figure5", "steps"), "1");
-    assert_string_equal(summary("04-actuated-gait/hip_heavy", "outcome"), "walking");
-    assert_string_equal(summary("04-actuated-gait/hip_heavy", "steps"), "30");
-    const double w = csv("04-actuated-gait/hip_heavy/steps.csv", 30, "actuator_work");
-    const double l = csv("04-actuated-gait/hip_heavy/steps.csv", 30, "impact_loss");
+    const char *r = "04-actuated-gait/pushed_off";
+    assert_string_equal(summary(r, "outcome"), "walking");
+    assert_string_equal(summary(r, "steps"), "30");
+    double mean = 0.0;
+    for (int row = 21; row <= 30; row++)
+        mean += csv("04-actuated-gait/pushed_off/steps.csv", row, "step_length") / 10.0;
+    assert_true(mean >= 0.25);
+    const double w = csv("04-actuated-gait/pushed_off/steps.csv", 30, "actuator_work");
+    const double l = csv("04-actuated-gait/pushed_off/steps.csv", 30, "impact_loss");
     assert_near(w, l, 1e-3 * l);
-    assert_int_equal(kick("fixpoint lessons/04-actuated-gait.lesson --run hip_heavy"), 0);
-    assert_near(csv("04-actuated-gait/hip_heavy/fixpoint.csv", 1, "lambda_max"), 0.955, 0.01);
-    assert_near(csv("04-actuated-gait/hip_heavy/fixpoint.csv", 1, "stable"), 1, 0);
+    /* the swing foot's height where it passes under the hip, every step */
+    char path[800], line[4096];
+    snprintf(path, sizeof path, "%s/%s/trajectory.csv", out, r);
+    FILE *f = fopen(path, "r");
+    assert_non_null(f);
+    assert_non_null(fgets(line, sizeof line, f));
+    int step = -1, crossings = 0;
+    double prev_dx = NAN, clearance_min = INFINITY;
+    while (fgets(line, sizeof line, f)) {
+        double v[13];
+        if (sscanf(line, "%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf", &v[0], &v[1],
+                   &v[2], &v[3], &v[4], &v[5], &v[6], &v[7], &v[8], &v[9], &v[10], &v[11],
+                   &v[12]) != 13)
+            continue;
+        const double dx = v[10] - v[8]; /* foot_x - hip_x */
+        if ((int)v[1] != step) {
+            step = (int)v[1];
+            prev_dx = NAN;
+        }
+        if (step >= 1 && prev_dx > 0 && dx <= 0) {
+            clearance_min = fmin(clearance_min, v[11]);
+            crossings++;
+        }
+        prev_dx = dx;
+    }
+    fclose(f);
+    assert_true(crossings >= 25);
+    assert_true(clearance_min >= 0.02);
+    assert_int_equal(kick("fixpoint lessons/04-actuated-gait.lesson --run pushed_off"), 0);
+    assert_near(csv("04-actuated-gait/pushed_off/fixpoint.csv", 1, "stable"), 1, 0);
+    assert_true(csv("04-actuated-gait/pushed_off/fixpoint.csv", 1, "lambda_max") < 0.6);
 }
 
 /* Lesson 5: stable gaits need the kick late in the step; kicking only the
