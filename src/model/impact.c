@@ -160,6 +160,31 @@ static void strike(const struct kick_biped *b, double restitution,
     out->kinetic_post = kick_kinetic_energy(b, &out->post, &swapped);
 }
 
+static double ke(double mass, const double v[2])
+{
+    return 0.5 * mass * (v[0] * v[0] + v[1] * v[1]);
+}
+
+/* Fills ke_pre, ke_free and ke_post of out (see impact.h). */
+static void energy_per_mass(const struct kick_biped *b, const struct kick_state *pre,
+                            const struct kick_leg_lengths *L, struct kick_impact_result *out)
+{
+    const double M = b->hip_mass, m = b->foot_mass;
+    const struct kick_leg_lengths swapped = {L->l2, L->dl2, L->ddl2, L->l1, L->dl1, L->ddl1};
+    struct kick_points a, z;
+    kick_biped_points(pre, L, &a);
+    kick_biped_points(&out->post, &swapped, &z);
+    out->ke_pre[0] = ke(M, a.dhip);
+    out->ke_pre[1] = ke(m, a.dfoot);
+    out->ke_pre[2] = 0.0; /* the stance foot is pinned */
+    out->ke_free[0] = ke(M, out->v_free[1]);
+    out->ke_free[1] = ke(m, out->v_free[2]);
+    out->ke_free[2] = ke(m, out->v_free[0]);
+    out->ke_post[0] = ke(M, z.dhip);
+    out->ke_post[1] = 0.0; /* pinned */
+    out->ke_post[2] = ke(m, z.dfoot);
+}
+
 void kick_impact_apply(const struct kick_biped *b, double restitution,
                        const struct kick_state *pre, const struct kick_leg_lengths *L,
                        struct kick_impact_result *out)
@@ -167,6 +192,7 @@ void kick_impact_apply(const struct kick_biped *b, double restitution,
     strike(b, restitution, pre, L, L->dl1, out);
     out->push_work_before = out->push_work_after = 0.0;
     out->trailing_rate = L->dl1;
+    energy_per_mass(b, pre, L, out);
 }
 
 /* Solves the 3 x 3 system D3 x = (P, 0, 0) of the push before the strike. */
@@ -214,8 +240,10 @@ void kick_impact_apply_push(const struct kick_biped *b, double restitution,
     out->trailing_rate = u;
     out->push_work_before = w_before;
     out->push_work_after = 0.0;
-    if (!(push->after > 0.0))
+    if (!(push->after > 0.0)) {
+        energy_per_mass(b, pre, L, out);
         return;
+    }
 
     /* After the strike: the new stance foot is pinned and the lengths keep
      * their rates. The push reaches the hip along the trailing leg (the new
@@ -242,4 +270,5 @@ void kick_impact_apply_push(const struct kick_biped *b, double restitution,
     kick_biped_points(q, &swapped, &pt);
     out->trailing_vy = pt.dfoot[1];
     out->kinetic_post = kick_kinetic_energy(b, q, &swapped);
+    energy_per_mass(b, pre, L, out);
 }

@@ -50,6 +50,11 @@ struct kick_impact_result {
                                 foot right after the impulse, before pinning */
     double kinetic_pre, kinetic_post; /* J, before the strike (and any push), after it all */
     double push_work_before, push_work_after; /* J, the pushes' work */
+    /* Where the kinetic energy is, per mass: [0] the hip, [1] the striking
+     * foot (the new stance foot), [2] the trailing foot (the new swing foot);
+     * J. pre: just before the strike (before any push); free: right after
+     * the impulse, before the pin; post: after the pin (and any push after). */
+    double ke_pre[3], ke_free[3], ke_post[3];
     double trailing_rate;    /* m/s, the stance leg's rate just before the impulse (u) */
 };
 

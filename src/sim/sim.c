@@ -48,6 +48,8 @@ struct sim {
     struct kick_drives drv;
     const struct kick_params *p;
     int stance_leg;  /* physical leg 0 or 1 */
+    const sunrealtype *y; /* CVODE's state; y[4] the work of the step so far */
+    double work_done; /* J, the drives' work over the finished steps, pushes included */
     double stance_x; /* m, floor frame */
     double phi1_start;
     int no_events;   /* integrate only: no root functions, no step time limit */
@@ -180,8 +182,13 @@ static int record(struct sim *s, struct kick_trajectory *tr, double t, long tick
     o->hip_y = pt.hip[1];
     o->foot_x = s->stance_x + pt.foot[0];
     o->foot_y = pt.foot[1];
-    o->energy = kick_kinetic_energy(&s->biped, st, &L)
-              + kick_potential_energy(&s->biped, st, &L, s->stance_x);
+    o->kinetic = kick_kinetic_energy(&s->biped, st, &L);
+    o->energy = o->kinetic + kick_potential_energy(&s->biped, st, &L, s->stance_x);
+    double Q[2] = {0.0, 0.0};
+    if (s->drv.has_force)
+        kick_drives_force(&s->drv, t, st, Q);
+    o->hip_torque = Q[0];
+    o->work = s->work_done + (s->y ? s->y[4] : 0.0);
     return 0;
 }
 
@@ -451,8 +458,18 @@ static enum stretch_end heel_strike(struct sim *s, void *mem, sunrealtype *y,
         .step_length = -res.foot_step[0],
         .impulse_normal = res.impulse[1],
         .friction_needed = res.impulse[1] > 0.0 ? fabs(res.impulse[0]) / res.impulse[1] : INFINITY,
+        .impulse_tangential = res.impulse[0],
+        .push_impulse = res.push_work_before != 0.0 || res.push_work_after != 0.0
+                            ? kick_drives_pushoff(&s->drv, KICK_PUSH_BEFORE)
+                                  + kick_drives_pushoff(&s->drv, KICK_PUSH_AFTER)
+                            : 0.0,
+        .push_after = res.push_work_after != 0.0,
     };
+    memcpy(ks->ke_pre, res.ke_pre, sizeof ks->ke_pre);
+    memcpy(ks->ke_free, res.ke_free, sizeof ks->ke_free);
+    memcpy(ks->ke_post, res.ke_post, sizeof ks->ke_post);
     tr->actuator_work += y[4] + push_work;
+    s->work_done += y[4] + push_work;
     s->stance_x += res.foot_step[0];
     s->stance_leg = 1 - s->stance_leg;
     ks->stance_x = s->stance_x;
@@ -574,6 +591,7 @@ int kick_simulate(const struct kick_params *p, const struct kick_sim_options *o,
         goto out;
     }
     sunrealtype *yv = N_VGetArrayPointer(y);
+    s.y = yv;
     yv[0] = st0.phi1;
     yv[1] = st0.phi2;
     yv[2] = st0.dphi1;

@@ -26,6 +26,9 @@ struct kick_sample {
     double hip_x, hip_y; /* m */
     double foot_x, foot_y; /* m, swing foot */
     double energy;       /* J, kinetic + potential (zero at the first stance foot) */
+    double kinetic;      /* J, of that the kinetic energy */
+    double hip_torque;   /* N m between the legs from the drives (Q1 = Q2), > 0 opens them */
+    double work;         /* J, the drives' work since the run's start (pushes included) */
 };
 
 /* One heel strike: the state just before the impulse and just after it,
@@ -43,6 +46,13 @@ struct kick_strike {
     double impulse_normal; /* N s, the floor's normal impulse on the striking foot */
     double friction_needed; /* |tangential| / normal impulse: the friction coefficient
                                the no-slip strike needs */
+    double impulse_tangential; /* N s, the floor's impulse along it on the striking foot */
+    double push_impulse;   /* N s, the push-off at this strike (0: none) */
+    int push_after;        /* 1: the push came just after the strike, 0: before */
+    /* kinetic energy per mass, J: [0] hip, [1] striking foot, [2] trailing
+     * foot; just before, right after the impulse (before the pin of the new
+     * stance foot), and after the pin (model/impact.h) */
+    double ke_pre[3], ke_free[3], ke_post[3];
     double step_length;    /* m, old stance foot to new stance foot */
     double stance_x;       /* m, where the new stance foot is */
 };

@@ -302,6 +302,30 @@ static void pushoff_after_adds_exactly_its_work(void **state)
                 1e-12);
 }
 
+/* The strike's energy per mass adds up to the kinetic energy before and
+ * after it, and the pin takes exactly the striking foot's rebound from
+ * every mass (so eta = 1, the largest rebound, loses the most there). */
+static void strike_energy_per_mass_adds_up(void **state)
+{
+    (void)state;
+    struct kick_params p;
+    paper_biped(&p);
+    struct kick_biped b;
+    kick_biped_init(&b, &p.model);
+    const struct kick_state pre = {.phi1 = -0.2, .phi2 = -0.2, .dphi1 = -1.3, .dphi2 = 0.4};
+    const struct kick_leg_lengths L = {.l1 = 1, .l2 = 1};
+    double pin_loss[2];
+    for (int k = 0; k < 2; k++) {
+        struct kick_impact_result r;
+        kick_impact_apply(&b, k ? 1.0 : 0.0, &pre, &L, &r);
+        assert_near(r.ke_pre[0] + r.ke_pre[1] + r.ke_pre[2], r.kinetic_pre, 1e-12);
+        assert_near(r.ke_post[0] + r.ke_post[1] + r.ke_post[2], r.kinetic_post, 1e-12);
+        pin_loss[k] = r.ke_free[0] + r.ke_free[1] + r.ke_free[2] - r.kinetic_post;
+        assert_true(pin_loss[k] >= -1e-12);
+    }
+    assert_true(pin_loss[1] > pin_loss[0]);
+}
+
 /* ---- feedback ----------------------------------------------------------
  * Garcia's walker on slope 0.016 is past its period doubling: the
  * period-one gait is unstable (an eigenvalue below -1). A hip torque
@@ -370,6 +394,7 @@ int main(void)
         cmocka_unit_test(energy_balance_with_a_hip_torque_pulse),
         cmocka_unit_test(energy_balance_with_a_pushoff_and_a_pulse),
         cmocka_unit_test(pushoff_after_adds_exactly_its_work),
+        cmocka_unit_test(strike_energy_per_mass_adds_up),
         cmocka_unit_test(feedback_stabilises_an_unstable_gait),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
