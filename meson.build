@@ -15,7 +15,7 @@ m_dep = cc.find_library('m')
 thread_dep = dependency('threads')
 # Debian ships SUNDIALS with a CMake package file and no pkg-config file.
 sundials_dep = dependency('SUNDIALS', method : 'cmake', version : '>= 6.0',
-  modules : ['SUNDIALS::cvode', 'SUNDIALS::kinsol', 'SUNDIALS::nvecserial',
+  modules : ['SUNDIALS::cvode', 'SUNDIALS::arkode', 'SUNDIALS::kinsol', 'SUNDIALS::nvecserial',
              'SUNDIALS::sunnonlinsolfixedpoint', 'SUNDIALS::sunlinsoldense',
              'SUNDIALS::sunmatrixdense'])
 inih_dep = dependency('inih')

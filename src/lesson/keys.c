@@ -120,6 +120,10 @@
       "hard cap on a run's simulated time")                                                     \
     P("solver", "max_steps", INTEGER, solver.max_steps, IN, 10, 100000000, "", "500000", "",    \
       "CVODE steps allowed between two outputs before it gives up (its mxstep)")                \
+    P("solver", "method", CHOICE, solver.method, CHOICE, 0, 0, "adams | dopri | verner | fehlberg", \
+      "adams", "",                                                                              \
+      "adams: CVODE's Adams-Moulton; dopri, verner, fehlberg: ARKODE's explicit "               \
+      "Runge-Kutta pairs of order 5, 6, 8")                                                     \
     P("render", "width", INTEGER, render.width, IN, 16, 8192, "", "1920", "px",                 \
       "width of every picture")                                                                 \
     P("render", "height", INTEGER, render.height, IN, 16, 8192, "", "1080", "px",               \
@@ -229,6 +233,7 @@ static_assert(sizeof(enum kick_start_kind) == sizeof(int), "enum as int");
 static_assert(sizeof(enum kick_pushoff_timing) == sizeof(int), "enum as int");
 static_assert(sizeof(enum kick_events_backward) == sizeof(int), "enum as int");
 static_assert(sizeof(enum kick_feedback_setting) == sizeof(int), "enum as int");
+static_assert(sizeof(enum kick_method) == sizeof(int), "enum as int");
 
 #define MAX_WORDS 16 /* choices of one key, sections of the table */
 #define WORD_LEN 32

@@ -133,11 +133,20 @@ struct kick_feedback {
     double min, max;               /* the setting is clamped to [min, max] */
 };
 
+/* The integrator (sim/integrator.h). */
+enum kick_method {
+    KICK_METHOD_ADAMS,   /* CVODE, variable-order Adams-Moulton, fixed-point iteration */
+    KICK_METHOD_DOPRI,   /* ARKODE ERKStep, Dormand-Prince 7-stage 5(4) */
+    KICK_METHOD_VERNER,  /* ARKODE ERKStep, Verner 8-stage 6(5) */
+    KICK_METHOD_FEHLBERG /* ARKODE ERKStep, Fehlberg 13-stage 8(7) */
+};
+
 struct kick_solver {
     double rtol;     /* CVODE relative tolerance */
     double atol;     /* CVODE absolute tolerance (rad, rad/s) */
     double max_time; /* s, hard cap on a run's simulated time */
     int max_steps;   /* CVODE steps allowed between two outputs (mxstep) */
+    enum kick_method method;
 };
 
 struct kick_render {

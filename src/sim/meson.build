@@ -1,1 +1,1 @@
-core_src += files('sim.c')
+core_src += files('sim.c', 'integrator.c')

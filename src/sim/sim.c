@@ -31,14 +31,13 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
-#include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
 
 #include "model/drive.h"
 #include "model/biped.h"
 #include "model/impact.h"
+#include "sim/integrator.h"
 
 #define TIP_MARGIN 1e-6 /* rad past the starting stance angle that is a tip-back */
 #define KICK_FIRST_STEP 1e-6 /* s, CVODE's first step after every (re)start */
@@ -213,44 +212,32 @@ static void end_run(struct kick_trajectory *tr, enum kick_outcome o, double t,
     va_end(ap);
 }
 
-static void add_stats(void *mem, struct kick_trajectory *tr)
+static void add_stats(struct kick_integrator *mem, struct kick_trajectory *tr)
 {
-    long n;
-    if (CVodeGetNumSteps(mem, &n) == CV_SUCCESS)
-        tr->cvode_steps += n;
-    if (CVodeGetNumRhsEvals(mem, &n) == CV_SUCCESS)
-        tr->rhs_evals += n;
-    if (CVodeGetNumGEvals(mem, &n) == CV_SUCCESS)
-        tr->root_evals += n;
+    long steps, rhs_evals, roots_evals;
+    kick_integrator_stats(mem, &steps, &rhs_evals, &roots_evals);
+    tr->cvode_steps += steps;
+    tr->rhs_evals += rhs_evals;
+    tr->root_evals += roots_evals;
 }
 
-/* Sets up CVODE for the first segment; the caller frees what it returns. */
-static int cvode_setup(struct sim *s, SUNContext ctx, N_Vector y, void **mem_out,
-                       SUNNonlinearSolver *nls_out)
+/* Sets up the integrator for the first segment; the caller frees it. */
+static int integrator_setup(struct sim *s, SUNContext ctx, N_Vector y, struct kick_integrator *it)
 {
     static const int dirs[3] = {-1, -1, +1};
-    const int n_roots = s->p->events.backward == KICK_BACKWARD_ALLOW ? 2 : 3;
-    void *mem = CVodeCreate(CV_ADAMS, ctx);
-    *mem_out = mem;
-    if (!mem)
-        return -1;
-    if (CVodeSetErrHandlerFn(mem, cvode_error, s) != CV_SUCCESS
-        || CVodeInit(mem, rhs, 0.0, y) != CV_SUCCESS
-        || CVodeSStolerances(mem, s->p->solver.rtol, s->p->solver.atol) != CV_SUCCESS
-        || CVodeSetUserData(mem, s) != CV_SUCCESS
-        || CVodeSetMaxNumSteps(mem, s->p->solver.max_steps > 0 ? s->p->solver.max_steps : 500000) != CV_SUCCESS
-        /* a fixed first step, so that the steps CVODE takes (and so the
-         * results, to the last bit) do not depend on the output clock: its
-         * own first-step estimate looks at the first output time */
-        || CVodeSetInitStep(mem, KICK_FIRST_STEP) != CV_SUCCESS)
-        return -1;
-    if (!s->no_events && (CVodeRootInit(mem, n_roots, roots) != CV_SUCCESS
-                          || CVodeSetRootDirection(mem, (int *)dirs) != CV_SUCCESS))
-        return -1;
-    *nls_out = SUNNonlinSol_FixedPoint(y, 0, ctx);
-    if (!*nls_out || CVodeSetNonlinearSolver(mem, *nls_out) != CV_SUCCESS)
-        return -1;
-    return 0;
+    const struct kick_integrator_problem pb = {
+        .f = rhs,
+        .g = roots,
+        .n_roots = s->no_events ? 0 : s->p->events.backward == KICK_BACKWARD_ALLOW ? 2 : 3,
+        .directions = dirs,
+        .rtol = s->p->solver.rtol,
+        .atol = s->p->solver.atol,
+        .max_steps = s->p->solver.max_steps > 0 ? s->p->solver.max_steps : 500000,
+        .first_step = KICK_FIRST_STEP,
+        .user = s,
+        .error = cvode_error,
+    };
+    return kick_integrator_create(it, s->p->solver.method, ctx, y, &pb);
 }
 
 /* What ended an integration stretch of a step. */
@@ -264,10 +251,10 @@ enum stretch_end {
 /* Ends the run at t with outcome o. The work of a step that the end cuts
  * short goes into the run's total (so energy_end - energy_start balances
  * against the work and the losses), as does the energy at the end. */
-static void finish(struct sim *s, void *mem, struct kick_trajectory *tr, const sunrealtype *y,
+static void finish(struct sim *s, struct kick_integrator *mem, struct kick_trajectory *tr, const sunrealtype *y,
                    double t, enum kick_outcome o, const char *fmt, ...)
     __attribute__((format(printf, 7, 8)));
-static void finish(struct sim *s, void *mem, struct kick_trajectory *tr, const sunrealtype *y,
+static void finish(struct sim *s, struct kick_integrator *mem, struct kick_trajectory *tr, const sunrealtype *y,
                    double t, enum kick_outcome o, const char *fmt, ...)
 {
     va_list ap;
@@ -283,7 +270,7 @@ static void finish(struct sim *s, void *mem, struct kick_trajectory *tr, const s
     tr->energy_end = total_energy(s, t, &st);
 }
 
-static enum stretch_end failed(struct sim *s, void *mem, struct kick_trajectory *tr,
+static enum stretch_end failed(struct sim *s, struct kick_integrator *mem, struct kick_trajectory *tr,
                                double t, int no_memory)
 {
     if (mem)
@@ -297,14 +284,14 @@ static enum stretch_end failed(struct sim *s, void *mem, struct kick_trajectory 
 }
 
 /* A root at t: a fall, a heel strike, or a scuff that is ignored. */
-static enum stretch_end classify_root(struct sim *s, void *mem, const struct kick_sim_options *o,
+static enum stretch_end classify_root(struct sim *s, struct kick_integrator *mem, const struct kick_sim_options *o,
                                       struct kick_trajectory *tr, const sunrealtype *y,
                                       double t, int step)
 {
     const struct kick_params *p = s->p;
     const struct kick_state st = {y[0], y[1], y[2], y[3]};
     int info[3] = {0, 0, 0};
-    if (CVodeGetRootInfo(mem, info) != CV_SUCCESS)
+    if (kick_integrator_roots(mem, info) != 0)
         return failed(s, mem, tr, t, 0);
     if (info[1] || info[2]) {
         if (o->record_samples && record(s, tr, t, -1, step, &st))
@@ -345,7 +332,7 @@ static enum stretch_end classify_root(struct sim *s, void *mem, const struct kic
 /* Integrates one step from t until its heel strike, a fall or the end of
  * the run, sampling on the frame clock and restarting at the drives'
  * breaks. */
-static enum stretch_end integrate_step(struct sim *s, void *mem, N_Vector yv,
+static enum stretch_end integrate_step(struct sim *s, struct kick_integrator *mem, N_Vector yv,
                                        const struct kick_sim_options *o,
                                        struct kick_trajectory *tr, double *tp, long *k_sample,
                                        int step)
@@ -368,15 +355,15 @@ static enum stretch_end integrate_step(struct sim *s, void *mem, N_Vector yv,
         double tout = t_limit;
         if (sampling && *k_sample * dt < tout)
             tout = *k_sample * dt;
-        if (CVodeSetStopTime(mem, t_limit) != CV_SUCCESS)
+        if (kick_integrator_set_stop(mem, t_limit) != 0)
             return failed(s, mem, tr, t, 0);
-        sunrealtype tret;
-        const int flag = CVode(mem, tout, yv, &tret, CV_NORMAL);
-        if (flag < 0)
+        double tret;
+        const enum kick_integrate_status flag = kick_integrator_step(mem, tout, yv, &tret);
+        if (flag == KICK_INTEGRATE_FAILED)
             return failed(s, mem, tr, t, 0);
         t = *tp = tret;
 
-        if (flag == CV_ROOT_RETURN) {
+        if (flag == KICK_INTEGRATE_ROOT) {
             const enum stretch_end e = classify_root(s, mem, o, tr, y, t, step);
             if (e != STRETCH_ON)
                 return e;
@@ -408,14 +395,14 @@ static enum stretch_end integrate_step(struct sim *s, void *mem, N_Vector yv,
         /* a drive's piece starts or ends: restart the integrator there */
         add_stats(mem, tr);
         kick_drives_restart(&s->drv, t);
-        if (CVodeReInit(mem, t, yv) != CV_SUCCESS)
+        if (kick_integrator_reinit(mem, t, yv) != 0)
             return failed(s, mem, tr, t, 0);
     }
 }
 
 /* The heel strike at t: pushes, the strike's map, the books, the swap and
  * the drives' hooks. Returns STRETCH_ON to go on with the next step. */
-static enum stretch_end heel_strike(struct sim *s, void *mem, sunrealtype *y,
+static enum stretch_end heel_strike(struct sim *s, struct kick_integrator *mem, sunrealtype *y,
                                     const struct kick_sim_options *o,
                                     struct kick_trajectory *tr, double t, int step)
 {
@@ -514,7 +501,7 @@ static enum stretch_end heel_strike(struct sim *s, void *mem, sunrealtype *y,
 
 /* Integrates the whole run, step by step. Returns 0, or -1 on solver
  * failure or no memory. */
-static int run_steps(struct sim *s, void *mem, N_Vector yv, const struct kick_sim_options *o,
+static int run_steps(struct sim *s, struct kick_integrator *mem, N_Vector yv, const struct kick_sim_options *o,
                      struct kick_trajectory *tr)
 {
     sunrealtype *y = N_VGetArrayPointer(yv);
@@ -524,7 +511,7 @@ static int run_steps(struct sim *s, void *mem, N_Vector yv, const struct kick_si
     for (int step = 0;; step++) {
         s->phi1_start = y[0];
         y[4] = 0.0;
-        if (step > 0 && CVodeReInit(mem, t, yv) != CV_SUCCESS)
+        if (step > 0 && kick_integrator_reinit(mem, t, yv) != 0)
             return failed(s, mem, tr, t, 0), -1;
         enum stretch_end e = integrate_step(s, mem, yv, o, tr, &t, &k_sample, step);
         if (e == STRETCH_STRIKE)
@@ -543,8 +530,7 @@ int kick_simulate(const struct kick_params *p, const struct kick_sim_options *o,
     struct sim s;
     SUNContext ctx = NULL;
     N_Vector y = NULL;
-    void *mem = NULL;
-    SUNNonlinearSolver nls = NULL;
+    struct kick_integrator integ = {.mem = NULL};
     int rc = -1;
 
     if (!o)
@@ -601,17 +587,14 @@ int kick_simulate(const struct kick_params *p, const struct kick_sim_options *o,
         end_run(tr, KICK_OUTCOME_SOLVER_FAILED, 0.0, "out of memory");
         goto out;
     }
-    if (cvode_setup(&s, ctx, y, &mem, &nls)) {
+    if (integrator_setup(&s, ctx, y, &integ)) {
         end_run(tr, KICK_OUTCOME_SOLVER_FAILED, 0.0, "solver failure: CVODE setup: %s",
                 s.cvode_msg[0] ? s.cvode_msg : "invalid settings");
         goto out;
     }
-    rc = run_steps(&s, mem, y, o, tr);
+    rc = run_steps(&s, &integ, y, o, tr);
 out:
-    if (mem)
-        CVodeFree(&mem);
-    if (nls)
-        SUNNonlinSolFree(nls);
+    kick_integrator_free(&integ);
     if (y)
         N_VDestroy(y);
     SUNContext_Free(&ctx);

@@ -1,0 +1,140 @@
+/* integrator.c - CVODE or ARKODE's ERKStep behind one interface; see
+ * integrator.h. Every SUNDIALS return value is checked here. */
+#include "sim/integrator.h"
+
+#include <arkode/arkode.h>
+#include <arkode/arkode_erkstep.h>
+#include <cvode/cvode.h>
+#include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
+
+static ARKODE_ERKTableID erk_table(enum kick_method m)
+{
+    switch (m) {
+    case KICK_METHOD_VERNER: return ARKODE_VERNER_8_5_6;
+    case KICK_METHOD_FEHLBERG: return ARKODE_FEHLBERG_13_7_8;
+    case KICK_METHOD_DOPRI:
+    case KICK_METHOD_ADAMS: break;
+    }
+    return ARKODE_DORMAND_PRINCE_7_4_5;
+}
+
+int kick_integrator_create(struct kick_integrator *it, enum kick_method method, SUNContext ctx,
+                           N_Vector y, const struct kick_integrator_problem *pb)
+{
+    it->method = method;
+    it->mem = NULL;
+    it->nls = NULL;
+    if (method == KICK_METHOD_ADAMS) {
+        void *mem = CVodeCreate(CV_ADAMS, ctx);
+        it->mem = mem;
+        if (!mem)
+            return -1;
+        if (CVodeSetErrHandlerFn(mem, pb->error, pb->user) != CV_SUCCESS
+            || CVodeInit(mem, pb->f, 0.0, y) != CV_SUCCESS
+            || CVodeSStolerances(mem, pb->rtol, pb->atol) != CV_SUCCESS
+            || CVodeSetUserData(mem, pb->user) != CV_SUCCESS
+            || CVodeSetMaxNumSteps(mem, pb->max_steps) != CV_SUCCESS
+            /* a fixed first step, so that the steps CVODE takes (and so the
+             * results, to the last bit) do not depend on the output clock:
+             * its own first-step estimate looks at the first output time */
+            || CVodeSetInitStep(mem, pb->first_step) != CV_SUCCESS)
+            return -1;
+        if (pb->n_roots > 0 && (CVodeRootInit(mem, pb->n_roots, pb->g) != CV_SUCCESS
+                                || CVodeSetRootDirection(mem, (int *)pb->directions) != CV_SUCCESS))
+            return -1;
+        it->nls = SUNNonlinSol_FixedPoint(y, 0, ctx);
+        if (!it->nls || CVodeSetNonlinearSolver(mem, it->nls) != CV_SUCCESS)
+            return -1;
+        return 0;
+    }
+    void *mem = ERKStepCreate(pb->f, 0.0, y, ctx);
+    it->mem = mem;
+    if (!mem)
+        return -1;
+    if (ERKStepSetErrHandlerFn(mem, pb->error, pb->user) != ARK_SUCCESS
+        || ERKStepSetTableNum(mem, erk_table(method)) != ARK_SUCCESS
+        || ERKStepSStolerances(mem, pb->rtol, pb->atol) != ARK_SUCCESS
+        || ERKStepSetUserData(mem, pb->user) != ARK_SUCCESS
+        || ERKStepSetMaxNumSteps(mem, pb->max_steps) != ARK_SUCCESS
+        || ERKStepSetInitStep(mem, pb->first_step) != ARK_SUCCESS)
+        return -1;
+    if (pb->n_roots > 0 && (ERKStepRootInit(mem, pb->n_roots, pb->g) != ARK_SUCCESS
+                            || ERKStepSetRootDirection(mem, (int *)pb->directions) != ARK_SUCCESS))
+        return -1;
+    return 0;
+}
+
+int kick_integrator_reinit(struct kick_integrator *it, double t, N_Vector y)
+{
+    if (it->method == KICK_METHOD_ADAMS)
+        return CVodeReInit(it->mem, t, y) == CV_SUCCESS ? 0 : -1;
+    /* ERKStepReInit keeps the options, the table and the root functions */
+    return ERKStepReInit(it->mem, NULL, t, y) == ARK_SUCCESS ? 0 : -1;
+}
+
+int kick_integrator_set_stop(struct kick_integrator *it, double t_stop)
+{
+    if (it->method == KICK_METHOD_ADAMS)
+        return CVodeSetStopTime(it->mem, t_stop) == CV_SUCCESS ? 0 : -1;
+    return ERKStepSetStopTime(it->mem, t_stop) == ARK_SUCCESS ? 0 : -1;
+}
+
+enum kick_integrate_status kick_integrator_step(struct kick_integrator *it, double tout,
+                                                N_Vector y, double *t_reached)
+{
+    sunrealtype tret = 0.0;
+    int flag;
+    if (it->method == KICK_METHOD_ADAMS) {
+        flag = CVode(it->mem, tout, y, &tret, CV_NORMAL);
+        *t_reached = tret;
+        return flag < 0 ? KICK_INTEGRATE_FAILED
+             : flag == CV_ROOT_RETURN ? KICK_INTEGRATE_ROOT : KICK_INTEGRATE_REACHED;
+    }
+    flag = ERKStepEvolve(it->mem, tout, y, &tret, ARK_NORMAL);
+    *t_reached = tret;
+    return flag < 0 ? KICK_INTEGRATE_FAILED
+         : flag == ARK_ROOT_RETURN ? KICK_INTEGRATE_ROOT : KICK_INTEGRATE_REACHED;
+}
+
+int kick_integrator_roots(struct kick_integrator *it, int *info)
+{
+    if (it->method == KICK_METHOD_ADAMS)
+        return CVodeGetRootInfo(it->mem, info) == CV_SUCCESS ? 0 : -1;
+    return ERKStepGetRootInfo(it->mem, info) == ARK_SUCCESS ? 0 : -1;
+}
+
+void kick_integrator_stats(struct kick_integrator *it, long *steps, long *rhs, long *roots)
+{
+    long n = 0;
+    *steps = *rhs = *roots = 0;
+    if (it->method == KICK_METHOD_ADAMS) {
+        if (CVodeGetNumSteps(it->mem, &n) == CV_SUCCESS)
+            *steps = n;
+        if (CVodeGetNumRhsEvals(it->mem, &n) == CV_SUCCESS)
+            *rhs = n;
+        if (CVodeGetNumGEvals(it->mem, &n) == CV_SUCCESS)
+            *roots = n;
+        return;
+    }
+    long fe = 0;
+    if (ERKStepGetNumSteps(it->mem, &n) == ARK_SUCCESS)
+        *steps = n;
+    if (ERKStepGetNumRhsEvals(it->mem, &fe) == ARK_SUCCESS)
+        *rhs = fe;
+    if (ERKStepGetNumGEvals(it->mem, &n) == ARK_SUCCESS)
+        *roots = n;
+}
+
+void kick_integrator_free(struct kick_integrator *it)
+{
+    if (it->mem) {
+        if (it->method == KICK_METHOD_ADAMS)
+            CVodeFree(&it->mem);
+        else
+            ERKStepFree(&it->mem);
+    }
+    if (it->nls)
+        SUNNonlinSolFree(it->nls);
+    it->mem = NULL;
+    it->nls = NULL;
+}

@@ -1,0 +1,70 @@
+/* integrator.h - the ODE integrator behind the simulator: CVODE or ARKODE.
+ *
+ * One small interface over the SUNDIALS calls sim.c makes, so that the
+ * integration method is a setting (solver.method): CVODE's variable-order
+ * Adams-Moulton with fixed-point iteration (adams, the default, which every
+ * published check was made with), or one of ARKODE's explicit Runge-Kutta
+ * pairs (ERKStep) with the same tolerances, root functions and stop times.
+ * Both locate roots to their own tolerance and restart the same way, so
+ * the simulator does not know which one runs.
+ *
+ * Options weighed (issue 14): per strike of the paper's biped at rtol 1e-9,
+ * CVODE takes about twice as many steps as Dormand-Prince 7(4)5 but half
+ * the RHS evaluations; which is faster is measured by bench_sim, not
+ * assumed (see its output and the README).
+ */
+#ifndef KICK_INTEGRATOR_H
+#define KICK_INTEGRATOR_H
+
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_context.h>
+#include <sundials/sundials_nonlinearsolver.h>
+
+#include "lesson/params.h"
+
+enum kick_integrate_status {
+    KICK_INTEGRATE_FAILED = -1, /* the integrator gave up; its message was reported */
+    KICK_INTEGRATE_REACHED = 0, /* reached tout (or the stop time) */
+    KICK_INTEGRATE_ROOT = 1     /* stopped at a root of the root functions */
+};
+
+struct kick_integrator {
+    enum kick_method method;
+    void *mem;                /* CVODE or ARKODE memory */
+    SUNNonlinearSolver nls;   /* CVODE's fixed-point solver (adams), else NULL */
+};
+
+/* The problem: y' = f(t, y) with user data, n_roots root functions g and
+ * their directions, tolerances, the step cap, a fixed first step and an
+ * error handler (SUNDIALS' signature) that gets the same user data. */
+struct kick_integrator_problem {
+    int (*f)(sunrealtype t, N_Vector y, N_Vector ydot, void *user);
+    int (*g)(sunrealtype t, N_Vector y, sunrealtype *g, void *user);
+    int n_roots;              /* 0: no root functions */
+    const int *directions;    /* n_roots of -1, 0, +1 */
+    double rtol, atol;
+    long max_steps;
+    double first_step;        /* s, the first step after every (re)start */
+    void *user;
+    void (*error)(int code, const char *module, const char *function, char *msg, void *user);
+};
+
+/* Creates the integrator at t = 0 with y. Returns 0, or -1 (free it anyway). */
+int kick_integrator_create(struct kick_integrator *it, enum kick_method method, SUNContext ctx,
+                           N_Vector y, const struct kick_integrator_problem *pb);
+int kick_integrator_reinit(struct kick_integrator *it, double t, N_Vector y);
+int kick_integrator_set_stop(struct kick_integrator *it, double t_stop);
+
+/* Integrates towards tout; *t_reached is where it stopped. */
+enum kick_integrate_status kick_integrator_step(struct kick_integrator *it, double tout,
+                                                N_Vector y, double *t_reached);
+
+/* Which root functions have a root at the last ROOT return (n_roots ints). */
+int kick_integrator_roots(struct kick_integrator *it, int *info);
+
+/* Steps, RHS and root-function evaluations since the last (re)start. */
+void kick_integrator_stats(struct kick_integrator *it, long *steps, long *rhs, long *roots);
+
+void kick_integrator_free(struct kick_integrator *it);
+
+#endif
