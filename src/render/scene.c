@@ -98,23 +98,6 @@ static int build_track(struct kick_track *tk, const struct kick_render_run_input
     return 0;
 }
 
-static const struct kick_theme *g_theme_ptr;
-
-const struct kick_theme *kick_render_theme(void)
-{
-    static struct kick_theme builtin;
-    static int have;
-    if (g_theme_ptr)
-        return g_theme_ptr;
-    if (!have) {
-        kick_theme_default(&builtin);
-        have = 1;
-    }
-    return &builtin;
-}
-
-void kick_render_set_theme(const struct kick_theme *th) { g_theme_ptr = th; }
-
 int kick_scene_init(struct kick_scene *sc, const char *title,
                     const struct kick_render_run_input *runs, size_t n, char *err, size_t errlen)
 {

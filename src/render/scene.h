@@ -57,11 +57,6 @@ struct kick_scene {
     struct kick_base base[4];        /* phase, angles, slide, walker pictures */
 };
 
-/* The theme in use (kick_render_init loads it; built-in until then). A
- * caller may put its own in place (it must outlive every scene). */
-const struct kick_theme *kick_render_theme(void);
-void kick_render_set_theme(const struct kick_theme *th);
-
 /* Builds a scene over RUNS (the first run's params give size and clock).
  * 0, or -1 with a message (e.g. a trajectory without samples). */
 int kick_scene_init(struct kick_scene *sc, const char *title,

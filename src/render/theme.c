@@ -108,6 +108,24 @@ struct kick_color kick_color_mix(struct kick_color a, struct kick_color b, doubl
     return c;
 }
 
+/* The theme kick_render_set_theme put in place (NULL: the built-in one). */
+static const struct kick_theme *g_theme_ptr;
+
+const struct kick_theme *kick_render_theme(void)
+{
+    static struct kick_theme builtin;
+    static int have;
+    if (g_theme_ptr)
+        return g_theme_ptr;
+    if (!have) {
+        kick_theme_default(&builtin);
+        have = 1;
+    }
+    return &builtin;
+}
+
+void kick_render_set_theme(const struct kick_theme *th) { g_theme_ptr = th; }
+
 double kick_theme_scale(int w, int h)
 {
     double s = fmin(w / 1920.0, h / 1080.0);

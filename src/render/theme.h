@@ -54,6 +54,11 @@ int kick_color_parse(const char *s, struct kick_color *c);
 /* Mixes A toward B by F (0: A, 1: B), alpha included. */
 struct kick_color kick_color_mix(struct kick_color a, struct kick_color b, double f);
 
+/* The theme in use (kick_render_init loads it; built-in until then). A
+ * caller may put its own in place (it must outlive every scene). */
+const struct kick_theme *kick_render_theme(void);
+void kick_render_set_theme(const struct kick_theme *th);
+
 /* Picture scale: 1 for 1920x1080, less for smaller pictures. */
 double kick_theme_scale(int w, int h);
 
