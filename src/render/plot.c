@@ -75,14 +75,6 @@ void kick_axis_label(char *buf, size_t n, double v, double step)
     snprintf(buf, n, "%s%s", v < 0 ? "\u2212" : "", tmp);
 }
 
-/* Height of one text line of size PX. */
-static double line_h(double px)
-{
-    double a, d;
-    kick_text_metrics(KICK_FACE_REGULAR, px, &a, &d, NULL);
-    return a + d;
-}
-
 double kick_legend_width(const struct kick_legend_item *items, size_t n,
                          const struct kick_theme *th, double s)
 {
@@ -146,8 +138,10 @@ void kick_plot_layout(struct kick_plot *p, struct kick_rect outer, struct kick_a
             wmax = w;
     }
     double left = wmax + tl + 2 * pad;
-    double bottom = tl + pad + line_h(tick_fs) + (xlabel ? pad + line_h(label_fs) : 0) + pad * 0.5;
-    double top_row = line_h(label_fs) + pad;
+    double bottom = tl + pad + kick_text_line_height(KICK_FACE_REGULAR, tick_fs)
+                    + (xlabel ? pad + kick_text_line_height(KICK_FACE_REGULAR, label_fs) : 0)
+                    + pad * 0.5;
+    double top_row = kick_text_line_height(KICK_FACE_REGULAR, label_fs) + pad;
     double ylabel_w = ylabel ? kick_text_width(KICK_FACE_REGULAR, label_fs, ylabel) : 0;
     double avail = outer.w - left - pad;
     p->legend_rows = 1;
@@ -265,7 +259,7 @@ void kick_plot_frame(struct kick_canvas *c, const struct kick_plot *p)
                        a->y + a->h + tl + pad * 0.6 + a_t + d_t + pad, KICK_CENTER, KICK_TOP,
                        th->color.text, p->xlabel, NULL);
     }
-    double row = line_h(label_fs) + pad;
+    double row = kick_text_line_height(KICK_FACE_REGULAR, label_fs) + pad;
     double y_row = a->y - pad - row * 0.5; /* centre of the row just above the area */
     if (p->ylabel)
         kick_text_draw(c, KICK_FACE_REGULAR, label_fs, p->outer.x, y_row, KICK_LEFT, KICK_MIDDLE,

@@ -92,17 +92,7 @@ static int make_dir(const char *path, char *err, size_t errlen)
     return 0;
 }
 
-static const char *view_dir(enum kick_view v)
-{
-    switch (v) {
-    case KICK_VIEW_WALKER: return "walker";
-    case KICK_VIEW_PHASE: return "phase";
-    case KICK_VIEW_ANGLES: return "angles";
-    case KICK_VIEW_SLIDE: return "slide";
-    case KICK_VIEW_POSTER: break;
-    }
-    return "poster";
-}
+static const char *view_dir(enum kick_view v) { return kick_picture_kind(v)->folder; }
 
 /* Renders one picture into a free buffer and queues it. 0, -1. */
 static int emit(struct kick_scene *sc, struct kick_encoder *enc, enum kick_view v, size_t run,
@@ -151,10 +141,12 @@ static int copy_file(const char *from, const char *to, char *err, size_t errlen)
 }
 
 /* The frame loop shared by both entry points. VIEWS lists what each frame
- * writes, into DIR/<view>/ or straight into DIR when FLAT. */
+ * writes, into DIR/<folder>/ or straight into DIR when FLAT; STILLS the
+ * stills, each written once as DIR/<name>.png. */
 static int run_frames(struct kick_scene *sc, const enum kick_view *views, size_t nviews, int flat,
-                      int poster, const char *dir, int level, const struct kick_render_status *st,
-                      const char *what, char *err, size_t errlen)
+                      const enum kick_view *stills, size_t nstills, const char *dir, int level,
+                      const struct kick_render_status *st, const char *what, char *err,
+                      size_t errlen)
 {
     char path[1024];
     for (size_t i = 0; i < nviews && !flat; i++) {
@@ -166,12 +158,12 @@ static int run_frames(struct kick_scene *sc, const enum kick_view *views, size_t
         kick_encoder_new(0, 0, (size_t)sc->w * sc->h * KICK_SCENE_CHANNELS, err, errlen);
     if (!enc)
         return -1;
-    struct progress pr = {st, what, 0, sc->n_frames * nviews + (poster ? 1 : 0), now(), 0};
+    struct progress pr = {st, what, 0, sc->n_frames * nviews + nstills, now(), 0};
     int rc = 0;
     err[0] = 0;
-    if (poster) {
-        snprintf(path, sizeof path, "%s/poster.png", dir);
-        if (emit(sc, enc, KICK_VIEW_POSTER, 0, 0, path, level, err, errlen))
+    for (size_t i = 0; i < nstills && rc == 0; i++) {
+        snprintf(path, sizeof path, "%s/%s.png", dir, kick_picture_kind(stills[i])->name);
+        if (emit(sc, enc, stills[i], 0, 0, path, level, err, errlen))
             rc = -1;
         pr.done++;
     }
@@ -248,17 +240,21 @@ int kick_render_run(const char *lesson_title, const struct kick_render_run_input
     if (kick_scene_init(&sc, lesson_title, run, 1, err, errlen))
         return -1;
     unsigned pics = run->params->render.pictures;
-    enum kick_view views[4];
-    size_t nv = 0;
-    if (pics & KICK_PIC_WALKER) views[nv++] = KICK_VIEW_WALKER;
-    if (pics & KICK_PIC_PHASE) views[nv++] = KICK_VIEW_PHASE;
-    if (pics & KICK_PIC_ANGLES) views[nv++] = KICK_VIEW_ANGLES;
-    if (pics & KICK_PIC_SLIDE) views[nv++] = KICK_VIEW_SLIDE;
+    enum kick_view views[KICK_VIEW_COUNT], stills[KICK_VIEW_COUNT];
+    size_t nv = 0, ns = 0;
+    for (int v = 0; v < KICK_VIEW_COUNT; v++) {
+        const struct kick_picture_kind *k = kick_picture_kind((enum kick_view)v);
+        if (!(pics & k->bit))
+            continue;
+        if (k->still)
+            stills[ns++] = k->view;
+        else
+            views[nv++] = k->view;
+    }
     int rc = 0;
-    if (nv || (pics & KICK_PIC_POSTER))
-        rc = run_frames(&sc, views, nv, 0, (pics & KICK_PIC_POSTER) != 0, dir,
-                        run->params->render.compression, st, run->name ? run->name : "run", err,
-                        errlen);
+    if (nv || ns)
+        rc = run_frames(&sc, views, nv, 0, stills, ns, dir, run->params->render.compression, st,
+                        run->name ? run->name : "run", err, errlen);
     kick_scene_free(&sc);
     return rc;
 }
@@ -275,8 +271,8 @@ int kick_render_lesson_slide(const char *lesson_title, const struct kick_render_
     if (kick_scene_init(&sc, lesson_title, runs, n, err, errlen))
         return -1;
     const enum kick_view v = KICK_VIEW_SLIDE;
-    int rc = run_frames(&sc, &v, 1, 1, 0, dir, runs[0].params->render.compression, st, "slide",
-                        err, errlen);
+    int rc = run_frames(&sc, &v, 1, 1, NULL, 0, dir, runs[0].params->render.compression, st,
+                        "slide", err, errlen);
     kick_scene_free(&sc);
     return rc;
 }

@@ -202,91 +202,117 @@ double kick_scene_scale(const struct kick_scene *sc) { return kick_theme_scale(s
 /* ------------------------------------------------------------------ */
 /* Layout                                                              */
 
-static double line_height(enum kick_face f, double px)
-{
-    double a, d;
-    kick_text_metrics(f, px, &a, &d, NULL);
-    return a + d;
-}
-
 static struct kick_rect rect(double x, double y, double w, double h)
 {
     struct kick_rect r = {x, y, w > 1 ? w : 1, h > 1 ? h : 1};
     return r;
 }
 
+/* Sizes every layout shares: the margin, the title bar's and a header's height. */
+struct page {
+    double s, W, H, m, gap, title_h, head_h;
+};
+
+static struct page page_of(const struct kick_scene *sc)
+{
+    const struct kick_theme *th = sc->th;
+    struct page g;
+    g.s = kick_scene_scale(sc);
+    g.W = sc->w;
+    g.H = sc->h;
+    g.m = 28 * g.s;
+    g.gap = g.m;
+    g.title_h = kick_text_line_height(KICK_FACE_BOLD, th->font.title * g.s) + 0.7 * g.m;
+    g.head_h = kick_text_line_height(KICK_FACE_BOLD, th->font.heading * g.s) + 0.5 * g.m;
+    return g;
+}
+
+/* A header line over one panel: the walker's reaches the picture's edges. */
+static struct kick_rect single_panel(const struct kick_scene *sc, struct kick_layout *L, int edge)
+{
+    struct page g = page_of(sc);
+    L->header = rect(g.m, g.m * 0.6, g.W - 2 * g.m, g.head_h);
+    double y = L->header.y + g.head_h + 0.3 * g.m;
+    if (edge)
+        return rect(0, y, g.W, g.H - y);
+    return rect(g.m, y, g.W - 2 * g.m, g.H - y - g.m);
+}
+
+static void layout_walker(const struct kick_scene *sc, size_t run, struct kick_layout *L)
+{
+    (void)run;
+    L->walker = single_panel(sc, L, 1);
+}
+
+static void layout_phase(const struct kick_scene *sc, size_t run, struct kick_layout *L)
+{
+    (void)run;
+    L->phase = single_panel(sc, L, 0);
+}
+
+static void layout_angles(const struct kick_scene *sc, size_t run, struct kick_layout *L)
+{
+    (void)run;
+    L->angles = single_panel(sc, L, 0);
+}
+
+/* The title bar, then each run's walker over its two plots (several runs:
+ * one column each). */
+static void layout_slide(const struct kick_scene *sc, size_t run, struct kick_layout *L)
+{
+    struct page g = page_of(sc);
+    double s = g.s, W = g.W, H = g.H, m = g.m, gap = g.gap;
+    L->title = rect(m, m * 0.5, W - 2 * m, g.title_h);
+    double y = L->title.y + g.title_h + 0.4 * m;
+    double avail = H - y - m * 0.6;
+    if (sc->n <= 1) {
+        double wh = avail * 0.48;
+        L->walker = rect(m, y, W - 2 * m, wh);
+        double py = y + wh + gap, ph = H - py - m * 0.6, pw = (W - 2 * m - gap) * 0.5;
+        L->phase = rect(m, py, pw, ph);
+        L->angles = rect(m + pw + gap, py, pw, ph);
+        return;
+    }
+    /* One column per run (its name leads the walker's readout). */
+    double cw = (W - 2 * m - gap * (sc->n - 1)) / sc->n;
+    double cx = m + run * (cw + gap);
+    if (cw >= 880 * s) {
+        double wh = avail * 0.42, pw = (cw - gap) * 0.5;
+        L->walker = rect(cx, y, cw, wh);
+        double py = y + wh + gap, ph = H - py - m * 0.6;
+        L->phase = rect(cx, py, pw, ph);
+        L->angles = rect(cx + pw + gap, py, pw, ph);
+    } else {
+        double wh = avail * 0.36, ph = (avail - wh - 2 * gap) * 0.5;
+        L->walker = rect(cx, y, cw, wh);
+        L->phase = rect(cx, y + wh + gap, cw, ph);
+        L->angles = rect(cx, y + wh + ph + 2 * gap, cw, ph);
+    }
+}
+
+/* The title bar, the summary line, the chronophotograph over the plots. */
+static void layout_poster(const struct kick_scene *sc, size_t run, struct kick_layout *L)
+{
+    (void)run;
+    struct page g = page_of(sc);
+    double W = g.W, H = g.H, m = g.m, gap = g.gap;
+    L->title = rect(m, m * 0.5, W - 2 * m, g.title_h);
+    double y = L->title.y + g.title_h;
+    L->header = rect(m, y, W - 2 * m, g.head_h * 0.8);
+    y += g.head_h * 0.8 + 0.3 * m;
+    double avail = H - y - m * 0.6;
+    double ch = avail * 0.46;
+    L->walker = rect(m, y, W - 2 * m, ch);
+    double py = y + ch + gap, ph = H - py - m * 0.6, pw = (W - 2 * m - gap) * 0.5;
+    L->phase = rect(m, py, pw, ph);
+    L->angles = rect(m + pw + gap, py, pw, ph);
+}
+
 void kick_scene_layout(const struct kick_scene *sc, enum kick_view v, size_t run,
                        struct kick_layout *L)
 {
-    (void)run;
     memset(L, 0, sizeof *L);
-    const struct kick_theme *th = sc->th;
-    double s = kick_scene_scale(sc), W = sc->w, H = sc->h;
-    double m = 28 * s, gap = m;
-    double title_h = line_height(KICK_FACE_BOLD, th->font.title * s) + 0.7 * m;
-    double head_h = line_height(KICK_FACE_BOLD, th->font.heading * s) + 0.5 * m;
-    double y;
-    switch (v) {
-    case KICK_VIEW_WALKER:
-    case KICK_VIEW_PHASE:
-    case KICK_VIEW_ANGLES: {
-        L->header = rect(m, m * 0.6, W - 2 * m, head_h);
-        y = L->header.y + head_h + 0.3 * m;
-        struct kick_rect body = rect(m, y, W - 2 * m, H - y - m);
-        if (v == KICK_VIEW_WALKER) {
-            body.x = 0;
-            body.w = W;
-            body.h = H - y;
-            L->walker = body;
-        } else if (v == KICK_VIEW_PHASE)
-            L->phase = body;
-        else
-            L->angles = body;
-        break;
-    }
-    case KICK_VIEW_SLIDE: {
-        L->title = rect(m, m * 0.5, W - 2 * m, title_h);
-        y = L->title.y + title_h + 0.4 * m;
-        double avail = H - y - m * 0.6;
-        if (sc->n <= 1) {
-            double wh = avail * 0.48;
-            L->walker = rect(m, y, W - 2 * m, wh);
-            double py = y + wh + gap, ph = H - py - m * 0.6, pw = (W - 2 * m - gap) * 0.5;
-            L->phase = rect(m, py, pw, ph);
-            L->angles = rect(m + pw + gap, py, pw, ph);
-        } else {
-            /* One column per run (its name leads the walker's readout). */
-            double cw = (W - 2 * m - gap * (sc->n - 1)) / sc->n;
-            double cx = m + run * (cw + gap);
-            if (cw >= 880 * s) {
-                double wh = avail * 0.42, pw = (cw - gap) * 0.5;
-                L->walker = rect(cx, y, cw, wh);
-                double py = y + wh + gap, ph = H - py - m * 0.6;
-                L->phase = rect(cx, py, pw, ph);
-                L->angles = rect(cx + pw + gap, py, pw, ph);
-            } else {
-                double wh = avail * 0.36, ph = (avail - wh - 2 * gap) * 0.5;
-                L->walker = rect(cx, y, cw, wh);
-                L->phase = rect(cx, y + wh + gap, cw, ph);
-                L->angles = rect(cx, y + wh + ph + 2 * gap, cw, ph);
-            }
-        }
-        break;
-    }
-    case KICK_VIEW_POSTER: {
-        L->title = rect(m, m * 0.5, W - 2 * m, title_h);
-        y = L->title.y + title_h;
-        L->header = rect(m, y, W - 2 * m, head_h * 0.8);
-        y += head_h * 0.8 + 0.3 * m;
-        double avail = H - y - m * 0.6;
-        double ch = avail * 0.46;
-        L->walker = rect(m, y, W - 2 * m, ch);
-        double py = y + ch + gap, ph = H - py - m * 0.6, pw = (W - 2 * m - gap) * 0.5;
-        L->phase = rect(m, py, pw, ph);
-        L->angles = rect(m + pw + gap, py, pw, ph);
-        break;
-    }
-    }
+    kick_picture_kind(v)->layout(sc, run, L);
 }
 
 /* ------------------------------------------------------------------ */
@@ -322,10 +348,10 @@ static void walker_bands(const struct kick_scene *sc, double *top_h, double *gro
     const struct kick_theme *th = sc->th;
     double s = kick_scene_scale(sc), pad = 18 * s;
     double tick_fs = th->font.tick * s * 0.9, major = th->line.tick_length * s * 1.8;
-    *top_h = pad + line_height(KICK_FACE_REGULAR, th->font.readout * s) + pad;
+    *top_h = pad + kick_text_line_height(KICK_FACE_REGULAR, th->font.readout * s) + pad;
     *ground_h = th->line.floor * s * 0.5 + major + 0.4 * tick_fs +
-                line_height(KICK_FACE_REGULAR, tick_fs) + 0.5 * pad +
-                line_height(KICK_FACE_REGULAR, fmax(th->font.legend, th->font.note) * s) + 0.6 * pad;
+                kick_text_line_height(KICK_FACE_REGULAR, tick_fs) + 0.5 * pad +
+                kick_text_line_height(KICK_FACE_REGULAR, fmax(th->font.legend, th->font.note) * s) + 0.6 * pad;
 }
 
 void kick_scene_walker_view(const struct kick_scene *sc, enum kick_view v, size_t run,
@@ -339,7 +365,7 @@ void kick_scene_walker_view(const struct kick_scene *sc, enum kick_view v, size_
     wv->r = L.walker;
     wv->slope = tk->in.params->model.slope;
     const struct kick_rect *r = &wv->r;
-    if (v == KICK_VIEW_POSTER) {
+    if (kick_picture_kind(v)->still) {
         /* Fit the whole path: floor, feet and the walker's height. */
         double umin = 0, umax = 0;
         for (size_t i = 0; i < tr->n_samples; i++) {
@@ -396,15 +422,15 @@ void kick_scene_walker_view(const struct kick_scene *sc, enum kick_view v, size_
     wv->cam_u = cam;
 }
 
-/* The plots' legend; on a slide it stands once in the title bar instead. */
-static const struct kick_legend_item *plot_legend(const struct kick_theme *th, enum kick_view v,
-                                                  size_t *n)
+/* The plots' legend; in pictures that put it in the title bar (the
+ * slide), none over the plots (V < 0: the whole legend, for that bar). */
+static const struct kick_legend_item *plot_legend(const struct kick_theme *th, int v, size_t *n)
 {
     static struct kick_legend_item it[3];
     it[0] = (struct kick_legend_item){"\u03c6\u2081 stance leg", th->color.stance, 0};
     it[1] = (struct kick_legend_item){"\u03c6\u2082 swing leg", th->color.swing, 0};
     it[2] = (struct kick_legend_item){"heel strike", th->color.strike, 1};
-    *n = v == KICK_VIEW_SLIDE ? 0 : 3;
+    *n = v >= 0 && kick_picture_kind((enum kick_view)v)->legend_in_title ? 0 : 3;
     return it;
 }
 
@@ -414,7 +440,7 @@ void kick_scene_phase_plot(const struct kick_scene *sc, enum kick_view v, size_t
     struct kick_layout L;
     kick_scene_layout(sc, v, run, &L);
     size_t n;
-    const struct kick_legend_item *leg = plot_legend(sc->th, v, &n);
+    const struct kick_legend_item *leg = plot_legend(sc->th, (int)v, &n);
     kick_plot_layout(p, L.phase, sc->phi, sc->dphi, "\u03c6 (rad)", "\u03c6\u0307 (s\u207b\u00b9)",
                      leg, n, sc->th, kick_scene_scale(sc));
 }
@@ -425,7 +451,7 @@ void kick_scene_angles_plot(const struct kick_scene *sc, enum kick_view v, size_
     struct kick_layout L;
     kick_scene_layout(sc, v, run, &L);
     size_t n;
-    const struct kick_legend_item *leg = plot_legend(sc->th, v, &n);
+    const struct kick_legend_item *leg = plot_legend(sc->th, (int)v, &n);
     kick_plot_layout(p, L.angles, sc->time, sc->angle, "t (s)", "\u03c6 (rad)", leg, n, sc->th,
                      kick_scene_scale(sc));
 }
@@ -529,7 +555,7 @@ static void draw_note(struct kick_canvas *c, const struct kick_scene *sc, int ba
      * the box fits in the ground band. */
     for (;;) {
         n = wrap2(KICK_FACE_BOLD, fs, text, w - 2 * pad, lines);
-        lh = line_height(KICK_FACE_BOLD, fs);
+        lh = kick_text_line_height(KICK_FACE_BOLD, fs);
         int fits = n * lh + 1.2 * pad <= ground_h - 4 * s &&
                    (n == 1 || kick_text_width(KICK_FACE_BOLD, fs, lines[1]) <= w - 2 * pad);
         if (fits || fs <= th->font.note * s * 0.6)
@@ -548,18 +574,11 @@ static void draw_note(struct kick_canvas *c, const struct kick_scene *sc, int ba
                  lines[i], w - 2 * pad);
 }
 
-/* The plots are drawn in passes: what never changes (PASS_STATIC) and the
- * finished part of the curves (PASS_COMMIT, once per frame, in frame order)
- * go into a layer kept between frames; each frame copies the layer and adds
- * the curves' unfinished ends, the current state and the cursor
- * (PASS_DYNAMIC). The poster draws everything at once (PASS_FULL). */
-enum pass { PASS_STATIC, PASS_COMMIT, PASS_DYNAMIC, PASS_FULL };
-
 /* A walker panel in two parts: what stays (the ground, the legend) for
  * the kept layer, and the rest for each frame. */
 static void draw_walker_panel(struct kick_canvas *c, const struct kick_scene *sc,
                               enum kick_view v, size_t run, size_t frame, int with_name,
-                              enum pass pass)
+                              enum kick_pass pass)
 {
     const struct kick_theme *th = sc->th;
     double s = kick_scene_scale(sc);
@@ -572,13 +591,14 @@ static void draw_walker_panel(struct kick_canvas *c, const struct kick_scene *sc
     const struct kick_rect *r = &wv.r;
 
     double pad = 18 * s, fs = th->font.readout * s;
-    double inset = v == KICK_VIEW_WALKER ? 28 * s : 0;
+    const struct kick_picture_kind *kind = kick_picture_kind(v);
+    double inset = kind->walker_inset * s;
     double lfs = th->font.legend * s;
     double a_l, d_l;
     kick_text_metrics(KICK_FACE_REGULAR, fmax(th->font.legend, th->font.note) * s, &a_l, &d_l, NULL);
     double y_bottom = r->y + r->h - 0.6 * pad - (a_l + d_l) * 0.5;
-    double lx = r->x + inset + (v == KICK_VIEW_WALKER ? 0 : 0.3 * lfs);
-    if (pass == PASS_STATIC) {
+    double lx = r->x + inset + (kind->walker_inset > 0 ? 0 : 0.3 * lfs);
+    if (pass == KICK_PASS_STATIC) {
         kick_walker_ground(c, &wv, th);
         /* The legend, on the ground's bottom line (the end-of-run note
          * covers it when the run is over). */
@@ -591,7 +611,7 @@ static void draw_walker_panel(struct kick_canvas *c, const struct kick_scene *sc
         glow.a = (uint8_t)(glow.a * 0.6);
         struct kick_legend_item items[5];
         size_t n = 0;
-        if (v != KICK_VIEW_SLIDE) {
+        if (!kind->legend_in_title) {
             items[n++] = (struct kick_legend_item){"stance leg", th->color.stance, 0};
             items[n++] = (struct kick_legend_item){"swing leg", th->color.swing, 0};
         }
@@ -655,10 +675,7 @@ static void draw_walker_panel(struct kick_canvas *c, const struct kick_scene *sc
     }
 }
 
-static int base_index(enum kick_view v)
-{
-    return v == KICK_VIEW_PHASE ? 0 : v == KICK_VIEW_ANGLES ? 1 : v == KICK_VIEW_SLIDE ? 2 : 3;
-}
+static int base_index(enum kick_view v) { return kick_picture_kind(v)->layer; }
 
 /* The curves of one run in a layer: phase φ2, φ1, then angles φ2, φ1. */
 static struct kick_curve_state *curves_of(struct kick_scene *sc, enum kick_view v, size_t run)
@@ -683,7 +700,7 @@ static void state_dots(struct kick_canvas *c, const struct kick_plot *p, const s
 }
 
 static void draw_phase_panel(struct kick_canvas *c, struct kick_scene *sc, enum kick_view v,
-                             size_t run, size_t frame, enum pass pass)
+                             size_t run, size_t frame, enum kick_pass pass)
 {
     const struct kick_theme *th = sc->th;
     struct kick_plot p;
@@ -695,19 +712,19 @@ static void draw_phase_panel(struct kick_canvas *c, struct kick_scene *sc, enum 
     struct kick_curve_state *cs = curves_of(sc, v, run);
     size_t idx = kick_scene_sample(sc, run, frame);
     switch (pass) {
-    case PASS_STATIC:
+    case KICK_PASS_STATIC:
         kick_plot_frame(c, &p);
         break;
-    case PASS_COMMIT:
+    case KICK_PASS_COMMIT:
         for (int i = 0; i < 2; i++)
             kick_curve_advance(c, &p, k[i], tr->samples, tr->n_samples, &cs[i], idx, w, col[i], th->color.strike);
         break;
-    case PASS_DYNAMIC:
+    case KICK_PASS_DYNAMIC:
         for (int i = 0; i < 2; i++)
             kick_curve_tail(c, &p, &cs[i], w, col[i]);
         state_dots(c, &p, th, &tr->samples[idx], k, 7.5 * p.s);
         break;
-    case PASS_FULL:
+    case KICK_PASS_FULL:
         kick_plot_frame(c, &p);
         for (int i = 0; i < 2; i++)
             kick_plot_curve(c, &p, k[i], tr->samples, tr->n_samples, 0, tr->n_samples - 1, w, col[i],
@@ -717,7 +734,7 @@ static void draw_phase_panel(struct kick_canvas *c, struct kick_scene *sc, enum 
 }
 
 static void draw_angles_panel(struct kick_canvas *c, struct kick_scene *sc, enum kick_view v,
-                              size_t run, size_t frame, enum pass pass)
+                              size_t run, size_t frame, enum kick_pass pass)
 {
     const struct kick_theme *th = sc->th;
     struct kick_plot p;
@@ -731,7 +748,7 @@ static void draw_angles_panel(struct kick_canvas *c, struct kick_scene *sc, enum
     if (cs)
         cs += 2; /* after the phase portrait's two */
     size_t idx = kick_scene_sample(sc, run, frame);
-    if (pass == PASS_STATIC || pass == PASS_FULL) {
+    if (pass == KICK_PASS_STATIC || pass == KICK_PASS_FULL) {
         kick_plot_frame(c, &p);
         /* Heel strikes: light dashed verticals. */
         struct kick_color sc_col = kick_color_mix(th->color.strike, th->color.background, 0.35);
@@ -746,7 +763,7 @@ static void draw_angles_panel(struct kick_canvas *c, struct kick_scene *sc, enum
     }
     struct kick_color none = {0, 0, 0, 0};
     switch (pass) {
-    case PASS_STATIC: {
+    case KICK_PASS_STATIC: {
         /* The whole run, faint: the solid curve grows over it. Narrower, so
          * the solid line covers it entirely. */
         double f = th->anim.future_fade;
@@ -755,11 +772,11 @@ static void draw_angles_panel(struct kick_canvas *c, struct kick_scene *sc, enum
                             kick_color_mix(col[i], th->color.background, f), none);
         break;
     }
-    case PASS_COMMIT:
+    case KICK_PASS_COMMIT:
         for (int i = 0; i < 2; i++)
             kick_curve_advance(c, &p, k[i], tr->samples, tr->n_samples, &cs[i], idx, w, col[i], th->color.strike);
         break;
-    case PASS_DYNAMIC: {
+    case KICK_PASS_DYNAMIC: {
         for (int i = 0; i < 2; i++)
             kick_curve_tail(c, &p, &cs[i], w, col[i]);
         const struct kick_sample *s = &tr->samples[idx];
@@ -770,11 +787,16 @@ static void draw_angles_panel(struct kick_canvas *c, struct kick_scene *sc, enum
         state_dots(c, &p, th, s, k, 6.5 * p.s);
         break;
     }
-    case PASS_FULL:
+    case KICK_PASS_FULL:
         for (int i = 0; i < 2; i++)
             kick_plot_curve(c, &p, k[i], tr->samples, tr->n_samples, 0, last, w, col[i], th->color.strike);
         break;
     }
+}
+
+static const char *run_name(const struct kick_scene *sc, size_t run)
+{
+    return sc->tracks[run].in.name ? sc->tracks[run].in.name : "run";
 }
 
 static void draw_header(struct kick_canvas *c, const struct kick_scene *sc, const struct kick_rect *h,
@@ -802,7 +824,7 @@ static void draw_title(struct kick_canvas *c, const struct kick_scene *sc, const
     double s = kick_scene_scale(sc), fs = th->font.title * s;
     double ym = t->y + t->h * 0.5;
     size_t nl = 0;
-    const struct kick_legend_item *items = plot_legend(th, KICK_VIEW_PHASE, &nl);
+    const struct kick_legend_item *items = plot_legend(th, -1, &nl);
     double rw = 0;
     if (legend)
         rw = kick_legend_width(items, nl, th, s);
@@ -883,62 +905,109 @@ static void poster_summary(const struct kick_scene *sc, size_t run, char *buf, s
              tr->n_strikes == 1 ? "" : "s", d, te, v);
 }
 
-/* View V in pass PASS (walker pictures and posters have a single pass,
- * drawn as PASS_DYNAMIC and PASS_FULL). */
-static void draw_view(struct kick_canvas *c, struct kick_scene *sc, enum kick_view v, size_t run,
-                      size_t frame, enum pass pass)
+/* Each picture kind in pass PASS (walker pictures and posters have a single
+ * pass, drawn as KICK_PASS_DYNAMIC and KICK_PASS_FULL). */
+static void draw_walker(struct kick_canvas *c, struct kick_scene *sc, size_t run, size_t frame,
+                        enum kick_pass pass)
 {
     struct kick_layout L;
-    kick_scene_layout(sc, v, run, &L);
-    const char *name = sc->tracks[run].in.name ? sc->tracks[run].in.name : "run";
-    char head[300];
-    switch (v) {
-    case KICK_VIEW_WALKER:
-        if (pass == PASS_STATIC)
-            draw_header(c, sc, &L.header, name, sc->title);
-        if (pass != PASS_COMMIT)
-            draw_walker_panel(c, sc, v, run, frame, 0, pass);
-        break;
-    case KICK_VIEW_PHASE:
-        if (pass == PASS_STATIC) {
-            snprintf(head, sizeof head, "Phase portrait \u00b7 %s", name);
-            draw_header(c, sc, &L.header, head, sc->title);
-        }
-        draw_phase_panel(c, sc, v, run, frame, pass);
-        break;
-    case KICK_VIEW_ANGLES:
-        if (pass == PASS_STATIC) {
-            snprintf(head, sizeof head, "Leg angles \u00b7 %s", name);
-            draw_header(c, sc, &L.header, head, sc->title);
-        }
-        draw_angles_panel(c, sc, v, run, frame, pass);
-        break;
-    case KICK_VIEW_SLIDE:
-        if (pass == PASS_STATIC)
-            draw_title(c, sc, &L.title, NULL, 1);
-        for (size_t i = 0; i < sc->n; i++) {
-            if (pass != PASS_COMMIT)
-                draw_walker_panel(c, sc, v, i, frame, 1, pass);
-            draw_phase_panel(c, sc, v, i, frame, pass);
-            draw_angles_panel(c, sc, v, i, frame, pass);
-        }
-        break;
-    case KICK_VIEW_POSTER: {
-        draw_title(c, sc, &L.title, name, 0);
-        char sum[600];
-        poster_summary(sc, run, sum, sizeof sum);
-        double s = kick_scene_scale(sc);
-        kick_text_fit(c, KICK_FACE_REGULAR, sc->th->font.label * s, L.header.x,
-                 L.header.y + L.header.h * 0.5, KICK_LEFT, KICK_MIDDLE,
-                 sc->tracks[run].in.tr->outcome == KICK_OUTCOME_WALKING ? sc->th->color.text
-                                                                        : sc->th->color.fall,
-                 sum, L.header.w);
-        draw_poster_chrono(c, sc, run);
-        draw_phase_panel(c, sc, v, run, 0, PASS_FULL);
-        draw_angles_panel(c, sc, v, run, 0, PASS_FULL);
-        break;
+    kick_scene_layout(sc, KICK_VIEW_WALKER, run, &L);
+    if (pass == KICK_PASS_STATIC)
+        draw_header(c, sc, &L.header, run_name(sc, run), sc->title);
+    if (pass != KICK_PASS_COMMIT)
+        draw_walker_panel(c, sc, KICK_VIEW_WALKER, run, frame, 0, pass);
+}
+
+static void draw_phase(struct kick_canvas *c, struct kick_scene *sc, size_t run, size_t frame,
+                       enum kick_pass pass)
+{
+    if (pass == KICK_PASS_STATIC) {
+        struct kick_layout L;
+        kick_scene_layout(sc, KICK_VIEW_PHASE, run, &L);
+        char head[300];
+        snprintf(head, sizeof head, "Phase portrait \u00b7 %s", run_name(sc, run));
+        draw_header(c, sc, &L.header, head, sc->title);
     }
+    draw_phase_panel(c, sc, KICK_VIEW_PHASE, run, frame, pass);
+}
+
+static void draw_angles(struct kick_canvas *c, struct kick_scene *sc, size_t run, size_t frame,
+                        enum kick_pass pass)
+{
+    if (pass == KICK_PASS_STATIC) {
+        struct kick_layout L;
+        kick_scene_layout(sc, KICK_VIEW_ANGLES, run, &L);
+        char head[300];
+        snprintf(head, sizeof head, "Leg angles \u00b7 %s", run_name(sc, run));
+        draw_header(c, sc, &L.header, head, sc->title);
     }
+    draw_angles_panel(c, sc, KICK_VIEW_ANGLES, run, frame, pass);
+}
+
+static void draw_slide(struct kick_canvas *c, struct kick_scene *sc, size_t run, size_t frame,
+                       enum kick_pass pass)
+{
+    if (pass == KICK_PASS_STATIC) {
+        struct kick_layout L;
+        kick_scene_layout(sc, KICK_VIEW_SLIDE, run, &L);
+        draw_title(c, sc, &L.title, NULL, 1);
+    }
+    for (size_t i = 0; i < sc->n; i++) {
+        if (pass != KICK_PASS_COMMIT)
+            draw_walker_panel(c, sc, KICK_VIEW_SLIDE, i, frame, 1, pass);
+        draw_phase_panel(c, sc, KICK_VIEW_SLIDE, i, frame, pass);
+        draw_angles_panel(c, sc, KICK_VIEW_SLIDE, i, frame, pass);
+    }
+}
+
+static void draw_poster(struct kick_canvas *c, struct kick_scene *sc, size_t run, size_t frame,
+                        enum kick_pass pass)
+{
+    (void)frame;
+    (void)pass;
+    struct kick_layout L;
+    kick_scene_layout(sc, KICK_VIEW_POSTER, run, &L);
+    draw_title(c, sc, &L.title, run_name(sc, run), 0);
+    char sum[600];
+    poster_summary(sc, run, sum, sizeof sum);
+    double s = kick_scene_scale(sc);
+    kick_text_fit(c, KICK_FACE_REGULAR, sc->th->font.label * s, L.header.x,
+                  L.header.y + L.header.h * 0.5, KICK_LEFT, KICK_MIDDLE,
+                  sc->tracks[run].in.tr->outcome == KICK_OUTCOME_WALKING ? sc->th->color.text
+                                                                         : sc->th->color.fall,
+                  sum, L.header.w);
+    draw_poster_chrono(c, sc, run);
+    draw_phase_panel(c, sc, KICK_VIEW_POSTER, run, 0, KICK_PASS_FULL);
+    draw_angles_panel(c, sc, KICK_VIEW_POSTER, run, 0, KICK_PASS_FULL);
+}
+
+/* ------------------------------------------------------------------ */
+/* The picture kinds                                                   */
+
+/* In enum kick_view order; the bits are the lesson's (lesson/params.h) and
+ * the names its words for them (lesson/keys.c's render.pictures, checked
+ * against this table by tests/render/test_render.c). */
+static const struct kick_picture_kind kinds[KICK_VIEW_COUNT] = {
+    [KICK_VIEW_WALKER] = {.view = KICK_VIEW_WALKER, .name = "walker", .bit = KICK_PIC_WALKER,
+                          .folder = "walker", .layer = 3, .walker_inset = 28,
+                          .layout = layout_walker, .draw = draw_walker},
+    [KICK_VIEW_PHASE] = {.view = KICK_VIEW_PHASE, .name = "phase", .bit = KICK_PIC_PHASE,
+                         .folder = "phase", .layer = 0, .layout = layout_phase,
+                         .draw = draw_phase},
+    [KICK_VIEW_ANGLES] = {.view = KICK_VIEW_ANGLES, .name = "angles", .bit = KICK_PIC_ANGLES,
+                          .folder = "angles", .layer = 1, .layout = layout_angles,
+                          .draw = draw_angles},
+    [KICK_VIEW_SLIDE] = {.view = KICK_VIEW_SLIDE, .name = "slide", .bit = KICK_PIC_SLIDE,
+                         .folder = "slide", .layer = 2, .all_runs = 1, .legend_in_title = 1,
+                         .layout = layout_slide, .draw = draw_slide},
+    [KICK_VIEW_POSTER] = {.view = KICK_VIEW_POSTER, .name = "poster", .bit = KICK_PIC_POSTER,
+                          .folder = NULL, .layer = -1, .still = 1, .layout = layout_poster,
+                          .draw = draw_poster},
+};
+
+const struct kick_picture_kind *kick_picture_kind(enum kick_view v)
+{
+    return &kinds[(unsigned)v < KICK_VIEW_COUNT ? v : KICK_VIEW_WALKER];
 }
 
 /* Brings the layer of view V up to FRAME: rebuilt from the start when it
@@ -970,14 +1039,14 @@ static int update_base(struct kick_scene *sc, enum kick_view v, size_t frame, ch
     if (rebuild) {
         for (size_t i = 0; i < sc->n * 4; i++)
             kick_curve_begin(&b->curves[i], 0);
-        draw_view(c, sc, v, 0, 0, PASS_STATIC);
+        kick_picture_kind(v)->draw(c, sc, 0, 0, KICK_PASS_STATIC);
         b->committed = 0;
         b->valid = 1;
     }
     /* One commit per frame, in order: the layer is the same however the
      * frames were asked for. */
     for (size_t f = b->committed; f <= frame; f++)
-        draw_view(c, sc, v, 0, f, PASS_COMMIT);
+        kick_picture_kind(v)->draw(c, sc, 0, f, KICK_PASS_COMMIT);
     b->committed = frame + 1;
     kick_canvas_flush(c);
     return 0;
@@ -991,14 +1060,15 @@ int kick_scene_render(struct kick_scene *sc, enum kick_view v, size_t run, size_
         return -1;
     }
     struct kick_canvas *c = &sc->canvas;
-    if (v == KICK_VIEW_POSTER) {
+    const struct kick_picture_kind *kind = kick_picture_kind(v);
+    if (kind->layer < 0) {
         if (kick_canvas_begin(c, sc->w, sc->h, sc->th->color.background)) {
             snprintf(err, errlen, "%s", c->err);
             return -1;
         }
-        draw_view(c, sc, v, run, frame, PASS_FULL);
+        kick_picture_kind(v)->draw(c, sc, run, frame, KICK_PASS_FULL);
     } else {
-        if (v != KICK_VIEW_SLIDE && run != 0) {
+        if (!kind->all_runs && run != 0) {
             snprintf(err, errlen, "walker, phase and angle pictures show the scene's first run");
             return -1;
         }
@@ -1009,7 +1079,7 @@ int kick_scene_render(struct kick_scene *sc, enum kick_view v, size_t run, size_
             snprintf(err, errlen, "%s", c->err);
             return -1;
         }
-        draw_view(c, sc, v, 0, frame, PASS_DYNAMIC);
+        kick_picture_kind(v)->draw(c, sc, 0, frame, KICK_PASS_DYNAMIC);
     }
     kick_canvas_end(c, rgba);
     return 0;

@@ -23,7 +23,8 @@ enum kick_view {
     KICK_VIEW_PHASE,  /* its phase portrait */
     KICK_VIEW_ANGLES, /* its angles against time */
     KICK_VIEW_SLIDE,  /* 16:9: title, then every run's walker, phase, angles */
-    KICK_VIEW_POSTER  /* one still of one run: chronophotograph over its plots */
+    KICK_VIEW_POSTER, /* one still of one run: chronophotograph over its plots */
+    KICK_VIEW_COUNT
 };
 
 struct kick_track {
@@ -56,6 +57,41 @@ struct kick_scene {
     struct kick_canvas canvas;
     struct kick_base base[4];        /* phase, angles, slide, walker pictures */
 };
+
+/* The plots are drawn in passes: what never changes (KICK_PASS_STATIC) and
+ * the finished part of the curves (KICK_PASS_COMMIT, once per frame, in
+ * frame order) go into a layer kept between frames; each frame copies the
+ * layer and adds the curves' unfinished ends, the current state and the
+ * cursor (KICK_PASS_DYNAMIC). A still draws everything at once
+ * (KICK_PASS_FULL). */
+enum kick_pass { KICK_PASS_STATIC, KICK_PASS_COMMIT, KICK_PASS_DYNAMIC, KICK_PASS_FULL };
+
+struct kick_layout;
+
+/* One kind of picture, listed once (scene.c's table): the lesson's word and
+ * bit for it, where its files go, how it is laid out and drawn. Every kind
+ * is the scene's w x h. */
+struct kick_picture_kind {
+    enum kick_view view; /* its index in the table */
+    const char *name;    /* its word in render.pictures */
+    unsigned bit;        /* its enum kick_picture bit in kick_render.pictures */
+    const char *folder;  /* frames go to <run dir>/<folder>/frame_%05d.png; NULL: a still,
+                            <run dir>/<name>.png */
+    int layer;           /* index in kick_scene.base of the picture kept between frames;
+                            -1: drawn whole each time (a still) */
+    int still;           /* 1: one picture of the whole run (camera fitted to its path) */
+    int all_runs;        /* 1: shows every run of the scene side by side; 0: run 0 only */
+    int legend_in_title; /* 1: the plots' and walker's legs legend stands once in the title */
+    double walker_inset; /* px at 1920 x 1080 between the walker panel's sides and its text */
+    /* Where its panels go for run RUN (L is cleared first). */
+    void (*layout)(const struct kick_scene *sc, size_t run, struct kick_layout *L);
+    /* Draws it, for run RUN at FRAME, in pass PASS. */
+    void (*draw)(struct kick_canvas *c, struct kick_scene *sc, size_t run, size_t frame,
+                 enum kick_pass pass);
+};
+
+/* The kind of V (an unknown V: the walker's). */
+const struct kick_picture_kind *kick_picture_kind(enum kick_view v);
 
 /* Builds a scene over RUNS (the first run's params give size and clock).
  * 0, or -1 with a message (e.g. a trajectory without samples). */

@@ -319,6 +319,13 @@ static void emit_glyph(void *user, const struct glyph *g, double x, double y)
     }
 }
 
+double kick_text_line_height(enum kick_face face, double px)
+{
+    double a, d;
+    kick_text_metrics(face, px, &a, &d, NULL);
+    return a + d;
+}
+
 void kick_text_draw(struct kick_canvas *c, enum kick_face face, double px, double x, double y,
                     enum kick_halign ha, enum kick_valign va, struct kick_color col,
                     const char *s, struct kick_text_box *box)

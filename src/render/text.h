@@ -37,6 +37,8 @@ double kick_text_width(enum kick_face face, double px, const char *s);
 /* Ascender, descender (positive, below the baseline) and cap height, px. */
 void kick_text_metrics(enum kick_face face, double px, double *ascent, double *descent,
                        double *cap);
+/* Height of one line of text: ascender plus descender, px. */
+double kick_text_line_height(enum kick_face face, double px);
 /* Draws S. BOX (may be NULL) gets what was covered. */
 void kick_text_draw(struct kick_canvas *c, enum kick_face face, double px, double x, double y,
                     enum kick_halign ha, enum kick_valign va, struct kick_color col,

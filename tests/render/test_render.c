@@ -22,6 +22,7 @@
 #include <unistd.h>
 
 #include "io/png.h"
+#include "lesson/lesson.h"
 #include "render/canvas.h"
 #include "render/plot.h"
 #include "render/render.h"
@@ -886,6 +887,37 @@ static void test_theme_file(void **state)
     assert_int_equal(kick_color_parse("#1234", &c), -1);
 }
 
+/* The picture kinds are listed once: each kind's bit is the lesson's bit of
+ * its word in render.pictures (the key's choices name them in bit order),
+ * every bit has a kind, and only stills go without a frame folder. */
+static void test_picture_kinds_match_the_lesson_words(void **state)
+{
+    (void)state;
+    size_t n = 0;
+    const struct kick_key_doc *d = kick_key_docs(&n);
+    const char *range = NULL;
+    for (size_t i = 0; i < n; i++)
+        if (!strcmp(d[i].section, "render") && !strcmp(d[i].key, "pictures"))
+            range = d[i].range;
+    assert_non_null(range);
+    unsigned all = 0;
+    for (int v = 0; v < KICK_VIEW_COUNT; v++) {
+        const struct kick_picture_kind *k = kick_picture_kind((enum kick_view)v);
+        assert_int_equal(k->view, v);
+        all |= k->bit;
+        /* The word's position in "walker | phase | ..." is its bit. */
+        const char *at = strstr(range, k->name);
+        assert_non_null(at);
+        unsigned pos = 0;
+        for (const char *c = range; c < at; c++)
+            pos += *c == '|';
+        assert_int_equal(k->bit, 1u << pos);
+        assert_int_equal(k->folder == NULL, k->still);
+        assert_int_equal(k->layer < 0, k->still);
+    }
+    assert_int_equal(all, KICK_PIC_ALL);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -907,6 +939,7 @@ int main(void)
         cmocka_unit_test(test_fall_reason_after_the_end),
         cmocka_unit_test(test_camera_is_smooth),
         cmocka_unit_test(test_theme_file),
+        cmocka_unit_test(test_picture_kinds_match_the_lesson_words),
     };
     return cmocka_run_group_tests_name("render", tests, group_setup, group_teardown);
 }
