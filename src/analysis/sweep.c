@@ -18,24 +18,6 @@
 #include "analysis/stride.h"
 #include "sim/sim.h"
 
-static const char *const measure_names[KICK_MEASURE_COUNT] = {
-    "steps", "outcome", "lambda_max", "speed", "step_length", "energy_per_step",
-    "cost_of_transport", "alpha",
-};
-
-const char *kick_measure_name(enum kick_measure m)
-{
-    return (unsigned)m < KICK_MEASURE_COUNT ? measure_names[m] : "?";
-}
-
-int kick_measure_from_name(const char *name)
-{
-    for (int i = 0; i < KICK_MEASURE_COUNT; i++)
-        if (!strcmp(name, measure_names[i]))
-            return i;
-    return -1;
-}
-
 static double now_seconds(void)
 {
     struct timespec ts;
@@ -100,7 +82,7 @@ static uint64_t fingerprint(const struct kick_params *p, const struct kick_sweep
             fnv(&h, r->axis[a].text[i]);
     }
     for (int m = 0; m < r->n_measures; m++)
-        fnv(&h, measure_names[r->measure[m]]);
+        fnv(&h, kick_measure_name(r->measure[m]));
     return h;
 }
 
@@ -452,35 +434,19 @@ double kick_sweep_value(const struct kick_sweep_result *r, size_t i, enum kick_m
     if (i >= r->n_cells)
         return NAN;
     const struct kick_sweep_cell *c = &r->cells[i];
-    if (m == KICK_MEASURE_OUTCOME) {
-        switch (c->status) {
-        case KICK_CELL_DONE: return (double)c->outcome;
-        case KICK_CELL_INVALID: return -1.0;
-        case KICK_CELL_NO_GAIT: return -2.0;
-        case KICK_CELL_PENDING: return NAN;
-        }
-    }
-    if (c->status == KICK_CELL_PENDING)
+    const struct kick_measure_info *mi = kick_measure_info(m);
+    if (!mi || c->status == KICK_CELL_PENDING)
         return NAN;
-    switch (m) {
-    case KICK_MEASURE_STEPS: return (double)c->steps;
-    case KICK_MEASURE_LAMBDA_MAX: return c->lambda_max;
-    case KICK_MEASURE_SPEED: return c->speed;
-    case KICK_MEASURE_STEP_LENGTH: return c->step_length;
-    case KICK_MEASURE_ENERGY_PER_STEP: return c->energy_per_step;
-    case KICK_MEASURE_COST_OF_TRANSPORT: return c->cost_of_transport;
-    case KICK_MEASURE_ALPHA: return c->n_alpha > 0 ? c->alpha[c->n_alpha - 1] : NAN;
-    default: return NAN;
-    }
+    return mi->value(c);
 }
 
 size_t kick_sweep_best(const struct kick_sweep_result *r)
 {
     const enum kick_measure m = r->measure[0];
-    if (m == KICK_MEASURE_ALPHA || m == KICK_MEASURE_OUTCOME)
+    const struct kick_measure_info *mi = kick_measure_info(m);
+    if (!mi || mi->best == KICK_BEST_NONE)
         return (size_t)-1;
-    const int lower_is_better = m == KICK_MEASURE_LAMBDA_MAX
-        || m == KICK_MEASURE_ENERGY_PER_STEP || m == KICK_MEASURE_COST_OF_TRANSPORT;
+    const int lower_is_better = mi->best == KICK_BEST_LOWEST;
     /* among the cells that kept walking, if any did */
     int any_walking = 0;
     for (size_t i = 0; i < r->n_cells; i++)
@@ -493,7 +459,7 @@ size_t kick_sweep_best(const struct kick_sweep_result *r)
         const struct kick_sweep_cell *c = &r->cells[i];
         if (c->status != KICK_CELL_DONE)
             continue;
-        if (any_walking && m != KICK_MEASURE_STEPS && c->outcome != KICK_OUTCOME_WALKING)
+        if (any_walking && mi->best_walking_only && c->outcome != KICK_OUTCOME_WALKING)
             continue;
         const double v = kick_sweep_value(r, i, m);
         if (isnan(v))
@@ -508,56 +474,18 @@ size_t kick_sweep_best(const struct kick_sweep_result *r)
 
 /* ---- CSV ----------------------------------------------------------------- */
 
-static const char *cell_outcome_word(const struct kick_sweep_cell *c)
-{
-    switch (c->status) {
-    case KICK_CELL_DONE: return kick_outcome_name(c->outcome);
-    case KICK_CELL_INVALID: return "invalid";
-    case KICK_CELL_NO_GAIT: return "no_gait";
-    case KICK_CELL_PENDING: return "pending";
-    }
-    return "?";
-}
-
-static void put_num(FILE *f, double v)
-{
-    if (isnan(v))
-        fputs(",nan", f);
-    else
-        fprintf(f, ",%.17g", v);
-}
-
 /* The measure columns of the header (after the axis keys). */
 static void header_measures(FILE *f, const enum kick_measure *ms, int n)
 {
-    for (int k = 0; k < n; k++) {
-        if (ms[k] == KICK_MEASURE_ALPHA)
-            for (int a = 1; a <= KICK_SWEEP_ALPHA; a++)
-                fprintf(f, ",alpha_%d", a);
-        else
-            fprintf(f, ",%s", measure_names[ms[k]]);
-    }
+    for (int k = 0; k < n; k++)
+        kick_measure_write_header(f, ms[k]);
 }
 
 static void row_measures(FILE *f, const struct kick_sweep_cell *c, const enum kick_measure *ms,
                          int n)
 {
-    for (int k = 0; k < n; k++) {
-        switch (ms[k]) {
-        case KICK_MEASURE_STEPS: fprintf(f, ",%d", c->steps); break;
-        case KICK_MEASURE_OUTCOME: fprintf(f, ",%s", cell_outcome_word(c)); break;
-        case KICK_MEASURE_LAMBDA_MAX: put_num(f, c->lambda_max); break;
-        case KICK_MEASURE_SPEED: put_num(f, c->speed); break;
-        case KICK_MEASURE_STEP_LENGTH: put_num(f, c->step_length); break;
-        case KICK_MEASURE_ENERGY_PER_STEP: put_num(f, c->energy_per_step); break;
-        case KICK_MEASURE_COST_OF_TRANSPORT: put_num(f, c->cost_of_transport); break;
-        case KICK_MEASURE_ALPHA:
-            for (int a = 0; a < KICK_SWEEP_ALPHA; a++)
-                put_num(f, a < c->n_alpha ? c->alpha[a] : NAN);
-            break;
-        default: break;
-        }
-    }
+    for (int k = 0; k < n; k++)
+        kick_measure_info(ms[k])->write(f, c);
 }
 
 static void axes_header(FILE *f, const struct kick_sweep_result *r, int leading_comma)
@@ -574,7 +502,8 @@ static void axes_row(FILE *f, const struct kick_sweep_result *r, size_t i, int l
         fprintf(f, "%s%s", (a || leading_comma) ? "," : "", r->axis[a].text[idx[a]]); // NOLINT(clang-analyzer-core.uninitialized.ArraySubscript)
 }
 
-/* Shard files carry every measure, so the merge loses nothing. */
+/* Shard files carry every measure, in the table's order, so the merge
+ * loses nothing. */
 static const enum kick_measure all_measures[KICK_MEASURE_COUNT] = {
     KICK_MEASURE_STEPS, KICK_MEASURE_OUTCOME, KICK_MEASURE_LAMBDA_MAX, KICK_MEASURE_SPEED,
     KICK_MEASURE_STEP_LENGTH, KICK_MEASURE_ENERGY_PER_STEP, KICK_MEASURE_COST_OF_TRANSPORT,
@@ -654,33 +583,6 @@ static int split_fields(char *line, char **fields, int max)
     return n;
 }
 
-static int parse_double(const char *s, double *v)
-{
-    char *end;
-    errno = 0;
-    *v = strtod(s, &end);
-    return end != s && *end == '\0' ? 0 : -1;
-}
-
-static int parse_outcome(const char *w, struct kick_sweep_cell *c)
-{
-    if (!strcmp(w, "invalid")) {
-        c->status = KICK_CELL_INVALID;
-        return 0;
-    }
-    if (!strcmp(w, "no_gait")) {
-        c->status = KICK_CELL_NO_GAIT;
-        return 0;
-    }
-    for (int o = KICK_OUTCOME_WALKING; o <= KICK_OUTCOME_INTERRUPTED; o++)
-        if (!strcmp(w, kick_outcome_name((enum kick_outcome)o))) {
-            c->status = KICK_CELL_DONE;
-            c->outcome = (enum kick_outcome)o;
-            return 0;
-        }
-    return -1;
-}
-
 #define MAX_FIELDS (4 + 2 + KICK_MEASURE_COUNT + KICK_SWEEP_ALPHA)
 
 static int read_shard(FILE *f, const char *shown, int k, int n, struct kick_sweep_result *r,
@@ -731,7 +633,9 @@ static int read_shard(FILE *f, const char *shown, int k, int n, struct kick_swee
         line[--len] = '\0';
         char *fl[MAX_FIELDS];
         const int nf = split_fields(line, fl, MAX_FIELDS);
-        const int want_fields = 2 + r->n_axes + (KICK_MEASURE_COUNT - 1) + KICK_SWEEP_ALPHA;
+        int want_fields = 2 + r->n_axes;
+        for (int m = 0; m < KICK_MEASURE_COUNT; m++)
+            want_fields += kick_measure_info(all_measures[m])->columns;
         char *end;
         const unsigned long long i = strtoull(fl[0], &end, 10);
         if (nf != want_fields || *end || i >= r->n_cells || (int)(i % (size_t)n) != k - 1) {
@@ -753,20 +657,12 @@ static int read_shard(FILE *f, const char *shown, int k, int n, struct kick_swee
         struct kick_sweep_cell c;
         memset(&c, 0, sizeof c);
         char **v = fl + 2 + r->n_axes;
-        double alpha[KICK_SWEEP_ALPHA];
         int ok = 1;
         c.n_alpha = atoi(fl[1]);
-        c.steps = (int)strtol(v[0], &end, 10);
-        ok &= *end == '\0';
-        ok &= parse_outcome(v[1], &c) == 0;
-        ok &= parse_double(v[2], &c.lambda_max) == 0;
-        ok &= parse_double(v[3], &c.speed) == 0;
-        ok &= parse_double(v[4], &c.step_length) == 0;
-        ok &= parse_double(v[5], &c.energy_per_step) == 0;
-        ok &= parse_double(v[6], &c.cost_of_transport) == 0;
-        for (int a = 0; a < KICK_SWEEP_ALPHA; a++) {
-            ok &= parse_double(v[7 + a], &alpha[a]) == 0;
-            c.alpha[a] = alpha[a];
+        for (int m = 0; m < KICK_MEASURE_COUNT; m++) {
+            const struct kick_measure_info *mi = kick_measure_info(all_measures[m]);
+            ok &= mi->read(v, &c) == 0;
+            v += mi->columns;
         }
         ok &= c.n_alpha >= 0 && c.n_alpha <= KICK_SWEEP_ALPHA;
         if (!ok) {

@@ -6,24 +6,8 @@
  * initial state or, with the [sweep]'s start = fixpoint, on the periodic
  * gait found from that state (with the earlier strikes' kicks pending when
  * they run through strikes; the run's own start key is not used), runs
- * run.steps steps without samples and computes the measures:
- *
- *   steps              heel strikes survived
- *   outcome            walking | fell | double_support | solver_failed, or
- *                      invalid (the cell's settings do not go together) or
- *                      no_gait (start = fixpoint and no gait was found)
- *   lambda_max         largest eigenvalue modulus of the stride map at the
- *                      cell's periodic gait (searched from the cell's state);
- *                      NaN when there is none
- *   speed              m/s, distance / time of the last heel strike
- *   step_length        m, mean over the strikes
- *   energy_per_step    J, mean kinetic energy lost per heel strike (what the
- *                      actuators or the slope must put back each step)
- *   cost_of_transport  actuator work / ((M + 2m) g distance), dimensionless
- *   alpha              the post-strike stance angles of the last
- *                      KICK_SWEEP_ALPHA strikes, oldest first (the
- *                      bifurcation diagram's points); CSV columns
- *                      alpha_1..alpha_16
+ * run.steps steps without samples and computes the measures (listed once,
+ * in analysis/measures.h and measures.c).
  * Undefined values (no strike, no gait) are NaN, written `nan`.
  *
  * Cells are numbered x fastest: cell i has ix = i % nx, iy = i / nx. They
@@ -49,27 +33,10 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "analysis/measures.h"
 #include "lesson/lesson.h"
 #include "lesson/params.h"
 #include "sim/trajectory.h"
-
-#define KICK_SWEEP_ALPHA 16 /* stance angles kept for the bifurcation diagram */
-
-enum kick_measure {
-    KICK_MEASURE_STEPS,
-    KICK_MEASURE_OUTCOME,
-    KICK_MEASURE_LAMBDA_MAX,
-    KICK_MEASURE_SPEED,
-    KICK_MEASURE_STEP_LENGTH,
-    KICK_MEASURE_ENERGY_PER_STEP,
-    KICK_MEASURE_COST_OF_TRANSPORT,
-    KICK_MEASURE_ALPHA,
-    KICK_MEASURE_COUNT
-};
-
-/* "steps", "outcome", ... and back (-1 when unknown). */
-const char *kick_measure_name(enum kick_measure m);
-int kick_measure_from_name(const char *name);
 
 enum kick_cell_status {
     KICK_CELL_PENDING,  /* not computed (another shard's, or interrupted) */

@@ -328,6 +328,37 @@ static void fixpoint_command(void **state)
     remove_tree(out);
 }
 
+/* The measures are listed once (analysis/measures.c); the lesson's key
+ * table, which lies below analysis, names the same words in the same order
+ * as sweep.measure's choices, and each row knows its own place. */
+static void measure_words_are_the_lessons(void **state)
+{
+    (void)state;
+    size_t n = 0;
+    const struct kick_key_doc *d = kick_key_docs(&n);
+    const char *range = NULL;
+    for (size_t i = 0; i < n; i++)
+        if (!strcmp(d[i].section, "sweep") && !strcmp(d[i].key, "measure"))
+            range = d[i].range;
+    assert_non_null(range);
+    char want[512] = "";
+    for (int m = 0; m < KICK_MEASURE_COUNT; m++) {
+        const struct kick_measure_info *mi = kick_measure_info((enum kick_measure)m);
+        assert_non_null(mi);
+        assert_int_equal(mi->id, m);
+        assert_int_equal(kick_measure_from_name(mi->name), m);
+        strcat(want, m ? " | " : "");
+        strcat(want, mi->name);
+    }
+    /* ("any of steps | ... | alpha (separated by spaces)") */
+    const char *at = strstr(range, want);
+    if (!at)
+        fail_msg("sweep.measure's choices are `%s`, the table's `%s`", range, want);
+    assert_true(at == range || at[-1] == ' ');
+    assert_true(at[strlen(want)] == '\0' || at[strlen(want)] == ' ');
+    assert_null(kick_measure_info(KICK_MEASURE_COUNT));
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -335,6 +366,7 @@ int main(void)
         cmocka_unit_test(jobs_do_not_matter),
         cmocka_unit_test(shards_merge_to_the_whole),
         cmocka_unit_test(fixpoint_command),
+        cmocka_unit_test(measure_words_are_the_lessons),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
