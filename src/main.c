@@ -29,7 +29,6 @@
 #include "sim/sim.h"
 #if KICK_HAVE_RENDER
 #include "render/render.h"
-#include "render/sweep_plot.h"
 #endif
 
 #define DEFAULT_LESSON "lessons/04-actuated-gait.lesson"
@@ -460,9 +459,6 @@ static int cmd_keys(int argc, char **argv)
 int main(int argc, char **argv)
 {
     kick_cli_catch_signals();
-#if KICK_HAVE_RENDER
-    kick_sweep_draw = kick_sweep_plot_png; /* the core's `kick sweep` draws through it */
-#endif
     if (argc < 2) {
         char *def[1] = {(char *)default_lesson()};
         return cmd_run(1, def);

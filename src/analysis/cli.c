@@ -15,10 +15,9 @@
 #include "analysis/fixpoint.h"
 #include "analysis/stride.h"
 #include "cli/common.h"
+#include "cli/sweep_figure.h"
 #include "io/outdir.h"
 #include "lesson/lesson.h"
-
-kick_sweep_draw_fn kick_sweep_draw = NULL;
 
 static void list_runs(FILE *to, const struct kick_lesson *L)
 {
@@ -305,16 +304,15 @@ static int write_sweep_folder(const struct kick_lesson *L, const struct kick_swe
         return KICK_EXIT_FAILED;
     }
     if (shards <= 1) {
-        if (kick_sweep_draw) {
-            if (kick_sweep_draw(r, base, L->title ? L->title : L->stem, od.tmp_path, err,
-                                sizeof err)) {
-                fprintf(stderr, "kick: %s: drawing sweep.png failed: %s\n", od.final_path, err);
-                kick_outdir_abort(&od);
-                return kick_stop_signal ? 128 + (int)kick_stop_signal : KICK_EXIT_FAILED;
-            }
-        } else {
-            fprintf(stderr, "kick: this build has no renderer; sweep.csv only\n");
+        const int drawn = kick_sweep_figure_png(r, base, L->title ? L->title : L->stem,
+                                                od.tmp_path, err, sizeof err);
+        if (drawn < 0) {
+            fprintf(stderr, "kick: %s: drawing sweep.png failed: %s\n", od.final_path, err);
+            kick_outdir_abort(&od);
+            return kick_stop_signal ? 128 + (int)kick_stop_signal : KICK_EXIT_FAILED;
         }
+        if (drawn > 0)
+            fprintf(stderr, "kick: this build has no renderer; sweep.csv only\n");
     }
     if (kick_stop_signal) {
         kick_outdir_abort(&od);

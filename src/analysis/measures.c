@@ -135,7 +135,7 @@ static const struct kick_measure_info table[KICK_MEASURE_COUNT] = {
                                           "gait; stable below 1",
                                  .tail = "", .values = KICK_VALUES_REAL,
                                  .best = KICK_BEST_LOWEST, .best_walking_only = 1, .limit = 1.0,
-                                 .limit_meaning = "stable", .log_scale = 1, .columns = 1,
+                                 .log_scale = 1, .columns = 1,
                                  .value = lambda_value, .write = lambda_write,
                                  .read = lambda_read},
     [KICK_MEASURE_SPEED] = {.id = KICK_MEASURE_SPEED, .name = "speed", .unit = "m/s",

@@ -63,7 +63,6 @@ struct kick_measure_info {
     enum kick_measure_best best;     /* which cell is best */
     int best_walking_only;           /* 1: the best among the cells that kept walking, if any did */
     double limit;                    /* a value that divides good from bad (NaN: none) */
-    const char *limit_meaning;       /* what lies below the limit ("stable") */
     int log_scale;                   /* 1: positive values spanning decades read better on a log scale */
     int columns;                     /* CSV columns it takes (alpha: KICK_SWEEP_ALPHA) */
     /* The value of a computed cell (not pending) as a number, NaN when undefined. */

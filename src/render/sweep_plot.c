@@ -1,16 +1,13 @@
-/* sweep_plot.c - sweep.png, the picture of a parameter sweep (see sweep_plot.h).
+/* sweep_plot.c - the picture of a parameter sweep, from its description
+ * (see sweep_plot.h).
  *
- * Layout: a title bar (the lesson's title, a subtitle with the run, its
- * start and the grid), then the body. A heatmap has its axes on the left
- * and a panel on the right: the colour bar with its ticks, or for outcome
- * the categories, and below them the legend of the marks (undefined cells,
- * the best cell, the paper's point). Line plots and bifurcation diagrams
- * use kick_plot_layout / kick_plot_frame over the whole body; heatmaps and
- * choice axes draw their own frame in the same style (choices are named
- * under their column or beside their row, and heatmaps have no grid).
- *
- * Heatmap cells have their edges on whole pixels, so neighbours meet
- * without a seam and every cell is exactly its colour.
+ * Layout: a title bar (title, subtitle), then the body. A heatmap has its
+ * axes on the left and a panel on the right: the colour bar with its ticks,
+ * or the categories, and below them the legend of the marks. Line plots and
+ * bifurcation diagrams use kick_plot_layout / kick_plot_frame over the whole
+ * body; heatmaps and choice axes draw their own frame in the same style
+ * (choices are named under their column or beside their row, and heatmaps
+ * have no grid).
  */
 #include "render/sweep_plot.h"
 
@@ -20,7 +17,6 @@
 #include <string.h>
 
 #include "io/png.h"
-#include "lesson/lesson.h"
 #include "render/canvas.h"
 #include "render/gl.h"
 #include "render/render.h"
@@ -69,88 +65,33 @@ struct kick_color kick_sweep_plot_mark_color(void)
 
 static const struct kick_color white = {255, 255, 255, 255};
 
-/* The outcomes (Okabe-Ito colours); the first five are always in the
- * legend, the others when some cell has them. */
-struct category {
-    double value; /* as kick_sweep_value gives it */
-    const char *label;
-    struct kick_color color;
+/* Okabe-Ito's colours and a dark grey. */
+static const struct kick_color palette[] = {
+    {0x00, 0x9e, 0x73, 255}, {0xd5, 0x5e, 0x00, 255}, {0xcc, 0x79, 0xa7, 255},
+    {0x3a, 0x3a, 0x3a, 255}, {0xf0, 0xe4, 0x42, 255}, {0x00, 0x72, 0xb2, 255},
+    {0x56, 0xb4, 0xe9, 255},
 };
-static const struct category categories[] = {
-    {KICK_OUTCOME_WALKING, "walking", {0x00, 0x9e, 0x73, 255}},
-    {KICK_OUTCOME_FELL, "fell", {0xd5, 0x5e, 0x00, 255}},
-    {KICK_OUTCOME_DOUBLE_SUPPORT, "double support", {0xcc, 0x79, 0xa7, 255}},
-    {KICK_OUTCOME_SOLVER_FAILED, "solver failed", {0x3a, 0x3a, 0x3a, 255}},
-    {-2, "no gait", {0xf0, 0xe4, 0x42, 255}},
-    {-1, "settings refused", {0x00, 0x72, 0xb2, 255}},
-    {KICK_OUTCOME_INTERRUPTED, "interrupted", {0x56, 0xb4, 0xe9, 255}},
-};
-#define N_CATEGORIES (sizeof categories / sizeof categories[0])
-#define N_ALWAYS 5
 
-static int category_of(double v)
+struct kick_color kick_sweep_plot_palette(size_t k)
+{
+    return palette[k % (sizeof palette / sizeof palette[0])];
+}
+
+/* The category of value V, or -1. */
+static int category_of(const struct kick_figure *d, double v)
 {
     if (isnan(v))
         return -1;
-    for (size_t k = 0; k < N_CATEGORIES; k++)
-        if (v == categories[k].value)
+    for (size_t k = 0; k < d->n_categories; k++)
+        if (v == d->categories[k].value)
             return (int)k;
     return -1;
 }
 
-struct kick_color kick_sweep_plot_outcome_color(double v)
+struct kick_color kick_sweep_plot_category_color(const struct kick_figure *d, double v)
 {
-    int k = category_of(v);
-    return k < 0 ? kick_sweep_plot_undefined_color() : categories[k].color;
-}
-
-/* ------------------------------------------------------------------ */
-/* The measures                                                        */
-
-struct measure_info {
-    const char *unit;  /* for the colour bar and the y axis ("" none) */
-    const char *about; /* one line for the reader */
-    const char *tail;  /* after a value: "steps", "m/s" ("" none) */
-};
-static const struct measure_info measures[KICK_MEASURE_COUNT] = {
-    [KICK_MEASURE_STEPS] = {"heel strikes", "heel strikes survived", "steps"},
-    [KICK_MEASURE_OUTCOME] = {"", "how each cell's run ended", ""},
-    [KICK_MEASURE_LAMBDA_MAX] = {"", "largest |\u03bb| of the stride map at the periodic gait; "
-                                     "stable below 1", ""},
-    [KICK_MEASURE_SPEED] = {"m/s", "distance / time at the last heel strike", "m/s"},
-    [KICK_MEASURE_STEP_LENGTH] = {"m", "mean over the heel strikes", "m"},
-    [KICK_MEASURE_ENERGY_PER_STEP] = {"J", "kinetic energy lost per heel strike", "J"},
-    [KICK_MEASURE_COST_OF_TRANSPORT] = {"dimensionless",
-                                        "actuator work / (weight \u00d7 distance)", ""},
-    [KICK_MEASURE_ALPHA] = {"rad", "post-strike stance angle of the last stride", "rad"},
-};
-
-static const struct measure_info *info(enum kick_measure m)
-{
-    static const struct measure_info none = {"", "", ""};
-    return (unsigned)m < KICK_MEASURE_COUNT ? &measures[m] : &none;
-}
-
-/* "section.key (unit)" from the key table. */
-static void key_label(char *buf, size_t n, const char *key)
-{
-    const char *dot = strchr(key, '.');
-    const char *unit = "";
-    if (dot) {
-        size_t count = 0;
-        const struct kick_key_doc *d = kick_key_docs(&count);
-        size_t sl = (size_t)(dot - key);
-        for (size_t i = 0; i < count; i++)
-            if (strlen(d[i].section) == sl && !strncmp(d[i].section, key, sl)
-                && !strcmp(d[i].key, dot + 1)) {
-                unit = d[i].unit ? d[i].unit : "";
-                break;
-            }
-    }
-    if (unit[0] && strcmp(unit, "-") != 0)
-        snprintf(buf, n, "%s (%s)", key, unit);
-    else
-        snprintf(buf, n, "%s", key);
+    int k = category_of(d, v);
+    return k < 0 ? kick_sweep_plot_undefined_color() : d->categories[k].color;
 }
 
 /* A number for people: 3 significant digits, no trailing zeros, a real
@@ -206,13 +147,13 @@ static void fmt_num(char *buf, size_t n, double v)
 }
 
 /* A value with what it counts: "30 steps", "0.41 m/s". */
-static void fmt_value(char *buf, size_t n, enum kick_measure m, double v)
+static void fmt_value(char *buf, size_t n, const struct kick_figure_values *fv, double v)
 {
     char num[64];
     fmt_num(num, sizeof num, v);
-    const char *tail = info(m)->tail;
-    if (m == KICK_MEASURE_STEPS && v == 1)
-        tail = "step";
+    const char *tail = fv->tail ? fv->tail : "";
+    if (v == 1 && fv->tail_one)
+        tail = fv->tail_one;
     if (tail[0])
         snprintf(buf, n, "%s %s", num, tail);
     else
@@ -232,13 +173,6 @@ static void tick_label(char *buf, size_t n, double v, double step, double lo, do
 
 /* ------------------------------------------------------------------ */
 /* Text helpers                                                        */
-
-static double line_h(enum kick_face f, double px)
-{
-    double a, d;
-    kick_text_metrics(f, px, &a, &d, NULL);
-    return a + d;
-}
 
 #define WRAP_MAX 4
 #define WRAP_LEN 240
@@ -287,7 +221,7 @@ enum ax_kind { AX_NONE, AX_NUMERIC, AX_CHOICE };
 
 struct ax {
     enum ax_kind kind;
-    const struct kick_sweep_grid_axis *g; /* the grid's axis (NULL: a value axis) */
+    const struct kick_figure_axis *g;     /* the grid's axis (NULL: a value axis) */
     double lo, hi, step;                  /* coordinate range and numeric tick step */
     char label[200];
     int at_values;                        /* numeric: a tick at each grid value */
@@ -364,7 +298,7 @@ static void fmt_sig(char *buf, size_t n, double v, int digits)
 }
 
 /* The fewest significant digits (2..6) that tell the grid's values apart. */
-static int distinct_digits(const struct kick_sweep_grid_axis *g)
+static int distinct_digits(const struct kick_figure_axis *g)
 {
     for (int d = 2; d <= 6; d++) {
         int ok = 1;
@@ -383,7 +317,7 @@ static int distinct_digits(const struct kick_sweep_grid_axis *g)
 
 /* 1 when every grid value is a round number (at most 4 significant
  * digits), so that labels at the values say them exactly. */
-static int round_values(const struct kick_sweep_grid_axis *g)
+static int round_values(const struct kick_figure_axis *g)
 {
     for (int i = 0; i < g->count; i++) {
         double v = g->value[i];
@@ -400,9 +334,9 @@ static int round_values(const struct kick_sweep_grid_axis *g)
 
 /* A heatmap axis over a grid axis: numeric cells span the midpoints
  * between neighbouring values, choices the unit around their index. */
-static void cell_edges(const struct kick_sweep_grid_axis *g, int i, double *e0, double *e1)
+static void cell_edges(const struct kick_figure_axis *g, int i, double *e0, double *e1)
 {
-    if (!g->numeric) {
+    if (g->kind != KICK_FIGURE_AXIS_NUMERIC) {
         *e0 = i - 0.5;
         *e1 = i + 0.5;
         return;
@@ -421,7 +355,7 @@ static void cell_edges(const struct kick_sweep_grid_axis *g, int i, double *e0, 
     *e1 = fmax(lo, hi);
 }
 
-static void grid_range(const struct kick_sweep_grid_axis *g, double *lo, double *hi)
+static void grid_range(const struct kick_figure_axis *g, double *lo, double *hi)
 {
     *lo = INFINITY;
     *hi = -INFINITY;
@@ -436,110 +370,105 @@ static void grid_range(const struct kick_sweep_grid_axis *g, double *lo, double 
 /* ------------------------------------------------------------------ */
 /* The figure                                                          */
 
-struct mark_item {
-    int kind; /* 0 filled swatch, 1 the best cell's outline, 2 the paper's marker, 3 a line,
-                 4 the |λ| = 1 boundary */
-    struct kick_color color;
-    char text[200];
+/* What a legend row's swatch shows. */
+enum swatch {
+    SWATCH_FILL,  /* a filled colour (a category, undefined cells) */
+    SWATCH_BEST,  /* the best cell's outline */
+    SWATCH_POINT, /* the reference point's marker */
+    SWATCH_LINE,  /* a line */
+    SWATCH_EDGE   /* the limit's white edge between two cells */
 };
-#define MAX_MARKS 12
 
+/* A row of a heatmap's legend. */
+struct legend_row {
+    enum swatch kind;        /* its swatch */
+    struct kick_color color; /* the swatch's colour (FILL, LINE, EDGE) */
+    char text[200];          /* up to two lines beside it */
+};
+#define MAX_ROWS 12
+
+/* The description and what the layout made of it. */
 struct fig {
-    struct kick_sweep_plot_layout L;
-    const struct kick_sweep_result *r;
-    const struct kick_params *base;
-    const struct kick_theme *th;
-    enum kick_measure m;
-    double *val;            /* kick_sweep_value of every cell for m */
-    size_t best;            /* (size_t)-1: none */
-    size_t ties;            /* cells with the best value */
-    size_t n_undefined;
-    int paper;              /* 1: the paper's point is marked */
-    double paper_x, paper_y;
-    char title[300], subtitle[400];
-    struct kick_rect title_r, sub_r, body, panel;
-    double rule_y;
-    struct ax x, y;         /* own frame (heatmap, choice axes) */
-    int own_frame;          /* 1: x and y above; 0: kick_plot_frame */
-    char xlabel[200], ylabel[200], mlabel[200];
-    struct kick_legend_item legend[4];
-    char alpha_legend[80];
+    struct kick_sweep_plot_layout L; /* the public part of the layout */
+    const struct kick_figure *d;     /* what is drawn */
+    const struct kick_theme *th;     /* the theme in use */
+    const double *val;               /* d->values.v */
+    size_t best;                     /* the best cell, (size_t)-1: none */
+    size_t ties;                     /* cells with the best value */
+    size_t n_undefined;              /* cells without a value (or an unknown category) */
+    const struct kick_figure_mark *point; /* the reference point, when in the grid (else NULL) */
+    const struct kick_figure_mark *limit; /* the limit (NULL: none) */
+    struct kick_rect title_r, sub_r;  /* title and subtitle lines */
+    struct kick_rect body, panel;     /* below the title bar; a heatmap's right-hand panel */
+    double rule_y;                    /* the rule under the title bar */
+    struct ax x, y;                   /* own frame (heatmap, choice axes) */
+    int own_frame;                    /* 1: x and y above; 0: kick_plot_frame */
+    struct kick_legend_item legend[4]; /* a plot's legend */
     size_t nlegend;
-    int cell_values;        /* heatmap: every cell's value written in it */
-    double cell_fs;
-    struct mark_item marks[MAX_MARKS];
-    int n_marks;
+    int cell_values;                  /* heatmap: every cell's value written in it */
+    double cell_fs;                   /* px: the size they are written at */
+    struct legend_row rows[MAX_ROWS]; /* a heatmap's legend of its marks */
+    int n_rows;
 };
 
 static double sc(const struct fig *f) { return f->L.s; }
 
-static int is_paper(double a, double b) { return fabs(a - b) <= 1e-9 * fmax(1, fabs(b)); }
-
-/* The paper's point: amplitude 0.1 m, omega 10 rad/s, when those are the
- * two axes (either way round) and it lies in the grid; or, on one axis of
- * them, the paper's value when the other setting is the paper's. */
-static void find_paper(struct fig *f)
+static int is_numeric(const struct kick_figure_axis *a)
 {
-    const struct kick_sweep_result *r = f->r;
-    const char *A = "actuation.amplitude", *W = "actuation.omega";
-    f->paper = 0;
-    if (r->n_axes == 2 && r->axis[0].numeric && r->axis[1].numeric) {
-        int ax_a = -1, ax_w = -1;
-        for (int k = 0; k < 2; k++) {
-            if (!strcmp(r->axis[k].key, A)) ax_a = k;
-            if (!strcmp(r->axis[k].key, W)) ax_w = k;
-        }
-        if (ax_a < 0 || ax_w < 0)
-            return;
-        double p[2];
-        p[ax_a] = 0.1;
-        p[ax_w] = 10.0;
-        for (int k = 0; k < 2; k++) {
-            double lo, hi;
-            grid_range(&r->axis[k], &lo, &hi);
-            if (!(p[k] >= lo && p[k] <= hi))
-                return;
-        }
-        f->paper = 1;
-        f->paper_x = p[0];
-        f->paper_y = p[1];
-        return;
-    }
-    if (r->n_axes == 1 && r->axis[0].numeric && f->base
-        && f->base->actuation.profile == KICK_PROFILE_SINE) {
-        double v;
-        if (!strcmp(r->axis[0].key, A) && is_paper(f->base->actuation.omega, 10.0))
-            v = 0.1;
-        else if (!strcmp(r->axis[0].key, W) && is_paper(f->base->actuation.amplitude, 0.1))
-            v = 10.0;
-        else
-            return;
-        double lo, hi;
-        grid_range(&r->axis[0], &lo, &hi);
-        if (v >= lo && v <= hi) {
-            f->paper = 1;
-            f->paper_x = v;
-        }
-    }
+    return a->kind == KICK_FIGURE_AXIS_NUMERIC;
 }
 
-static void add_mark(struct fig *f, int kind, struct kick_color col, const char *text)
+/* The reference point, when the description has one and it lies in the
+ * grid (two numeric axes: both its coordinates; one: its x). */
+static const struct kick_figure_mark *find_point(const struct kick_figure *d)
 {
-    if (f->n_marks >= MAX_MARKS)
+    for (size_t k = 0; k < d->n_marks; k++) {
+        const struct kick_figure_mark *m = &d->marks[k];
+        if (m->kind != KICK_MARK_POINT || !is_numeric(&d->x))
+            continue;
+        double lo, hi;
+        grid_range(&d->x, &lo, &hi);
+        if (!(m->x >= lo && m->x <= hi))
+            continue;
+        if (d->y.kind != KICK_FIGURE_AXIS_NONE) {
+            if (!is_numeric(&d->y))
+                continue;
+            grid_range(&d->y, &lo, &hi);
+            if (!(m->y >= lo && m->y <= hi))
+                continue;
+        }
+        return m;
+    }
+    return NULL;
+}
+
+static const struct kick_figure_mark *find_mark(const struct kick_figure *d,
+                                                enum kick_figure_mark_kind kind)
+{
+    for (size_t k = 0; k < d->n_marks; k++)
+        if (d->marks[k].kind == kind)
+            return &d->marks[k];
+    return NULL;
+}
+
+static void add_row(struct fig *f, enum swatch kind, struct kick_color col, const char *text)
+{
+    if (f->n_rows >= MAX_ROWS)
         return;
-    struct mark_item *it = &f->marks[f->n_marks++];
+    struct legend_row *it = &f->rows[f->n_rows++];
     it->kind = kind;
     it->color = col;
-    snprintf(it->text, sizeof it->text, "%s", text);
+    snprintf(it->text, sizeof it->text, "%s", text ? text : "");
 }
 
-/* The colour range of the measure: the defined values' extent (a single
- * value is widened); lambda_max spanning more than a factor 30 goes on a
- * log scale. */
+/* The colour range of the values: the defined values' extent (a single
+ * value is widened); positive values spanning more than a factor 30 go on
+ * a log scale when the description allows it. */
 static void value_range(struct fig *f)
 {
+    const struct kick_figure_values *fv = &f->d->values;
     double lo = INFINITY, hi = -INFINITY;
-    for (size_t i = 0; i < f->r->n_cells; i++)
+    for (size_t i = 0; i < f->d->n_cells; i++)
         if (isfinite(f->val[i])) {
             lo = fmin(lo, f->val[i]);
             hi = fmax(hi, f->val[i]);
@@ -548,10 +477,10 @@ static void value_range(struct fig *f)
         lo = 0;
         hi = 1;
     }
-    f->L.log_scale = f->m == KICK_MEASURE_LAMBDA_MAX && lo > 0 && hi / lo > 30;
+    f->L.log_scale = fv->log_ok && lo > 0 && hi / lo > 30;
     if (!f->L.log_scale && hi - lo <= 1e-12 * fmax(1, fabs(hi))) {
         double pad = fabs(lo) > 0 ? 0.1 * fabs(lo) : 0.5;
-        if (f->m == KICK_MEASURE_STEPS)
+        if (fv->count)
             pad = fmax(pad, 1);
         lo -= pad;
         hi += pad;
@@ -574,8 +503,8 @@ struct kick_color kick_sweep_plot_value_color(const struct kick_sweep_plot_layou
 
 static struct kick_color cell_color(const struct fig *f, double v)
 {
-    if (f->m == KICK_MEASURE_OUTCOME)
-        return kick_sweep_plot_outcome_color(v);
+    if (f->d->n_categories)
+        return kick_sweep_plot_category_color(f->d, v);
     return kick_sweep_plot_value_color(&f->L, v);
 }
 
@@ -595,34 +524,12 @@ static struct kick_rect rect(double x, double y, double w, double h)
 }
 
 /* Title, subtitle and body. */
-static void layout_page(struct fig *f, const char *title)
+static void layout_page(struct fig *f)
 {
     const struct kick_theme *th = f->th;
     double s = sc(f), W = f->L.w, H = f->L.h, m = 28 * s;
-    const struct kick_sweep_result *r = f->r;
-    snprintf(f->title, sizeof f->title, "%s", title && *title ? title : "kick sweep");
-    size_t walking = 0, pending = 0;
-    for (size_t i = 0; i < r->n_cells; i++) {
-        if (r->cells[i].status == KICK_CELL_PENDING)
-            pending++;
-        if (r->cells[i].status == KICK_CELL_DONE && r->cells[i].outcome == KICK_OUTCOME_WALKING)
-            walking++;
-    }
-    char grid[80];
-    if (r->n_axes == 2)
-        snprintf(grid, sizeof grid, "%zu cell%s (%d \u00d7 %d)", r->n_cells,
-                 r->n_cells == 1 ? "" : "s", r->axis[0].count, r->axis[1].count);
-    else
-        snprintf(grid, sizeof grid, "%zu cell%s", r->n_cells, r->n_cells == 1 ? "" : "s");
-    char extra[80] = "";
-    if (pending)
-        snprintf(extra, sizeof extra, " \u00b7 %zu not computed", pending);
-    snprintf(f->subtitle, sizeof f->subtitle,
-             "Sweep of run %s \u00b7 start: %s \u00b7 %s, %zu kept walking%s \u00b7 showing %s",
-             r->run[0] ? r->run : "?", r->start == KICK_START_FIXPOINT ? "fixpoint" : "initial",
-             grid, walking, extra, kick_measure_name(f->m));
-    double th_ = line_h(KICK_FACE_BOLD, th->font.title * s);
-    double sh = line_h(KICK_FACE_REGULAR, th->font.label * s);
+    double th_ = kick_text_line_height(KICK_FACE_BOLD, th->font.title * s);
+    double sh = kick_text_line_height(KICK_FACE_REGULAR, th->font.label * s);
     f->title_r = rect(m, 0.5 * m, W - 2 * m, th_);
     f->sub_r = rect(m, f->title_r.y + th_ + 0.1 * m, W - 2 * m, sh);
     f->rule_y = f->sub_r.y + sh + 0.35 * m;
@@ -660,9 +567,9 @@ static void own_frame_layout(struct fig *f, struct kick_rect F)
     double s = sc(f), tick_fs = th->font.tick * s, label_fs = th->font.label * s;
     double tl = th->line.tick_length * s, pad = 0.45 * tick_fs;
     struct ax *x = &f->x, *y = &f->y;
-    double top = (y->label[0] ? line_h(KICK_FACE_REGULAR, label_fs) + pad : 0) + pad;
-    double bottom = tl + 0.6 * pad + line_h(KICK_FACE_REGULAR, tick_fs)
-                    + (x->label[0] ? pad + line_h(KICK_FACE_REGULAR, label_fs) : 0) + 0.5 * pad;
+    double top = (y->label[0] ? kick_text_line_height(KICK_FACE_REGULAR, label_fs) + pad : 0) + pad;
+    double bottom = tl + 0.6 * pad + kick_text_line_height(KICK_FACE_REGULAR, tick_fs)
+                    + (x->label[0] ? pad + kick_text_line_height(KICK_FACE_REGULAR, label_fs) : 0) + 0.5 * pad;
     struct kick_rect *a = &f->L.plot.area;
     a->y = F.y + top;
     a->h = fmax(F.h - top - bottom, 10);
@@ -673,9 +580,9 @@ static void own_frame_layout(struct fig *f, struct kick_rect F)
     if (y->kind == AX_NUMERIC) {
         y->at_values = 0;
         y->step = choose_step(y->lo, y->hi, a->h, 2.2 * tick_fs, 0, tick_fs,
-                              !y->g && f->m == KICK_MEASURE_STEPS);
+                              !y->g && f->d->values.count);
         if (y->g && y->g->count <= 12 && round_values(y->g)
-            && a->h / y->g->count >= 1.3 * line_h(KICK_FACE_REGULAR, tick_fs)) {
+            && a->h / y->g->count >= 1.3 * kick_text_line_height(KICK_FACE_REGULAR, tick_fs)) {
             y->at_values = 1;
             y->digits = distinct_digits(y->g);
         }
@@ -686,11 +593,11 @@ static void own_frame_layout(struct fig *f, struct kick_rect F)
         double cap = 0.25 * F.w;
         y->name_fs = tick_fs;
         for (int i = 0; i < y->g->count; i++)
-            y->name_fs = fmin(y->name_fs, kick_text_fit_size(KICK_FACE_REGULAR, tick_fs, y->g->text[i], cap));
+            y->name_fs = fmin(y->name_fs, kick_text_fit_size(KICK_FACE_REGULAR, tick_fs, y->g->name[i], cap));
         for (int i = 0; i < y->g->count; i++)
-            wy = fmax(wy, fmin(cap, kick_text_width(KICK_FACE_REGULAR, y->name_fs, y->g->text[i])));
+            wy = fmax(wy, fmin(cap, kick_text_width(KICK_FACE_REGULAR, y->name_fs, y->g->name[i])));
         double slot = a->h / y->g->count;
-        y->name_every = (int)ceil(1.3 * line_h(KICK_FACE_REGULAR, y->name_fs) / slot);
+        y->name_every = (int)ceil(1.3 * kick_text_line_height(KICK_FACE_REGULAR, y->name_fs) / slot);
         if (y->name_every < 1)
             y->name_every = 1;
     }
@@ -722,10 +629,10 @@ static void own_frame_layout(struct fig *f, struct kick_rect F)
         x->name_fs = tick_fs;
         for (int i = 0; i < x->g->count; i++)
             x->name_fs = fmin(x->name_fs,
-                              kick_text_fit_size(KICK_FACE_REGULAR, tick_fs, x->g->text[i], slot - 0.6 * tick_fs));
+                              kick_text_fit_size(KICK_FACE_REGULAR, tick_fs, x->g->name[i], slot - 0.6 * tick_fs));
         double wmax = 0;
         for (int i = 0; i < x->g->count; i++)
-            wmax = fmax(wmax, kick_text_width(KICK_FACE_REGULAR, x->name_fs, x->g->text[i]));
+            wmax = fmax(wmax, kick_text_width(KICK_FACE_REGULAR, x->name_fs, x->g->name[i]));
         x->name_every = (int)ceil((wmax + 0.8 * tick_fs) / slot);
         if (x->name_every < 1)
             x->name_every = 1;
@@ -782,7 +689,7 @@ static void own_frame_draw(struct kick_canvas *c, const struct fig *f, int grid)
             kick_canvas_line(c, px, a->y + a->h, px, a->y + a->h + tl, th->line.tick * s,
                              KICK_CAP_BUTT, th->color.axis);
             kick_text_fit(c, KICK_FACE_REGULAR, x->name_fs, px, ty, KICK_CENTER, KICK_TOP,
-                     th->color.text, x->g->text[i], slot * x->name_every - 0.6 * tick_fs);
+                     th->color.text, x->g->name[i], slot * x->name_every - 0.6 * tick_fs);
         }
     }
     if (y->kind == AX_NUMERIC) {
@@ -800,7 +707,7 @@ static void own_frame_draw(struct kick_canvas *c, const struct fig *f, int grid)
             kick_canvas_line(c, a->x - tl, py, a->x, py, th->line.tick * s, KICK_CAP_BUTT,
                              th->color.axis);
             kick_text_fit(c, KICK_FACE_REGULAR, y->name_fs, a->x - tl - pad, py, KICK_RIGHT, KICK_MIDDLE,
-                     th->color.text, y->g->text[i], a->x - tl - pad - p->outer.x);
+                     th->color.text, y->g->name[i], a->x - tl - pad - p->outer.x);
         }
     }
     /* Axis lines over the cells' edges. */
@@ -816,83 +723,70 @@ static void own_frame_draw(struct kick_canvas *c, const struct fig *f, int grid)
                  KICK_TOP, th->color.text, x->label, p->outer.w);
     }
     if (y->label[0]) {
-        double row = line_h(KICK_FACE_REGULAR, label_fs) + pad;
+        double row = kick_text_line_height(KICK_FACE_REGULAR, label_fs) + pad;
         kick_text_fit(c, KICK_FACE_REGULAR, label_fs, p->outer.x, a->y - pad - 0.5 * row, KICK_LEFT,
                  KICK_MIDDLE, th->color.text, y->label, p->outer.w);
     }
 }
 
 /* The measure's name and unit: "speed (m/s)". */
-static void measure_label(char *buf, size_t n, enum kick_measure m)
-{
-    const char *u = info(m)->unit;
-    if (u[0])
-        snprintf(buf, n, "%s (%s)", kick_measure_name(m), u);
-    else
-        snprintf(buf, n, "%s", kick_measure_name(m));
-}
-
 static void best_text(const struct fig *f, char *buf, size_t n)
 {
     char v[96];
-    fmt_value(v, sizeof v, f->m, f->val[f->best]);
+    fmt_value(v, sizeof v, &f->d->values, f->val[f->best]);
     if (f->ties > 1)
         snprintf(buf, n, "best: %s (one of %zu cells with it)", v, f->ties);
     else
         snprintf(buf, n, "best: %s", v);
 }
 
-static void paper_text(const struct fig *f, char *buf, size_t n)
-{
-    (void)f;
-    snprintf(buf, n, "the paper's point: A\u00a0=\u00a00.1\u00a0m, "
-                    "\u03c9\u00a0=\u00a010\u00a0s\u207b\u00b9");
-}
-
 static void draw_panel(struct kick_canvas *c, struct fig *f, int draw);
-static int unit_edges(struct kick_canvas *c, const struct fig *f);
+static int limit_edges(struct kick_canvas *c, const struct fig *f);
+
+/* A heatmap axis over a grid axis. */
+static void grid_ax(struct ax *a, const struct kick_figure_axis *g)
+{
+    if (g->kind == KICK_FIGURE_AXIS_NONE) {
+        a->kind = AX_NONE;
+        a->lo = -0.5;
+        a->hi = 0.5;
+        return;
+    }
+    a->kind = is_numeric(g) ? AX_NUMERIC : AX_CHOICE;
+    a->g = g;
+    grid_range(g, &a->lo, &a->hi);
+    snprintf(a->label, sizeof a->label, "%s", g->label ? g->label : "");
+}
 
 /* The right-hand panel's width and the heatmap's frame beside it. */
 static void layout_heatmap(struct fig *f)
 {
-    const struct kick_sweep_result *r = f->r;
+    const struct kick_figure *d = f->d;
     const struct kick_theme *th = f->th;
     double s = sc(f), m = 28 * s;
     f->L.kind = KICK_SWEEP_PLOT_HEATMAP;
     f->own_frame = 1;
-    f->x.kind = r->axis[0].numeric ? AX_NUMERIC : AX_CHOICE;
-    f->x.g = &r->axis[0];
-    grid_range(&r->axis[0], &f->x.lo, &f->x.hi);
-    key_label(f->x.label, sizeof f->x.label, r->axis[0].key);
-    if (r->n_axes == 2) {
-        f->y.kind = r->axis[1].numeric ? AX_NUMERIC : AX_CHOICE;
-        f->y.g = &r->axis[1];
-        grid_range(&r->axis[1], &f->y.lo, &f->y.hi);
-        key_label(f->y.label, sizeof f->y.label, r->axis[1].key);
-    } else {
-        f->y.kind = AX_NONE;
-        f->y.lo = -0.5;
-        f->y.hi = 0.5;
-    }
+    grid_ax(&f->x, &d->x);
+    grid_ax(&f->y, &d->y);
     double panel_w = fmin(400 * s, 0.3 * f->body.w), gap = 1.6 * m;
     struct kick_rect F = rect(f->body.x, f->body.y, f->body.w - panel_w - gap, f->body.h);
-    if (r->n_axes == 1) {
+    if (d->y.kind == KICK_FIGURE_AXIS_NONE) {
         /* A strip: one row of cells, not the whole height. */
         double tick_fs = th->font.tick * s, label_fs = th->font.label * s;
         double band = fmin(400 * s, 0.5 * F.h);
-        F.h = band + 2 * line_h(KICK_FACE_REGULAR, tick_fs) + line_h(KICK_FACE_REGULAR, label_fs);
+        F.h = band + 2 * kick_text_line_height(KICK_FACE_REGULAR, tick_fs)
+              + kick_text_line_height(KICK_FACE_REGULAR, label_fs);
     }
     f->panel = rect(F.x + F.w + gap, f->body.y, panel_w, f->body.h);
     own_frame_layout(f, F);
-    measure_label(f->mlabel, sizeof f->mlabel, f->m);
 
     /* Every cell's value written in it, when all of them fit. */
     f->cell_values = 0;
-    if (f->m != KICK_MEASURE_OUTCOME) {
+    if (!d->n_categories) {
         f->cell_fs = th->font.legend * s;
         int fits = 1;
-        for (size_t i = 0; i < r->n_cells && fits; i++) {
-            struct kick_rect cr = kick_sweep_plot_cell(&f->L, r, i);
+        for (size_t i = 0; i < d->n_cells && fits; i++) {
+            struct kick_rect cr = kick_sweep_plot_cell(&f->L, d, i);
             char buf[64];
             fmt_num(buf, sizeof buf, f->val[i]);
             if (!isfinite(f->val[i]))
@@ -904,22 +798,24 @@ static void layout_heatmap(struct fig *f)
         f->cell_values = fits;
     }
 
-    /* Marks: undefined, the best cell, the paper. */
+    /* The legend of the marks: undefined cells, then the marks in the
+     * description's order. */
     char buf[200];
-    if (f->n_undefined && f->m != KICK_MEASURE_OUTCOME) {
+    if (f->n_undefined && !d->n_categories) {
         snprintf(buf, sizeof buf, "undefined (%zu cell%s)", f->n_undefined,
                  f->n_undefined == 1 ? "" : "s");
-        add_mark(f, 0, kick_sweep_plot_undefined_color(), buf);
+        add_row(f, SWATCH_FILL, kick_sweep_plot_undefined_color(), buf);
     }
-    if (unit_edges(NULL, f) > 0)
-        add_mark(f, 4, white, "white line: |\u03bb|\u00a0=\u00a01, stable on its darker side");
-    if (f->best != (size_t)-1) {
-        best_text(f, buf, sizeof buf);
-        add_mark(f, 1, kick_sweep_plot_mark_color(), buf);
-    }
-    if (f->paper) {
-        paper_text(f, buf, sizeof buf);
-        add_mark(f, 2, kick_sweep_plot_mark_color(), buf);
+    for (size_t k = 0; k < d->n_marks; k++) {
+        const struct kick_figure_mark *mk = &d->marks[k];
+        if (mk == f->limit && limit_edges(NULL, f) > 0)
+            add_row(f, SWATCH_EDGE, white, mk->legend);
+        if (mk->kind == KICK_MARK_BEST && f->best != (size_t)-1) {
+            best_text(f, buf, sizeof buf);
+            add_row(f, SWATCH_BEST, kick_sweep_plot_mark_color(), buf);
+        }
+        if (mk == f->point)
+            add_row(f, SWATCH_POINT, kick_sweep_plot_mark_color(), mk->legend);
     }
     draw_panel(NULL, f, 0);
 }
@@ -929,28 +825,23 @@ static void layout_heatmap(struct fig *f)
 
 static void layout_xy(struct fig *f)
 {
-    const struct kick_sweep_result *r = f->r;
+    const struct kick_figure *d = f->d;
     const struct kick_theme *th = f->th;
     double s = sc(f);
-    const struct kick_sweep_grid_axis *g = &r->axis[0];
-    int alpha = f->m == KICK_MEASURE_ALPHA;
-    f->L.kind = alpha ? KICK_SWEEP_PLOT_BIFURCATION
-                      : g->numeric ? KICK_SWEEP_PLOT_LINE : KICK_SWEEP_PLOT_BARS;
-    key_label(f->xlabel, sizeof f->xlabel, g->key);
-    measure_label(f->ylabel, sizeof f->ylabel, f->m);
-    if (alpha)
-        snprintf(f->ylabel, sizeof f->ylabel, "alpha (rad): post-strike stance angle");
-    /* y: every value drawn (alpha: every stride kept). */
+    const struct kick_figure_axis *g = &d->x;
+    int points = d->kind == KICK_SWEEP_PLOT_BIFURCATION;
+    f->L.kind = d->kind;
+    const char *xlabel = g->label ? g->label : "";
+    const char *ylabel = d->values.label ? d->values.label : "";
+    /* y: every value drawn (bifurcation: every point). */
     double lo = INFINITY, hi = -INFINITY;
-    for (size_t i = 0; i < r->n_cells; i++) {
-        if (alpha) {
-            const struct kick_sweep_cell *c = &r->cells[i];
-            if (c->status != KICK_CELL_DONE)
-                continue;
-            for (int k = 0; k < c->n_alpha && k < KICK_SWEEP_ALPHA; k++)
-                if (isfinite(c->alpha[k])) {
-                    lo = fmin(lo, c->alpha[k]);
-                    hi = fmax(hi, c->alpha[k]);
+    for (size_t i = 0; i < d->n_cells; i++) {
+        if (points) {
+            const struct kick_figure_points *pt = &d->points[i];
+            for (int k = 0; k < pt->n; k++)
+                if (isfinite(pt->y[k])) {
+                    lo = fmin(lo, pt->y[k]);
+                    hi = fmax(hi, pt->y[k]);
                 }
         } else if (isfinite(f->val[i])) {
             lo = fmin(lo, f->val[i]);
@@ -961,58 +852,49 @@ static void layout_xy(struct fig *f)
         lo = 0;
         hi = 1;
     }
-    if (f->m == KICK_MEASURE_STEPS || f->L.kind == KICK_SWEEP_PLOT_BARS) {
+    if (d->values.count || f->L.kind == KICK_SWEEP_PLOT_BARS) {
         lo = fmin(lo, 0);
         hi = fmax(hi, 0);
     }
-    if (f->m == KICK_MEASURE_LAMBDA_MAX) {
-        lo = fmin(lo, 1); /* the stability limit is always in view */
-        hi = fmax(hi, 1);
+    if (f->limit) {
+        lo = fmin(lo, f->limit->x); /* the limit is always in view */
+        hi = fmax(hi, f->limit->x);
     }
     struct kick_axis ya;
     kick_axis_nice(&ya, lo, hi, 0.08, 6);
     if (f->L.kind == KICK_SWEEP_PLOT_BARS && lo >= 0)
         ya.lo = fmax(ya.lo, 0); /* bars stand on zero */
-    if (f->m == KICK_MEASURE_STEPS && ya.step < 1)
-        ya.step = 1; /* whole steps */
+    if (d->values.count && ya.step < 1)
+        ya.step = 1; /* whole numbers */
     f->L.lo = lo;
     f->L.hi = hi;
 
     /* Legend over the plot. */
     f->nlegend = 0;
     struct kick_legend_item *lg = f->legend;
-    if (alpha) {
-        int na = 0;
-        for (size_t i = 0; i < r->n_cells; i++)
-            if (r->cells[i].n_alpha > na)
-                na = r->cells[i].n_alpha;
-        snprintf(f->alpha_legend, sizeof f->alpha_legend, "\u03b1 after each of the last %d heel strikes",
-                 na);
-        lg[f->nlegend++] = (struct kick_legend_item){f->alpha_legend, th->color.hip, 2};
+    if (points) {
+        lg[f->nlegend++] = (struct kick_legend_item){d->points_legend, th->color.hip, 2};
         int faded = 0;
-        for (size_t i = 0; i < r->n_cells; i++)
-            if (r->cells[i].status == KICK_CELL_DONE && r->cells[i].outcome != KICK_OUTCOME_WALKING
-                && r->cells[i].n_alpha > 0)
+        for (size_t i = 0; i < d->n_cells; i++)
+            if (d->points[i].faded && d->points[i].n > 0)
                 faded = 1;
         if (faded)
             lg[f->nlegend++] = (struct kick_legend_item){
-                "run did not keep walking", kick_color_mix(th->color.hip, th->color.background, 0.7),
-                2};
+                d->faded_legend, kick_color_mix(th->color.hip, th->color.background, 0.7), 2};
     } else {
-        lg[f->nlegend++] = (struct kick_legend_item){kick_measure_name(f->m), th->color.hip,
-                                                     g->numeric ? 0 : 3};
+        lg[f->nlegend++] = (struct kick_legend_item){d->values.name, th->color.hip,
+                                                     is_numeric(g) ? 0 : 3};
         if (f->n_undefined)
             lg[f->nlegend++] = (struct kick_legend_item){"undefined",
                                                          kick_sweep_plot_undefined_color(), 2};
-        if (f->m == KICK_MEASURE_LAMBDA_MAX)
-            lg[f->nlegend++] = (struct kick_legend_item){"|\u03bb| = 1: stable below",
-                                                         th->color.fall, 1};
+        if (f->limit)
+            lg[f->nlegend++] = (struct kick_legend_item){f->limit->legend_xy, th->color.fall, 1};
     }
-    if (f->paper)
-        lg[f->nlegend++] = (struct kick_legend_item){"the paper's value",
+    if (f->point)
+        lg[f->nlegend++] = (struct kick_legend_item){f->point->legend_xy,
                                                      kick_sweep_plot_mark_color(), 1};
 
-    if (g->numeric) {
+    if (is_numeric(g)) {
         struct kick_axis xa;
         double xl, xh;
         grid_range(g, &xl, &xh);
@@ -1027,8 +909,8 @@ static void layout_xy(struct fig *f)
             xa.hi = xh;
         }
         f->own_frame = 0;
-        kick_plot_layout(&f->L.plot, f->body, xa, ya, f->xlabel, f->ylabel, f->legend, f->nlegend,
-                         th, s);
+        kick_plot_layout(&f->L.plot, f->body, xa, ya, xlabel, ylabel, f->legend, f->nlegend, th,
+                         s);
         return;
     }
     /* A choice axis: our frame, with the y grid; the legend is drawn over it. */
@@ -1037,121 +919,125 @@ static void layout_xy(struct fig *f)
     f->x.g = g;
     f->x.lo = -0.5;
     f->x.hi = g->count - 0.5;
-    snprintf(f->x.label, sizeof f->x.label, "%s", f->xlabel);
+    snprintf(f->x.label, sizeof f->x.label, "%s", xlabel);
     f->y.kind = AX_NUMERIC;
     f->y.g = NULL;
     f->y.lo = ya.lo;
     f->y.hi = ya.hi;
-    snprintf(f->y.label, sizeof f->y.label, "%s", f->ylabel);
+    snprintf(f->y.label, sizeof f->y.label, "%s", ylabel);
     own_frame_layout(f, f->body);
 }
 
 /* ------------------------------------------------------------------ */
 /* Public layout                                                       */
 
-void kick_sweep_plot_size(const struct kick_params *base, int *w, int *h)
+/* Refuses a description that cannot be drawn. 0, or -1 with a message. */
+static int check(const struct kick_figure *d, char *err, size_t errlen)
 {
-    *w = base ? base->render.width : 1920;
-    *h = base ? base->render.height : 1080;
-}
-
-static void fig_free(struct fig *f)
-{
-    free(f->val);
-    f->val = NULL;
-}
-
-static int fig_init(struct fig *f, const struct kick_sweep_result *r, const struct kick_params *base,
-                    const char *title, char *err, size_t errlen)
-{
-    memset(f, 0, sizeof *f);
-    if (!r || r->n_cells == 0 || !r->cells || r->n_axes < 1 || r->n_axes > 2
-        || r->n_measures < 1) {
+    if (!d || d->n_cells == 0 || !d->values.v) {
         snprintf(err, errlen, "the sweep has no cells to draw");
         return -1;
     }
-    for (int k = 0; k < r->n_axes; k++)
-        if (r->axis[k].count < 1 || (r->axis[k].numeric && !r->axis[k].value)
-            || (!r->axis[k].numeric && !r->axis[k].text)) {
-            snprintf(err, errlen, "sweep axis %s has no values", r->axis[k].key);
+    const struct kick_figure_axis *ax[2] = {&d->x, &d->y};
+    for (int k = 0; k < 2; k++) {
+        const struct kick_figure_axis *a = ax[k];
+        if (a->count < 1 || (k == 0 && a->kind == KICK_FIGURE_AXIS_NONE)
+            || (a->kind == KICK_FIGURE_AXIS_NONE && a->count != 1)
+            || (a->kind == KICK_FIGURE_AXIS_NUMERIC && !a->value)
+            || (a->kind == KICK_FIGURE_AXIS_CHOICE && !a->name)) {
+            snprintf(err, errlen, "sweep axis %s has no values", a->label ? a->label : "?");
             return -1;
         }
-    const size_t nx = (size_t)r->axis[0].count;
-    const size_t ny = r->n_axes == 2 ? (size_t)r->axis[1].count : 1;
-    if (nx * ny != r->n_cells) {
-        snprintf(err, errlen, "the sweep has %zu cells, its axes %zu", r->n_cells, nx * ny);
+    }
+    const size_t nx = (size_t)d->x.count, ny = (size_t)d->y.count;
+    if (nx * ny != d->n_cells) {
+        snprintf(err, errlen, "the sweep has %zu cells, its axes %zu", d->n_cells, nx * ny);
         return -1;
     }
-    int w, h;
-    kick_sweep_plot_size(base, &w, &h);
-    if (w < 16 || h < 16 || w > 8192 || h > 8192) {
-        snprintf(err, errlen, "picture size %dx%d is outside 16..8192", w, h);
+    if (d->kind != KICK_SWEEP_PLOT_HEATMAP && d->y.kind != KICK_FIGURE_AXIS_NONE) {
+        snprintf(err, errlen, "only a heatmap has a second axis");
         return -1;
     }
-    f->r = r;
-    f->base = base;
+    if ((d->kind == KICK_SWEEP_PLOT_LINE && !is_numeric(&d->x))
+        || (d->kind == KICK_SWEEP_PLOT_BARS && d->x.kind != KICK_FIGURE_AXIS_CHOICE)
+        || (d->kind == KICK_SWEEP_PLOT_BIFURCATION && !d->points)) {
+        snprintf(err, errlen, "this kind of sweep picture does not go with its axes");
+        return -1;
+    }
+    if (d->w < 16 || d->h < 16 || d->w > 8192 || d->h > 8192) {
+        snprintf(err, errlen, "picture size %dx%d is outside 16..8192", d->w, d->h);
+        return -1;
+    }
+    for (size_t k = 0; k < d->n_marks; k++)
+        if (d->marks[k].kind == KICK_MARK_BEST && d->marks[k].cell >= d->n_cells) {
+            snprintf(err, errlen, "the best cell %zu is not in the grid", d->marks[k].cell);
+            return -1;
+        }
+    return 0;
+}
+
+static int fig_init(struct fig *f, const struct kick_figure *d, char *err, size_t errlen)
+{
+    memset(f, 0, sizeof *f);
+    if (check(d, err, errlen))
+        return -1;
+    f->d = d;
     f->th = kick_render_theme();
-    f->m = r->measure[0];
-    f->L.w = w;
-    f->L.h = h;
-    f->L.s = kick_theme_scale(w, h);
-    f->val = malloc(r->n_cells * sizeof *f->val);
-    if (!f->val) {
-        snprintf(err, errlen, "out of memory");
-        return -1;
-    }
-    for (size_t i = 0; i < r->n_cells; i++) {
-        f->val[i] = kick_sweep_value(r, i, f->m);
-        if (!isfinite(f->val[i]) || category_of(f->val[i]) < 0) {
-            if (f->m != KICK_MEASURE_OUTCOME ? !isfinite(f->val[i]) : 1)
+    f->L.w = d->w;
+    f->L.h = d->h;
+    f->L.s = kick_theme_scale(d->w, d->h);
+    f->val = d->values.v;
+    for (size_t i = 0; i < d->n_cells; i++) {
+        if (!isfinite(f->val[i]) || category_of(d, f->val[i]) < 0) {
+            if (!d->n_categories ? !isfinite(f->val[i]) : 1)
                 f->n_undefined++;
         }
     }
-    f->best = kick_sweep_best(r);
+    const struct kick_figure_mark *best = find_mark(d, KICK_MARK_BEST);
+    f->best = best ? best->cell : (size_t)-1;
     if (f->best != (size_t)-1)
-        for (size_t i = 0; i < r->n_cells; i++)
+        for (size_t i = 0; i < d->n_cells; i++)
             if (f->val[i] == f->val[f->best])
                 f->ties++;
-    find_paper(f);
+    f->point = find_point(d);
+    f->limit = find_mark(d, KICK_MARK_LIMIT);
     value_range(f);
-    layout_page(f, title);
-    if (r->n_axes == 2 || f->m == KICK_MEASURE_OUTCOME)
+    layout_page(f);
+    if (d->kind == KICK_SWEEP_PLOT_HEATMAP)
         layout_heatmap(f);
     else
         layout_xy(f);
     return 0;
 }
 
-int kick_sweep_plot_layout(const struct kick_sweep_result *r, const struct kick_params *base,
-                           struct kick_sweep_plot_layout *L, char *err, size_t errlen)
+int kick_sweep_plot_layout(const struct kick_figure *d, struct kick_sweep_plot_layout *L,
+                           char *err, size_t errlen)
 {
     struct fig *f = malloc(sizeof *f);
     if (!f) {
         snprintf(err, errlen, "out of memory");
         return -1;
     }
-    int rc = fig_init(f, r, base, NULL, err, errlen);
+    int rc = fig_init(f, d, err, errlen);
     if (rc == 0)
         *L = f->L;
-    fig_free(f);
     free(f);
     return rc;
 }
 
 struct kick_rect kick_sweep_plot_cell(const struct kick_sweep_plot_layout *L,
-                                      const struct kick_sweep_result *r, size_t i)
+                                      const struct kick_figure *d, size_t i)
 {
-    const size_t nx = (size_t)r->axis[0].count;
+    const size_t nx = (size_t)d->x.count;
     const int ix = (int)(i % nx), iy = (int)(i / nx);
-    double x0, x1, y0 = -0.5, y1 = 0.5, px0, px1, py0, py1;
-    cell_edges(&r->axis[0], ix, &x0, &x1);
-    if (r->n_axes == 2)
-        cell_edges(&r->axis[1], iy, &y0, &y1);
+    double x0, x1, y0, y1, px0, px1, py0, py1;
+    cell_edges(&d->x, ix, &x0, &x1);
+    cell_edges(&d->y, iy, &y0, &y1);
     kick_plot_project(&L->plot, x0, y0, &px0, &py0);
     kick_plot_project(&L->plot, x1, y1, &px1, &py1);
     double a = round(fmin(px0, px1)), b = round(fmax(px0, px1));
-    double c = round(fmin(py0, py1)), d = round(fmax(py0, py1));
-    struct kick_rect out = {a, c, b - a, d - c};
+    double c = round(fmin(py0, py1)), e = round(fmax(py0, py1));
+    struct kick_rect out = {a, c, b - a, e - c};
     return out;
 }
 
@@ -1162,10 +1048,11 @@ static void draw_page(struct kick_canvas *c, const struct fig *f)
 {
     const struct kick_theme *th = f->th;
     double s = sc(f);
-    kick_text_fit(c, KICK_FACE_BOLD, th->font.title * s, f->title_r.x, f->title_r.y, KICK_LEFT, KICK_TOP,
-             th->color.title, f->title, f->title_r.w);
-    kick_text_fit(c, KICK_FACE_REGULAR, th->font.label * s, f->sub_r.x, f->sub_r.y, KICK_LEFT, KICK_TOP,
-             th->color.muted, f->subtitle, f->sub_r.w);
+    const char *title = f->d->title && f->d->title[0] ? f->d->title : "kick sweep";
+    kick_text_fit(c, KICK_FACE_BOLD, th->font.title * s, f->title_r.x, f->title_r.y, KICK_LEFT,
+                  KICK_TOP, th->color.title, title, f->title_r.w);
+    kick_text_fit(c, KICK_FACE_REGULAR, th->font.label * s, f->sub_r.x, f->sub_r.y, KICK_LEFT,
+                  KICK_TOP, th->color.muted, f->d->subtitle ? f->d->subtitle : "", f->sub_r.w);
     if (th->line.rule > 0)
         kick_canvas_line(c, f->title_r.x, f->rule_y, f->title_r.x + f->title_r.w, f->rule_y,
                          th->line.rule * s, KICK_CAP_BUTT, th->color.rule);
@@ -1183,7 +1070,7 @@ static void label_box(struct kick_canvas *c, const struct fig *f, double x, doub
     const struct kick_theme *th = f->th;
     double s = sc(f), fs = th->font.legend * s, padx = 0.45 * fs, pady = 0.25 * fs;
     double w = kick_text_width(KICK_FACE_BOLD, fs, text) + 2 * padx;
-    double h = line_h(KICK_FACE_BOLD, fs) + 2 * pady;
+    double h = kick_text_line_height(KICK_FACE_BOLD, fs) + 2 * pady;
     *box = (struct kick_rect){x, y, w, h};
     if (!draw)
         return;
@@ -1258,11 +1145,11 @@ static void draw_best_outline(struct kick_canvas *c, const struct fig *f, struct
 }
 
 /* The paper's point: a dark cross in a dark ring, both edged in white. */
-static double paper_radius(const struct fig *f) { return 14 * sc(f); }
+static double point_radius(const struct fig *f) { return 14 * sc(f); }
 
-static void draw_paper_marker(struct kick_canvas *c, const struct fig *f, double x, double y)
+static void draw_point_marker(struct kick_canvas *c, const struct fig *f, double x, double y)
 {
-    double s = sc(f), R = paper_radius(f), arm = 0.62 * R;
+    double s = sc(f), R = point_radius(f), arm = 0.62 * R;
     struct kick_color dark = kick_sweep_plot_mark_color();
     kick_canvas_ring(c, x, y, R + 2.5 * s, 8 * s, white);
     kick_canvas_ring(c, x, y, R, 3 * s, dark);
@@ -1272,28 +1159,29 @@ static void draw_paper_marker(struct kick_canvas *c, const struct fig *f, double
     kick_canvas_line(c, x - arm, y + arm, x + arm, y - arm, 3 * s, KICK_CAP_ROUND, dark);
 }
 
-/* The |λ| = 1 boundary: a white line along each edge between a stable and
- * an unstable cell (C NULL: only counts them). Returns the count. */
-static int unit_edges(struct kick_canvas *c, const struct fig *f)
+/* The limit: a white line along each edge between a cell below it and
+ * one at or above it (C NULL: only counts them). Returns the count. */
+static int limit_edges(struct kick_canvas *c, const struct fig *f)
 {
-    const struct kick_sweep_result *r = f->r;
-    if (f->m != KICK_MEASURE_LAMBDA_MAX)
+    const struct kick_figure *d = f->d;
+    if (!f->limit)
         return 0;
-    const size_t nx = (size_t)r->axis[0].count, ny = r->n_cells / nx;
+    const double lim = f->limit->x;
+    const size_t nx = (size_t)d->x.count, ny = d->n_cells / nx;
     double s = sc(f);
     int n = 0;
-    for (size_t i = 0; i < r->n_cells; i++) {
+    for (size_t i = 0; i < d->n_cells; i++) {
         const size_t ix = i % nx, iy = i / nx;
         const size_t nb[2] = {ix + 1 < nx ? i + 1 : (size_t)-1, iy + 1 < ny ? i + nx : (size_t)-1};
         for (int k = 0; k < 2; k++) {
             size_t j = nb[k];
             if (j == (size_t)-1 || !isfinite(f->val[i]) || !isfinite(f->val[j])
-                || (f->val[i] < 1) == (f->val[j] < 1))
+                || (f->val[i] < lim) == (f->val[j] < lim))
                 continue;
             n++;
             if (!c)
                 continue;
-            struct kick_rect a = kick_sweep_plot_cell(&f->L, r, i);
+            struct kick_rect a = kick_sweep_plot_cell(&f->L, d, i);
             if (k == 0) /* the right edge of i */
                 kick_canvas_line(c, a.x + a.w, a.y, a.x + a.w, a.y + a.h, 4 * s, KICK_CAP_ROUND, white);
             else /* the top edge of i (y grows up the grid) */
@@ -1305,32 +1193,32 @@ static int unit_edges(struct kick_canvas *c, const struct fig *f)
 
 static void draw_heatmap(struct kick_canvas *c, const struct fig *f)
 {
-    const struct kick_sweep_result *r = f->r;
+    const struct kick_figure *d = f->d;
     const struct kick_theme *th = f->th;
     const struct kick_rect *a = &f->L.plot.area;
     double s = sc(f);
-    for (size_t i = 0; i < r->n_cells; i++) {
-        struct kick_rect cr = kick_sweep_plot_cell(&f->L, r, i);
+    for (size_t i = 0; i < d->n_cells; i++) {
+        struct kick_rect cr = kick_sweep_plot_cell(&f->L, d, i);
         if (cr.w >= 1 && cr.h >= 1)
             kick_canvas_rect(c, cr.x, cr.y, cr.w, cr.h, 0, cell_color(f, f->val[i]));
     }
-    double ppx = 0, ppy = 0, R = paper_radius(f) + 3 * s;
-    if (f->paper)
-        kick_plot_project(&f->L.plot, f->paper_x, f->paper_y, &ppx, &ppy);
+    double ppx = 0, ppy = 0, R = point_radius(f) + 3 * s;
+    if (f->point)
+        kick_plot_project(&f->L.plot, f->point->x, f->point->y, &ppx, &ppy);
     if (f->cell_values) {
         char buf[64];
-        for (size_t i = 0; i < r->n_cells; i++) {
+        for (size_t i = 0; i < d->n_cells; i++) {
             if (!isfinite(f->val[i]))
                 continue;
-            struct kick_rect cr = kick_sweep_plot_cell(&f->L, r, i);
+            struct kick_rect cr = kick_sweep_plot_cell(&f->L, d, i);
             fmt_num(buf, sizeof buf, f->val[i]);
             struct kick_color bg = cell_color(f, f->val[i]);
             struct kick_color tc = luminance(bg) > 0.5 ? th->color.text : white;
             enum kick_face face = i == f->best ? KICK_FACE_BOLD : KICK_FACE_REGULAR;
             double tx = cr.x + 0.5 * cr.w, tw = kick_text_width(face, f->cell_fs, buf);
-            if (f->paper && ppx + R > cr.x && ppx - R < cr.x + cr.w && ppy + R > cr.y
+            if (f->point && ppx + R > cr.x && ppx - R < cr.x + cr.w && ppy + R > cr.y
                 && ppy - R < cr.y + cr.h) {
-                /* The paper's marker is in this cell: the value beside it, or none. */
+                /* The point's marker is in this cell: the value beside it, or none. */
                 double room = ppx - R - cr.x;
                 if (room < tw + 0.4 * f->cell_fs)
                     continue;
@@ -1340,25 +1228,25 @@ static void draw_heatmap(struct kick_canvas *c, const struct fig *f)
                            buf, NULL);
         }
     }
-    unit_edges(c, f);
+    limit_edges(c, f);
     own_frame_draw(c, f, 0);
 
     /* The marks and their labels, kept apart. */
     struct kick_rect avoid[4];
     int navoid = 0;
-    struct kick_rect best_o = {0, 0, 0, 0}, paper_a = {0, 0, 0, 0};
+    struct kick_rect best_o = {0, 0, 0, 0}, point_a = {0, 0, 0, 0};
     if (f->best != (size_t)-1) {
-        best_o = best_outline(f, kick_sweep_plot_cell(&f->L, r, f->best));
+        best_o = best_outline(f, kick_sweep_plot_cell(&f->L, d, f->best));
         avoid[navoid++] = best_o;
     }
-    if (f->paper) {
-        paper_a = (struct kick_rect){ppx - R, ppy - R, 2 * R, 2 * R};
-        avoid[navoid++] = paper_a;
+    if (f->point) {
+        point_a = (struct kick_rect){ppx - R, ppy - R, 2 * R, 2 * R};
+        avoid[navoid++] = point_a;
     }
     if (f->best != (size_t)-1)
         draw_best_outline(c, f, best_o);
-    if (f->paper)
-        draw_paper_marker(c, f, ppx, ppy);
+    if (f->point)
+        draw_point_marker(c, f, ppx, ppy);
     /* Labels beside the marks, unless every cell has its value written in
      * it (they would hide their neighbours'; the legend names the marks). */
     if (f->cell_values)
@@ -1366,7 +1254,7 @@ static void draw_heatmap(struct kick_canvas *c, const struct fig *f)
     struct kick_rect box;
     if (f->best != (size_t)-1) {
         char v[96];
-        fmt_value(v, sizeof v, f->m, f->val[f->best]);
+        fmt_value(v, sizeof v, &f->d->values, f->val[f->best]);
         char t[128];
         snprintf(t, sizeof t, "best %s", v);
         label_box(c, f, 0, 0, t, &box, 0);
@@ -1374,40 +1262,40 @@ static void draw_heatmap(struct kick_canvas *c, const struct fig *f)
         label_box(c, f, box.x, box.y, t, &box, 1);
         avoid[navoid++] = box;
     }
-    if (f->paper) {
-        label_box(c, f, 0, 0, "paper", &box, 0);
-        box = place(f, paper_a, box.w, box.h, a, avoid, navoid);
-        label_box(c, f, box.x, box.y, "paper", &box, 1);
+    if (f->point && f->point->label) {
+        label_box(c, f, 0, 0, f->point->label, &box, 0);
+        box = place(f, point_a, box.w, box.h, a, avoid, navoid);
+        label_box(c, f, box.x, box.y, f->point->label, &box, 1);
     }
 }
 
 /* The swatch of a legend row in the panel, in the box X, Y, W, H. */
-static void draw_swatch(struct kick_canvas *c, const struct fig *f, const struct mark_item *it,
+static void draw_swatch(struct kick_canvas *c, const struct fig *f, const struct legend_row *it,
                         double x, double y, double w, double h)
 {
     double s = sc(f);
     switch (it->kind) {
-    case 1: {
+    case SWATCH_BEST: {
         struct kick_color fill = kick_sweep_plot_colormap(0.85);
         kick_canvas_rect(c, x, y, w, h, 0, fill);
         draw_best_outline(c, f, (struct kick_rect){x + 2 * s, y + 2 * s, w - 4 * s, h - 4 * s});
         break;
     }
-    case 2: {
+    case SWATCH_POINT: {
         double cx = x + 0.5 * w, cy = y + 0.5 * h;
         kick_canvas_rect(c, x, y, w, h, 0, kick_sweep_plot_colormap(0.35));
-        draw_paper_marker(c, f, cx, cy);
+        draw_point_marker(c, f, cx, cy);
         break;
     }
-    case 3:
+    case SWATCH_LINE:
         kick_canvas_line(c, x, y + 0.5 * h, x + w, y + 0.5 * h, 3 * s, KICK_CAP_BUTT, it->color);
         break;
-    case 4: /* the |λ| = 1 boundary between a stable and an unstable cell */
+    case SWATCH_EDGE: /* the limit between a cell below it and one above */
         kick_canvas_rect(c, x, y, 0.5 * w, h, 0, kick_sweep_plot_colormap(0.08));
         kick_canvas_rect(c, x + 0.5 * w, y, 0.5 * w, h, 0, kick_sweep_plot_colormap(0.3));
         kick_canvas_line(c, x + 0.5 * w, y, x + 0.5 * w, y + h, 4 * s, KICK_CAP_BUTT, it->color);
         break;
-    default:
+    case SWATCH_FILL:
         kick_canvas_rect(c, x, y, w, h, 0, it->color);
         kick_canvas_rect_outline(c, x, y, w, h, 0, 1 * s,
                                  kick_color_mix(it->color, f->th->color.axis, 0.35));
@@ -1416,11 +1304,11 @@ static void draw_swatch(struct kick_canvas *c, const struct fig *f, const struct
 
 /* Legend rows: swatch and up to two lines of text. Returns the height used
  * (DRAW 0: measures only). */
-static double draw_rows(struct kick_canvas *c, const struct fig *f, const struct mark_item *items,
+static double draw_rows(struct kick_canvas *c, const struct fig *f, const struct legend_row *items,
                         int n, double x, double y, double w, int draw)
 {
     const struct kick_theme *th = f->th;
-    double s = sc(f), fs = th->font.legend * s, lh = line_h(KICK_FACE_REGULAR, fs);
+    double s = sc(f), fs = th->font.legend * s, lh = kick_text_line_height(KICK_FACE_REGULAR, fs);
     double sw = 1.9 * fs, sh = 1.3 * fs, tx = x + sw + 0.6 * fs, y0 = y;
     for (int k = 0; k < n; k++) {
         char lines[WRAP_MAX][WRAP_LEN];
@@ -1457,69 +1345,72 @@ static int log_ticks(double lo, double hi, double *t, int max)
 static void draw_panel(struct kick_canvas *c, struct fig *f, int draw)
 {
     const struct kick_theme *th = f->th;
-    const struct kick_sweep_result *r = f->r;
+    const struct kick_figure *d = f->d;
     const struct kick_rect *P = &f->panel, *a = &f->L.plot.area;
     double s = sc(f), label_fs = th->font.label * s, tick_fs = th->font.tick * s;
     double leg_fs = th->font.legend * s, tl = th->line.tick_length * s, pad = 0.45 * tick_fs;
     double y = P->y;
     char lines[WRAP_MAX][WRAP_LEN];
     /* The measure: its name, and what it is. */
-    int nl = wrap(KICK_FACE_BOLD, label_fs, f->mlabel, P->w, lines, 2);
+    int nl = wrap(KICK_FACE_BOLD, label_fs, d->values.label ? d->values.label : "", P->w, lines,
+                  2);
     for (int j = 0; j < nl; j++) {
         if (draw)
             kick_text_fit(c, KICK_FACE_BOLD, label_fs, P->x, y, KICK_LEFT, KICK_TOP, th->color.text,
                      lines[j], P->w);
-        y += line_h(KICK_FACE_BOLD, label_fs);
+        y += kick_text_line_height(KICK_FACE_BOLD, label_fs);
     }
     char about[300];
-    snprintf(about, sizeof about, "%s%s", info(f->m)->about,
+    snprintf(about, sizeof about, "%s%s", d->values.about ? d->values.about : "",
              f->L.log_scale ? " (log scale)" : "");
     nl = wrap(KICK_FACE_REGULAR, leg_fs, about, P->w, lines, 3);
     for (int j = 0; j < nl; j++) {
         if (draw)
             kick_text_fit(c, KICK_FACE_REGULAR, leg_fs, P->x, y, KICK_LEFT, KICK_TOP, th->color.muted,
                      lines[j], P->w);
-        y += line_h(KICK_FACE_REGULAR, leg_fs);
+        y += kick_text_line_height(KICK_FACE_REGULAR, leg_fs);
     }
     y += 1.2 * pad;
 
-    if (f->m == KICK_MEASURE_OUTCOME) {
+    if (d->n_categories) {
         f->L.colorbar = (struct kick_rect){0, 0, 0, 0};
         if (!draw)
             return;
         /* The categories, with their counts. */
-        struct mark_item items[N_CATEGORIES + 1];
+        struct legend_row items[MAX_ROWS];
         int n = 0;
-        for (size_t k = 0; k < N_CATEGORIES; k++) {
+        for (size_t k = 0; k < d->n_categories && n < MAX_ROWS - 1; k++) {
+            const struct kick_figure_category *cat = &d->categories[k];
             size_t count = 0;
-            for (size_t i = 0; i < r->n_cells; i++)
-                if (f->val[i] == categories[k].value)
+            for (size_t i = 0; i < d->n_cells; i++)
+                if (f->val[i] == cat->value)
                     count++;
-            if (k >= N_ALWAYS && count == 0)
+            if (!cat->always && count == 0)
                 continue;
-            items[n].kind = 0;
-            items[n].color = categories[k].color;
-            snprintf(items[n].text, sizeof items[n].text, "%s \u00b7 %zu", categories[k].label, count);
+            items[n].kind = SWATCH_FILL;
+            items[n].color = cat->color;
+            snprintf(items[n].text, sizeof items[n].text, "%s \u00b7 %zu", cat->label, count);
             n++;
         }
         if (f->n_undefined) {
-            items[n].kind = 0;
+            items[n].kind = SWATCH_FILL;
             items[n].color = kick_sweep_plot_undefined_color();
             snprintf(items[n].text, sizeof items[n].text, "undefined \u00b7 %zu", f->n_undefined);
             n++;
         }
         y += draw_rows(c, f, items, n, P->x, y, P->w, 1) + pad;
-        draw_rows(c, f, f->marks, f->n_marks, P->x, y, P->w, 1);
+        draw_rows(c, f, f->rows, f->n_rows, P->x, y, P->w, 1);
         return;
     }
 
     /* The colour bar: from here down to the marks' legend. */
-    double marks_h = draw_rows(c, f, f->marks, f->n_marks, P->x, 0, P->w, 0);
+    double marks_h = draw_rows(c, f, f->rows, f->n_rows, P->x, 0, P->w, 0);
     double bw = 36 * s;
     double top = fmax(y + 0.5 * tick_fs, a->y);
-    double bottom = (f->r->n_axes == 1 ? P->y + P->h : a->y + a->h) - marks_h
-                    - (f->n_marks ? 1.5 * label_fs : 0);
-    if (f->r->n_axes == 1)
+    const int strip = d->y.kind == KICK_FIGURE_AXIS_NONE;
+    double bottom = (strip ? P->y + P->h : a->y + a->h) - marks_h
+                    - (f->n_rows ? 1.5 * label_fs : 0);
+    if (strip)
         bottom = fmin(bottom, top + 420 * s);
     if (bottom - top < 120 * s)
         bottom = top + 120 * s;
@@ -1542,20 +1433,21 @@ static void draw_panel(struct kick_canvas *c, struct fig *f, int draw)
         nt = log_ticks(f->L.lo, f->L.hi, tv, 64);
     } else {
         step = choose_step(f->L.lo, f->L.hi, bar.h, 2.2 * tick_fs, 0, tick_fs,
-                           f->m == KICK_MEASURE_STEPS);
+                           d->values.count);
         int n = n_ticks(f->L.lo, f->L.hi, step);
         for (int k = 0; k < n && nt < 64; k++)
             tv[nt++] = first_tick(f->L.lo, step) + k * step;
     }
-    int unit_mark = f->m == KICK_MEASURE_LAMBDA_MAX && f->L.lo <= 1 && f->L.hi >= 1;
+    const double lim = f->limit ? f->limit->x : NAN;
+    int unit_mark = f->limit && f->L.lo <= lim && f->L.hi >= lim;
     double y1 = 0;
     if (unit_mark)
-        y1 = bar.y + bar.h * (1 - bar_t(f, 1.0));
+        y1 = bar.y + bar.h * (1 - bar_t(f, lim));
     char buf[64];
     for (int k = 0; k < nt; k++) {
         double ty = bar.y + bar.h * (1 - bar_t(f, tv[k]));
-        if (unit_mark && fabs(ty - y1) < 1.1 * line_h(KICK_FACE_REGULAR, tick_fs))
-            continue; /* the |λ| = 1 label stands there */
+        if (unit_mark && fabs(ty - y1) < 1.1 * kick_text_line_height(KICK_FACE_REGULAR, tick_fs))
+            continue; /* the limit's label stands there */
         kick_canvas_line(c, bar.x + bar.w, ty, bar.x + bar.w + tl, ty, th->line.tick * s,
                          KICK_CAP_BUTT, th->color.axis);
         if (f->L.log_scale)
@@ -1570,36 +1462,35 @@ static void draw_panel(struct kick_canvas *c, struct fig *f, int draw)
         kick_canvas_line(c, bar.x - tl, y1, bar.x + bar.w + tl, y1, 2.5 * s, KICK_CAP_BUTT,
                          kick_sweep_plot_mark_color());
         kick_text_draw(c, KICK_FACE_BOLD, tick_fs, bar.x + bar.w + tl + pad, y1, KICK_LEFT,
-                       KICK_MIDDLE, th->color.text, "|\u03bb| = 1", NULL);
+                       KICK_MIDDLE, th->color.text, f->limit->label ? f->limit->label : "", NULL);
         kick_text_draw(c, KICK_FACE_REGULAR, leg_fs, bar.x + bar.w + tl + pad,
-                       y1 + 0.6 * line_h(KICK_FACE_REGULAR, tick_fs), KICK_LEFT, KICK_TOP,
-                       th->color.muted, "stable below", NULL);
-    } else if (f->m == KICK_MEASURE_LAMBDA_MAX) {
-        const char *note = f->L.hi < 1 ? "every gait found is stable (|\u03bb| < 1)"
-                                       : "no gait found is stable (|\u03bb| > 1)";
-        kick_text_fit(c, KICK_FACE_REGULAR, leg_fs, P->x, bar.y + bar.h + 0.5 * pad, KICK_LEFT, KICK_TOP,
-                 th->color.muted, note, P->w);
+                       y1 + 0.6 * kick_text_line_height(KICK_FACE_REGULAR, tick_fs), KICK_LEFT,
+                       KICK_TOP, th->color.muted, f->limit->note ? f->limit->note : "", NULL);
+    } else if (f->limit) {
+        const char *note = f->L.hi < lim ? f->limit->all_below : f->limit->all_above;
+        kick_text_fit(c, KICK_FACE_REGULAR, leg_fs, P->x, bar.y + bar.h + 0.5 * pad, KICK_LEFT,
+                      KICK_TOP, th->color.muted, note ? note : "", P->w);
     }
-    draw_rows(c, f, f->marks, f->n_marks, P->x, bar.y + bar.h + 1.5 * label_fs, P->w, 1);
+    draw_rows(c, f, f->rows, f->n_rows, P->x, bar.y + bar.h + 1.5 * label_fs, P->w, 1);
 }
 
 /* How much of the line plot's line and markers box B covers (points about
  * 4 px apart along the line). */
 static long line_hits(const struct fig *f, const struct kick_rect *b)
 {
-    const struct kick_sweep_result *r = f->r;
+    const struct kick_figure *d = f->d;
     const struct kick_plot *p = &f->L.plot;
     double m = 6 * sc(f), x0 = b->x - m, y0 = b->y - m, x1 = b->x + b->w + m, y1 = b->y + b->h + m;
     long hits = 0;
     double qx = 0, qy = 0;
     int have = 0;
-    for (size_t i = 0; i < r->n_cells; i++) {
+    for (size_t i = 0; i < d->n_cells; i++) {
         if (!isfinite(f->val[i])) {
             have = 0;
             continue;
         }
         double px, py;
-        kick_plot_project(p, r->axis[0].value[i], f->val[i], &px, &py);
+        kick_plot_project(p, d->x.value[i], f->val[i], &px, &py);
         int n = have ? (int)ceil(hypot(px - qx, py - qy) / 4.0) : 0;
         if (n > 1000)
             n = 1000;
@@ -1623,17 +1514,17 @@ static long line_hits(const struct fig *f, const struct kick_rect *b)
 /* Line plots, bars and bifurcation diagrams. */
 static void draw_xy(struct kick_canvas *c, const struct fig *f)
 {
-    const struct kick_sweep_result *r = f->r;
+    const struct kick_figure *d = f->d;
     const struct kick_theme *th = f->th;
     const struct kick_plot *p = &f->L.plot;
     const struct kick_rect *a = &p->area;
-    const struct kick_sweep_grid_axis *g = &r->axis[0];
+    const struct kick_figure_axis *g = &d->x;
     double s = sc(f), px, py, px1, py1;
     struct kick_color line = th->color.hip, dark = kick_sweep_plot_mark_color();
     if (f->own_frame) {
         own_frame_draw(c, f, 1);
         if (f->nlegend) {
-            double row = line_h(KICK_FACE_REGULAR, th->font.label * s) + 0.45 * th->font.tick * s;
+            double row = kick_text_line_height(KICK_FACE_REGULAR, th->font.label * s) + 0.45 * th->font.tick * s;
             kick_legend_draw(c, f->legend, f->nlegend, th, s, a->x + a->w,
                              a->y - 0.45 * th->font.tick * s - 0.5 * row);
         }
@@ -1641,14 +1532,14 @@ static void draw_xy(struct kick_canvas *c, const struct fig *f)
         kick_plot_frame(c, p);
     }
     kick_canvas_clip(c, a->x - 20 * s, a->y - 20 * s, a->w + 40 * s, a->h + 40 * s);
-    /* Reference lines: |λ| = 1, the paper's value. */
-    if (f->m == KICK_MEASURE_LAMBDA_MAX) {
-        kick_plot_project(p, p->x.lo, 1.0, &px, &py);
+    /* Reference lines: the limit, the reference point's x. */
+    if (f->limit) {
+        kick_plot_project(p, p->x.lo, f->limit->x, &px, &py);
         kick_canvas_dashed(c, a->x, py, a->x + a->w, py, th->line.strike * s * 1.2,
                            th->line.dash * s, th->line.gap * s, th->color.fall);
     }
-    if (f->paper) {
-        kick_plot_project(p, f->paper_x, p->y.lo, &px, &py);
+    if (f->point) {
+        kick_plot_project(p, f->point->x, p->y.lo, &px, &py);
         kick_canvas_dashed(c, px, a->y, px, a->y + a->h, th->line.strike * s * 1.2, th->line.dash * s,
                            th->line.gap * s, dark);
     }
@@ -1661,23 +1552,23 @@ static void draw_xy(struct kick_canvas *c, const struct fig *f)
     if (f->L.kind == KICK_SWEEP_PLOT_BIFURCATION) {
         struct kick_color faded = kick_color_mix(line, th->color.background, 0.7);
         for (int pass = 0; pass < 2; pass++)
-            for (size_t i = 0; i < r->n_cells; i++) {
-                const struct kick_sweep_cell *cell = &r->cells[i];
-                double xv = g->numeric ? g->value[i] : (double)i;
-                if (cell->status != KICK_CELL_DONE || cell->n_alpha == 0) {
+            for (size_t i = 0; i < d->n_cells; i++) {
+                const struct kick_figure_points *pt = &d->points[i];
+                double xv = is_numeric(g) ? g->value[i] : (double)i;
+                if (pt->n <= 0) {
                     if (pass == 1) {
                         kick_plot_project(p, xv, p->y.lo, &px, &py);
                         kick_canvas_disc(c, px, ymark, 4 * s, undef);
                     }
                     continue;
                 }
-                int walk = cell->outcome == KICK_OUTCOME_WALKING;
+                int walk = !pt->faded;
                 if (walk != pass)
                     continue; /* faded ones first, under the rest */
-                for (int k = 0; k < cell->n_alpha && k < KICK_SWEEP_ALPHA; k++) {
-                    if (!isfinite(cell->alpha[k]))
+                for (int k = 0; k < pt->n; k++) {
+                    if (!isfinite(pt->y[k]))
                         continue;
-                    kick_plot_project(p, xv, cell->alpha[k], &px, &py);
+                    kick_plot_project(p, xv, pt->y[k], &px, &py);
                     kick_canvas_disc(c, px, py, 3.8 * s, walk ? line : faded);
                 }
             }
@@ -1686,7 +1577,7 @@ static void draw_xy(struct kick_canvas *c, const struct fig *f)
     }
     if (f->L.kind == KICK_SWEEP_PLOT_BARS) {
         double slot = a->w / g->count, bw = fmin(0.62 * slot, 160 * s);
-        for (size_t i = 0; i < r->n_cells; i++) {
+        for (size_t i = 0; i < d->n_cells; i++) {
             kick_plot_project(p, (double)i, 0, &px, &py);
             if (!isfinite(f->val[i])) {
                 kick_text_draw(c, KICK_FACE_REGULAR, th->font.legend * s, px, base_y - 6 * s,
@@ -1697,7 +1588,7 @@ static void draw_xy(struct kick_canvas *c, const struct fig *f)
             double y0 = fmin(base_y, py1), h = fabs(base_y - py1);
             kick_canvas_rect(c, px - 0.5 * bw, y0, bw, fmax(h, 1), 0, line);
             char v[96];
-            fmt_value(v, sizeof v, f->m, f->val[i]);
+            fmt_value(v, sizeof v, &f->d->values, f->val[i]);
             int up = py1 <= base_y;
             kick_text_draw(c, i == f->best ? KICK_FACE_BOLD : KICK_FACE_REGULAR,
                            th->font.legend * s, px, up ? py1 - 6 * s : py1 + 6 * s, KICK_CENTER,
@@ -1711,7 +1602,7 @@ static void draw_xy(struct kick_canvas *c, const struct fig *f)
     /* A line through the defined values, broken where one is undefined. */
     double prev_x = 0, prev_y = 0;
     int have_prev = 0;
-    for (size_t i = 0; i < r->n_cells; i++) {
+    for (size_t i = 0; i < d->n_cells; i++) {
         if (!isfinite(f->val[i])) {
             have_prev = 0;
             continue;
@@ -1723,8 +1614,8 @@ static void draw_xy(struct kick_canvas *c, const struct fig *f)
         prev_y = py;
         have_prev = 1;
     }
-    double mr = r->n_cells > 120 ? 3 * s : 5.5 * s;
-    for (size_t i = 0; i < r->n_cells; i++) {
+    double mr = d->n_cells > 120 ? 3 * s : 5.5 * s;
+    for (size_t i = 0; i < d->n_cells; i++) {
         if (!isfinite(f->val[i])) {
             kick_plot_project(p, g->value[i], p->y.lo, &px, &py);
             kick_canvas_disc(c, px, ymark, 4 * s, undef);
@@ -1741,7 +1632,7 @@ static void draw_xy(struct kick_canvas *c, const struct fig *f)
         kick_canvas_ring(c, px, py, R + 2 * s, 7 * s, white);
         kick_canvas_ring(c, px, py, R, 3 * s, dark);
         char v[96], t[128];
-        fmt_value(v, sizeof v, f->m, f->val[f->best]);
+        fmt_value(v, sizeof v, &f->d->values, f->val[f->best]);
         snprintf(t, sizeof t, "best %s", v);
         struct kick_rect box;
         label_box(c, f, 0, 0, t, &box, 0);
@@ -1776,8 +1667,7 @@ static void draw(struct kick_canvas *c, struct fig *f)
     }
 }
 
-int kick_sweep_plot_render(const struct kick_sweep_result *r, const struct kick_params *base,
-                           const char *title, uint8_t *rgba, char *err, size_t errlen)
+int kick_sweep_plot_render(const struct kick_figure *d, uint8_t *rgba, char *err, size_t errlen)
 {
     if (!kick_gl_ready()) {
         snprintf(err, errlen, "kick_render_init was not called");
@@ -1788,7 +1678,7 @@ int kick_sweep_plot_render(const struct kick_sweep_result *r, const struct kick_
         snprintf(err, errlen, "out of memory");
         return -1;
     }
-    if (fig_init(f, r, base, title, err, errlen)) {
+    if (fig_init(f, d, err, errlen)) {
         free(f);
         return -1;
     }
@@ -1807,29 +1697,25 @@ int kick_sweep_plot_render(const struct kick_sweep_result *r, const struct kick_
         }
     }
     kick_canvas_free(&c);
-    fig_free(f);
     free(f);
     return rc;
 }
 
-int kick_sweep_plot_png(const struct kick_sweep_result *r, const struct kick_params *base,
-                        const char *title, const char *dir, char *err, size_t errlen)
+int kick_sweep_plot_png(const struct kick_figure *d, const char *dir, char *err, size_t errlen)
 {
+    if (check(d, err, errlen))
+        return -1;
     int own = !kick_gl_ready();
     if (own && kick_render_init(err, errlen))
         return -1;
-    int w, h;
-    kick_sweep_plot_size(base, &w, &h);
     int rc = -1;
-    uint8_t *rgba = NULL;
-    if (w < 16 || h < 16 || w > 8192 || h > 8192)
-        snprintf(err, errlen, "picture size %dx%d is outside 16..8192", w, h);
-    else if (!(rgba = malloc((size_t)w * h * 4)))
+    uint8_t *rgba = malloc((size_t)d->w * d->h * 4);
+    if (!rgba)
         snprintf(err, errlen, "out of memory");
-    else if (kick_sweep_plot_render(r, base, title, rgba, err, errlen) == 0) {
+    else if (kick_sweep_plot_render(d, rgba, err, errlen) == 0) {
         char path[4096];
         snprintf(path, sizeof path, "%s/sweep.png", dir);
-        rc = kick_png_write(path, rgba, w, h, 4, (size_t)w * 4, base ? base->render.compression : 6,
+        rc = kick_png_write(path, rgba, d->w, d->h, 4, (size_t)d->w * 4, d->compression,
                             KICK_PNG_DEFAULT_FILTER, err, errlen);
     }
     free(rgba);

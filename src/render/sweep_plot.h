@@ -1,22 +1,24 @@
-/* sweep_plot.h - sweep.png: the picture of a parameter sweep (issue 4).
+/* sweep_plot.h - the picture of a parameter sweep, drawn from a plain
+ * description (struct kick_figure): a grid of one or two axes, one value
+ * per cell, and marks. Nothing here knows what the values measure: the
+ * caller (cli/sweep_figure.c for `kick sweep`) writes every label, chooses
+ * the kind of picture and which points to mark.
  *
- * What is drawn depends on the grid and its first measure:
- *   two axes                 a heatmap of the measure, one cell per grid cell,
- *                            with a colour bar (outcome: a legend of its
- *                            categories), undefined cells in grey, the best
- *                            cell outlined and labelled with its value, the
- *                            paper's point (actuation.amplitude = 0.1 m,
- *                            actuation.omega = 10 rad/s) marked when those two
- *                            keys are the axes and it lies in the grid;
- *   one numeric axis         the measure against the axis, a line with markers,
- *                            the best cell marked (outcome: a strip of coloured
- *                            cells);
- *   one choice axis          bars (outcome: a strip of coloured cells);
- *   alpha over one axis      a bifurcation diagram: for each axis value, a dot
- *                            for each of the last strides' post-strike stance
- *                            angles (cells that did not keep walking faded).
- * Axis labels are "section.key (unit)" with the unit from kick_key_docs().
- * The picture is base->render.width x height (1920 x 1080 without a base).
+ *   heatmap      one colour per grid cell, from the colour map (viridis,
+ *                linear or log) with a colour bar, or from the categories
+ *                with a legend of them and their counts; undefined cells
+ *                grey, the best cell outlined and labelled with its value,
+ *                a reference point marked when it lies in the grid, a
+ *                limit drawn as white edges between the cells either side
+ *                of it. One axis: a strip of cells.
+ *   line         the values against a numeric axis, a line with markers,
+ *                the best one ringed;
+ *   bars         the values over a choice axis;
+ *   bifurcation  for each axis value, a dot for each of a cell's points
+ *                (faded cells first, under the others).
+ * The picture is fig->w x fig->h: a title bar (title, subtitle), then the
+ * body. Heatmap cells have their edges on whole pixels, so neighbours meet
+ * without a seam and every cell is exactly its colour.
  *
  * Needs the renderer: kick_sweep_plot_png initialises it itself when
  * kick_render_init has not been called (and shuts it down again); the other
@@ -28,53 +30,130 @@
 #include <stddef.h>
 #include <stdint.h>
 
-#include "analysis/sweep.h"
-#include "lesson/params.h"
 #include "render/plot.h"
 #include "render/theme.h"
 
-/* Draws DIR/sweep.png from a finished sweep: the kick_sweep_draw_fn hook of
- * analysis/cli.h (BASE: the settings every cell starts from, for the
- * picture's size and the paper's point; may be NULL. TITLE: the lesson's
- * title). Returns 0, or -1 with a message. */
-int kick_sweep_plot_png(const struct kick_sweep_result *r, const struct kick_params *base,
-                        const char *title, const char *dir, char *err, size_t errlen);
-
-/* The same picture into RGBA memory (4 * w * h bytes, rows top first, the
- * size from kick_sweep_plot_size). 0, or -1 with a message. */
-int kick_sweep_plot_render(const struct kick_sweep_result *r, const struct kick_params *base,
-                           const char *title, uint8_t *rgba, char *err, size_t errlen);
-void kick_sweep_plot_size(const struct kick_params *base, int *w, int *h);
-
 enum kick_sweep_plot_kind {
-    KICK_SWEEP_PLOT_HEATMAP,     /* two axes, or one axis and outcome (a strip) */
+    KICK_SWEEP_PLOT_HEATMAP,     /* two axes, or one axis as a strip of cells */
     KICK_SWEEP_PLOT_LINE,        /* one numeric axis */
     KICK_SWEEP_PLOT_BARS,        /* one choice axis */
-    KICK_SWEEP_PLOT_BIFURCATION  /* alpha over one axis */
+    KICK_SWEEP_PLOT_BIFURCATION  /* points over one axis */
 };
+
+enum kick_figure_axis_kind {
+    KICK_FIGURE_AXIS_NONE,    /* no second axis (count 1) */
+    KICK_FIGURE_AXIS_NUMERIC, /* values; a heatmap's cells span the midpoints between them */
+    KICK_FIGURE_AXIS_CHOICE   /* names, one unit each, in order */
+};
+
+/* One axis of the grid. */
+struct kick_figure_axis {
+    enum kick_figure_axis_kind kind;
+    const char *label;       /* under or above the axis ("" or NULL: none) */
+    int count;               /* grid values along it (1 for NONE) */
+    const double *value;     /* NUMERIC: count values */
+    const char *const *name; /* CHOICE: count names */
+};
+
+/* What each cell's value is, for the colour bar or the y axis. */
+struct kick_figure_values {
+    const double *v;      /* one per cell (NaN: undefined); categories: the category's value */
+    const char *name;     /* in a line plot's legend ("speed") */
+    const char *label;    /* the colour bar's heading, the y axis' label ("speed (m/s)") */
+    const char *about;    /* one line under the colour bar's heading */
+    const char *tail;     /* after a value: "m/s" ("" none) */
+    const char *tail_one; /* after the value 1 ("step"; NULL: tail) */
+    int count;            /* 1: whole numbers from zero (no fractional ticks, zero in view) */
+    int log_ok;           /* 1: positive values spanning more than a factor 30 go on a log scale */
+};
+
+/* A category of values with its own colour (a heatmap of categories). */
+struct kick_figure_category {
+    double value;           /* the cells' value for it */
+    const char *label;      /* in the legend, with its count */
+    struct kick_color color;
+    int always;             /* 1: in the legend even when no cell has it */
+};
+
+enum kick_figure_mark_kind {
+    KICK_MARK_BEST,  /* the best cell: outlined (a heatmap) or ringed, labelled "best <value>" */
+    KICK_MARK_POINT, /* a reference point: a cross in a ring, or a dashed line at x on one axis;
+                        drawn only when it lies in the grid */
+    KICK_MARK_LIMIT  /* a value that divides good from bad: on the colour bar, as white edges
+                        between the cells either side, as a dashed line across a plot */
+};
+
+struct kick_figure_mark {
+    enum kick_figure_mark_kind kind;
+    size_t cell;            /* BEST: the cell */
+    double x, y;            /* POINT: where, in axis values (one axis: y unused); LIMIT: x is
+                               the value */
+    const char *label;      /* POINT: beside the marker; LIMIT: at its value on the colour bar */
+    const char *note;       /* LIMIT: under its label on the colour bar ("stable below") */
+    const char *legend;     /* POINT, LIMIT: its row in a heatmap's legend */
+    const char *legend_xy;  /* POINT, LIMIT: its item in a plot's legend */
+    const char *all_below;  /* LIMIT: said under the colour bar when every value is below it */
+    const char *all_above;  /* LIMIT: ... when every value is above it */
+};
+
+/* Points per cell (a bifurcation diagram). */
+struct kick_figure_points {
+    int n;           /* y[0..n) (0: the cell has none, drawn as undefined) */
+    const double *y; /* the values (NaN ones skipped) */
+    int faded;       /* 1: drawn faded, under the others */
+};
+
+#define KICK_FIGURE_MAX_MARKS 4
+
+/* Everything the picture shows. Pointers are the caller's and must live
+ * while the figure is drawn. */
+struct kick_figure {
+    enum kick_sweep_plot_kind kind;
+    int w, h;                    /* px, 16..8192 */
+    int compression;             /* PNG zlib level 0..9 */
+    const char *title;           /* the title bar (NULL or "": "kick sweep") */
+    const char *subtitle;        /* the line under it */
+    struct kick_figure_axis x, y; /* the grid: cell i at (i % x.count, i / x.count) */
+    size_t n_cells;              /* x.count * y.count */
+    struct kick_figure_values values;
+    const struct kick_figure_category *categories; /* n_categories > 0: a heatmap of them */
+    size_t n_categories;
+    const struct kick_figure_points *points;       /* BIFURCATION: one per cell */
+    const char *points_legend;   /* BIFURCATION: the legend of the points */
+    const char *faded_legend;    /* BIFURCATION: the legend of faded points */
+    struct kick_figure_mark marks[KICK_FIGURE_MAX_MARKS]; /* in legend order */
+    size_t n_marks;
+};
+
+/* Draws DIR/sweep.png. Returns 0, or -1 with a message. */
+int kick_sweep_plot_png(const struct kick_figure *f, const char *dir, char *err, size_t errlen);
+
+/* The same picture into RGBA memory (4 * f->w * f->h bytes, rows top
+ * first). 0, or -1 with a message. */
+int kick_sweep_plot_render(const struct kick_figure *f, uint8_t *rgba, char *err, size_t errlen);
 
 /* Where things are, so tests can find the pixel a value lands on. */
 struct kick_sweep_plot_layout {
     enum kick_sweep_plot_kind kind;
-    int w, h;
+    int w, h;                   /* px */
     double s;                   /* picture scale */
     /* The data area and its axes: kick_plot_project(&plot, x, y, ...) maps
      * an axis value (a choice axis: the choice's index) and, for line, bars
-     * and bifurcation, the measure's value on y, to pixels. A heatmap's y is
-     * the second axis (0 for a one-axis strip). */
+     * and bifurcation, the value on y, to pixels. A heatmap's y is the
+     * second axis (0 for a one-axis strip). */
     struct kick_plot plot;
     struct kick_rect colorbar;  /* the colour bar (w = 0: none) */
-    double lo, hi;              /* the measure's values at the colour map's ends */
+    double lo, hi;              /* the values at the colour map's ends */
     int log_scale;              /* 1: colours follow log10 of the value */
 };
 
-/* The layout of R's picture. 0, or -1 with a message (nothing to draw). */
-int kick_sweep_plot_layout(const struct kick_sweep_result *r, const struct kick_params *base,
-                           struct kick_sweep_plot_layout *L, char *err, size_t errlen);
+/* The layout of F's picture. 0, or -1 with a message (nothing to draw). */
+int kick_sweep_plot_layout(const struct kick_figure *f, struct kick_sweep_plot_layout *L,
+                           char *err, size_t errlen);
 
 /* A heatmap cell's pixel rectangle (edges on whole pixels). */
 struct kick_rect kick_sweep_plot_cell(const struct kick_sweep_plot_layout *L,
-                                      const struct kick_sweep_result *r, size_t i);
+                                      const struct kick_figure *f, size_t i);
 
 /* The colour map (0: lowest value .. 1: highest), viridis. */
 struct kick_color kick_sweep_plot_colormap(double t);
@@ -82,12 +161,14 @@ struct kick_color kick_sweep_plot_colormap(double t);
 struct kick_color kick_sweep_plot_value_color(const struct kick_sweep_plot_layout *L, double v);
 /* The colour of cells without a value. */
 struct kick_color kick_sweep_plot_undefined_color(void);
-/* The colour of an outcome as kick_sweep_value gives it (enum kick_outcome,
- * -1 settings refused, -2 no gait; NaN undefined). */
-struct kick_color kick_sweep_plot_outcome_color(double v);
+/* The colour of a cell of value V in F's categories (none: undefined). */
+struct kick_color kick_sweep_plot_category_color(const struct kick_figure *f, double v);
+/* Colours for categories, told apart by most colour-blind readers
+ * (Okabe-Ito, with a dark grey); K wraps around. */
+struct kick_color kick_sweep_plot_palette(size_t k);
 
-/* The best cell's outline and the paper's marker are drawn in this dark
- * colour over a white ring. */
+/* The best cell's outline and the reference point's marker are drawn in
+ * this dark colour over a white ring. */
 struct kick_color kick_sweep_plot_mark_color(void);
 
 #endif

@@ -1,9 +1,10 @@
 #define _XOPEN_SOURCE 700 /* nftw */
 /* test_sweep_plot.c - sweep.png from hand-made sweep results (headless).
  *
- * Each test builds a small kick_sweep_result by hand, draws sweep.png into a
- * temporary folder, reads the file back and checks pixels where the layout
- * puts things: the heatmap cells of the largest and smallest values in the
+ * Each test builds a small kick_sweep_result by hand, describes it the way
+ * `kick sweep` does (cli/sweep_figure.c), draws sweep.png from that
+ * description into a temporary folder, reads the file back and checks
+ * pixels where the layout puts things: the heatmap cells of the largest and smallest values in the
  * colour map's end colours, undefined cells grey, the best cell's outline,
  * the paper's point at the pixel (0.1 m, 10 rad/s) maps to, outcome cells in
  * their categories' colours, a one-axis sweep's line through the pixels its
@@ -25,6 +26,7 @@
 
 #include "../core/common.h"
 #include "analysis/sweep.h"
+#include "cli/sweep_figure.h"
 #include "io/png.h"
 #include "render/plot.h"
 #include "render/render.h"
@@ -70,13 +72,25 @@ static int rm_entry(const char *path, const struct stat *st, int flag, struct FT
     return remove(path);
 }
 
-/* Draws R into a fresh folder and reads sweep.png back. */
-static void draw(const struct kick_sweep_result *r, const struct kick_params *base,
-                 struct picture *pic)
+/* R's picture described as `kick sweep` describes it (free with
+ * kick_sweep_figure_free). */
+static struct kick_sweep_figure *describe(const struct kick_sweep_result *r,
+                                          const struct kick_params *base)
+{
+    char err[512];
+    struct kick_sweep_figure *f = kick_sweep_figure_new(r, base, "A sweep for the test", err,
+                                                        sizeof err);
+    if (!f)
+        fail_msg("kick_sweep_figure_new: %s", err);
+    return f;
+}
+
+/* Draws F into a fresh folder and reads sweep.png back. */
+static void draw(const struct kick_figure *F, struct picture *pic)
 {
     char dir[] = "/tmp/kick-test-sweep-plot-XXXXXX", err[512], path[128];
     assert_non_null(mkdtemp(dir));
-    if (kick_sweep_plot_png(r, base, "A sweep for the test", dir, err, sizeof err))
+    if (kick_sweep_plot_png(F, dir, err, sizeof err))
         fail_msg("kick_sweep_plot_png: %s", err);
     snprintf(path, sizeof path, "%s/sweep.png", dir);
     if (kick_png_read(path, &pic->rgb, &pic->w, &pic->h, err, sizeof err))
@@ -87,11 +101,10 @@ static void draw(const struct kick_sweep_result *r, const struct kick_params *ba
         fprintf(stderr, "kept %s\n", path);
 }
 
-static void layout(const struct kick_sweep_result *r, const struct kick_params *base,
-                   struct kick_sweep_plot_layout *L)
+static void layout(const struct kick_figure *F, struct kick_sweep_plot_layout *L)
 {
     char err[512];
-    if (kick_sweep_plot_layout(r, base, L, err, sizeof err))
+    if (kick_sweep_plot_layout(F, L, err, sizeof err))
         fail_msg("kick_sweep_plot_layout: %s", err);
 }
 
@@ -165,10 +178,10 @@ static void base_params(struct kick_params *p, int w, int h)
 
 /* A point well inside cell I (clear of its outline and of a value written
  * in its middle). */
-static void inside_cell(const struct kick_sweep_plot_layout *L, const struct kick_sweep_result *r,
+static void inside_cell(const struct kick_sweep_plot_layout *L, const struct kick_figure *F,
                         size_t i, double *x, double *y)
 {
-    struct kick_rect c = kick_sweep_plot_cell(L, r, i);
+    struct kick_rect c = kick_sweep_plot_cell(L, F, i);
     *x = c.x + 0.22 * c.w;
     *y = c.y + 0.22 * c.h;
 }
@@ -216,38 +229,40 @@ static void test_heatmap(void **state)
     assert_int_equal(kick_sweep_best(&r), i_max);
 
     struct kick_sweep_plot_layout L;
-    layout(&r, &base, &L);
+    struct kick_sweep_figure *sf = describe(&r, &base);
+    const struct kick_figure *F = kick_sweep_figure_get(sf);
+    layout(F, &L);
     assert_int_equal(L.kind, KICK_SWEEP_PLOT_HEATMAP);
     assert_near(L.hi, r.cells[i_max].speed, 1e-12);
     assert_near(L.lo, r.cells[i_min].speed, 1e-12);
     struct picture pic;
-    draw(&r, &base, &pic);
+    draw(F, &pic);
     assert_int_equal(pic.w, 1920);
     assert_int_equal(pic.h, 1080);
 
     double x, y;
-    inside_cell(&L, &r, i_max, &x, &y);
+    inside_cell(&L, F, i_max, &x, &y);
     assert_color(&pic, x, y, kick_sweep_plot_colormap(1.0), 1);
-    inside_cell(&L, &r, i_min, &x, &y);
+    inside_cell(&L, F, i_min, &x, &y);
     assert_color(&pic, x, y, kick_sweep_plot_colormap(0.0), 1);
-    inside_cell(&L, &r, i_nan, &x, &y);
+    inside_cell(&L, F, i_nan, &x, &y);
     assert_color(&pic, x, y, kick_sweep_plot_undefined_color(), 1);
-    inside_cell(&L, &r, i_pending, &x, &y);
+    inside_cell(&L, F, i_pending, &x, &y);
     assert_color(&pic, x, y, kick_sweep_plot_undefined_color(), 1);
     /* A cell in between has the colour its value maps to. */
-    inside_cell(&L, &r, 34, &x, &y);
+    inside_cell(&L, F, 34, &x, &y);
     assert_color(&pic, x, y, kick_sweep_plot_value_color(&L, r.cells[34].speed), 1);
 
     /* The best cell's outline: dark on its left edge, halfway up, and the
      * cell's own colour a little further in. */
-    struct kick_rect c = kick_sweep_plot_cell(&L, &r, i_max);
+    struct kick_rect c = kick_sweep_plot_cell(&L, F, i_max);
     int dark = 0;
     for (double dx = -3; dx <= 3; dx += 1)
         dark |= near_color(at(&pic, c.x + dx, c.y + 0.5 * c.h), kick_sweep_plot_mark_color(), 40);
     assert_true(dark);
     assert_color(&pic, c.x + 0.15 * c.w, c.y + 0.5 * c.h, kick_sweep_plot_colormap(1.0), 1);
     /* No other cell is outlined: the edge of its neighbour below is not dark. */
-    struct kick_rect c2 = kick_sweep_plot_cell(&L, &r, i_max + nx);
+    struct kick_rect c2 = kick_sweep_plot_cell(&L, F, i_max + nx);
     for (double dx = -3; dx <= 3; dx += 1)
         assert_false(near_color(at(&pic, c2.x + dx, c2.y + 0.5 * c2.h),
                                 kick_sweep_plot_mark_color(), 40));
@@ -257,7 +272,7 @@ static void test_heatmap(void **state)
      * white. */
     double px, py;
     kick_plot_project(&L.plot, 0.1, 10.0, &px, &py);
-    struct kick_rect pc = kick_sweep_plot_cell(&L, &r, 4 + 4 * nx);
+    struct kick_rect pc = kick_sweep_plot_cell(&L, F, 4 + 4 * nx);
     assert_near(px, pc.x + 0.5 * pc.w, 1.0);
     assert_near(py, pc.y + 0.5 * pc.h, 1.0);
     assert_color(&pic, px, py, kick_sweep_plot_mark_color(), 40);
@@ -277,6 +292,7 @@ static void test_heatmap(void **state)
     assert_color(&pic, L.colorbar.x + 0.5 * L.colorbar.w, L.colorbar.y + L.colorbar.h - 4,
                  kick_sweep_plot_colormap(0.0), 6);
     free(pic.rgb);
+    kick_sweep_figure_free(sf);
     kick_sweep_result_free(&r);
 }
 
@@ -295,9 +311,11 @@ static void test_heatmap_no_paper_small(void **state)
     struct kick_params base;
     base_params(&base, 960, 540);
     struct kick_sweep_plot_layout L;
-    layout(&r, &base, &L);
+    struct kick_sweep_figure *sf = describe(&r, &base);
+    const struct kick_figure *F = kick_sweep_figure_get(sf);
+    layout(F, &L);
     struct picture pic;
-    draw(&r, &base, &pic);
+    draw(F, &pic);
     assert_int_equal(pic.w, 960);
     assert_int_equal(pic.h, 540);
     /* Where a marker would stand, at the cell centre's amplitude 0.1, only
@@ -312,6 +330,7 @@ static void test_heatmap_no_paper_small(void **state)
     assert_color(&pic, px, py + d, cc, 1);
     assert_color(&pic, px, py - d, cc, 1);
     free(pic.rgb);
+    kick_sweep_figure_free(sf);
     kick_sweep_result_free(&r);
 }
 
@@ -336,27 +355,30 @@ static void test_heatmap_outcome(void **state)
     struct kick_params base;
     base_params(&base, 1920, 1080);
     struct kick_sweep_plot_layout L;
-    layout(&r, &base, &L);
+    struct kick_sweep_figure *sf = describe(&r, &base);
+    const struct kick_figure *F = kick_sweep_figure_get(sf);
+    layout(F, &L);
     assert_int_equal(L.colorbar.w, 0);
     struct picture pic;
-    draw(&r, &base, &pic);
+    draw(F, &pic);
     for (size_t i = 0; i < r.n_cells; i++) {
         double x, y;
-        struct kick_rect c = kick_sweep_plot_cell(&L, &r, i);
+        struct kick_rect c = kick_sweep_plot_cell(&L, F, i);
         x = c.x + 0.5 * c.w;
         y = c.y + 0.5 * c.h;
-        assert_color(&pic, x, y, kick_sweep_plot_outcome_color(kick_sweep_value(&r, i, r.measure[0])),
+        assert_color(&pic, x, y, kick_sweep_plot_category_color(F, kick_sweep_value(&r, i, r.measure[0])),
                      1);
     }
-    assert_true(near_color(at(&pic, kick_sweep_plot_cell(&L, &r, 6).x + 5,
-                              kick_sweep_plot_cell(&L, &r, 6).y + 5),
+    assert_true(near_color(at(&pic, kick_sweep_plot_cell(&L, F, 6).x + 5,
+                              kick_sweep_plot_cell(&L, F, 6).y + 5),
                            kick_sweep_plot_undefined_color(), 1));
     /* The columns go both, stance, swing from left to right. */
-    assert_true(kick_sweep_plot_cell(&L, &r, 0).x < kick_sweep_plot_cell(&L, &r, 1).x);
-    assert_true(kick_sweep_plot_cell(&L, &r, 1).x < kick_sweep_plot_cell(&L, &r, 2).x);
+    assert_true(kick_sweep_plot_cell(&L, F, 0).x < kick_sweep_plot_cell(&L, F, 1).x);
+    assert_true(kick_sweep_plot_cell(&L, F, 1).x < kick_sweep_plot_cell(&L, F, 2).x);
     /* The first row (delay 0) is at the bottom. */
-    assert_true(kick_sweep_plot_cell(&L, &r, 0).y > kick_sweep_plot_cell(&L, &r, 3).y);
+    assert_true(kick_sweep_plot_cell(&L, F, 0).y > kick_sweep_plot_cell(&L, F, 3).y);
     free(pic.rgb);
+    kick_sweep_figure_free(sf);
     kick_sweep_result_free(&r);
 }
 
@@ -378,10 +400,12 @@ static void test_line(void **state)
     struct kick_params base;
     base_params(&base, 1920, 1080);
     struct kick_sweep_plot_layout L;
-    layout(&r, &base, &L);
+    struct kick_sweep_figure *sf = describe(&r, &base);
+    const struct kick_figure *F = kick_sweep_figure_get(sf);
+    layout(F, &L);
     assert_int_equal(L.kind, KICK_SWEEP_PLOT_LINE);
     struct picture pic;
-    draw(&r, &base, &pic);
+    draw(F, &pic);
     for (int i = 0; i < 8; i++) {
         double px, py, qx, qy;
         kick_plot_project(&L.plot, r.axis[0].value[i], v[i], &px, &py);
@@ -410,6 +434,7 @@ static void test_line(void **state)
     kick_plot_project(&L.plot, r.axis[0].value[7], v[7], &mx, &my);
     assert_color(&pic, 0.5 * (mx + ux), my, th->color.background, 24);
     free(pic.rgb);
+    kick_sweep_figure_free(sf);
     kick_sweep_result_free(&r);
 }
 
@@ -430,10 +455,12 @@ static void test_bars(void **state)
     struct kick_params base;
     base_params(&base, 1920, 1080);
     struct kick_sweep_plot_layout L;
-    layout(&r, &base, &L);
+    struct kick_sweep_figure *sf = describe(&r, &base);
+    const struct kick_figure *F = kick_sweep_figure_get(sf);
+    layout(F, &L);
     assert_int_equal(L.kind, KICK_SWEEP_PLOT_BARS);
     struct picture pic;
-    draw(&r, &base, &pic);
+    draw(F, &pic);
     for (int i = 0; i < 3; i++) {
         double px, py0, py1, tmp;
         kick_plot_project(&L.plot, i, 0.0, &px, &py0);
@@ -443,6 +470,7 @@ static void test_bars(void **state)
         assert_color(&pic, px + 20 * L.s, py1 - 40 * L.s, th->color.background, 2);
     }
     free(pic.rgb);
+    kick_sweep_figure_free(sf);
     kick_sweep_result_free(&r);
 }
 
@@ -467,10 +495,12 @@ static void test_bifurcation(void **state)
     struct kick_params base;
     base_params(&base, 1920, 1080);
     struct kick_sweep_plot_layout L;
-    layout(&r, &base, &L);
+    struct kick_sweep_figure *sf = describe(&r, &base);
+    const struct kick_figure *F = kick_sweep_figure_get(sf);
+    layout(F, &L);
     assert_int_equal(L.kind, KICK_SWEEP_PLOT_BIFURCATION);
     struct picture pic;
-    draw(&r, &base, &pic);
+    draw(F, &pic);
     for (size_t i = 0; i < r.n_cells; i++) {
         double x = r.axis[0].value[i], px, py;
         for (int k = 0; k < 2; k++) {
@@ -484,6 +514,7 @@ static void test_bifurcation(void **state)
         }
     }
     free(pic.rgb);
+    kick_sweep_figure_free(sf);
     kick_sweep_result_free(&r);
 }
 
@@ -494,7 +525,12 @@ static void test_refuses_empty(void **state)
     struct kick_sweep_result r;
     memset(&r, 0, sizeof r);
     char err[256] = "";
-    assert_int_not_equal(kick_sweep_plot_png(&r, NULL, "t", "/tmp", err, sizeof err), 0);
+    assert_null(kick_sweep_figure_new(&r, NULL, "t", err, sizeof err));
+    assert_true(strlen(err) > 0);
+    /* ... and a description without cells by the renderer. */
+    struct kick_figure F = {.w = 640, .h = 360};
+    err[0] = 0;
+    assert_int_not_equal(kick_sweep_plot_png(&F, "/tmp", err, sizeof err), 0);
     assert_true(strlen(err) > 0);
 }
 
