@@ -8,6 +8,7 @@ subdir('lesson')
 subdir('render')
 subdir('cli')
 subdir('fuzz')
+subdir('layers')
 if fs.exists('analysis/meson.build')
   subdir('analysis')
 endif

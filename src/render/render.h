@@ -1,5 +1,16 @@
 /* render.h - pictures of runs: frame sequences and posters as PNG files.
  *
+ * What render/ owns: the OSMesa context (gl.c), primitives (canvas.c),
+ * text (text.c), the theme (theme.c), the plotting toolkit of axes, ticks,
+ * legends and curves (plot.c), the stick figure (walker.c), the picture
+ * kinds and their layouts (scene.c's table), the frame loops and encoder
+ * threads (render.c, encode.c), and the sweep picture drawn from a plain
+ * description (sweep_plot.c).
+ * What it may include: lesson/params.h (a run's settings), sim/trajectory.h
+ * (what a run produced), io/png.h (the writer), and itself. Nothing from
+ * analysis/ or cli/: a caller above turns its results into a description
+ * (cli/sweep_figure.c for sweeps). tests/layers checks it.
+ *
  * Off-screen through one OSMesa context per process; PNG encoding runs on
  * encoder threads while the next frame renders, with a fixed number of
  * frame buffers in flight, so memory stays bounded however long the run.
