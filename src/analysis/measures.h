@@ -53,18 +53,18 @@ enum kick_measure_best {
 struct kick_sweep_cell;
 
 struct kick_measure_info {
-    enum kick_measure id;            /* its row in the table */
     const char *name;                /* the lesson's word and the CSV column ("steps") */
     const char *unit;                /* of its values, for labels ("m/s"; "" none) */
     const char *about;               /* one line for the reader */
     const char *tail;                /* after a value: "steps", "m/s" ("" none) */
     const char *tail_one;            /* after the value 1 ("step"); NULL: tail */
+    enum kick_measure id;            /* its row in the table */
     enum kick_measure_values values; /* what kind of values */
     enum kick_measure_best best;     /* which cell is best */
     int best_walking_only;           /* 1: the best among the cells that kept walking, if any did */
-    double limit;                    /* a value that divides good from bad (NaN: none) */
     int log_scale;                   /* 1: positive values spanning decades read better on a log scale */
     int columns;                     /* CSV columns it takes (alpha: KICK_SWEEP_ALPHA) */
+    double limit;                    /* a value that divides good from bad (NaN: none) */
     /* The value of a computed cell (not pending) as a number, NaN when undefined. */
     double (*value)(const struct kick_sweep_cell *c);
     /* Writes its columns of cell C, each after a comma. */

@@ -72,16 +72,16 @@ struct kick_layout;
  * bit for it, where its files go, how it is laid out and drawn. Every kind
  * is the scene's w x h. */
 struct kick_picture_kind {
-    enum kick_view view; /* its index in the table */
     const char *name;    /* its word in render.pictures */
-    unsigned bit;        /* its enum kick_picture bit in kick_render.pictures */
     const char *folder;  /* frames go to <run dir>/<folder>/frame_%05d.png; NULL: a still,
                             <run dir>/<name>.png */
+    enum kick_view view; /* its index in the table */
+    unsigned bit;        /* its enum kick_picture bit in kick_render.pictures */
     int layer;           /* index in kick_scene.base of the picture kept between frames;
                             -1: drawn whole each time (a still) */
     int still;           /* 1: one picture of the whole run (camera fitted to its path) */
     int all_runs;        /* 1: shows every run of the scene side by side; 0: run 0 only */
-    int legend_in_title; /* 1: the plots' and walker's legs legend stands once in the title */
+    int legend_in_title; /* 1: the plots' legend and the legs' stand once in the title bar */
     double walker_inset; /* px at 1920 x 1080 between the walker panel's sides and its text */
     /* Where its panels go for run RUN (L is cleared first). */
     void (*layout)(const struct kick_scene *sc, size_t run, struct kick_layout *L);
