@@ -28,6 +28,9 @@ conf.set10('KICK_HAVE_LAPACKE', lapacke_dep.found())
 
 core_src = []
 inc = include_directories('src')
+# kick_config.h (made below, at configure time, so it exists before anything
+# compiles): the core reads KICK_HAVE_VIDEO from it for render.pictures.
+config_inc = include_directories('.')
 
 subdir('src/lesson')
 subdir('src/model')
@@ -38,17 +41,18 @@ subdir('src/cli')
 
 core_deps = [m_dep, thread_dep, sundials_dep, inih_dep, lapacke_dep]
 kickcore = static_library('kickcore', core_src,
-  include_directories : inc, dependencies : core_deps)
+  include_directories : [inc, config_inc], dependencies : core_deps)
 kickcore_dep = declare_dependency(link_with : kickcore,
-  include_directories : inc, dependencies : core_deps)
+  include_directories : [inc, config_inc], dependencies : core_deps)
 
 # Rendering is optional at configure time so the core builds without GL.
 render_src = []
 render_deps = []
+have_video = false
 subdir('src/render')
 conf.set10('KICK_HAVE_RENDER', render_src.length() > 0)
+conf.set10('KICK_HAVE_VIDEO', have_video)
 configure_file(output : 'kick_config.h', configuration : conf)
-config_inc = include_directories('.')
 
 kick_render_dep = []
 if render_src.length() > 0

@@ -54,8 +54,10 @@ static const char usage_run[] =
     "\n"
     "Simulates every run of each lesson (or only --run NAME) and writes\n"
     "OUT/<lesson>/<run>/steps.csv, trajectory.csv, summary.txt and, unless\n"
-    "--no-frames, the PNG sequences walker/ phase/ angles/ slide/ and poster.png.\n"
-    "A lesson with several runs also gets OUT/<lesson>/slide/, the runs side by side.\n"
+    "--no-frames, the pictures render.pictures asks for: the PNG sequences walker/\n"
+    "phase/ angles/ slide/, poster.png, and slide.mp4, slide.webm, slide.gif.\n"
+    "A lesson with several runs also gets OUT/<lesson>/slide/ and slide.mp4 ...,\n"
+    "the runs side by side.\n"
     "A failed or interrupted run leaves the previous output as it was.\n"
     "\n"
     "  --run NAME   only the run called NAME\n"
@@ -170,6 +172,9 @@ static int write_run(const struct kick_lesson *L, const struct kick_run *r,
 }
 
 #if KICK_HAVE_RENDER
+/* The lesson's side-by-side: PNG frames in OUT/<lesson>/slide/ (swapped in
+ * whole) when the first run asks for slide, and OUT/<lesson>/slide.mp4,
+ * .webm, .gif (each replaced once complete) for the videos it asks for. */
 static int write_lesson_slide(const struct kick_lesson *L, struct kick_trajectory *trs,
                               const struct kick_run **runs, const struct kick_params *params,
                               size_t n, const struct run_opts *o)
@@ -178,27 +183,33 @@ static int write_lesson_slide(const struct kick_lesson *L, struct kick_trajector
     struct kick_outdir od;
     const char *dirs[2] = {L->stem, "slide"};
     struct kick_render_run_input in[KICK_MAX_RUNS];
+    const int frames = (params[0].render.pictures & KICK_PIC_SLIDE) != 0;
+    char video_dir[KICK_PATH_MAX];
+    snprintf(video_dir, sizeof video_dir, "%s/%s", o->out, L->stem); /* the runs made it */
 
     for (size_t i = 0; i < n; i++) {
         in[i].name = runs[i]->name;
         in[i].params = &params[i];
         in[i].tr = &trs[i];
     }
-    if (kick_outdir_begin(o->out, dirs, 2, &od, err, sizeof err)) {
+    if (frames && kick_outdir_begin(o->out, dirs, 2, &od, err, sizeof err)) {
         fprintf(stderr, "kick: %s\n", err);
         return KICK_EXIT_FAILED;
     }
     const struct kick_render_status st = {&kick_stop_signal, isatty(STDERR_FILENO)};
-    int rc = kick_render_lesson_slide(L->title ? L->title : L->stem, in, n, od.tmp_path, &st,
-                                      err, sizeof err);
+    int rc = kick_render_lesson(L->title ? L->title : L->stem, in, n,
+                                frames ? od.tmp_path : NULL,
+                                params[0].render.pictures & KICK_PIC_VIDEOS ? video_dir : NULL,
+                                &st, err, sizeof err);
     if (rc != 0 || kick_stop_signal) {
-        kick_outdir_abort(&od);
+        if (frames)
+            kick_outdir_abort(&od);
         if (rc > 0 || kick_stop_signal)
             return kick_cli_interrupted_status();
         fprintf(stderr, "kick: %s/slide: rendering failed: %s\n", L->stem, err);
         return KICK_EXIT_FAILED;
     }
-    if (kick_outdir_commit(&od, err, sizeof err)) {
+    if (frames && kick_outdir_commit(&od, err, sizeof err)) {
         fprintf(stderr, "kick: %s\n", err);
         return KICK_EXIT_FAILED;
     }
@@ -296,7 +307,7 @@ static int run_lesson(const char *path, const struct run_opts *o)
     }
 #if KICK_HAVE_RENDER
     if (status == KICK_EXIT_OK && o->frames && n > 1
-        && (runs[0]->params.render.pictures & KICK_PIC_SLIDE))
+        && (params[0].render.pictures & (KICK_PIC_SLIDE | KICK_PIC_VIDEOS)))
         status = write_lesson_slide(&L, trs, runs, params, n, o);
 #endif
     for (size_t i = 0; i < n; i++)

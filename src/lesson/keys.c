@@ -22,7 +22,16 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "kick_config.h"
 #include "lesson/lesson.h"
+
+/* The pictures a run writes unless its lesson says otherwise: the slide as
+ * PNG frames and as MP4, and the poster; a build without FFmpeg makes no MP4. */
+#if KICK_HAVE_VIDEO
+#define PICTURES_DEFAULT "slide poster mp4"
+#else
+#define PICTURES_DEFAULT "slide poster"
+#endif
 
 /* P: a setting in struct kick_params; O: a key of [lesson] or [sweep],
  * stored by the lesson parser itself (no field here).
@@ -129,10 +138,16 @@
     P("render", "slowdown", NUMBER, render.slowdown, IN, 0.01, 100, "", "1", "",                \
       "playback is this many times slower than the walker's time")                              \
     P("render", "pictures", LIST, render.pictures, LIST_ALL, 0, 0,                              \
-      "walker | phase | angles | slide | poster", "slide poster", "",                                 \
-      "the pictures each run writes, separated by spaces")                                      \
+      "walker | phase | angles | slide | poster | mp4 | webm | gif", PICTURES_DEFAULT, "",      \
+      "the pictures each run writes, separated by spaces: PNG frames in walker/ phase/ "        \
+      "angles/ slide/, poster.png, and the slide as slide.mp4 (H.264), slide.webm (VP9) and "   \
+      "slide.gif; all: every PNG picture; mp4, webm and gif need kick built with video")        \
     P("render", "compression", INTEGER, render.compression, IN, 0, 9, "", "1", "",              \
       "PNG zlib level: 0 fastest, 9 smallest")                                                  \
+    P("render", "gif_width", INTEGER, render.gif_width, IN, 0, 8192, "", "0", "px",             \
+      "width of slide.gif, at most render.width; 0: half of render.width")                      \
+    P("render", "gif_fps", NUMBER, render.gif_fps, IN, 1, 50, "", "15", "frames/s",             \
+      "frames per second of slide.gif; at most render.fps (a higher value is render.fps)")      \
     P("run", "phi1", NUMBER, run.phi1, IN, -1.5, 1.5, "", "0.2", "rad",                         \
       "initial stance-leg angle (the paper's phi1)")                                            \
     P("run", "dphi1", NUMBER, run.dphi1, IN, -1000, 1000, "", "-2.165", "rad/s",                \
@@ -647,8 +662,25 @@ static int parse_list(const struct key_desc *d, const char *v, size_t n, unsigne
 
 static_assert(KICK_PIC_WALKER == 1u << 0 && KICK_PIC_PHASE == 1u << 1 &&
                   KICK_PIC_ANGLES == 1u << 2 && KICK_PIC_SLIDE == 1u << 3 &&
-                  KICK_PIC_POSTER == 1u << 4 && KICK_PIC_ALL == 0x1fu,
+                  KICK_PIC_POSTER == 1u << 4 && KICK_PIC_ALL == 0x1fu &&
+                  KICK_PIC_MP4 == 1u << 5 && KICK_PIC_WEBM == 1u << 6 &&
+                  KICK_PIC_GIF == 1u << 7 && KICK_PIC_VIDEOS == 0xe0u,
               "render.pictures lists the pictures in the order of their bits");
+
+/* A video asked of a build that cannot make one is an error of the lesson
+ * (it names the fix), not a picture silently left out. */
+static int check_video_build(const struct key_desc *d, unsigned bits, struct msg *m)
+{
+    if (KICK_HAVE_VIDEO || d->offset != offsetof(struct kick_params, render.pictures) ||
+        !(bits & KICK_PIC_VIDEOS))
+        return 0;
+    const char *name = bits & KICK_PIC_MP4 ? "mp4" : bits & KICK_PIC_WEBM ? "webm" : "gif";
+    msg_add(m, "%s.%s: `%s` needs kick built with video (FFmpeg's libavcodec, libavformat, "
+               "libswscale): install libavcodec-dev libavformat-dev libswscale-dev and run "
+               "`meson setup build -Dvideo=enabled --reconfigure`, or leave %s out",
+            d->section, d->key, name, name);
+    return -1;
+}
 
 int kick_params_set(struct kick_params *p, const char *section, const char *key,
                     const char *value, char *err, size_t errlen)
@@ -705,7 +737,7 @@ int kick_params_set(struct kick_params *p, const char *section, const char *key,
     }
     case KICK_KEY_LIST: {
         unsigned bits;
-        if (parse_list(d, v, n, &bits, &m))
+        if (parse_list(d, v, n, &bits, &m) || check_video_build(d, bits, &m))
             return -1;
         memcpy(field, &bits, sizeof bits);
         return 0;

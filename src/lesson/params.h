@@ -63,12 +63,16 @@ enum kick_start_kind {
 
 /* Pictures a run can write, as bits of kick_render.pictures. */
 enum kick_picture {
-    KICK_PIC_WALKER = 1u << 0,
-    KICK_PIC_PHASE = 1u << 1,
-    KICK_PIC_ANGLES = 1u << 2,
-    KICK_PIC_SLIDE = 1u << 3,
-    KICK_PIC_POSTER = 1u << 4,
-    KICK_PIC_ALL = 0x1fu
+    KICK_PIC_WALKER = 1u << 0, /* walker/frame_NNNNN.png */
+    KICK_PIC_PHASE = 1u << 1,  /* phase/ */
+    KICK_PIC_ANGLES = 1u << 2, /* angles/ */
+    KICK_PIC_SLIDE = 1u << 3,  /* slide/ */
+    KICK_PIC_POSTER = 1u << 4, /* poster.png */
+    KICK_PIC_ALL = 0x1fu,      /* `all`: every PNG picture (videos are asked by name) */
+    KICK_PIC_MP4 = 1u << 5,    /* slide.mp4: the slide as H.264 */
+    KICK_PIC_WEBM = 1u << 6,   /* slide.webm: VP9 */
+    KICK_PIC_GIF = 1u << 7,    /* slide.gif: scaled to render.gif_width at render.gif_fps */
+    KICK_PIC_VIDEOS = 0xe0u    /* the three videos; they need a build with video */
 };
 
 struct kick_model {
@@ -146,6 +150,8 @@ struct kick_render {
     double slowdown;   /* playback is this many times slower than real time */
     unsigned pictures; /* enum kick_picture bits */
     int compression;   /* PNG zlib level 0..9 */
+    int gif_width;     /* px of slide.gif, 0: half of width */
+    double gif_fps;    /* frames per second of slide.gif (at most fps) */
 };
 
 /* The initial state and budget of one run (section "run"). */

@@ -106,6 +106,18 @@ int kick_params_check(const struct kick_params *p, kick_report_fn report, void *
         REPORT("render.width x render.height = %d x %d px is too many pixels; the limit is "
                "8192 x 8192: lower width or height",
                re->width, re->height);
+
+    /* yuv420p stores colour at half resolution in both directions. */
+    if ((re->pictures & (KICK_PIC_MP4 | KICK_PIC_WEBM)) && (re->width % 2 || re->height % 2))
+        REPORT("render.width x render.height = %d x %d px: mp4 and webm need an even width "
+               "and height (yuv420p keeps colour for 2 x 2 pixels); use %d x %d",
+               re->width, re->height, re->width + re->width % 2, re->height + re->height % 2);
+
+    if ((re->pictures & KICK_PIC_GIF) && re->gif_width != 0 &&
+        (re->gif_width < 16 || re->gif_width > re->width))
+        REPORT("render.gif_width = %d px: slide.gif is scaled down from the %d px wide slide, "
+               "so its width must be 16..%d px (or 0 for half the slide's width)",
+               re->gif_width, re->width, re->width);
 #undef REPORT
     return n;
 }

@@ -21,3 +21,22 @@ if osmesa_dep.found() and png_dep.found() and freetype_dep.found() and fontconfi
   )
   render_deps += [osmesa_dep, png_dep, freetype_dep, fontconfig_dep, inih_dep, thread_dep, m_dep]
 endif
+
+# Video (FFmpeg's libraries) rides on the renderer: its frames are the input.
+if get_option('video').enabled() and render_src.length() == 0
+  error('-Dvideo=enabled needs the renderer (OSMesa, libpng, FreeType, fontconfig)')
+endif
+if render_src.length() > 0
+  video_deps = []
+  foreach lib : ['libavcodec', 'libavformat', 'libswscale', 'libavutil']
+    d = dependency(lib, required : get_option('video'))
+    if d.found()
+      video_deps += d
+    endif
+  endforeach
+  if video_deps.length() == 4
+    have_video = true
+    render_src += files('../io/video.c')
+    render_deps += video_deps
+  endif
+endif

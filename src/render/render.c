@@ -2,15 +2,20 @@
  * loops that stream pictures to the encoder threads (see render.h). */
 #include "render/render.h"
 
+#include <assert.h>
 #include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
 #include <time.h>
+#include <unistd.h>
 
 #include "kick_config.h"
 #include "render/encode.h"
+#if KICK_HAVE_VIDEO
+#include "io/video.h"
+#endif
 #include "render/gl.h"
 #include "render/scene.h"
 #include "render/text.h"
@@ -104,9 +109,18 @@ static const char *view_dir(enum kick_view v)
     return "poster";
 }
 
-/* Renders one picture into a free buffer and queues it. 0, -1. */
+/* One picture kind of a frame loop: PNG frames, a video, or both. */
+struct picture {
+    enum kick_view view;      /* what is drawn */
+    int png;                  /* write frame_NNNNN.png */
+    struct kick_video *video; /* append to this video, NULL: none */
+};
+
+/* Renders one picture into a free buffer and queues it (PATH: its PNG file,
+ * NULL: none). 0, -1. */
 static int emit(struct kick_scene *sc, struct kick_encoder *enc, enum kick_view v, size_t run,
-                size_t frame, const char *path, int level, char *err, size_t errlen)
+                size_t frame, const char *path, struct kick_video *video, int level, char *err,
+                size_t errlen)
 {
     uint8_t *buf = kick_encoder_acquire(enc);
     if (!buf)
@@ -115,8 +129,10 @@ static int emit(struct kick_scene *sc, struct kick_encoder *enc, enum kick_view 
         kick_encoder_release(enc, buf);
         return -1;
     }
-    kick_encoder_submit(enc, buf, path, sc->w, sc->h, KICK_SCENE_CHANNELS, level,
-                        KICK_PNG_DEFAULT_FILTER);
+    const struct kick_encode_job job = {.png_path = path, .w = sc->w, .h = sc->h,
+                                        .channels = KICK_SCENE_CHANNELS, .level = level,
+                                        .filter = KICK_PNG_DEFAULT_FILTER, .video = video};
+    kick_encoder_submit_job(enc, buf, &job);
     return 0;
 }
 
@@ -150,15 +166,38 @@ static int copy_file(const char *from, const char *to, char *err, size_t errlen)
     return 0;
 }
 
-/* The frame loop shared by both entry points. VIEWS lists what each frame
- * writes, into DIR/<view>/ or straight into DIR when FLAT. */
-static int run_frames(struct kick_scene *sc, const enum kick_view *views, size_t nviews, int flat,
+/* The hold's frames are the same picture as the first still frame: a hard
+ * link to its file costs no space (a copy where the file system has none). */
+static int hold_file(const char *from, const char *to, char *err, size_t errlen)
+{
+    if (link(from, to) == 0)
+        return 0;
+    return copy_file(from, to, err, errlen);
+}
+
+/* The PNG file of frame K of picture P: DIR/<view>/frame_NNNNN.png, or
+ * straight in DIR when FLAT. */
+static void frame_path(char *path, size_t len, const char *dir, int flat, enum kick_view v,
+                       size_t k)
+{
+    if (flat)
+        snprintf(path, len, "%s/frame_%05zu.png", dir, k + 1);
+    else
+        snprintf(path, len, "%s/%s/frame_%05zu.png", dir, view_dir(v), k + 1);
+}
+
+/* The frame loop shared by both entry points. PICS lists what each frame
+ * writes: PNGs into DIR/<view>/ (straight into DIR when FLAT), frames of a
+ * video, or both. */
+static int run_frames(struct kick_scene *sc, const struct picture *pics, size_t npics, int flat,
                       int poster, const char *dir, int level, const struct kick_render_status *st,
                       const char *what, char *err, size_t errlen)
 {
     char path[1024];
-    for (size_t i = 0; i < nviews && !flat; i++) {
-        snprintf(path, sizeof path, "%s/%s", dir, view_dir(views[i]));
+    for (size_t i = 0; i < npics && !flat; i++) {
+        if (!pics[i].png)
+            continue;
+        snprintf(path, sizeof path, "%s/%s", dir, view_dir(pics[i].view));
         if (make_dir(path, err, errlen))
             return -1;
     }
@@ -166,17 +205,18 @@ static int run_frames(struct kick_scene *sc, const enum kick_view *views, size_t
         kick_encoder_new(0, 0, (size_t)sc->w * sc->h * KICK_SCENE_CHANNELS, err, errlen);
     if (!enc)
         return -1;
-    struct progress pr = {st, what, 0, sc->n_frames * nviews + (poster ? 1 : 0), now(), 0};
+    struct progress pr = {st, what, 0, sc->n_frames * npics + (poster ? 1 : 0), now(), 0};
     int rc = 0;
     err[0] = 0;
     if (poster) {
         snprintf(path, sizeof path, "%s/poster.png", dir);
-        if (emit(sc, enc, KICK_VIEW_POSTER, 0, 0, path, level, err, errlen))
+        if (emit(sc, enc, KICK_VIEW_POSTER, 0, 0, path, NULL, level, err, errlen))
             rc = -1;
         pr.done++;
     }
     /* Once every run has ended the pictures no longer change: the first such
-     * frame is rendered, the rest of the hold are copies of its files. */
+     * frame is rendered, the rest of the hold are links to its files and
+     * repeats of it in the videos. */
     size_t still = 0;
     for (size_t i = 0; i < sc->n; i++)
         if (sc->tracks[i].n_clock > still)
@@ -187,17 +227,17 @@ static int run_frames(struct kick_scene *sc, const enum kick_view *views, size_t
             rc = 1;
             break;
         }
-        for (size_t i = 0; i < nviews && rc == 0; i++) {
-            if (flat)
-                snprintf(path, sizeof path, "%s/frame_%05zu.png", dir, k + 1);
-            else
-                snprintf(path, sizeof path, "%s/%s/frame_%05zu.png", dir, view_dir(views[i]), k + 1);
-            if (emit(sc, enc, views[i], 0, k, path, level, err, errlen))
+        for (size_t i = 0; i < npics && rc == 0; i++) {
+            frame_path(path, sizeof path, dir, flat, pics[i].view, k);
+            if (emit(sc, enc, pics[i].view, 0, k, pics[i].png ? path : NULL, pics[i].video,
+                     level, err, errlen))
                 rc = -1;
             pr.done++;
         }
         progress_show(&pr, 0);
     }
+    for (size_t i = 0; i < npics && rc == 0; i++)
+        kick_encoder_repeat(enc, pics[i].video, sc->n_frames - rendered);
     char eerr[512] = "";
     if (kick_encoder_finish(enc, eerr, sizeof eerr) && rc != -1) {
         rc = -1;
@@ -210,18 +250,14 @@ static int run_frames(struct kick_scene *sc, const enum kick_view *views, size_t
             rc = 1;
             break;
         }
-        for (size_t i = 0; i < nviews && rc == 0; i++) {
-            char from[1024];
-            const char *vd = view_dir(views[i]);
-            if (flat) {
-                snprintf(from, sizeof from, "%s/frame_%05zu.png", dir, still + 1);
-                snprintf(path, sizeof path, "%s/frame_%05zu.png", dir, k + 1);
-            } else {
-                snprintf(from, sizeof from, "%s/%s/frame_%05zu.png", dir, vd, still + 1);
-                snprintf(path, sizeof path, "%s/%s/frame_%05zu.png", dir, vd, k + 1);
+        for (size_t i = 0; i < npics && rc == 0; i++) {
+            if (pics[i].png) {
+                char from[1024];
+                frame_path(from, sizeof from, dir, flat, pics[i].view, still);
+                frame_path(path, sizeof path, dir, flat, pics[i].view, k);
+                if (hold_file(from, path, err, errlen))
+                    rc = -1;
             }
-            if (copy_file(from, path, err, errlen))
-                rc = -1;
             pr.done++;
         }
         progress_show(&pr, 0);
@@ -230,6 +266,57 @@ static int run_frames(struct kick_scene *sc, const enum kick_view *views, size_t
         rc = 1;
     progress_show(&pr, 1);
     return rc;
+}
+
+/* The video formats PICTURES asks for, as enum kick_video_format bits. */
+static unsigned video_formats(unsigned pictures)
+{
+    return (pictures & KICK_PIC_MP4 ? 1u : 0u) | (pictures & KICK_PIC_WEBM ? 2u : 0u) |
+           (pictures & KICK_PIC_GIF ? 4u : 0u);
+}
+
+/* Opens DIR/slide.mp4 ... for the scene (NULL in *V when PICTURES asks for
+ * none). 0, or -1 with a message. */
+static int open_videos(const struct kick_scene *sc, const struct kick_params *p,
+                       const char *dir, struct kick_video **v, char *err, size_t errlen)
+{
+    *v = NULL;
+    unsigned formats = video_formats(p->render.pictures);
+    if (!formats || !dir)
+        return 0;
+#if KICK_HAVE_VIDEO
+    const struct kick_video_spec spec = {.width = sc->w, .height = sc->h, .fps = sc->fps,
+                                         .gif_width = p->render.gif_width,
+                                         .gif_fps = p->render.gif_fps};
+    static_assert(KICK_VIDEO_MP4 == 1u && KICK_VIDEO_WEBM == 2u && KICK_VIDEO_GIF == 4u,
+                  "video_formats() spells the formats' bits");
+    *v = kick_video_open(dir, "slide", formats, &spec, err, errlen);
+    return *v ? 0 : -1;
+#else
+    (void)sc;
+    snprintf(err, errlen, "render.pictures asks for a video, but this kick was built without "
+                          "video: `meson setup build -Dvideo=enabled --reconfigure`");
+    return -1;
+#endif
+}
+
+/* Completes the videos after a frame loop that returned RC (0: finish
+ * them, else throw them away). The loop's RC, or -1 when finishing failed. */
+static int close_videos(struct kick_video *v, int rc, char *err, size_t errlen)
+{
+    if (!v)
+        return rc;
+#if KICK_HAVE_VIDEO
+    if (rc != 0) {
+        kick_video_abort(v);
+        return rc;
+    }
+    return kick_video_finish(v, err, errlen) ? -1 : 0;
+#else
+    (void)err;
+    (void)errlen;
+    return rc;
+#endif
 }
 
 int kick_render_run(const char *lesson_title, const struct kick_render_run_input *run,
@@ -248,24 +335,31 @@ int kick_render_run(const char *lesson_title, const struct kick_render_run_input
     if (kick_scene_init(&sc, lesson_title, run, 1, err, errlen))
         return -1;
     unsigned pics = run->params->render.pictures;
-    enum kick_view views[4];
+    struct kick_video *video = NULL;
+    if (open_videos(&sc, run->params, dir, &video, err, errlen)) {
+        kick_scene_free(&sc);
+        return -1;
+    }
+    struct picture views[4];
     size_t nv = 0;
-    if (pics & KICK_PIC_WALKER) views[nv++] = KICK_VIEW_WALKER;
-    if (pics & KICK_PIC_PHASE) views[nv++] = KICK_VIEW_PHASE;
-    if (pics & KICK_PIC_ANGLES) views[nv++] = KICK_VIEW_ANGLES;
-    if (pics & KICK_PIC_SLIDE) views[nv++] = KICK_VIEW_SLIDE;
+    if (pics & KICK_PIC_WALKER) views[nv++] = (struct picture){KICK_VIEW_WALKER, 1, NULL};
+    if (pics & KICK_PIC_PHASE) views[nv++] = (struct picture){KICK_VIEW_PHASE, 1, NULL};
+    if (pics & KICK_PIC_ANGLES) views[nv++] = (struct picture){KICK_VIEW_ANGLES, 1, NULL};
+    if ((pics & KICK_PIC_SLIDE) || video)
+        views[nv++] = (struct picture){KICK_VIEW_SLIDE, (pics & KICK_PIC_SLIDE) != 0, video};
     int rc = 0;
     if (nv || (pics & KICK_PIC_POSTER))
         rc = run_frames(&sc, views, nv, 0, (pics & KICK_PIC_POSTER) != 0, dir,
                         run->params->render.compression, st, run->name ? run->name : "run", err,
                         errlen);
+    rc = close_videos(video, rc, err, errlen);
     kick_scene_free(&sc);
     return rc;
 }
 
-int kick_render_lesson_slide(const char *lesson_title, const struct kick_render_run_input *runs,
-                             size_t n, const char *dir, const struct kick_render_status *st,
-                             char *err, size_t errlen)
+int kick_render_lesson(const char *lesson_title, const struct kick_render_run_input *runs,
+                       size_t n, const char *frames_dir, const char *video_dir,
+                       const struct kick_render_status *st, char *err, size_t errlen)
 {
     if (!g_ready) {
         snprintf(err, errlen, "kick_render_init was not called");
@@ -274,9 +368,24 @@ int kick_render_lesson_slide(const char *lesson_title, const struct kick_render_
     struct kick_scene sc;
     if (kick_scene_init(&sc, lesson_title, runs, n, err, errlen))
         return -1;
-    const enum kick_view v = KICK_VIEW_SLIDE;
-    int rc = run_frames(&sc, &v, 1, 1, 0, dir, runs[0].params->render.compression, st, "slide",
-                        err, errlen);
+    struct kick_video *video = NULL;
+    if (open_videos(&sc, runs[0].params, video_dir, &video, err, errlen)) {
+        kick_scene_free(&sc);
+        return -1;
+    }
+    const struct picture pic = {KICK_VIEW_SLIDE, frames_dir != NULL, video};
+    int rc = 0;
+    if (pic.png || pic.video)
+        rc = run_frames(&sc, &pic, 1, 1, 0, frames_dir, runs[0].params->render.compression, st,
+                        "slide", err, errlen);
+    rc = close_videos(video, rc, err, errlen);
     kick_scene_free(&sc);
     return rc;
+}
+
+int kick_render_lesson_slide(const char *lesson_title, const struct kick_render_run_input *runs,
+                             size_t n, const char *dir, const struct kick_render_status *st,
+                             char *err, size_t errlen)
+{
+    return kick_render_lesson(lesson_title, runs, n, dir, NULL, st, err, errlen);
 }

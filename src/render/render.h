@@ -38,16 +38,25 @@ struct kick_render_status {
 };
 
 /* Writes into DIR (exists, empty): walker/, phase/, angles/, slide/ (those
- * in params->render.pictures) with frame_00001.png..., and poster.png when
- * asked. Returns 0, -1 with ERR on failure, 1 if *stop was set (partial
+ * in params->render.pictures) with frame_00001.png..., poster.png, and
+ * slide.mp4, slide.webm, slide.gif when asked (frames of the slide handed
+ * to the video encoders as they are rendered: no PNG round trip). Returns 0, -1 with ERR on failure, 1 if *stop was set (partial
  * output; the caller throws DIR away). ST may be NULL. */
 int kick_render_run(const char *lesson_title, const struct kick_render_run_input *run,
                     const char *dir, const struct kick_render_status *st, char *err,
                     size_t errlen);
 
 /* The lesson's composite: all N runs side by side on one time base with
- * shared axes, 16:9 (size and fps from the first run's params), into
- * DIR/frame_00001.png ... Same return convention. */
+ * shared axes, 16:9 (size and fps from the first run's params): PNG frames
+ * into FRAMES_DIR/frame_00001.png ... (NULL: none) and the videos the first
+ * run's render.pictures asks for into VIDEO_DIR/slide.mp4 ... (NULL: none),
+ * each replacing the earlier file only once it is complete. Same return
+ * convention as kick_render_run. */
+int kick_render_lesson(const char *lesson_title, const struct kick_render_run_input *runs,
+                       size_t n, const char *frames_dir, const char *video_dir,
+                       const struct kick_render_status *st, char *err, size_t errlen);
+
+/* kick_render_lesson with PNG frames into DIR and no video. */
 int kick_render_lesson_slide(const char *lesson_title, const struct kick_render_run_input *runs,
                              size_t n, const char *dir, const struct kick_render_status *st,
                              char *err, size_t errlen);

@@ -367,10 +367,13 @@ static void sigterm_while_rendering_leaves_no_partial_output(void **state)
     interrupt_while_rendering(SIGTERM);
 }
 
-/* README.md's lesson-file reference is what the parser's table says. */
+/* README.md's lesson-file reference is what the parser's table says (of
+ * the build the README sets up: with video, whose default pictures differ). */
 static void readme_key_reference_matches_the_parser(void **state)
 {
     (void)state;
+    if (!KICK_HAVE_VIDEO)
+        skip();
     char *out = NULL, path[600];
     assert_int_equal(kick(&out, NULL, "keys --markdown"), 0);
     snprintf(path, sizeof path, "%s/README.md", src_root);

@@ -10,6 +10,7 @@
 
 #include <cmocka.h>
 
+#include "kick_config.h"
 #include "lesson/lesson.h"
 
 #define ERR_LEN 1024
@@ -62,6 +63,8 @@ static const struct {
     { "render", "slowdown", "0.01", "101", "it must be between 0.01 and 100" },
     { "render", "pictures", "walker poster", "all walker", "`all` and `none` stand alone" },
     { "render", "compression", "9", "10", "it must be between 0 and 9" },
+    { "render", "gif_width", "480", "-1", "it must be between 0 and 8192 px" },
+    { "render", "gif_fps", "50", "60", "it must be between 1 and 50 frames/s" },
     { "run", "phi1", "-0.3", "0.2rad", "is not a number" },
     { "run", "dphi1", "-2.165", "", "has no value" },
     { "run", "phi2", "0.3", "x", "is not a number" },
@@ -161,8 +164,12 @@ static void the_defaults_are_the_papers_biped(void **state)
     assert_int_equal(p.render.height, 1080);
     assert_float_equal(p.render.fps, 30, 0);
     assert_float_equal(p.render.slowdown, 1, 0);
-    assert_int_equal(p.render.pictures, KICK_PIC_SLIDE | KICK_PIC_POSTER);
+    /* the slide as PNG frames and, where the build can, as MP4; the poster */
+    assert_int_equal(p.render.pictures,
+                     KICK_PIC_SLIDE | KICK_PIC_POSTER | (KICK_HAVE_VIDEO ? KICK_PIC_MP4 : 0));
     assert_int_equal(p.render.compression, 1);
+    assert_int_equal(p.render.gif_width, 0);
+    assert_float_equal(p.render.gif_fps, 15, 0);
     assert_float_equal(p.run.phi1, 0.2, 0);
     assert_float_equal(p.run.dphi1, -2.165, 0);
     assert_float_equal(p.run.phi2, 0.2, 0);

@@ -24,3 +24,10 @@ if kick_render_dep.length() > 0
     dependencies : render_test_deps)
   test('sweep_plot', test_sweep_plot, env : test_env, suite : 'render', timeout : 300)
 endif
+
+# Slide videos from the renderer against PNG frames + the ffmpeg command line.
+if kick_render_dep.length() > 0 and have_video
+  bench_video = executable('bench_video', 'bench_video.c',
+    link_with : render_synth, dependencies : [kickcore_dep] + kick_render_dep)
+  benchmark('video', bench_video, env : test_env, suite : 'render', timeout : 600)
+endif
