@@ -135,6 +135,25 @@ static void every_key_refuses_an_invalid_value_and_says_why(void **state)
     }
 }
 
+/* mp4, webm and gif are pictures of every build's lessons; a build without
+ * FFmpeg refuses them and names the fix, instead of leaving them out. */
+static void a_video_needs_a_build_with_video(void **state)
+{
+    (void)state;
+    char err[ERR_LEN] = "";
+    struct kick_params p;
+    kick_params_default(&p);
+    int rc = kick_params_set(&p, "render", "pictures", "slide webm", err, sizeof err);
+    if (KICK_HAVE_VIDEO) {
+        assert_int_equal(rc, 0);
+        assert_int_equal(p.render.pictures, KICK_PIC_SLIDE | KICK_PIC_WEBM);
+    } else {
+        assert_int_equal(rc, -1);
+        assert_non_null(strstr(err, "render.pictures: `webm` needs kick built with video"));
+        assert_non_null(strstr(err, "-Dvideo=enabled"));
+    }
+}
+
 static void the_defaults_are_the_papers_biped(void **state)
 {
     (void)state;
@@ -477,6 +496,7 @@ int main(void)
         cmocka_unit_test(every_key_takes_a_valid_value),
         cmocka_unit_test(every_key_refuses_an_invalid_value_and_says_why),
         cmocka_unit_test(the_defaults_are_the_papers_biped),
+        cmocka_unit_test(a_video_needs_a_build_with_video),
         cmocka_unit_test(every_documented_default_is_accepted),
         cmocka_unit_test(the_docs_spell_ranges_and_units),
         cmocka_unit_test(an_unknown_key_suggests_the_closest_and_lists_the_allowed),

@@ -31,3 +31,10 @@ if kick_render_dep.length() > 0 and have_video
     link_with : render_synth, dependencies : [kickcore_dep] + kick_render_dep)
   benchmark('video', bench_video, env : test_env, suite : 'render', timeout : 600)
 endif
+
+# slide.mp4, .webm and .gif decoded again with libavformat/libavcodec.
+if kick_render_dep.length() > 0 and have_video
+  test_video = executable('test_video', 'test_video.c',
+    link_with : render_synth, dependencies : render_test_deps)
+  test('video', test_video, env : test_env, suite : 'render', timeout : 300)
+endif
