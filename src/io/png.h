@@ -22,8 +22,22 @@ enum kick_png_filter {
     KICK_PNG_FILTER_ALL /* libpng's adaptive choice per row (slow) */
 };
 
-/* The filter the frame writers use unless told otherwise (see the benchmark). */
-#define KICK_PNG_DEFAULT_FILTER KICK_PNG_FILTER_NONE
+/* The filter the frame writers use unless told otherwise. Measured on five
+ * 1080p frames of the lessons (slides and a poster; bytes a frame, ms a
+ * frame on one core) with zlib's default strategy:
+ *            level 1        level 3        level 4        level 6
+ *   NONE   220 kB 13.5    210 kB 13.1    192 kB 21.5    183 kB 28.3
+ *   SUB    263 kB 14.8    254 kB 15.5    235 kB 23.8    230 kB 29.3
+ *   UP     204 kB 13.7    194 kB 14.8    175 kB 23.7    168 kB 28.5
+ *   PAETH  212 kB 20.9    203 kB 21.8    183 kB 30.4    177 kB 35.4
+ *   all    200 kB 39.5    190 kB 39.1    169 kB 47.8    163 kB 52.7
+ * (Z_FILTERED is no better, Z_RLE 10-120 % bigger.) UP wins at every level:
+ * rows of a slide repeat the row above (white, the floor, vertical lines).
+ * Level 3 is the default (render.compression): 12 % smaller than NONE at
+ * level 1 for 10 % more time; level 4 and up double the time, and the
+ * encoder threads already bound the frame rate. An indexed PNG would be
+ * lossy: the anti-aliased frames have 2,000-6,000 colours. */
+#define KICK_PNG_DEFAULT_FILTER KICK_PNG_FILTER_UP
 
 /* Writes PATH (created or truncated). LEVEL is zlib's 0..9 (clamped).
  * 0 on success, -1 with a message in ERR. Thread-safe. */

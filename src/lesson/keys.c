@@ -142,7 +142,7 @@
       "the pictures each run writes, separated by spaces: PNG frames in walker/ phase/ "        \
       "angles/ slide/, poster.png, and the slide as slide.mp4 (H.264), slide.webm (VP9) and "   \
       "slide.gif; all: every PNG picture; mp4, webm and gif need kick built with video")        \
-    P("render", "compression", INTEGER, render.compression, IN, 0, 9, "", "1", "",              \
+    P("render", "compression", INTEGER, render.compression, IN, 0, 9, "", "3", "",              \
       "PNG zlib level: 0 fastest, 9 smallest")                                                  \
     P("render", "gif_width", INTEGER, render.gif_width, IN, 0, 8192, "", "0", "px",             \
       "width of slide.gif, at most render.width; 0: half of render.width")                      \

@@ -186,7 +186,7 @@ static void the_defaults_are_the_papers_biped(void **state)
     /* the slide as PNG frames and, where the build can, as MP4; the poster */
     assert_int_equal(p.render.pictures,
                      KICK_PIC_SLIDE | KICK_PIC_POSTER | (KICK_HAVE_VIDEO ? KICK_PIC_MP4 : 0));
-    assert_int_equal(p.render.compression, 1);
+    assert_int_equal(p.render.compression, 3);
     assert_int_equal(p.render.gif_width, 0);
     assert_float_equal(p.render.gif_fps, 15, 0);
     assert_float_equal(p.run.phi1, 0.2, 0);
