@@ -10,6 +10,7 @@
 
 #include <cmocka.h>
 
+#include "kick_config.h"
 #include "lesson/lesson.h"
 
 #define ERR_LEN 1024
@@ -63,6 +64,8 @@ static const struct {
     { "render", "slowdown", "0.01", "101", "it must be between 0.01 and 100" },
     { "render", "pictures", "walker poster", "all walker", "`all` and `none` stand alone" },
     { "render", "compression", "9", "10", "it must be between 0 and 9" },
+    { "render", "gif_width", "480", "-1", "it must be between 0 and 8192 px" },
+    { "render", "gif_fps", "50", "60", "it must be between 1 and 50 frames/s" },
     { "run", "phi1", "-0.3", "0.2rad", "is not a number" },
     { "run", "dphi1", "-2.165", "", "has no value" },
     { "run", "phi2", "0.3", "x", "is not a number" },
@@ -133,6 +136,25 @@ static void every_key_refuses_an_invalid_value_and_says_why(void **state)
     }
 }
 
+/* mp4, webm and gif are pictures of every build's lessons; a build without
+ * FFmpeg refuses them and names the fix, instead of leaving them out. */
+static void a_video_needs_a_build_with_video(void **state)
+{
+    (void)state;
+    char err[ERR_LEN] = "";
+    struct kick_params p;
+    kick_params_default(&p);
+    int rc = kick_params_set(&p, "render", "pictures", "slide webm", err, sizeof err);
+    if (KICK_HAVE_VIDEO) {
+        assert_int_equal(rc, 0);
+        assert_int_equal(p.render.pictures, KICK_PIC_SLIDE | KICK_PIC_WEBM);
+    } else {
+        assert_int_equal(rc, -1);
+        assert_non_null(strstr(err, "render.pictures: `webm` needs kick built with video"));
+        assert_non_null(strstr(err, "-Dvideo=enabled"));
+    }
+}
+
 static void the_defaults_are_the_papers_biped(void **state)
 {
     (void)state;
@@ -162,8 +184,12 @@ static void the_defaults_are_the_papers_biped(void **state)
     assert_int_equal(p.render.height, 1080);
     assert_float_equal(p.render.fps, 30, 0);
     assert_float_equal(p.render.slowdown, 1, 0);
-    assert_int_equal(p.render.pictures, KICK_PIC_SLIDE | KICK_PIC_POSTER);
-    assert_int_equal(p.render.compression, 1);
+    /* the slide as PNG frames and, where the build can, as MP4; the poster */
+    assert_int_equal(p.render.pictures,
+                     KICK_PIC_SLIDE | KICK_PIC_POSTER | (KICK_HAVE_VIDEO ? KICK_PIC_MP4 : 0));
+    assert_int_equal(p.render.compression, 3);
+    assert_int_equal(p.render.gif_width, 0);
+    assert_float_equal(p.render.gif_fps, 15, 0);
     assert_float_equal(p.run.phi1, 0.2, 0);
     assert_float_equal(p.run.dphi1, -2.165, 0);
     assert_float_equal(p.run.phi2, 0.2, 0);
@@ -471,6 +497,7 @@ int main(void)
         cmocka_unit_test(every_key_takes_a_valid_value),
         cmocka_unit_test(every_key_refuses_an_invalid_value_and_says_why),
         cmocka_unit_test(the_defaults_are_the_papers_biped),
+        cmocka_unit_test(a_video_needs_a_build_with_video),
         cmocka_unit_test(every_documented_default_is_accepted),
         cmocka_unit_test(the_docs_spell_ranges_and_units),
         cmocka_unit_test(an_unknown_key_suggests_the_closest_and_lists_the_allowed),
