@@ -24,6 +24,7 @@ int kick_integrator_create(struct kick_integrator *it, enum kick_method method, 
     it->method = method;
     it->mem = NULL;
     it->nls = NULL;
+    it->f = pb->f;
     if (method == KICK_METHOD_ADAMS) {
         void *mem = CVodeCreate(CV_ADAMS, ctx);
         it->mem = mem;
@@ -69,7 +70,7 @@ int kick_integrator_reinit(struct kick_integrator *it, double t, N_Vector y)
     if (it->method == KICK_METHOD_ADAMS)
         return CVodeReInit(it->mem, t, y) == CV_SUCCESS ? 0 : -1;
     /* ERKStepReInit keeps the options, the table and the root functions */
-    return ERKStepReInit(it->mem, NULL, t, y) == ARK_SUCCESS ? 0 : -1;
+    return ERKStepReInit(it->mem, it->f, t, y) == ARK_SUCCESS ? 0 : -1;
 }
 
 int kick_integrator_set_stop(struct kick_integrator *it, double t_stop)

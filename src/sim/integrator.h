@@ -32,6 +32,7 @@ struct kick_integrator {
     enum kick_method method;
     void *mem;                /* CVODE or ARKODE memory */
     SUNNonlinearSolver nls;   /* CVODE's fixed-point solver (adams), else NULL */
+    int (*f)(sunrealtype t, N_Vector y, N_Vector ydot, void *user); /* ERKStepReInit needs it */
 };
 
 /* The problem: y' = f(t, y) with user data, n_roots root functions g and
