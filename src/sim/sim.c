@@ -426,6 +426,20 @@ static enum stretch_end heel_strike(struct sim *s, struct kick_integrator *mem, 
     } else {
         kick_impact_apply(&s->biped, p->impact.restitution, &pre, &L, &res);
     }
+    if (!(res.impulse[1] >= 0.0)) {
+        if (res.push_work_before != 0.0)
+            finish(s, NULL, tr, y, t, KICK_OUTCOME_FELL,
+                   "fell: the push-off just before the strike at t = %.3f s lifts the leading "
+                   "foot off the floor (the strike would need the floor to pull it down, "
+                   "normal impulse %.3g N s); lower pushoff.impulse or push after the strike",
+                   t, res.impulse[1]);
+        else
+            finish(s, NULL, tr, y, t, KICK_OUTCOME_FELL,
+                   "fell: the heel strike at t = %.3f s would need the floor to pull the foot "
+                   "down (normal impulse %.3g N s): the foot was not landing",
+                   t, res.impulse[1]);
+        return STRETCH_DONE;
+    }
     if (res.trailing_vy <= 0.0) {
         finish(s, NULL, tr, y, t, KICK_OUTCOME_DOUBLE_SUPPORT,
                "double support needed at t = %.3f s: the strike would push the "

@@ -268,10 +268,11 @@ static void energy_balance_with_a_pushoff_and_a_pulse(void **state)
     struct kick_params p;
     hip_heavy_walking(&p);
     tight(&p);
-    p.pushoff.impulse = 0.02;
-    check_step_balance(&p, 3);
+    p.pushoff.impulse = 0.01; /* a larger push before the strike lifts this walker's
+                                 leading foot: the run would end there (sim.c) */
+    check_step_balance(&p, 5);
     p.pushoff.timing = KICK_PUSH_AFTER;
-    check_step_balance(&p, 3);
+    check_step_balance(&p, 5);
 }
 
 /* The push after the strike, constant legs: the energy it adds is the
@@ -324,6 +325,31 @@ static void strike_energy_per_mass_adds_up(void **state)
         assert_true(pin_loss[k] >= -1e-12);
     }
     assert_true(pin_loss[1] > pin_loss[0]);
+}
+
+/* A foot that reaches the floor moving up (after a push-off, say) could
+ * only be stopped by a floor that pulls: the normal impulse is negative,
+ * and the simulator ends such a run (sim.c, heel_strike). */
+static void a_rising_foot_needs_a_pulling_floor(void **state)
+{
+    (void)state;
+    struct kick_params p;
+    paper_biped(&p);
+    struct kick_biped b;
+    kick_biped_init(&b, &p.model);
+    const struct kick_leg_lengths L = {.l1 = 1, .l2 = 1};
+    struct kick_impact_result r;
+    /* landing: the foot falls, the floor pushes */
+    const struct kick_state down = {.phi1 = -0.2, .phi2 = -0.2, .dphi1 = -1.3, .dphi2 = 0.4};
+    kick_impact_apply(&b, 0.0, &down, &L, &r);
+    assert_true(r.impulse[1] > 0.0);
+    /* the same place with the swing leg swinging back up: the foot rises */
+    const struct kick_state up = {.phi1 = -0.2, .phi2 = -0.2, .dphi1 = -1.3, .dphi2 = -3.0};
+    struct kick_points pt;
+    kick_biped_points(&up, &L, &pt);
+    assert_true(pt.dfoot[1] > 0.0);
+    kick_impact_apply(&b, 0.0, &up, &L, &r);
+    assert_true(r.impulse[1] < 0.0);
 }
 
 /* ---- feedback ----------------------------------------------------------
@@ -395,6 +421,7 @@ int main(void)
         cmocka_unit_test(energy_balance_with_a_pushoff_and_a_pulse),
         cmocka_unit_test(pushoff_after_adds_exactly_its_work),
         cmocka_unit_test(strike_energy_per_mass_adds_up),
+        cmocka_unit_test(a_rising_foot_needs_a_pulling_floor),
         cmocka_unit_test(feedback_stabilises_an_unstable_gait),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
