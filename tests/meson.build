@@ -9,6 +9,7 @@ subdir('render')
 subdir('cli')
 subdir('fuzz')
 subdir('layers')
+subdir('page')
 if fs.exists('analysis/meson.build')
   subdir('analysis')
 endif

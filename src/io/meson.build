@@ -1,1 +1,1 @@
-core_src += files('outdir.c', 'results.c')
+core_src += files('html.c', 'outdir.c', 'results.c')
