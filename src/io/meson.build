@@ -1,1 +1,12 @@
-core_src += files('html.c', 'outdir.c', 'results.c')
+# The lesson page's style, controls and script (assets/page/), compiled in
+# as text so a page needs nothing of the source tree.
+page_assets = custom_target('page_assets',
+  input : files('embed_text.py', '../../assets/page/page.css',
+                '../../assets/page/player.html', '../../assets/page/page.js'),
+  output : 'page_assets.c',
+  command : [import('python').find_installation(), '@INPUT0@', '@OUTPUT@',
+             'kick_page_css=@INPUT1@', 'kick_page_player_html=@INPUT2@',
+             'kick_page_js=@INPUT3@'])
+
+core_src += files('html.c', 'outdir.c', 'page.c', 'results.c')
+core_src += page_assets

@@ -1,0 +1,1072 @@
+/* page.c - the lesson page and the index of lessons; see page.h.
+ *
+ * The page is HTML written here (the parts that depend on the lesson and on
+ * what is in OUT) around three embedded assets: the style, the player's
+ * controls and the player's script (assets/page/). The script reads one
+ * JSON data block written here; the rest of the page is plain HTML that
+ * reads well without it (the player then shows the poster).
+ *
+ * Everything is read through folder descriptors opened with O_NOFOLLOW
+ * below OUT, as outdir.c writes, so a symbolic link planted in OUT is
+ * neither followed nor linked to.
+ */
+#include "io/page.h"
+
+#include <dirent.h>
+#include <errno.h>
+#include <fcntl.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include "io/html.h"
+#include "io/outdir.h"
+#include "io/page_assets.h"
+
+#define PAGE_NAME "index.html"
+#define MAX_KV 256          /* summary.txt lines kept */
+#define MAX_FIX 16          /* fixpoint.csv columns kept */
+#define MAX_TEXT (4L << 20) /* bytes of a summary, fixpoint or page read back */
+
+/* Files of a run folder the page shows or links to. */
+enum run_file {
+    RF_STEPS,
+    RF_TRAJECTORY,
+    RF_SUMMARY,
+    RF_FIXPOINT,
+    RF_POSTER,
+    RF_MP4,
+    RF_WEBM,
+    RF_GIF,
+    RF_COUNT
+};
+static const char *const run_file_name[RF_COUNT] = {
+    "steps.csv", "trajectory.csv", "summary.txt", "fixpoint.csv",
+    "poster.png", "slide.mp4", "slide.webm", "slide.gif",
+};
+
+/* Picture sequences, in the order the player offers them. */
+enum view { VIEW_SLIDE, VIEW_WALKER, VIEW_PHASE, VIEW_ANGLES, VIEW_COUNT };
+static const char *const view_dir[VIEW_COUNT] = {"slide", "walker", "phase", "angles"};
+static const char *const view_label[VIEW_COUNT] = {"slide", "walker", "phase portrait",
+                                                   "leg angles"};
+
+/* One `key = value` line of summary.txt, or one column of fixpoint.csv. */
+struct kv {
+    const char *key;   /* points into the file's text */
+    const char *value; /* likewise, trimmed */
+};
+
+/* A heel strike as steps.csv gives it. */
+struct strike {
+    int step;  /* 1 for the first strike */
+    double t;  /* s of simulated time */
+};
+
+/* What OUT holds of one run of the lesson. */
+struct page_run {
+    const char *name;             /* the run's name (a safe folder name) */
+    const struct kick_params *p;  /* its settings: as just made, or the lesson's */
+    int present;                  /* OUT/<lesson>/<run>/ is a folder */
+    int has[RF_COUNT];            /* which of run_file_name it holds */
+    long frames[VIEW_COUNT];      /* frame_00001.png ... in each picture folder, 0: none */
+    char *summary;                /* summary.txt's text (owns kv's strings), or NULL */
+    struct kv kv[MAX_KV];         /* its lines */
+    size_t n_kv;
+    char *fixpoint;               /* fixpoint.csv's text (owns fix's strings), or NULL */
+    struct kv fix[MAX_FIX];       /* header names with the first row's values */
+    size_t n_fix;
+    struct strike *strikes;       /* from steps.csv, in order */
+    size_t n_strikes;
+    int fell;                     /* outcome = fell */
+    double t_end;                 /* s, from summary.txt (0 when absent) */
+};
+
+/* What OUT holds of the lesson as a whole. */
+struct page_lesson {
+    const struct kick_lesson *L;
+    struct page_run runs[KICK_MAX_RUNS]; /* in the lesson's order */
+    size_t n_runs;
+    long slide_frames;          /* OUT/<lesson>/slide/ frames */
+    int has_video[3];           /* slide.mp4, slide.webm, slide.gif at the lesson level */
+    int sweep_png[KICK_MAX_SWEEPS]; /* sweep folder i has sweep.png */
+    int sweep_csv[KICK_MAX_SWEEPS]; /* ... and sweep.csv */
+};
+
+/* ---- reading OUT -------------------------------------------------------- */
+
+static int open_dir_at(int dirfd, const char *name)
+{
+    return openat(dirfd, name, O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
+}
+
+/* 1 when NAME in DIRFD is a regular file (not a link). */
+static int is_file_at(int dirfd, const char *name)
+{
+    struct stat st;
+    return fstatat(dirfd, name, &st, AT_SYMLINK_NOFOLLOW) == 0 && S_ISREG(st.st_mode);
+}
+
+/* The whole of NAME in DIRFD, NUL-terminated (malloc'd), or NULL when it is
+ * missing, not a regular file or longer than MAX_TEXT. */
+static char *read_at(int dirfd, const char *name)
+{
+    int fd = openat(dirfd, name, O_RDONLY | O_NOFOLLOW | O_CLOEXEC);
+    if (fd < 0)
+        return NULL;
+    struct stat st;
+    char *text = NULL;
+    if (fstat(fd, &st) == 0 && S_ISREG(st.st_mode) && st.st_size < MAX_TEXT) {
+        text = malloc((size_t)st.st_size + 1);
+        size_t got = 0;
+        while (text && got < (size_t)st.st_size) {
+            ssize_t r = read(fd, text + got, (size_t)st.st_size - got);
+            if (r <= 0)
+                break;
+            got += (size_t)r;
+        }
+        if (text)
+            text[got] = '\0';
+    }
+    close(fd);
+    return text;
+}
+
+/* The frames of the picture folder NAME in DIRFD: N when it holds exactly
+ * frame_00001.png .. frame_N.png (what the renderer writes), 0 otherwise. */
+static long count_frames(int dirfd, const char *name)
+{
+    int fd = open_dir_at(dirfd, name);
+    if (fd < 0)
+        return 0;
+    DIR *d = fdopendir(fd);
+    if (!d) {
+        close(fd);
+        return 0;
+    }
+    long count = 0, last = 0;
+    const struct dirent *e;
+    while ((e = readdir(d))) {
+        char tail[8];
+        long k;
+        int used = 0;
+        if (sscanf(e->d_name, "frame_%ld%7s%n", &k, tail, &used) == 2 && !strcmp(tail, ".png")
+            && e->d_name[used] == '\0' && k >= 1 && strlen(e->d_name) >= 15) {
+            count++;
+            if (k > last)
+                last = k;
+        }
+    }
+    closedir(d);
+    return count == last ? count : 0;
+}
+
+static char *trim(char *s)
+{
+    while (*s == ' ' || *s == '\t')
+        s++;
+    char *e = s + strlen(s);
+    while (e > s && (e[-1] == ' ' || e[-1] == '\t' || e[-1] == '\r'))
+        e--;
+    *e = '\0';
+    return s;
+}
+
+/* Splits summary.txt's text into its `key = value` lines, in place. */
+static void parse_summary(struct page_run *r)
+{
+    for (char *line = r->summary; line && *line && r->n_kv < MAX_KV;) {
+        char *end = strchr(line, '\n');
+        if (end)
+            *end = '\0';
+        char *eq = strstr(line, " = ");
+        if (eq) {
+            *eq = '\0';
+            r->kv[r->n_kv++] = (struct kv){.key = trim(line), .value = trim(eq + 3)};
+        }
+        line = end ? end + 1 : NULL;
+    }
+}
+
+/* fixpoint.csv: its header's names with the first row's values. */
+static void parse_fixpoint(struct page_run *r)
+{
+    char *header = r->fixpoint, *row = strchr(header, '\n');
+    if (!row)
+        return;
+    *row++ = '\0';
+    char *end = strchr(row, '\n');
+    if (end)
+        *end = '\0';
+    char *hs = NULL, *rs = NULL;
+    for (char *h = strtok_r(header, ",", &hs), *v = strtok_r(row, ",", &rs);
+         h && v && r->n_fix < MAX_FIX; h = strtok_r(NULL, ",", &hs), v = strtok_r(NULL, ",", &rs))
+        r->fix[r->n_fix++] = (struct kv){.key = trim(h), .value = trim(v)};
+}
+
+static const char *kv_get(const struct kv *kv, size_t n, const char *key)
+{
+    for (size_t i = 0; i < n; i++)
+        if (!strcmp(kv[i].key, key))
+            return kv[i].value;
+    return NULL;
+}
+
+/* The heel strikes of steps.csv (step and t, its first two columns). */
+static void read_strikes(int run_fd, struct page_run *r)
+{
+    char *text = read_at(run_fd, "steps.csv");
+    if (!text)
+        return;
+    size_t cap = 0;
+    char *line = strchr(text, '\n'); /* past the header */
+    while (line && *++line) {
+        int step;
+        double t;
+        if (sscanf(line, "%d,%lf", &step, &t) == 2 && isfinite(t)) {
+            if (r->n_strikes == cap) {
+                size_t ncap = cap ? 2 * cap : 64;
+                struct strike *g = realloc(r->strikes, ncap * sizeof *g);
+                if (!g)
+                    break;
+                r->strikes = g;
+                cap = ncap;
+            }
+            r->strikes[r->n_strikes++] = (struct strike){.step = step, .t = t};
+        }
+        line = strchr(line, '\n');
+    }
+    free(text);
+}
+
+static void read_run(int lesson_fd, struct page_run *r)
+{
+    int fd = open_dir_at(lesson_fd, r->name);
+    if (fd < 0)
+        return;
+    r->present = 1;
+    for (int i = 0; i < RF_COUNT; i++)
+        r->has[i] = is_file_at(fd, run_file_name[i]);
+    for (int v = 0; v < VIEW_COUNT; v++)
+        r->frames[v] = count_frames(fd, view_dir[v]);
+    r->summary = read_at(fd, "summary.txt");
+    parse_summary(r);
+    const char *outcome = kv_get(r->kv, r->n_kv, "outcome");
+    const char *t_end = kv_get(r->kv, r->n_kv, "t_end");
+    r->fell = outcome && !strcmp(outcome, "fell");
+    r->t_end = t_end ? strtod(t_end, NULL) : 0.0;
+    if (!isfinite(r->t_end) || r->t_end < 0)
+        r->t_end = 0.0;
+    r->fixpoint = read_at(fd, "fixpoint.csv");
+    if (r->fixpoint)
+        parse_fixpoint(r);
+    read_strikes(fd, r);
+    close(fd);
+}
+
+static void sweep_dir(const struct kick_sweep *s, char *buf, size_t n)
+{
+    if (s->name[0])
+        snprintf(buf, n, "sweep-%s", s->name);
+    else
+        snprintf(buf, n, "sweep");
+}
+
+/* Fills PL from OUT/<lesson> (LESSON_FD). */
+static void read_lesson(int lesson_fd, const struct kick_lesson *L,
+                        const struct kick_run *const *runs, const struct kick_params *params,
+                        size_t n, struct page_lesson *pl)
+{
+    memset(pl, 0, sizeof *pl);
+    pl->L = L;
+    for (size_t i = 0; i < L->n_runs && i < KICK_MAX_RUNS; i++) {
+        struct page_run *r = &pl->runs[pl->n_runs++];
+        r->name = L->runs[i].name;
+        r->p = &L->runs[i].params;
+        for (size_t k = 0; k < n; k++)
+            if (!strcmp(runs[k]->name, r->name))
+                r->p = &params[k];
+        if (kick_safe_name(r->name))
+            read_run(lesson_fd, r);
+    }
+    pl->slide_frames = count_frames(lesson_fd, "slide");
+    for (int v = 0; v < 3; v++)
+        pl->has_video[v] = is_file_at(lesson_fd, run_file_name[RF_MP4 + v]);
+    for (size_t i = 0; i < L->n_sweeps; i++) {
+        char dir[KICK_NAME_MAX + 8];
+        sweep_dir(&L->sweeps[i], dir, sizeof dir);
+        int fd = kick_safe_name(dir) ? open_dir_at(lesson_fd, dir) : -1;
+        if (fd >= 0) {
+            pl->sweep_png[i] = is_file_at(fd, "sweep.png");
+            pl->sweep_csv[i] = is_file_at(fd, "sweep.csv");
+            close(fd);
+        }
+    }
+}
+
+static void free_lesson(struct page_lesson *pl)
+{
+    for (size_t i = 0; i < pl->n_runs; i++) {
+        free(pl->runs[i].summary);
+        free(pl->runs[i].fixpoint);
+        free(pl->runs[i].strikes);
+    }
+}
+
+/* ---- writing a page atomically ------------------------------------------ */
+
+/* A page being written: a temporary file beside its final name. */
+struct page_file {
+    int dirfd;       /* the folder that holds the page (owned) */
+    char tmp[64];    /* the temporary file's name in it */
+    FILE *f;         /* open on the temporary file */
+    char shown[KICK_PATH_MAX]; /* the final path, for messages */
+};
+
+static int page_begin(int dirfd, const char *shown, struct page_file *pf, char *err,
+                      size_t errlen)
+{
+    pf->dirfd = dirfd;
+    pf->f = NULL;
+    snprintf(pf->shown, sizeof pf->shown, "%s", shown);
+    int fd = -1;
+    for (int attempt = 0; attempt < 100 && fd < 0; attempt++) {
+        snprintf(pf->tmp, sizeof pf->tmp, ".%s.tmp-%ld-%d", PAGE_NAME, (long)getpid(), attempt);
+        fd = openat(dirfd, pf->tmp, O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0666);
+        if (fd < 0 && errno != EEXIST)
+            break;
+    }
+    if (fd >= 0)
+        pf->f = fdopen(fd, "w");
+    if (!pf->f) {
+        snprintf(err, errlen, "%s: cannot write a temporary file beside it: %s", shown,
+                 strerror(errno));
+        if (fd >= 0) {
+            close(fd);
+            unlinkat(dirfd, pf->tmp, 0);
+        }
+        close(dirfd);
+        return -1;
+    }
+    return 0;
+}
+
+static int page_commit(struct page_file *pf, char *err, size_t errlen)
+{
+    int bad = ferror(pf->f);
+    if (fclose(pf->f) || bad) {
+        snprintf(err, errlen, "%s: write failed: %s", pf->shown, strerror(errno));
+        unlinkat(pf->dirfd, pf->tmp, 0);
+        close(pf->dirfd);
+        return -1;
+    }
+    if (renameat(pf->dirfd, pf->tmp, pf->dirfd, PAGE_NAME)) {
+        snprintf(err, errlen, "%s: cannot put the page in place: %s", pf->shown, strerror(errno));
+        unlinkat(pf->dirfd, pf->tmp, 0);
+        close(pf->dirfd);
+        return -1;
+    }
+    close(pf->dirfd);
+    return 0;
+}
+
+/* ---- the lesson page ---------------------------------------------------- */
+
+static void json_number(FILE *f, double x)
+{
+    fprintf(f, "%.9g", isfinite(x) ? x : 0.0);
+}
+
+/* The frame clock of P: frames per second of playback and the slowdown. */
+static void json_clock(FILE *f, const struct kick_params *p)
+{
+    fputs(",\"fps\":", f);
+    json_number(f, p->render.fps > 0 ? p->render.fps : 30.0);
+    fputs(",\"slowdown\":", f);
+    json_number(f, p->render.slowdown > 0 ? p->render.slowdown : 1.0);
+}
+
+static void json_marks(FILE *f, const struct page_run *r, int *first)
+{
+    for (size_t k = 0; k < r->n_strikes; k++) {
+        fputs(*first ? "" : ",", f);
+        *first = 0;
+        fputs("{\"kind\":\"strike\",\"run\":", f);
+        kick_json_string(f, r->name);
+        fprintf(f, ",\"step\":%d,\"t\":", r->strikes[k].step);
+        json_number(f, r->strikes[k].t);
+        fputc('}', f);
+    }
+    if (r->fell) {
+        fputs(*first ? "" : ",", f);
+        *first = 0;
+        const char *reason = kv_get(r->kv, r->n_kv, "reason");
+        fputs("{\"kind\":\"fall\",\"run\":", f);
+        kick_json_string(f, r->name);
+        fputs(",\"t\":", f);
+        json_number(f, r->t_end);
+        fputs(",\"text\":", f);
+        kick_json_string(f, reason ? reason : "");
+        fputc('}', f);
+    }
+}
+
+/* The videos of a slide in DIR ("" for the lesson's, "run/" for a run's). */
+static void json_videos(FILE *f, const char *dir, int mp4, int webm)
+{
+    fputs(",\"videos\":[", f);
+    if (mp4) {
+        fputs("{\"src\":", f);
+        fprintf(f, "\"%sslide.mp4\",\"type\":\"video/mp4\"}", dir);
+    }
+    if (webm) {
+        fputs(mp4 ? ",{\"src\":" : "{\"src\":", f);
+        fprintf(f, "\"%sslide.webm\",\"type\":\"video/webm\"}", dir);
+    }
+    fputc(']', f);
+}
+
+/* The first run with a poster, or NULL. */
+static const struct page_run *poster_run(const struct page_lesson *pl)
+{
+    for (size_t i = 0; i < pl->n_runs; i++)
+        if (pl->runs[i].has[RF_POSTER])
+            return &pl->runs[i];
+    return NULL;
+}
+
+static void write_run_names(FILE *f, const struct page_lesson *pl, int json)
+{
+    size_t n = 0, k = 0;
+    for (size_t i = 0; i < pl->n_runs; i++)
+        n += pl->runs[i].present;
+    for (size_t i = 0; i < pl->n_runs; i++) {
+        if (!pl->runs[i].present)
+            continue;
+        k++;
+        fputs(k == 1 ? "" : k == n ? " and " : ", ", f);
+        if (json)
+            fputs(pl->runs[i].name, f); /* a safe name: nothing to escape */
+        else
+            kick_html_text(f, pl->runs[i].name);
+    }
+}
+
+/* The data block the player reads: its sources, best first. Run names are
+ * safe folder names and so need no escaping in JSON, but go through
+ * kick_json_string all the same where they are values. */
+static int write_data(FILE *f, const struct page_lesson *pl)
+{
+    int n_sources = 0;
+    const struct page_run *pr = poster_run(pl);
+    fputs("<script type=\"application/json\" id=\"kick-data\">{\"sources\":[", f);
+    const int lesson_video = pl->has_video[0] || pl->has_video[1];
+    if (pl->slide_frames > 0 || lesson_video) {
+        const struct kick_params *clock = pl->n_runs ? pl->runs[0].p : NULL;
+        double t_end = 0.0;
+        for (size_t i = 0; i < pl->n_runs; i++)
+            if (pl->runs[i].present && pl->runs[i].t_end > t_end)
+                t_end = pl->runs[i].t_end;
+        fputs("{\"label\":\"All runs side by side\",\"dir\":\"slide/\",\"alt\":\"", f);
+        fputs("The runs ", f);
+        write_run_names(f, pl, 1);
+        fputs(" side by side on one time base: each walker, its phase portrait and its leg "
+              "angles over time\"", f);
+        fprintf(f, ",\"frames\":%ld", pl->slide_frames);
+        if (clock)
+            json_clock(f, clock);
+        fputs(",\"t_end\":", f);
+        json_number(f, t_end);
+        if (pr)
+            fprintf(f, ",\"poster\":\"%s/poster.png\"", pr->name);
+        json_videos(f, "", pl->has_video[0], pl->has_video[1]);
+        fputs(",\"marks\":[", f);
+        int first = 1;
+        for (size_t i = 0; i < pl->n_runs; i++)
+            if (pl->runs[i].present)
+                json_marks(f, &pl->runs[i], &first);
+        fputs("]}", f);
+        n_sources++;
+    }
+    for (size_t i = 0; i < pl->n_runs; i++) {
+        const struct page_run *r = &pl->runs[i];
+        for (int v = 0; v < VIEW_COUNT && r->present; v++) {
+            const int video = v == VIEW_SLIDE && (r->has[RF_MP4] || r->has[RF_WEBM]);
+            if (r->frames[v] == 0 && !video)
+                continue;
+            fputs(n_sources ? ",{" : "{", f);
+            fprintf(f, "\"label\":\"Run %s: %s\",\"dir\":\"%s/%s/\"", r->name, view_label[v],
+                    r->name, view_dir[v]);
+            fprintf(f, ",\"alt\":\"Run %s, %s: ", r->name, view_label[v]);
+            fputs(v == VIEW_SLIDE ? "the walker, its phase portrait and its leg angles over "
+                                    "time\""
+                  : v == VIEW_WALKER ? "the walker stepping along the floor\""
+                  : v == VIEW_PHASE  ? "leg angle against angular rate for both legs\""
+                                     : "both leg angles over time\"",
+                  f);
+            fprintf(f, ",\"frames\":%ld", r->frames[v]);
+            json_clock(f, r->p);
+            fputs(",\"t_end\":", f);
+            json_number(f, r->t_end);
+            if (r->has[RF_POSTER])
+                fprintf(f, ",\"poster\":\"%s/poster.png\"", r->name);
+            if (video) {
+                char dir[KICK_NAME_MAX + 2];
+                snprintf(dir, sizeof dir, "%s/", r->name);
+                json_videos(f, dir, r->has[RF_MP4], r->has[RF_WEBM]);
+            } else {
+                fputs(",\"videos\":[]", f);
+            }
+            fputs(",\"marks\":[", f);
+            int first = 1;
+            json_marks(f, r, &first);
+            fputs("]}", f);
+            n_sources++;
+        }
+    }
+    fputs("]}</script>\n", f);
+    return n_sources;
+}
+
+/* A summary value: numbers to four significant digits with their unit, the
+ * exact text in the cell's title; other text as it is. */
+static void write_value(FILE *f, const char *value, const char *unit)
+{
+    char *end;
+    const double x = strtod(value, &end);
+    const int number = end != value && *end == '\0' && isfinite(x);
+    const int whole = number && strspn(value, "-0123456789") == strlen(value);
+    if (number && !whole) {
+        fputs("<td title=\"", f);
+        kick_html_text(f, value);
+        fprintf(f, "\">%.4g", x);
+    } else {
+        fputs("<td>", f);
+        kick_html_text(f, value);
+    }
+    if (unit[0] && number)
+        fprintf(f, " %s", unit);
+    fputs("</td>", f);
+}
+
+/* A row label with the file's own key beside it (the lessons' questions
+ * name the keys). */
+static void write_label(FILE *f, const char *label, const char *key)
+{
+    fputs("<th scope=\"row\">", f);
+    kick_html_text(f, label);
+    fputs(" <code>", f);
+    kick_html_text(f, key);
+    fputs("</code></th>", f);
+}
+
+/* One row of a labelled table. */
+struct row {
+    const char *key;   /* the key in summary.txt or the column of fixpoint.csv */
+    const char *label; /* what it means, for a student */
+    const char *unit;  /* after numbers, "" for none */
+};
+
+static const struct row summary_rows[] = {
+    {.key = "steps", .label = "Heel strikes", .unit = ""},
+    {.key = "outcome", .label = "Outcome", .unit = ""},
+    {.key = "reason", .label = "Why it ended", .unit = ""},
+    {.key = "t_end", .label = "Time simulated", .unit = "s"},
+    {.key = "distance", .label = "Distance walked", .unit = "m"},
+    {.key = "speed", .label = "Mean speed", .unit = "m/s"},
+    {.key = "energy_start", .label = "Energy at the start", .unit = "J"},
+    {.key = "energy_end", .label = "Energy at the end", .unit = "J"},
+    {.key = "impact_loss", .label = "Lost in heel strikes", .unit = "J"},
+    {.key = "actuator_work", .label = "Work of the actuators", .unit = "J"},
+    {.key = "equations", .label = "Equations of motion", .unit = ""},
+};
+
+static const struct row fixpoint_rows[] = {
+    {.key = "alpha", .label = "Leg angle at the strike", .unit = "rad"},
+    {.key = "dphi1", .label = "Stance rate after it", .unit = "rad/s"},
+    {.key = "dphi2", .label = "Swing rate after it", .unit = "rad/s"},
+    {.key = "period", .label = "Step period", .unit = "s"},
+    {.key = "step_length", .label = "Step length", .unit = "m"},
+    {.key = "speed", .label = "Speed", .unit = "m/s"},
+    {.key = "lambda_max", .label = "Largest |eigenvalue| of the stride map", .unit = ""},
+    {.key = "stable", .label = "Stable (1) or not (0)", .unit = ""},
+};
+
+static void write_table(FILE *f, const char *caption, const struct row *rows, size_t n_rows,
+                        const struct kv *kv, size_t n_kv, const char *cls)
+{
+    fprintf(f, "<table class=\"%s\"><caption class=\"muted\">", cls);
+    kick_html_text(f, caption);
+    fputs("</caption>\n", f);
+    for (size_t i = 0; i < n_rows; i++) {
+        const char *v = kv_get(kv, n_kv, rows[i].key);
+        if (!v)
+            continue;
+        fprintf(f, "<tr data-key=\"%s\">", rows[i].key);
+        write_label(f, rows[i].label, rows[i].key);
+        if (!strcmp(rows[i].key, "outcome")) {
+            fprintf(f, "<td class=\"outcome-%s\">", !strcmp(v, "fell") ? "fell" : "walking");
+            kick_html_text(f, v);
+            fputs("</td>", f);
+        } else {
+            write_value(f, v, rows[i].unit);
+        }
+        fputs("</tr>\n", f);
+    }
+    fputs("</table>\n", f);
+}
+
+static void write_link(FILE *f, const char *dir, const char *file, const char *what)
+{
+    fprintf(f, "<li><a href=\"%s/%s\">%s</a> ", dir, file, file);
+    kick_html_text(f, what);
+    fputs("</li>\n", f);
+}
+
+static void write_run(FILE *f, const struct page_run *r)
+{
+    fprintf(f, "<article class=\"card run\" id=\"run-%s\">\n<h3>Run %s", r->name, r->name);
+    const char *outcome = kv_get(r->kv, r->n_kv, "outcome");
+    if (outcome) {
+        fprintf(f, ": <span class=\"outcome-%s\">", r->fell ? "fell" : "walking");
+        kick_html_text(f, outcome);
+        fputs("</span>", f);
+    }
+    fputs("</h3>\n", f);
+    if (r->has[RF_POSTER]) {
+        fprintf(f, "<a href=\"%s/poster.png\"><img src=\"%s/poster.png\" loading=\"lazy\" "
+                   "alt=\"Poster of run %s: the walker's path, phase portrait and leg angles "
+                   "over the whole run",
+                r->name, r->name, r->name);
+        if (outcome) {
+            fputs(" (", f);
+            kick_html_text(f, outcome);
+            fputc(')', f);
+        }
+        fputs("\"></a>\n", f);
+    }
+    if (r->n_kv)
+        write_table(f, "summary.txt", summary_rows, sizeof summary_rows / sizeof summary_rows[0],
+                    r->kv, r->n_kv, "summary");
+    if (r->n_fix)
+        write_table(f, "The periodic gait (fixpoint.csv)", fixpoint_rows,
+                    sizeof fixpoint_rows / sizeof fixpoint_rows[0], r->fix, r->n_fix,
+                    "fixpoint");
+    fputs("<ul class=\"files\">\n", f);
+    static const char *const what[RF_COUNT] = {
+        "one row per heel strike", "the samples on the frame clock", "every number of the run",
+        "the periodic gait and its stability", "one picture of the whole run",
+        "the slide as video (H.264)", "the slide as video (VP9)", "the slide as animated GIF",
+    };
+    for (int i = 0; i < RF_COUNT; i++)
+        if (r->has[i])
+            write_link(f, r->name, run_file_name[i], what[i]);
+    for (int v = 0; v < VIEW_COUNT; v++)
+        if (r->frames[v])
+            fprintf(f, "<li><a href=\"%s/%s/frame_00001.png\">%s/</a> %ld frame%s</li>\n",
+                    r->name, view_dir[v], view_dir[v], r->frames[v], r->frames[v] == 1 ? "" : "s");
+    fputs("</ul>\n", f);
+    if (r->n_kv) {
+        fputs("<details><summary>All of summary.txt</summary>\n<table class=\"all\">\n", f);
+        for (size_t i = 0; i < r->n_kv; i++) {
+            fputs("<tr><th scope=\"row\"><code>", f);
+            kick_html_text(f, r->kv[i].key);
+            fputs("</code></th><td>", f);
+            kick_html_text(f, r->kv[i].value);
+            fputs("</td></tr>\n", f);
+        }
+        fputs("</table>\n</details>\n", f);
+    }
+    fputs("</article>\n", f);
+}
+
+static void write_sweeps(FILE *f, const struct page_lesson *pl)
+{
+    int any = 0;
+    for (size_t i = 0; i < pl->L->n_sweeps; i++)
+        any |= pl->sweep_png[i] | pl->sweep_csv[i];
+    if (!any)
+        return;
+    fputs("<section class=\"sweeps\">\n<h2>Sweeps</h2>\n<div class=\"cards\">\n", f);
+    for (size_t i = 0; i < pl->L->n_sweeps; i++) {
+        if (!pl->sweep_png[i] && !pl->sweep_csv[i])
+            continue;
+        const struct kick_sweep *s = &pl->L->sweeps[i];
+        char dir[KICK_NAME_MAX + 8];
+        sweep_dir(s, dir, sizeof dir);
+        fprintf(f, "<figure class=\"card sweep\" id=\"%s\">\n", dir);
+        if (pl->sweep_png[i]) {
+            fprintf(f, "<a href=\"%s/sweep.png\"><img src=\"%s/sweep.png\" loading=\"lazy\" "
+                       "alt=\"Sweep %s: ", dir, dir, dir);
+            kick_html_text(f, s->n_measures ? s->measures[0] : "the outcome");
+            fputs(" over ", f);
+            kick_html_text(f, s->axis[0].key);
+            if (s->n_axes > 1) {
+                fputs(" and ", f);
+                kick_html_text(f, s->axis[1].key);
+            }
+            fputs("\"></a>\n", f);
+        }
+        fprintf(f, "<figcaption><strong>%s</strong>: ", dir);
+        kick_html_text(f, s->axis[0].key);
+        if (s->n_axes > 1) {
+            fputs(" × ", f);
+            kick_html_text(f, s->axis[1].key);
+        }
+        if (pl->sweep_csv[i])
+            fprintf(f, " · <a href=\"%s/sweep.csv\">sweep.csv</a>", dir);
+        fputs("</figcaption>\n</figure>\n", f);
+    }
+    fputs("</div>\n</section>\n", f);
+}
+
+/* The lesson's goal as one line, for the index's meta data. */
+static void write_flat(FILE *f, const char *s)
+{
+    for (const char *p = s; *p; p++) {
+        if (*p == '\n') {
+            fputc(' ', f);
+            while (p[1] == ' ')
+                p++;
+        } else {
+            char c[2] = {*p, '\0'};
+            kick_html_text(f, c);
+        }
+    }
+}
+
+static const char *base_name(const char *path)
+{
+    const char *slash = strrchr(path, '/');
+    return slash ? slash + 1 : path;
+}
+
+static void write_lesson_page(FILE *f, const struct page_lesson *pl)
+{
+    const struct kick_lesson *L = pl->L;
+    const char *title = L->title && L->title[0] ? L->title : L->stem;
+    const struct page_run *pr = poster_run(pl);
+
+    fputs("<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
+          "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
+          "<meta name=\"generator\" content=\"kick\">\n<meta name=\"kick-title\" content=\"", f);
+    kick_html_text(f, title);
+    fputs("\">\n", f);
+    if (L->goal) {
+        fputs("<meta name=\"kick-goal\" content=\"", f);
+        write_flat(f, L->goal);
+        fputs("\">\n", f);
+    }
+    if (pr)
+        fprintf(f, "<meta name=\"kick-poster\" content=\"%s/poster.png\">\n", pr->name);
+    fputs("<title>", f);
+    kick_html_text(f, title);
+    fprintf(f, "</title>\n<style>\n%s</style>\n</head>\n<body>\n", kick_page_css);
+    fputs("<header class=\"band\">\n<nav><a href=\"../index.html\">All lessons</a></nav>\n<h1>", f);
+    kick_html_text(f, title);
+    fputs("</h1>\n</header>\n<main>\n", f);
+    if (L->goal) {
+        fputs("<section class=\"goal lead\" aria-label=\"Goal\">\n", f);
+        kick_html_prose(f, L->goal);
+        fputs("</section>\n", f);
+    }
+
+    /* the player: the poster until the script takes over */
+    fputs("<section class=\"player\" id=\"player\" aria-label=\"Player\">\n<figure class=\"screen\">", f);
+    if (pr)
+        fprintf(f, "<img class=\"still\" src=\"%s/poster.png\" alt=\"Poster of run %s: the "
+                   "walker's path, phase portrait and leg angles over the whole run\">",
+                pr->name, pr->name);
+    else
+        fputs("<p class=\"muted\">No pictures yet.</p>", f);
+    fprintf(f, "</figure>\n%s</section>\n", kick_page_player_html);
+
+    if (L->questions || L->notes) {
+        fputs("<div class=\"columns\">\n", f);
+        if (L->questions) {
+            fputs("<section class=\"ask\">\n<h2>Questions</h2>\n", f);
+            kick_html_prose(f, L->questions);
+            fputs("</section>\n", f);
+        }
+        if (L->notes) {
+            fputs("<section class=\"notes\">\n<h2>Notes</h2>\n", f);
+            kick_html_prose(f, L->notes);
+            fputs("</section>\n", f);
+        }
+        fputs("</div>\n", f);
+    }
+
+    fputs("<section class=\"runs\">\n<h2>Runs</h2>\n<div class=\"cards\">\n", f);
+    int any = 0;
+    for (size_t i = 0; i < pl->n_runs; i++)
+        if (pl->runs[i].present) {
+            write_run(f, &pl->runs[i]);
+            any = 1;
+        }
+    if (!any)
+        fputs("<p class=\"muted\">No run has been made yet.</p>\n", f);
+    fputs("</div>\n</section>\n", f);
+    write_sweeps(f, pl);
+
+    const int lesson_files = pl->slide_frames || pl->has_video[0] || pl->has_video[1]
+                           || pl->has_video[2];
+    if (lesson_files) {
+        fputs("<section class=\"downloads\">\n<h2>The runs side by side</h2>\n<ul class=\"files\">\n", f);
+        static const char *const what[3] = {"video (H.264): plays in slides and every browser",
+                                            "video (VP9)", "animated GIF"};
+        for (int v = 0; v < 3; v++)
+            if (pl->has_video[v])
+                write_link(f, ".", run_file_name[RF_MP4 + v], what[v]);
+        if (pl->slide_frames)
+            fprintf(f, "<li><a href=\"slide/frame_00001.png\">slide/</a> %ld frame%s</li>\n",
+                    pl->slide_frames, pl->slide_frames == 1 ? "" : "s");
+        fputs("</ul>\n</section>\n", f);
+    }
+    fputs("</main>\n<footer>Made by kick from <code>", f);
+    kick_html_text(f, base_name(L->path));
+    fputs("</code>. Run it again to bring this page up to date.</footer>\n", f);
+    write_data(f, pl);
+    fprintf(f, "<script>\n%s</script>\n</body>\n</html>\n", kick_page_js);
+}
+
+/* Opens OUT (the user's folder: links allowed) and OUT/<stem> (not). */
+static int open_lesson_dir(const char *out_root, const char *stem, char *err, size_t errlen)
+{
+    if (!kick_safe_name(stem)) {
+        snprintf(err, errlen, "`%s` cannot be a folder name", stem);
+        return -1;
+    }
+    int out_fd = open(out_root, O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    if (out_fd < 0) {
+        snprintf(err, errlen, "%s: cannot open the output folder: %s", out_root, strerror(errno));
+        return -1;
+    }
+    int fd = open_dir_at(out_fd, stem);
+    if (fd < 0)
+        snprintf(err, errlen, "%s/%s: not a folder kick can write its page into: %s", out_root,
+                 stem, strerror(errno));
+    close(out_fd);
+    return fd;
+}
+
+int kick_page_write_lesson(const char *out_root, const struct kick_lesson *L,
+                           const struct kick_run *const *runs,
+                           const struct kick_params *params, size_t n, char *err,
+                           size_t errlen)
+{
+    int fd = open_lesson_dir(out_root, L->stem, err, errlen);
+    if (fd < 0)
+        return -1;
+    struct page_lesson *pl = malloc(sizeof *pl); /* ~80 KB: not on the stack */
+    if (!pl) {
+        snprintf(err, errlen, "%s/%s: out of memory", out_root, L->stem);
+        close(fd);
+        return -1;
+    }
+    read_lesson(fd, L, runs, params, n, pl);
+    char shown[KICK_PATH_MAX];
+    snprintf(shown, sizeof shown, "%s/%s/%s", out_root, L->stem, PAGE_NAME);
+    struct page_file pf;
+    int rc = page_begin(fd, shown, &pf, err, errlen);
+    if (rc == 0) {
+        write_lesson_page(pf.f, pl);
+        rc = page_commit(&pf, err, errlen);
+    }
+    free_lesson(pl);
+    free(pl);
+    return rc;
+}
+
+/* ---- the index ---------------------------------------------------------- */
+
+/* One lesson page found in OUT. */
+struct index_entry {
+    char name[64];    /* its folder (a safe name) */
+    char *title;      /* from its kick-title, unescaped (malloc'd) */
+    char *goal;       /* from its kick-goal, unescaped, or NULL */
+    char poster[160]; /* its poster, relative to OUT, or "" */
+};
+
+/* The content of <meta name="NAME" content="..."> in PAGE, unescaped
+ * (malloc'd), or NULL. */
+static char *meta_content(const char *page, const char *name)
+{
+    char pat[64];
+    snprintf(pat, sizeof pat, "<meta name=\"%s\" content=\"", name);
+    const char *a = strstr(page, pat);
+    if (!a)
+        return NULL;
+    a += strlen(pat);
+    const char *b = strchr(a, '"');
+    if (!b)
+        return NULL;
+    char *s = malloc((size_t)(b - a) + 1);
+    if (!s)
+        return NULL;
+    memcpy(s, a, (size_t)(b - a));
+    s[b - a] = '\0';
+    return kick_html_unescape(s);
+}
+
+/* 1 when POSTER is RUN/poster.png with RUN a safe name and a regular file
+ * there, inside the lesson folder LESSON_FD. */
+static int poster_ok(int lesson_fd, const char *poster)
+{
+    const char *slash = strchr(poster, '/');
+    if (!slash || strcmp(slash, "/poster.png") != 0 || slash - poster >= KICK_NAME_MAX)
+        return 0;
+    char run[KICK_NAME_MAX];
+    snprintf(run, sizeof run, "%.*s", (int)(slash - poster), poster);
+    if (!kick_safe_name(run))
+        return 0;
+    int fd = open_dir_at(lesson_fd, run);
+    if (fd < 0)
+        return 0;
+    int ok = is_file_at(fd, "poster.png");
+    close(fd);
+    return ok;
+}
+
+static int entry_cmp(const void *a, const void *b)
+{
+    return strcmp(((const struct index_entry *)a)->name, ((const struct index_entry *)b)->name);
+}
+
+/* The lesson pages in OUT (OUT_FD), sorted by folder; *n of them. */
+static struct index_entry *find_pages(int out_fd, size_t *n)
+{
+    *n = 0;
+    int fd = dup(out_fd);
+    DIR *d = fd >= 0 ? fdopendir(fd) : NULL;
+    if (!d) {
+        if (fd >= 0)
+            close(fd);
+        return NULL;
+    }
+    struct index_entry *es = NULL;
+    size_t cap = 0;
+    const struct dirent *e;
+    while ((e = readdir(d))) {
+        if (!kick_safe_name(e->d_name))
+            continue;
+        int lfd = open_dir_at(out_fd, e->d_name);
+        if (lfd < 0)
+            continue;
+        char *page = read_at(lfd, PAGE_NAME);
+        /* only pages kick wrote */
+        if (page && strstr(page, "<meta name=\"generator\" content=\"kick\">")) {
+            if (*n == cap) {
+                size_t ncap = cap ? 2 * cap : 16;
+                struct index_entry *g = realloc(es, ncap * sizeof *g);
+                if (!g) {
+                    free(page);
+                    close(lfd);
+                    break;
+                }
+                es = g;
+                cap = ncap;
+            }
+            struct index_entry *x = &es[(*n)++];
+            memset(x, 0, sizeof *x);
+            memcpy(x->name, e->d_name, strlen(e->d_name) + 1); /* safe: at most 63 bytes */
+            x->title = meta_content(page, "kick-title");
+            x->goal = meta_content(page, "kick-goal");
+            char *poster = meta_content(page, "kick-poster");
+            if (poster && poster_ok(lfd, poster))
+                snprintf(x->poster, sizeof x->poster, "%s/%s", x->name, poster);
+            free(poster);
+        }
+        free(page);
+        close(lfd);
+    }
+    closedir(d);
+    if (*n > 1)
+        qsort(es, *n, sizeof *es, entry_cmp);
+    return es;
+}
+
+/* The first sentence of S (up to ". " or the end), escaped. */
+static void write_first_sentence(FILE *f, const char *s)
+{
+    const char *stop = strstr(s, ". ");
+    size_t n = stop ? (size_t)(stop - s) + 1 : strlen(s);
+    char *c = malloc(n + 1);
+    if (!c)
+        return;
+    memcpy(c, s, n);
+    c[n] = '\0';
+    kick_html_text(f, c);
+    free(c);
+}
+
+int kick_page_write_index(const char *out_root, char *err, size_t errlen)
+{
+    int fd = open(out_root, O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    if (fd < 0) {
+        snprintf(err, errlen, "%s: cannot open the output folder: %s", out_root, strerror(errno));
+        return -1;
+    }
+    size_t n;
+    struct index_entry *es = find_pages(fd, &n);
+    char shown[KICK_PATH_MAX];
+    snprintf(shown, sizeof shown, "%s/%s", out_root, PAGE_NAME);
+    struct page_file pf;
+    int rc = page_begin(fd, shown, &pf, err, errlen);
+    if (rc == 0) {
+        FILE *f = pf.f;
+        fputs("<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
+              "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
+              "<meta name=\"generator\" content=\"kick\">\n<title>kick: the lessons</title>\n", f);
+        fprintf(f, "<style>\n%s</style>\n</head>\n<body>\n", kick_page_css);
+        fputs("<header class=\"band\">\n<h1>The lessons</h1>\n</header>\n<main>\n", f);
+        if (n == 0)
+            fputs("<p class=\"muted\">No lesson has a page here yet: <code>kick run "
+                  "LESSON</code> makes one.</p>\n", f);
+        fputs("<ul class=\"lessons\">\n", f);
+        for (size_t i = 0; i < n; i++) {
+            const struct index_entry *x = &es[i];
+            const char *title = x->title && x->title[0] ? x->title : x->name;
+            fprintf(f, "<li class=\"card lesson\"><a href=\"%s/index.html\">", x->name);
+            if (x->poster[0]) {
+                fprintf(f, "<img src=\"%s\" loading=\"lazy\" alt=\"Poster of lesson ", x->poster);
+                kick_html_text(f, title);
+                fputs("\">", f);
+            }
+            fputs("<h2>", f);
+            kick_html_text(f, title);
+            fputs("</h2>", f);
+            if (x->goal) {
+                fputs("<p>", f);
+                write_first_sentence(f, x->goal);
+                fputs("</p>", f);
+            }
+            fputs("</a></li>\n", f);
+        }
+        fputs("</ul>\n</main>\n<footer>Made by kick: every lesson page in this folder, "
+              "listed again by each <code>kick run</code>.</footer>\n</body>\n</html>\n", f);
+        rc = page_commit(&pf, err, errlen);
+    }
+    for (size_t i = 0; i < n; i++) {
+        free(es[i].title);
+        free(es[i].goal);
+    }
+    free(es);
+    return rc;
+}
+
+int kick_page_update(const char *out_root, const struct kick_lesson *L,
+                     const struct kick_run *const *runs, const struct kick_params *params,
+                     size_t n, char *err, size_t errlen)
+{
+    int pictures = 0;
+    for (size_t i = 0; i < n; i++)
+        pictures |= params[i].render.pictures != 0;
+    if (!pictures)
+        return 0;
+    if (kick_page_write_lesson(out_root, L, runs, params, n, err, errlen))
+        return -1;
+    return kick_page_write_index(out_root, err, errlen);
+}

@@ -1,0 +1,240 @@
+/* test_page_writer.c - the lesson page and the index as io/page.c writes
+ * them from what OUT holds, checked in the HTML itself (no browser: the
+ * browser tests are test_page.py). */
+#include <errno.h>
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cmocka.h>
+
+#include "io/page.h"
+#include "lesson/lesson.h"
+
+static const char lesson_text[] =
+    "[lesson]\n"
+    "title = <b>T</b> & \"more\"\n"
+    "goal = Watch `a` step.\n"
+    "  It falls.\n"
+    "[render]\n"
+    "fps = 25\n"
+    "slowdown = 2\n"
+    "[run a]\nphi1 = 0.2\ndphi1 = -2.165\nphi2 = 0.2\ndphi2 = 0\nsteps = 3\nduration = 2\n"
+    "[run b]\nphi1 = 0.2\ndphi1 = -2.165\nphi2 = 0.2\ndphi2 = 0\nsteps = 3\nduration = 2\n"
+    "[run c]\nphi1 = 0.2\ndphi1 = -2.165\nphi2 = 0.2\ndphi2 = 0\nsteps = 3\nduration = 2\n";
+
+static char root[256], out[300];
+
+static void put(const char *rel, const char *text)
+{
+    char path[600];
+    snprintf(path, sizeof path, "%s/%s", out, rel);
+    FILE *f = fopen(path, "w");
+    assert_non_null(f);
+    fputs(text, f);
+    fclose(f);
+}
+
+static void dir(const char *rel)
+{
+    char path[600];
+    snprintf(path, sizeof path, "%s/%s", out, rel);
+    assert_true(mkdir(path, 0777) == 0 || errno == EEXIST);
+}
+
+static char *slurp(const char *rel)
+{
+    char path[600];
+    snprintf(path, sizeof path, "%s/%s", out, rel);
+    FILE *f = fopen(path, "rb");
+    if (!f)
+        return NULL;
+    fseek(f, 0, SEEK_END);
+    long n = ftell(f);
+    rewind(f);
+    char *b = calloc(1, (size_t)n + 1);
+    assert_int_equal(fread(b, 1, (size_t)n, f), (size_t)n);
+    fclose(f);
+    return b;
+}
+
+static int count(const char *hay, const char *needle)
+{
+    int n = 0;
+    for (const char *p = hay; (p = strstr(p, needle)); p += strlen(needle))
+        n++;
+    return n;
+}
+
+/* OUT/lesson/: run a with results, a poster and three slide frames, two
+ * strikes and a fall; run b not made; run c a symbolic link to a; the
+ * lesson's slide with a gap in its frames. */
+static int setup(void **state)
+{
+    (void)state;
+    snprintf(root, sizeof root, "/tmp/kick-page-writer-XXXXXX");
+    assert_non_null(mkdtemp(root));
+    snprintf(out, sizeof out, "%s/out", root);
+    assert_int_equal(mkdir(out, 0777), 0);
+    dir("lesson");
+    dir("lesson/a");
+    dir("lesson/a/slide");
+    put("lesson/a/summary.txt", "lesson = x.lesson\nrun = a\nsteps = 2\noutcome = fell\n"
+                                "reason = fell: <hip> & down\nt_end = 0.5\ndistance = 0.3965671\n");
+    put("lesson/a/steps.csv", "step,t,phi1_pre\n1,0.25,0.1\n2,0.4,0.1\n");
+    put("lesson/a/trajectory.csv", "t\n");
+    put("lesson/a/poster.png", "png");
+    for (int k = 1; k <= 3; k++) {
+        char rel[64];
+        snprintf(rel, sizeof rel, "lesson/a/slide/frame_%05d.png", k);
+        put(rel, "png");
+    }
+    dir("lesson/slide");
+    put("lesson/slide/frame_00001.png", "png");
+    put("lesson/slide/frame_00003.png", "png");
+    char target[600], link[600];
+    snprintf(target, sizeof target, "%s/lesson/a", out);
+    snprintf(link, sizeof link, "%s/lesson/c", out);
+    assert_int_equal(symlink(target, link), 0);
+    return 0;
+}
+
+static int teardown(void **state)
+{
+    (void)state;
+    char cmd[400];
+    snprintf(cmd, sizeof cmd, "rm -rf '%s'", root);
+    return system(cmd) == 0 ? 0 : -1;
+}
+
+static void load(struct kick_lesson *L)
+{
+    struct kick_diags d = {0};
+    int rc = kick_lesson_load_text("lesson.lesson", lesson_text, strlen(lesson_text), L, &d);
+    if (rc)
+        kick_diags_print(&d, stderr);
+    kick_diags_free(&d);
+    assert_int_equal(rc, 0);
+}
+
+static void lesson_page_escapes_the_lesson_and_shows_the_runs_in_out(void **state)
+{
+    (void)state;
+    struct kick_lesson L;
+    load(&L);
+    char err[512] = "";
+    assert_int_equal(kick_page_write_lesson(out, &L, NULL, NULL, 0, err, sizeof err), 0);
+    char *page = slurp("lesson/index.html");
+    assert_non_null(page);
+    assert_non_null(strstr(page, "<h1>&lt;b&gt;T&lt;/b&gt; &amp; &quot;more&quot;</h1>"));
+    assert_non_null(strstr(page, "<title>&lt;b&gt;T&lt;/b&gt; &amp; &quot;more&quot;</title>"));
+    assert_null(strstr(page, "<b>T"));
+    assert_non_null(strstr(page, "<p>Watch <code>a</code> step. It falls.</p>"));
+    /* a is on the page; b was never made; c is a link, not followed */
+    assert_non_null(strstr(page, "id=\"run-a\""));
+    assert_null(strstr(page, "id=\"run-b\""));
+    assert_null(strstr(page, "id=\"run-c\""));
+    assert_non_null(strstr(page, "<a href=\"a/steps.csv\">"));
+    assert_non_null(strstr(page, "<a href=\"a/poster.png\">"));
+    assert_null(strstr(page, "a/fixpoint.csv"));
+    assert_non_null(strstr(page, "<td>fell: &lt;hip&gt; &amp; down</td>"));
+    assert_non_null(strstr(page, "<td title=\"0.3965671\">0.3966 m</td>"));
+    /* the player's data: only a's slide (the lesson's has a gap), two
+     * strikes and a fall at t_end, on the lesson's frame clock */
+    const char *data = strstr(page, "<script type=\"application/json\" id=\"kick-data\">");
+    assert_non_null(data);
+    assert_non_null(strstr(data, "{\"sources\":[{\"label\":\"Run a: slide\",\"dir\":\"a/slide/\""));
+    assert_non_null(strstr(data, "\"frames\":3,\"fps\":25,\"slowdown\":2,\"t_end\":0.5"));
+    assert_int_equal(count(data, "\"kind\":\"strike\""), 2);
+    assert_non_null(strstr(data, "{\"kind\":\"strike\",\"run\":\"a\",\"step\":2,\"t\":0.4}"));
+    assert_non_null(strstr(data, "{\"kind\":\"fall\",\"run\":\"a\",\"t\":0.5,"
+                                 "\"text\":\"fell: \\u003chip\\u003e \\u0026 down\"}"));
+    assert_int_equal(count(data, "\"label\""), 1);
+    free(page);
+    kick_lesson_free(&L);
+}
+
+static void settings_of_the_runs_just_made_set_the_frame_clock(void **state)
+{
+    (void)state;
+    struct kick_lesson L;
+    load(&L);
+    struct kick_params p = L.runs[0].params;
+    p.render.fps = 60; /* as --set render.fps=60 would */
+    const struct kick_run *runs[1] = {&L.runs[0]};
+    char err[512] = "";
+    assert_int_equal(kick_page_write_lesson(out, &L, runs, &p, 1, err, sizeof err), 0);
+    char *page = slurp("lesson/index.html");
+    assert_non_null(strstr(page, "\"frames\":3,\"fps\":60,\"slowdown\":2"));
+    free(page);
+    kick_lesson_free(&L);
+}
+
+static void no_pictures_no_page(void **state)
+{
+    (void)state;
+    struct kick_lesson L;
+    load(&L);
+    char path[600];
+    snprintf(path, sizeof path, "%s/lesson/index.html", out);
+    unlink(path);
+    struct kick_params p = L.runs[0].params;
+    p.render.pictures = 0;
+    const struct kick_run *runs[1] = {&L.runs[0]};
+    char err[512] = "";
+    assert_int_equal(kick_page_update(out, &L, runs, &p, 1, err, sizeof err), 0);
+    assert_int_equal(access(path, F_OK), -1);
+    p.render.pictures = L.runs[0].params.render.pictures;
+    assert_int_equal(kick_page_update(out, &L, runs, &p, 1, err, sizeof err), 0);
+    assert_int_equal(access(path, F_OK), 0);
+    kick_lesson_free(&L);
+}
+
+static void index_lists_kick_pages_in_name_order_and_checks_posters(void **state)
+{
+    (void)state;
+    struct kick_lesson L;
+    load(&L);
+    char err[512] = "";
+    assert_int_equal(kick_page_write_lesson(out, &L, NULL, NULL, 0, err, sizeof err), 0);
+    /* a page kick did not write, and one whose poster climbs out */
+    dir("aaa-other");
+    put("aaa-other/index.html", "<html><meta name=\"kick-title\" content=\"not ours\"></html>");
+    dir("0-climb");
+    dir("0-climb/x");
+    put("0-climb/x/poster.png", "png");
+    put("0-climb/index.html", "<meta name=\"generator\" content=\"kick\">\n"
+                              "<meta name=\"kick-title\" content=\"&lt;i&gt;C\">\n"
+                              "<meta name=\"kick-poster\" content=\"x/../x/poster.png\">\n");
+    assert_int_equal(kick_page_write_index(out, err, sizeof err), 0);
+    char *index = slurp("index.html");
+    assert_non_null(index);
+    assert_null(strstr(index, "not ours"));
+    const char *climb = strstr(index, "<h2>&lt;i&gt;C</h2>");
+    const char *lesson = strstr(index, "<h2>&lt;b&gt;T&lt;/b&gt; &amp; &quot;more&quot;</h2>");
+    assert_non_null(climb);
+    assert_non_null(lesson);
+    assert_true(climb < lesson); /* "0-climb" sorts before "lesson" */
+    assert_null(strstr(index, "x/../x/poster.png"));
+    assert_non_null(strstr(index, "<img src=\"lesson/a/poster.png\""));
+    assert_non_null(strstr(index, "<p>Watch `a` step.</p>"));
+    assert_int_equal(count(index, "<li class=\"card lesson\">"), 2);
+    free(index);
+    kick_lesson_free(&L);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(lesson_page_escapes_the_lesson_and_shows_the_runs_in_out),
+        cmocka_unit_test(settings_of_the_runs_just_made_set_the_frame_clock),
+        cmocka_unit_test(no_pictures_no_page),
+        cmocka_unit_test(index_lists_kick_pages_in_name_order_and_checks_posters),
+    };
+    return cmocka_run_group_tests(tests, setup, teardown);
+}
