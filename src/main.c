@@ -24,6 +24,7 @@
 #include "analysis/stride.h"
 #include "cli/common.h"
 #include "io/outdir.h"
+#include "io/page.h"
 #include "io/results.h"
 #include "lesson/lesson.h"
 #include "sim/sim.h"
@@ -309,6 +310,13 @@ static int run_lesson(const char *path, const struct run_opts *o)
         && (params[0].render.pictures & (KICK_PIC_SLIDE | KICK_PIC_VIDEOS)))
         status = write_lesson_slide(&L, trs, runs, params, n, o);
 #endif
+    /* the lesson's page and the index of pages, from what OUT now holds */
+    char perr[512];
+    if (status == KICK_EXIT_OK && o->frames
+        && kick_page_update(o->out, &L, runs, params, n, perr, sizeof perr)) {
+        fprintf(stderr, "kick: %s\n", perr);
+        status = KICK_EXIT_FAILED;
+    }
     for (size_t i = 0; i < n; i++)
         kick_trajectory_free(&trs[i]);
     kick_lesson_free(&L);
