@@ -267,10 +267,16 @@
     show(0);
   }
 
+  /* a click leaves the focus where it was, so Space still plays afterwards
+   * instead of pressing the button clicked last (Tab still reaches them) */
+  controls.addEventListener('mousedown', function (e) {
+    if (e.target.closest('button')) e.preventDefault();
+  });
   playBtn.addEventListener('click', toggle);
   backBtn.addEventListener('click', function () { step(-1); });
   fwdBtn.addEventListener('click', function () { step(1); });
-  speedSel.addEventListener('change', function () { setRate(Number(speedSel.value)); });
+  /* a menu gives the keys back to the player once a choice is made */
+  speedSel.addEventListener('change', function () { setRate(Number(speedSel.value)); speedSel.blur(); });
   scrubber.addEventListener('input', function () { go(Number(scrubber.value)); });
   if (sources.length > 1) {
     sources.forEach(function (s, i) {
@@ -279,7 +285,7 @@
       o.textContent = s.label;
       sourceSel.appendChild(o);
     });
-    sourceSel.addEventListener('change', function () { choose(Number(sourceSel.value)); });
+    sourceSel.addEventListener('change', function () { choose(Number(sourceSel.value)); sourceSel.blur(); });
     sourceSel.parentNode.hidden = false;
   }
 

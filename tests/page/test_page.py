@@ -470,6 +470,42 @@ def test_space_plays_at_the_chosen_speed_and_k_pauses(c):
     b.key("k")
 
 
+def test_a_click_on_a_button_leaves_space_to_play(c):
+    b = c.browser
+    b.open(c.page_url())
+    x, y = b.js("(() => { const e = document.querySelector('#player .fwd');"
+                " e.scrollIntoView({block: 'center'}); const r = e.getBoundingClientRect();"
+                " return [r.left + r.width / 2, r.top + r.height / 2]; })()")
+    for kind in ("mousePressed", "mouseReleased"):
+        b.call("Input.dispatchMouseEvent", {"type": kind, "x": x, "y": y, "button": "left",
+                                            "clickCount": 1})
+    check(state(b)["frame"] == 1, "a click on the forward button: %r" % state(b))
+    b.key(" ")
+    s = state(b)
+    check(s["playing"] == "1" and s["frame"] <= 2, "space after the click did not play: %r" % s)
+    b.key("k")
+
+
+def test_the_menu_shows_one_run_with_its_own_marks(c):
+    b = c.browser
+    b.open(c.page_url())
+    labels = b.js("[...document.querySelectorAll('#player .source option')].map(o => o.textContent)")
+    check(labels == ["All runs side by side", "Run walks: slide", "Run falls: slide"],
+          "the menu offers %r" % labels)
+    b.js("(() => { const s = document.querySelector('#player .source'); s.value = '1';"
+         " s.dispatchEvent(new Event('change')); })()")
+    check(state(b)["src"] == "walks/slide/frame_00001.png", "after the choice: %r" % state(b))
+    marks = b.js("[...document.querySelectorAll('#player .mark')].map(m => m.className + ' ' + m.dataset.run)")
+    check(marks == ["mark strike walks"] * 4, "walks' own marks: %r" % marks)
+    n = len(os.listdir(os.path.join(c.out, "page", "walks", "slide")))
+    check(b.js("Number(document.getElementById('player').dataset.frames)") == n,
+          "walks' slide has %d frames" % n)
+    b.key("End")
+    check(state(b)["src"] == "walks/slide/frame_%05d.png" % n or
+          b.until("document.querySelector('#player .screen img').getAttribute('src') === "
+                  "'walks/slide/frame_%05d.png'" % n), "End on walks: %r" % state(b))
+
+
 def band_and_screen(c, b, name, width, height, mobile):
     b.open(c.page_url(), width, height, mobile)
     b.until("document.querySelector('#player .screen img').complete")
