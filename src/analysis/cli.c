@@ -17,6 +17,7 @@
 #include "cli/common.h"
 #include "cli/sweep_figure.h"
 #include "io/outdir.h"
+#include "io/page.h"
 #include "lesson/lesson.h"
 
 static void list_runs(FILE *to, const struct kick_lesson *L)
@@ -146,6 +147,18 @@ static int fixpoint_one(const struct kick_lesson *L, const struct kick_run *r,
     return KICK_EXIT_OK;
 }
 
+/* After a command wrote into OUT without trouble: the lesson's page (when
+ * it has one) shows what it wrote. */
+static int refresh_page(const char *out, const struct kick_lesson *L, int status)
+{
+    char err[512];
+    if (status == KICK_EXIT_OK && kick_page_refresh(out, L, err, sizeof err)) {
+        fprintf(stderr, "kick: %s\n", err);
+        return KICK_EXIT_FAILED;
+    }
+    return status;
+}
+
 int kick_cmd_fixpoint(int argc, char **argv)
 {
     const char *lesson = NULL, *only = NULL, *out = "out";
@@ -196,6 +209,7 @@ int kick_cmd_fixpoint(int argc, char **argv)
         list_runs(stderr, &L);
         status = KICK_EXIT_USAGE;
     }
+    status = refresh_page(out, &L, status);
     kick_lesson_free(&L);
     return status;
 }
@@ -406,6 +420,7 @@ int kick_cmd_sweep(int argc, char **argv)
         fprintf(stderr, "\n");
         status = KICK_EXIT_USAGE;
     }
+    status = refresh_page(out, &L, status);
     kick_lesson_free(&L);
     return status;
 }

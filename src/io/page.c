@@ -1070,3 +1070,19 @@ int kick_page_update(const char *out_root, const struct kick_lesson *L,
         return -1;
     return kick_page_write_index(out_root, err, errlen);
 }
+
+int kick_page_refresh(const char *out_root, const struct kick_lesson *L, char *err,
+                      size_t errlen)
+{
+    char ignored[8];
+    int fd = open_lesson_dir(out_root, L->stem, ignored, sizeof ignored);
+    if (fd < 0)
+        return 0; /* no lesson folder: no page to bring up to date */
+    const int has_page = is_file_at(fd, PAGE_NAME);
+    close(fd);
+    if (!has_page)
+        return 0;
+    if (kick_page_write_lesson(out_root, L, NULL, NULL, 0, err, errlen))
+        return -1;
+    return kick_page_write_index(out_root, err, errlen);
+}

@@ -46,4 +46,12 @@ int kick_page_update(const char *out_root, const struct kick_lesson *L,
                      const struct kick_run *const *runs, const struct kick_params *params,
                      size_t n, char *err, size_t errlen);
 
+/* What `kick fixpoint` and `kick sweep` call after they wrote into OUT:
+ * when OUT/<lesson>/index.html exists, both pages again (with the lesson's
+ * settings for the frame clock), so the page shows the new fixpoint.csv or
+ * sweep picture; nothing when the lesson has no page yet (only a run that
+ * draws pictures makes one). Returns 0, or -1 with a message. */
+int kick_page_refresh(const char *out_root, const struct kick_lesson *L, char *err,
+                      size_t errlen);
+
 #endif

@@ -562,6 +562,23 @@ def test_running_one_run_keeps_the_others_on_the_page(c):
     check(runs == ["run-walks", "run-falls"], "runs on the page: %r" % runs)
 
 
+def test_fixpoint_afterwards_puts_its_gait_on_the_page(c):
+    r = subprocess.run([c.kick, "fixpoint", c.lesson, "--run", "walks", "--out", c.out],
+                       cwd=c.tmp, capture_output=True, text=True, timeout=300)
+    check(r.returncode == 0, "kick fixpoint: %d %s" % (r.returncode, r.stderr))
+    with open(os.path.join(c.out, "page", "walks", "fixpoint.csv")) as f:
+        row = dict(zip(*[line.strip().split(",") for line in f][:2]))
+    b = c.browser
+    b.open(c.page_url())
+    got = b.js("Object.fromEntries([...document.querySelectorAll('#run-walks table.fixpoint tr')]"
+               ".map(r => [r.dataset.key, r.querySelector('td').getAttribute('title') ||"
+               " r.querySelector('td').textContent]))")
+    check(got.get("alpha") == row["alpha"] and got.get("stable") == row["stable"],
+          "the page's gait %r, fixpoint.csv %r" % (got, row))
+    check(b.js("!!document.querySelector('#run-walks a[href=\"walks/fixpoint.csv\"]')"),
+          "no link to fixpoint.csv")
+
+
 def test_index_lists_every_lesson_run_one_by_one(c):
     second = os.path.join(c.tmp, "second.lesson")
     with open(os.path.join(c.lesson)) as f:

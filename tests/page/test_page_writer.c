@@ -228,6 +228,33 @@ static void index_lists_kick_pages_in_name_order_and_checks_posters(void **state
     kick_lesson_free(&L);
 }
 
+static void refresh_brings_an_existing_page_up_to_date_and_makes_none(void **state)
+{
+    (void)state;
+    struct kick_lesson L;
+    load(&L);
+    char err[512] = "", path[600];
+    snprintf(path, sizeof path, "%s/lesson/index.html", out);
+    unlink(path);
+    assert_int_equal(kick_page_refresh(out, &L, err, sizeof err), 0);
+    assert_int_equal(access(path, F_OK), -1); /* no page: none made */
+    assert_int_equal(kick_page_write_lesson(out, &L, NULL, NULL, 0, err, sizeof err), 0);
+    put("lesson/a/fixpoint.csv", "alpha,dphi1,dphi2,period,step_length,speed,lambda_max,stable\n"
+                                 "0.2003108845,-0.1998,0.184,3.88,0.398,0.1025,0.589,1\n");
+    assert_int_equal(kick_page_refresh(out, &L, err, sizeof err), 0);
+    char *page = slurp("lesson/index.html");
+    assert_non_null(strstr(page, "<a href=\"a/fixpoint.csv\">"));
+    assert_non_null(strstr(page, "<tr data-key=\"alpha\"><th scope=\"row\">Leg angle at the "
+                                 "strike <code>alpha</code></th><td title=\"0.2003108845\">"
+                                 "0.2003 rad</td></tr>"));
+    assert_non_null(strstr(page, "<tr data-key=\"stable\">"));
+    free(page);
+    char fix[600];
+    snprintf(fix, sizeof fix, "%s/lesson/a/fixpoint.csv", out);
+    unlink(fix);
+    kick_lesson_free(&L);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -235,6 +262,7 @@ int main(void)
         cmocka_unit_test(settings_of_the_runs_just_made_set_the_frame_clock),
         cmocka_unit_test(no_pictures_no_page),
         cmocka_unit_test(index_lists_kick_pages_in_name_order_and_checks_posters),
+        cmocka_unit_test(refresh_brings_an_existing_page_up_to_date_and_makes_none),
     };
     return cmocka_run_group_tests(tests, setup, teardown);
 }
