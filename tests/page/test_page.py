@@ -460,10 +460,11 @@ def test_space_plays_at_the_chosen_speed_and_k_pauses(c):
         check(s["playing"] == "0", "k did not pause: %r" % s)
         time.sleep(0.3)
         check(state(b)["frame"] == s["frame"], "the frame moves while paused")
-    # 30 frames a second of playback at 1x; the clock is the page's, so only
-    # the browser's own hiccups (its first frames) make it slower
-    check(18 < rates[1] <= 31, "played %.1f frames/s at 1x, not 30" % rates[1])
-    check(9 < rates[0.5] <= 15.5, "played %.1f frames/s at 0.5x, not 15" % rates[0.5])
+    # 30 frames a second of playback at 1x. The page's clock starts a moment
+    # before ours (10 % over), and a busy machine delays its animation frames
+    # (40 % under); a player that ignored the speed would be off by 2x.
+    check(18 < rates[1] <= 33, "played %.1f frames/s at 1x, not 30" % rates[1])
+    check(9 < rates[0.5] <= 16.5, "played %.1f frames/s at 0.5x, not 15" % rates[0.5])
     b.key("End")
     b.key(" ")
     check(state(b)["frame"] < 3 and state(b)["playing"] == "1", "play at the end does not start over")
