@@ -700,7 +700,7 @@ static void write_sweeps(FILE *f, const struct page_lesson *pl)
         fprintf(f, "<figure class=\"card sweep\" id=\"%s\">\n", dir);
         if (pl->sweep_png[i]) {
             fprintf(f, "<a href=\"%s/sweep.png\"><img src=\"%s/sweep.png\" loading=\"lazy\" "
-                       "alt=\"Sweep %s: ", dir, dir, dir);
+                       "alt=\"The sweep%s%s: ", dir, dir, s->name[0] ? " " : "", s->name);
             kick_html_text(f, s->n_measures ? s->measures[0] : "the outcome");
             fputs(" over ", f);
             kick_html_text(f, s->axis[0].key);
@@ -988,10 +988,13 @@ static struct index_entry *find_pages(int out_fd, size_t *n)
     return es;
 }
 
-/* The first sentence of S (up to ". " or the end), escaped. */
+/* The first sentence of S, escaped: up to a full stop followed by a blank
+ * and a capital letter (so "Eq. 1" and "0.5 m" do not end it), or the end. */
 static void write_first_sentence(FILE *f, const char *s)
 {
-    const char *stop = strstr(s, ". ");
+    const char *stop = s;
+    while ((stop = strstr(stop, ". ")) && !(stop[2] >= 'A' && stop[2] <= 'Z'))
+        stop++;
     size_t n = stop ? (size_t)(stop - s) + 1 : strlen(s);
     char *c = malloc(n + 1);
     if (!c)

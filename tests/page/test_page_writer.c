@@ -19,8 +19,8 @@
 static const char lesson_text[] =
     "[lesson]\n"
     "title = <b>T</b> & \"more\"\n"
-    "goal = Watch `a` step.\n"
-    "  It falls.\n"
+    "goal = Watch `a` step (Eq. 1).\n"
+    "  It falls. Then more.\n"
     "[render]\n"
     "fps = 25\n"
     "slowdown = 2\n"
@@ -134,7 +134,7 @@ static void lesson_page_escapes_the_lesson_and_shows_the_runs_in_out(void **stat
     assert_non_null(strstr(page, "<h1>&lt;b&gt;T&lt;/b&gt; &amp; &quot;more&quot;</h1>"));
     assert_non_null(strstr(page, "<title>&lt;b&gt;T&lt;/b&gt; &amp; &quot;more&quot;</title>"));
     assert_null(strstr(page, "<b>T"));
-    assert_non_null(strstr(page, "<p>Watch <code>a</code> step. It falls.</p>"));
+    assert_non_null(strstr(page, "<p>Watch <code>a</code> step (Eq. 1). It falls. Then more.</p>"));
     /* a is on the page; b was never made; c is a link, not followed */
     assert_non_null(strstr(page, "id=\"run-a\""));
     assert_null(strstr(page, "id=\"run-b\""));
@@ -222,7 +222,7 @@ static void index_lists_kick_pages_in_name_order_and_checks_posters(void **state
     assert_true(climb < lesson); /* "0-climb" sorts before "lesson" */
     assert_null(strstr(index, "x/../x/poster.png"));
     assert_non_null(strstr(index, "<img src=\"lesson/a/poster.png\""));
-    assert_non_null(strstr(index, "<p>Watch `a` step.</p>"));
+    assert_non_null(strstr(index, "<p>Watch `a` step (Eq. 1).</p>"));
     assert_int_equal(count(index, "<li class=\"card lesson\">"), 2);
     free(index);
     kick_lesson_free(&L);
