@@ -8,5 +8,5 @@ page_assets = custom_target('page_assets',
              'kick_page_css=@INPUT1@', 'kick_page_player_html=@INPUT2@',
              'kick_page_js=@INPUT3@'])
 
-core_src += files('html.c', 'outdir.c', 'page.c', 'results.c')
+core_src += files('html.c', 'outdir.c', 'page.c', 'page_file.c', 'page_index.c', 'results.c')
 core_src += page_assets

@@ -1,35 +1,27 @@
-/* page.c - the lesson page and the index of lessons; see page.h.
+/* page.c - the lesson page; see page.h (the index is page_index.c).
  *
  * The page is HTML written here (the parts that depend on the lesson and on
  * what is in OUT) around three embedded assets: the style, the player's
  * controls and the player's script (assets/page/). The script reads one
  * JSON data block written here; the rest of the page is plain HTML that
  * reads well without it (the player then shows the poster).
- *
- * Everything is read through folder descriptors opened with O_NOFOLLOW
- * below OUT, as outdir.c writes, so a symbolic link planted in OUT is
- * neither followed nor linked to.
  */
 #include "io/page.h"
 
 #include <dirent.h>
-#include <errno.h>
-#include <fcntl.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
 #include <unistd.h>
 
 #include "io/html.h"
 #include "io/outdir.h"
 #include "io/page_assets.h"
+#include "io/page_file.h"
 
-#define PAGE_NAME "index.html"
 #define MAX_KV 256          /* summary.txt lines kept */
 #define MAX_FIX 16          /* fixpoint.csv columns kept */
-#define MAX_TEXT (4L << 20) /* bytes of a summary, fixpoint or page read back */
 
 /* Files of a run folder the page shows or links to. */
 enum run_file {
@@ -98,48 +90,11 @@ struct page_lesson {
 
 /* ---- reading OUT -------------------------------------------------------- */
 
-static int open_dir_at(int dirfd, const char *name)
-{
-    return openat(dirfd, name, O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
-}
-
-/* 1 when NAME in DIRFD is a regular file (not a link). */
-static int is_file_at(int dirfd, const char *name)
-{
-    struct stat st;
-    return fstatat(dirfd, name, &st, AT_SYMLINK_NOFOLLOW) == 0 && S_ISREG(st.st_mode);
-}
-
-/* The whole of NAME in DIRFD, NUL-terminated (malloc'd), or NULL when it is
- * missing, not a regular file or longer than MAX_TEXT. */
-static char *read_at(int dirfd, const char *name)
-{
-    int fd = openat(dirfd, name, O_RDONLY | O_NOFOLLOW | O_CLOEXEC);
-    if (fd < 0)
-        return NULL;
-    struct stat st;
-    char *text = NULL;
-    if (fstat(fd, &st) == 0 && S_ISREG(st.st_mode) && st.st_size < MAX_TEXT) {
-        text = malloc((size_t)st.st_size + 1);
-        size_t got = 0;
-        while (text && got < (size_t)st.st_size) {
-            ssize_t r = read(fd, text + got, (size_t)st.st_size - got);
-            if (r <= 0)
-                break;
-            got += (size_t)r;
-        }
-        if (text)
-            text[got] = '\0';
-    }
-    close(fd);
-    return text;
-}
-
 /* The frames of the picture folder NAME in DIRFD: N when it holds exactly
  * frame_00001.png .. frame_N.png (what the renderer writes), 0 otherwise. */
 static long count_frames(int dirfd, const char *name)
 {
-    int fd = open_dir_at(dirfd, name);
+    int fd = kick_page_dir_at(dirfd, name);
     if (fd < 0)
         return 0;
     DIR *d = fdopendir(fd);
@@ -218,7 +173,7 @@ static const char *kv_get(const struct kv *kv, size_t n, const char *key)
 /* The heel strikes of steps.csv (step and t, its first two columns). */
 static void read_strikes(int run_fd, struct page_run *r)
 {
-    char *text = read_at(run_fd, "steps.csv");
+    char *text = kick_page_read_at(run_fd, "steps.csv");
     if (!text)
         return;
     size_t cap = 0;
@@ -244,15 +199,15 @@ static void read_strikes(int run_fd, struct page_run *r)
 
 static void read_run(int lesson_fd, struct page_run *r)
 {
-    int fd = open_dir_at(lesson_fd, r->name);
+    int fd = kick_page_dir_at(lesson_fd, r->name);
     if (fd < 0)
         return;
     r->present = 1;
     for (int i = 0; i < RF_COUNT; i++)
-        r->has[i] = is_file_at(fd, run_file_name[i]);
+        r->has[i] = kick_page_file_at(fd, run_file_name[i]);
     for (int v = 0; v < VIEW_COUNT; v++)
         r->frames[v] = count_frames(fd, view_dir[v]);
-    r->summary = read_at(fd, "summary.txt");
+    r->summary = kick_page_read_at(fd, "summary.txt");
     parse_summary(r);
     const char *outcome = kv_get(r->kv, r->n_kv, "outcome");
     const char *t_end = kv_get(r->kv, r->n_kv, "t_end");
@@ -260,7 +215,7 @@ static void read_run(int lesson_fd, struct page_run *r)
     r->t_end = t_end ? strtod(t_end, NULL) : 0.0;
     if (!isfinite(r->t_end) || r->t_end < 0)
         r->t_end = 0.0;
-    r->fixpoint = read_at(fd, "fixpoint.csv");
+    r->fixpoint = kick_page_read_at(fd, "fixpoint.csv");
     if (r->fixpoint)
         parse_fixpoint(r);
     read_strikes(fd, r);
@@ -294,14 +249,14 @@ static void read_lesson(int lesson_fd, const struct kick_lesson *L,
     }
     pl->slide_frames = count_frames(lesson_fd, "slide");
     for (int v = 0; v < 3; v++)
-        pl->has_video[v] = is_file_at(lesson_fd, run_file_name[RF_MP4 + v]);
+        pl->has_video[v] = kick_page_file_at(lesson_fd, run_file_name[RF_MP4 + v]);
     for (size_t i = 0; i < L->n_sweeps; i++) {
         char dir[KICK_NAME_MAX + 8];
         sweep_dir(&L->sweeps[i], dir, sizeof dir);
-        int fd = kick_safe_name(dir) ? open_dir_at(lesson_fd, dir) : -1;
+        int fd = kick_safe_name(dir) ? kick_page_dir_at(lesson_fd, dir) : -1;
         if (fd >= 0) {
-            pl->sweep_png[i] = is_file_at(fd, "sweep.png");
-            pl->sweep_csv[i] = is_file_at(fd, "sweep.csv");
+            pl->sweep_png[i] = kick_page_file_at(fd, "sweep.png");
+            pl->sweep_csv[i] = kick_page_file_at(fd, "sweep.csv");
             close(fd);
         }
     }
@@ -314,63 +269,6 @@ static void free_lesson(struct page_lesson *pl)
         free(pl->runs[i].fixpoint);
         free(pl->runs[i].strikes);
     }
-}
-
-/* ---- writing a page atomically ------------------------------------------ */
-
-/* A page being written: a temporary file beside its final name. */
-struct page_file {
-    int dirfd;       /* the folder that holds the page (owned) */
-    char tmp[64];    /* the temporary file's name in it */
-    FILE *f;         /* open on the temporary file */
-    char shown[KICK_PATH_MAX]; /* the final path, for messages */
-};
-
-static int page_begin(int dirfd, const char *shown, struct page_file *pf, char *err,
-                      size_t errlen)
-{
-    pf->dirfd = dirfd;
-    pf->f = NULL;
-    snprintf(pf->shown, sizeof pf->shown, "%s", shown);
-    int fd = -1;
-    for (int attempt = 0; attempt < 100 && fd < 0; attempt++) {
-        snprintf(pf->tmp, sizeof pf->tmp, ".%s.tmp-%ld-%d", PAGE_NAME, (long)getpid(), attempt);
-        fd = openat(dirfd, pf->tmp, O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0666);
-        if (fd < 0 && errno != EEXIST)
-            break;
-    }
-    if (fd >= 0)
-        pf->f = fdopen(fd, "w");
-    if (!pf->f) {
-        snprintf(err, errlen, "%s: cannot write a temporary file beside it: %s", shown,
-                 strerror(errno));
-        if (fd >= 0) {
-            close(fd);
-            unlinkat(dirfd, pf->tmp, 0);
-        }
-        close(dirfd);
-        return -1;
-    }
-    return 0;
-}
-
-static int page_commit(struct page_file *pf, char *err, size_t errlen)
-{
-    int bad = ferror(pf->f);
-    if (fclose(pf->f) || bad) {
-        snprintf(err, errlen, "%s: write failed: %s", pf->shown, strerror(errno));
-        unlinkat(pf->dirfd, pf->tmp, 0);
-        close(pf->dirfd);
-        return -1;
-    }
-    if (renameat(pf->dirfd, pf->tmp, pf->dirfd, PAGE_NAME)) {
-        snprintf(err, errlen, "%s: cannot put the page in place: %s", pf->shown, strerror(errno));
-        unlinkat(pf->dirfd, pf->tmp, 0);
-        close(pf->dirfd);
-        return -1;
-    }
-    close(pf->dirfd);
-    return 0;
 }
 
 /* ---- the lesson page ---------------------------------------------------- */
@@ -832,32 +730,12 @@ static void write_lesson_page(FILE *f, const struct page_lesson *pl)
     fprintf(f, "<script>\n%s</script>\n</body>\n</html>\n", kick_page_js);
 }
 
-/* Opens OUT (the user's folder: links allowed) and OUT/<stem> (not). */
-static int open_lesson_dir(const char *out_root, const char *stem, char *err, size_t errlen)
-{
-    if (!kick_safe_name(stem)) {
-        snprintf(err, errlen, "`%s` cannot be a folder name", stem);
-        return -1;
-    }
-    int out_fd = open(out_root, O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-    if (out_fd < 0) {
-        snprintf(err, errlen, "%s: cannot open the output folder: %s", out_root, strerror(errno));
-        return -1;
-    }
-    int fd = open_dir_at(out_fd, stem);
-    if (fd < 0)
-        snprintf(err, errlen, "%s/%s: not a folder kick can write its page into: %s", out_root,
-                 stem, strerror(errno));
-    close(out_fd);
-    return fd;
-}
-
 int kick_page_write_lesson(const char *out_root, const struct kick_lesson *L,
                            const struct kick_run *const *runs,
                            const struct kick_params *params, size_t n, char *err,
                            size_t errlen)
 {
-    int fd = open_lesson_dir(out_root, L->stem, err, errlen);
+    int fd = kick_page_lesson_dir(out_root, L->stem, err, errlen);
     if (fd < 0)
         return -1;
     struct page_lesson *pl = malloc(sizeof *pl); /* ~80 KB: not on the stack */
@@ -868,195 +746,15 @@ int kick_page_write_lesson(const char *out_root, const struct kick_lesson *L,
     }
     read_lesson(fd, L, runs, params, n, pl);
     char shown[KICK_PATH_MAX];
-    snprintf(shown, sizeof shown, "%s/%s/%s", out_root, L->stem, PAGE_NAME);
-    struct page_file pf;
-    int rc = page_begin(fd, shown, &pf, err, errlen);
+    snprintf(shown, sizeof shown, "%s/%s/%s", out_root, L->stem, KICK_PAGE_NAME);
+    struct kick_page_file pf;
+    int rc = kick_page_file_begin(fd, shown, &pf, err, errlen);
     if (rc == 0) {
         write_lesson_page(pf.f, pl);
-        rc = page_commit(&pf, err, errlen);
+        rc = kick_page_file_commit(&pf, err, errlen);
     }
     free_lesson(pl);
     free(pl);
-    return rc;
-}
-
-/* ---- the index ---------------------------------------------------------- */
-
-/* One lesson page found in OUT. */
-struct index_entry {
-    char name[64];    /* its folder (a safe name) */
-    char *title;      /* from its kick-title, unescaped (malloc'd) */
-    char *goal;       /* from its kick-goal, unescaped, or NULL */
-    char poster[160]; /* its poster, relative to OUT, or "" */
-};
-
-/* The content of <meta name="NAME" content="..."> in PAGE, unescaped
- * (malloc'd), or NULL. */
-static char *meta_content(const char *page, const char *name)
-{
-    char pat[64];
-    snprintf(pat, sizeof pat, "<meta name=\"%s\" content=\"", name);
-    const char *a = strstr(page, pat);
-    if (!a)
-        return NULL;
-    a += strlen(pat);
-    const char *b = strchr(a, '"');
-    if (!b)
-        return NULL;
-    char *s = malloc((size_t)(b - a) + 1);
-    if (!s)
-        return NULL;
-    memcpy(s, a, (size_t)(b - a));
-    s[b - a] = '\0';
-    return kick_html_unescape(s);
-}
-
-/* 1 when POSTER is RUN/poster.png with RUN a safe name and a regular file
- * there, inside the lesson folder LESSON_FD. */
-static int poster_ok(int lesson_fd, const char *poster)
-{
-    const char *slash = strchr(poster, '/');
-    if (!slash || strcmp(slash, "/poster.png") != 0 || slash - poster >= KICK_NAME_MAX)
-        return 0;
-    char run[KICK_NAME_MAX];
-    snprintf(run, sizeof run, "%.*s", (int)(slash - poster), poster);
-    if (!kick_safe_name(run))
-        return 0;
-    int fd = open_dir_at(lesson_fd, run);
-    if (fd < 0)
-        return 0;
-    int ok = is_file_at(fd, "poster.png");
-    close(fd);
-    return ok;
-}
-
-static int entry_cmp(const void *a, const void *b)
-{
-    return strcmp(((const struct index_entry *)a)->name, ((const struct index_entry *)b)->name);
-}
-
-/* The lesson pages in OUT (OUT_FD), sorted by folder; *n of them. */
-static struct index_entry *find_pages(int out_fd, size_t *n)
-{
-    *n = 0;
-    int fd = dup(out_fd);
-    DIR *d = fd >= 0 ? fdopendir(fd) : NULL;
-    if (!d) {
-        if (fd >= 0)
-            close(fd);
-        return NULL;
-    }
-    struct index_entry *es = NULL;
-    size_t cap = 0;
-    const struct dirent *e;
-    while ((e = readdir(d))) {
-        if (!kick_safe_name(e->d_name))
-            continue;
-        int lfd = open_dir_at(out_fd, e->d_name);
-        if (lfd < 0)
-            continue;
-        char *page = read_at(lfd, PAGE_NAME);
-        /* only pages kick wrote */
-        if (page && strstr(page, "<meta name=\"generator\" content=\"kick\">")) {
-            if (*n == cap) {
-                size_t ncap = cap ? 2 * cap : 16;
-                struct index_entry *g = realloc(es, ncap * sizeof *g);
-                if (!g) {
-                    free(page);
-                    close(lfd);
-                    break;
-                }
-                es = g;
-                cap = ncap;
-            }
-            struct index_entry *x = &es[(*n)++];
-            memset(x, 0, sizeof *x);
-            memcpy(x->name, e->d_name, strlen(e->d_name) + 1); /* safe: at most 63 bytes */
-            x->title = meta_content(page, "kick-title");
-            x->goal = meta_content(page, "kick-goal");
-            char *poster = meta_content(page, "kick-poster");
-            if (poster && poster_ok(lfd, poster))
-                snprintf(x->poster, sizeof x->poster, "%s/%s", x->name, poster);
-            free(poster);
-        }
-        free(page);
-        close(lfd);
-    }
-    closedir(d);
-    if (*n > 1)
-        qsort(es, *n, sizeof *es, entry_cmp);
-    return es;
-}
-
-/* The first sentence of S, escaped: up to a full stop followed by a blank
- * and a capital letter (so "Eq. 1" and "0.5 m" do not end it), or the end. */
-static void write_first_sentence(FILE *f, const char *s)
-{
-    const char *stop = s;
-    while ((stop = strstr(stop, ". ")) && !(stop[2] >= 'A' && stop[2] <= 'Z'))
-        stop++;
-    size_t n = stop ? (size_t)(stop - s) + 1 : strlen(s);
-    char *c = malloc(n + 1);
-    if (!c)
-        return;
-    memcpy(c, s, n);
-    c[n] = '\0';
-    kick_html_text(f, c);
-    free(c);
-}
-
-int kick_page_write_index(const char *out_root, char *err, size_t errlen)
-{
-    int fd = open(out_root, O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-    if (fd < 0) {
-        snprintf(err, errlen, "%s: cannot open the output folder: %s", out_root, strerror(errno));
-        return -1;
-    }
-    size_t n;
-    struct index_entry *es = find_pages(fd, &n);
-    char shown[KICK_PATH_MAX];
-    snprintf(shown, sizeof shown, "%s/%s", out_root, PAGE_NAME);
-    struct page_file pf;
-    int rc = page_begin(fd, shown, &pf, err, errlen);
-    if (rc == 0) {
-        FILE *f = pf.f;
-        fputs("<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
-              "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
-              "<meta name=\"generator\" content=\"kick\">\n<title>kick: the lessons</title>\n", f);
-        fprintf(f, "<style>\n%s</style>\n</head>\n<body>\n", kick_page_css);
-        fputs("<header class=\"band\">\n<h1>The lessons</h1>\n</header>\n<main>\n", f);
-        if (n == 0)
-            fputs("<p class=\"muted\">No lesson has a page here yet: <code>kick run "
-                  "LESSON</code> makes one.</p>\n", f);
-        fputs("<ul class=\"lessons\">\n", f);
-        for (size_t i = 0; i < n; i++) {
-            const struct index_entry *x = &es[i];
-            const char *title = x->title && x->title[0] ? x->title : x->name;
-            fprintf(f, "<li class=\"card lesson\"><a href=\"%s/index.html\">", x->name);
-            if (x->poster[0]) {
-                fprintf(f, "<img src=\"%s\" loading=\"lazy\" alt=\"Poster of lesson ", x->poster);
-                kick_html_text(f, title);
-                fputs("\">", f);
-            }
-            fputs("<h2>", f);
-            kick_html_text(f, title);
-            fputs("</h2>", f);
-            if (x->goal) {
-                fputs("<p>", f);
-                write_first_sentence(f, x->goal);
-                fputs("</p>", f);
-            }
-            fputs("</a></li>\n", f);
-        }
-        fputs("</ul>\n</main>\n<footer>Made by kick: every lesson page in this folder, "
-              "listed again by each <code>kick run</code>.</footer>\n</body>\n</html>\n", f);
-        rc = page_commit(&pf, err, errlen);
-    }
-    for (size_t i = 0; i < n; i++) {
-        free(es[i].title);
-        free(es[i].goal);
-    }
-    free(es);
     return rc;
 }
 
@@ -1078,10 +776,10 @@ int kick_page_refresh(const char *out_root, const struct kick_lesson *L, char *e
                       size_t errlen)
 {
     char ignored[8];
-    int fd = open_lesson_dir(out_root, L->stem, ignored, sizeof ignored);
+    int fd = kick_page_lesson_dir(out_root, L->stem, ignored, sizeof ignored);
     if (fd < 0)
         return 0; /* no lesson folder: no page to bring up to date */
-    const int has_page = is_file_at(fd, PAGE_NAME);
+    const int has_page = kick_page_file_at(fd, KICK_PAGE_NAME);
     close(fd);
     if (!has_page)
         return 0;
