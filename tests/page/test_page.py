@@ -507,16 +507,19 @@ def test_the_menu_shows_one_run_with_its_own_marks(c):
                   "'walks/slide/frame_%05d.png'" % n), "End on walks: %r" % state(b))
 
 
-def band_and_screen(c, b, name, width, height, mobile):
+SCREEN = "document.querySelector('#player .screen img, #player .screen video')"
+
+
+def band_and_screen(c, b, name, width, height, mobile, ready=SCREEN + ".complete"):
     b.open(c.page_url(), width, height, mobile)
-    b.until("document.querySelector('#player .screen img').complete")
+    b.until(ready)
     png = b.screenshot()
     c.save_shot(name, png)
     w, h, px = png_decode(png)
     check((w, h) == (width, height), "screenshot %dx%d" % (w, h))
     for x, y in ((4, 4), (width // 2, 6), (width - 5, 4)):
         check(px[y][x] == BAND, "the header band at (%d, %d) is %r, not the theme's %r" % (x, y, px[y][x], BAND))
-    r = b.js("(() => { const r = document.querySelector('#player .screen img').getBoundingClientRect();"
+    r = b.js("(() => { const r = " + SCREEN + ".getBoundingClientRect();"
              " return [r.left, r.top, r.right, r.bottom]; })()")
     x0, y0, x1, y1 = (int(round(v)) for v in r)
     y1 = min(y1, height)
@@ -599,6 +602,58 @@ def test_index_lists_every_lesson_run_one_by_one(c):
     check(b.until("[...document.images].every(i => i.complete && i.naturalWidth > 0)"),
           "a poster on the index did not load")
     check(b.js("typeof window.kickPwned") == "undefined", "the title's script ran on the index")
+
+
+def video_state(b):
+    return b.js("(() => { const p = document.getElementById('player').dataset,"
+                " v = document.querySelector('#player video');"
+                " return {frame: Number(p.frame), playing: p.playing, mode: p.mode,"
+                " t: v && v.currentTime, rate: v && v.playbackRate, paused: v && v.paused,"
+                " seeking: v && v.seeking, ready: v && v.readyState, duration: v && v.duration}; })()")
+
+
+def test_the_video_plays_with_the_same_controls_when_kick_made_one(c):
+    rc, _, err = c.run_kick(c.lesson, "--set", "render.pictures=slide poster mp4")
+    if rc == 2 and "video" in err:
+        print("note: this kick was built without video; the video player was not tried")
+        return
+    check(rc == 0, "kick run with mp4: %d %s" % (rc, err))
+    check(os.path.isfile(os.path.join(c.out, "page", "slide.mp4")), "no OUT/page/slide.mp4")
+    b = c.browser
+    b.open(c.page_url())
+    check(b.until("document.getElementById('player').dataset.mode === 'video' &&"
+                  " document.querySelector('#player video').readyState >= 2", 10),
+          "the video is not playable here: %r" % video_state(b))
+    s = video_state(b)
+    n = c.slide_frames()
+    check(s["frame"] == 0 and abs(s["duration"] * 30 - n) <= 1,
+          "the video lasts %r s for %d frames at 30 fps" % (s["duration"], n))
+    check(b.js("document.querySelectorAll('#player .mark.strike').length") == 4
+          and b.js("document.querySelectorAll('#player .mark.fall').length") == 1,
+          "the video's scrubber lacks its marks")
+    for _ in range(3):
+        b.key("ArrowRight")
+    # frame 3 is shown from 3/30 s to 4/30 s: the player seeks to its middle
+    check(b.until("(() => { const v = document.querySelector('#player video');"
+                  " return !v.seeking && Math.abs(v.currentTime - 3.5 / 30) < 0.25 / 30; })()"),
+          "→ three times: %r" % video_state(b))
+    b.key(">")
+    check(video_state(b)["rate"] == 1.25, "> did not speed the video up: %r" % video_state(b))
+    b.key(" ")
+    t0 = time.time()
+    check(b.until("!document.querySelector('#player video').paused"), "space did not play the video")
+    time.sleep(1.2)
+    s = video_state(b)
+    speed = (s["t"] - 3.5 / 30) / (time.time() - t0)
+    check(s["playing"] == "1" and 0.7 < speed < 1.4,
+          "the video advanced %.2f s a second at 1.25x: %r" % (speed, s))
+    check(abs(s["frame"] - s["t"] * 30) <= 2, "the frame counter is not the video's: %r" % s)
+    b.key("k")
+    check(b.until("document.querySelector('#player video').paused"), "k did not pause the video")
+    band_and_screen(c, b, "video.png", 1280, 720, False,
+                    "document.querySelector('#player video').readyState >= 2")
+    b.key("End")
+    check(video_state(b)["frame"] == n - 1, "End: %r" % video_state(b))
 
 
 def test_a_video_that_does_not_play_falls_back_to_the_frames(c):
