@@ -62,17 +62,13 @@ if render_src.length() > 0
     include_directories : inc, dependencies : render_deps)]
 endif
 
-# The command line's figures (src/cli/sweep_figure.c): analysis' results
-# described for render, which `kick sweep` draws sweep.png through. Built
-# with or without the renderer (without: it says there is none).
-kickfigure = static_library('kickfigure', files('src/cli/sweep_figure.c'),
+kickcli = static_library('kickcli', cli_src,
   include_directories : [inc, config_inc], dependencies : [kickcore_dep] + kick_render_dep)
-kickfigure_dep = declare_dependency(link_with : kickfigure, include_directories : inc,
-  dependencies : kick_render_dep)
+kickcli_dep = declare_dependency(link_with : kickcli, include_directories : inc,
+  dependencies : [kickcore_dep] + kick_render_dep)
 
-kick = executable('kick', 'src/main.c',
-  include_directories : [inc, config_inc],
-  dependencies : [kickcore_dep, kickfigure_dep] + kick_render_dep)
+kick = executable('kick', cli_main,
+  include_directories : [inc, config_inc], dependencies : [kickcli_dep])
 
 if get_option('tests')
   subdir('tests')

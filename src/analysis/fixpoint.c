@@ -1,7 +1,6 @@
 /* fixpoint.c - period-one gaits with KINSOL; see fixpoint.h. */
 #include "analysis/fixpoint.h"
 
-#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -496,25 +495,12 @@ int kick_fixpoint_start(struct kick_params *p, char *err, size_t errlen)
     return 0;
 }
 
-int kick_fixpoint_write_csv(const char *dir, const struct kick_fixpoint *fp, char *err,
-                            size_t errlen)
+void kick_fixpoint_write_rows(FILE *f, const struct kick_fixpoint *fp)
 {
-    char path[4096];
-    snprintf(path, sizeof path, "%s/fixpoint.csv", dir);
-    FILE *f = fopen(path, "w");
-    if (!f) {
-        snprintf(err, errlen, "cannot write %s: %s", path, strerror(errno));
-        return -1;
-    }
     fprintf(f, "%s\n", kick_fixpoint_header);
     fprintf(f, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%d\n", fp->alpha, fp->dphi1,
             fp->dphi2, fp->period, fp->step_length, fp->speed, fp->lambda_max,
             fp->stable ? 1 : 0);
-    if (fclose(f) != 0) {
-        snprintf(err, errlen, "cannot write %s: %s", path, strerror(errno));
-        return -1;
-    }
-    return 0;
 }
 
 void kick_fixpoint_print(FILE *to, const struct kick_stride_map *m,

@@ -116,11 +116,10 @@ int kick_fixpoint_start(struct kick_params *p, char *err, size_t errlen);
 int kick_fixpoint_start_prior(struct kick_params *p, double *prior, int *n_prior,
                               struct kick_fixpoint *fp, char *err, size_t errlen);
 
-/* Writes fixpoint.csv (design.md: header
+/* Writes fixpoint.csv's text (design.md: header
  * alpha,dphi1,dphi2,period,step_length,speed,lambda_max,stable and one row)
- * into DIR. Returns 0, or -1 with a message. */
-int kick_fixpoint_write_csv(const char *dir, const struct kick_fixpoint *fp, char *err,
-                            size_t errlen);
+ * to F; io/results.c names, opens and checks the file. */
+void kick_fixpoint_write_rows(FILE *f, const struct kick_fixpoint *fp);
 
 /* Prints a readable summary (the gait, eigenvalues, stable or not; or why
  * none was found). */

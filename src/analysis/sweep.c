@@ -1,16 +1,13 @@
 /* sweep.c - parameter sweeps over a grid of runs; see sweep.h. */
 #include "analysis/sweep.h"
 
-#include <dirent.h>
 #include <errno.h>
-#include <fcntl.h>
 #include <math.h>
 #include <pthread.h>
 #include <stdatomic.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
 #include <time.h>
 #include <unistd.h>
 
@@ -518,19 +515,8 @@ static void shard_header(FILE *f, const struct kick_sweep_result *r)
     fputc('\n', f);
 }
 
-int kick_sweep_write_csv(const char *dir, const struct kick_sweep_result *r, int shard,
-                         int shards, char *err, size_t errlen)
+void kick_sweep_write_rows(FILE *f, const struct kick_sweep_result *r, int shard, int shards)
 {
-    char path[4096];
-    if (shards > 1)
-        snprintf(path, sizeof path, "%s/sweep-%d-of-%d.csv", dir, shard, shards);
-    else
-        snprintf(path, sizeof path, "%s/sweep.csv", dir);
-    FILE *f = fopen(path, "w");
-    if (!f) {
-        snprintf(err, errlen, "cannot write %s: %s", path, strerror(errno));
-        return -1;
-    }
     if (shards > 1) {
         fprintf(f, "# kick sweep shard %d of %d, cells %zu, settings %016llx\n", shard, shards,
                 r->n_cells, (unsigned long long)r->fingerprint);
@@ -551,19 +537,9 @@ int kick_sweep_write_csv(const char *dir, const struct kick_sweep_result *r, int
             fputc('\n', f);
         }
     }
-    if (ferror(f) | (fclose(f) != 0)) {
-        snprintf(err, errlen, "cannot write %s: %s", path, strerror(errno));
-        return -1;
-    }
-    return 0;
 }
 
 /* ---- merging shards ------------------------------------------------------ */
-
-static int open_dir_at(int fd, const char *name)
-{
-    return openat(fd, name, O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
-}
 
 /* Splits line (modified) at commas into at most max fields. */
 static int split_fields(char *line, char **fields, int max)
@@ -585,8 +561,8 @@ static int split_fields(char *line, char **fields, int max)
 
 #define MAX_FIELDS (4 + 2 + KICK_MEASURE_COUNT + KICK_SWEEP_ALPHA)
 
-static int read_shard(FILE *f, const char *shown, int k, int n, struct kick_sweep_result *r,
-                      unsigned char *seen, char *err, size_t errlen)
+int kick_sweep_read_shard(FILE *f, const char *shown, int k, int n, struct kick_sweep_result *r,
+                          unsigned char *seen, char *err, size_t errlen)
 {
     char line[8192], want[8192];
     int kk, nn;
@@ -678,102 +654,4 @@ static int read_shard(FILE *f, const char *shown, int k, int n, struct kick_swee
         return -1;
     }
     return 0;
-}
-
-int kick_sweep_read_shards(const char *out, const char *stem, const char *shards_dir,
-                           struct kick_sweep_result *r, int *shards_out, char *err,
-                           size_t errlen)
-{
-    char shown[4096];
-    snprintf(shown, sizeof shown, "%s/%s/%s", out, stem, shards_dir);
-    int root = open(out, O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-    int sd = root >= 0 ? open_dir_at(root, stem) : -1;
-    int dir = sd >= 0 ? open_dir_at(sd, shards_dir) : -1;
-    if (root >= 0)
-        close(root);
-    if (sd >= 0)
-        close(sd);
-    if (dir < 0) {
-        snprintf(err, errlen, "%s: no shards to merge (%s); compute them with --shard K/N",
-                 shown, strerror(errno));
-        return -1;
-    }
-    /* which N: every K-of-N folder must agree */
-    int n = 0, conflict = 0;
-    DIR *d = fdopendir(dup(dir));
-    if (d) {
-        struct dirent *e;
-        while ((e = readdir(d))) {
-            int k, nn, used = 0;
-            if (sscanf(e->d_name, "%d-of-%d%n", &k, &nn, &used) == 2
-                && e->d_name[used] == '\0' && nn > 0) {
-                if (!n)
-                    n = nn;
-                else if (nn != n)
-                    conflict = nn;
-            }
-        }
-        closedir(d);
-    }
-    if (n == 0) {
-        snprintf(err, errlen, "%s holds no K-of-N shard folders", shown);
-        close(dir);
-        return -1;
-    }
-    if (conflict) {
-        snprintf(err, errlen, "%s holds shards of different splits (of %d and of %d): remove "
-                              "the old ones", shown, conflict, n);
-        close(dir);
-        return -1;
-    }
-    unsigned char *seen = calloc(r->n_cells ? r->n_cells : 1, 1);
-    if (!seen) {
-        close(dir);
-        snprintf(err, errlen, "out of memory");
-        return -1;
-    }
-    int rc = 0;
-    char missing[512] = "";
-    size_t ml = 0;
-    for (int k = 1; k <= n && rc == 0; k++) {
-        char name[64], file[80], path[4400];
-        snprintf(name, sizeof name, "%d-of-%d", k, n);
-        snprintf(file, sizeof file, "sweep-%d-of-%d.csv", k, n);
-        snprintf(path, sizeof path, "%s/%s/%s", shown, name, file);
-        int kd = open_dir_at(dir, name);
-        int fd = kd >= 0 ? openat(kd, file, O_RDONLY | O_NOFOLLOW | O_CLOEXEC) : -1;
-        if (kd >= 0)
-            close(kd);
-        if (fd < 0) {
-            if (ml < sizeof missing - 16)
-                ml += (size_t)snprintf(missing + ml, sizeof missing - ml, "%s%d",
-                                       ml ? ", " : "", k);
-            continue;
-        }
-        FILE *f = fdopen(fd, "r");
-        if (!f) {
-            close(fd);
-            snprintf(err, errlen, "%s: %s", path, strerror(errno));
-            rc = -1;
-            break;
-        }
-        rc = read_shard(f, path, k, n, r, seen, err, errlen);
-        fclose(f);
-    }
-    close(dir);
-    if (rc == 0 && missing[0]) {
-        snprintf(err, errlen, "%s: shard%s %s of %d %s missing: compute %s with --shard K/%d",
-                 shown, strchr(missing, ',') ? "s" : "", missing, n,
-                 strchr(missing, ',') ? "are" : "is", strchr(missing, ',') ? "them" : "it", n);
-        rc = -1;
-    }
-    for (size_t i = 0; rc == 0 && i < r->n_cells; i++)
-        if (!seen[i]) {
-            snprintf(err, errlen, "%s: cell %zu is in no shard", shown, i);
-            rc = -1;
-        }
-    free(seen);
-    if (rc == 0)
-        *shards_out = n;
-    return rc;
 }

@@ -17,9 +17,8 @@
  * i % N == K - 1 (interleaved, so that slow regions of the grid spread over
  * all shards).
  *
- * Files (all through atomic output folders):
- *   OUT/<stem>/sweep/sweep.csv                     the whole grid
- *   OUT/<stem>/sweep-shards/K-of-N/sweep-K-of-N.csv  one shard
+ * Files (named and written by io/sweep_files.c, through atomic output
+ * folders): sweep.csv, the whole grid, and one file per shard.
  * sweep.csv: a header `<x key>[,<y key>],<measure columns>` and one row
  * per cell in cell order; numbers as %.17g (they read back exactly).
  * A shard file starts with a line `# kick sweep shard K of N, cells C,
@@ -32,6 +31,7 @@
 #include <signal.h>
 #include <stddef.h>
 #include <stdint.h>
+#include <stdio.h>
 
 #include "analysis/measures.h"
 #include "lesson/lesson.h"
@@ -118,18 +118,18 @@ long kick_sweep_compute_cell(const struct kick_sweep_result *r,
 int kick_sweep_compute(struct kick_sweep_result *r, const struct kick_params *base,
                        const struct kick_sweep_options *o, char *err, size_t errlen);
 
-/* Writes sweep.csv (every cell) into DIR, or, with shards > 1, the shard
- * file sweep-K-of-N.csv. Returns 0, or -1 with a message. */
-int kick_sweep_write_csv(const char *dir, const struct kick_sweep_result *r, int shard,
-                         int shards, char *err, size_t errlen);
+/* Writes sweep.csv's text (every cell) to F, or, with shards > 1, the
+ * shard file's text (shard K of N). The caller opens and closes F and checks
+ * it for errors (io/sweep_files.c names and writes the files). */
+void kick_sweep_write_rows(FILE *f, const struct kick_sweep_result *r, int shard, int shards);
 
-/* Reads every shard OUT/<stem>/<shards_dir>/K-of-N/sweep-K-of-N.csv into
- * r (prepared for the same sweep): checks that all N are there, computed
- * from the same settings (fingerprint) and the same grid, and that every
- * cell is in exactly one. Returns 0 (N in *shards), or -1 with a message. */
-int kick_sweep_read_shards(const char *out, const char *stem, const char *shards_dir,
-                           struct kick_sweep_result *r, int *shards, char *err,
-                           size_t errlen);
+/* Reads the shard file F (named SHOWN in messages), shard K of N, into r
+ * (prepared for the same sweep): checks that it was computed from the same
+ * settings (fingerprint) and the same grid, and marks its cells in seen[]
+ * (r->n_cells bytes), refusing a cell seen before. Returns 0, or -1 with a
+ * message. */
+int kick_sweep_read_shard(FILE *f, const char *shown, int k, int n, struct kick_sweep_result *r,
+                          unsigned char *seen, char *err, size_t errlen);
 
 void kick_sweep_result_free(struct kick_sweep_result *r);
 

@@ -55,3 +55,10 @@ int kick_cli_load_lesson(const char *path, struct kick_lesson *L)
     }
     return 0;
 }
+
+void kick_cli_list_runs(FILE *to, const struct kick_lesson *L)
+{
+    for (size_t i = 0; i < L->n_runs; i++)
+        fprintf(to, " %s", L->runs[i].name);
+    fprintf(to, "\n");
+}

@@ -6,6 +6,7 @@
 #define KICK_CLI_COMMON_H
 
 #include <signal.h>
+#include <stdio.h>
 
 #include "lesson/lesson.h"
 
@@ -28,5 +29,8 @@ int kick_cli_usage_error(const char *usage, const char *fmt, const char *arg);
 
 /* Loads PATH, printing every diagnostic to stderr. 0, or -1 (L is empty). */
 int kick_cli_load_lesson(const char *path, struct kick_lesson *L);
+
+/* Prints " NAME" for each of L's runs and a newline, after "the runs are:". */
+void kick_cli_list_runs(FILE *to, const struct kick_lesson *L);
 
 #endif

@@ -172,7 +172,54 @@ int kick_outdir_begin(const char *out_root, const char *const *dirs, size_t n,
     return -1;
 }
 
-int kick_outdir_keep_file(const struct kick_outdir *od, const char *file)
+static int keep_tree(int from, int to, const char *skip);
+
+/* Hard-links entry NAME of folder `from` into folder `to`: a file as a
+ * link, a folder recreated and filled the same way. Symbolic links are
+ * neither followed nor kept. A missing entry is not an error. */
+static int keep_entry(int from, int to, const char *name)
+{
+    struct stat st;
+    if (fstatat(from, name, &st, AT_SYMLINK_NOFOLLOW) != 0)
+        return errno == ENOENT ? 0 : -1;
+    if (S_ISREG(st.st_mode))
+        return linkat(from, name, to, name, 0) == 0 || errno == EEXIST ? 0 : -1;
+    if (!S_ISDIR(st.st_mode))
+        return 0;
+    if (mkdirat(to, name, 0777) != 0 && errno != EEXIST)
+        return -1;
+    int sf = openat(from, name, O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
+    int tf = openat(to, name, O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
+    int rc = sf < 0 || tf < 0 || keep_tree(sf, tf, NULL) != 0 ? -1 : 0;
+    if (sf >= 0)
+        close(sf);
+    if (tf >= 0)
+        close(tf);
+    return rc;
+}
+
+/* keep_entry for every entry of `from` except `skip` (NULL: none). */
+static int keep_tree(int from, int to, const char *skip)
+{
+    DIR *d = fdopendir(dup(from));
+    if (!d)
+        return -1;
+    struct dirent *e;
+    int rc = 0;
+    while ((e = readdir(d))) {
+        const char *n = e->d_name;
+        if (!strcmp(n, ".") || !strcmp(n, "..") || (skip && !strcmp(n, skip)))
+            continue;
+        if (keep_entry(from, to, n) != 0)
+            rc = -1;
+    }
+    closedir(d);
+    return rc;
+}
+
+/* Runs keep_entry (name != NULL) or keep_tree (all but skip) from the
+ * output being replaced into the temporary folder. */
+static int keep_old(const struct kick_outdir *od, const char *name, const char *skip)
 {
     int from = openat(od->parent_fd, od->name, O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
     if (from < 0)
@@ -180,13 +227,21 @@ int kick_outdir_keep_file(const struct kick_outdir *od, const char *file)
     int to = openat(od->parent_fd, od->tmp_name, O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
     int rc = -1;
     if (to >= 0) {
-        rc = linkat(from, file, to, file, 0);
-        if (rc && (errno == ENOENT || errno == EEXIST))
-            rc = 0;
+        rc = name ? keep_entry(from, to, name) : keep_tree(from, to, skip);
         close(to);
     }
     close(from);
     return rc;
+}
+
+int kick_outdir_keep_file(const struct kick_outdir *od, const char *file)
+{
+    return keep_old(od, file, NULL);
+}
+
+int kick_outdir_keep_all_but(const struct kick_outdir *od, const char *skip)
+{
+    return keep_old(od, NULL, skip);
 }
 
 int kick_outdir_commit(struct kick_outdir *od, char *err, size_t errlen)

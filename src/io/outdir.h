@@ -42,6 +42,13 @@ int kick_outdir_begin(const char *out_root, const char *const *dirs, size_t n,
  * or when there is no such file, -1 otherwise. */
 int kick_outdir_keep_file(const struct kick_outdir *od, const char *file);
 
+/* Carries everything of the output being replaced over into the new one
+ * except SKIP (hard links; folders recreated), for a command that writes one
+ * file into another command's folder: `kick fixpoint` keeps what `kick run`
+ * wrote beside its fixpoint.csv. 0 when done or when there is no old
+ * output, -1 otherwise. */
+int kick_outdir_keep_all_but(const struct kick_outdir *od, const char *skip);
+
 /* Swaps the temporary folder into place. Returns 0, or -1 with a message
  * (the temporary folder is then removed and the old output stays). */
 int kick_outdir_commit(struct kick_outdir *od, char *err, size_t errlen);

@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "io/outdir.h"
+#include "io/paths.h"
 
 const char kick_steps_header[] =
     "step,t,phi1_pre,phi2_pre,dphi1_pre,dphi2_pre,phi1_post,phi2_post,dphi1_post,"
@@ -35,7 +36,7 @@ static int close_checked(FILE *f, const char *dir, const char *name, char *err, 
 
 static int write_steps(const char *dir, const struct kick_trajectory *tr, char *err, size_t n)
 {
-    FILE *f = open_in(dir, "steps.csv", err, n);
+    FILE *f = open_in(dir, KICK_FILE_STEPS, err, n);
     if (!f)
         return -1;
     fprintf(f, "%s\n", kick_steps_header);
@@ -47,14 +48,14 @@ static int write_steps(const char *dir, const struct kick_trajectory *tr, char *
                 s->post[1], s->post[2], s->post[3], s->energy_pre, s->energy_post,
                 s->impact_loss, s->actuator_work, s->step_length);
     }
-    return close_checked(f, dir, "steps.csv", err, n);
+    return close_checked(f, dir, KICK_FILE_STEPS, err, n);
 }
 
 /* The samples on the frame clock (every spf-th tick) and every event. */
 static int write_trajectory(const char *dir, const struct kick_trajectory *tr, long spf,
                             char *err, size_t n)
 {
-    FILE *f = open_in(dir, "trajectory.csv", err, n);
+    FILE *f = open_in(dir, KICK_FILE_TRAJECTORY, err, n);
     if (!f)
         return -1;
     fprintf(f, "%s\n", kick_trajectory_header);
@@ -66,14 +67,14 @@ static int write_trajectory(const char *dir, const struct kick_trajectory *tr, l
                 s->t, s->step, s->phi1, s->phi2, s->dphi1, s->dphi2, s->l1, s->l2,
                 s->hip_x, s->hip_y, s->foot_x, s->foot_y, s->energy);
     }
-    return close_checked(f, dir, "trajectory.csv", err, n);
+    return close_checked(f, dir, KICK_FILE_TRAJECTORY, err, n);
 }
 
 static int write_summary(const char *dir, const char *lesson, const char *run,
                          const struct kick_params *p, const struct kick_trajectory *tr,
                          char *err, size_t n)
 {
-    FILE *f = open_in(dir, "summary.txt", err, n);
+    FILE *f = open_in(dir, KICK_FILE_SUMMARY, err, n);
     if (!f)
         return -1;
     double loss = 0.0;
@@ -100,7 +101,7 @@ static int write_summary(const char *dir, const char *lesson, const char *run,
     fprintf(f, "equations = %s\n", p->model.equations == KICK_EQ_PAPER ? "paper" : "derived");
     fprintf(f, "cvode_steps = %ld\n", tr->cvode_steps);
     fprintf(f, "rhs_evals = %ld\n", tr->rhs_evals);
-    return close_checked(f, dir, "summary.txt", err, n);
+    return close_checked(f, dir, KICK_FILE_SUMMARY, err, n);
 }
 
 int kick_write_results(const char *dir, const char *lesson, const char *run,
@@ -111,4 +112,14 @@ int kick_write_results(const char *dir, const char *lesson, const char *run,
         || write_summary(dir, lesson, run, p, tr, err, errlen))
         return -1;
     return 0;
+}
+
+int kick_write_fixpoint(const char *dir, const struct kick_fixpoint *fp, char *err,
+                        size_t errlen)
+{
+    FILE *f = open_in(dir, KICK_FILE_FIXPOINT, err, errlen);
+    if (!f)
+        return -1;
+    kick_fixpoint_write_rows(f, fp);
+    return close_checked(f, dir, KICK_FILE_FIXPOINT, err, errlen);
 }

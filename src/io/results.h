@@ -3,12 +3,15 @@
  *   steps.csv       one row per heel strike
  *   trajectory.csv  the samples (frame clock plus every event instant)
  *   summary.txt     `key = value` lines: steps, outcome, reason, t_end, ...
+ *   fixpoint.csv    the periodic gait `kick fixpoint` found
+ * (names from io/paths.h).
  */
 #ifndef KICK_RESULTS_H
 #define KICK_RESULTS_H
 
 #include <stddef.h>
 
+#include "analysis/fixpoint.h"
 #include "lesson/params.h"
 #include "sim/trajectory.h"
 
@@ -23,5 +26,9 @@ extern const char kick_trajectory_header[];
 int kick_write_results(const char *dir, const char *lesson, const char *run,
                        const struct kick_params *p, const struct kick_trajectory *tr,
                        long ticks_per_frame, char *err, size_t errlen);
+
+/* Writes fixpoint.csv into DIR. Returns 0, or -1 with a message. */
+int kick_write_fixpoint(const char *dir, const struct kick_fixpoint *fp, char *err,
+                        size_t errlen);
 
 #endif

@@ -1,2 +1,3 @@
-# Owned by the lesson parser work: core_src += files(...)
+# lesson: parsing, validating and expanding lesson files (the key table, runs,
+# [sweep] sections). The lowest layer: includes only lesson/ (tests/layers).
 core_src += files('closest.c', 'diag.c', 'keys.c', 'lesson.c', 'sweep.c', 'validate.c')

@@ -1,4 +1,6 @@
-# Rendering (OSMesa, FreeType, fontconfig, libpng). Appends to render_src and
+# render: pictures from trajectories (OSMesa, FreeType). May include lesson/ up
+# to render/, and io/png.h and io/paths.h (tests/layers).
+# Rendering (OSMesa, FreeType, fontconfig, libpng) appends to render_src and
 # render_deps only when every library is found, so the core builds without GL.
 osmesa_dep = dependency('osmesa', required : get_option('render'))
 png_dep = dependency('libpng', required : get_option('render'))

@@ -6,7 +6,7 @@ test('fixpoint', test_fixpoint, env : test_env, suite : 'analysis', timeout : 30
 
 test_sweep = executable('test_sweep', 'test_sweep.c',
   include_directories : include_directories('../core'),
-  dependencies : [kickcore_dep, kickfigure_dep, cmocka_dep])
+  dependencies : [kickcli_dep, cmocka_dep])
 test('sweep', test_sweep, env : test_env, suite : 'analysis', timeout : 300)
 
 bench_sweep = executable('bench_sweep', 'bench_sweep.c', dependencies : [kickcore_dep])

@@ -15,7 +15,7 @@
 
 #include "common.h"
 
-#include "analysis/cli.h"
+#include "cli/commands.h"
 #include "analysis/fixpoint.h"
 #include "analysis/sweep.h"
 #include "lesson/lesson.h"

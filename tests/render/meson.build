@@ -21,7 +21,7 @@ endif
 # sweep.png from hand-made sweep results.
 if kick_render_dep.length() > 0
   test_sweep_plot = executable('test_sweep_plot', 'test_sweep_plot.c',
-    dependencies : render_test_deps + [kickfigure_dep])
+    dependencies : render_test_deps + [kickcli_dep])
   test('sweep_plot', test_sweep_plot, env : test_env, suite : 'render', timeout : 300)
 endif
 

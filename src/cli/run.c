@@ -1,52 +1,24 @@
-/* main.c - the kick command line (design.md, "Command line": stable).
- *
- *   kick                         runs the default lesson into out/
- *   kick run LESSON... [--run NAME] [--out DIR] [--no-frames] [--jobs N]
- *   kick check LESSON...
- *   kick fixpoint LESSON [--run NAME] [--out DIR]
- *   kick sweep LESSON [--shard K/N] [--merge] [--jobs N] [--out DIR]
- *   kick keys [--markdown]
- *
- * Exit status: 0 success; 1 a simulation or rendering failed; 2 bad usage
- * or a bad lesson file; 128 + signal number when interrupted.
- */
+/* run.c - `kick run`: simulate each run of a lesson and write its numbers
+ * and pictures into OUT/<lesson>/<run>/ (design.md, "Output"). */
 #include <errno.h>
-#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
 #include <unistd.h>
 
 #include "kick_config.h"
-#include "analysis/cli.h"
 #include "analysis/fixpoint.h"
 #include "analysis/stride.h"
+#include "cli/commands.h"
 #include "cli/common.h"
 #include "io/outdir.h"
+#include "io/paths.h"
 #include "io/results.h"
 #include "lesson/lesson.h"
 #include "sim/sim.h"
 #if KICK_HAVE_RENDER
 #include "render/render.h"
 #endif
-
-#define DEFAULT_LESSON "lessons/04-actuated-gait.lesson"
-
-
-static const char usage_main[] =
-    "kick " KICK_VERSION " - a quasi-passive bipedal walker, simulated and drawn for a class\n"
-    "\n"
-    "usage: kick                        render the default lesson into out/\n"
-    "       kick run LESSON... [--run NAME] [--out DIR] [--no-frames] [--set S.K=V]\n"
-    "       kick check LESSON...        validate lesson files, print every error\n"
-    "       kick fixpoint LESSON [--run NAME] [--out DIR]   periodic gait and its stability\n"
-    "       kick sweep LESSON [--shard K/N] [--merge] [--jobs N] [--out DIR]\n"
-    "                                   the lesson's [sweep] grid, sweep.csv and sweep.png\n"
-    "       kick keys [--markdown]      every lesson key with unit, range and default\n"
-    "       kick --version | --help | COMMAND --help\n"
-    "\n"
-    "example: kick run lessons/02-first-step.lesson --no-frames\n";
 
 static const char usage_run[] =
     "usage: kick run LESSON... [--run NAME] [--out DIR] [--no-frames] [--set S.K=V]...\n"
@@ -67,25 +39,6 @@ static const char usage_run[] =
     "  --jobs N     accepted for symmetry with sweep; runs are simulated in turn\n"
     "\n"
     "example: kick run lessons/03-heel-strike.lesson --run plastic --out /tmp/kick\n";
-
-static const char usage_check[] =
-    "usage: kick check LESSON...\n"
-    "\n"
-    "Reads and validates each lesson without simulating; prints every problem as\n"
-    "FILE:LINE: message and exits 2 if there was any, 0 otherwise.\n"
-    "\n"
-    "example: kick check lessons/*.lesson\n";
-
-static const char usage_keys[] =
-    "usage: kick keys [--markdown]\n"
-    "\n"
-    "Lists every lesson-file key with its unit, range, default and meaning,\n"
-    "from the table the parser itself uses. --markdown prints a table for README.md.\n"
-    "\n"
-    "example: kick keys --markdown > keys.md\n";
-
-
-/* ---- run ---------------------------------------------------------------- */
 
 #define MAX_SETS 32
 struct run_opts {
@@ -315,17 +268,7 @@ static int run_lesson(const char *path, const struct run_opts *o)
     return status;
 }
 
-static const char *default_lesson(void)
-{
-    static char path[KICK_PATH_MAX];
-    struct stat st;
-    if (stat(DEFAULT_LESSON, &st) == 0)
-        return DEFAULT_LESSON;
-    snprintf(path, sizeof path, "%s/%s", KICK_SOURCE_ROOT, DEFAULT_LESSON);
-    return path;
-}
-
-static int cmd_run(int argc, char **argv)
+int kick_cmd_run(int argc, char **argv)
 {
     struct run_opts o = {NULL, "out", 1, {NULL}, 0};
     const char *lessons[64];
@@ -396,103 +339,3 @@ static int cmd_run(int argc, char **argv)
     return status;
 }
 
-/* ---- check -------------------------------------------------------------- */
-
-static int cmd_check(int argc, char **argv)
-{
-    if (kick_cli_wants_help(argc, argv)) {
-        fputs(usage_check, stdout);
-        return KICK_EXIT_OK;
-    }
-    if (argc == 0)
-        return kick_cli_usage_error(usage_check, "%s", "check needs a lesson file");
-    int status = KICK_EXIT_OK;
-    for (int i = 0; i < argc; i++) {
-        if (argv[i][0] == '-' && argv[i][1])
-            return kick_cli_usage_error(usage_check, "unknown option `%s`", argv[i]);
-        struct kick_lesson L;
-        struct kick_diags d = {0};
-        if (kick_lesson_load(argv[i], &L, &d)) {
-            kick_diags_print(&d, stderr);
-            status = KICK_EXIT_USAGE;
-        } else {
-            printf("%s: ok, %zu run%s\n", argv[i], L.n_runs, L.n_runs == 1 ? "" : "s");
-        }
-        kick_diags_free(&d);
-        kick_lesson_free(&L);
-    }
-    return status;
-}
-
-/* ---- keys --------------------------------------------------------------- */
-
-static int cmd_keys(int argc, char **argv)
-{
-    int markdown = 0;
-    if (kick_cli_wants_help(argc, argv)) {
-        fputs(usage_keys, stdout);
-        return KICK_EXIT_OK;
-    }
-    for (int i = 0; i < argc; i++) {
-        if (!strcmp(argv[i], "--markdown"))
-            markdown = 1;
-        else
-            return kick_cli_usage_error(usage_keys, "unknown argument `%s`", argv[i]);
-    }
-    size_t n;
-    const struct kick_key_doc *k = kick_key_docs(&n);
-    if (markdown) {
-        printf("| section | key | unit | range | default | meaning |\n"
-               "|---|---|---|---|---|---|\n");
-        for (size_t i = 0; i < n; i++) {
-            const char *cells[4] = {k[i].unit, k[i].range, k[i].deflt, k[i].doc};
-            printf("| `[%s]` | `%s` |", k[i].section, k[i].key);
-            for (int c = 0; c < 4; c++) {
-                putchar(' ');
-                for (const char *q = cells[c]; *q; q++) {
-                    if (*q == '|')
-                        putchar('\\'); /* a bar inside a cell must not end it */
-                    putchar(*q);
-                }
-                fputs(" |", stdout);
-            }
-            putchar('\n');
-        }
-        return KICK_EXIT_OK;
-    }
-    for (size_t i = 0; i < n; i++)
-        printf("%s.%s (%s; %s; default %s): %s\n", k[i].section, k[i].key,
-               k[i].unit[0] ? k[i].unit : "-", k[i].range, k[i].deflt[0] ? k[i].deflt : "none",
-               k[i].doc);
-    return KICK_EXIT_OK;
-}
-
-int main(int argc, char **argv)
-{
-    kick_cli_catch_signals();
-    if (argc < 2) {
-        char *def[1] = {(char *)default_lesson()};
-        return cmd_run(1, def);
-    }
-    const char *cmd = argv[1];
-    if (!strcmp(cmd, "--version")) {
-        printf("kick %s\n", KICK_VERSION);
-        return KICK_EXIT_OK;
-    }
-    if (!strcmp(cmd, "--help") || !strcmp(cmd, "-h") || !strcmp(cmd, "help")) {
-        fputs(usage_main, stdout);
-        return KICK_EXIT_OK;
-    }
-    if (!strcmp(cmd, "run"))
-        return cmd_run(argc - 2, argv + 2);
-    if (!strcmp(cmd, "check"))
-        return cmd_check(argc - 2, argv + 2);
-    if (!strcmp(cmd, "keys"))
-        return cmd_keys(argc - 2, argv + 2);
-    if (!strcmp(cmd, "fixpoint"))
-        return kick_cmd_fixpoint(argc - 2, argv + 2);
-    if (!strcmp(cmd, "sweep"))
-        return kick_cmd_sweep(argc - 2, argv + 2);
-    fprintf(stderr, "kick: unknown command `%s`\n\n%s", cmd, usage_main);
-    return KICK_EXIT_USAGE;
-}

@@ -1,206 +1,20 @@
-/* cli.c - `kick fixpoint` and `kick sweep`; see cli.h. */
-#include "analysis/cli.h"
-
-#include <dirent.h>
-#include <errno.h>
-#include <fcntl.h>
-#include <math.h>
+/* sweep.c - `kick sweep`: a lesson's [sweep] grids, computed whole or in
+ * shards and merged, written as sweep.csv (and sweep.png when the build
+ * draws) into the sweep's own folder. */
 #include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
 #include <unistd.h>
 
-#include "analysis/fixpoint.h"
-#include "analysis/stride.h"
+#include "analysis/sweep.h"
+#include "cli/commands.h"
 #include "cli/common.h"
 #include "cli/sweep_figure.h"
 #include "io/outdir.h"
+#include "io/paths.h"
+#include "io/sweep_files.h"
 #include "lesson/lesson.h"
-
-static void list_runs(FILE *to, const struct kick_lesson *L)
-{
-    for (size_t i = 0; i < L->n_runs; i++)
-        fprintf(to, " %s", L->runs[i].name);
-    fprintf(to, "\n");
-}
-
-/* Hard-links every entry of folder `from` except `skip` into folder `to`
- * (subfolders recreated and filled the same way), so that writing one file
- * into a run's output folder through a fresh temporary folder keeps what
- * `kick run` put there. Symbolic links are not followed or kept. */
-static int keep_tree(int from, int to, const char *skip)
-{
-    DIR *d = fdopendir(dup(from));
-    if (!d)
-        return -1;
-    struct dirent *e;
-    int rc = 0;
-    while ((e = readdir(d))) {
-        const char *n = e->d_name;
-        if (!strcmp(n, ".") || !strcmp(n, "..") || (skip && !strcmp(n, skip)))
-            continue;
-        struct stat st;
-        if (fstatat(from, n, &st, AT_SYMLINK_NOFOLLOW) != 0)
-            continue;
-        if (S_ISREG(st.st_mode)) {
-            if (linkat(from, n, to, n, 0) != 0)
-                rc = -1;
-        } else if (S_ISDIR(st.st_mode)) {
-            if (mkdirat(to, n, 0777) != 0 && errno != EEXIST) {
-                rc = -1;
-                continue;
-            }
-            int sf = openat(from, n, O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
-            int tf = openat(to, n, O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
-            if (sf < 0 || tf < 0 || keep_tree(sf, tf, NULL) != 0)
-                rc = -1;
-            if (sf >= 0)
-                close(sf);
-            if (tf >= 0)
-                close(tf);
-        }
-    }
-    closedir(d);
-    return rc;
-}
-
-static int keep_old_output(const struct kick_outdir *od, const char *skip)
-{
-    int from = openat(od->parent_fd, od->name, O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
-    if (from < 0)
-        return errno == ENOENT ? 0 : -1;
-    int to = openat(od->parent_fd, od->tmp_name, O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
-    int rc = to >= 0 ? keep_tree(from, to, skip) : -1;
-    close(from);
-    if (to >= 0)
-        close(to);
-    return rc;
-}
-
-/* ---- fixpoint ------------------------------------------------------------ */
-
-static const char usage_fixpoint[] =
-    "usage: kick fixpoint LESSON [--run NAME] [--out DIR] [--verbose]\n"
-    "\n"
-    "Searches the period-one gait of each run (or only --run NAME): the state just\n"
-    "after a heel strike that the next step brings back exactly. Newton's method\n"
-    "(KINSOL, with a line search) starts from the run's initial state; each\n"
-    "evaluation simulates one step. Prints the gait (stance angle alpha, rates,\n"
-    "period, step length, speed, cost of transport) and the eigenvalues of the\n"
-    "step-to-step map's Jacobian: the gait is stable when all have modulus < 1.\n"
-    "Writes OUT/<lesson>/<run>/fixpoint.csv, keeping the other files of that folder.\n"
-    "\n"
-    "  --run NAME   only the run called NAME\n"
-    "  --out DIR    output folder (default out)\n"
-    "  --verbose    print every step simulated by the search\n"
-    "\n"
-    "Exit status: 0 every gait was found, 1 one was not (the residual reached is\n"
-    "printed), 2 bad usage or lesson.\n"
-    "\n"
-    "example: kick fixpoint lessons/05-periodic-gait.lesson --run downhill --out /tmp/kick\n";
-
-static int fixpoint_one(const struct kick_lesson *L, const struct kick_run *r,
-                        const char *out, int verbose)
-{
-    struct kick_stride_map m;
-    struct kick_fixpoint fp;
-    double x0[KICK_STRIDE_MAX_DIM];
-    char err[512];
-    const struct kick_fixpoint_options o = {0.0, 0, verbose};
-
-    printf("%s/%s: ", L->stem, r->name);
-    fflush(stdout);
-    struct kick_params params = r->params;
-    if (kick_feedback_resolve(&params, err, sizeof err)
-        || kick_stride_init(&m, &params, err, sizeof err)) {
-        printf("cannot search a gait: %s\n", err);
-        return KICK_EXIT_FAILED;
-    }
-    kick_stride_guess(&m, x0);
-    const int rc = kick_fixpoint_solve(&m, x0, &o, &fp);
-    kick_fixpoint_print(stdout, &m, &fp);
-    if (rc != 0)
-        return KICK_EXIT_FAILED;
-
-    struct kick_outdir od;
-    const char *dirs[2] = {L->stem, r->name};
-    if (kick_outdir_begin(out, dirs, 2, &od, err, sizeof err)) {
-        fprintf(stderr, "kick: %s\n", err);
-        return KICK_EXIT_FAILED;
-    }
-    if (keep_old_output(&od, "fixpoint.csv") != 0) {
-        fprintf(stderr, "kick: %s: cannot keep its other files: %s\n", od.final_path,
-                strerror(errno));
-        kick_outdir_abort(&od);
-        return KICK_EXIT_FAILED;
-    }
-    if (kick_fixpoint_write_csv(od.tmp_path, &fp, err, sizeof err)
-        || kick_outdir_commit(&od, err, sizeof err)) {
-        fprintf(stderr, "kick: %s\n", err);
-        kick_outdir_abort(&od);
-        return KICK_EXIT_FAILED;
-    }
-    printf("  -> %s/fixpoint.csv\n", od.final_path);
-    return KICK_EXIT_OK;
-}
-
-int kick_cmd_fixpoint(int argc, char **argv)
-{
-    const char *lesson = NULL, *only = NULL, *out = "out";
-    int verbose = 0;
-
-    if (kick_cli_wants_help(argc, argv)) {
-        fputs(usage_fixpoint, stdout);
-        return KICK_EXIT_OK;
-    }
-    for (int i = 0; i < argc; i++) {
-        const char *a = argv[i];
-        if (!strcmp(a, "--run") || !strcmp(a, "--out")) {
-            if (i + 1 >= argc)
-                return kick_cli_usage_error(usage_fixpoint, "%s needs a value", a);
-            if (!strcmp(a, "--run"))
-                only = argv[++i];
-            else
-                out = argv[++i];
-        } else if (!strcmp(a, "--verbose")) {
-            verbose = 1;
-        } else if (a[0] == '-' && a[1]) {
-            return kick_cli_usage_error(usage_fixpoint, "unknown option `%s`", a);
-        } else if (lesson) {
-            return kick_cli_usage_error(usage_fixpoint, "one lesson at a time, not also `%s`", a);
-        } else {
-            lesson = a;
-        }
-    }
-    if (!lesson)
-        return kick_cli_usage_error(usage_fixpoint, "%s", "fixpoint needs a lesson file");
-    if (!out[0])
-        return kick_cli_usage_error(usage_fixpoint, "%s", "--out needs a folder name");
-
-    struct kick_lesson L;
-    if (kick_cli_load_lesson(lesson, &L))
-        return KICK_EXIT_USAGE;
-    int status = KICK_EXIT_OK, any = 0;
-    for (size_t i = 0; i < L.n_runs; i++) {
-        if (only && strcmp(only, L.runs[i].name))
-            continue;
-        any = 1;
-        const int rc = fixpoint_one(&L, &L.runs[i], out, verbose);
-        if (rc > status)
-            status = rc;
-    }
-    if (!any) {
-        fprintf(stderr, "%s: no run called `%s`; the runs are:", lesson, only);
-        list_runs(stderr, &L);
-        status = KICK_EXIT_USAGE;
-    }
-    kick_lesson_free(&L);
-    return status;
-}
-
-/* ---- sweep --------------------------------------------------------------- */
 
 static const char usage_sweep[] =
     "usage: kick sweep LESSON [--sweep NAME] [--shard K/N] [--merge] [--jobs N] [--out DIR]\n"
@@ -260,45 +74,23 @@ static void print_sweep_summary(const struct kick_sweep_result *r, size_t comput
     }
 }
 
-/* The folders of sweep SW below OUT/<stem>/: sweep (or sweep-NAME) for the
- * result, sweep-shards (or sweep-NAME-shards) for the shards. */
-static void sweep_folders(const struct kick_sweep *sw, char *result, char *shards, size_t n)
-{
-    if (sw->name[0]) {
-        snprintf(result, n, "sweep-%s", sw->name);
-        snprintf(shards, n, "sweep-%s-shards", sw->name);
-    } else {
-        snprintf(result, n, "sweep");
-        snprintf(shards, n, "sweep-shards");
-    }
-}
-
 static int write_sweep_folder(const struct kick_lesson *L, const struct kick_sweep *sw,
                               const struct kick_params *base,
                               const struct kick_sweep_result *r, const char *out, int shard,
                               int shards)
 {
-    char err[512], name[64], result_dir[KICK_NAME_MAX + 16], shards_dir[KICK_NAME_MAX + 16];
+    char err[512];
     struct kick_outdir od;
-    const char *dirs[3];
-    size_t nd;
-    sweep_folders(sw, result_dir, shards_dir, sizeof result_dir);
-    if (shards > 1) {
-        snprintf(name, sizeof name, "%d-of-%d", shard, shards);
-        dirs[0] = L->stem;
-        dirs[1] = shards_dir;
-        dirs[2] = name;
-        nd = 3;
-    } else {
-        dirs[0] = L->stem;
-        dirs[1] = result_dir;
-        nd = 2;
-    }
-    if (kick_outdir_begin(out, dirs, nd, &od, err, sizeof err)) {
+    struct kick_folder folder;
+    if (shards > 1)
+        kick_folder_sweep_shard(&folder, L->stem, sw->name, shard, shards);
+    else
+        kick_folder_sweep(&folder, L->stem, sw->name);
+    if (kick_outdir_begin(out, folder.part, folder.n, &od, err, sizeof err)) {
         fprintf(stderr, "kick: %s\n", err);
         return KICK_EXIT_FAILED;
     }
-    if (kick_sweep_write_csv(od.tmp_path, r, shard, shards, err, sizeof err)) {
+    if (kick_write_sweep_csv(od.tmp_path, r, shard, shards, err, sizeof err)) {
         fprintf(stderr, "kick: %s\n", err);
         kick_outdir_abort(&od);
         return KICK_EXIT_FAILED;
@@ -322,7 +114,7 @@ static int write_sweep_folder(const struct kick_lesson *L, const struct kick_swe
         fprintf(stderr, "kick: %s\n", err);
         return KICK_EXIT_FAILED;
     }
-    printf("  -> %s/%s\n", od.final_path, shards > 1 ? "" : "sweep.csv");
+    printf("  -> %s/%s\n", od.final_path, shards > 1 ? "" : KICK_FILE_SWEEP_CSV);
     return KICK_EXIT_OK;
 }
 
@@ -418,12 +210,14 @@ static int run_sweep(const char *lesson, const struct kick_lesson *L, const stru
     if (!run) {
         fprintf(stderr, "%s:%d: the sweep's run `%s` is not a run of the lesson; the runs are:",
                 lesson, sw->line, sw->run);
-        list_runs(stderr, L);
+        kick_cli_list_runs(stderr, L);
         return KICK_EXIT_USAGE;
     }
 
-    char err[512], result_dir[KICK_NAME_MAX + 16], shards_dir[KICK_NAME_MAX + 16];
-    sweep_folders(sw, result_dir, shards_dir, sizeof result_dir);
+    char err[512];
+    struct kick_folder result;
+    kick_folder_sweep(&result, L->stem, sw->name);
+    const char *result_dir = result.part[1];
     struct kick_sweep_result r;
     if (kick_sweep_prepare(sw, &run->params, run->name, &r, err, sizeof err)) {
         fprintf(stderr, "%s:%d: %s\n", lesson, sw->line, err);
@@ -433,7 +227,7 @@ static int run_sweep(const char *lesson, const struct kick_lesson *L, const stru
     if (merge) {
         int n = 0;
         printf("%s/%s: merging the sweep's shards\n", L->stem, result_dir);
-        if (kick_sweep_read_shards(out, L->stem, shards_dir, &r, &n, err, sizeof err)) {
+        if (kick_read_sweep_shards(out, L->stem, sw->name, &r, &n, err, sizeof err)) {
             fprintf(stderr, "kick: %s\n", err);
             status = KICK_EXIT_FAILED;
         } else {

@@ -1,0 +1,136 @@
+/* fixpoint.c - `kick fixpoint`: the period-one gait of each run and its
+ * stability, written as OUT/<lesson>/<run>/fixpoint.csv beside what
+ * `kick run` wrote there. */
+#include <errno.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "analysis/fixpoint.h"
+#include "analysis/stride.h"
+#include "cli/commands.h"
+#include "cli/common.h"
+#include "io/outdir.h"
+#include "io/paths.h"
+#include "io/results.h"
+#include "lesson/lesson.h"
+
+static const char usage_fixpoint[] =
+    "usage: kick fixpoint LESSON [--run NAME] [--out DIR] [--verbose]\n"
+    "\n"
+    "Searches the period-one gait of each run (or only --run NAME): the state just\n"
+    "after a heel strike that the next step brings back exactly. Newton's method\n"
+    "(KINSOL, with a line search) starts from the run's initial state; each\n"
+    "evaluation simulates one step. Prints the gait (stance angle alpha, rates,\n"
+    "period, step length, speed, cost of transport) and the eigenvalues of the\n"
+    "step-to-step map's Jacobian: the gait is stable when all have modulus < 1.\n"
+    "Writes OUT/<lesson>/<run>/fixpoint.csv, keeping the other files of that folder.\n"
+    "\n"
+    "  --run NAME   only the run called NAME\n"
+    "  --out DIR    output folder (default out)\n"
+    "  --verbose    print every step simulated by the search\n"
+    "\n"
+    "Exit status: 0 every gait was found, 1 one was not (the residual reached is\n"
+    "printed), 2 bad usage or lesson.\n"
+    "\n"
+    "example: kick fixpoint lessons/05-periodic-gait.lesson --run downhill --out /tmp/kick\n";
+
+static int fixpoint_one(const struct kick_lesson *L, const struct kick_run *r,
+                        const char *out, int verbose)
+{
+    struct kick_stride_map m;
+    struct kick_fixpoint fp;
+    double x0[KICK_STRIDE_MAX_DIM];
+    char err[512];
+    const struct kick_fixpoint_options o = {0.0, 0, verbose};
+
+    printf("%s/%s: ", L->stem, r->name);
+    fflush(stdout);
+    struct kick_params params = r->params;
+    if (kick_feedback_resolve(&params, err, sizeof err)
+        || kick_stride_init(&m, &params, err, sizeof err)) {
+        printf("cannot search a gait: %s\n", err);
+        return KICK_EXIT_FAILED;
+    }
+    kick_stride_guess(&m, x0);
+    const int rc = kick_fixpoint_solve(&m, x0, &o, &fp);
+    kick_fixpoint_print(stdout, &m, &fp);
+    if (rc != 0)
+        return KICK_EXIT_FAILED;
+
+    struct kick_outdir od;
+    struct kick_folder folder;
+    kick_folder_run(&folder, L->stem, r->name);
+    if (kick_outdir_begin(out, folder.part, folder.n, &od, err, sizeof err)) {
+        fprintf(stderr, "kick: %s\n", err);
+        return KICK_EXIT_FAILED;
+    }
+    if (kick_outdir_keep_all_but(&od, KICK_FILE_FIXPOINT) != 0) {
+        fprintf(stderr, "kick: %s: cannot keep its other files: %s\n", od.final_path,
+                strerror(errno));
+        kick_outdir_abort(&od);
+        return KICK_EXIT_FAILED;
+    }
+    if (kick_write_fixpoint(od.tmp_path, &fp, err, sizeof err)
+        || kick_outdir_commit(&od, err, sizeof err)) {
+        fprintf(stderr, "kick: %s\n", err);
+        kick_outdir_abort(&od);
+        return KICK_EXIT_FAILED;
+    }
+    printf("  -> %s/" KICK_FILE_FIXPOINT "\n", od.final_path);
+    return KICK_EXIT_OK;
+}
+
+int kick_cmd_fixpoint(int argc, char **argv)
+{
+    const char *lesson = NULL, *only = NULL, *out = "out";
+    int verbose = 0;
+
+    if (kick_cli_wants_help(argc, argv)) {
+        fputs(usage_fixpoint, stdout);
+        return KICK_EXIT_OK;
+    }
+    for (int i = 0; i < argc; i++) {
+        const char *a = argv[i];
+        if (!strcmp(a, "--run") || !strcmp(a, "--out")) {
+            if (i + 1 >= argc)
+                return kick_cli_usage_error(usage_fixpoint, "%s needs a value", a);
+            if (!strcmp(a, "--run"))
+                only = argv[++i];
+            else
+                out = argv[++i];
+        } else if (!strcmp(a, "--verbose")) {
+            verbose = 1;
+        } else if (a[0] == '-' && a[1]) {
+            return kick_cli_usage_error(usage_fixpoint, "unknown option `%s`", a);
+        } else if (lesson) {
+            return kick_cli_usage_error(usage_fixpoint, "one lesson at a time, not also `%s`", a);
+        } else {
+            lesson = a;
+        }
+    }
+    if (!lesson)
+        return kick_cli_usage_error(usage_fixpoint, "%s", "fixpoint needs a lesson file");
+    if (!out[0])
+        return kick_cli_usage_error(usage_fixpoint, "%s", "--out needs a folder name");
+
+    struct kick_lesson L;
+    if (kick_cli_load_lesson(lesson, &L))
+        return KICK_EXIT_USAGE;
+    int status = KICK_EXIT_OK, any = 0;
+    for (size_t i = 0; i < L.n_runs; i++) {
+        if (only && strcmp(only, L.runs[i].name))
+            continue;
+        any = 1;
+        const int rc = fixpoint_one(&L, &L.runs[i], out, verbose);
+        if (rc > status)
+            status = rc;
+    }
+    if (!any) {
+        fprintf(stderr, "%s: no run called `%s`; the runs are:", lesson, only);
+        kick_cli_list_runs(stderr, &L);
+        status = KICK_EXIT_USAGE;
+    }
+    kick_lesson_free(&L);
+    return status;
+}
+

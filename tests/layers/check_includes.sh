@@ -1,0 +1,53 @@
+#!/bin/sh
+# check_includes.sh SOURCE_ROOT - every file under src/ includes only kick
+# headers of its own folder or of the folders below it in the pipeline
+# (design.md, "The way data flows"). This is the one place the rule is
+# written; each src/FOLDER/meson.build says in its first comment what the
+# folder owns and may include.
+#
+#   lesson < model < sim < analysis < render < io < cli
+#
+# Exceptions: render may include io/png.h (the PNG writer it encodes frames
+# with) and io/paths.h (output names, a header that includes nothing);
+# render and cli may include the generated kick_config.h.
+# Prints every include that breaks the rule and exits 1 if there was one.
+root=${1:-.}
+order="lesson model sim analysis render io cli"
+status=0
+rank() { i=0; for l in $order; do [ "$l" = "$1" ] && { echo $i; return; }; i=$((i + 1)); done; echo -1; }
+for dir in "$root"/src/*/; do
+  layer=$(basename "$dir")
+  mine=$(rank "$layer")
+  if [ "$mine" -lt 0 ]; then
+    echo "src/$layer/: not a layer of the pipeline ($order): add it to the order here"
+    status=1
+    continue
+  fi
+  for f in "$dir"*.c "$dir"*.h; do
+    [ -e "$f" ] || continue
+    hits=$(grep -n '^[[:space:]]*#[[:space:]]*include[[:space:]]*"' "$f")
+    [ -n "$hits" ] || continue
+    while IFS= read -r hit; do
+      line=${hit%%:*}
+      inc=$(echo "$hit" | sed 's/.*#[[:space:]]*include[[:space:]]*"\([^"]*\)".*/\1/')
+      case "$inc" in
+        */*) to=${inc%%/*} ;;
+        kick_config.h)
+          [ "$layer" = render ] || [ "$layer" = cli ] && continue
+          echo "src/$layer/$(basename "$f"):$line: includes $inc, which only render and cli may"
+          status=1
+          continue ;;
+        *) to=$layer ;; # a header beside the file
+      esac
+      [ "$layer" = render ] && { [ "$inc" = io/png.h ] || [ "$inc" = io/paths.h ]; } && continue
+      theirs=$(rank "$to")
+      if [ "$theirs" -lt 0 ] || [ "$theirs" -gt "$mine" ]; then
+        echo "src/$layer/$(basename "$f"):$line: includes $inc: $layer may include only $(echo "$order" | cut -d' ' -f1-$((mine + 1)))"
+        status=1
+      fi
+    done <<EOF_HITS
+$hits
+EOF_HITS
+  done
+done
+exit $status
