@@ -779,3 +779,62 @@ void kick_params_default(struct kick_params *p)
         (void)rc;
     }
 }
+
+/* ---- reading a setting back as text (summary.txt) ---- */
+
+/* X with the fewest significant digits (up to 17) that read back exactly,
+ * and at least its integer digits, so that 600 is not written 6e+02. */
+static void format_exact(double x, char *buf, size_t n)
+{
+    const int whole = fabs(x) >= 1 && fabs(x) < 1e15 ? (int)floor(log10(fabs(x))) + 1 : 1;
+    for (int digits = whole; digits <= 17; digits++) {
+        snprintf(buf, n, "%.*g", digits, x);
+        if (strtod(buf, NULL) == x)
+            return;
+    }
+}
+
+int kick_params_format(const struct kick_params *p, size_t i, char *buf, size_t n)
+{
+    if (i >= N_KEYS || !key_table[i].in_params || n == 0)
+        return -1;
+    const struct key_desc *d = &key_table[i];
+    const char *field = (const char *)p + d->offset;
+    char words[MAX_WORDS][WORD_LEN];
+    const char *ptrs[MAX_WORDS];
+    switch (d->type) {
+    case KICK_KEY_NUMBER: {
+        double x;
+        memcpy(&x, field, sizeof x);
+        format_exact(x, buf, n);
+        return 0;
+    }
+    case KICK_KEY_INTEGER:
+    case KICK_KEY_CHOICE: {
+        int v;
+        memcpy(&v, field, sizeof v);
+        size_t k = d->type == KICK_KEY_CHOICE ? split_choices(d->choices, words, ptrs) : 0;
+        if (d->type == KICK_KEY_CHOICE && v >= 0 && (size_t)v < k)
+            snprintf(buf, n, "%s", ptrs[v]);
+        else
+            snprintf(buf, n, "%d", v);
+        return 0;
+    }
+    case KICK_KEY_LIST: {
+        unsigned bits;
+        memcpy(&bits, field, sizeof bits);
+        size_t k = split_choices(d->choices, words, ptrs), len = 0;
+        buf[0] = '\0';
+        for (size_t w = 0; w < k && len < n; w++)
+            if (bits & (1u << w))
+                len += (size_t)snprintf(buf + len, n - len, "%s%s", len ? " " : "", ptrs[w]);
+        if (!len)
+            snprintf(buf, n, "none");
+        return 0;
+    }
+    case KICK_KEY_TEXT:
+    case KICK_KEY_AXIS:
+        break;
+    }
+    return -1;
+}

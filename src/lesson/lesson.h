@@ -77,9 +77,33 @@ struct kick_lesson {
 
 /* Reads and validates PATH. Returns 0 and fills *out when the lesson is
  * good; otherwise returns the number of errors, all added to *diags, and
- * *out is left empty (safe to free). */
+ * *out is left empty (safe to free). Same as kick_lesson_load_with with
+ * NULL options. */
 int kick_lesson_load(const char *path, struct kick_lesson *out,
                      struct kick_diags *diags);
+
+/* 1 when NAME may not be used (then the reason, a sentence, in why). */
+typedef int (*kick_name_rule_fn)(const char *name, char *why, size_t n);
+
+/* How a command reads a lesson. NULL options: no overrides, pictures
+ * drawn, no rule on names beyond their being safe folder names. */
+struct kick_load_options {
+    const char *const *sets;  /* `SECTION.KEY=VALUE` overrides (--set) for every run */
+    size_t n_sets;            /* how many */
+    int no_pictures;          /* 1: no picture will be drawn: every run's render.pictures
+                                 becomes none, so the limits only pictures need (the frame
+                                 count) do not apply */
+    kick_name_rule_fn run_name_rule;    /* names a run may not take (io's reserved names) */
+    kick_name_rule_fn lesson_stem_rule; /* stems a lesson file may not have */
+};
+
+/* kick_lesson_load with options. The overrides are applied to each run
+ * after its own lines and before the settings are checked together, so
+ * their order does not matter, exactly as if each run section ended with
+ * them; an override that names no setting or has a bad value is reported
+ * once, as `FILE: --set S.K=V: message`. */
+int kick_lesson_load_with(const char *path, const struct kick_load_options *o,
+                          struct kick_lesson *out, struct kick_diags *diags);
 void kick_lesson_free(struct kick_lesson *l);
 
 /* The same for a lesson already in memory (n bytes of TEXT, named NAME in
@@ -112,6 +136,12 @@ struct kick_key_doc {
     const char *doc;      /* one line */
 };
 const struct kick_key_doc *kick_key_docs(size_t *count);
+
+/* The effective value in p of key I of that table, as text a lesson line
+ * would give it (numbers with the fewest digits that read back exactly,
+ * choices and lists as words). Returns 0, or -1 when key I is not a setting
+ * of a run (the [lesson] and [sweep] keys). */
+int kick_params_format(const struct kick_params *p, size_t i, char *buf, size_t n);
 
 /* ---- Added by the lesson parser: helpers shared by the parser's files and
  * useful to the sweep and the command line. ---- */

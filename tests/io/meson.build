@@ -1,0 +1,4 @@
+# io: number formatting, SHA-256, what summary.txt reports; and how fast
+# trajectory.csv is written.
+test_io = executable('test_io', 'test_io.c', dependencies : [kickcore_dep, cmocka_dep])
+test('io', test_io, env : test_env, suite : 'core', timeout : 120)
