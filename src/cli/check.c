@@ -1,15 +1,21 @@
-/* check.c - `kick check`: read and validate lessons without simulating. */
+/* check.c - `kick check`: read and validate lessons without simulating, as
+ * `kick run` with the same options would read them. */
 #include <stdio.h>
+#include <string.h>
 
 #include "cli/commands.h"
 #include "cli/common.h"
 #include "lesson/lesson.h"
 
 static const char usage_check[] =
-    "usage: kick check LESSON...\n"
+    "usage: kick check LESSON... [--set S.K=V]... [--no-frames]\n"
     "\n"
-    "Reads and validates each lesson without simulating; prints every problem as\n"
-    "FILE:LINE: message and exits 2 if there was any, 0 otherwise.\n"
+    "Reads and validates each lesson without simulating, as `kick run` with the\n"
+    "same --set and --no-frames would; prints every problem as FILE:LINE: message\n"
+    "and exits 2 if there was any, 0 otherwise.\n"
+    "\n"
+    "  --set SECTION.KEY=VALUE  override a setting in every run (see kick run --help)\n"
+    "  --no-frames  check as for a run that draws no pictures (no frame-count limit)\n"
     "\n"
     "example: kick check lessons/*.lesson\n";
 
@@ -19,23 +25,39 @@ int kick_cmd_check(int argc, char **argv)
         fputs(usage_check, stdout);
         return KICK_EXIT_OK;
     }
-    if (argc == 0)
+    struct kick_cli_sets sets = {.n = 0};
+    const char *lessons[64];
+    int n = 0, no_pictures = 0;
+    for (int i = 0; i < argc; i++) {
+        const char *a = argv[i];
+        if (!strcmp(a, "--set")) {
+            if (i + 1 >= argc)
+                return kick_cli_usage_error(usage_check, "%s needs a value", a);
+            if (kick_cli_add_set(&sets, argv[++i]))
+                return kick_cli_usage_error(usage_check, "too many --set options, at `%s`",
+                                            argv[i]);
+        } else if (!strcmp(a, "--no-frames")) {
+            no_pictures = 1;
+        } else if (a[0] == '-' && a[1]) {
+            return kick_cli_usage_error(usage_check, "unknown option `%s`", a);
+        } else if (n < 64) {
+            lessons[n++] = a;
+        } else {
+            return kick_cli_usage_error(usage_check, "too many lessons at once (at most 64), "
+                                                     "at `%s`", a);
+        }
+    }
+    if (n == 0)
         return kick_cli_usage_error(usage_check, "%s", "check needs a lesson file");
     int status = KICK_EXIT_OK;
-    for (int i = 0; i < argc; i++) {
-        if (argv[i][0] == '-' && argv[i][1])
-            return kick_cli_usage_error(usage_check, "unknown option `%s`", argv[i]);
+    for (int i = 0; i < n; i++) {
         struct kick_lesson L;
-        struct kick_diags d = {0};
-        if (kick_lesson_load(argv[i], &L, &d)) {
-            kick_diags_print(&d, stderr);
+        if (kick_cli_load_lesson(lessons[i], &sets, no_pictures, &L)) {
             status = KICK_EXIT_USAGE;
-        } else {
-            printf("%s: ok, %zu run%s\n", argv[i], L.n_runs, L.n_runs == 1 ? "" : "s");
+            continue;
         }
-        kick_diags_free(&d);
+        printf("%s: ok, %zu run%s\n", lessons[i], L.n_runs, L.n_runs == 1 ? "" : "s");
         kick_lesson_free(&L);
     }
     return status;
 }
-

@@ -3,6 +3,10 @@
 
 #include <stdio.h>
 #include <string.h>
+#include <sys/stat.h>
+
+#include "io/outdir.h"
+#include "io/paths.h"
 
 volatile sig_atomic_t kick_stop_signal = 0;
 
@@ -19,6 +23,9 @@ void kick_cli_catch_signals(void)
     sigemptyset(&sa.sa_mask);
     sigaction(SIGINT, &sa, NULL);
     sigaction(SIGTERM, &sa, NULL);
+    /* a file over `ulimit -f` then fails its write (EFBIG), which kick
+     * reports and cleans up after, instead of killing the process midway */
+    signal(SIGXFSZ, SIG_IGN);
 }
 
 int kick_cli_interrupted_status(void)
@@ -42,10 +49,26 @@ int kick_cli_usage_error(const char *usage, const char *fmt, const char *arg)
     return KICK_EXIT_USAGE;
 }
 
-int kick_cli_load_lesson(const char *path, struct kick_lesson *L)
+int kick_cli_add_set(struct kick_cli_sets *s, const char *v)
 {
+    if (s->n == KICK_CLI_MAX_SETS)
+        return -1;
+    s->set[s->n++] = v;
+    return 0;
+}
+
+int kick_cli_load_lesson(const char *path, const struct kick_cli_sets *sets, int no_pictures,
+                         struct kick_lesson *L)
+{
+    const struct kick_load_options o = {
+        .sets = sets ? sets->set : NULL,
+        .n_sets = sets ? sets->n : 0,
+        .no_pictures = no_pictures,
+        .run_name_rule = kick_path_reserved_run_name,
+        .lesson_stem_rule = kick_path_reserved_lesson_stem,
+    };
     struct kick_diags d = {0};
-    int errors = kick_lesson_load(path, L, &d);
+    int errors = kick_lesson_load_with(path, &o, L, &d);
     if (errors)
         kick_diags_print(&d, stderr);
     kick_diags_free(&d);
@@ -61,4 +84,18 @@ void kick_cli_list_runs(FILE *to, const struct kick_lesson *L)
     for (size_t i = 0; i < L->n_runs; i++)
         fprintf(to, " %s", L->runs[i].name);
     fprintf(to, "\n");
+}
+
+void kick_cli_say_kept(const char *out, const struct kick_folder *f)
+{
+    char path[KICK_PATH_MAX];
+    size_t len = (size_t)snprintf(path, sizeof path, "%s", out);
+    for (size_t i = 0; i < f->n && len < sizeof path; i++)
+        len += (size_t)snprintf(path + len, sizeof path - len, "/%s", f->part[i]);
+    struct stat st;
+    if (stat(path, &st) == 0 && S_ISDIR(st.st_mode))
+        fprintf(stderr, "kick: the previous output in %s/ was kept as it was (its files are "
+                        "from the earlier run, not this one)\n", path);
+    else
+        fprintf(stderr, "kick: nothing was written to %s/\n", path);
 }

@@ -8,6 +8,7 @@
 #include <signal.h>
 #include <stdio.h>
 
+#include "io/paths.h"
 #include "lesson/lesson.h"
 
 enum { KICK_EXIT_OK = 0, KICK_EXIT_FAILED = 1, KICK_EXIT_USAGE = 2 };
@@ -27,10 +28,27 @@ int kick_cli_wants_help(int argc, char **argv);
 /* Prints `kick: ` FMT (with ARG) and USAGE to stderr; returns KICK_EXIT_USAGE. */
 int kick_cli_usage_error(const char *usage, const char *fmt, const char *arg);
 
-/* Loads PATH, printing every diagnostic to stderr. 0, or -1 (L is empty). */
-int kick_cli_load_lesson(const char *path, struct kick_lesson *L);
+/* The --set SECTION.KEY=VALUE overrides of one command line. */
+#define KICK_CLI_MAX_SETS 256 /* enough to give every setting of a summary.txt back */
+struct kick_cli_sets {
+    const char *set[KICK_CLI_MAX_SETS]; /* as given, "SECTION.KEY=VALUE" */
+    size_t n;                           /* how many */
+};
+
+/* Adds V to S. 0, or -1 when there are too many. */
+int kick_cli_add_set(struct kick_cli_sets *s, const char *v);
+
+/* Loads PATH with the overrides SETS (may be NULL), refusing run names and
+ * lesson stems that io/paths.h reserves; no_pictures lifts the limits only
+ * pictures need. Prints every diagnostic to stderr. 0, or -1 (L is empty). */
+int kick_cli_load_lesson(const char *path, const struct kick_cli_sets *sets, int no_pictures,
+                         struct kick_lesson *L);
 
 /* Prints " NAME" for each of L's runs and a newline, after "the runs are:". */
 void kick_cli_list_runs(FILE *to, const struct kick_lesson *L);
+
+/* After a failure: tells stderr that OUT/<folder>/ was left as it was, or
+ * that there was none and nothing was written there. */
+void kick_cli_say_kept(const char *out, const struct kick_folder *f);
 
 #endif

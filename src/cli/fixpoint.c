@@ -15,7 +15,7 @@
 #include "lesson/lesson.h"
 
 static const char usage_fixpoint[] =
-    "usage: kick fixpoint LESSON [--run NAME] [--out DIR] [--verbose]\n"
+    "usage: kick fixpoint LESSON [--run NAME] [--out DIR] [--set S.K=V]... [--verbose]\n"
     "\n"
     "Searches the period-one gait of each run (or only --run NAME): the state just\n"
     "after a heel strike that the next step brings back exactly. Newton's method\n"
@@ -27,6 +27,7 @@ static const char usage_fixpoint[] =
     "\n"
     "  --run NAME   only the run called NAME\n"
     "  --out DIR    output folder (default out)\n"
+    "  --set SECTION.KEY=VALUE  override a setting in every run (see kick run --help)\n"
     "  --verbose    print every step simulated by the search\n"
     "\n"
     "Exit status: 0 every gait was found, 1 one was not (the residual reached is\n"
@@ -62,18 +63,25 @@ static int fixpoint_one(const struct kick_lesson *L, const struct kick_run *r,
     kick_folder_run(&folder, L->stem, r->name);
     if (kick_outdir_begin(out, folder.part, folder.n, &od, err, sizeof err)) {
         fprintf(stderr, "kick: %s\n", err);
+        kick_cli_say_kept(out, &folder);
         return KICK_EXIT_FAILED;
     }
     if (kick_outdir_keep_all_but(&od, KICK_FILE_FIXPOINT) != 0) {
         fprintf(stderr, "kick: %s: cannot keep its other files: %s\n", od.final_path,
                 strerror(errno));
         kick_outdir_abort(&od);
+        kick_cli_say_kept(out, &folder);
         return KICK_EXIT_FAILED;
     }
-    if (kick_write_fixpoint(od.tmp_path, &fp, err, sizeof err)
-        || kick_outdir_commit(&od, err, sizeof err)) {
-        fprintf(stderr, "kick: %s\n", err);
+    if (kick_write_fixpoint(od.tmp_path, &fp, err, sizeof err)) {
+        fprintf(stderr, "kick: %s: %s\n", od.final_path, err);
         kick_outdir_abort(&od);
+        kick_cli_say_kept(out, &folder);
+        return KICK_EXIT_FAILED;
+    }
+    if (kick_outdir_commit(&od, err, sizeof err)) {
+        fprintf(stderr, "kick: %s\n", err);
+        kick_cli_say_kept(out, &folder);
         return KICK_EXIT_FAILED;
     }
     printf("  -> %s/" KICK_FILE_FIXPOINT "\n", od.final_path);
@@ -84,6 +92,7 @@ int kick_cmd_fixpoint(int argc, char **argv)
 {
     const char *lesson = NULL, *only = NULL, *out = "out";
     int verbose = 0;
+    struct kick_cli_sets sets = {.n = 0};
 
     if (kick_cli_wants_help(argc, argv)) {
         fputs(usage_fixpoint, stdout);
@@ -91,13 +100,16 @@ int kick_cmd_fixpoint(int argc, char **argv)
     }
     for (int i = 0; i < argc; i++) {
         const char *a = argv[i];
-        if (!strcmp(a, "--run") || !strcmp(a, "--out")) {
+        if (!strcmp(a, "--run") || !strcmp(a, "--out") || !strcmp(a, "--set")) {
             if (i + 1 >= argc)
                 return kick_cli_usage_error(usage_fixpoint, "%s needs a value", a);
             if (!strcmp(a, "--run"))
                 only = argv[++i];
-            else
+            else if (!strcmp(a, "--out"))
                 out = argv[++i];
+            else if (kick_cli_add_set(&sets, argv[++i]))
+                return kick_cli_usage_error(usage_fixpoint, "too many --set options, at `%s`",
+                                            argv[i]);
         } else if (!strcmp(a, "--verbose")) {
             verbose = 1;
         } else if (a[0] == '-' && a[1]) {
@@ -114,7 +126,7 @@ int kick_cmd_fixpoint(int argc, char **argv)
         return kick_cli_usage_error(usage_fixpoint, "%s", "--out needs a folder name");
 
     struct kick_lesson L;
-    if (kick_cli_load_lesson(lesson, &L))
+    if (kick_cli_load_lesson(lesson, &sets, 1, &L))
         return KICK_EXIT_USAGE;
     int status = KICK_EXIT_OK, any = 0;
     for (size_t i = 0; i < L.n_runs; i++) {

@@ -13,6 +13,7 @@
 #include "cli/common.h"
 #include "io/outdir.h"
 #include "io/paths.h"
+#include "io/digest.h"
 #include "io/results.h"
 #include "lesson/lesson.h"
 #include "sim/sim.h"
@@ -29,68 +30,52 @@ static const char usage_run[] =
     "phase/ angles/ slide/, poster.png, and slide.mp4, slide.webm, slide.gif.\n"
     "A lesson with several runs also gets OUT/<lesson>/slide/ and slide.mp4 ...,\n"
     "the runs side by side.\n"
-    "A failed or interrupted run leaves the previous output as it was.\n"
+    "A failed or interrupted run leaves the previous output as it was, and says so.\n"
     "\n"
     "  --run NAME   only the run called NAME\n"
     "  --out DIR    output folder (default out)\n"
-    "  --no-frames  numbers only, no pictures\n"
-    "  --set SECTION.KEY=VALUE  override a setting in every run, as a run section's\n"
-    "               `section.key = value` would (e.g. --set render.width=640)\n"
+    "  --no-frames  numbers only, no pictures (and no limit on the frame count)\n"
+    "  --set SECTION.KEY=VALUE  override a setting in every run, as a last line\n"
+    "               `section.key = value` of each run section would (e.g. --set\n"
+    "               render.width=640); all are applied before the settings are checked\n"
     "  --jobs N     accepted for symmetry with sweep; runs are simulated in turn\n"
     "\n"
     "example: kick run lessons/03-heel-strike.lesson --run plastic --out /tmp/kick\n";
 
-#define MAX_SETS 32
 struct run_opts {
-    const char *only_run;
-    const char *out;
-    int frames;
-    const char *sets[MAX_SETS]; /* --set SECTION.KEY=VALUE, applied to every run */
-    int n_sets;
+    const char *only_run;     /* --run NAME, or NULL for every run */
+    const char *out;          /* --out DIR */
+    int frames;               /* 0 with --no-frames (or a build without the renderer) */
+    struct kick_cli_sets sets; /* --set SECTION.KEY=VALUE, applied to every run at load */
 };
 
-/* Applies the --set overrides to p. Returns 0, or -1 after printing why. */
-static int apply_sets(const struct run_opts *o, struct kick_params *p, const char *run)
-{
-    for (int i = 0; i < o->n_sets; i++) {
-        char buf[256], err[512];
-        snprintf(buf, sizeof buf, "%s", o->sets[i]);
-        char *eq = strchr(buf, '='), *dot = strchr(buf, '.');
-        if (!eq || !dot || dot > eq) {
-            fprintf(stderr, "kick: --set %s: write it as SECTION.KEY=VALUE, for example "
-                            "--set render.width=640\n", o->sets[i]);
-            return -1;
-        }
-        *eq = *dot = '\0';
-        if (kick_params_set(p, buf, dot + 1, eq + 1, err, sizeof err)) {
-            fprintf(stderr, "kick: --set %s: %s\n", o->sets[i], err);
-            return -1;
-        }
-        if (kick_params_validate(p, err, sizeof err)) {
-            fprintf(stderr, "kick: --set %s: [run %s]: %s\n", o->sets[i], run, err);
-            return -1;
-        }
-    }
-    return 0;
-}
-
-
+/* Writes one run's folder whole, or leaves the earlier one as it was and
+ * says so. */
 static int write_run(const struct kick_lesson *L, const struct kick_run *r,
                      const struct kick_params *p, const struct kick_trajectory *tr,
-                     int ticks_per_frame, const struct run_opts *o)
+                     int ticks_per_frame, const struct run_opts *o, const char *sha256)
 {
     char err[512];
     struct kick_outdir od;
-    const char *dirs[2] = {L->stem, r->name};
+    struct kick_folder folder;
+    kick_folder_run(&folder, L->stem, r->name);
 
-    if (kick_outdir_begin(o->out, dirs, 2, &od, err, sizeof err)) {
+    if (kick_outdir_begin(o->out, folder.part, folder.n, &od, err, sizeof err)) {
         fprintf(stderr, "kick: %s\n", err);
+        kick_cli_say_kept(o->out, &folder);
         return KICK_EXIT_FAILED;
     }
-    if (kick_write_results(od.tmp_path, L->path, r->name, p, tr, ticks_per_frame, err,
-                           sizeof err)) {
-        fprintf(stderr, "kick: %s\n", err);
+    const struct kick_provenance how = {
+        .version = KICK_VERSION,
+        .lesson_path = L->path,
+        .lesson_sha256 = sha256,
+        .run = r->name,
+        .settings = &r->params,
+    };
+    if (kick_write_results(od.tmp_path, &how, p, tr, ticks_per_frame, err, sizeof err)) {
+        fprintf(stderr, "kick: %s: %s\n", od.final_path, err);
         kick_outdir_abort(&od);
+        kick_cli_say_kept(o->out, &folder);
         return KICK_EXIT_FAILED;
     }
 #if KICK_HAVE_RENDER
@@ -104,6 +89,7 @@ static int write_run(const struct kick_lesson *L, const struct kick_run *r,
             if (rc > 0 || kick_stop_signal)
                 return kick_cli_interrupted_status();
             fprintf(stderr, "kick: %s/%s: rendering failed: %s\n", L->stem, r->name, err);
+            kick_cli_say_kept(o->out, &folder);
             return KICK_EXIT_FAILED;
         }
     }
@@ -113,11 +99,16 @@ static int write_run(const struct kick_lesson *L, const struct kick_run *r,
         return kick_cli_interrupted_status();
     }
     /* what `kick fixpoint` wrote beside the run's results stays */
-    if (kick_outdir_keep_file(&od, "fixpoint.csv"))
-        fprintf(stderr, "kick: %s/fixpoint.csv could not be kept: %s\n", od.final_path,
-                strerror(errno));
+    if (kick_outdir_keep_file(&od, KICK_FILE_FIXPOINT)) {
+        fprintf(stderr, "kick: %s/" KICK_FILE_FIXPOINT " could not be kept: %s\n",
+                od.final_path, strerror(errno));
+        kick_outdir_abort(&od);
+        kick_cli_say_kept(o->out, &folder);
+        return KICK_EXIT_FAILED;
+    }
     if (kick_outdir_commit(&od, err, sizeof err)) {
         fprintf(stderr, "kick: %s\n", err);
+        kick_cli_say_kept(o->out, &folder);
         return KICK_EXIT_FAILED;
     }
     return KICK_EXIT_OK;
@@ -133,7 +124,8 @@ static int write_lesson_slide(const struct kick_lesson *L, struct kick_trajector
 {
     char err[512];
     struct kick_outdir od;
-    const char *dirs[2] = {L->stem, "slide"};
+    struct kick_folder folder;
+    kick_folder_lesson_slide(&folder, L->stem);
     struct kick_render_run_input in[KICK_MAX_RUNS];
     const int frames = (params[0].render.pictures & KICK_PIC_SLIDE) != 0;
     char video_dir[KICK_PATH_MAX];
@@ -144,8 +136,9 @@ static int write_lesson_slide(const struct kick_lesson *L, struct kick_trajector
         in[i].params = &params[i];
         in[i].tr = &trs[i];
     }
-    if (frames && kick_outdir_begin(o->out, dirs, 2, &od, err, sizeof err)) {
+    if (frames && kick_outdir_begin(o->out, folder.part, folder.n, &od, err, sizeof err)) {
         fprintf(stderr, "kick: %s\n", err);
+        kick_cli_say_kept(o->out, &folder);
         return KICK_EXIT_FAILED;
     }
     const struct kick_render_status st = {&kick_stop_signal, isatty(STDERR_FILENO)};
@@ -158,11 +151,13 @@ static int write_lesson_slide(const struct kick_lesson *L, struct kick_trajector
             kick_outdir_abort(&od);
         if (rc > 0 || kick_stop_signal)
             return kick_cli_interrupted_status();
-        fprintf(stderr, "kick: %s/slide: rendering failed: %s\n", L->stem, err);
+        fprintf(stderr, "kick: %s/" KICK_DIR_SLIDE ": rendering failed: %s\n", L->stem, err);
+        kick_cli_say_kept(o->out, &folder);
         return KICK_EXIT_FAILED;
     }
     if (frames && kick_outdir_commit(&od, err, sizeof err)) {
         fprintf(stderr, "kick: %s\n", err);
+        kick_cli_say_kept(o->out, &folder);
         return KICK_EXIT_FAILED;
     }
     return KICK_EXIT_OK;
@@ -182,8 +177,15 @@ static int run_lesson(const char *path, const struct run_opts *o)
     struct kick_lesson L;
     int status = KICK_EXIT_OK;
 
-    if (kick_cli_load_lesson(path, &L))
+    if (kick_cli_load_lesson(path, &o->sets, !o->frames, &L))
         return KICK_EXIT_USAGE;
+    char sha256[KICK_SHA256_HEX];
+    char err[512];
+    if (kick_sha256_file(path, sha256, err, sizeof err)) {
+        fprintf(stderr, "kick: %s\n", err);
+        kick_lesson_free(&L);
+        return KICK_EXIT_FAILED;
+    }
 
     const struct kick_run *runs[KICK_MAX_RUNS];
     size_t n = 0;
@@ -198,13 +200,6 @@ static int run_lesson(const char *path, const struct run_opts *o)
         kick_lesson_free(&L);
         return KICK_EXIT_USAGE;
     }
-    for (size_t i = 0; i < n; i++)
-        if (!strcmp(runs[i]->name, "slide")) {
-            fprintf(stderr, "%s:%d: a run cannot be called `slide`: that folder holds the "
-                            "lesson's side-by-side slide; rename the run\n", path, runs[i]->line);
-            kick_lesson_free(&L);
-            return KICK_EXIT_USAGE;
-        }
 
     struct kick_trajectory trs[KICK_MAX_RUNS];
     memset(trs, 0, sizeof trs);
@@ -213,10 +208,8 @@ static int run_lesson(const char *path, const struct run_opts *o)
     for (size_t i = 0; i < n && status == KICK_EXIT_OK; i++) {
         params[i] = runs[i]->params;
         const struct kick_params *p = &params[i];
-        if (apply_sets(o, &params[i], runs[i]->name)) {
-            status = KICK_EXIT_USAGE;
-            break;
-        }
+        struct kick_folder folder;
+        kick_folder_run(&folder, L.stem, runs[i]->name);
         double prior[KICK_STRIDE_MAX_CARRY];
         int n_prior = 0;
         char ferr[512];
@@ -226,11 +219,11 @@ static int run_lesson(const char *path, const struct run_opts *o)
             break;
         }
         if (p->run.start == KICK_START_FIXPOINT) {
-            char err[512];
             if (kick_fixpoint_start_prior(&params[i], prior, &n_prior, NULL, err, sizeof err)) {
                 fprintf(stderr, "%s:%d: [run %s] has start = fixpoint, but %s; set start = "
                                 "initial or move phi1, dphi1, phi2, dphi2 closer to a gait\n",
                         path, runs[i]->line, runs[i]->name, err);
+                kick_cli_say_kept(o->out, &folder);
                 status = KICK_EXIT_FAILED;
                 break;
             }
@@ -247,15 +240,15 @@ static int run_lesson(const char *path, const struct run_opts *o)
         }
         if (rc != 0) {
             /* a failed simulation never replaces a good earlier output */
-            fprintf(stderr, "%s: [run %s]: %s; the previous output of this run was left "
-                            "as it was\n", path, runs[i]->name, trs[i].reason);
+            fprintf(stderr, "%s: [run %s]: %s\n", path, runs[i]->name, trs[i].reason);
+            kick_cli_say_kept(o->out, &folder);
             status = KICK_EXIT_FAILED;
             break;
         }
-        print_outcome(&L, runs[i], &trs[i], o);
-        int wrc = write_run(&L, runs[i], p, &trs[i], spf[i], o);
-        if (wrc != KICK_EXIT_OK)
-            status = wrc;
+        /* the success line only once the folder is in place */
+        status = write_run(&L, runs[i], p, &trs[i], spf[i], o, sha256);
+        if (status == KICK_EXIT_OK)
+            print_outcome(&L, runs[i], &trs[i], o);
     }
 #if KICK_HAVE_RENDER
     if (status == KICK_EXIT_OK && o->frames && n > 1
@@ -270,7 +263,7 @@ static int run_lesson(const char *path, const struct run_opts *o)
 
 int kick_cmd_run(int argc, char **argv)
 {
-    struct run_opts o = {NULL, "out", 1, {NULL}, 0};
+    struct run_opts o = {.only_run = NULL, .out = "out", .frames = 1, .sets = {.n = 0}};
     const char *lessons[64];
     int n = 0;
 
@@ -289,10 +282,10 @@ int kick_cmd_run(int argc, char **argv)
             const char *v = argv[++i];
             if (!strcmp(a, "--run"))
                 o.only_run = v;
-            else if (!strcmp(a, "--set") && o.n_sets < MAX_SETS)
-                o.sets[o.n_sets++] = v;
-            else if (!strcmp(a, "--set"))
+            else if (!strcmp(a, "--set") && kick_cli_add_set(&o.sets, v))
                 return kick_cli_usage_error(usage_run, "too many --set options, at `%s`", v);
+            else if (!strcmp(a, "--set"))
+                continue;
             else if (!strcmp(a, "--out"))
                 o.out = v;
             else if (atoi(v) < 1)

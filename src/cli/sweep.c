@@ -18,6 +18,7 @@
 
 static const char usage_sweep[] =
     "usage: kick sweep LESSON [--sweep NAME] [--shard K/N] [--merge] [--jobs N] [--out DIR]\n"
+    "                  [--set S.K=V]...\n"
     "\n"
     "Runs the lesson's [sweep] grids (each [sweep NAME] section, or only --sweep NAME;\n"
     "a named sweep writes to sweep-NAME/ instead of sweep/): every cell is the sweep's run with the axis\n"
@@ -34,6 +35,7 @@ static const char usage_sweep[] =
     "  --merge      combine the N shards (all must be there, from the same settings)\n"
     "               into OUT/<lesson>/sweep/sweep.csv and sweep.png\n"
     "  --out DIR    output folder (default out)\n"
+    "  --set SECTION.KEY=VALUE  override a setting in every run (see kick run --help)\n"
     "\n"
     "examples: kick sweep lessons/05-when-and-where.lesson --sweep delay --jobs 2\n"
     "          for k in 1 2 3 4; do kick sweep L.lesson --shard $k/4; done; "
@@ -88,11 +90,13 @@ static int write_sweep_folder(const struct kick_lesson *L, const struct kick_swe
         kick_folder_sweep(&folder, L->stem, sw->name);
     if (kick_outdir_begin(out, folder.part, folder.n, &od, err, sizeof err)) {
         fprintf(stderr, "kick: %s\n", err);
+        kick_cli_say_kept(out, &folder);
         return KICK_EXIT_FAILED;
     }
     if (kick_write_sweep_csv(od.tmp_path, r, shard, shards, err, sizeof err)) {
-        fprintf(stderr, "kick: %s\n", err);
+        fprintf(stderr, "kick: %s: %s\n", od.final_path, err);
         kick_outdir_abort(&od);
+        kick_cli_say_kept(out, &folder);
         return KICK_EXIT_FAILED;
     }
     if (shards <= 1) {
@@ -112,6 +116,7 @@ static int write_sweep_folder(const struct kick_lesson *L, const struct kick_swe
     }
     if (kick_outdir_commit(&od, err, sizeof err)) {
         fprintf(stderr, "kick: %s\n", err);
+        kick_cli_say_kept(out, &folder);
         return KICK_EXIT_FAILED;
     }
     printf("  -> %s/%s\n", od.final_path, shards > 1 ? "" : KICK_FILE_SWEEP_CSV);
@@ -125,6 +130,7 @@ int kick_cmd_sweep(int argc, char **argv)
 {
     const char *lesson = NULL, *out = "out", *only = NULL;
     int shard = 0, shards = 0, merge = 0, jobs = 0;
+    struct kick_cli_sets sets = {.n = 0};
 
     if (kick_cli_wants_help(argc, argv)) {
         fputs(usage_sweep, stdout);
@@ -133,11 +139,15 @@ int kick_cmd_sweep(int argc, char **argv)
     for (int i = 0; i < argc; i++) {
         const char *a = argv[i];
         if (!strcmp(a, "--shard") || !strcmp(a, "--jobs") || !strcmp(a, "--out")
-            || !strcmp(a, "--sweep")) {
+            || !strcmp(a, "--sweep") || !strcmp(a, "--set")) {
             if (i + 1 >= argc)
                 return kick_cli_usage_error(usage_sweep, "%s needs a value", a);
             const char *v = argv[++i];
-            if (!strcmp(a, "--out")) {
+            if (!strcmp(a, "--set")) {
+                if (kick_cli_add_set(&sets, v))
+                    return kick_cli_usage_error(usage_sweep, "too many --set options, at `%s`",
+                                                v);
+            } else if (!strcmp(a, "--out")) {
                 out = v;
             } else if (!strcmp(a, "--sweep")) {
                 only = v;
@@ -171,7 +181,7 @@ int kick_cmd_sweep(int argc, char **argv)
         return kick_cli_usage_error(usage_sweep, "%s", "--out needs a folder name");
 
     struct kick_lesson L;
-    if (kick_cli_load_lesson(lesson, &L))
+    if (kick_cli_load_lesson(lesson, &sets, 1, &L))
         return KICK_EXIT_USAGE;
     if (L.n_sweeps == 0) {
         fprintf(stderr, "%s: the lesson has no [sweep] section: add one, e.g.\n"

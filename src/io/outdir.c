@@ -34,9 +34,12 @@ static int climbs(const char *path)
     return 0;
 }
 
-/* mkdir -p for the user's output root (symlinks allowed: the user chose it). */
-static int make_root(const char *path, char *err, size_t errlen)
+/* mkdir -p for the user's output root (symlinks allowed: the user chose it).
+ * *made is set to the length of the path's first folder that had to be
+ * made (0: none). */
+static int make_root(const char *path, size_t *made, char *err, size_t errlen)
 {
+    *made = 0;
     char buf[KICK_PATH_MAX];
     if (snprintf(buf, sizeof buf, "%s", path) >= (int)sizeof buf) {
         snprintf(err, errlen, "%s: the path is too long", path);
@@ -46,24 +49,32 @@ static int make_root(const char *path, char *err, size_t errlen)
         if (*p != '/')
             continue;
         *p = '\0';
-        if (mkdir(buf, 0777) && errno != EEXIST) {
+        if (mkdir(buf, 0777) == 0) {
+            if (!*made)
+                *made = strlen(buf);
+        } else if (errno != EEXIST) {
             snprintf(err, errlen, "%s: cannot create the folder: %s", buf, strerror(errno));
             return -1;
         }
         *p = '/';
     }
-    if (mkdir(buf, 0777) && errno != EEXIST) {
+    if (mkdir(buf, 0777) == 0) {
+        if (!*made)
+            *made = strlen(buf);
+    } else if (errno != EEXIST) {
         snprintf(err, errlen, "%s: cannot create the output folder: %s", buf, strerror(errno));
         return -1;
     }
     return 0;
 }
 
-/* Opens (creating if needed) the real folder NAME inside dirfd. */
-static int open_subdir(int dirfd, const char *name, const char *shown, char *err,
+/* Opens (creating if needed, then setting *made) the real folder NAME
+ * inside dirfd. */
+static int open_subdir(int dirfd, const char *name, const char *shown, int *made, char *err,
                        size_t errlen)
 {
-    if (mkdirat(dirfd, name, 0777) && errno != EEXIST) {
+    *made = mkdirat(dirfd, name, 0777) == 0;
+    if (!*made && errno != EEXIST) {
         snprintf(err, errlen, "%s: cannot create the folder: %s", shown, strerror(errno));
         return -1;
     }
@@ -103,6 +114,22 @@ static void remove_tree_at(int dirfd, const char *name)
     unlinkat(dirfd, name, AT_REMOVEDIR);
 }
 
+/* Removes the empty folders above final_path that begin made, deepest
+ * first (a folder that holds anything stays). */
+static void remove_made(const struct kick_outdir *od)
+{
+    if (!od->made_from)
+        return;
+    char path[KICK_PATH_MAX];
+    snprintf(path, sizeof path, "%s", od->final_path);
+    for (char *slash = strrchr(path, '/'); slash && (size_t)(slash - path) >= od->made_from;
+         slash = strrchr(path, '/')) {
+        *slash = '\0';
+        if (rmdir(path) != 0)
+            return;
+    }
+}
+
 int kick_outdir_begin(const char *out_root, const char *const *dirs, size_t n,
                       struct kick_outdir *od, char *err, size_t errlen)
 {
@@ -125,8 +152,10 @@ int kick_outdir_begin(const char *out_root, const char *const *dirs, size_t n,
                  "directly (an absolute path is fine)", out_root);
         return -1;
     }
-    if (make_root(out_root, err, errlen))
+    size_t made_root;
+    if (make_root(out_root, &made_root, err, errlen))
         return -1;
+    od->made_from = made_root;
     int fd = open(out_root, O_RDONLY | O_DIRECTORY | O_CLOEXEC);
     if (fd < 0) {
         snprintf(err, errlen, "%s: cannot open the output folder: %s", out_root, strerror(errno));
@@ -135,10 +164,15 @@ int kick_outdir_begin(const char *out_root, const char *const *dirs, size_t n,
     size_t len = (size_t)snprintf(od->final_path, sizeof od->final_path, "%s", out_root);
     for (size_t i = 0; i + 1 < n; i++) {
         len += (size_t)snprintf(od->final_path + len, sizeof od->final_path - len, "/%s", dirs[i]);
-        int sub = open_subdir(fd, dirs[i], od->final_path, err, errlen);
+        int made = 0;
+        int sub = open_subdir(fd, dirs[i], od->final_path, &made, err, errlen);
         close(fd);
-        if (sub < 0)
+        if (made && !od->made_from)
+            od->made_from = len; /* the length of this folder's path */
+        if (sub < 0) {
+            remove_made(od);
             return -1;
+        }
         fd = sub;
     }
     snprintf(od->final_path + len, sizeof od->final_path - len, "/%s", dirs[n - 1]);
@@ -151,6 +185,7 @@ int kick_outdir_begin(const char *out_root, const char *const *dirs, size_t n,
         snprintf(err, errlen, "%s exists and is not a folder (%s): remove it",
                  od->final_path, S_ISLNK(st.st_mode) ? "a symbolic link" : "a file");
         close(fd);
+        remove_made(od);
         return -1;
     }
     for (int attempt = 0; attempt < 100; attempt++) {
@@ -169,6 +204,7 @@ int kick_outdir_begin(const char *out_root, const char *const *dirs, size_t n,
     snprintf(err, errlen, "%s: cannot create a temporary folder beside it: %s",
              od->final_path, strerror(errno));
     close(fd);
+    remove_made(od);
     return -1;
 }
 
@@ -283,4 +319,5 @@ void kick_outdir_abort(struct kick_outdir *od)
     remove_tree_at(od->parent_fd, od->tmp_name);
     close(od->parent_fd);
     od->parent_fd = -1;
+    remove_made(od);
 }

@@ -24,6 +24,9 @@ struct kick_outdir {
     char tmp_name[128];         /* temporary name inside parent */
     char tmp_path[KICK_PATH_MAX]; /* a path to write the files into */
     char final_path[KICK_PATH_MAX]; /* for messages */
+    size_t made_from;           /* the parents of final_path whose paths are at least
+                                   this long were made by kick_outdir_begin; abort
+                                   removes them again when empty. 0: none made */
 };
 
 /* 1 when NAME can be a folder name kick creates (letters, digits, - _ .,
@@ -53,7 +56,8 @@ int kick_outdir_keep_all_but(const struct kick_outdir *od, const char *skip);
  * (the temporary folder is then removed and the old output stays). */
 int kick_outdir_commit(struct kick_outdir *od, char *err, size_t errlen);
 
-/* Throws the temporary folder away; the old output stays. */
+/* Throws the temporary folder away, and the folders above it that
+ * kick_outdir_begin made if they are empty; the old output stays. */
 void kick_outdir_abort(struct kick_outdir *od);
 
 #endif

@@ -5,8 +5,11 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "analysis/settle.h"
+#include "io/fastfmt.h"
 #include "io/outdir.h"
 #include "io/paths.h"
+#include "lesson/lesson.h"
 
 const char kick_steps_header[] =
     "step,t,phi1_pre,phi2_pre,dphi1_pre,dphi2_pre,phi1_post,phi2_post,dphi1_post,"
@@ -20,15 +23,15 @@ static FILE *open_in(const char *dir, const char *name, char *err, size_t errlen
     snprintf(path, sizeof path, "%s/%s", dir, name);
     FILE *f = fopen(path, "w");
     if (!f)
-        snprintf(err, errlen, "%s: cannot write: %s", path, strerror(errno));
+        snprintf(err, errlen, "cannot write %s: %s", name, strerror(errno));
     return f;
 }
 
-static int close_checked(FILE *f, const char *dir, const char *name, char *err, size_t errlen)
+static int close_checked(FILE *f, const char *name, char *err, size_t errlen)
 {
     int bad = ferror(f);
     if (fclose(f) || bad) {
-        snprintf(err, errlen, "%s/%s: write failed: %s", dir, name, strerror(errno));
+        snprintf(err, errlen, "cannot write %s: %s", name, strerror(errno));
         return -1;
     }
     return 0;
@@ -48,10 +51,20 @@ static int write_steps(const char *dir, const struct kick_trajectory *tr, char *
                 s->post[1], s->post[2], s->post[3], s->energy_pre, s->energy_post,
                 s->impact_loss, s->actuator_work, s->step_length);
     }
-    return close_checked(f, dir, KICK_FILE_STEPS, err, n);
+    return close_checked(f, KICK_FILE_STEPS, err, n);
 }
 
-/* The samples on the frame clock (every spf-th tick) and every event. */
+/* Appends "%.12g," (or the last column's "\n") for x to the row. */
+static char *put_g12(char *at, double x, char end)
+{
+    at += kick_fmt_g12(x, at);
+    *at++ = end;
+    return at;
+}
+
+/* The samples on the frame clock (every spf-th tick) and every event. The
+ * rows are formatted by io/fastfmt (the same bytes as "%.12g", about ten
+ * times faster than fprintf) into a buffer written in large blocks. */
 static int write_trajectory(const char *dir, const struct kick_trajectory *tr, long spf,
                             char *err, size_t n)
 {
@@ -59,18 +72,64 @@ static int write_trajectory(const char *dir, const struct kick_trajectory *tr, l
     if (!f)
         return -1;
     fprintf(f, "%s\n", kick_trajectory_header);
+    enum { ROW_MAX = 13 * KICK_FMT_G12_MAX, BLOCK = 1 << 16 };
+    static _Thread_local char block[BLOCK + ROW_MAX];
+    char *at = block;
     for (size_t i = 0; i < tr->n_samples; i++) {
         const struct kick_sample *s = &tr->samples[i];
         if (s->tick >= 0 && s->tick % spf != 0)
             continue;
-        fprintf(f, "%.12g,%d,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g\n",
-                s->t, s->step, s->phi1, s->phi2, s->dphi1, s->dphi2, s->l1, s->l2,
-                s->hip_x, s->hip_y, s->foot_x, s->foot_y, s->energy);
+        at = put_g12(at, s->t, ',');
+        at += kick_fmt_int(s->step, at);
+        *at++ = ',';
+        const double v[11] = {s->phi1, s->phi2, s->dphi1, s->dphi2, s->l1, s->l2,
+                              s->hip_x, s->hip_y, s->foot_x, s->foot_y, s->energy};
+        for (int c = 0; c < 11; c++)
+            at = put_g12(at, v[c], c == 10 ? '\n' : ',');
+        if (at - block >= BLOCK) {
+            fwrite(block, 1, (size_t)(at - block), f);
+            at = block;
+        }
     }
-    return close_checked(f, dir, KICK_FILE_TRAJECTORY, err, n);
+    fwrite(block, 1, (size_t)(at - block), f);
+    return close_checked(f, KICK_FILE_TRAJECTORY, err, n);
 }
 
-static int write_summary(const char *dir, const char *lesson, const char *run,
+/* summary.txt's record of how the run was made: kick's version, the
+ * lesson and its SHA-256, then every setting of the run with its effective
+ * value (the key table's order, defaults included). */
+static void write_how(FILE *f, const struct kick_provenance *how)
+{
+    const struct kick_params *p = how->settings;
+    fprintf(f, "kick_version = %s\n", how->version);
+    fprintf(f, "lesson_sha256 = %s\n", how->lesson_sha256);
+    size_t nk;
+    const struct kick_key_doc *k = kick_key_docs(&nk);
+    for (size_t i = 0; i < nk; i++) {
+        char v[256];
+        if (kick_params_format(p, i, v, sizeof v) == 0)
+            fprintf(f, "%s.%s = %s\n", k[i].section, k[i].key, v);
+    }
+}
+
+/* Whether the walk settled (analysis/settle.h states the rule). */
+static void write_settled(FILE *f, const struct kick_trajectory *tr)
+{
+    struct kick_settle st;
+    kick_settle_assess(tr, &st);
+    fprintf(f, "settled = %s\n", st.settled ? "yes" : "no");
+    fprintf(f, "settled_why = %s\n", st.why);
+    fprintf(f, "settled_rule = max change of the post-strike state (rad, rad/s) between "
+               "consecutive strikes over the last %d strikes < %g, and the last change <= "
+               "2 x the first (or < %g)\n",
+            KICK_SETTLE_WINDOW, KICK_SETTLE_TOLERANCE, KICK_SETTLE_NOISE);
+    fprintf(f, "settled_changes = %zu\n", st.changes);
+    fprintf(f, "settled_max_change = %.3g\n", st.max_change);
+    fprintf(f, "settled_first_change = %.3g\n", st.first_change);
+    fprintf(f, "settled_last_change = %.3g\n", st.last_change);
+}
+
+static int write_summary(const char *dir, const struct kick_provenance *how,
                          const struct kick_params *p, const struct kick_trajectory *tr,
                          char *err, size_t n)
 {
@@ -83,8 +142,8 @@ static int write_summary(const char *dir, const char *lesson, const char *run,
     const double e_end = tr->n_samples ? tr->samples[tr->n_samples - 1].energy
                        : tr->n_strikes ? tr->strikes[tr->n_strikes - 1].energy_post
                                        : tr->energy_start;
-    fprintf(f, "lesson = %s\n", lesson);
-    fprintf(f, "run = %s\n", run);
+    fprintf(f, "lesson = %s\n", how->lesson_path);
+    fprintf(f, "run = %s\n", how->run);
     fprintf(f, "steps = %zu\n", tr->n_strikes);
     fprintf(f, "outcome = %s\n", tr->outcome == KICK_OUTCOME_WALKING ? "walking" : "fell");
     fprintf(f, "end = %s\n", kick_outcome_name(tr->outcome));
@@ -101,15 +160,18 @@ static int write_summary(const char *dir, const char *lesson, const char *run,
     fprintf(f, "equations = %s\n", p->model.equations == KICK_EQ_PAPER ? "paper" : "derived");
     fprintf(f, "cvode_steps = %ld\n", tr->cvode_steps);
     fprintf(f, "rhs_evals = %ld\n", tr->rhs_evals);
-    return close_checked(f, dir, KICK_FILE_SUMMARY, err, n);
+    write_settled(f, tr);
+    write_how(f, how);
+    return close_checked(f, KICK_FILE_SUMMARY, err, n);
 }
 
-int kick_write_results(const char *dir, const char *lesson, const char *run,
+int kick_write_results(const char *dir, const struct kick_provenance *how,
                        const struct kick_params *p, const struct kick_trajectory *tr,
                        long ticks_per_frame, char *err, size_t errlen)
 {
-    if (write_steps(dir, tr, err, errlen) || write_trajectory(dir, tr, ticks_per_frame > 0 ? ticks_per_frame : 1, err, errlen)
-        || write_summary(dir, lesson, run, p, tr, err, errlen))
+    if (write_steps(dir, tr, err, errlen)
+        || write_trajectory(dir, tr, ticks_per_frame > 0 ? ticks_per_frame : 1, err, errlen)
+        || write_summary(dir, how, p, tr, err, errlen))
         return -1;
     return 0;
 }
@@ -121,5 +183,5 @@ int kick_write_fixpoint(const char *dir, const struct kick_fixpoint *fp, char *e
     if (!f)
         return -1;
     kick_fixpoint_write_rows(f, fp);
-    return close_checked(f, dir, KICK_FILE_FIXPOINT, err, errlen);
+    return close_checked(f, KICK_FILE_FIXPOINT, err, errlen);
 }

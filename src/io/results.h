@@ -19,11 +19,24 @@
 extern const char kick_steps_header[];
 extern const char kick_trajectory_header[];
 
+/* How a run was made, for summary.txt. */
+struct kick_provenance {
+    const char *version;       /* kick's version */
+    const char *lesson_path;   /* the lesson file, as given on the command line */
+    const char *lesson_sha256; /* its SHA-256, 64 hex digits (io/digest.h) */
+    const char *run;           /* the run's name */
+    const struct kick_params *settings; /* the run's settings as the lesson and --set
+                                           gave them (before a start = fixpoint search
+                                           moved the state onto the gait) */
+};
+
 /* Writes the three files into DIR. The trajectory was sampled every
  * 1/ticks_per_frame of the frame clock (kick_samples_per_frame);
- * trajectory.csv keeps the frame clock and the events. lesson and run name go into the summary.
+ * trajectory.csv keeps the frame clock and the events. summary.txt ends
+ * with `settled` (analysis/settle.h), then how the run was made: kick's
+ * version, the lesson's SHA-256 and every setting as `section.key = value`.
  * Returns 0, or -1 with a message. */
-int kick_write_results(const char *dir, const char *lesson, const char *run,
+int kick_write_results(const char *dir, const struct kick_provenance *how,
                        const struct kick_params *p, const struct kick_trajectory *tr,
                        long ticks_per_frame, char *err, size_t errlen);
 

@@ -25,12 +25,12 @@ int kick_write_sweep_csv(const char *dir, const struct kick_sweep_result *r, int
     snprintf(path, sizeof path, "%s/%s", dir, file);
     FILE *f = fopen(path, "w");
     if (!f) {
-        snprintf(err, errlen, "cannot write %s: %s", path, strerror(errno));
+        snprintf(err, errlen, "cannot write %s: %s", file, strerror(errno));
         return -1;
     }
     kick_sweep_write_rows(f, r, shard, shards);
     if (ferror(f) | (fclose(f) != 0)) {
-        snprintf(err, errlen, "cannot write %s: %s", path, strerror(errno));
+        snprintf(err, errlen, "cannot write %s: %s", file, strerror(errno));
         return -1;
     }
     return 0;

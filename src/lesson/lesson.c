@@ -69,6 +69,7 @@ struct run_info {
 struct parser {
     FILE *f;
     const char *path;
+    const struct kick_load_options *opts; /* never NULL */
     struct kick_diags *diags;
     int errors;
 
@@ -403,7 +404,7 @@ static void section_header(struct parser *ps, char *name)
     snprintf(word, sizeof word, "%.*s", (int)(wl < 63 ? wl : 63), name);
 
     if (!strcmp(word, "run")) {
-        char why[128], better[KICK_NAME_MAX];
+        char why[ERR_LEN], better[KICK_NAME_MAX];
         if (!*rest) {
             report(ps, line, "[run] has no name: name the run, for example `[run walk]`");
         } else if (check_folder_name(rest, why, sizeof why)) {
@@ -412,6 +413,9 @@ static void section_header(struct parser *ps, char *name)
                    "the run name `%s` %s: run names become folder names, so " FOLDER_NAME_RULE
                    " characters, for example `[run %s]`",
                    rest, why, better);
+        } else if (ps->opts->run_name_rule
+                   && ps->opts->run_name_rule(rest, why, sizeof why)) {
+            report(ps, line, "%s", why);
         } else {
             for (size_t i = 0; i < ps->n_runs; i++)
                 if (!strcmp(ps->runs[i].name, rest)) {
@@ -628,12 +632,14 @@ struct run_report {
     struct parser *ps;
     const char *name;
     int line;
+    int with_sets; /* the run's settings include --set overrides */
 };
 
 static void report_run_problem(void *ctx, const char *message)
 {
     struct run_report *r = ctx;
-    report(r->ps, r->line, "run `%s`: %s", r->name, message);
+    report(r->ps, r->line, "run `%s`%s: %s", r->name,
+           r->with_sets ? " (with the --set overrides)" : "", message);
 }
 
 /* Applies the entries of SCOPE to p; returns how many failed. */
@@ -707,6 +713,35 @@ static void read_sweep(struct parser *ps, struct kick_lesson *l, size_t k)
                KICK_SWEEP_MAX_CELLS, y_line ? " or y" : "");
 }
 
+/* Applies the --set overrides to p. With report set, says what is wrong
+ * with each bad one (at line 0: they are not lines of the file). Returns
+ * how many failed. */
+static int apply_sets(struct parser *ps, struct kick_params *p, int report_them)
+{
+    char err[ERR_LEN];
+    int failed = 0;
+    for (size_t i = 0; i < ps->opts->n_sets; i++) {
+        const char *set = ps->opts->sets[i];
+        char section[64], key[64];
+        const char *eq = strchr(set, '='), *dot = strchr(set, '.');
+        int bad_form = !eq || !dot || dot > eq || dot - set >= (long)sizeof section
+                       || eq - dot - 1 >= (long)sizeof key;
+        if (!bad_form) {
+            snprintf(section, sizeof section, "%.*s", (int)(dot - set), set);
+            snprintf(key, sizeof key, "%.*s", (int)(eq - dot - 1), dot + 1);
+        }
+        if (bad_form)
+            snprintf(err, sizeof err, "write it as SECTION.KEY=VALUE, for example "
+                                      "--set render.width=640");
+        if (bad_form || kick_params_set(p, section, key, eq + 1, err, sizeof err)) {
+            if (report_them)
+                report(ps, 0, "--set %s: %s", set, err);
+            failed++;
+        }
+    }
+    return failed;
+}
+
 static void build(struct parser *ps, struct kick_lesson *l)
 {
     kick_params_default(&l->base);
@@ -714,6 +749,10 @@ static void build(struct parser *ps, struct kick_lesson *l)
         if (ps->entries[i].scope == -1 && !strcmp(ps->entries[i].section, "lesson"))
             set_text(ps, l, &ps->entries[i]);
     int base_failed = apply_entries(ps, -1, &l->base);
+    /* the overrides, checked once on the base; each run gets them below */
+    int sets_failed = apply_sets(ps, &l->base, 1);
+    if (ps->opts->no_pictures)
+        l->base.render.pictures = 0;
 
     if (ps->n_runs) {
         l->runs = calloc(ps->n_runs, sizeof *l->runs);
@@ -728,10 +767,15 @@ static void build(struct parser *ps, struct kick_lesson *l)
         r->line = ps->runs[k].line;
         r->params = l->base;
         int failed = apply_entries(ps, (int)k, &r->params);
+        /* the overrides last, as if the run section ended with them */
+        if (!sets_failed)
+            apply_sets(ps, &r->params, 0);
+        if (ps->opts->no_pictures)
+            r->params.render.pictures = 0;
         /* Cross-checks only on settings that were all read as written: a
          * value left at its default by an error would only confuse. */
-        if (!failed && !base_failed) {
-            struct run_report rr = { ps, r->name, r->line };
+        if (!failed && !base_failed && !sets_failed) {
+            struct run_report rr = { ps, r->name, r->line, ps->opts->n_sets > 0 };
             kick_params_check(&r->params, report_run_problem, &rr);
         }
     }
@@ -822,13 +866,16 @@ static void load_text(struct parser *ps, struct kick_lesson *l, char *text, long
         ps->out_of_memory = 1;
         return;
     }
-    char why[128], better[KICK_NAME_MAX];
+    char why[ERR_LEN], better[KICK_NAME_MAX];
     if (check_folder_name(l->stem, why, sizeof why)) {
         suggest_folder_name(l->stem, better, sizeof better);
         report(ps, 0,
                "the file name gives the output folder `%s`, which %s: rename the file; "
                FOLDER_NAME_RULE " characters before the extension, for example `%s.lesson`",
                l->stem, why, better);
+    } else if (ps->opts->lesson_stem_rule
+               && ps->opts->lesson_stem_rule(l->stem, why, sizeof why)) {
+        report(ps, 0, "%s", why);
     }
 
     if (n > 0) {
@@ -923,11 +970,14 @@ static void sort_diags(struct kick_diags *d, size_t from)
     free(tmp);
 }
 
-static int load_lesson(const char *path, const char *text, size_t n, struct kick_lesson *out,
+static int load_lesson(const char *path, const char *text, size_t n,
+                       const struct kick_load_options *o, struct kick_lesson *out,
                        struct kick_diags *diags)
 {
+    static const struct kick_load_options plain = { .n_sets = 0 };
     struct kick_diags local = { 0 };
-    struct parser ps = { .path = path, .diags = diags ? diags : &local, .last_entry = -1 };
+    struct parser ps = { .path = path, .opts = o ? o : &plain,
+                         .diags = diags ? diags : &local, .last_entry = -1 };
     size_t from = ps.diags->count;
     memset(out, 0, sizeof *out);
 
@@ -949,13 +999,19 @@ static int load_lesson(const char *path, const char *text, size_t n, struct kick
 
 int kick_lesson_load(const char *path, struct kick_lesson *out, struct kick_diags *diags)
 {
-    return load_lesson(path, NULL, 0, out, diags);
+    return load_lesson(path, NULL, 0, NULL, out, diags);
+}
+
+int kick_lesson_load_with(const char *path, const struct kick_load_options *o,
+                          struct kick_lesson *out, struct kick_diags *diags)
+{
+    return load_lesson(path, NULL, 0, o, out, diags);
 }
 
 int kick_lesson_load_text(const char *name, const char *text, size_t n,
                           struct kick_lesson *out, struct kick_diags *diags)
 {
-    return load_lesson(name, text, n, out, diags);
+    return load_lesson(name, text, n, NULL, out, diags);
 }
 
 void kick_lesson_free(struct kick_lesson *l)

@@ -16,77 +16,7 @@
 
 #include "kick_config.h"
 
-static const char *kick_bin, *src_root;
-static char tmp_root[256];
-
-/* Runs kick with ARGS (a shell-quoted string); returns its exit status and
- * leaves stdout and stderr in *out and *err (malloc'd). */
-static int kick(char **out, char **err, const char *fmt, ...)
-{
-    char args[2048], cmd[4096], fo[300], fe[300];
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(args, sizeof args, fmt, ap);
-    va_end(ap);
-    snprintf(fo, sizeof fo, "%s/stdout", tmp_root);
-    snprintf(fe, sizeof fe, "%s/stderr", tmp_root);
-    snprintf(cmd, sizeof cmd, "cd '%s' && '%s' %s >'%s' 2>'%s' </dev/null", src_root, kick_bin,
-             args, fo, fe);
-    int st = system(cmd);
-    const char *files[2] = {fo, fe};
-    char **bufs[2] = {out, err};
-    for (int i = 0; i < 2; i++) {
-        if (!bufs[i])
-            continue;
-        FILE *f = fopen(files[i], "rb");
-        assert_non_null(f);
-        fseek(f, 0, SEEK_END);
-        long n = ftell(f);
-        rewind(f);
-        *bufs[i] = calloc(1, (size_t)n + 1);
-        assert_int_equal(fread(*bufs[i], 1, (size_t)n, f), (size_t)n);
-        fclose(f);
-    }
-    return WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
-}
-
-static char *slurp(const char *path)
-{
-    FILE *f = fopen(path, "rb");
-    if (!f)
-        return NULL;
-    fseek(f, 0, SEEK_END);
-    long n = ftell(f);
-    rewind(f);
-    char *b = calloc(1, (size_t)n + 1);
-    if (fread(b, 1, (size_t)n, f) != (size_t)n) {
-        free(b);
-        b = NULL;
-    }
-    fclose(f);
-    return b;
-}
-
-static void write_file(const char *path, const char *text)
-{
-    FILE *f = fopen(path, "w");
-    assert_non_null(f);
-    fputs(text, f);
-    fclose(f);
-}
-
-static int count_entries(const char *dir)
-{
-    DIR *d = opendir(dir);
-    if (!d)
-        return 0;
-    int n = 0;
-    struct dirent *e;
-    while ((e = readdir(d)))
-        n += strcmp(e->d_name, ".") && strcmp(e->d_name, "..");
-    closedir(d);
-    return n;
-}
+#include "helpers.h"
 
 /* ---- bad input -------------------------------------------------------- */
 
@@ -149,7 +79,8 @@ static void bad_lessons_exit_2_with_their_messages_and_write_nothing(void **stat
 
         char out[512];
         snprintf(out, sizeof out, "%s/bad-out", tmp_root);
-        st = kick(NULL, NULL, "run '%s' --no-frames --out '%s'", rel, out);
+        /* as it would draw pictures: some limits (the frame count) hold only then */
+        st = kick(NULL, NULL, "run '%s' --out '%s'", rel, out);
         if (st != 2)
             fail_msg("%s: kick run exited %d, expected 2", rel, st);
         assert_int_equal(count_entries(out), 0);
@@ -253,6 +184,11 @@ static void failed_run_keeps_the_previous_output(void **state)
     assert_int_equal(kick(NULL, &err, "run '%s' --no-frames --out '%s/k'", lesson, tmp_root), 1);
     assert_non_null(strstr(err, "CVODE"));
     assert_non_null(strstr(err, "mxstep"));
+    /* and says what was kept, and where */
+    char kept[700];
+    snprintf(kept, sizeof kept, "the previous output in %s/k/keep/r/ was kept as it was",
+             tmp_root);
+    assert_non_null(strstr(err, kept));
     free(err);
     char *after = slurp(steps);
     assert_non_null(after);
@@ -389,25 +325,6 @@ static void readme_key_reference_matches_the_parser(void **state)
     assert_non_null(strstr(out, "| `[model]` | `hip_mass` | kg |"));
     free(out);
     free(readme);
-}
-
-static int setup(void **state)
-{
-    (void)state;
-    kick_bin = getenv("KICK_BIN");
-    src_root = getenv("KICK_SOURCE_ROOT");
-    if (!kick_bin || !src_root)
-        return -1;
-    snprintf(tmp_root, sizeof tmp_root, "/tmp/kick-cli-XXXXXX");
-    return mkdtemp(tmp_root) ? 0 : -1;
-}
-
-static int teardown(void **state)
-{
-    (void)state;
-    char cmd[400];
-    snprintf(cmd, sizeof cmd, "rm -rf '%s'", tmp_root);
-    return system(cmd) == 0 ? 0 : -1;
 }
 
 int main(void)

@@ -2,3 +2,7 @@
 # trajectory.csv is written.
 test_io = executable('test_io', 'test_io.c', dependencies : [kickcore_dep, cmocka_dep])
 test('io', test_io, env : test_env, suite : 'core', timeout : 120)
+
+bench_trajectory = executable('bench_trajectory', 'bench_trajectory.c',
+  dependencies : [kickcore_dep])
+benchmark('trajectory_csv', bench_trajectory, suite : 'core', timeout : 300)

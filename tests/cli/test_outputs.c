@@ -1,0 +1,543 @@
+/* test_outputs.c - issue 12 as a user meets it: every flag means what it
+ * says (--set on every command, checked together; --no-frames lifts the
+ * frame limit), no command writes into another's folder, a failed write
+ * leaves nothing behind and says what was kept, and summary.txt says how a
+ * run was made and whether the walk settled. */
+#include <errno.h>
+#include <sys/mount.h>
+#include <sys/stat.h>
+
+#include "kick_config.h"
+
+#include "helpers.h"
+
+/* Runs the shell command FMT in the source root; returns its exit status
+ * (output to OUT_FILE/ERR_FILE in tmp_root, read back like kick()'s). */
+static int sh(char **out, char **err, const char *fmt, ...)
+{
+    char body[10000], cmd[11000], fo[300], fe[300];
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(body, sizeof body, fmt, ap);
+    va_end(ap);
+    snprintf(fo, sizeof fo, "%s/stdout", tmp_root);
+    snprintf(fe, sizeof fe, "%s/stderr", tmp_root);
+    snprintf(cmd, sizeof cmd, "cd '%s' && (%s) >'%s' 2>'%s' </dev/null", src_root, body, fo, fe);
+    int st = system(cmd);
+    if (out)
+        *out = slurp(fo);
+    if (err)
+        *err = slurp(fe);
+    return WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
+}
+
+/* A lesson at tmp_root/NAME.lesson with TEXT; its path into path. */
+static void lesson_file(char *path, size_t n, const char *name, const char *text)
+{
+    snprintf(path, n, "%s/%s.lesson", tmp_root, name);
+    write_file(path, text);
+}
+
+/* ---- --set ---------------------------------------------------------------- */
+
+/* phi1 and phi2 raised together are a valid start in either order: the
+ * overrides are all applied before the settings are checked (issue 12's
+ * example; phi1 alone above phi2 puts the swing foot below the floor). */
+static void set_overrides_are_checked_together_in_any_order(void **state)
+{
+    (void)state;
+    char *err = NULL;
+    const char *l = "lessons/02-first-step.lesson";
+    assert_int_equal(kick(NULL, &err, "check %s --set run.phi1=0.2367 --set run.phi2=0.2367", l),
+                     0);
+    free(err);
+    assert_int_equal(kick(NULL, &err, "check %s --set run.phi2=0.2367 --set run.phi1=0.2367", l),
+                     0);
+    free(err);
+    assert_int_equal(kick(NULL, &err, "run %s --no-frames --out '%s/set' --set run.phi1=0.2367 "
+                                      "--set run.phi2=0.2367", l, tmp_root), 0);
+    free(err);
+    char path[600];
+    snprintf(path, sizeof path, "%s/set/02-first-step/figure3/summary.txt", tmp_root);
+    char *sum = slurp(path);
+    assert_non_null(sum);
+    assert_non_null(strstr(sum, "\nrun.phi1 = 0.2367\n"));
+    assert_non_null(strstr(sum, "\nrun.phi2 = 0.2367\n"));
+    free(sum);
+
+    /* phi1 alone: refused at the run's line, naming the overrides */
+    assert_int_equal(kick(NULL, &err, "check %s --set run.phi1=0.2367", l), 2);
+    assert_non_null(strstr(err, "lessons/02-first-step.lesson:"));
+    assert_non_null(strstr(err, "run `figure3` (with the --set overrides): the swing foot starts"));
+    free(err);
+    /* a bad override is reported once, before anything runs */
+    assert_int_equal(kick(NULL, &err, "run %s --no-frames --out '%s/set2' --set model.hip_mas=1",
+                          l, tmp_root), 2);
+    assert_non_null(strstr(err, "--set model.hip_mas=1: unknown key `hip_mas` in [model]; "
+                                "did you mean `hip_mass`?"));
+    assert_null(strstr(strstr(err, "hip_mas=1") + 1, "hip_mas=1"));
+    free(err);
+    snprintf(path, sizeof path, "%s/set2", tmp_root);
+    assert_int_equal(count_entries(path), 0);
+    assert_int_equal(kick(NULL, &err, "check %s --set oops", l), 2);
+    assert_non_null(strstr(err, "--set oops: write it as SECTION.KEY=VALUE"));
+    free(err);
+}
+
+/* run, check, fixpoint and sweep all take --set, with the same effect. */
+static void set_works_on_every_subcommand(void **state)
+{
+    (void)state;
+    char *out = NULL, *err = NULL;
+    const char *l = "lessons/02-first-step.lesson";
+    /* a bad value is refused by every command alike */
+    const char *cmds[] = {"check", "run --no-frames", "fixpoint", "sweep"};
+    for (size_t i = 0; i < sizeof cmds / sizeof cmds[0]; i++) {
+        int st = kick(NULL, &err, "%s %s --out '%s/every' --set run.steps=0", cmds[i], l,
+                      tmp_root);
+        if (strcmp(cmds[i], "check") == 0) /* check has no --out */
+            st = kick(NULL, &err, "check %s --set run.steps=0", l);
+        if (st != 2)
+            fail_msg("kick %s --set run.steps=0 exited %d, expected 2:\n%s", cmds[i], st, err);
+        assert_non_null(strstr(err, "run.steps = 0 is out of range"));
+        free(err);
+    }
+    /* and a good one changes what is computed: a sweep of one step per cell */
+    assert_int_equal(kick(&out, &err, "sweep %s --out '%s/every' --jobs 2 --set run.steps=1 "
+                                      "--set render.width=64 --set render.height=64",
+                          l, tmp_root), 0);
+    free(out);
+    free(err);
+    char path[600];
+    snprintf(path, sizeof path, "%s/every/02-first-step/sweep/sweep.csv", tmp_root);
+    char *csv = slurp(path);
+    assert_non_null(csv);
+    /* steps is the last column: no cell took more than the one step asked for */
+    int rows = 0;
+    for (char *line = strtok(csv, "\n"); line; line = strtok(NULL, "\n")) {
+        const char *last = strrchr(line, ',');
+        assert_non_null(last);
+        if (rows++ == 0)
+            assert_string_equal(last, ",steps");
+        else
+            assert_true(atoi(last + 1) <= 1);
+    }
+    assert_int_equal(rows, 1 + 41);
+    free(csv);
+    /* fixpoint searches from the overridden state: a start far from any gait fails */
+    assert_int_equal(kick(&out, NULL, "fixpoint lessons/06-downhill.lesson --run gait --out "
+                                      "'%s/every' --set run.dphi1=-0.01 --set run.dphi2=5", tmp_root),
+                     1);
+    free(out);
+}
+
+/* --no-frames and render.pictures = none (also through --set) lift the
+ * frame-count limit, which only pictures need; check sees it as run would. */
+static void frame_limit_applies_only_when_pictures_are_drawn(void **state)
+{
+    (void)state;
+    char lesson[600], *err = NULL;
+    lesson_file(lesson, sizeof lesson, "long",
+                "[run r]\nsteps = 1\nduration = 4000\nsolver.max_time = 5000\n");
+    assert_int_equal(kick(NULL, &err, "check '%s'", lesson), 2);
+    assert_non_null(strstr(err, ":1: run `r`: duration 4000 s x fps 30 x slowdown 1 is 120000 "
+                                "frames; the limit is 100000"));
+    free(err);
+    assert_int_equal(kick(NULL, NULL, "check '%s' --no-frames", lesson), 0);
+    assert_int_equal(kick(NULL, NULL, "check '%s' --set render.pictures=none", lesson), 0);
+    assert_int_equal(kick(NULL, NULL, "run '%s' --no-frames --out '%s/long'", lesson, tmp_root),
+                     0);
+    assert_int_equal(kick(NULL, NULL, "run '%s' --set render.pictures=none --out '%s/long'",
+                          lesson, tmp_root), 0);
+    char path[700];
+    snprintf(path, sizeof path, "%s/long/long/r/summary.txt", tmp_root);
+    char *sum = slurp(path);
+    assert_non_null(sum);
+    assert_non_null(strstr(sum, "\nrender.pictures = none\n"));
+    free(sum);
+    /* drawing them is still refused */
+    assert_int_equal(kick(NULL, &err, "run '%s' --out '%s/long2'", lesson, tmp_root), 2);
+    assert_non_null(strstr(err, "120000 frames"));
+    free(err);
+}
+
+/* ---- names and folders ---------------------------------------------------- */
+
+/* A run named like a lesson-level output is refused at its line by check
+ * and by every command, and nothing is written. */
+static void reserved_run_names_are_refused_at_their_line(void **state)
+{
+    (void)state;
+    const char *names[] = {"slide", "sweep", "sweep-shards", "sweep-delay", "index.html",
+                           "slide.mp4", "slide.webm", "slide.gif", "poster.png"};
+    for (size_t i = 0; i < sizeof names / sizeof names[0]; i++) {
+        char lesson[600], text[200], *err = NULL, want[800], out[600];
+        snprintf(text, sizeof text, "[run ok]\nsteps = 1\n[run %s]\nsteps = 1\n", names[i]);
+        lesson_file(lesson, sizeof lesson, "names", text);
+        assert_int_equal(kick(NULL, &err, "check '%s'", lesson), 2);
+        snprintf(want, sizeof want, "%s:3: a run cannot be called `%s`: ", lesson, names[i]);
+        if (!strstr(err, want))
+            fail_msg("no `%s` in:\n%s", want, err);
+        assert_non_null(strstr(err, "rename the run"));
+        free(err);
+        snprintf(out, sizeof out, "%s/names-out", tmp_root);
+        assert_int_equal(kick(NULL, NULL, "run '%s' --no-frames --out '%s'", lesson, out), 2);
+        assert_int_equal(kick(NULL, NULL, "fixpoint '%s' --out '%s'", lesson, out), 2);
+        assert_int_equal(count_entries(out), 0);
+    }
+    /* names that only look alike are fine */
+    char lesson[600];
+    lesson_file(lesson, sizeof lesson, "names", "[run slides]\nsteps = 1\n[run my-sweep]\n"
+                                                "steps = 1\n[run index]\nsteps = 1\n");
+    assert_int_equal(kick(NULL, NULL, "check '%s'", lesson), 0);
+    /* and a lesson cannot be called like OUT's own page */
+    char page[600], *err = NULL;
+    lesson_file(page, sizeof page, "index.html", "[run r]\nsteps = 1\n");
+    assert_int_equal(kick(NULL, &err, "check '%s'", page), 2);
+    assert_non_null(strstr(err, "OUT/index.html"));
+    free(err);
+}
+
+/* Every file below ROOT as "path inode size mtime\n" lines, sorted. */
+static char *tree(const char *root)
+{
+    char *out = NULL;
+    sh(&out, NULL, "cd '%s' && find . -type f -printf '%%p %%i %%s %%T@\\n' | sort", root);
+    assert_non_null(out);
+    return out;
+}
+
+/* The lines of A whose path starts with PREFIX (a folder, "./x/y/"). */
+static char *lines_under(const char *a, const char *prefix)
+{
+    char *r = calloc(1, strlen(a) + 1);
+    for (const char *l = a; *l;) {
+        const char *nl = strchr(l, '\n');
+        size_t n = nl ? (size_t)(nl - l + 1) : strlen(l);
+        if (!strncmp(l, prefix, strlen(prefix)))
+            strncat(r, l, n);
+        l += n;
+    }
+    return r;
+}
+
+/* run, fixpoint, sweep (whole and sharded) each write only their own
+ * folder: what one wrote is, file for file (inode, size, time), still
+ * there after the others, except the fixpoint.csv that fixpoint adds to a
+ * run's folder (which run then keeps). */
+static void no_subcommand_writes_into_another_s_folder(void **state)
+{
+    (void)state;
+    char lesson[600], out[600];
+    lesson_file(lesson, sizeof lesson, "folders",
+                "[render]\nwidth = 64\nheight = 64\npictures = slide poster\nfps = 10\n"
+                "[model]\nhip_mass = 1.0\nfoot_mass = 1e-7\ngravity = 1.0\nslope = 0.009\n"
+                "[impact]\nrestitution = 0\n[events]\nmax_step_time = 10\n"
+                "[run a]\nsteps = 2\nduration = 8\nphi1 = 0.2\ndphi1 = -0.2\nphi2 = 0.2\n"
+                "dphi2 = 0.18\n"
+                "[run b]\nsteps = 2\nduration = 8\nphi1 = 0.2\ndphi1 = -0.2\nphi2 = 0.2\n"
+                "dphi2 = 0.18\n"
+                "[sweep]\nx = run.dphi1 -0.22 -0.2 2\nrun = a\nmeasure = steps\n"
+                "[sweep two]\nx = run.dphi1 -0.22 -0.2 3\nrun = b\nmeasure = steps\n");
+    snprintf(out, sizeof out, "%s/folders-out", tmp_root);
+    assert_int_equal(kick(NULL, NULL, "run '%s' --out '%s'", lesson, out), 0);
+    char *after_run = tree(out);
+    assert_non_null(strstr(after_run, "./folders/a/summary.txt "));
+    assert_non_null(strstr(after_run, "./folders/a/poster.png "));
+    assert_non_null(strstr(after_run, "./folders/slide/frame_00001.png "));
+
+    assert_int_equal(kick(NULL, NULL, "fixpoint '%s' --run a --out '%s'", lesson, out), 0);
+    char *after_fix = tree(out);
+    /* a's files are the same files (hard links), only fixpoint.csv is new */
+    char *run_a = lines_under(after_run, "./folders/a/");
+    char *fix_a = lines_under(after_fix, "./folders/a/");
+    for (char *l = run_a; *l; l = strchr(l, '\n') + 1) {
+        char line[400];
+        snprintf(line, sizeof line, "%.*s", (int)(strchr(l, '\n') - l + 1), l);
+        if (!strstr(fix_a, line))
+            fail_msg("fixpoint changed run a's file: %s", line);
+    }
+    assert_string_equal(lines_under(after_run, "./folders/b/"),
+                        lines_under(after_fix, "./folders/b/"));
+    assert_string_equal(lines_under(after_run, "./folders/slide/"),
+                        lines_under(after_fix, "./folders/slide/"));
+
+    assert_int_equal(kick(NULL, NULL, "sweep '%s' --jobs 2 --out '%s'", lesson, out), 0);
+    assert_int_equal(kick(NULL, NULL, "sweep '%s' --sweep two --shard 1/2 --out '%s'", lesson,
+                          out), 0);
+    char *after_sweep = tree(out);
+    /* the sweeps added their own folders and changed nothing of the runs' */
+    assert_string_equal(lines_under(after_fix, "./folders/a/"),
+                        lines_under(after_sweep, "./folders/a/"));
+    assert_string_equal(lines_under(after_fix, "./folders/b/"),
+                        lines_under(after_sweep, "./folders/b/"));
+    assert_string_equal(lines_under(after_fix, "./folders/slide/"),
+                        lines_under(after_sweep, "./folders/slide/"));
+    assert_non_null(strstr(after_sweep, "./folders/sweep/sweep.csv "));
+    assert_non_null(strstr(after_sweep, "./folders/sweep-two-shards/1-of-2/sweep-1-of-2.csv "));
+
+    /* running again replaces the runs' and slide's files, not the sweeps' */
+    assert_int_equal(kick(NULL, NULL, "run '%s' --out '%s'", lesson, out), 0);
+    char *again = tree(out);
+    assert_string_equal(lines_under(after_sweep, "./folders/sweep"),
+                        lines_under(again, "./folders/sweep"));
+    /* and keeps fixpoint's file as it was */
+    char *fix_csv = lines_under(after_sweep, "./folders/a/fixpoint.csv");
+    assert_true(strlen(fix_csv) > 0);
+    assert_non_null(strstr(again, fix_csv));
+    free(fix_csv);
+    free(run_a);
+    free(fix_a);
+    free(after_run);
+    free(after_fix);
+    free(after_sweep);
+    free(again);
+}
+
+/* ---- failed writes ---------------------------------------------------------- */
+
+/* Asserts what a failed write leaves: exit 1, no success line on stdout, the
+ * reason and what was kept on stderr, no temporary folder below OUT. */
+static void assert_clean_failure(int st, const char *out, const char *err, const char *reason,
+                                 const char *outdir)
+{
+    if (st != 1)
+        fail_msg("exit %d, expected 1; stderr:\n%s", st, err);
+    if (strstr(out, "->"))
+        fail_msg("a success line after a failed write:\n%s", out);
+    if (!strstr(err, reason))
+        fail_msg("no reason `%s` in:\n%s", reason, err);
+    if (!strstr(err, "was kept as it was") && !strstr(err, "nothing was written to"))
+        fail_msg("stderr does not say what was kept:\n%s", err);
+    char *left = NULL;
+    sh(&left, NULL, "find '%s' -name '.*tmp*' 2>/dev/null", outdir);
+    assert_string_equal(left, "");
+    free(left);
+}
+
+static void out_naming_a_file_fails_without_a_success_line(void **state)
+{
+    (void)state;
+    char file[600], *out = NULL, *err = NULL;
+    snprintf(file, sizeof file, "%s/a-file", tmp_root);
+    write_file(file, "not a folder\n");
+    const char *cmds[] = {"run lessons/02-first-step.lesson --no-frames",
+                          "fixpoint lessons/06-downhill.lesson --run gait",
+                          "sweep lessons/02-first-step.lesson --set run.steps=1 --jobs 2"};
+    for (size_t i = 0; i < 3; i++) {
+        int st = kick(&out, &err, "%s --out '%s'", cmds[i], file);
+        assert_clean_failure(st, out, err, "Not a directory", tmp_root);
+        assert_non_null(strstr(err, "nothing was written to"));
+        free(out);
+        free(err);
+    }
+    char *text = slurp(file);
+    assert_string_equal(text, "not a folder\n");
+    free(text);
+}
+
+/* A file over `ulimit -f` (a disk that fills up): the run exits 1 with the
+ * reason, prints no success line, and the earlier output stays byte for
+ * byte; the same with no earlier output leaves no folder at all. */
+static void full_disk_fails_cleanly_and_keeps_the_previous_output(void **state)
+{
+    (void)state;
+    char outdir[600], *out = NULL, *err = NULL;
+    snprintf(outdir, sizeof outdir, "%s/full", tmp_root);
+    const char *l = "lessons/04-actuated-gait.lesson --run hip_heavy --no-frames";
+    /* nothing earlier: nothing is left, not even the lesson's folder */
+    int st = sh(&out, &err, "ulimit -f 16; '%s' run %s --out '%s'", kick_bin, l, outdir);
+    assert_clean_failure(st, out, err, "cannot write trajectory.csv: File too large", tmp_root);
+    free(out);
+    free(err);
+    assert_int_equal(access(outdir, F_OK), -1);
+
+    assert_int_equal(kick(NULL, NULL, "run %s --out '%s'", l, outdir), 0);
+    char steps[700];
+    snprintf(steps, sizeof steps, "%s/04-actuated-gait/hip_heavy/trajectory.csv", outdir);
+    char *before = slurp(steps);
+    assert_non_null(before);
+    st = sh(&out, &err, "ulimit -f 16; '%s' run %s --set run.steps=20 --out '%s'", kick_bin, l,
+            outdir);
+    assert_clean_failure(st, out, err, "File too large", outdir);
+    char want[800];
+    snprintf(want, sizeof want, "the previous output in %s/04-actuated-gait/hip_heavy/ was kept",
+             outdir);
+    assert_non_null(strstr(err, want));
+    free(out);
+    free(err);
+    char *after = slurp(steps);
+    assert_string_equal(after, before);
+    free(before);
+    free(after);
+
+    /* a real full file system, where this process may mount one */
+    char mnt[600];
+    snprintf(mnt, sizeof mnt, "%s/tiny", tmp_root);
+    mkdir(mnt, 0777);
+    if (mount("kick-test", mnt, "tmpfs", 0, "size=64k") != 0) {
+        printf("  (no tmpfs: %s; the ulimit case stands for a full disk)\n", strerror(errno));
+        return;
+    }
+    st = kick(&out, &err, "run %s --out '%s/o'", l, mnt);
+    assert_clean_failure(st, out, err, "No space left on device", mnt);
+    free(out);
+    free(err);
+    char o[700];
+    snprintf(o, sizeof o, "%s/o", mnt);
+    assert_int_equal(access(o, F_OK), -1);
+    umount(mnt);
+}
+
+/* A folder kick may not write into: exit 1, the reason, nothing written. */
+static void read_only_folder_fails_cleanly(void **state)
+{
+    (void)state;
+    char ro[600], *out = NULL, *err = NULL;
+    snprintf(ro, sizeof ro, "%s/ro", tmp_root);
+    mkdir(ro, 0777);
+    int mounted = 0;
+    if (geteuid() == 0) {
+        /* root writes through permissions: a read-only mount is needed */
+        if (mount("kick-test", ro, "tmpfs", MS_RDONLY, "size=64k") != 0) {
+            printf("  (root without mount: %s; skipped)\n", strerror(errno));
+            skip();
+        }
+        mounted = 1;
+    } else {
+        chmod(ro, 0555);
+    }
+    int st = kick(&out, &err, "run lessons/02-first-step.lesson --no-frames --out '%s'", ro);
+    assert_clean_failure(st, out, err, mounted ? "Read-only file system" : "Permission denied",
+                         tmp_root);
+    assert_int_equal(count_entries(ro), 0);
+    free(out);
+    free(err);
+    if (mounted)
+        umount(ro);
+    else
+        chmod(ro, 0777);
+}
+
+/* ---- summary.txt ---------------------------------------------------------- */
+
+/* summary.txt records kick's version, the lesson's path and SHA-256 (as
+ * sha256sum computes it) and every setting of the run, defaults included,
+ * as the lesson gave them (hip_heavy has start = fixpoint: its state is the
+ * search's starting guess); the settings alone, given back as --set, make
+ * the same steps.csv. */
+static void summary_says_how_the_run_was_made(void **state)
+{
+    (void)state;
+    char outdir[600], path[800], *sum = NULL, *keys = NULL, *sha = NULL;
+    snprintf(outdir, sizeof outdir, "%s/how", tmp_root);
+    const char *l = "lessons/04-actuated-gait.lesson";
+    assert_int_equal(kick(NULL, NULL, "run %s --run hip_heavy --no-frames --out '%s' --set "
+                                      "render.width=640", l, outdir), 0);
+    snprintf(path, sizeof path, "%s/04-actuated-gait/hip_heavy/summary.txt", outdir);
+    sum = slurp(path);
+    assert_non_null(sum);
+    assert_non_null(strstr(sum, "\nkick_version = " KICK_VERSION "\n"));
+    assert_non_null(strstr(sum, "lesson = lessons/04-actuated-gait.lesson\n"));
+    assert_int_equal(sh(&sha, NULL, "sha256sum %s | cut -c1-64", l), 0);
+    char want[200];
+    snprintf(want, sizeof want, "\nlesson_sha256 = %.64s\n", sha);
+    assert_non_null(strstr(sum, want));
+    free(sha);
+    /* the override, a lesson value and a default */
+    assert_non_null(strstr(sum, "\nrender.width = 640\n"));
+    assert_non_null(strstr(sum, "\nmodel.hip_mass = 1\n"));
+    assert_non_null(strstr(sum, "\nactuation.profile = pulse\n"));
+    assert_non_null(strstr(sum, "\nsolver.max_steps = 500000\n"));
+    assert_non_null(strstr(sum, "\nsolver.max_time = 600\n"));
+    assert_non_null(strstr(sum, "\nrun.start = fixpoint\n"));
+    assert_non_null(strstr(sum, "\nrun.phi1 = 0.0385\n"));
+    /* every setting of a run that `kick keys` lists */
+    assert_int_equal(kick(&keys, NULL, "keys"), 0);
+    int settings = 0;
+    for (char *k = keys; k && *k; k = strchr(k, '\n') ? strchr(k, '\n') + 1 : NULL) {
+        char name[80];
+        if (sscanf(k, "%79[a-z0-9_.] (", name) != 1 || !strncmp(name, "lesson.", 7)
+            || !strncmp(name, "sweep.", 6))
+            continue;
+        char line[100];
+        snprintf(line, sizeof line, "\n%s = ", name);
+        if (!strstr(sum, line))
+            fail_msg("summary.txt has no `%s`", name);
+        settings++;
+    }
+    assert_true(settings >= 34); /* 34 when this was written */
+    free(keys);
+
+    /* given back as --set on a lesson of defaults, the settings make the same run */
+    char args[8000] = "", lesson[600];
+    size_t len = 0;
+    for (char *p = strstr(sum, "\nmodel."); p && *p; p = strchr(p + 1, '\n')) {
+        char k[80], v[200];
+        if (sscanf(p + 1, "%79[a-z0-9_.] = %199[^\n]", k, v) == 2 && strchr(k, '.'))
+            len += (size_t)snprintf(args + len, sizeof args - len, " --set '%s=%s'", k, v);
+    }
+    lesson_file(lesson, sizeof lesson, "again", "[run hip_heavy]\n");
+    char *err = NULL;
+    if (sh(NULL, &err, "'%s' run '%s' --no-frames --out '%s'%s", kick_bin, lesson, outdir, args))
+        fail_msg("the run from summary.txt's settings failed:\n%s", err);
+    free(err);
+    char a[800], b[800];
+    snprintf(a, sizeof a, "%s/04-actuated-gait/hip_heavy/steps.csv", outdir);
+    snprintf(b, sizeof b, "%s/again/hip_heavy/steps.csv", outdir);
+    char *sa = slurp(a), *sb = slurp(b);
+    assert_non_null(sa);
+    assert_non_null(sb);
+    assert_string_equal(sa, sb);
+    free(sa);
+    free(sb);
+    free(sum);
+}
+
+/* The hip-heavy gait of lesson 4 settles; with the kick at 0.3 s and
+ * started from the initial state it walks its 30 steps while dying (issue
+ * 12: it falls after 34), and summary.txt says it has not settled. */
+static void summary_says_whether_the_walk_settled(void **state)
+{
+    (void)state;
+    char outdir[600], path[800];
+    snprintf(outdir, sizeof outdir, "%s/settle", tmp_root);
+    const char *l = "lessons/04-actuated-gait.lesson --run hip_heavy --no-frames";
+    assert_int_equal(kick(NULL, NULL, "run %s --out '%s'", l, outdir), 0);
+    snprintf(path, sizeof path, "%s/04-actuated-gait/hip_heavy/summary.txt", outdir);
+    char *sum = slurp(path);
+    assert_non_null(strstr(sum, "\noutcome = walking\n"));
+    assert_non_null(strstr(sum, "\nsettled = yes\n"));
+    assert_non_null(strstr(sum, "\nsettled_changes = 10\n"));
+    free(sum);
+    assert_int_equal(kick(NULL, NULL, "run %s --out '%s' --set actuation.delay=0.3 --set "
+                                      "run.start=initial", l, outdir), 0);
+    sum = slurp(path);
+    assert_non_null(strstr(sum, "\nsteps = 30\n"));
+    assert_non_null(strstr(sum, "\noutcome = walking\n"));
+    assert_non_null(strstr(sum, "\nsettled = no\n"));
+    assert_non_null(strstr(sum, "\nsettled_why = still changing\n"));
+    double change = 0;
+    const char *c = strstr(sum, "\nsettled_max_change = ");
+    assert_non_null(c);
+    assert_int_equal(sscanf(c, "\nsettled_max_change = %lf", &change), 1);
+    assert_true(change > 1e-3); /* steps still shrinking by millimetres */
+    free(sum);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(set_overrides_are_checked_together_in_any_order),
+        cmocka_unit_test(set_works_on_every_subcommand),
+        cmocka_unit_test(frame_limit_applies_only_when_pictures_are_drawn),
+        cmocka_unit_test(reserved_run_names_are_refused_at_their_line),
+        cmocka_unit_test(no_subcommand_writes_into_another_s_folder),
+        cmocka_unit_test(out_naming_a_file_fails_without_a_success_line),
+        cmocka_unit_test(full_disk_fails_cleanly_and_keeps_the_previous_output),
+        cmocka_unit_test(read_only_folder_fails_cleanly),
+        cmocka_unit_test(summary_says_how_the_run_was_made),
+        cmocka_unit_test(summary_says_whether_the_walk_settled),
+    };
+    return cmocka_run_group_tests(tests, setup, teardown);
+}
