@@ -832,6 +832,19 @@ int kick_params_format(const struct kick_params *p, size_t i, char *buf, size_t 
             snprintf(buf, n, "none");
         return 0;
     }
+    case KICK_KEY_TARGET: {
+        struct kick_feedback_target tg;
+        memcpy(&tg, field, sizeof tg);
+        if (tg.fixpoint) {
+            snprintf(buf, n, "fixpoint");
+            return 0;
+        }
+        char v[3][32];
+        for (int c = 0; c < 3; c++)
+            format_exact(tg.value[c], v[c], sizeof v[c]);
+        snprintf(buf, n, "%s %s %s", v[0], v[1], v[2]);
+        return 0;
+    }
     case KICK_KEY_TEXT:
     case KICK_KEY_AXIS:
         break;

@@ -344,7 +344,7 @@ static void full_disk_fails_cleanly_and_keeps_the_previous_output(void **state)
     (void)state;
     char outdir[600], *out = NULL, *err = NULL;
     snprintf(outdir, sizeof outdir, "%s/full", tmp_root);
-    const char *l = "lessons/04-actuated-gait.lesson --run hip_heavy --no-frames";
+    const char *l = "tests/cli/hip-heavy.lesson --no-frames";
     /* nothing earlier: nothing is left, not even the lesson's folder */
     int st = sh(&out, &err, "ulimit -f 16; '%s' run %s --out '%s'", kick_bin, l, outdir);
     assert_clean_failure(st, out, err, "cannot write trajectory.csv: File too large", tmp_root);
@@ -354,14 +354,14 @@ static void full_disk_fails_cleanly_and_keeps_the_previous_output(void **state)
 
     assert_int_equal(kick(NULL, NULL, "run %s --out '%s'", l, outdir), 0);
     char steps[700];
-    snprintf(steps, sizeof steps, "%s/04-actuated-gait/hip_heavy/trajectory.csv", outdir);
+    snprintf(steps, sizeof steps, "%s/hip-heavy/hip_heavy/trajectory.csv", outdir);
     char *before = slurp(steps);
     assert_non_null(before);
     st = sh(&out, &err, "ulimit -f 16; '%s' run %s --set run.steps=20 --out '%s'", kick_bin, l,
             outdir);
     assert_clean_failure(st, out, err, "File too large", outdir);
     char want[800];
-    snprintf(want, sizeof want, "the previous output in %s/04-actuated-gait/hip_heavy/ was kept",
+    snprintf(want, sizeof want, "the previous output in %s/hip-heavy/hip_heavy/ was kept",
              outdir);
     assert_non_null(strstr(err, want));
     free(out);
@@ -431,14 +431,14 @@ static void summary_says_how_the_run_was_made(void **state)
     (void)state;
     char outdir[600], path[800], *sum = NULL, *keys = NULL, *sha = NULL;
     snprintf(outdir, sizeof outdir, "%s/how", tmp_root);
-    const char *l = "lessons/04-actuated-gait.lesson";
+    const char *l = "tests/cli/hip-heavy.lesson";
     assert_int_equal(kick(NULL, NULL, "run %s --run hip_heavy --no-frames --out '%s' --set "
                                       "render.width=640", l, outdir), 0);
-    snprintf(path, sizeof path, "%s/04-actuated-gait/hip_heavy/summary.txt", outdir);
+    snprintf(path, sizeof path, "%s/hip-heavy/hip_heavy/summary.txt", outdir);
     sum = slurp(path);
     assert_non_null(sum);
     assert_non_null(strstr(sum, "\nkick_version = " KICK_VERSION "\n"));
-    assert_non_null(strstr(sum, "lesson = lessons/04-actuated-gait.lesson\n"));
+    assert_non_null(strstr(sum, "lesson = tests/cli/hip-heavy.lesson\n"));
     assert_int_equal(sh(&sha, NULL, "sha256sum %s | cut -c1-64", l), 0);
     char want[200];
     snprintf(want, sizeof want, "\nlesson_sha256 = %.64s\n", sha);
@@ -483,7 +483,7 @@ static void summary_says_how_the_run_was_made(void **state)
         fail_msg("the run from summary.txt's settings failed:\n%s", err);
     free(err);
     char a[800], b[800];
-    snprintf(a, sizeof a, "%s/04-actuated-gait/hip_heavy/steps.csv", outdir);
+    snprintf(a, sizeof a, "%s/hip-heavy/hip_heavy/steps.csv", outdir);
     snprintf(b, sizeof b, "%s/again/hip_heavy/steps.csv", outdir);
     char *sa = slurp(a), *sb = slurp(b);
     assert_non_null(sa);
@@ -494,17 +494,18 @@ static void summary_says_how_the_run_was_made(void **state)
     free(sum);
 }
 
-/* The hip-heavy gait of lesson 4 settles; with the kick at 0.3 s and
- * started from the initial state it walks its 30 steps while dying (issue
- * 12: it falls after 34), and summary.txt says it has not settled. */
+/* Lesson 4's hip-heavy gait (as issue 12 found it, tests/cli/hip-heavy.lesson)
+ * settles; with the kick at 0.3 s and started from the initial state it
+ * walks its 30 steps while dying (it falls after 34), and summary.txt says
+ * it has not settled. */
 static void summary_says_whether_the_walk_settled(void **state)
 {
     (void)state;
     char outdir[600], path[800];
     snprintf(outdir, sizeof outdir, "%s/settle", tmp_root);
-    const char *l = "lessons/04-actuated-gait.lesson --run hip_heavy --no-frames";
+    const char *l = "tests/cli/hip-heavy.lesson --no-frames";
     assert_int_equal(kick(NULL, NULL, "run %s --out '%s'", l, outdir), 0);
-    snprintf(path, sizeof path, "%s/04-actuated-gait/hip_heavy/summary.txt", outdir);
+    snprintf(path, sizeof path, "%s/hip-heavy/hip_heavy/summary.txt", outdir);
     char *sum = slurp(path);
     assert_non_null(strstr(sum, "\noutcome = walking\n"));
     assert_non_null(strstr(sum, "\nsettled = yes\n"));
