@@ -13,8 +13,3 @@ subdir('layers')
 if fs.exists('analysis/meson.build')
   subdir('analysis')
 endif
-
-# Each layer of src/ includes only the layers below it (the rule is written
-# once, in layers/check_includes.sh).
-test('layers', find_program('layers/check_includes.sh'), args : [meson.project_source_root()],
-  suite : 'core')

@@ -7,17 +7,20 @@
 #
 #   lesson < model < sim < analysis < render < io < cli
 #
-# Exceptions: render may include io/png.h (the PNG writer it encodes frames
-# with) and io/paths.h (output names, a header that includes nothing);
-# render and cli may include the generated kick_config.h.
+# Exceptions: render draws from plain descriptions, so it may not include
+# analysis/ (src/render/render.h says why), but it may include io/png.h (the
+# PNG writer it encodes frames with) and io/paths.h (output names, a header
+# that includes nothing); render and cli may include the generated
+# kick_config.h.
 # Prints every include that breaks the rule and exits 1 if there was one.
 root=${1:-.}
 order="lesson model sim analysis render io cli"
 status=0
-rank() { i=0; for l in $order; do [ "$l" = "$1" ] && { echo $i; return; }; i=$((i + 1)); done; echo -1; }
+# rank NAME: sets r to NAME's place in the order (0 lowest), -1 when not a layer
+rank() { r=-1; i=0; for l in $order; do [ "$l" = "$1" ] && r=$i; i=$((i + 1)); done; }
 for dir in "$root"/src/*/; do
-  layer=$(basename "$dir")
-  mine=$(rank "$layer")
+  layer=${dir%/}; layer=${layer##*/}
+  rank "$layer"; mine=$r
   if [ "$mine" -lt 0 ]; then
     echo "src/$layer/: not a layer of the pipeline ($order): add it to the order here"
     status=1
@@ -29,20 +32,25 @@ for dir in "$root"/src/*/; do
     [ -n "$hits" ] || continue
     while IFS= read -r hit; do
       line=${hit%%:*}
-      inc=$(echo "$hit" | sed 's/.*#[[:space:]]*include[[:space:]]*"\([^"]*\)".*/\1/')
+      inc=${hit#*\"}; inc=${inc%%\"*}
       case "$inc" in
         */*) to=${inc%%/*} ;;
         kick_config.h)
           [ "$layer" = render ] || [ "$layer" = cli ] && continue
-          echo "src/$layer/$(basename "$f"):$line: includes $inc, which only render and cli may"
+          echo "src/$layer/${f##*/}:$line: includes $inc, which only render and cli may"
           status=1
           continue ;;
         *) to=$layer ;; # a header beside the file
       esac
       [ "$layer" = render ] && { [ "$inc" = io/png.h ] || [ "$inc" = io/paths.h ]; } && continue
-      theirs=$(rank "$to")
+      if [ "$layer" = render ] && [ "$to" = analysis ]; then
+        echo "src/$layer/${f##*/}:$line: includes $inc: render draws from plain descriptions and includes nothing of analysis"
+        status=1
+        continue
+      fi
+      rank "$to"; theirs=$r
       if [ "$theirs" -lt 0 ] || [ "$theirs" -gt "$mine" ]; then
-        echo "src/$layer/$(basename "$f"):$line: includes $inc: $layer may include only $(echo "$order" | cut -d' ' -f1-$((mine + 1)))"
+        echo "src/$layer/${f##*/}:$line: includes $inc: $layer may include only $(echo "$order" | cut -d' ' -f1-$((mine + 1)))"
         status=1
       fi
     done <<EOF_HITS

@@ -1,4 +1,4 @@
-# Layering: what each folder of src/ may include.
-render_includes = find_program('render_includes.sh')
-test('render_includes_no_analysis', render_includes, args : [meson.project_source_root()],
+# Layering: what each folder of src/ may include. The rule is written once,
+# in check_includes.sh.
+test('layers', find_program('check_includes.sh'), args : [meson.project_source_root()],
   suite : 'layers')
