@@ -97,6 +97,7 @@ REAL(speed, speed)
 REAL(step_length, step_length)
 REAL(energy, energy_per_step)
 REAL(cot, cost_of_transport)
+REAL(settled, settled)
 #undef REAL
 
 static double alpha_value(const struct kick_sweep_cell *c)
@@ -168,6 +169,12 @@ static const struct kick_measure_info table[KICK_MEASURE_COUNT] = {
                             .tail = "rad", .values = KICK_VALUES_PER_STRIDE,
                             .best = KICK_BEST_NONE, .limit = NAN, .columns = KICK_SWEEP_ALPHA,
                             .value = alpha_value, .write = alpha_write, .read = alpha_read},
+    [KICK_MEASURE_SETTLED] = {.id = KICK_MEASURE_SETTLED, .name = "settled", .unit = "",
+                              .about = "1: the post-strike state stopped changing, 0: not",
+                              .tail = "", .values = KICK_VALUES_COUNT,
+                              .best = KICK_BEST_NONE, .limit = NAN, .columns = 1,
+                              .value = settled_value, .write = settled_write,
+                              .read = settled_read},
 };
 
 const struct kick_measure_info *kick_measure_info(enum kick_measure m)

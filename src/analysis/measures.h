@@ -32,6 +32,9 @@ enum kick_measure {
     KICK_MEASURE_ALPHA,             /* the post-strike stance angles of the last
                                        KICK_SWEEP_ALPHA strikes, oldest first (the bifurcation
                                        diagram's points); CSV columns alpha_1..alpha_16 */
+    KICK_MEASURE_SETTLED,           /* 1 when the post-strike state stopped changing by the
+                                       end (analysis/settle.h's rule), else 0: a cell that
+                                       walked its steps while dying is not a gait */
     KICK_MEASURE_COUNT
 };
 

@@ -12,6 +12,7 @@
 #include <unistd.h>
 
 #include "analysis/fixpoint.h"
+#include "analysis/settle.h"
 #include "analysis/stride.h"
 #include "sim/sim.h"
 
@@ -222,6 +223,7 @@ static void undefined_cell(struct kick_sweep_cell *c)
 {
     c->lambda_max = c->speed = c->step_length = NAN;
     c->energy_per_step = c->cost_of_transport = NAN;
+    c->settled = NAN;
     c->steps = 0;
     c->n_alpha = 0;
     for (int k = 0; k < KICK_SWEEP_ALPHA; k++)
@@ -284,6 +286,9 @@ long kick_sweep_compute_cell(const struct kick_sweep_result *r,
         for (size_t k = 0; k < na; k++)
             c->alpha[k] = tr.strikes[n - na + k].post[0];
     }
+    struct kick_settle settle;
+    kick_settle_assess(&tr, &settle);
+    c->settled = settle.settled ? 1.0 : 0.0;
     kick_trajectory_free(&tr);
 
     if (wants(r, KICK_MEASURE_LAMBDA_MAX)) {

@@ -52,6 +52,7 @@ struct kick_sweep_cell {
     double lambda_max, speed, step_length, energy_per_step, cost_of_transport;
     int n_alpha;                      /* alpha[0..n_alpha) valid, oldest first */
     double alpha[KICK_SWEEP_ALPHA];
+    double settled;                   /* 1 or 0 (analysis/settle.h), NaN when undefined */
 };
 
 /* One axis of the grid, values resolved. */

@@ -24,7 +24,7 @@ static const char usage_sweep[] =
     "a named sweep writes to sweep-NAME/ instead of sweep/): every cell is the sweep's run with the axis\n"
     "values set, started from its initial state or its periodic gait, simulated and\n"
     "measured (steps, outcome, lambda_max, speed, step_length, energy_per_step,\n"
-    "cost_of_transport, alpha). Writes OUT/<lesson>/sweep/sweep.csv, one row per\n"
+    "cost_of_transport, alpha, settled). Writes OUT/<lesson>/sweep/sweep.csv, one row per\n"
     "cell, and sweep.png when the build has the renderer.\n"
     "\n"
     "  --sweep NAME only the sweep [sweep NAME]\n"

@@ -176,7 +176,7 @@
       "initial: every cell starts from the run's state; fixpoint: on its periodic gait")        \
     O("sweep", "measure", LIST, LIST, 0, 0,                                                     \
       "steps | outcome | lambda_max | speed | step_length | energy_per_step | "                 \
-      "cost_of_transport | alpha",                                                              \
+      "cost_of_transport | alpha | settled",                                                              \
       "steps", "", "what each cell records, separated by spaces; the first is drawn")
 
 enum bound { B_NONE, B_OPEN, B_CLOSED };

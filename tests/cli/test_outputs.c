@@ -526,6 +526,29 @@ static void summary_says_whether_the_walk_settled(void **state)
     free(sum);
 }
 
+/* A sweep can measure it: over the kick's delay from the initial state,
+ * both cells walk their 30 steps but only the 0.6 s kick settles. */
+static void sweeps_measure_whether_the_walk_settled(void **state)
+{
+    (void)state;
+    char src[600], lesson[600], path[800];
+    snprintf(src, sizeof src, "%s/tests/cli/hip-heavy.lesson", src_root);
+    char *text = slurp(src);
+    assert_non_null(text);
+    char *with = malloc(strlen(text) + 200);
+    sprintf(with, "%s[sweep]\nx = actuation.delay 0.3 0.6 2\nstart = initial\n"
+                  "measure = settled steps\n", text);
+    lesson_file(lesson, sizeof lesson, "settle-sweep", with);
+    free(with);
+    free(text);
+    assert_int_equal(kick(NULL, NULL, "sweep '%s' --jobs 2 --out '%s/ss'", lesson, tmp_root), 0);
+    snprintf(path, sizeof path, "%s/ss/settle-sweep/sweep/sweep.csv", tmp_root);
+    char *csv = slurp(path);
+    assert_non_null(csv);
+    assert_string_equal(csv, "actuation.delay,settled,steps\n0.3,0,30\n0.6,1,30\n");
+    free(csv);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -539,6 +562,7 @@ int main(void)
         cmocka_unit_test(read_only_folder_fails_cleanly),
         cmocka_unit_test(summary_says_how_the_run_was_made),
         cmocka_unit_test(summary_says_whether_the_walk_settled),
+        cmocka_unit_test(sweeps_measure_whether_the_walk_settled),
     };
     return cmocka_run_group_tests(tests, setup, teardown);
 }
