@@ -1,6 +1,6 @@
 # render: pictures from trajectories and plain figure descriptions (OSMesa,
 # FreeType). May include lesson/, model/, sim/ and render/ (not analysis/),
-# and io/png.h and io/paths.h (tests/layers; render.h says why).
+# and io/png.h, io/video.h and io/paths.h (tests/layers; render.h says why).
 # Rendering (OSMesa, FreeType, fontconfig, libpng) appends to render_src and
 # render_deps only when every library is found, so the core builds without GL.
 osmesa_dep = dependency('osmesa', required : get_option('render'))

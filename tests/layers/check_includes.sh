@@ -8,10 +8,10 @@
 #   lesson < model < sim < analysis < render < io < cli
 #
 # Exceptions: render draws from plain descriptions, so it may not include
-# analysis/ (src/render/render.h says why), but it may include io/png.h (the
-# PNG writer it encodes frames with) and io/paths.h (output names, a header
-# that includes nothing); render and cli may include the generated
-# kick_config.h.
+# analysis/ (src/render/render.h says why), but it may include the writers it
+# encodes frames with, io/png.h and io/video.h (built into the render
+# library), and io/paths.h (output names, a header that includes nothing).
+# Any layer may include the generated kick_config.h (what the build has).
 # Prints every include that breaks the rule and exits 1 if there was one.
 root=${1:-.}
 order="lesson model sim analysis render io cli"
@@ -35,14 +35,10 @@ for dir in "$root"/src/*/; do
       inc=${hit#*\"}; inc=${inc%%\"*}
       case "$inc" in
         */*) to=${inc%%/*} ;;
-        kick_config.h)
-          [ "$layer" = render ] || [ "$layer" = cli ] && continue
-          echo "src/$layer/${f##*/}:$line: includes $inc, which only render and cli may"
-          status=1
-          continue ;;
+        kick_config.h) continue ;;
         *) to=$layer ;; # a header beside the file
       esac
-      [ "$layer" = render ] && { [ "$inc" = io/png.h ] || [ "$inc" = io/paths.h ]; } && continue
+      [ "$layer" = render ] && case "$inc" in io/png.h|io/video.h|io/paths.h) true ;; *) false ;; esac && continue
       if [ "$layer" = render ] && [ "$to" = analysis ]; then
         echo "src/$layer/${f##*/}:$line: includes $inc: render draws from plain descriptions and includes nothing of analysis"
         status=1
