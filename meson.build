@@ -19,6 +19,7 @@ sundials_dep = dependency('SUNDIALS', method : 'cmake', version : '>= 6.0',
              'SUNDIALS::sunnonlinsolfixedpoint', 'SUNDIALS::sunlinsoldense',
              'SUNDIALS::sunmatrixdense'])
 inih_dep = dependency('inih')
+nettle_dep = dependency('nettle') # SHA-256 of the lesson in summary.txt
 lapacke_dep = dependency('lapacke', required : get_option('lapacke'))
 
 conf = configuration_data()
@@ -39,7 +40,7 @@ subdir('src/io')
 subdir('src/analysis')
 subdir('src/cli')
 
-core_deps = [m_dep, thread_dep, sundials_dep, inih_dep, lapacke_dep]
+core_deps = [m_dep, thread_dep, sundials_dep, inih_dep, nettle_dep, lapacke_dep]
 kickcore = static_library('kickcore', core_src,
   include_directories : [inc, config_inc], dependencies : core_deps)
 kickcore_dep = declare_dependency(link_with : kickcore,
@@ -62,17 +63,13 @@ if render_src.length() > 0
     include_directories : inc, dependencies : render_deps)]
 endif
 
-# The command line's figures (src/cli/sweep_figure.c): analysis' results
-# described for render, which `kick sweep` draws sweep.png through. Built
-# with or without the renderer (without: it says there is none).
-kickfigure = static_library('kickfigure', files('src/cli/sweep_figure.c'),
+kickcli = static_library('kickcli', cli_src,
   include_directories : [inc, config_inc], dependencies : [kickcore_dep] + kick_render_dep)
-kickfigure_dep = declare_dependency(link_with : kickfigure, include_directories : inc,
-  dependencies : kick_render_dep)
+kickcli_dep = declare_dependency(link_with : kickcli, include_directories : inc,
+  dependencies : [kickcore_dep] + kick_render_dep)
 
-kick = executable('kick', 'src/main.c',
-  include_directories : [inc, config_inc],
-  dependencies : [kickcore_dep, kickfigure_dep] + kick_render_dep)
+kick = executable('kick', cli_main,
+  include_directories : [inc, config_inc], dependencies : [kickcli_dep])
 
 if get_option('tests')
   subdir('tests')

@@ -1,3 +1,7 @@
+# io: every output path (paths.c), atomic output folders, the CSV and summary
+# writers, the PNG writer. May include lesson/ up to render/ and io/
+# (tests/layers); io/png.h, io/video.h and io/paths.h are also used by render.
+
 # The lesson page's style, controls and script (assets/page/), compiled in
 # as text so a page needs nothing of the source tree.
 page_assets = custom_target('page_assets',
@@ -8,5 +12,6 @@ page_assets = custom_target('page_assets',
              'kick_page_css=@INPUT1@', 'kick_page_player_html=@INPUT2@',
              'kick_page_js=@INPUT3@'])
 
-core_src += files('html.c', 'outdir.c', 'page.c', 'page_file.c', 'page_index.c', 'results.c')
+core_src += files('digest.c', 'fastfmt.c', 'html.c', 'outdir.c', 'page.c', 'page_file.c',
+                  'page_index.c', 'paths.c', 'results.c', 'sweep_files.c')
 core_src += page_assets

@@ -24,6 +24,9 @@ struct kick_outdir {
     char tmp_name[128];         /* temporary name inside parent */
     char tmp_path[KICK_PATH_MAX]; /* a path to write the files into */
     char final_path[KICK_PATH_MAX]; /* for messages */
+    size_t made_from;           /* the parents of final_path whose paths are at least
+                                   this long were made by kick_outdir_begin; abort
+                                   removes them again when empty. 0: none made */
 };
 
 /* 1 when NAME can be a folder name kick creates (letters, digits, - _ .,
@@ -42,11 +45,19 @@ int kick_outdir_begin(const char *out_root, const char *const *dirs, size_t n,
  * or when there is no such file, -1 otherwise. */
 int kick_outdir_keep_file(const struct kick_outdir *od, const char *file);
 
+/* Carries everything of the output being replaced over into the new one
+ * except SKIP (hard links; folders recreated), for a command that writes one
+ * file into another command's folder: `kick fixpoint` keeps what `kick run`
+ * wrote beside its fixpoint.csv. 0 when done or when there is no old
+ * output, -1 otherwise. */
+int kick_outdir_keep_all_but(const struct kick_outdir *od, const char *skip);
+
 /* Swaps the temporary folder into place. Returns 0, or -1 with a message
  * (the temporary folder is then removed and the old output stays). */
 int kick_outdir_commit(struct kick_outdir *od, char *err, size_t errlen);
 
-/* Throws the temporary folder away; the old output stays. */
+/* Throws the temporary folder away, and the folders above it that
+ * kick_outdir_begin made if they are empty; the old output stays. */
 void kick_outdir_abort(struct kick_outdir *od);
 
 #endif

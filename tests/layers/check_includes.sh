@@ -1,0 +1,57 @@
+#!/bin/sh
+# check_includes.sh SOURCE_ROOT - every file under src/ includes only kick
+# headers of its own folder or of the folders below it in the pipeline
+# (design.md, "The way data flows"). This is the one place the rule is
+# written; each src/FOLDER/meson.build says in its first comment what the
+# folder owns and may include.
+#
+#   lesson < model < sim < analysis < render < io < cli
+#
+# Exceptions: render draws from plain descriptions, so it may not include
+# analysis/ (src/render/render.h says why), but it may include the writers it
+# encodes frames with, io/png.h and io/video.h (built into the render
+# library), and io/paths.h (output names, a header that includes nothing).
+# Any layer may include the generated kick_config.h (what the build has).
+# Prints every include that breaks the rule and exits 1 if there was one.
+root=${1:-.}
+order="lesson model sim analysis render io cli"
+status=0
+# rank NAME: sets r to NAME's place in the order (0 lowest), -1 when not a layer
+rank() { r=-1; i=0; for l in $order; do [ "$l" = "$1" ] && r=$i; i=$((i + 1)); done; }
+for dir in "$root"/src/*/; do
+  layer=${dir%/}; layer=${layer##*/}
+  rank "$layer"; mine=$r
+  if [ "$mine" -lt 0 ]; then
+    echo "src/$layer/: not a layer of the pipeline ($order): add it to the order here"
+    status=1
+    continue
+  fi
+  for f in "$dir"*.c "$dir"*.h; do
+    [ -e "$f" ] || continue
+    hits=$(grep -n '^[[:space:]]*#[[:space:]]*include[[:space:]]*"' "$f")
+    [ -n "$hits" ] || continue
+    while IFS= read -r hit; do
+      line=${hit%%:*}
+      inc=${hit#*\"}; inc=${inc%%\"*}
+      case "$inc" in
+        */*) to=${inc%%/*} ;;
+        kick_config.h) continue ;;
+        *) to=$layer ;; # a header beside the file
+      esac
+      [ "$layer" = render ] && case "$inc" in io/png.h|io/video.h|io/paths.h) true ;; *) false ;; esac && continue
+      if [ "$layer" = render ] && [ "$to" = analysis ]; then
+        echo "src/$layer/${f##*/}:$line: includes $inc: render draws from plain descriptions and includes nothing of analysis"
+        status=1
+        continue
+      fi
+      rank "$to"; theirs=$r
+      if [ "$theirs" -lt 0 ] || [ "$theirs" -gt "$mine" ]; then
+        echo "src/$layer/${f##*/}:$line: includes $inc: $layer may include only $(echo "$order" | cut -d' ' -f1-$((mine + 1)))"
+        status=1
+      fi
+    done <<EOF_HITS
+$hits
+EOF_HITS
+  done
+done
+exit $status
