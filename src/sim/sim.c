@@ -93,7 +93,8 @@ static int roots(sunrealtype t, N_Vector yv, sunrealtype *g, void *user)
     kick_drives_lengths(&s->drv, t, s->stance_leg, &L);
     g[0] = kick_swing_foot_height(&st, &L);
     g[1] = L.l1 * cos(st.phi1);
-    g[2] = st.phi1 - s->phi1_start - TIP_MARGIN;
+    if (s->p->events.backward == KICK_BACKWARD_FALL) /* the third root only then */
+        g[2] = st.phi1 - s->phi1_start - TIP_MARGIN;
     return 0;
 }
 
