@@ -13,7 +13,8 @@
 
 const char kick_steps_header[] =
     "step,t,phi1_pre,phi2_pre,dphi1_pre,dphi2_pre,phi1_post,phi2_post,dphi1_post,"
-    "dphi2_post,energy_pre,energy_post,impact_loss,actuator_work,step_length";
+    "dphi2_post,energy_pre,energy_post,impact_loss,actuator_work,step_length,"
+    "impulse_normal,friction_needed";
 const char kick_trajectory_header[] =
     "t,step,phi1,phi2,dphi1,dphi2,l1,l2,hip_x,hip_y,foot_x,foot_y,energy";
 
@@ -46,10 +47,11 @@ static int write_steps(const char *dir, const struct kick_trajectory *tr, char *
     for (size_t i = 0; i < tr->n_strikes; i++) {
         const struct kick_strike *s = &tr->strikes[i];
         fprintf(f, "%d,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,"
-                   "%.12g,%.12g,%.12g\n",
+                   "%.12g,%.12g,%.12g,%.12g,%.12g\n",
                 s->step, s->t, s->pre[0], s->pre[1], s->pre[2], s->pre[3], s->post[0],
                 s->post[1], s->post[2], s->post[3], s->energy_pre, s->energy_post,
-                s->impact_loss, s->actuator_work, s->step_length);
+                s->impact_loss, s->actuator_work, s->step_length, s->impulse_normal,
+                s->friction_needed);
     }
     return close_checked(f, KICK_FILE_STEPS, err, n);
 }
