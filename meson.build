@@ -14,7 +14,9 @@ endif
 m_dep = cc.find_library('m')
 thread_dep = dependency('threads')
 # Debian ships SUNDIALS with a CMake package file and no pkg-config file.
-sundials_dep = dependency('SUNDIALS', method : 'cmake', version : '>= 6.0',
+# SUNDIALS 6 only: version 7 removed the error-handler calls (CVodeSetErrHandlerFn,
+# ERKStepSetErrHandlerFn) that sim/integrator.c uses for its messages.
+sundials_dep = dependency('SUNDIALS', method : 'cmake', version : ['>= 6.0', '< 7.0'],
   modules : ['SUNDIALS::cvode', 'SUNDIALS::arkode', 'SUNDIALS::kinsol', 'SUNDIALS::nvecserial',
              'SUNDIALS::sunnonlinsolfixedpoint', 'SUNDIALS::sunlinsoldense',
              'SUNDIALS::sunmatrixdense'])

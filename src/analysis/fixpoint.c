@@ -322,8 +322,7 @@ int kick_fixpoint_solve(const struct kick_stride_map *m, const double *x0,
     const int flag = KINSol(kin, u, KIN_LINESEARCH, scale, scale);
     out->kinsol_flag = flag;
     long nni = 0;
-    KINGetNumNonlinSolvIters(kin, &nni);
-    out->iterations = nni;
+    out->iterations = KINGetNumNonlinSolvIters(kin, &nni) == KIN_SUCCESS ? nni : -1;
 
     /* Where KINSOL stopped, or the best point it passed if that is better
      * (a line search that gave up may leave u at a worse point). */

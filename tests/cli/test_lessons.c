@@ -360,6 +360,51 @@ static void lesson9_feedback_makes_the_unstable_gait_stable(void **state)
         assert_true(csv(g, row, "lambda_max") < 1.0);
 }
 
+/* Every lesson's every run: summary.txt's totals balance, energy_end -
+ * energy_start = actuator_work - impact_loss (the pushes and an unfinished
+ * last step included), to what the integrator's rtol = 1e-9 and the
+ * summary's nine digits allow over 30 steps (2e-6 J); except the printed
+ * equations, which are not energy-consistent (lesson 7's point): they miss
+ * by joules. */
+static void every_runs_energy_ledger_balances(void **state)
+{
+    (void)state;
+    static const char *const lessons[] = {
+        "01-double-pendulum", "02-first-step", "03-heel-strike", "04-actuated-gait",
+        "05-when-and-where", "06-downhill", "07-reading-critically", "08-push-off",
+        "09-feedback"};
+    int runs = 0;
+    for (size_t k = 0; k < sizeof lessons / sizeof lessons[0]; k++) {
+        assert_int_equal(kick("run lessons/%s.lesson --no-frames", lessons[k]), 0);
+        char dir[600];
+        snprintf(dir, sizeof dir, "%s/%s", out, lessons[k]);
+        DIR *d = opendir(dir);
+        assert_non_null(d);
+        struct dirent *e;
+        while ((e = readdir(d))) {
+            char rel[700], path[1400];
+            snprintf(rel, sizeof rel, "%s/%s", lessons[k], e->d_name);
+            snprintf(path, sizeof path, "%s/%s/summary.txt", out, rel);
+            FILE *f = fopen(path, "r");
+            if (!f)
+                continue;
+            fclose(f);
+            const double e0 = atof(summary(rel, "energy_start"));
+            const double e1 = atof(summary(rel, "energy_end"));
+            const double w = atof(summary(rel, "actuator_work"));
+            const double l = atof(summary(rel, "impact_loss"));
+            const double miss = (e1 - e0) - (w - l);
+            if (!strcmp(summary(rel, "model.equations"), "paper"))
+                assert_true(fabs(miss) > 1.0);
+            else if (!(fabs(miss) <= 2e-6))
+                fail_msg("%s: energy_end - energy_start - (work - loss) = %g J", rel, miss);
+            runs++;
+        }
+        closedir(d);
+    }
+    assert_int_equal(runs, 18);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -373,6 +418,7 @@ int main(void)
         cmocka_unit_test(lesson7_printed_equations_fall_derived_step),
         cmocka_unit_test(lesson8_push_before_the_strike_costs_four_cos4_less),
         cmocka_unit_test(lesson9_feedback_makes_the_unstable_gait_stable),
+        cmocka_unit_test(every_runs_energy_ledger_balances),
     };
     return cmocka_run_group_tests(tests, setup, teardown);
 }
