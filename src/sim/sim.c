@@ -200,16 +200,24 @@ static double total_energy(struct sim *s, double t, const struct kick_state *st)
          + kick_potential_energy(&s->biped, st, &L, s->stance_x);
 }
 
+static void end_run_v(struct kick_trajectory *tr, enum kick_outcome o, double t,
+                      const char *fmt, va_list ap) __attribute__((format(printf, 4, 0)));
+static void end_run_v(struct kick_trajectory *tr, enum kick_outcome o, double t,
+                      const char *fmt, va_list ap)
+{
+    tr->outcome = o;
+    tr->t_end = t;
+    vsnprintf(tr->reason, sizeof tr->reason, fmt, ap);
+}
+
 static void end_run(struct kick_trajectory *tr, enum kick_outcome o, double t,
                     const char *fmt, ...) __attribute__((format(printf, 4, 5)));
 static void end_run(struct kick_trajectory *tr, enum kick_outcome o, double t,
                     const char *fmt, ...)
 {
     va_list ap;
-    tr->outcome = o;
-    tr->t_end = t;
     va_start(ap, fmt);
-    vsnprintf(tr->reason, sizeof tr->reason, fmt, ap);
+    end_run_v(tr, o, t, fmt, ap);
     va_end(ap);
 }
 
@@ -252,17 +260,15 @@ enum stretch_end {
 /* Ends the run at t with outcome o. The work of a step that the end cuts
  * short goes into the run's total (so energy_end - energy_start balances
  * against the work and the losses), as does the energy at the end. */
-static void finish(struct sim *s, struct kick_integrator *mem, struct kick_trajectory *tr, const sunrealtype *y,
-                   double t, enum kick_outcome o, const char *fmt, ...)
+static void finish(struct sim *s, struct kick_integrator *mem, struct kick_trajectory *tr,
+                   const sunrealtype *y, double t, enum kick_outcome o, const char *fmt, ...)
     __attribute__((format(printf, 7, 8)));
-static void finish(struct sim *s, struct kick_integrator *mem, struct kick_trajectory *tr, const sunrealtype *y,
-                   double t, enum kick_outcome o, const char *fmt, ...)
+static void finish(struct sim *s, struct kick_integrator *mem, struct kick_trajectory *tr,
+                   const sunrealtype *y, double t, enum kick_outcome o, const char *fmt, ...)
 {
     va_list ap;
-    tr->outcome = o;
-    tr->t_end = t;
     va_start(ap, fmt);
-    vsnprintf(tr->reason, sizeof tr->reason, fmt, ap);
+    end_run_v(tr, o, t, fmt, ap);
     va_end(ap);
     if (mem)
         add_stats(mem, tr);
