@@ -358,6 +358,20 @@ static void lesson9_feedback_makes_the_unstable_gait_stable(void **state)
     assert_true(csv(g, 6, "lambda_max") > 1.0);
     for (int row = 7; row <= 17; row++)
         assert_true(csv(g, row, "lambda_max") < 1.0);
+    /* the basins: open loop no start settles onto the gait, with feedback many do,
+     * and more starts keep walking */
+    int walk[2] = {0, 0}, settled[2] = {0, 0};
+    for (int k = 0; k < 2; k++) {
+        const char *b = k ? "09-feedback/sweep-basin_feedback/sweep.csv"
+                          : "09-feedback/sweep-basin_open/sweep.csv";
+        for (int row = 1; row <= 96; row++) {
+            walk[k] += csv(b, row, "steps") == 30;
+            settled[k] += csv(b, row, "settled") == 1;
+        }
+    }
+    assert_int_equal(settled[0], 0);
+    assert_true(settled[1] >= 20);
+    assert_true(walk[1] > 2 * walk[0]);
 }
 
 /* Every lesson's every run: summary.txt's totals balance, energy_end -
