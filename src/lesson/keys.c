@@ -142,16 +142,27 @@
     P("render", "slowdown", NUMBER, render.slowdown, IN, 0.01, 100, "", "1", "",                \
       "playback is this many times slower than the walker's time")                              \
     P("render", "pictures", LIST, render.pictures, LIST_ALL, 0, 0,                              \
-      "walker | phase | angles | slide | poster | mp4 | webm | gif", PICTURES_DEFAULT, "",      \
+      "walker | phase | angles | slide | poster | mp4 | webm | gif | energy", PICTURES_DEFAULT, \
+      "",                                                                                       \
       "the pictures each run writes, separated by spaces: PNG frames in walker/ phase/ "        \
-      "angles/ slide/, poster.png, and the slide as slide.mp4 (H.264), slide.webm (VP9) and "   \
-      "slide.gif; all: every PNG picture; mp4, webm and gif need kick built with video")        \
+      "angles/ slide/, poster.png, energy.png, and the slide as slide.mp4 (H.264), slide.webm " \
+      "(VP9) and slide.gif; all: every PNG picture; mp4, webm and gif need kick built with "    \
+      "video; none: no picture, and the run is left off the lesson's side-by-side slide")       \
     P("render", "compression", INTEGER, render.compression, IN, 0, 9, "", "3", "",              \
       "PNG zlib level: 0 fastest, 9 smallest")                                                  \
     P("render", "gif_width", INTEGER, render.gif_width, IN, 0, 8192, "", "0", "px",             \
       "width of slide.gif, at most render.width; 0: half of render.width")                      \
     P("render", "gif_fps", NUMBER, render.gif_fps, IN, 1, 50, "", "15", "frames/s",             \
       "frames per second of slide.gif; at most render.fps (a higher value is render.fps)")      \
+    P("render", "view", CHOICE, render.view, CHOICE, 0, 0, "follow | fixed", "follow", "",      \
+      "follow: the camera follows the walker smoothly; fixed: it stands still, the whole "      \
+      "path in view")                                                                           \
+    P("render", "axes", CHOICE, render.axes, CHOICE, 0, 0, "own | shared", "own", "",           \
+      "side-by-side slides: own: each run's plots fit its own ranges; shared: one range for "  \
+      "all runs")                                                                               \
+    P("render", "units", CHOICE, render.units, CHOICE, 0, 0, "auto | SI | scaled", "auto", "",  \
+      "labels in SI or scaled units (time in sqrt(l/g), energy in M g l); auto: scaled when "  \
+      "model.gravity = model.leg_length = 1")                                                   \
     P("run", "phi1", NUMBER, run.phi1, IN, -1.5, 1.5, "", "0.2", "rad",                         \
       "initial stance-leg angle (the paper's phi1)")                                            \
     P("run", "dphi1", NUMBER, run.dphi1, IN, -1000, 1000, "", "-2.165", "rad/s",                \
@@ -667,9 +678,9 @@ static int parse_list(const struct key_desc *d, const char *v, size_t n, unsigne
 
 static_assert(KICK_PIC_WALKER == 1u << 0 && KICK_PIC_PHASE == 1u << 1 &&
                   KICK_PIC_ANGLES == 1u << 2 && KICK_PIC_SLIDE == 1u << 3 &&
-                  KICK_PIC_POSTER == 1u << 4 && KICK_PIC_ALL == 0x1fu &&
+                  KICK_PIC_POSTER == 1u << 4 && KICK_PIC_ALL == 0x11fu &&
                   KICK_PIC_MP4 == 1u << 5 && KICK_PIC_WEBM == 1u << 6 &&
-                  KICK_PIC_GIF == 1u << 7 && KICK_PIC_VIDEOS == 0xe0u,
+                  KICK_PIC_GIF == 1u << 7 && KICK_PIC_VIDEOS == 0xe0u && KICK_PIC_ENERGY == 1u << 8,
               "render.pictures lists the pictures in the order of their bits");
 
 /* A video asked of a build that cannot make one is an error of the lesson

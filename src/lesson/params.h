@@ -68,11 +68,31 @@ enum kick_picture {
     KICK_PIC_ANGLES = 1u << 2, /* angles/ */
     KICK_PIC_SLIDE = 1u << 3,  /* slide/ */
     KICK_PIC_POSTER = 1u << 4, /* poster.png */
-    KICK_PIC_ALL = 0x1fu,      /* `all`: every PNG picture (videos are asked by name) */
+    KICK_PIC_ALL = 0x11fu,     /* `all`: every PNG picture (videos are asked by name) */
     KICK_PIC_MP4 = 1u << 5,    /* slide.mp4: the slide as H.264 */
     KICK_PIC_WEBM = 1u << 6,   /* slide.webm: VP9 */
     KICK_PIC_GIF = 1u << 7,    /* slide.gif: scaled to render.gif_width at render.gif_fps */
-    KICK_PIC_VIDEOS = 0xe0u    /* the three videos; they need a build with video */
+    KICK_PIC_VIDEOS = 0xe0u,   /* the three videos; they need a build with video */
+    KICK_PIC_ENERGY = 1u << 8  /* energy.png: energies, the ledger per step and per mass */
+};
+
+/* How the walker's camera moves (render.view). */
+enum kick_render_view {
+    KICK_RENDER_FOLLOW, /* follows the hip, smoothly, a window of a few steps wide */
+    KICK_RENDER_FIXED   /* stands still, fitted to the whole run's path */
+};
+
+/* Axes of the runs of a side-by-side slide (render.axes). */
+enum kick_render_axes {
+    KICK_AXES_OWN,   /* each run's plots fitted to its own ranges */
+    KICK_AXES_SHARED /* one range for all runs, so they compare at a glance */
+};
+
+/* Units of the labels (render.units). */
+enum kick_render_units {
+    KICK_UNITS_AUTO,  /* scaled when g = l0 = 1 (the lesson is written in scaled units), else SI */
+    KICK_UNITS_SI,    /* s, J, m */
+    KICK_UNITS_SCALED /* time in sqrt(l0/g), energy in M g l0 */
 };
 
 struct kick_model {
@@ -161,6 +181,9 @@ struct kick_render {
     int compression;   /* PNG zlib level 0..9 */
     int gif_width;     /* px of slide.gif, 0: half of width */
     double gif_fps;    /* frames per second of slide.gif (at most fps) */
+    enum kick_render_view view;   /* the walker's camera */
+    enum kick_render_axes axes;   /* own or shared plot ranges on side-by-side slides */
+    enum kick_render_units units; /* SI or scaled labels */
 };
 
 /* The initial state and budget of one run (section "run"). */
