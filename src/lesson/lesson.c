@@ -659,6 +659,21 @@ static int apply_entries(struct parser *ps, int scope, struct kick_params *p)
     return failed;
 }
 
+/* The override lines of run SCOPE, as written, for its label. */
+static void keep_overrides(struct parser *ps, int scope, struct kick_run *r)
+{
+    r->n_overrides = 0;
+    for (size_t i = 0; i < ps->n_entries && r->n_overrides < KICK_MAX_OVERRIDES; i++) {
+        const struct entry *e = &ps->entries[i];
+        if (e->scope != scope || !strcmp(e->section, "run"))
+            continue;
+        struct kick_override *o = &r->overrides[r->n_overrides++];
+        snprintf(o->key, sizeof o->key, "%s.%s", e->section, e->key);
+        snprintf(o->value, sizeof o->value, "%s", e->value);
+        o->line = e->line;
+    }
+}
+
 static void read_sweep(struct parser *ps, struct kick_lesson *l, size_t k)
 {
     char err[ERR_LEN];
@@ -766,6 +781,7 @@ static void build(struct parser *ps, struct kick_lesson *l)
         snprintf(r->name, sizeof r->name, "%s", ps->runs[k].name);
         r->line = ps->runs[k].line;
         r->params = l->base;
+        keep_overrides(ps, (int)k, r);
         int failed = apply_entries(ps, (int)k, &r->params);
         /* the overrides last, as if the run section ended with them */
         if (!sets_failed)

@@ -35,11 +35,31 @@ void kick_diags_add(struct kick_diags *d, const char *file, int line,
 void kick_diags_print(const struct kick_diags *d, FILE *to);
 void kick_diags_free(struct kick_diags *d);
 
+#define KICK_MAX_OVERRIDES 32 /* override lines a run keeps for its label */
+
+/* One `section.key = value` line of a [run NAME] section, as written. */
+struct kick_override {
+    char key[64];   /* "section.key" */
+    char value[64]; /* the value without its comment and spaces (cut at 63 bytes) */
+    int line;       /* where it stands in the file */
+};
+
 struct kick_run {
     char name[KICK_NAME_MAX]; /* [run NAME]: letters, digits, - _ . only */
     int line;                 /* where its section starts */
     struct kick_params params;
+    struct kick_override overrides[KICK_MAX_OVERRIDES]; /* its override lines, in file order
+                                                           (the first KICK_MAX_OVERRIDES) */
+    size_t n_overrides;
 };
+
+/* What run R changes, compactly, from its override lines: physical
+ * settings by their symbols with units ("\u03b7 = 0", "A = \u22120.04 m,
+ * P = 0.6 N s"), choices by their word ("sine", "before"), the rest by
+ * key; render.*, solver.* and events.* lines are left out (they change the
+ * pictures, the numerics or when a run ends, not the walker). "" when it
+ * changes nothing. */
+void kick_run_label(const struct kick_run *r, char *buf, size_t n);
 
 /* One axis of a [sweep]: `x = SECTION.KEY FROM TO COUNT` or a list of values. */
 struct kick_sweep_axis {

@@ -128,6 +128,38 @@ static void a_lone_run_gets_every_default(void **state)
     assert_null(l.stem);
 }
 
+/* A run's label says what it changes, from its own override lines, in
+ * their order: symbols with units, choices by their word, and nothing of
+ * the pictures, the solver or the rules of its end. */
+static void a_run_label_says_what_its_overrides_change(void **state)
+{
+    struct scratch *s = *state;
+    struct kick_lesson l;
+    load_good(write_file(s, "label.lesson",
+                         "[impact]\nrestitution = 0.5\n"
+                         "[run plastic]\nimpact.restitution = 0   ; no bounce\n"
+                         "[run kicked]\nactuation.profile = pulse\nactuation.amplitude = -0.04\n"
+                         "actuation.delay = 0.1\nrender.slowdown = 2\nevents.scuffing = fall\n"
+                         "solver.rtol = 1e-8\nphi1 = 0.1\n"
+                         "[run plain]\nphi1 = 0.2\n"),
+              &l);
+    char label[256];
+    kick_run_label(&l.runs[0], label, sizeof label);
+    assert_string_equal(label, "\u03b7 = 0");
+    assert_int_equal(l.runs[0].n_overrides, 1);
+    assert_string_equal(l.runs[0].overrides[0].key, "impact.restitution");
+    assert_int_equal(l.runs[0].overrides[0].line, 4);
+    kick_run_label(&l.runs[1], label, sizeof label);
+    assert_string_equal(label, "pulse, A = \u22120.04 m, delay = 0.1 s");
+    kick_run_label(&l.runs[2], label, sizeof label);
+    assert_string_equal(label, "");
+    /* Too small a buffer cuts between items, never inside one. */
+    char small[12];
+    kick_run_label(&l.runs[1], small, sizeof small);
+    assert_string_equal(small, "pulse");
+    kick_lesson_free(&l);
+}
+
 static void runs_copy_the_base_whatever_the_order_and_override_it(void **state)
 {
     struct scratch *s = *state;
@@ -444,6 +476,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(a_lone_run_gets_every_default),
+        cmocka_unit_test(a_run_label_says_what_its_overrides_change),
         cmocka_unit_test(runs_copy_the_base_whatever_the_order_and_override_it),
         cmocka_unit_test(text_keys_join_their_continuation_lines),
         cmocka_unit_test(a_list_may_continue_on_indented_lines),
