@@ -26,6 +26,11 @@ void kick_theme_default(struct kick_theme *t)
     t->color.swing = rgb(0xd01c1c);
     t->color.hip = rgb(0x1f4e9c);
     t->color.actuated = rgb(0xffb300);
+    t->color.leg_a = rgb(0x1b7837);
+    t->color.leg_b = rgb(0x762a83);
+    t->color.impulse = rgb(0xc51b7d);
+    t->color.push = rgb(0xd95f02);
+    t->color.torque = rgb(0x8c510a);
     t->color.floor = rgb(0x3a3a3a);
     t->color.ground = rgb(0xeeebe4);
     t->color.floor_tick = rgb(0x8c8c8c);
@@ -53,6 +58,8 @@ void kick_theme_default(struct kick_theme *t)
     t->line.gap = 7;
     t->line.cursor = 2;
     t->line.rule = 2;
+    t->line.outline = 3;
+    t->line.arrow = 5;
 
     t->font.title = 44;
     t->font.heading = 30;
@@ -148,12 +155,13 @@ struct key {
 
 static const struct key keys[] = {
     C(background), C(text), C(muted), C(title), C(rule), C(stance), C(swing), C(hip),
-    C(actuated), C(floor), C(ground), C(floor_tick), C(footprint), C(trail), C(axis),
+    C(actuated), C(leg_a), C(leg_b), C(impulse), C(push), C(torque), C(floor), C(ground), C(floor_tick), C(footprint), C(trail), C(axis),
     C(grid), C(strike), C(cursor), C(fall), C(note_bg),
     L(leg, 0.5, 60), L(glow, 0.5, 120), L(floor, 0.5, 30), L(floor_tick, 0.5, 30),
     L(trail, 0.5, 30), L(curve, 0.5, 30), L(axis, 0.5, 30), L(grid, 0.5, 30),
     L(tick, 0.5, 30), L(tick_length, 0, 60), L(strike, 0.5, 30), L(dash, 1, 100),
     L(gap, 1, 100), L(cursor, 0.5, 30), L(rule, 0, 30),
+    L(outline, 0, 30), L(arrow, 0.5, 30),
     F(title), F(heading), F(label), F(tick), F(readout), F(legend), F(note),
     W(walker, disc_max, 0.005, 0.5), W(walker, disc_min, 0, 100),
     W(walker, trail_time, 0, 60), W(walker, camera_time, 0.01, 10),

@@ -18,12 +18,16 @@ struct kick_theme {
     struct {
         struct kick_color background, text, muted, title, rule;
         struct kick_color stance, swing, hip, actuated;
+        struct kick_color leg_a, leg_b;          /* the walker's two physical legs, each its own */
+        struct kick_color impulse, push, torque; /* heel-strike impulse, push-off, hip torque */
         struct kick_color floor, ground, floor_tick, footprint, trail;
         struct kick_color axis, grid, strike, cursor, fall, note_bg;
     } color;
     struct {
         double leg, glow, floor, floor_tick, trail, curve, axis, grid, tick, tick_length;
         double strike, dash, gap, cursor, rule;
+        double outline; /* background edge around each leg, so two legs never merge */
+        double arrow;   /* impulse arrows and the hip torque's arc */
     } line;
     struct {
         double title, heading, label, tick, readout, legend, note;

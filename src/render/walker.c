@@ -181,10 +181,13 @@ void kick_walker_pose(struct kick_canvas *c, const struct kick_walker_view *v,
     kick_walker_project(v, smp->hip_x, smp->hip_y, &hx, &hy);
     kick_walker_project(v, smp->foot_x, smp->foot_y, &fx, &fy);
     struct kick_color bg = th->color.background;
-    struct kick_color stance = kick_color_mix(th->color.stance, bg, ps->faint);
-    struct kick_color swing = kick_color_mix(th->color.swing, bg, ps->faint);
+    /* By physical leg, not by role: the stance leg is leg stance_leg. */
+    int a_stands = smp->stance_leg != 1;
+    struct kick_color la = kick_color_mix(th->color.leg_a, bg, ps->faint);
+    struct kick_color lb = kick_color_mix(th->color.leg_b, bg, ps->faint);
+    struct kick_color stance = a_stands ? la : lb, swing = a_stands ? lb : la;
     struct kick_color hip = kick_color_mix(th->color.hip, bg, ps->faint);
-    double lw = th->line.leg * s;
+    double lw = th->line.leg * s, edge = th->line.outline * s;
     if (ps->mark_actuated) {
         /* Glow grows in over the first 5 cm/s so it does not flicker. */
         const double rates[2] = {smp->dl1, smp->dl2};
@@ -201,12 +204,75 @@ void kick_walker_pose(struct kick_canvas *c, const struct kick_walker_view *v,
                              th->line.glow * s, KICK_CAP_ROUND, g);
         }
     }
-    kick_canvas_line(c, hx, hy, fx, fy, lw, KICK_CAP_ROUND, swing);
-    kick_canvas_line(c, sx, sy, hx, hy, lw, KICK_CAP_ROUND, stance);
     double rf = kick_walker_disc_radius(v, th, s, ps, m->foot_mass);
     double rh = kick_walker_disc_radius(v, th, s, ps, m->hip_mass);
+    /* The swing leg, then the stance leg over it, each on a background edge
+     * as wide as the theme's outline: where they meet at the hip or cross in
+     * mid-swing the edge keeps them apart. A faint pose (the poster's
+     * earlier ones) has no edge, so it does not cut the poses behind it. */
+    double e = ps->faint > 0 ? 0 : edge;
+    if (e > 0)
+        kick_canvas_line(c, hx, hy, fx, fy, lw + 2 * e, KICK_CAP_ROUND, bg);
+    kick_canvas_line(c, hx, hy, fx, fy, lw, KICK_CAP_ROUND, swing);
+    if (e > 0)
+        kick_canvas_disc(c, fx, fy, rf + e, bg);
     kick_canvas_disc(c, fx, fy, rf, swing);
+    if (e > 0)
+        kick_canvas_line(c, sx, sy, hx, hy, lw + 2 * e, KICK_CAP_ROUND, bg);
+    kick_canvas_line(c, sx, sy, hx, hy, lw, KICK_CAP_ROUND, stance);
     kick_canvas_disc(c, sx, sy, rf, stance);
+    /* The stance foot is pinned: a ring around it in the floor's colour. */
+    kick_canvas_ring(c, sx, sy, rf + 2.0 * edge + 0.5 * lw, fmax(0.4 * lw, 1.5),
+                     kick_color_mix(th->color.floor, bg, ps->faint));
     kick_canvas_disc(c, hx, hy, rh, hip);
     kick_canvas_unclip(c);
+}
+
+void kick_walker_arrow(struct kick_canvas *c, double x0, double y0, double x1, double y1,
+                       double width, struct kick_color col)
+{
+    double dx = x1 - x0, dy = y1 - y0, len = hypot(dx, dy);
+    if (!(len > 1e-6))
+        return;
+    dx /= len;
+    dy /= len;
+    double head = fmin(4.0 * width, 0.6 * len);
+    /* The shaft stops short of the tip, so the head's point stays sharp. */
+    kick_canvas_line(c, x0, y0, x1 - dx * head * 0.6, y1 - dy * head * 0.6, width, KICK_CAP_BUTT,
+                     col);
+    const double sp = 0.5; /* half the head's opening, rad */
+    for (int k = -1; k <= 1; k += 2) {
+        double cs = cos(sp), sn = k * sin(sp);
+        double bx = -(dx * cs - dy * sn), by = -(dx * sn + dy * cs);
+        kick_canvas_line(c, x1, y1, x1 + bx * head, y1 + by * head, width, KICK_CAP_ROUND, col);
+    }
+}
+
+void kick_walker_arc(struct kick_canvas *c, double cx, double cy, double r, double a0, double a1,
+                     int opening, double width, struct kick_color col)
+{
+    int n = (int)ceil(fabs(a1 - a0) * r / 4.0) + 1;
+    if (n > 64)
+        n = 64;
+    double xy[2 * 65];
+    for (int i = 0; i <= n; i++) {
+        double a = a0 + (a1 - a0) * i / n;
+        xy[2 * i] = cx + r * cos(a);
+        xy[2 * i + 1] = cy + r * sin(a);
+    }
+    kick_canvas_polyline(c, xy, (size_t)n + 1, width, col);
+    /* Heads: tangent at each end, pointing out of the arc when opening. */
+    double head = 3.5 * width;
+    for (int end = 0; end < 2; end++) {
+        double a = end ? a1 : a0, dir = (a1 > a0 ? 1 : -1) * (end ? 1 : -1);
+        if (!opening)
+            dir = -dir;
+        double tx = -sin(a) * dir, ty = cos(a) * dir;
+        double px = cx + r * cos(a), py = cy + r * sin(a);
+        for (int k = -1; k <= 1; k += 2) {
+            double cs = cos(0.5), sn = k * sin(0.5);
+            double bx = -(tx * cs - ty * sn), by = -(tx * sn + ty * cs);
+            kick_canvas_line(c, px, py, px + bx * head, py + by * head, width, KICK_CAP_ROUND, col);
+        }
+    }
 }

@@ -55,9 +55,22 @@ struct kick_pose_style {
 double kick_walker_disc_radius(const struct kick_walker_view *v, const struct kick_theme *th,
                                double s, const struct kick_pose_style *ps, double mass);
 
-/* Stance leg, swing leg, feet and hip of one sample. */
+/* Both legs, feet and hip of one sample. Each physical leg keeps its own
+ * colour through every strike (theme leg_a for leg 0, leg_b for leg 1), drawn
+ * over a background edge so two legs at a small angle stay two lines; a
+ * ring around the stance foot says which one stands. */
 void kick_walker_pose(struct kick_canvas *c, const struct kick_walker_view *v,
                       const struct kick_theme *th, double s, const struct kick_model *m,
                       const struct kick_sample *smp, const struct kick_pose_style *ps);
+
+/* An arrow from (X0, Y0) to (X1, Y1), px, its head at the end. */
+void kick_walker_arrow(struct kick_canvas *c, double x0, double y0, double x1, double y1,
+                       double width, struct kick_color col);
+
+/* An arc of radius R around (CX, CY) from angle A0 to A1 (rad, screen
+ * angles: 0 right, pi/2 down), with arrow heads at both ends pointing away
+ * from the middle when OPENING, toward it otherwise. */
+void kick_walker_arc(struct kick_canvas *c, double cx, double cy, double r, double a0, double a1,
+                     int opening, double width, struct kick_color col);
 
 #endif
