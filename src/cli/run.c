@@ -81,7 +81,10 @@ static int write_run(const struct kick_lesson *L, const struct kick_run *r,
     }
 #if KICK_HAVE_RENDER
     if (o->frames && p->render.pictures) {
-        const struct kick_render_run_input in = {r->name, p, tr};
+        char label[256];
+        kick_run_label(r, label, sizeof label);
+        const struct kick_render_run_input in = {.name = r->name, .params = p, .tr = tr,
+                                                 .label = label};
         const struct kick_render_status st = {&kick_stop_signal, isatty(STDERR_FILENO)};
         int rc = kick_render_run(L->title ? L->title : L->stem, &in, od.tmp_path, &st, err,
                                  sizeof err);
@@ -131,11 +134,14 @@ static int write_lesson_slide(const struct kick_lesson *L, struct kick_trajector
     const int frames = (params[0].render.pictures & KICK_PIC_SLIDE) != 0;
     char video_dir[KICK_PATH_MAX];
     snprintf(video_dir, sizeof video_dir, "%s/%s", o->out, L->stem); /* the runs made it */
+    char labels[KICK_MAX_RUNS][256];
 
     for (size_t i = 0; i < n; i++) {
+        kick_run_label(runs[i], labels[i], sizeof labels[i]);
         in[i].name = runs[i]->name;
         in[i].params = &params[i];
         in[i].tr = &trs[i];
+        in[i].label = labels[i];
     }
     if (frames && kick_outdir_begin(o->out, folder.part, folder.n, &od, err, sizeof err)) {
         fprintf(stderr, "kick: %s\n", err);
@@ -252,7 +258,12 @@ static int run_lesson(const char *path, const struct run_opts *o)
             print_outcome(&L, runs[i], &trs[i], o);
     }
 #if KICK_HAVE_RENDER
-    if (status == KICK_EXIT_OK && o->frames && n > 1
+    /* The lesson's slide shows the runs that draw pictures (render.c leaves
+     * out those with render.pictures = none). */
+    int drawn = 0;
+    for (size_t i = 0; i < n; i++)
+        drawn += runs[i]->params.render.pictures != 0;
+    if (status == KICK_EXIT_OK && o->frames && n > 1 && drawn > 0
         && (params[0].render.pictures & (KICK_PIC_SLIDE | KICK_PIC_VIDEOS)))
         status = write_lesson_slide(&L, trs, runs, params, n, o);
 #endif

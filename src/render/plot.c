@@ -191,6 +191,16 @@ void kick_legend_draw(struct kick_canvas *c, const struct kick_legend_item *item
             kick_canvas_line(c, x0 + hw, y_mid, x1 - hw, y_mid, 2 * hw, KICK_CAP_ROUND, it->color);
             break;
         }
+        case 4:
+            kick_canvas_ring(c, (x0 + x1) * 0.5, y_mid, 0.36 * fs, 0.12 * fs, it->color);
+            break;
+        case 5: {
+            double w = th->line.curve * s, hd = 0.35 * fs;
+            kick_canvas_line(c, x0, y_mid, x1 - 0.6 * hd, y_mid, w, KICK_CAP_BUTT, it->color);
+            kick_canvas_line(c, x1, y_mid, x1 - hd, y_mid - 0.6 * hd, w, KICK_CAP_ROUND, it->color);
+            kick_canvas_line(c, x1, y_mid, x1 - hd, y_mid + 0.6 * hd, w, KICK_CAP_ROUND, it->color);
+            break;
+        }
         default:
             kick_canvas_line(c, x0, y_mid, x1, y_mid, th->line.curve * s, KICK_CAP_ROUND, it->color);
         }
@@ -239,7 +249,8 @@ void kick_plot_frame(struct kick_canvas *c, const struct kick_plot *p)
         kick_plot_project(p, v, p->y.lo, &px, &py);
         kick_canvas_line(c, px, a->y + a->h, px, a->y + a->h + tl, th->line.tick * s, KICK_CAP_BUTT,
                          th->color.axis);
-        kick_axis_label(buf, sizeof buf, v, p->x.step);
+        double xu = p->x_unit > 0 ? p->x_unit : 1;
+        kick_axis_label(buf, sizeof buf, v / xu, p->x.step / xu);
         kick_text_draw(c, KICK_FACE_REGULAR, tick_fs, px, a->y + a->h + tl + pad * 0.6, KICK_CENTER,
                        KICK_TOP, th->color.text, buf, NULL);
     }
@@ -277,6 +288,8 @@ void kick_curve_point(enum kick_curve k, const struct kick_sample *s, double *x,
     case KICK_CURVE_PHASE2: *x = s->phi2; *y = s->dphi2; break;
     case KICK_CURVE_ANGLE1: *x = s->t; *y = s->phi1; break;
     case KICK_CURVE_ANGLE2: *x = s->t; *y = s->phi2; break;
+    case KICK_CURVE_LENGTH_A: *x = s->t; *y = s->stance_leg == 1 ? s->l2 : s->l1; break;
+    case KICK_CURVE_LENGTH_B: *x = s->t; *y = s->stance_leg == 1 ? s->l1 : s->l2; break;
     }
 }
 
@@ -322,6 +335,8 @@ static void tangent(enum kick_curve k, const struct kick_sample *s, size_t n, si
     case KICK_CURVE_PHASE2: *mx = s[i].dphi2; *my = rate_of_rate(k, s, n, i); break;
     case KICK_CURVE_ANGLE1: *mx = 1; *my = s[i].dphi1; break;
     case KICK_CURVE_ANGLE2: *mx = 1; *my = s[i].dphi2; break;
+    case KICK_CURVE_LENGTH_A: *mx = 1; *my = s[i].stance_leg == 1 ? s[i].dl2 : s[i].dl1; break;
+    case KICK_CURVE_LENGTH_B: *mx = 1; *my = s[i].stance_leg == 1 ? s[i].dl1 : s[i].dl2; break;
     }
 }
 

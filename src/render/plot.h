@@ -29,7 +29,7 @@ void kick_axis_label(char *buf, size_t n, double v, double step);
 struct kick_legend_item {
     const char *label;
     struct kick_color color;
-    int style; /* 0 line, 1 dashed line, 2 dot, 3 glow (wide faint line) */
+    int style; /* 0 line, 1 dashed line, 2 dot, 3 glow (wide faint line), 4 ring, 5 arrow */
 };
 
 /* Width of a one-row legend at the theme's legend size, and the legend
@@ -49,6 +49,7 @@ struct kick_plot {
     const struct kick_legend_item *legend;
     size_t nlegend;
     int legend_rows; /* 1: legend beside the y label, 2: on a row of its own */
+    double x_unit;   /* data x per unit of the x tick labels (0 or 1: the data's own) */
 };
 
 /* Fits axes, labels and the legend into OUTER; sets p->area. */
@@ -66,7 +67,9 @@ enum kick_curve {
     KICK_CURVE_PHASE1, /* (phi1, dphi1) */
     KICK_CURVE_PHASE2, /* (phi2, dphi2) */
     KICK_CURVE_ANGLE1, /* (t, phi1) */
-    KICK_CURVE_ANGLE2  /* (t, phi2) */
+    KICK_CURVE_ANGLE2, /* (t, phi2) */
+    KICK_CURVE_LENGTH_A, /* (t, length of physical leg A, stance_leg 0) */
+    KICK_CURVE_LENGTH_B  /* (t, length of physical leg B) */
 };
 void kick_curve_point(enum kick_curve k, const struct kick_sample *s, double *x, double *y);
 /* The point of curve K a fraction F (0..1) of the way from sample I to

@@ -97,6 +97,9 @@ static int make_dir(const char *path, char *err, size_t errlen)
     return 0;
 }
 
+/* Runs one lesson slide shows at most (a lesson has at most 16). */
+#define KICK_SLIDE_MAX_RUNS 16
+
 static const char *view_dir(enum kick_view v) { return kick_picture_kind(v)->folder; }
 
 /* One picture kind of a frame loop: PNG frames, a video, or both. */
@@ -363,18 +366,26 @@ int kick_render_lesson(const char *lesson_title, const struct kick_render_run_in
         snprintf(err, errlen, "kick_render_init was not called");
         return -1;
     }
+    /* Runs that draw no pictures are left out (a run for a sweep only). */
+    struct kick_render_run_input shown[KICK_SLIDE_MAX_RUNS];
+    size_t m = 0;
+    for (size_t i = 0; i < n && m < KICK_SLIDE_MAX_RUNS; i++)
+        if (runs[i].params && runs[i].params->render.pictures != 0)
+            shown[m++] = runs[i];
+    if (m == 0)
+        return 0;
     struct kick_scene sc;
-    if (kick_scene_init(&sc, lesson_title, runs, n, err, errlen))
+    if (kick_scene_init(&sc, lesson_title, shown, m, err, errlen))
         return -1;
     struct kick_video *video = NULL;
-    if (open_videos(&sc, runs[0].params, video_dir, &video, err, errlen)) {
+    if (open_videos(&sc, shown[0].params, video_dir, &video, err, errlen)) {
         kick_scene_free(&sc);
         return -1;
     }
     const struct picture pic = {KICK_VIEW_SLIDE, frames_dir != NULL, video};
     int rc = 0;
     if (pic.png || pic.video)
-        rc = run_frames(&sc, &pic, 1, 1, NULL, 0, frames_dir, runs[0].params->render.compression,
+        rc = run_frames(&sc, &pic, 1, 1, NULL, 0, frames_dir, shown[0].params->render.compression,
                         st, "slide", err, errlen);
     rc = close_videos(video, rc, err, errlen);
     kick_scene_free(&sc);

@@ -38,9 +38,10 @@ int kick_render_init(char *err, size_t errlen);
 void kick_render_shutdown(void);
 
 struct kick_render_run_input {
-    const char *name;
-    const struct kick_params *params;
-    const struct kick_trajectory *tr;
+    const char *name;                 /* the run's name (its folder) */
+    const struct kick_params *params; /* its settings */
+    const struct kick_trajectory *tr; /* what it did */
+    const char *label;                /* what it changes, e.g. "η = 0" (NULL: nothing) */
 };
 
 struct kick_render_status {
@@ -57,8 +58,10 @@ int kick_render_run(const char *lesson_title, const struct kick_render_run_input
                     const char *dir, const struct kick_render_status *st, char *err,
                     size_t errlen);
 
-/* The lesson's composite: all N runs side by side on one time base with
- * shared axes, 16:9 (size and fps from the first run's params): PNG frames
+/* The lesson's composite: the N runs side by side on one time base, each
+ * on its own axes unless the first run's render.axes is shared, 16:9 (size
+ * and fps from the first run's params); runs whose render.pictures is none
+ * are left out (none left: nothing is written). PNG frames
  * into FRAMES_DIR/frame_00001.png ... (NULL: none) and the videos the first
  * run's render.pictures asks for into VIDEO_DIR/slide.mp4 ... (NULL: none),
  * each replacing the earlier file only once it is complete. Same return

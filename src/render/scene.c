@@ -47,6 +47,34 @@ static void smooth_camera(struct kick_track *tk, const struct kick_sample *smp, 
     }
 }
 
+/* Widens the ranges by one sample's angles, rates and leg lengths. */
+static void track_ranges(const struct kick_sample *s, double *pmin, double *pmax, double *dmin,
+                         double *dmax, double *lmin, double *lmax)
+{
+    const double p[2] = {s->phi1, s->phi2}, d[2] = {s->dphi1, s->dphi2}, l[2] = {s->l1, s->l2};
+    for (int k = 0; k < 2; k++) {
+        if (isfinite(p[k])) { *pmin = fmin(*pmin, p[k]); *pmax = fmax(*pmax, p[k]); }
+        if (isfinite(d[k])) { *dmin = fmin(*dmin, d[k]); *dmax = fmax(*dmax, d[k]); }
+        if (isfinite(l[k])) { *lmin = fmin(*lmin, l[k]); *lmax = fmax(*lmax, l[k]); }
+    }
+}
+
+/* A track's plot axes from its ranges; time from 0 to T_LAST (s), ticks
+ * 1-2-5 in the units of its labels. */
+static void set_axes(struct kick_track *tk, double pmin, double pmax, double dmin, double dmax,
+                     double lmin, double lmax, double t_last, double dt)
+{
+    kick_axis_nice(&tk->phi, pmin, pmax, 0.06, 6);
+    kick_axis_nice(&tk->dphi, dmin, dmax, 0.06, 6);
+    kick_axis_nice(&tk->angle, pmin, pmax, 0.08, 5);
+    kick_axis_nice(&tk->length, lmin, lmax, 0.12, 3);
+    double T = t_last > 0 ? t_last : dt;
+    kick_axis_nice(&tk->time, 0, T / tk->t_unit, 0, 8);
+    tk->time.step *= tk->t_unit;
+    tk->time.lo = 0;
+    tk->time.hi = T;
+}
+
 static int build_track(struct kick_track *tk, const struct kick_render_run_input *in, double dt,
                        double sigma, char *err, size_t errlen)
 {
@@ -95,6 +123,24 @@ static int build_track(struct kick_track *tk, const struct kick_render_run_input
     }
     if (!(tk->l_max > 0))
         tk->l_max = 1;
+    /* Labels in SI or scaled units. */
+    const struct kick_model *m = &in->params->model;
+    enum kick_render_units units = in->params->render.units;
+    tk->scaled = units == KICK_UNITS_SCALED ||
+                 (units == KICK_UNITS_AUTO && m->gravity == 1 && m->leg_length == 1);
+    tk->t_unit = tk->scaled ? sqrt(m->leg_length / m->gravity) : 1;
+    tk->e_unit = tk->scaled ? m->hip_mass * m->gravity * m->leg_length : 1;
+    if (!(tk->t_unit > 0) || !isfinite(tk->t_unit))
+        tk->t_unit = 1;
+    if (!(tk->e_unit > 0) || !isfinite(tk->e_unit))
+        tk->e_unit = 1;
+    /* Its own plot ranges (kick_scene_init shares them when asked). */
+    double pmin = INFINITY, pmax = -INFINITY, dmin = INFINITY, dmax = -INFINITY;
+    double lmin = INFINITY, lmax = -INFINITY;
+    for (size_t i = 0; i < tr->n_samples; i++)
+        track_ranges(&s[i], &pmin, &pmax, &dmin, &dmax, &lmin, &lmax);
+    set_axes(tk, pmin, pmax, dmin, dmax, lmin, lmax, t_last, dt);
+    tk->lengths_vary = lmax - lmin > 1e-6 * m->leg_length;
     return 0;
 }
 
@@ -129,6 +175,7 @@ int kick_scene_init(struct kick_scene *sc, const char *title,
     sc->n = n;
     size_t longest = 0;
     double pmin = INFINITY, pmax = -INFINITY, dmin = INFINITY, dmax = -INFINITY;
+    double lmin = INFINITY, lmax = -INFINITY;
     for (size_t i = 0; i < n; i++) {
         if (build_track(&sc->tracks[i], &runs[i], sc->dt, sc->th->walker.camera_time, err, errlen)) {
             kick_scene_free(sc);
@@ -146,23 +193,42 @@ int kick_scene_init(struct kick_scene *sc, const char *title,
         const struct kick_model *m = &tk->in.params->model;
         sc->mass_max = fmax(sc->mass_max, fmax(m->hip_mass, m->foot_mass));
         for (size_t j = 0; j < tr->n_samples; j++) {
-            const struct kick_sample *s = &tr->samples[j];
-            const double p[2] = {s->phi1, s->phi2}, d[2] = {s->dphi1, s->dphi2};
-            for (int k = 0; k < 2; k++) {
-                if (isfinite(p[k])) { pmin = fmin(pmin, p[k]); pmax = fmax(pmax, p[k]); }
-                if (isfinite(d[k])) { dmin = fmin(dmin, d[k]); dmax = fmax(dmax, d[k]); }
-            }
+            track_ranges(&tr->samples[j], &pmin, &pmax, &dmin, &dmax, &lmin, &lmax);
+            double q = fabs(tr->samples[j].hip_torque);
+            if (isfinite(q))
+                sc->torque_max = fmax(sc->torque_max, q);
+        }
+        for (size_t j = 0; j < tr->n_strikes; j++) {
+            const struct kick_strike *st = &tr->strikes[j];
+            double J = hypot(st->impulse_normal, st->impulse_tangential);
+            if (isfinite(J))
+                sc->impulse_max = fmax(sc->impulse_max, J);
+            if (isfinite(st->push_impulse))
+                sc->impulse_max = fmax(sc->impulse_max, st->push_impulse);
         }
     }
     if (!(sc->mass_max > 0))
         sc->mass_max = 1;
-    kick_axis_nice(&sc->phi, pmin, pmax, 0.06, 6);
-    kick_axis_nice(&sc->dphi, dmin, dmax, 0.06, 6);
-    kick_axis_nice(&sc->angle, pmin, pmax, 0.08, 5);
-    /* Time from 0 to the end, ticks 1-2-5. */
-    kick_axis_nice(&sc->time, 0, sc->t_max > 0 ? sc->t_max : sc->dt, 0, 8);
-    sc->time.lo = 0;
-    sc->time.hi = sc->t_max > 0 ? sc->t_max : sc->dt;
+    /* One set of axes over every run: the shared ones, and what a shared
+     * slide gives each of its runs. */
+    struct kick_track all = sc->tracks[0];
+    set_axes(&all, pmin, pmax, dmin, dmax, lmin, lmax, sc->t_max, sc->dt);
+    sc->phi = all.phi;
+    sc->dphi = all.dphi;
+    sc->angle = all.angle;
+    sc->time = all.time;
+    sc->shared_axes = r->axes == KICK_AXES_SHARED;
+    for (size_t i = 0; i < n && sc->shared_axes; i++) {
+        struct kick_track *tk = &sc->tracks[i];
+        tk->phi = all.phi;
+        tk->dphi = all.dphi;
+        tk->angle = all.angle;
+        tk->time = all.time;
+        tk->length = all.length;
+        tk->lengths_vary = 0;
+        for (size_t j = 0; j < n; j++)
+            tk->lengths_vary |= sc->tracks[j].lengths_vary;
+    }
     size_t hold = (size_t)lround(sc->th->anim.hold * sc->fps);
     sc->n_frames = longest + hold;
     return 0;
@@ -308,6 +374,25 @@ static void layout_poster(const struct kick_scene *sc, size_t run, struct kick_l
     L->angles = rect(m + pw + gap, py, pw, ph);
 }
 
+/* The title bar, the summary line, energies against time over the ledger
+ * per step (left) and the first strike's energy per mass (right). */
+static void layout_energy(const struct kick_scene *sc, size_t run, struct kick_layout *L)
+{
+    (void)run;
+    struct page g = page_of(sc);
+    double W = g.W, H = g.H, m = g.m, gap = g.gap;
+    L->title = rect(m, m * 0.5, W - 2 * m, g.title_h);
+    double y = L->title.y + g.title_h;
+    L->header = rect(m, y, W - 2 * m, g.head_h * 0.8);
+    y += g.head_h * 0.8 + 0.3 * m;
+    double avail = H - y - m * 0.6;
+    double eh = avail * 0.5;
+    L->energy = rect(m, y, W - 2 * m, eh);
+    double py = y + eh + gap, ph = H - py - m * 0.6, pw = (W - 2 * m - gap) * 0.5;
+    L->ledger = rect(m, py, pw, ph);
+    L->masses = rect(m + pw + gap, py, pw, ph);
+}
+
 void kick_scene_layout(const struct kick_scene *sc, enum kick_view v, size_t run,
                        struct kick_layout *L)
 {
@@ -341,6 +426,14 @@ static size_t last_at(const struct kick_sample *s, size_t n, double t)
     return i > 0 ? i - 1 : 0;
 }
 
+/* The physical leg that pushes off at strike K: the trailing leg, the
+ * stance leg of the step that the strike ends. */
+static int push_leg(const struct kick_trajectory *tr, size_t k)
+{
+    size_t i = first_at(tr->samples, tr->n_samples, tr->strikes[k].t);
+    return i < tr->n_samples ? tr->samples[i].stance_leg : 0;
+}
+
 /* A walker panel from the top: the readout line, the walker, the floor,
  * then in the ground the metre labels and the legend line. */
 static void walker_bands(const struct kick_scene *sc, double *top_h, double *ground_h)
@@ -365,8 +458,9 @@ void kick_scene_walker_view(const struct kick_scene *sc, enum kick_view v, size_
     wv->r = L.walker;
     wv->slope = tk->in.params->model.slope;
     const struct kick_rect *r = &wv->r;
-    if (kick_picture_kind(v)->still) {
-        /* Fit the whole path: floor, feet and the walker's height. */
+    if (kick_picture_kind(v)->still || tk->in.params->render.view == KICK_RENDER_FIXED) {
+        /* Fit the whole path: floor, feet and the walker's height (the
+         * poster, and a camera that stands still). */
         double umin = 0, umax = 0;
         for (size_t i = 0; i < tr->n_samples; i++) {
             const struct kick_sample *s = &tr->samples[i];
@@ -434,6 +528,74 @@ static const struct kick_legend_item *plot_legend(const struct kick_theme *th, i
     return it;
 }
 
+/* The lengths panel's legend: the physical legs in their walker colours
+ * (none where the legend stands in the title bar: the walker's says it). */
+static const struct kick_legend_item *lengths_legend(const struct kick_theme *th, int v, size_t *n)
+{
+    static struct kick_legend_item it[3];
+    struct kick_color shade = kick_color_mix(th->color.leg_a, th->color.background, 0.78);
+    it[0] = (struct kick_legend_item){"leg A", th->color.leg_a, 0};
+    it[1] = (struct kick_legend_item){"leg B", th->color.leg_b, 0};
+    it[2] = (struct kick_legend_item){"shaded: the leg kicks", shade, 3};
+    *n = v >= 0 && kick_picture_kind((enum kick_view)v)->legend_in_title ? 0 : 3;
+    return it;
+}
+
+const char *kick_scene_unit(const struct kick_scene *sc, size_t run, enum kick_quantity q)
+{
+    static const char *const si[] = {"s", "J", "s\u207b\u00b9", "m", "m/s"};
+    static const char *const scaled[] = {"\u221a(l/g)", "M g l", "\u221a(g/l)", "l",
+                                         "\u221a(g l)"};
+    unsigned i = (unsigned)q < 5 ? (unsigned)q : 0;
+    return run < sc->n && sc->tracks[run].scaled ? scaled[i] : si[i];
+}
+
+/* The rate of physical leg LEG's length at sample S (m/s). */
+static double leg_rate(const struct kick_sample *s, int leg)
+{
+    return (s->stance_leg == 1) == (leg == 1) ? s->dl1 : s->dl2;
+}
+
+/* A leg whose length changes slower than this (m/s) is not kicking. */
+#define KICK_RATE_EPS 1e-6
+
+int kick_scene_leg_kicks(const struct kick_scene *sc, size_t run, int leg, double t)
+{
+    const struct kick_trajectory *tr = sc->tracks[run].in.tr;
+    size_t i = last_at(tr->samples, tr->n_samples, t);
+    if (fabs(leg_rate(&tr->samples[i], leg)) > KICK_RATE_EPS)
+        return 1;
+    /* A push-off is an instant; it counts within one frame of it. */
+    for (size_t k = 0; k < tr->n_strikes; k++) {
+        const struct kick_strike *st = &tr->strikes[k];
+        if (st->push_impulse > 0 && fabs(st->t - t) <= 0.5 * sc->dt &&
+            push_leg(tr, k) == leg)
+            return 1;
+    }
+    return 0;
+}
+
+/* Frames an impulse stays drawn after it acts. */
+#define KICK_IMPULSE_FRAMES 8
+
+size_t kick_scene_held_strikes(const struct kick_scene *sc, size_t run, size_t frame,
+                               size_t *first)
+{
+    const struct kick_trajectory *tr = sc->tracks[run].in.tr;
+    double t = frame * sc->dt, hold = KICK_IMPULSE_FRAMES * sc->dt;
+    size_t a = 0, n = 0;
+    for (size_t k = 0; k < tr->n_strikes; k++) {
+        double ts = tr->strikes[k].t;
+        if (ts <= t + 1e-9 * sc->dt && ts > t - hold) {
+            if (!n)
+                a = k;
+            n++;
+        }
+    }
+    *first = a;
+    return n;
+}
+
 void kick_scene_phase_plot(const struct kick_scene *sc, enum kick_view v, size_t run,
                            struct kick_plot *p)
 {
@@ -441,19 +603,81 @@ void kick_scene_phase_plot(const struct kick_scene *sc, enum kick_view v, size_t
     kick_scene_layout(sc, v, run, &L);
     size_t n;
     const struct kick_legend_item *leg = plot_legend(sc->th, (int)v, &n);
-    kick_plot_layout(p, L.phase, sc->phi, sc->dphi, "\u03c6 (rad)", "\u03c6\u0307 (s\u207b\u00b9)",
-                     leg, n, sc->th, kick_scene_scale(sc));
+    const struct kick_track *tk = &sc->tracks[run];
+    static char yl[64];
+    snprintf(yl, sizeof yl, "\u03c6\u0307 (%s)", kick_scene_unit(sc, run, KICK_Q_RATE));
+    kick_plot_layout(p, L.phase, tk->phi, tk->dphi, "\u03c6 (rad)", yl, leg, n, sc->th,
+                     kick_scene_scale(sc));
+}
+
+/* The angle plot's rectangle and, when the legs change length, the
+ * lengths panel's under it (a third of the height; the time axis's label
+ * only under it). */
+static int angles_split(const struct kick_scene *sc, enum kick_view v, size_t run,
+                        struct kick_rect *angles, struct kick_rect *lengths)
+{
+    struct kick_layout L;
+    kick_scene_layout(sc, v, run, &L);
+    *angles = L.angles;
+    memset(lengths, 0, sizeof *lengths);
+    /* Too short a panel for two plots: the angles alone (still shaded). */
+    if (!sc->tracks[run].lengths_vary || L.angles.h < 360 * kick_scene_scale(sc))
+        return 0;
+    double h = L.angles.h * 0.4;
+    angles->h = L.angles.h - h;
+    *lengths = rect(L.angles.x, L.angles.y + angles->h, L.angles.w, h);
+    return 1;
+}
+
+static void time_label(const struct kick_scene *sc, size_t run, char *buf, size_t n)
+{
+    snprintf(buf, n, "t (%s)", kick_scene_unit(sc, run, KICK_Q_TIME));
+}
+
+/* The angle plot and, when the legs change length, the lengths panel
+ * under it, on one time axis: the same left and right edges, the same ticks. */
+static int angle_plots(const struct kick_scene *sc, enum kick_view v, size_t run,
+                       struct kick_plot *ap, struct kick_plot *lp)
+{
+    struct kick_rect a, l;
+    int split = angles_split(sc, v, run, &a, &l);
+    size_t n;
+    const struct kick_legend_item *leg = plot_legend(sc->th, (int)v, &n);
+    static char tl[64], yl[64];
+    time_label(sc, run, tl, sizeof tl);
+    const struct kick_track *tk = &sc->tracks[run];
+    double s = kick_scene_scale(sc);
+    kick_plot_layout(ap, a, tk->time, tk->angle, split ? NULL : tl, "\u03c6 (rad)", leg, n, sc->th,
+                     s);
+    ap->x_unit = tk->t_unit;
+    memset(lp, 0, sizeof *lp);
+    if (!split)
+        return 0;
+    snprintf(yl, sizeof yl, "leg length (%s)", kick_scene_unit(sc, run, KICK_Q_LENGTH));
+    size_t nl = 0;
+    const struct kick_legend_item *lleg = lengths_legend(sc->th, (int)v, &nl);
+    kick_plot_layout(lp, l, tk->time, tk->length, tl, yl, lleg, nl, sc->th, s);
+    lp->x_unit = tk->t_unit;
+    double x0 = fmax(ap->area.x, lp->area.x);
+    double x1 = fmin(ap->area.x + ap->area.w, lp->area.x + lp->area.w);
+    ap->area.x = lp->area.x = x0;
+    ap->area.w = lp->area.w = x1 - x0;
+    lp->x = ap->x;
+    return 1;
 }
 
 void kick_scene_angles_plot(const struct kick_scene *sc, enum kick_view v, size_t run,
                             struct kick_plot *p)
 {
-    struct kick_layout L;
-    kick_scene_layout(sc, v, run, &L);
-    size_t n;
-    const struct kick_legend_item *leg = plot_legend(sc->th, (int)v, &n);
-    kick_plot_layout(p, L.angles, sc->time, sc->angle, "t (s)", "\u03c6 (rad)", leg, n, sc->th,
-                     kick_scene_scale(sc));
+    struct kick_plot l;
+    angle_plots(sc, v, run, p, &l);
+}
+
+int kick_scene_lengths_plot(const struct kick_scene *sc, enum kick_view v, size_t run,
+                            struct kick_plot *p)
+{
+    struct kick_plot a;
+    return angle_plots(sc, v, run, &a, p);
 }
 
 void kick_scene_pose_style(const struct kick_scene *sc, struct kick_pose_style *ps)
@@ -574,6 +798,120 @@ static void draw_note(struct kick_canvas *c, const struct kick_scene *sc, int ba
                  lines[i], w - 2 * pad);
 }
 
+static int has_push(const struct kick_trajectory *tr)
+{
+    for (size_t k = 0; k < tr->n_strikes; k++)
+        if (tr->strikes[k].push_impulse > 0)
+            return 1;
+    return 0;
+}
+
+static int has_torque(const struct kick_trajectory *tr)
+{
+    for (size_t i = 0; i < tr->n_samples; i++)
+        if (tr->samples[i].hip_torque != 0)
+            return 1;
+    return 0;
+}
+
+/* The hip torque: an arc around the hip between the legs, its length
+ * following |torque| (a full arc at the scene's largest), its heads
+ * pointing out when it opens the legs, in when it closes them. */
+static void draw_hip_torque(struct kick_canvas *c, const struct kick_scene *sc, size_t run,
+                            const struct kick_walker_view *wv, const struct kick_sample *smp)
+{
+    double q = smp->hip_torque;
+    if (!(sc->torque_max > 0) || !(fabs(q) > 1e-3 * sc->torque_max))
+        return;
+    const struct kick_theme *th = sc->th;
+    double s = kick_scene_scale(sc);
+    double hx, hy, sx, sy, fx, fy;
+    kick_walker_project(wv, smp->hip_x, smp->hip_y, &hx, &hy);
+    kick_walker_project(wv, smp->stance_x, 0, &sx, &sy);
+    kick_walker_project(wv, smp->foot_x, smp->foot_y, &fx, &fy);
+    double as = atan2(sy - hy, sx - hx), af = atan2(fy - hy, fx - hx);
+    double am = atan2(sin(as) + sin(af), cos(as) + cos(af)); /* between the legs */
+    double span = 0.3 + 2.2 * fabs(q) / sc->torque_max;
+    double R = 0.16 * sc->tracks[run].l_max * wv->scale;
+    kick_canvas_clip(c, wv->r.x, wv->r.y, wv->r.w, wv->r.h);
+    kick_walker_arc(c, hx, hy, R, am - 0.5 * span, am + 0.5 * span, q > 0, th->line.arrow * s * 0.7,
+                    th->color.torque);
+    kick_canvas_unclip(c);
+}
+
+/* An arrow's value just past its tip, on the side it points to. */
+static void arrow_label(struct kick_canvas *c, double x0, double y0, double x1, double y1,
+                        double fs, struct kick_color col, const char *txt)
+{
+    double dx = x1 - x0, dy = y1 - y0, len = hypot(dx, dy);
+    if (!(len > 0))
+        return;
+    /* Mostly up or down: beside the tip; else past it. */
+    int upright = fabs(dy) > 1.5 * fabs(dx);
+    double x = x1 + (upright ? (dx < 0 ? -0.6 : 0.6) * fs : dx / len * 0.5 * fs);
+    double y = upright ? y1 + 0.3 * fs * (dy < 0 ? 1 : -1) : y1 + dy / len * 0.5 * fs;
+    kick_text_draw(c, KICK_FACE_BOLD, fs, x, y, dx < 0 ? KICK_RIGHT : KICK_LEFT,
+                   upright ? KICK_MIDDLE : dy < 0 ? KICK_BOTTOM : KICK_TOP, col, txt, NULL);
+}
+
+/* The impulses of the strikes held at FRAME: the floor's on the striking
+ * foot, the push-off along the trailing leg at the hip; arrows drawn where
+ * they acted, their length following the impulse (0.3 leg lengths at the
+ * scene's largest), fading over the frames they are held. */
+static void draw_impulses(struct kick_canvas *c, const struct kick_scene *sc, size_t run,
+                          size_t frame, const struct kick_walker_view *wv)
+{
+    size_t first, n = kick_scene_held_strikes(sc, run, frame, &first);
+    if (!n || !(sc->impulse_max > 0))
+        return;
+    const struct kick_theme *th = sc->th;
+    double s = kick_scene_scale(sc), aw = th->line.arrow * s;
+    const struct kick_trajectory *tr = sc->tracks[run].in.tr;
+    double m_per_ns = 0.3 * sc->tracks[run].l_max / sc->impulse_max;
+    double t = frame * sc->dt, hold = KICK_IMPULSE_FRAMES * sc->dt;
+    double lfs = th->font.legend * s;
+    kick_canvas_clip(c, wv->r.x, wv->r.y, wv->r.w, wv->r.h);
+    for (size_t k = first; k < first + n; k++) {
+        const struct kick_strike *st = &tr->strikes[k];
+        double fade = 0.7 * fmin(fmax((t - st->t) / hold, 0), 1);
+        char val[32], txt[64];
+        /* The floor's impulse on the foot that lands, from its contact point. */
+        double J = hypot(st->impulse_normal, st->impulse_tangential);
+        if (J > 0 && isfinite(J)) {
+            double x0, y0, x1, y1;
+            kick_walker_project(wv, st->stance_x, 0, &x0, &y0);
+            kick_walker_project(wv, st->stance_x + st->impulse_tangential * m_per_ns,
+                                st->impulse_normal * m_per_ns, &x1, &y1);
+            struct kick_color col = kick_color_mix(th->color.impulse, th->color.background, fade);
+            kick_walker_arrow(c, x0, y0, x1, y1, aw, col);
+            fmt(val, sizeof val, J, 2);
+            snprintf(txt, sizeof txt, "%s N s", val);
+            arrow_label(c, x0, y0, x1, y1, lfs, col, txt);
+        }
+        /* The push along the trailing leg, from its foot toward the hip. */
+        if (st->push_impulse > 0 && isfinite(st->push_impulse)) {
+            size_t i = first_at(tr->samples, tr->n_samples, st->t);
+            if (i >= tr->n_samples)
+                continue;
+            const struct kick_sample *pre = &tr->samples[i];
+            double foot_x = pre->stance_x; /* the step's stance foot: the trailing one */
+            double ux = pre->hip_x - foot_x, uy = pre->hip_y, ul = hypot(ux, uy);
+            if (!(ul > 0))
+                continue;
+            double L = st->push_impulse * m_per_ns / ul;
+            double x0, y0, x1, y1;
+            kick_walker_project(wv, pre->hip_x, pre->hip_y, &x0, &y0);
+            kick_walker_project(wv, pre->hip_x + ux * L, pre->hip_y + uy * L, &x1, &y1);
+            struct kick_color col = kick_color_mix(th->color.push, th->color.background, fade);
+            kick_walker_arrow(c, x0, y0, x1, y1, aw, col);
+            fmt(val, sizeof val, st->push_impulse, 2);
+            snprintf(txt, sizeof txt, "push %s N s", val);
+            arrow_label(c, x0, y0, x1, y1, lfs, col, txt);
+        }
+    }
+    kick_canvas_unclip(c);
+}
+
 /* A walker panel in two parts: what stays (the ground, the legend) for
  * the kept layer, and the rest for each frame. */
 static void draw_walker_panel(struct kick_canvas *c, const struct kick_scene *sc,
@@ -609,14 +947,21 @@ static void draw_walker_panel(struct kick_canvas *c, const struct kick_scene *sc
         snprintf(foot, sizeof foot, "each foot %s kg", mf);
         struct kick_color glow = th->color.actuated;
         glow.a = (uint8_t)(glow.a * 0.6);
-        struct kick_legend_item items[5];
+        /* The legs by their own colours (the plots' are by role), what
+         * marks the stance foot, then the masses, the drives' marks. */
+        struct kick_legend_item items[10];
         size_t n = 0;
-        if (!kind->legend_in_title) {
-            items[n++] = (struct kick_legend_item){"stance leg", th->color.stance, 0};
-            items[n++] = (struct kick_legend_item){"swing leg", th->color.swing, 0};
-        }
+        items[n++] = (struct kick_legend_item){"leg A", th->color.leg_a, 0};
+        items[n++] = (struct kick_legend_item){"leg B", th->color.leg_b, 0};
+        items[n++] = (struct kick_legend_item){"stance foot", th->color.floor, 4};
         items[n++] = (struct kick_legend_item){hip, th->color.hip, 2};
-        items[n++] = (struct kick_legend_item){foot, th->color.stance, 2};
+        items[n++] = (struct kick_legend_item){foot, th->color.floor, 2};
+        if (tr->n_strikes > 0)
+            items[n++] = (struct kick_legend_item){"strike impulse", th->color.impulse, 5};
+        if (has_push(tr))
+            items[n++] = (struct kick_legend_item){"push-off", th->color.push, 5};
+        if (sc->torque_max > 0 && has_torque(tr))
+            items[n++] = (struct kick_legend_item){"hip torque", th->color.torque, 0};
         if (actuated(tk->in.params))
             items[n++] = (struct kick_legend_item){"leg extending", glow, 3};
         while (n > 1 && kick_legend_width(items, n, th, s) > r->x + r->w - lx - inset)
@@ -637,18 +982,30 @@ static void draw_walker_panel(struct kick_canvas *c, const struct kick_scene *sc
     struct kick_pose_style ps;
     kick_scene_pose_style(sc, &ps);
     kick_walker_pose(c, &wv, th, s, &tk->in.params->model, smp, &ps);
+    draw_hip_torque(c, sc, run, &wv, smp);
+    draw_impulses(c, sc, run, frame, &wv);
 
     /* Readout, top left. */
     char t_s[32], e_s[32], line[256];
-    fmt(t_s, sizeof t_s, smp->t, 2);
-    fmt(e_s, sizeof e_s, smp->energy, 3);
-    snprintf(line, sizeof line, "t = %s s    step %d    E = %s J", t_s, smp->step, e_s);
+    fmt(t_s, sizeof t_s, smp->t / tk->t_unit, 2);
+    fmt(e_s, sizeof e_s, smp->energy / tk->e_unit, 3);
+    snprintf(line, sizeof line, "t = %s %s    step %d    E = %s %s", t_s,
+             kick_scene_unit(sc, run, KICK_Q_TIME), smp->step, e_s,
+             kick_scene_unit(sc, run, KICK_Q_ENERGY));
     double x = r->x + inset, y = r->y + pad;
     struct kick_text_box b = {0, 0, 0, 0, 0};
     if (with_name) {
         const char *name = tk->in.name ? tk->in.name : "run";
         kick_text_draw(c, KICK_FACE_BOLD, fs, x, y, KICK_LEFT, KICK_TOP, th->color.text, name, &b);
         x += b.advance + fs;
+        if (sc->n > 1 && tk->in.label && tk->in.label[0]) {
+            /* What the run changes, so side-by-side runs say how they differ. */
+            double room = r->x + r->w - inset - x;
+            double lw = fmin(kick_text_width(KICK_FACE_BOLD, fs, tk->in.label), 0.55 * room);
+            kick_text_fit(c, KICK_FACE_BOLD, fs, x, y, KICK_LEFT, KICK_TOP, th->color.hip,
+                          tk->in.label, lw);
+            x += lw + fs;
+        }
     }
     kick_text_fit(c, KICK_FACE_REGULAR, fs, x, y, KICK_LEFT, KICK_TOP, th->color.text, line,
              r->x + r->w - x - inset);
@@ -677,11 +1034,11 @@ static void draw_walker_panel(struct kick_canvas *c, const struct kick_scene *sc
 
 static int base_index(enum kick_view v) { return kick_picture_kind(v)->layer; }
 
-/* The curves of one run in a layer: phase φ2, φ1, then angles φ2, φ1. */
+/* The curves of one run in a layer: phase φ2, φ1, angles φ2, φ1, lengths A, B. */
 static struct kick_curve_state *curves_of(struct kick_scene *sc, enum kick_view v, size_t run)
 {
     struct kick_base *b = &sc->base[base_index(v)];
-    return b->curves ? b->curves + 4 * run : NULL;
+    return b->curves ? b->curves + KICK_CURVES_PER_RUN * run : NULL;
 }
 
 static void state_dots(struct kick_canvas *c, const struct kick_plot *p, const struct kick_theme *th,
@@ -733,33 +1090,97 @@ static void draw_phase_panel(struct kick_canvas *c, struct kick_scene *sc, enum 
     }
 }
 
+/* Each physical leg's kick windows as bands over plot P in the leg's
+ * colour: where its length changes, and a narrow band at each push-off it
+ * gives. */
+static void draw_kick_shading(struct kick_canvas *c, const struct kick_scene *sc, size_t run,
+                              const struct kick_plot *p)
+{
+    const struct kick_theme *th = sc->th;
+    const struct kick_trajectory *tr = sc->tracks[run].in.tr;
+    const struct kick_sample *smp = tr->samples;
+    const struct kick_color legs[2] = {th->color.leg_a, th->color.leg_b};
+    double px0, py, px1, py1;
+    kick_canvas_clip(c, p->area.x, p->area.y, p->area.w, p->area.h);
+    for (int leg = 0; leg < 2; leg++) {
+        struct kick_color band = legs[leg];
+        band.a = 0x38;
+        size_t i = 1;
+        while (i < tr->n_samples) {
+            /* A window: consecutive intervals with the leg's rate non-zero at an end. */
+            size_t a = i;
+            while (i < tr->n_samples &&
+                   (fabs(leg_rate(&smp[i - 1], leg)) > KICK_RATE_EPS ||
+                    fabs(leg_rate(&smp[i], leg)) > KICK_RATE_EPS))
+                i++;
+            if (i > a) {
+                kick_plot_project(p, smp[a - 1].t, p->y.hi, &px0, &py);
+                kick_plot_project(p, smp[i - 1].t, p->y.lo, &px1, &py1);
+                if (px1 - px0 > 0.5)
+                    kick_canvas_rect(c, px0, py, px1 - px0, py1 - py, 0, band);
+            }
+            i++;
+        }
+        struct kick_color push = legs[leg];
+        push.a = 0x90;
+        for (size_t k = 0; k < tr->n_strikes; k++) {
+            if (!(tr->strikes[k].push_impulse > 0) || push_leg(tr, k) != leg)
+                continue;
+            kick_plot_project(p, tr->strikes[k].t, p->y.hi, &px0, &py);
+            kick_plot_project(p, tr->strikes[k].t, p->y.lo, &px1, &py1);
+            double w = 5 * p->s;
+            kick_canvas_rect(c, px0 - 0.5 * w, py, w, py1 - py, 0, push);
+        }
+    }
+    kick_canvas_unclip(c);
+}
+
+/* Dashed verticals at the heel strikes over plot P. */
+static void draw_strike_lines(struct kick_canvas *c, const struct kick_scene *sc,
+                              const struct kick_trajectory *tr, const struct kick_plot *p)
+{
+    const struct kick_theme *th = sc->th;
+    double px, py, px1, py1;
+    struct kick_color sc_col = kick_color_mix(th->color.strike, th->color.background, 0.35);
+    kick_canvas_clip(c, p->area.x, p->area.y, p->area.w, p->area.h);
+    for (size_t i = 0; i < tr->n_strikes; i++) {
+        kick_plot_project(p, tr->strikes[i].t, p->y.lo, &px, &py);
+        kick_plot_project(p, tr->strikes[i].t, p->y.hi, &px1, &py1);
+        kick_canvas_dashed(c, px, py, px1, py1, th->line.strike * p->s, th->line.dash * p->s,
+                           th->line.gap * p->s, sc_col);
+    }
+    kick_canvas_unclip(c);
+}
+
 static void draw_angles_panel(struct kick_canvas *c, struct kick_scene *sc, enum kick_view v,
                               size_t run, size_t frame, enum kick_pass pass)
 {
     const struct kick_theme *th = sc->th;
-    struct kick_plot p;
-    kick_scene_angles_plot(sc, v, run, &p);
+    struct kick_plot p, lp;
+    int lengths = angle_plots(sc, v, run, &p, &lp);
     const struct kick_trajectory *tr = sc->tracks[run].in.tr;
     size_t last = tr->n_samples - 1;
     double w = th->line.curve * p.s, px, py, px1, py1;
     const enum kick_curve k[2] = {KICK_CURVE_ANGLE2, KICK_CURVE_ANGLE1};
     const struct kick_color col[2] = {th->color.swing, th->color.stance};
-    struct kick_curve_state *cs = curves_of(sc, v, run);
-    if (cs)
-        cs += 2; /* after the phase portrait's two */
+    const enum kick_curve kl[2] = {KICK_CURVE_LENGTH_A, KICK_CURVE_LENGTH_B};
+    const struct kick_color lcol[2] = {th->color.leg_a, th->color.leg_b};
+    struct kick_curve_state *cs = curves_of(sc, v, run), *ls = NULL;
+    if (cs) {
+        ls = cs + 4; /* after the phase portrait's and the angles' two each */
+        cs += 2;
+    }
     size_t idx = kick_scene_sample(sc, run, frame);
     if (pass == KICK_PASS_STATIC || pass == KICK_PASS_FULL) {
         kick_plot_frame(c, &p);
+        draw_kick_shading(c, sc, run, &p);
         /* Heel strikes: light dashed verticals. */
-        struct kick_color sc_col = kick_color_mix(th->color.strike, th->color.background, 0.35);
-        kick_canvas_clip(c, p.area.x, p.area.y, p.area.w, p.area.h);
-        for (size_t i = 0; i < tr->n_strikes; i++) {
-            kick_plot_project(&p, tr->strikes[i].t, p.y.lo, &px, &py);
-            kick_plot_project(&p, tr->strikes[i].t, p.y.hi, &px1, &py1);
-            kick_canvas_dashed(c, px, py, px1, py1, th->line.strike * p.s, th->line.dash * p.s,
-                               th->line.gap * p.s, sc_col);
+        draw_strike_lines(c, sc, tr, &p);
+        if (lengths) {
+            kick_plot_frame(c, &lp);
+            draw_kick_shading(c, sc, run, &lp);
+            draw_strike_lines(c, sc, tr, &lp);
         }
-        kick_canvas_unclip(c);
     }
     struct kick_color none = {0, 0, 0, 0};
     switch (pass) {
@@ -770,26 +1191,41 @@ static void draw_angles_panel(struct kick_canvas *c, struct kick_scene *sc, enum
         for (int i = 0; i < 2; i++)
             kick_plot_curve(c, &p, k[i], tr->samples, tr->n_samples, 0, last, w * 0.6,
                             kick_color_mix(col[i], th->color.background, f), none);
+        for (int i = 0; i < 2 && lengths; i++)
+            kick_plot_curve(c, &lp, kl[i], tr->samples, tr->n_samples, 0, last, w * 0.6,
+                            kick_color_mix(lcol[i], th->color.background, f), none);
         break;
     }
     case KICK_PASS_COMMIT:
         for (int i = 0; i < 2; i++)
             kick_curve_advance(c, &p, k[i], tr->samples, tr->n_samples, &cs[i], idx, w, col[i], th->color.strike);
+        for (int i = 0; i < 2 && lengths; i++)
+            kick_curve_advance(c, &lp, kl[i], tr->samples, tr->n_samples, &ls[i], idx, w, lcol[i], none);
         break;
     case KICK_PASS_DYNAMIC: {
         for (int i = 0; i < 2; i++)
             kick_curve_tail(c, &p, &cs[i], w, col[i]);
+        for (int i = 0; i < 2 && lengths; i++)
+            kick_curve_tail(c, &lp, &ls[i], w, lcol[i]);
         const struct kick_sample *s = &tr->samples[idx];
         kick_plot_project(&p, s->t, p.y.lo, &px, &py);
         kick_plot_project(&p, s->t, p.y.hi, &px1, &py1);
         kick_canvas_line(c, px, py, px1, py1, th->line.cursor * p.s, KICK_CAP_BUTT,
                          th->color.cursor);
         state_dots(c, &p, th, s, k, 6.5 * p.s);
+        if (lengths) {
+            kick_plot_project(&lp, s->t, lp.y.lo, &px, &py);
+            kick_plot_project(&lp, s->t, lp.y.hi, &px1, &py1);
+            kick_canvas_line(c, px, py, px1, py1, th->line.cursor * p.s, KICK_CAP_BUTT,
+                             th->color.cursor);
+        }
         break;
     }
     case KICK_PASS_FULL:
         for (int i = 0; i < 2; i++)
             kick_plot_curve(c, &p, k[i], tr->samples, tr->n_samples, 0, last, w, col[i], th->color.strike);
+        for (int i = 0; i < 2 && lengths; i++)
+            kick_plot_curve(c, &lp, kl[i], tr->samples, tr->n_samples, 0, last, w, lcol[i], none);
         break;
     }
 }
@@ -893,16 +1329,21 @@ static void draw_poster_chrono(struct kick_canvas *c, const struct kick_scene *s
 
 static void poster_summary(const struct kick_scene *sc, size_t run, char *buf, size_t n)
 {
-    const struct kick_trajectory *tr = sc->tracks[run].in.tr;
+    const struct kick_track *tk = &sc->tracks[run];
+    const struct kick_trajectory *tr = tk->in.tr;
     double t_end = tr->samples[tr->n_samples - 1].t;
+    /* Scaled: distances in l0, time in sqrt(l0/g), speeds in sqrt(g l0). */
+    double l0 = tk->scaled ? tk->in.params->model.leg_length : 1;
+    double v_unit = tk->scaled ? l0 / tk->t_unit : 1;
     char d[32], v[32], te[32];
-    fmt(d, sizeof d, tr->distance, 2);
-    fmt(te, sizeof te, t_end, 2);
-    fmt(v, sizeof v, t_end > 0 ? tr->distance / t_end : 0, 2);
+    fmt(d, sizeof d, tr->distance / l0, 2);
+    fmt(te, sizeof te, t_end / tk->t_unit, 2);
+    fmt(v, sizeof v, t_end > 0 ? tr->distance / t_end / v_unit : 0, 2);
     char why[300];
     reason_text(tr, why, sizeof why);
-    snprintf(buf, n, "%s  \u00b7  %zu heel strike%s, %s m in %s s (%s m/s)", why, tr->n_strikes,
-             tr->n_strikes == 1 ? "" : "s", d, te, v);
+    snprintf(buf, n, "%s  \u00b7  %zu heel strike%s, %s %s in %s %s (%s %s)", why, tr->n_strikes,
+             tr->n_strikes == 1 ? "" : "s", d, kick_scene_unit(sc, run, KICK_Q_LENGTH), te,
+             kick_scene_unit(sc, run, KICK_Q_TIME), v, kick_scene_unit(sc, run, KICK_Q_SPEED));
 }
 
 /* Each picture kind in pass PASS (walker pictures and posters have a single
@@ -982,6 +1423,332 @@ static void draw_poster(struct kick_canvas *c, struct kick_scene *sc, size_t run
 }
 
 /* ------------------------------------------------------------------ */
+/* The energy picture                                                  */
+
+/* What the energy picture plots of a sample, in J. */
+enum energy_series { E_KINETIC, E_POTENTIAL, E_TOTAL, E_INPUT };
+
+/* The hip spring's stored energy, J: 1/2 k (theta - theta0)^2 with theta =
+ * phi1 + phi2 the angle between the legs (model/drive_hip.c's spring).
+ * The simulator's energy is kinetic plus gravity's potential and counts
+ * the spring's work as a drive's; the picture counts the spring as
+ * potential energy instead, so a stiff spring's swing of energy back and
+ * forth within a step does not hide the strikes' losses and the pushes'
+ * gains. Continuous through a strike (the sum of the angles is). */
+static double spring_energy(const struct kick_params *p, double phi1, double phi2)
+{
+    double d = phi1 + phi2 - p->hip.rest_angle;
+    return 0.5 * p->hip.stiffness * d * d;
+}
+
+static double series_value(const struct kick_params *p, const struct kick_trajectory *tr,
+                           const struct kick_sample *s, enum energy_series k)
+{
+    double us = spring_energy(p, s->phi1, s->phi2);
+    switch (k) {
+    case E_KINETIC: return s->kinetic;
+    case E_POTENTIAL: return s->energy - s->kinetic + us;
+    case E_TOTAL: return s->energy + us;
+    /* E(0) + U(0) plus the work of every drive but the spring, whose work
+     * is U(0) - U(t): E(0) + work + U(t). */
+    case E_INPUT: return tr->samples[0].energy + s->work + us;
+    }
+    return 0;
+}
+
+static int run_has_work(const struct kick_trajectory *tr)
+{
+    for (size_t i = 0; i < tr->n_samples; i++)
+        if (tr->samples[i].work != 0)
+            return 1;
+    return 0;
+}
+
+/* A category axis: no ticks between LO and HI (its labels are drawn apart). */
+static struct kick_axis category_axis(double lo, double hi)
+{
+    struct kick_axis a = {lo, hi, 1e6};
+    return a;
+}
+
+/* Steps 1..N on a whole-number axis with at most about ten ticks. */
+static struct kick_axis step_axis(size_t n)
+{
+    double step = 1;
+    while (n / step > 10)
+        step = step < 1.5 ? 2 : step < 3 ? 5 : step * 2;
+    struct kick_axis a = {0.4, (double)n + 0.6, step};
+    return a;
+}
+
+/* Room kept under the per-mass chart for its note. */
+static double masses_note_h(const struct kick_scene *sc)
+{
+    double s = kick_scene_scale(sc);
+    return 3.3 * kick_text_line_height(KICK_FACE_REGULAR, sc->th->font.legend * s);
+}
+
+static const struct kick_legend_item *energy_legend(const struct kick_theme *th, int work,
+                                                    int spring, size_t *n)
+{
+    static struct kick_legend_item it[5];
+    *n = 0;
+    it[(*n)++] = (struct kick_legend_item){"kinetic", th->color.hip, 0};
+    it[(*n)++] = (struct kick_legend_item){spring ? "potential (gravity, hip spring)" : "potential",
+                                           th->color.leg_a, 0};
+    it[(*n)++] = (struct kick_legend_item){"total", th->color.text, 0};
+    it[(*n)++] = (struct kick_legend_item){"lost at a strike", th->color.impulse, 0};
+    if (work)
+        it[(*n)++] = (struct kick_legend_item){"start + drives' work", th->color.push, 1};
+    return it;
+}
+
+void kick_scene_energy_plots(const struct kick_scene *sc, size_t run, struct kick_plot *energy,
+                             struct kick_plot *ledger, struct kick_plot *masses)
+{
+    struct kick_layout L;
+    kick_scene_layout(sc, KICK_VIEW_ENERGY, run, &L);
+    const struct kick_track *tk = &sc->tracks[run];
+    const struct kick_trajectory *tr = tk->in.tr;
+    const struct kick_theme *th = sc->th;
+    double s = kick_scene_scale(sc), eu = tk->e_unit;
+    int work = run_has_work(tr);
+    /* Energies against time. */
+    double lo = INFINITY, hi = -INFINITY;
+    for (size_t i = 0; i < tr->n_samples; i++)
+        for (int k = E_KINETIC; k <= (work ? E_INPUT : E_TOTAL); k++) {
+            double v = series_value(tk->in.params, tr, &tr->samples[i], (enum energy_series)k) / eu;
+            if (isfinite(v)) {
+                lo = fmin(lo, v);
+                hi = fmax(hi, v);
+            }
+        }
+    struct kick_axis ey;
+    kick_axis_nice(&ey, lo, hi, 0.06, 5);
+    static char tl[64], el[64], ll[64], ml[80];
+    time_label(sc, run, tl, sizeof tl);
+    const char *eunit = kick_scene_unit(sc, run, KICK_Q_ENERGY);
+    snprintf(el, sizeof el, "E (%s)", eunit);
+    size_t nl;
+    const struct kick_legend_item *leg = energy_legend(th, work, tk->in.params->hip.stiffness > 0, &nl);
+    kick_plot_layout(energy, L.energy, tk->time, ey, tl, el, leg, nl, th, s);
+    energy->x_unit = tk->t_unit;
+    /* The ledger: each step's loss at its strike and the drives' work over it. */
+    static struct kick_legend_item lleg[2];
+    lleg[0] = (struct kick_legend_item){"lost at its strike", th->color.impulse, 0};
+    lleg[1] = (struct kick_legend_item){"drives' work", th->color.push, 0};
+    double lmax = 0;
+    for (size_t k = 0; k < tr->n_strikes; k++) {
+        const struct kick_strike *st = &tr->strikes[k];
+        if (isfinite(st->impact_loss)) lmax = fmax(lmax, fabs(st->impact_loss) / eu);
+        if (isfinite(st->actuator_work)) lmax = fmax(lmax, fabs(st->actuator_work) / eu);
+    }
+    struct kick_axis ly;
+    kick_axis_nice(&ly, 0, lmax > 0 ? lmax : 1, 0.04, 4);
+    ly.lo = 0;
+    snprintf(ll, sizeof ll, "per step (%s)", eunit);
+    kick_plot_layout(ledger, L.ledger, step_axis(tr->n_strikes > 0 ? tr->n_strikes : 1), ly,
+                     "step (ending at its heel strike)", ll, lleg, work ? 2 : 1, th, s);
+    /* The first strike's kinetic energy per mass. */
+    static struct kick_legend_item mleg[3];
+    mleg[0] = (struct kick_legend_item){"before", th->color.muted, 0};
+    mleg[1] = (struct kick_legend_item){"after the impulse",
+                                        kick_color_mix(th->color.impulse, th->color.background, 0.5), 0};
+    mleg[2] = (struct kick_legend_item){"after the pin", th->color.impulse, 0};
+    double mmax = 0;
+    if (tr->n_strikes > 0) {
+        const struct kick_strike *st = &tr->strikes[0];
+        for (int g = 0; g < 3; g++) {
+            const double v[3] = {st->ke_pre[g], st->ke_free[g], st->ke_post[g]};
+            for (int b = 0; b < 3; b++)
+                if (isfinite(v[b]))
+                    mmax = fmax(mmax, v[b] / eu);
+        }
+    }
+    struct kick_axis my;
+    kick_axis_nice(&my, 0, mmax > 0 ? mmax : 1, 0.04, 4);
+    my.lo = 0;
+    snprintf(ml, sizeof ml, "kinetic energy at the first strike (%s)", eunit);
+    struct kick_rect mr = L.masses;
+    mr.h -= masses_note_h(sc);
+    kick_plot_layout(masses, mr, category_axis(0.5, 3.5), my, " ", ml, mleg, 3, th, s);
+}
+
+/* Curve K of the samples over plot P: one polyline, broken where a value
+ * is not finite; strikes (two samples at one t) join as vertical drops. */
+static void energy_curve(struct kick_canvas *c, const struct kick_plot *p,
+                         const struct kick_params *pp, const struct kick_trajectory *tr,
+                         enum energy_series k, double eu,
+                         double width, struct kick_color col, int dashed)
+{
+    kick_canvas_clip(c, p->area.x - width, p->area.y - width, p->area.w + 2 * width,
+                     p->area.h + 2 * width);
+    const struct kick_theme *th = p->th;
+    double lx = 0, ly = 0;
+    int have = 0;
+    double *xy = malloc(tr->n_samples * 2 * sizeof *xy);
+    size_t m = 0;
+    for (size_t i = 0; i < tr->n_samples; i++) {
+        double v = series_value(pp, tr, &tr->samples[i], k) / eu, px, py;
+        kick_plot_project(p, tr->samples[i].t, v, &px, &py);
+        if (!isfinite(px) || !isfinite(py)) {
+            have = 0;
+            continue;
+        }
+        if (dashed) {
+            if (have && hypot(px - lx, py - ly) > 0.3)
+                kick_canvas_dashed(c, lx, ly, px, py, width, th->line.dash * p->s,
+                                   th->line.gap * p->s, col);
+        } else if (xy) {
+            if (!have && m > 1) {
+                kick_canvas_polyline(c, xy, m, width, col);
+                m = 0;
+            }
+            xy[2 * m] = px;
+            xy[2 * m + 1] = py;
+            m++;
+        }
+        lx = px;
+        ly = py;
+        have = 1;
+    }
+    if (xy && m > 1)
+        kick_canvas_polyline(c, xy, m, width, col);
+    free(xy);
+    kick_canvas_unclip(c);
+}
+
+static void bar(struct kick_canvas *c, const struct kick_plot *p, double x0, double x1, double v,
+                struct kick_color col)
+{
+    if (!isfinite(v))
+        return;
+    double px0, py0, px1, py1;
+    kick_plot_project(p, x0, 0, &px0, &py0);
+    kick_plot_project(p, x1, v, &px1, &py1);
+    double top = fmin(py0, py1), h = fabs(py1 - py0);
+    if (h < 1)
+        h = 1; /* a zero still shows where it stands */
+    kick_canvas_rect(c, px0, top, fmax(px1 - px0, 1), h, 0, col);
+}
+
+static void draw_energy(struct kick_canvas *c, struct kick_scene *sc, size_t run, size_t frame,
+                        enum kick_pass pass)
+{
+    (void)frame;
+    (void)pass;
+    const struct kick_theme *th = sc->th;
+    double s = kick_scene_scale(sc);
+    const struct kick_track *tk = &sc->tracks[run];
+    const struct kick_trajectory *tr = tk->in.tr;
+    double eu = tk->e_unit;
+    struct kick_layout L;
+    kick_scene_layout(sc, KICK_VIEW_ENERGY, run, &L);
+    char head[300];
+    snprintf(head, sizeof head, "Energy \u00b7 %s", run_name(sc, run));
+    draw_title(c, sc, &L.title, head, 0);
+    /* The summary: where the energy went over the whole run. */
+    double lost = 0, work = tr->actuator_work + tr->work_unfinished;
+    for (size_t k = 0; k < tr->n_strikes; k++)
+        lost += tr->strikes[k].impact_loss;
+    const char *eunit = kick_scene_unit(sc, run, KICK_Q_ENERGY);
+    char e0[32], e1[32], ls[32], ws[32], sum[400];
+    const struct kick_params *pp = tk->in.params;
+    fmt(e0, sizeof e0, series_value(pp, tr, &tr->samples[0], E_TOTAL) / eu, 3);
+    fmt(e1, sizeof e1, series_value(pp, tr, &tr->samples[tr->n_samples - 1], E_TOTAL) / eu, 3);
+    fmt(ls, sizeof ls, lost / eu, 3);
+    fmt(ws, sizeof ws, work / eu, 3);
+    int n_sum = snprintf(sum, sizeof sum, "E from %s to %s %s: %zu heel strike%s took %s %s", e0,
+                         e1, eunit, tr->n_strikes, tr->n_strikes == 1 ? "" : "s", ls, eunit);
+    if (run_has_work(tr) && n_sum > 0 && (size_t)n_sum < sizeof sum)
+        snprintf(sum + n_sum, sizeof sum - (size_t)n_sum, ", the drives did %s %s of work", ws,
+                 eunit);
+    kick_text_fit(c, KICK_FACE_REGULAR, th->font.label * s, L.header.x,
+                  L.header.y + L.header.h * 0.5, KICK_LEFT, KICK_MIDDLE, th->color.text, sum,
+                  L.header.w);
+
+    struct kick_plot pe, pl, pm;
+    kick_scene_energy_plots(sc, run, &pe, &pl, &pm);
+    double w = th->line.curve * s;
+    /* Energies against time; strikes as drops of the total in the loss colour. */
+    kick_plot_frame(c, &pe);
+    draw_strike_lines(c, sc, tr, &pe);
+    energy_curve(c, &pe, tk->in.params, tr, E_POTENTIAL, eu, w, th->color.leg_a, 0);
+    energy_curve(c, &pe, tk->in.params, tr, E_KINETIC, eu, w, th->color.hip, 0);
+    if (run_has_work(tr))
+        energy_curve(c, &pe, tk->in.params, tr, E_INPUT, eu, w, th->color.push, 1);
+    energy_curve(c, &pe, tk->in.params, tr, E_TOTAL, eu, 1.3 * w, th->color.text, 0);
+    kick_canvas_clip(c, pe.area.x, pe.area.y, pe.area.w, pe.area.h);
+    for (size_t k = 0; k < tr->n_strikes; k++) {
+        const struct kick_strike *st = &tr->strikes[k];
+        double px, py0, py1, us = spring_energy(tk->in.params, st->pre[0], st->pre[1]);
+        kick_plot_project(&pe, st->t, (st->energy_pre + us) / eu, &px, &py0);
+        kick_plot_project(&pe, st->t, (st->energy_post + us) / eu, &px, &py1);
+        if (isfinite(py0) && isfinite(py1))
+            kick_canvas_line(c, px, py0, px, py1, 2.2 * w, KICK_CAP_BUTT, th->color.impulse);
+    }
+    kick_canvas_unclip(c);
+
+    /* The ledger per step. */
+    kick_plot_frame(c, &pl);
+    int has_work = run_has_work(tr);
+    double bw = has_work ? 0.36 : 0.6;
+    for (size_t k = 0; k < tr->n_strikes; k++) {
+        const struct kick_strike *st = &tr->strikes[k];
+        double x = (double)(k + 1);
+        if (has_work) {
+            bar(c, &pl, x - bw, x, st->impact_loss / eu, th->color.impulse);
+            bar(c, &pl, x, x + bw, st->actuator_work / eu, th->color.push);
+        } else {
+            bar(c, &pl, x - 0.5 * bw, x + 0.5 * bw, st->impact_loss / eu, th->color.impulse);
+        }
+    }
+
+    /* The first strike's energy per mass. */
+    kick_plot_frame(c, &pm);
+    static const char *const groups[3] = {"hip", "striking foot", "trailing foot"};
+    const struct kick_color cols[3] = {
+        th->color.muted, kick_color_mix(th->color.impulse, th->color.background, 0.5),
+        th->color.impulse};
+    double tfs = th->font.tick * s;
+    for (int g = 0; g < 3; g++) {
+        double cx = g + 1.0, px, py;
+        if (tr->n_strikes > 0) {
+            const struct kick_strike *st = &tr->strikes[0];
+            const double v[3] = {st->ke_pre[g], st->ke_free[g], st->ke_post[g]};
+            for (int b = 0; b < 3; b++)
+                bar(c, &pm, cx - 0.36 + 0.24 * b, cx - 0.36 + 0.24 * (b + 1) - 0.03, v[b] / eu,
+                    cols[b]);
+        }
+        kick_plot_project(&pm, cx, pm.y.lo, &px, &py);
+        kick_text_draw(c, KICK_FACE_REGULAR, th->font.label * s, px, py + 0.6 * tfs, KICK_CENTER,
+                       KICK_TOP, th->color.text, groups[g], NULL);
+    }
+    if (tr->n_strikes == 0)
+        kick_text_draw(c, KICK_FACE_REGULAR, th->font.label * s, pm.area.x + 0.5 * pm.area.w,
+                       pm.area.y + 0.5 * pm.area.h, KICK_CENTER, KICK_MIDDLE, th->color.muted,
+                       "no heel strike in this run", NULL);
+    /* Why the pin costs: its note under the chart. */
+    static const char note[] =
+        "Compare each mass's bars to see whose velocity the strike changes most. The pin of "
+        "the new stance foot stops its rebound (\u03b7 times its landing speed): the more "
+        "the foot bounces, the more the pin takes, so \u03b7 = 1 loses the most.";
+    double nfs = th->font.legend * s;
+    double lh = kick_text_line_height(KICK_FACE_REGULAR, nfs);
+    double ny = L.masses.y + L.masses.h - masses_note_h(sc) + 0.1 * lh;
+    const char *rest = note;
+    for (int i = 0; i < 3 && *rest; i++) {
+        char lines[2][300];
+        wrap2(KICK_FACE_REGULAR, nfs, rest, L.masses.w, lines);
+        kick_text_fit(c, KICK_FACE_REGULAR, nfs, L.masses.x, ny + i * lh, KICK_LEFT, KICK_TOP,
+                      th->color.muted, lines[0], L.masses.w);
+        rest += strlen(lines[0]);
+        while (*rest == ' ')
+            rest++;
+    }
+}
+
+/* ------------------------------------------------------------------ */
 /* The picture kinds                                                   */
 
 /* In enum kick_view order; the bits are the lesson's (lesson/params.h) and
@@ -1003,6 +1770,9 @@ static const struct kick_picture_kind kinds[KICK_VIEW_COUNT] = {
     [KICK_VIEW_POSTER] = {.view = KICK_VIEW_POSTER, .name = "poster", .bit = KICK_PIC_POSTER,
                           .folder = NULL, .layer = -1, .still = 1, .layout = layout_poster,
                           .draw = draw_poster},
+    [KICK_VIEW_ENERGY] = {.view = KICK_VIEW_ENERGY, .name = "energy", .bit = KICK_PIC_ENERGY,
+                          .folder = NULL, .layer = -1, .still = 1, .layout = layout_energy,
+                          .draw = draw_energy},
 };
 
 const struct kick_picture_kind *kick_picture_kind(enum kick_view v)
@@ -1018,7 +1788,7 @@ static int update_base(struct kick_scene *sc, enum kick_view v, size_t frame, ch
     struct kick_canvas *c = &sc->canvas;
     struct kick_base *b = &sc->base[base_index(v)];
     if (!b->layer) {
-        b->curves = calloc(sc->n * 4, sizeof *b->curves);
+        b->curves = calloc(sc->n * KICK_CURVES_PER_RUN, sizeof *b->curves);
         if (!b->curves) {
             snprintf(err, errlen, "out of memory");
             return -1;
@@ -1037,7 +1807,7 @@ static int update_base(struct kick_scene *sc, enum kick_view v, size_t frame, ch
         return -1;
     }
     if (rebuild) {
-        for (size_t i = 0; i < sc->n * 4; i++)
+        for (size_t i = 0; i < sc->n * KICK_CURVES_PER_RUN; i++)
             kick_curve_begin(&b->curves[i], 0);
         kick_picture_kind(v)->draw(c, sc, 0, 0, KICK_PASS_STATIC);
         b->committed = 0;

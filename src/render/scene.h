@@ -1,7 +1,8 @@
 /* scene.h - what one picture of one instant holds, and where.
  *
- * A scene is one or more runs on one frame clock with shared axes (limits
- * fixed for the whole sequence, computed from every sample). It renders any
+ * A scene is one or more runs on one frame clock. Plot limits are fixed for
+ * the whole sequence: each run's own (computed from its samples) or, when
+ * the first run's render.axes is shared, one set computed from every run's. It renders any
  * of its views at any frame into memory; render.c streams those to PNG.
  * The layout and projection functions are public so tests can find the
  * pixel a world point or a data point lands on.
@@ -24,6 +25,7 @@ enum kick_view {
     KICK_VIEW_ANGLES, /* its angles against time */
     KICK_VIEW_SLIDE,  /* 16:9: title, then every run's walker, phase, angles */
     KICK_VIEW_POSTER, /* one still of one run: chronophotograph over its plots */
+    KICK_VIEW_ENERGY, /* one still of one run: its energies, the ledger per step and mass */
     KICK_VIEW_COUNT
 };
 
@@ -33,14 +35,23 @@ struct kick_track {
     size_t *frame_sample; /* sample shown at each clock frame */
     double *cam_u;        /* smoothed camera (forward floor coordinate, m) per clock frame */
     double l_max;         /* m: longest leg over the run */
+    struct kick_axis phi, dphi, angle, time; /* its plot axes: its own, or the scene's shared */
+    struct kick_axis length; /* m: the legs' lengths panel under the angle plot */
+    int lengths_vary;     /* 1: a leg changes length, so the angle plot has a lengths panel */
+    int scaled;           /* 1: labels in scaled units (render.units) */
+    double t_unit;        /* s per unit of its time labels: 1, or sqrt(l0/g) scaled */
+    double e_unit;        /* J per unit of its energy labels: 1, or M g l0 scaled */
 };
+
+/* Curves a run keeps in a layer: phase phi2, phi1; angles phi2, phi1; lengths A, B. */
+#define KICK_CURVES_PER_RUN 6
 
 /* A picture kept between frames (see scene.c: passes). */
 struct kick_base {
     int layer;                       /* gl layer id, 0: none yet */
     int valid;                       /* holds the static part */
     size_t committed;                /* frames whose curves it holds: 0..committed-1 */
-    struct kick_curve_state *curves; /* 4 per run */
+    struct kick_curve_state *curves; /* KICK_CURVES_PER_RUN per run */
 };
 
 struct kick_scene {
@@ -51,11 +62,14 @@ struct kick_scene {
     double fps, dt;       /* playback frames per second; simulated s per frame */
     size_t n_frames;      /* clock frames of the longest run + the hold */
     double t_max;         /* s: the longest run's end */
-    struct kick_axis phi, dphi, angle, time; /* shared plot axes */
+    struct kick_axis phi, dphi, angle, time; /* plot axes over every run (render.axes = shared) */
     double l_max, mass_max;
+    double impulse_max;   /* N s: the largest impulse of any run, heel strike or push (arrows) */
+    double torque_max;    /* N m: the largest |hip torque| of any run (its arc) */
     const struct kick_theme *th;
     struct kick_canvas canvas;
     struct kick_base base[4];        /* phase, angles, slide, walker pictures */
+    int shared_axes;                 /* 1: render.axes = shared (the tracks' axes are the scene's) */
 };
 
 /* The plots are drawn in passes: what never changes (KICK_PASS_STATIC) and
@@ -109,6 +123,7 @@ struct kick_layout {
     struct kick_rect title;  /* title bar (w = 0: none) */
     struct kick_rect header; /* run name line above the panels (w = 0: none) */
     struct kick_rect walker, phase, angles; /* w = 0: not in this view */
+    struct kick_rect energy, ledger, masses; /* the energy picture's three plots */
 };
 void kick_scene_layout(const struct kick_scene *sc, enum kick_view v, size_t run,
                        struct kick_layout *L);
@@ -120,6 +135,25 @@ void kick_scene_phase_plot(const struct kick_scene *sc, enum kick_view v, size_t
                            struct kick_plot *p);
 void kick_scene_angles_plot(const struct kick_scene *sc, enum kick_view v, size_t run,
                             struct kick_plot *p);
+/* The legs' lengths under the angle plot (0: the run's legs keep their
+ * length, so there is no such panel). */
+int kick_scene_lengths_plot(const struct kick_scene *sc, enum kick_view v, size_t run,
+                            struct kick_plot *p);
+/* The energy picture's plots of run RUN: energies against time, the
+ * ledger per step, the first strike's energy per mass. */
+void kick_scene_energy_plots(const struct kick_scene *sc, size_t run, struct kick_plot *energy,
+                             struct kick_plot *ledger, struct kick_plot *masses);
+/* Physical leg P (0: A, 1: B) of run RUN changes length or pushes off at
+ * time T (s): what the angle plot shades. */
+int kick_scene_leg_kicks(const struct kick_scene *sc, size_t run, int leg, double t);
+/* Which unit run RUN's labels use for time, energy, rate, distance and
+ * speed ("s", "J", ... or the scaled ones). */
+enum kick_quantity { KICK_Q_TIME, KICK_Q_ENERGY, KICK_Q_RATE, KICK_Q_LENGTH, KICK_Q_SPEED };
+const char *kick_scene_unit(const struct kick_scene *sc, size_t run, enum kick_quantity q);
+/* Strikes of run RUN whose impulses are drawn at FRAME (held a few frames
+ * after they act): the first index in *first, the count returned. */
+size_t kick_scene_held_strikes(const struct kick_scene *sc, size_t run, size_t frame,
+                               size_t *first);
 /* How a pose is drawn (disc sizes shared by the scene's runs). */
 void kick_scene_pose_style(const struct kick_scene *sc, struct kick_pose_style *ps);
 /* Picture scale of the scene (theme lengths are multiplied by it). */

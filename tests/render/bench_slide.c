@@ -126,7 +126,7 @@ int main(void)
     struct kick_trajectory tr;
     /* 10 s of walking: 28 steps of 0.36 s, then half a step. */
     synth_walk(&tr, &p, &(struct synth_opts){27, 0.36, 0, 0});
-    struct kick_render_run_input run = {"walk", &p, &tr};
+    struct kick_render_run_input run = {"walk", &p, &tr, NULL};
 
     char dir[] = "/tmp/kick-bench-XXXXXX";
     if (!mkdtemp(dir)) {

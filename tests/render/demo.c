@@ -173,8 +173,8 @@ int main(int argc, char **argv)
     so.sample_dt = kick_sample_dt(&pk);
     kick_simulate(&pk, &so, &tk);
     struct kick_render_run_input runs[] = {
-        {"synthetic", &pw, &tw}, {"synthetic-fall", &pf, &tf}, {"synthetic-kick", &pa, &ta},
-        {"paper-biped", &pb, &tb}, {"simplest-walker", &pg, &tg}, {"hip-heavy-kicked", &pk, &tk},
+        {"synthetic", &pw, &tw, NULL}, {"synthetic-fall", &pf, &tf, NULL}, {"synthetic-kick", &pa, &ta, NULL},
+        {"paper-biped", &pb, &tb, NULL}, {"simplest-walker", &pg, &tg, NULL}, {"hip-heavy-kicked", &pk, &tk, NULL},
     };
     size_t n = sizeof runs / sizeof runs[0];
     for (size_t i = 0; i < n; i++)

@@ -143,7 +143,7 @@ static void test_walker_known_pose(void **state)
     /* Mid-stride: the hip ahead of the stance foot, the swing foot ahead of
      * the hip and in the air. */
     assert_int_equal(synth_pose(&tr, &p, -0.15, -0.4, 1.0, 1.0, 0.0), 0);
-    struct kick_render_run_input in = {"pose", &p, &tr};
+    struct kick_render_run_input in = {"pose", &p, &tr, NULL};
     struct kick_scene sc;
     char err[512];
     assert_int_equal(kick_scene_init(&sc, "Test", &in, 1, err, sizeof err), 0);
@@ -161,8 +161,9 @@ static void test_walker_known_pose(void **state)
     assert_true(sx < hx && hx < fx);
     assert_true(fy < sy - 0.05 * wv.scale);
     assert_color(&pic, hx, hy, th->color.hip, 2);
-    assert_color(&pic, 0.5 * (hx + sx), 0.5 * (hy + sy), th->color.stance, 2);
-    assert_color(&pic, 0.5 * (hx + fx), 0.5 * (hy + fy), th->color.swing, 2);
+    /* stance_leg 0: leg A stands, leg B swings, each in its own colour. */
+    assert_color(&pic, 0.5 * (hx + sx), 0.5 * (hy + sy), th->color.leg_a, 2);
+    assert_color(&pic, 0.5 * (hx + fx), 0.5 * (hy + fy), th->color.leg_b, 2);
     /* Half a leg length beside the hip there is nothing but sky. */
     assert_color(&pic, hx - 0.5 * wv.scale, hy, th->color.background, 0);
     free(pic.px);
@@ -187,7 +188,7 @@ static void check_floor(double slope)
     p.model.slope = slope;
     struct kick_trajectory tr;
     assert_int_equal(synth_pose(&tr, &p, 0.2, -0.2, 1.0, 1.0, 0.0), 0);
-    struct kick_render_run_input in = {"floor", &p, &tr};
+    struct kick_render_run_input in = {"floor", &p, &tr, NULL};
     struct kick_scene sc;
     char err[512];
     assert_int_equal(kick_scene_init(&sc, "Test", &in, 1, err, sizeof err), 0);
@@ -248,7 +249,7 @@ static void test_disc_area_follows_mass(void **state)
     p.model.foot_mass = 0.25; /* a quarter of the mass: half the radius */
     struct kick_trajectory tr;
     assert_int_equal(synth_pose(&tr, &p, 0.25, 0.35, 1.0, 1.0, 0.0), 0); /* feet apart */
-    struct kick_render_run_input in = {"masses", &p, &tr};
+    struct kick_render_run_input in = {"masses", &p, &tr, NULL};
     struct kick_scene sc;
     char err[512];
     assert_int_equal(kick_scene_init(&sc, "Test", &in, 1, err, sizeof err), 0);
@@ -261,7 +262,7 @@ static void test_disc_area_follows_mass(void **state)
     kick_walker_project(&wv, s->hip_x, s->hip_y, &hx, &hy);
     kick_walker_project(&wv, s->foot_x, s->foot_y, &fx, &fy);
     double rh = measured_radius(&pic, hx, hy, th->color.hip);
-    double rf = measured_radius(&pic, fx, fy, th->color.swing);
+    double rf = measured_radius(&pic, fx, fy, th->color.leg_b);
     double want = th->walker.disc_max * 1.0 * wv.scale;
     if (fabs(rh - want) > 1.5)
         fail_msg("hip disc radius %.1f px, expected %.1f", rh, want);
@@ -283,7 +284,7 @@ static void test_actuated_leg_glows(void **state)
     p.actuation.amplitude = 0.1;
     struct kick_trajectory tr;
     assert_int_equal(synth_pose(&tr, &p, 0.25, -0.3, 1.05, 1.0, 0.0), 0);
-    struct kick_render_run_input in = {"glow", &p, &tr};
+    struct kick_render_run_input in = {"glow", &p, &tr, NULL};
     struct kick_scene sc;
     char err[512];
     struct kick_walker_view wv;
@@ -306,8 +307,8 @@ static void test_actuated_leg_glows(void **state)
     const uint8_t *g = pixel_at(&moving, qx, qy);
     /* Background mixed with the glow colour: redder than blue, not white. */
     assert_true(g[2] < 200 && g[0] > g[2] + 40);
-    /* The leg itself stays black on top of its glow. */
-    assert_color(&moving, mx, my, th->color.stance, 2);
+    /* The leg itself keeps its colour on top of its glow. */
+    assert_color(&moving, mx, my, th->color.leg_a, 2);
     free(still.px);
     free(moving.px);
     kick_scene_free(&sc);
@@ -366,7 +367,7 @@ static void test_phase_curve_pixels(void **state)
     synth_params(&p, 1280, 720, 30, 4);
     struct kick_trajectory tr;
     assert_int_equal(synth_walk(&tr, &p, &(struct synth_opts){4, 0.36, 0, 0}), 0);
-    struct kick_render_run_input in = {"phase", &p, &tr};
+    struct kick_render_run_input in = {"phase", &p, &tr, NULL};
     struct kick_scene sc;
     char err[512];
     assert_int_equal(kick_scene_init(&sc, "Test", &in, 1, err, sizeof err), 0);
@@ -414,7 +415,7 @@ static void test_frames_out_of_order_are_exact(void **state)
     synth_params(&p, 960, 540, 30, 2);
     struct kick_trajectory tr;
     assert_int_equal(synth_walk(&tr, &p, &(struct synth_opts){3, 0.36, 0.06, 0}), 0);
-    struct kick_render_run_input in = {"order", &p, &tr};
+    struct kick_render_run_input in = {"order", &p, &tr, NULL};
     struct kick_scene sc;
     char err[512];
     assert_int_equal(kick_scene_init(&sc, "Order", &in, 1, err, sizeof err), 0);
@@ -524,7 +525,7 @@ static void test_png_round_trip(void **state)
     synth_params(&p, 640, 360, 30, 2);
     struct kick_trajectory tr;
     assert_int_equal(synth_walk(&tr, &p, &(struct synth_opts){2, 0.36, 0, 0}), 0);
-    struct kick_render_run_input in = {"png", &p, &tr};
+    struct kick_render_run_input in = {"png", &p, &tr, NULL};
     struct kick_scene sc;
     char err[512], path[1024];
     assert_int_equal(kick_scene_init(&sc, "PNG", &in, 1, err, sizeof err), 0);
@@ -566,7 +567,7 @@ static void test_run_files_match_memory(void **state)
     synth_params(&p, 480, 270, 30, 1);
     struct kick_trajectory tr;
     assert_int_equal(synth_walk(&tr, &p, &(struct synth_opts){3, 0.36, 0.05, 1}), 0);
-    struct kick_render_run_input in = {"files", &p, &tr};
+    struct kick_render_run_input in = {"files", &p, &tr, NULL};
     char *dir = make_tmp(), err[512], path[1200];
     assert_int_equal(kick_render_run("Files", &in, dir, NULL, err, sizeof err), 0);
     struct kick_scene sc;
@@ -641,7 +642,7 @@ static void test_same_input_same_bytes(void **state)
     struct kick_trajectory tr, tr2;
     assert_int_equal(synth_walk(&tr, &p, &(struct synth_opts){3, 0.36, 0.05, 0}), 0);
     assert_int_equal(synth_walk(&tr2, &p, &(struct synth_opts){2, 0.4, 0, 1}), 0);
-    struct kick_render_run_input in[2] = {{"a", &p, &tr}, {"b", &p, &tr2}};
+    struct kick_render_run_input in[2] = {{"a", &p, &tr, NULL}, {"b", &p, &tr2, NULL}};
     char *d1 = make_tmp(), *d2 = make_tmp(), err[512];
     struct kick_render_status st = {NULL, 0};
     assert_int_equal(kick_render_run("Same", &in[0], d1, &st, err, sizeof err), 0);
@@ -683,7 +684,7 @@ static void test_stop_flag(void **state)
     synth_params(&p, 320, 180, 30, 1);
     struct kick_trajectory tr;
     assert_int_equal(synth_walk(&tr, &p, &(struct synth_opts){2, 0.36, 0, 0}), 0);
-    struct kick_render_run_input in = {"stop", &p, &tr};
+    struct kick_render_run_input in = {"stop", &p, &tr, NULL};
     char *dir = make_tmp(), err[512];
     volatile sig_atomic_t stop = 1;
     struct kick_render_status st = {&stop, 0};
@@ -701,7 +702,7 @@ static void test_bad_input(void **state)
     synth_params(&p, 320, 180, 30, 1);
     struct kick_trajectory empty;
     memset(&empty, 0, sizeof empty);
-    struct kick_render_run_input in = {"empty", &p, &empty};
+    struct kick_render_run_input in = {"empty", &p, &empty, NULL};
     char err[512];
     assert_int_equal(kick_render_run("Bad", &in, "/nonexistent", NULL, err, sizeof err), -1);
     assert_non_null(strstr(err, "no samples"));
@@ -739,7 +740,7 @@ static void test_frame_clock(void **state)
     }
     tr.samples = s;
     tr.n_samples = 7;
-    struct kick_render_run_input in = {"clock", &p, &tr};
+    struct kick_render_run_input in = {"clock", &p, &tr, NULL};
     struct kick_scene sc;
     char err[512];
     assert_int_equal(kick_scene_init(&sc, "Clock", &in, 1, err, sizeof err), 0);
@@ -773,7 +774,7 @@ static void test_fall_reason_after_the_end(void **state)
     synth_params(&p, 960, 540, 30, 1);
     struct kick_trajectory tr;
     assert_int_equal(synth_walk(&tr, &p, &(struct synth_opts){2, 0.36, 0, 1}), 0);
-    struct kick_render_run_input in = {"fall", &p, &tr};
+    struct kick_render_run_input in = {"fall", &p, &tr, NULL};
     struct kick_scene sc;
     char err[512];
     assert_int_equal(kick_scene_init(&sc, "Fall", &in, 1, err, sizeof err), 0);
@@ -811,7 +812,7 @@ static void test_camera_is_smooth(void **state)
     synth_params(&p, 960, 540, 30, 4);
     struct kick_trajectory tr;
     assert_int_equal(synth_walk(&tr, &p, &(struct synth_opts){10, 0.36, 0, 0}), 0);
-    struct kick_render_run_input in = {"camera", &p, &tr};
+    struct kick_render_run_input in = {"camera", &p, &tr, NULL};
     struct kick_scene sc;
     char err[512];
     assert_int_equal(kick_scene_init(&sc, "Camera", &in, 1, err, sizeof err), 0);
@@ -835,6 +836,549 @@ static void test_camera_is_smooth(void **state)
     if (!(max_jerk < 0.1 && max_hip_jerk > 10 * max_jerk))
         fail_msg("camera %.3f px/frame^2, hip %.3f", max_jerk, max_hip_jerk);
     kick_scene_free(&sc);
+    synth_free(&tr);
+}
+
+/* ---- issue 10: the walker reads, the kick and the energy shown ----- */
+
+/* Pixels of colour C (within TOL) in rows Y0..Y1 of columns X0..X1. */
+static long count_in(const struct picture *p, double x0, double y0, double x1, double y1,
+                     struct kick_color c, int tol)
+{
+    struct kick_rect r = {x0, y0, x1 - x0, y1 - y0};
+    return count_color(p, r, c, tol);
+}
+
+static void test_follow_camera_keeps_the_hip_in_the_middle(void **state)
+{
+    (void)state;
+    struct kick_params p;
+    synth_params(&p, 960, 540, 30, 1);
+    struct kick_trajectory tr;
+    assert_int_equal(synth_walk(&tr, &p, &(struct synth_opts){24, 0.36, 0, 0}), 0);
+    struct kick_render_run_input in = {"follow", &p, &tr, NULL};
+    struct kick_scene sc;
+    char err[512];
+    assert_int_equal(kick_scene_init(&sc, "Follow", &in, 1, err, sizeof err), 0);
+    /* Late frames, 8 m from the start: the hip stays within the middle
+     * sixth of the panel (a camera left behind would have lost it). */
+    size_t n = sc.tracks[0].n_clock;
+    double worst = 0;
+    for (size_t k = n / 2; k < n; k++) {
+        struct kick_walker_view wv;
+        kick_scene_walker_view(&sc, KICK_VIEW_WALKER, 0, k, &wv);
+        const struct kick_sample *s = &tr.samples[kick_scene_sample(&sc, 0, k)];
+        double hx, hy;
+        kick_walker_project(&wv, s->hip_x, s->hip_y, &hx, &hy);
+        worst = fmax(worst, fabs(hx - (wv.r.x + 0.5 * wv.r.w)) / wv.r.w);
+    }
+    assert_true(-tr.samples[tr.n_samples - 1].hip_x > 4.0);
+    if (!(worst < 1.0 / 12))
+        fail_msg("the hip strays %.3f of the panel's width from its middle", worst);
+    kick_scene_free(&sc);
+    /* view = fixed: one camera for every frame, the whole path inside it. */
+    p.render.view = KICK_RENDER_FIXED;
+    assert_int_equal(kick_scene_init(&sc, "Fixed", &in, 1, err, sizeof err), 0);
+    struct kick_walker_view a, b;
+    kick_scene_walker_view(&sc, KICK_VIEW_WALKER, 0, 0, &a);
+    kick_scene_walker_view(&sc, KICK_VIEW_WALKER, 0, n - 1, &b);
+    assert_true(a.cam_u == b.cam_u && a.scale == b.scale && a.ax == b.ax);
+    double x0, y0, x1, y1;
+    kick_walker_project(&a, tr.samples[0].hip_x, 0, &x0, &y0);
+    kick_walker_project(&a, tr.samples[tr.n_samples - 1].hip_x, 0, &x1, &y1);
+    assert_true(x0 > a.r.x && x1 < a.r.x + a.r.w && x1 - x0 > 0.6 * a.r.w);
+    kick_scene_free(&sc);
+    synth_free(&tr);
+}
+
+/* The leg that stands is where the sample says; its colour is its leg's. */
+static void leg_colours_at(struct kick_scene *sc, const struct kick_trajectory *tr, size_t frame,
+                           struct kick_color stance, struct kick_color swing)
+{
+    struct picture pic;
+    render(sc, KICK_VIEW_WALKER, 0, frame, &pic);
+    struct kick_walker_view wv;
+    kick_scene_walker_view(sc, KICK_VIEW_WALKER, 0, frame, &wv);
+    const struct kick_sample *s = &tr->samples[kick_scene_sample(sc, 0, frame)];
+    double hx, hy, sx, sy, fx, fy;
+    kick_walker_project(&wv, s->hip_x, s->hip_y, &hx, &hy);
+    kick_walker_project(&wv, s->stance_x, 0, &sx, &sy);
+    kick_walker_project(&wv, s->foot_x, s->foot_y, &fx, &fy);
+    assert_color(&pic, 0.5 * (hx + sx), 0.5 * (hy + sy), stance, 2);
+    assert_color(&pic, 0.4 * hx + 0.6 * fx, 0.4 * hy + 0.6 * fy, swing, 2);
+    free(pic.px);
+}
+
+static void test_legs_swap_roles_not_colours_at_a_strike(void **state)
+{
+    (void)state;
+    const struct kick_theme *th = kick_render_theme();
+    struct kick_params p;
+    synth_params(&p, 960, 540, 30, 1);
+    struct kick_trajectory tr;
+    assert_int_equal(synth_walk(&tr, &p, &(struct synth_opts){3, 0.36, 0, 0}), 0);
+    struct kick_render_run_input in = {"swap", &p, &tr, NULL};
+    struct kick_scene sc;
+    char err[512];
+    assert_int_equal(kick_scene_init(&sc, "Swap", &in, 1, err, sizeof err), 0);
+    /* The last frame before the first strike and the first after it. */
+    size_t before = (size_t)floor(tr.strikes[0].t / sc.dt - 1e-9) - 1, after = before + 2;
+    assert_int_equal(tr.samples[kick_scene_sample(&sc, 0, before)].stance_leg, 0);
+    assert_int_equal(tr.samples[kick_scene_sample(&sc, 0, after)].stance_leg, 1);
+    /* Leg A stands, then swings; leg B swings, then stands. */
+    leg_colours_at(&sc, &tr, before, th->color.leg_a, th->color.leg_b);
+    leg_colours_at(&sc, &tr, after, th->color.leg_b, th->color.leg_a);
+    kick_scene_free(&sc);
+    synth_free(&tr);
+}
+
+static void test_legs_at_a_small_angle_stay_two_lines(void **state)
+{
+    (void)state;
+    const struct kick_theme *th = kick_render_theme();
+    struct kick_params p;
+    synth_params(&p, 1280, 720, 30, 1);
+    struct kick_trajectory tr;
+    /* 0.035 rad between the legs. */
+    assert_int_equal(synth_pose(&tr, &p, 0.02, 0.015, 1.0, 1.0, 0.0), 0);
+    struct kick_render_run_input in = {"close", &p, &tr, NULL};
+    struct kick_scene sc;
+    char err[512];
+    assert_int_equal(kick_scene_init(&sc, "Close", &in, 1, err, sizeof err), 0);
+    struct picture pic;
+    render(&sc, KICK_VIEW_WALKER, 0, 0, &pic);
+    struct kick_walker_view wv;
+    kick_scene_walker_view(&sc, KICK_VIEW_WALKER, 0, 0, &wv);
+    const struct kick_sample *s = &tr.samples[0];
+    double hx, hy, sx, sy, fx, fy;
+    kick_walker_project(&wv, s->hip_x, s->hip_y, &hx, &hy);
+    kick_walker_project(&wv, s->stance_x, 0, &sx, &sy);
+    kick_walker_project(&wv, s->foot_x, s->foot_y, &fx, &fy);
+    /* 0.75 of the way down: across from one leg's centre to the other's
+     * runs leg A, a light edge, then leg B. */
+    double ax = hx + 0.75 * (sx - hx), ay = hy + 0.75 * (sy - hy);
+    double bx = hx + 0.75 * (fx - hx), by = hy + 0.75 * (fy - hy);
+    assert_true(fabs(bx - ax) > 0.6 * th->line.leg * kick_scene_scale(&sc) + 2);
+    int seen_a = 0, seen_gap = 0, seen_b = 0;
+    for (int i = 0; i <= 40; i++) {
+        const uint8_t *px = pixel_at(&pic, ax + (bx - ax) * i / 40.0, ay + (by - ay) * i / 40.0);
+        if (near_color(px, th->color.leg_a, 30))
+            seen_a = 1;
+        else if (seen_a && !seen_b && px[0] > 170 && px[1] > 170 && px[2] > 170)
+            seen_gap = 1;
+        else if (seen_gap && near_color(px, th->color.leg_b, 30))
+            seen_b = 1;
+    }
+    if (!(seen_a && seen_gap && seen_b))
+        fail_msg("legs 0.035 rad apart: leg A %d, edge %d, leg B %d", seen_a, seen_gap, seen_b);
+    free(pic.px);
+    kick_scene_free(&sc);
+    synth_free(&tr);
+}
+
+/* Rows of column X in the plot area tinted green (leg A's band). */
+static int tinted_rows(const struct picture *pic, const struct kick_plot *p, double x)
+{
+    int n = 0;
+    for (int y = (int)p->area.y + 2; y < (int)(p->area.y + p->area.h) - 2; y++) {
+        const uint8_t *px = at(pic, (int)floor(x), y);
+        n += px[1] - px[0] > 12 && px[1] - px[2] > 6;
+    }
+    return n;
+}
+
+static void test_kick_shading_where_a_leg_kicks(void **state)
+{
+    (void)state;
+    struct kick_params p;
+    synth_params(&p, 1280, 720, 30, 1);
+    p.actuation.profile = KICK_PROFILE_PULSE;
+    p.actuation.amplitude = 0.05;
+    struct kick_trajectory tr;
+    /* A bump on the stance leg over 0.1..0.6 of each step; leg A stands first. */
+    assert_int_equal(synth_walk(&tr, &p, &(struct synth_opts){3, 0.36, 0.05, 0}), 0);
+    struct kick_render_run_input in = {"shade", &p, &tr, NULL};
+    struct kick_scene sc;
+    char err[512];
+    assert_int_equal(kick_scene_init(&sc, "Shade", &in, 1, err, sizeof err), 0);
+    struct picture pic;
+    render(&sc, KICK_VIEW_ANGLES, 0, 0, &pic); /* the first frame: no curve yet but the faint */
+    struct kick_plot ap, lp;
+    kick_scene_angles_plot(&sc, KICK_VIEW_ANGLES, 0, &ap);
+    assert_int_equal(kick_scene_lengths_plot(&sc, KICK_VIEW_ANGLES, 0, &lp), 1);
+    assert_true(lp.area.y > ap.area.y + ap.area.h);
+    assert_true(fabs(lp.area.x - ap.area.x) < 1e-9 && fabs(lp.area.w - ap.area.w) < 1e-9);
+    double T = 0.36, px, py;
+    assert_true(kick_scene_leg_kicks(&sc, 0, 0, 0.35 * T));
+    assert_false(kick_scene_leg_kicks(&sc, 0, 1, 0.35 * T));
+    assert_false(kick_scene_leg_kicks(&sc, 0, 0, 0.8 * T));
+    /* Leg A kicks in step 1: shaded most of the height; after its bump:
+     * nothing shaded; in step 2 leg B kicks, in its own colour (not green). */
+    kick_plot_project(&ap, 0.35 * T, 0, &px, &py);
+    int in_kick = tinted_rows(&pic, &ap, px), h = (int)ap.area.h - 4;
+    kick_plot_project(&ap, 0.8 * T, 0, &px, &py);
+    int after = tinted_rows(&pic, &ap, px);
+    kick_plot_project(&ap, 1.35 * T, 0, &px, &py);
+    int leg_b = tinted_rows(&pic, &ap, px);
+    const uint8_t *b = at(&pic, (int)floor(px), (int)(ap.area.y + 5));
+    if (!(in_kick > h * 8 / 10 && after == 0 && leg_b == 0 && b[0] < 250 && b[2] > b[1]))
+        fail_msg("shaded rows: %d of %d in the kick, %d after it, %d green in leg B's", in_kick, h,
+                 after, leg_b);
+    /* The lengths panel is shaded the same way. */
+    kick_plot_project(&lp, 0.35 * T, 0, &px, &py);
+    assert_true(tinted_rows(&pic, &lp, px) > (int)(lp.area.h - 4) * 6 / 10);
+    free(pic.px);
+    kick_scene_free(&sc);
+    synth_free(&tr);
+}
+
+static void test_impulse_arrows_at_a_push_off_and_torque_arc(void **state)
+{
+    (void)state;
+    const struct kick_theme *th = kick_render_theme();
+    struct kick_params p;
+    synth_params(&p, 1280, 720, 30, 1);
+    struct kick_trajectory tr;
+    assert_int_equal(synth_walk(&tr, &p, &(struct synth_opts){3, 0.36, 0, 0}), 0);
+    tr.strikes[0].push_impulse = 0.5;
+    tr.strikes[0].impulse_normal = 0.9;
+    tr.strikes[0].impulse_tangential = 0.3;
+    struct kick_render_run_input in = {"push", &p, &tr, NULL};
+    struct kick_scene sc;
+    char err[512];
+    assert_int_equal(kick_scene_init(&sc, "Push", &in, 1, err, sizeof err), 0);
+    assert_true(fabs(sc.impulse_max - hypot(0.9, 0.3)) < 1e-12);
+    size_t at_strike = (size_t)ceil(tr.strikes[0].t / sc.dt - 1e-9);
+    size_t held = at_strike + 5, gone = at_strike + 9;
+    size_t first;
+    assert_int_equal(kick_scene_held_strikes(&sc, 0, at_strike, &first), 1);
+    assert_int_equal(first, 0);
+    assert_int_equal(kick_scene_held_strikes(&sc, 0, gone, &first), 0);
+    struct kick_walker_view wv;
+    kick_scene_walker_view(&sc, KICK_VIEW_WALKER, 0, at_strike, &wv);
+    /* Above the floor only (the legend below shows both colours). */
+    double top = wv.r.y, floor_y = wv.ay - 4;
+    struct picture a, b, c;
+    render(&sc, KICK_VIEW_WALKER, 0, at_strike, &a);
+    render(&sc, KICK_VIEW_WALKER, 0, held, &b);
+    render(&sc, KICK_VIEW_WALKER, 0, gone, &c);
+    long push_a = count_in(&a, wv.r.x, top, wv.r.x + wv.r.w, floor_y, th->color.push, 20);
+    long imp_a = count_in(&a, wv.r.x, top, wv.r.x + wv.r.w, floor_y, th->color.impulse, 20);
+    long push_c = count_in(&c, wv.r.x, top, wv.r.x + wv.r.w, floor_y, th->color.push, 40);
+    long imp_c = count_in(&c, wv.r.x, top, wv.r.x + wv.r.w, floor_y, th->color.impulse, 40);
+    if (!(push_a > 200 && imp_a > 200 && push_c == 0 && imp_c == 0))
+        fail_msg("push %ld, strike %ld px at the strike; %ld, %ld once gone", push_a, imp_a,
+                 push_c, imp_c);
+    /* Held a few frames, fading: still there, lighter. */
+    struct kick_color faded = kick_color_mix(th->color.push, th->color.background, 0.7 * 5 / 8.0);
+    assert_true(count_in(&b, wv.r.x, top, wv.r.x + wv.r.w, floor_y, faded, 12) > 100);
+    /* The push arrow starts at the hip and points along the trailing leg,
+     * away from its foot (up and forward: to the right in the picture). */
+    const struct kick_sample *pre = NULL;
+    for (size_t i = 0; i < tr.n_samples && !pre; i++)
+        if (tr.samples[i].t == tr.strikes[0].t && tr.samples[i].step == 0)
+            pre = &tr.samples[i];
+    assert_non_null(pre);
+    double hx, hy;
+    kick_walker_project(&wv, pre->hip_x, pre->hip_y, &hx, &hy);
+    assert_true(count_in(&a, hx, hy - 0.3 * wv.scale, hx + 0.3 * wv.scale, hy - 4,
+                         th->color.push, 20) > 100);
+    free(a.px);
+    free(b.px);
+    free(c.px);
+    kick_scene_free(&sc);
+    /* A hip torque: an arc around the hip, only while it acts. */
+    for (size_t i = 0; i < tr.n_samples; i++)
+        tr.samples[i].hip_torque = i < tr.n_samples / 2 ? 3.0 : 0.0;
+    assert_int_equal(kick_scene_init(&sc, "Torque", &in, 1, err, sizeof err), 0);
+    struct picture t1, t2;
+    size_t k1 = 2, k2 = sc.tracks[0].n_clock - 2;
+    render(&sc, KICK_VIEW_WALKER, 0, k1, &t1);
+    render(&sc, KICK_VIEW_WALKER, 0, k2, &t2);
+    for (int i = 0; i < 2; i++) {
+        size_t k = i ? k2 : k1;
+        kick_scene_walker_view(&sc, KICK_VIEW_WALKER, 0, k, &wv);
+        const struct kick_sample *s = &tr.samples[kick_scene_sample(&sc, 0, k)];
+        kick_walker_project(&wv, s->hip_x, s->hip_y, &hx, &hy);
+        double R = 0.25 * wv.scale;
+        long n = count_in(i ? &t2 : &t1, hx - R, hy - R, hx + R, hy + R, th->color.torque, 20);
+        if (i ? n != 0 : n < 80)
+            fail_msg("frame %zu: %ld torque pixels around the hip", k, n);
+    }
+    free(t1.px);
+    free(t2.px);
+    kick_scene_free(&sc);
+    synth_free(&tr);
+}
+
+/* A synthetic walk with the energies the energy picture reads. */
+static void energy_walk(struct kick_trajectory *tr, const struct kick_params *p)
+{
+    assert_int_equal(synth_walk(tr, p, &(struct synth_opts){3, 0.36, 0, 0}), 0);
+    double work = 0;
+    for (size_t i = 0; i < tr->n_samples; i++) {
+        struct kick_sample *s = &tr->samples[i];
+        s->kinetic = 0.3 + 0.2 * sin(10 * s->t);
+        if (i > 0 && s->t > tr->samples[i - 1].t)
+            work += 0.5 * (s->t - tr->samples[i - 1].t); /* 0.5 W of drives */
+        s->work = work;
+    }
+    for (size_t k = 0; k < tr->n_strikes; k++) {
+        /* 1.2 J lost at each strike, in the strike and in its post sample */
+        struct kick_strike *st = &tr->strikes[k];
+        st->energy_post = st->energy_pre - 1.2;
+        st->impact_loss = 1.2;
+        for (size_t i = 1; i < tr->n_samples; i++)
+            if (tr->samples[i].t == st->t && tr->samples[i - 1].t == st->t)
+                tr->samples[i].energy = st->energy_post;
+        tr->strikes[k].actuator_work = 0.18;
+        for (int g = 0; g < 3; g++) {
+            tr->strikes[k].ke_pre[g] = g == 1 ? 2.0 : 0.2 * g;
+            tr->strikes[k].ke_free[g] = g == 1 ? 0.3 : 0.25;
+            tr->strikes[k].ke_post[g] = g == 1 ? 0.05 : 0.2;
+        }
+    }
+}
+
+static void test_energy_picture_curves_steps_and_bars(void **state)
+{
+    (void)state;
+    const struct kick_theme *th = kick_render_theme();
+    struct kick_params p;
+    synth_params(&p, 1280, 720, 30, 1);
+    struct kick_trajectory tr;
+    energy_walk(&tr, &p);
+    struct kick_render_run_input in = {"energy", &p, &tr, NULL};
+    struct kick_scene sc;
+    char err[512];
+    assert_int_equal(kick_scene_init(&sc, "Energy", &in, 1, err, sizeof err), 0);
+    struct picture pic;
+    render(&sc, KICK_VIEW_ENERGY, 0, 0, &pic);
+    struct kick_plot pe, pl, pm;
+    kick_scene_energy_plots(&sc, 0, &pe, &pl, &pm);
+    double px, py, px1, py1;
+    /* The total (text colour) and the kinetic energy where their data go. */
+    const struct kick_sample *s = &tr.samples[5];
+    kick_plot_project(&pe, s->t, s->energy, &px, &py);
+    assert_color(&pic, px, py, th->color.text, 40);
+    kick_plot_project(&pe, s->t, s->kinetic, &px, &py);
+    assert_color(&pic, px, py, th->color.hip, 40);
+    /* A strike: a drop in the loss colour from before to after. */
+    const struct kick_strike *st = &tr.strikes[1];
+    kick_plot_project(&pe, st->t, st->energy_pre, &px, &py);
+    kick_plot_project(&pe, st->t, st->energy_post, &px1, &py1);
+    assert_true(py1 - py > 6);
+    assert_color(&pic, px, 0.5 * (py + py1), th->color.impulse, 30);
+    /* The drives' work as a ramp: start + work, dashed in the push colour,
+     * somewhere within 3 px of where it belongs. */
+    const struct kick_sample *r = &tr.samples[tr.n_samples - 3];
+    kick_plot_project(&pe, r->t, tr.samples[0].energy + r->work, &px, &py);
+    assert_true(count_in(&pic, px - 12, py - 3, px + 12, py + 4, th->color.push, 40) > 6);
+    /* The ledger: step 2's loss and work as bars, half their height in. */
+    kick_plot_project(&pl, 2 - 0.18, 0.5 * tr.strikes[1].impact_loss, &px, &py);
+    assert_color(&pic, px, py, th->color.impulse, 2);
+    kick_plot_project(&pl, 2 + 0.18, 0.5 * 0.18, &px, &py);
+    assert_color(&pic, px, py, th->color.push, 2);
+    kick_plot_project(&pl, 2 + 0.18, 0.18 * 1.15, &px, &py);
+    assert_color(&pic, px, py, th->color.background, 0);
+    free(pic.px);
+    kick_scene_free(&sc);
+    synth_free(&tr);
+}
+
+static void test_energy_per_mass_bars(void **state)
+{
+    (void)state;
+    const struct kick_theme *th = kick_render_theme();
+    struct kick_params p;
+    synth_params(&p, 1280, 720, 30, 1);
+    struct kick_trajectory tr;
+    energy_walk(&tr, &p);
+    struct kick_render_run_input in = {"masses", &p, &tr, NULL};
+    struct kick_scene sc;
+    char err[512];
+    assert_int_equal(kick_scene_init(&sc, "Masses", &in, 1, err, sizeof err), 0);
+    struct picture pic;
+    render(&sc, KICK_VIEW_ENERGY, 0, 0, &pic);
+    struct kick_plot pe, pl, pm;
+    kick_scene_energy_plots(&sc, 0, &pe, &pl, &pm);
+    /* The striking foot (group 2): before (muted) 2.0 J high, after the
+     * impulse 0.3 J, after the pin 0.05 J: bar tops where the data are. */
+    const struct kick_color cols[3] = {
+        th->color.muted, kick_color_mix(th->color.impulse, th->color.background, 0.5),
+        th->color.impulse};
+    const double want[3] = {2.0, 0.3, 0.05};
+    for (int b = 0; b < 3; b++) {
+        double x = 2 - 0.36 + 0.24 * b + 0.1, px, py0, py1;
+        kick_plot_project(&pm, x, 0, &px, &py0);
+        kick_plot_project(&pm, x, want[b], &px, &py1);
+        int top = (int)floor(py0) - 1;
+        while (top > pm.area.y && near_color(at(&pic, (int)px, top - 1), cols[b], 3))
+            top--;
+        if (fabs(top - py1) > 2)
+            fail_msg("bar %d of the striking foot: top at %d px, expected %.1f", b, top, py1);
+    }
+    /* The hip's before bar is lower than the striking foot's. */
+    double px, py;
+    kick_plot_project(&pm, 1 - 0.36 + 0.1, 0.5, &px, &py);
+    assert_color(&pic, px, py, th->color.background, 0);
+    free(pic.px);
+    kick_scene_free(&sc);
+    synth_free(&tr);
+}
+
+static void test_own_or_shared_axes(void **state)
+{
+    (void)state;
+    struct kick_params p;
+    synth_params(&p, 1280, 720, 30, 1);
+    struct kick_trajectory a, b;
+    assert_int_equal(synth_walk(&a, &p, &(struct synth_opts){2, 0.36, 0, 0}), 0);
+    assert_int_equal(synth_walk(&b, &p, &(struct synth_opts){2, 0.36, 0, 0}), 0);
+    for (size_t i = 0; i < b.n_samples; i++) { /* run b swings half as far */
+        b.samples[i].phi1 *= 0.5;
+        b.samples[i].phi2 *= 0.5;
+    }
+    struct kick_render_run_input in[2] = {{"wide", &p, &a, NULL}, {"narrow", &p, &b, NULL}};
+    struct kick_scene sc;
+    char err[512];
+    struct kick_plot p0, p1;
+    for (int shared = 0; shared < 2; shared++) {
+        p.render.axes = shared ? KICK_AXES_SHARED : KICK_AXES_OWN;
+        assert_int_equal(kick_scene_init(&sc, "Axes", in, 2, err, sizeof err), 0);
+        kick_scene_phase_plot(&sc, KICK_VIEW_SLIDE, 0, &p0);
+        kick_scene_phase_plot(&sc, KICK_VIEW_SLIDE, 1, &p1);
+        if (shared)
+            assert_true(p0.x.lo == p1.x.lo && p0.x.hi == p1.x.hi);
+        else
+            assert_true(p1.x.hi < 0.7 * p0.x.hi && p1.x.lo > 0.7 * p0.x.lo);
+        /* Run b's largest angle sits near its plot's right edge on its own
+         * axes, near the middle on the shared ones. */
+        struct picture pic;
+        render(&sc, KICK_VIEW_SLIDE, 0, sc.n_frames - 1, &pic);
+        double px, py;
+        const struct kick_sample *s = &b.samples[0]; /* phi2 = 0.1, dphi2 as drawn */
+        kick_plot_project(&p1, s->phi2, s->dphi2, &px, &py);
+        double f = (px - p1.area.x) / p1.area.w;
+        assert_true(shared ? f < 0.8 : f > 0.85);
+        const uint8_t *c = pixel_at(&pic, px, py);
+        assert_true(c[0] > 150 && c[1] < 90); /* on the red swing curve */
+        free(pic.px);
+        kick_scene_free(&sc);
+    }
+    synth_free(&a);
+    synth_free(&b);
+}
+
+static void test_a_run_without_pictures_is_left_off_the_slide(void **state)
+{
+    (void)state;
+    struct kick_params p, none;
+    synth_params(&p, 480, 270, 10, 1);
+    none = p;
+    none.render.pictures = 0;
+    struct kick_trajectory a, b, c;
+    assert_int_equal(synth_walk(&a, &p, &(struct synth_opts){2, 0.36, 0, 0}), 0);
+    assert_int_equal(synth_walk(&b, &p, &(struct synth_opts){6, 0.36, 0, 0}), 0);
+    assert_int_equal(synth_walk(&c, &p, &(struct synth_opts){2, 0.4, 0, 1}), 0);
+    struct kick_render_run_input three[3] = {
+        {"a", &p, &a, NULL}, {"hidden", &none, &b, NULL}, {"c", &p, &c, NULL}};
+    char *dir = make_tmp(), err[512], path[1200];
+    struct kick_render_status st = {NULL, 0};
+    assert_int_equal(kick_render_lesson_slide("Hide", three, 3, dir, &st, err, sizeof err), 0);
+    /* The slide is the one of runs a and c: frame for frame, pixel for
+     * pixel, and as long as theirs (the hidden run walks longer). */
+    const struct kick_render_run_input two[2] = {three[0], three[2]};
+    struct kick_scene sc;
+    assert_int_equal(kick_scene_init(&sc, "Hide", two, 2, err, sizeof err), 0);
+    snprintf(path, sizeof path, "%s/frame_%05zu.png", dir, sc.n_frames + 1);
+    assert_int_not_equal(access(path, F_OK), 0);
+    const size_t picks[2] = {3, sc.n_frames - 1};
+    for (int i = 0; i < 2; i++) {
+        snprintf(path, sizeof path, "%s/frame_%05zu.png", dir, picks[i] + 1);
+        uint8_t *rgb;
+        int w, h;
+        assert_int_equal(kick_png_read(path, &rgb, &w, &h, err, sizeof err), 0);
+        struct picture pic;
+        render(&sc, KICK_VIEW_SLIDE, 0, picks[i], &pic);
+        for (size_t j = 0; j < (size_t)w * h; j++)
+            if (memcmp(rgb + 3 * j, pic.px + CH * j, 3))
+                fail_msg("%s: pixel %zu is not the two-run slide's", path, j);
+        free(rgb);
+        free(pic.px);
+    }
+    kick_scene_free(&sc);
+    /* Nothing to show: nothing written. */
+    remove_tree(dir);
+    mkdir(dir, 0700);
+    const struct kick_render_run_input only[1] = {{"hidden", &none, &b, NULL}};
+    assert_int_equal(kick_render_lesson_slide("Hide", only, 1, dir, &st, err, sizeof err), 0);
+    snprintf(path, sizeof path, "%s/frame_00001.png", dir);
+    assert_int_not_equal(access(path, F_OK), 0);
+    remove_tree(dir);
+    free(dir);
+    synth_free(&a);
+    synth_free(&b);
+    synth_free(&c);
+}
+
+/* Left and right ink columns of rows Y0..Y1 (not background). */
+static void ink_span(const struct picture *p, int x0, int x1, int y0, int y1, int *l, int *r)
+{
+    *l = x1;
+    *r = x0 - 1;
+    for (int y = y0; y < y1; y++)
+        for (int x = x0; x < x1; x++) {
+            const uint8_t *px = at(p, x, y);
+            if (px[0] < 200 || px[1] < 200 || px[2] < 200) {
+                if (x < *l) *l = x;
+                if (x > *r) *r = x;
+            }
+        }
+}
+
+static void test_scaled_units_label_time_and_energy(void **state)
+{
+    (void)state;
+    const struct kick_theme *th = kick_render_theme();
+    struct kick_params p;
+    synth_params(&p, 1280, 720, 30, 1);
+    struct kick_trajectory tr;
+    assert_int_equal(synth_walk(&tr, &p, &(struct synth_opts){2, 0.36, 0, 0}), 0);
+    struct kick_render_run_input in = {"units", &p, &tr, NULL};
+    struct kick_scene sc;
+    char err[512];
+    const char *want[3] = {"t (s)", "t (\u221a(l/g))", "t (\u221a(l/g))"};
+    for (int k = 0; k < 3; k++) {
+        /* SI lesson; the same in g = l = 1 (auto: scaled); SI forced scaled. */
+        synth_params(&p, 1280, 720, 30, 1);
+        if (k == 1) {
+            p.model.gravity = 1;
+            p.model.hip_mass = 2;
+        }
+        if (k == 2)
+            p.render.units = KICK_UNITS_SCALED;
+        assert_int_equal(kick_scene_init(&sc, "Units", &in, 1, err, sizeof err), 0);
+        assert_int_equal(sc.tracks[0].scaled, k > 0);
+        assert_string_equal(kick_scene_unit(&sc, 0, KICK_Q_ENERGY), k ? "M g l" : "J");
+        assert_true(fabs(sc.tracks[0].e_unit - (k == 1 ? 2.0 : k == 2 ? 0.1 * 9.8 : 1)) < 1e-12);
+        struct picture pic;
+        render(&sc, KICK_VIEW_ANGLES, 0, 0, &pic);
+        struct kick_plot ap;
+        kick_scene_angles_plot(&sc, KICK_VIEW_ANGLES, 0, &ap);
+        /* The x label: the row under the tick numbers, its ink as wide as
+         * the label's text. */
+        double s = kick_scene_scale(&sc), tfs = th->font.tick * s;
+        int y0 = (int)(ap.area.y + ap.area.h + th->line.tick_length * s +
+                       kick_text_line_height(KICK_FACE_REGULAR, tfs) + 0.3 * tfs);
+        int l, r;
+        ink_span(&pic, (int)ap.area.x, (int)(ap.area.x + ap.area.w), y0, (int)(ap.outer.y + ap.outer.h), &l, &r);
+        double w = kick_text_width(KICK_FACE_REGULAR, th->font.label * s, want[k]);
+        if (fabs((r - l + 1) - w) > 4)
+            fail_msg("%s: the label's ink is %d px wide, its text %.1f", want[k], r - l + 1, w);
+        free(pic.px);
+        kick_scene_free(&sc);
+    }
     synth_free(&tr);
 }
 
@@ -940,6 +1484,16 @@ int main(void)
         cmocka_unit_test(test_camera_is_smooth),
         cmocka_unit_test(test_theme_file),
         cmocka_unit_test(test_picture_kinds_match_the_lesson_words),
+        cmocka_unit_test(test_follow_camera_keeps_the_hip_in_the_middle),
+        cmocka_unit_test(test_legs_swap_roles_not_colours_at_a_strike),
+        cmocka_unit_test(test_legs_at_a_small_angle_stay_two_lines),
+        cmocka_unit_test(test_kick_shading_where_a_leg_kicks),
+        cmocka_unit_test(test_impulse_arrows_at_a_push_off_and_torque_arc),
+        cmocka_unit_test(test_energy_picture_curves_steps_and_bars),
+        cmocka_unit_test(test_energy_per_mass_bars),
+        cmocka_unit_test(test_own_or_shared_axes),
+        cmocka_unit_test(test_a_run_without_pictures_is_left_off_the_slide),
+        cmocka_unit_test(test_scaled_units_label_time_and_energy),
     };
     return cmocka_run_group_tests_name("render", tests, group_setup, group_teardown);
 }
