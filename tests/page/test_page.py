@@ -531,10 +531,11 @@ def band_and_screen(c, b, name, width, height, mobile, ready=SCREEN + ".complete
             total += 1
             cols.add(p)
             dark += sum(p) < 300
-            red += p[0] > 150 and p[1] < 90 and p[2] < 90
+            # a walker leg in its own colour (theme leg_a green, leg_b purple)
+            red += (p[1] > p[0] + 50 and p[1] > p[2] + 30) or (p[0] > p[1] + 40 and p[2] > p[1] + 50)
     check(len(cols) > 40, "the frame area has %d colours: blank?" % len(cols))
     check(dark > total // 500, "the frame area has %d dark pixels of %d: no walker or text" % (dark, total))
-    check(red > 3, "no red swing leg in the frame area (%d reddish pixels)" % red)
+    check(red > 3, "no green or purple walker leg in the frame area (%d such pixels)" % red)
     return px
 
 

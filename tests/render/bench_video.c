@@ -91,7 +91,7 @@ int main(void)
     struct kick_trajectory tr;
     /* 13 steps of 0.36 s and the fall: 146 frames + 30 of hold = 176 */
     synth_walk(&tr, &p, &(struct synth_opts){13, 0.36, 0, 0});
-    const struct kick_render_run_input run = {"walk", &p, &tr};
+    const struct kick_render_run_input run = {"walk", &p, &tr, NULL};
     char dir[] = "/tmp/kick-bench-video-XXXXXX";
     if (!mkdtemp(dir)) {
         perror("mkdtemp");

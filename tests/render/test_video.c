@@ -89,7 +89,7 @@ static int group_setup(void **state)
     if (synth_walk(&g_tr, &g_params, &(struct synth_opts){3, 0.36, 0, 0}))
         return -1;
     g_dir = make_tmp();
-    const struct kick_render_run_input in = {"walk", &g_params, &g_tr};
+    const struct kick_render_run_input in = {"walk", &g_params, &g_tr, NULL};
     if (!g_dir || kick_render_run("Video", &in, g_dir, NULL, err, sizeof err)) {
         fprintf(stderr, "%s\n", err);
         return -1;
@@ -385,7 +385,7 @@ static void an_interrupted_render_keeps_the_previous_lesson_video(void **state)
     fclose(f);
     struct kick_params p = g_params;
     p.render.pictures = KICK_PIC_GIF;
-    const struct kick_render_run_input in = {"walk", &p, &g_tr};
+    const struct kick_render_run_input in = {"walk", &p, &g_tr, NULL};
     volatile sig_atomic_t stop = 1;
     const struct kick_render_status st = {&stop, 0};
     assert_int_equal(kick_render_lesson("Stop", &in, 1, NULL, dir, &st, err, sizeof err), 1);
