@@ -90,12 +90,11 @@ void kick_run_label(const struct kick_run *r, char *buf, size_t n)
         const char *name = sym ? sym : dot ? dot + 1 : o->key;
         char v[96], item[256];
         value_text(o->value, v, sizeof v);
-        if (key_type(o->key) == KICK_KEY_CHOICE)
-            /* a choice's word says enough ("sine", "paper", "before") */
-            snprintf(item, sizeof item, "%s%s", used ? ", " : "", v);
-        else
-            snprintf(item, sizeof item, "%s%s = %s%s%s", used ? ", " : "", name, v,
-                     unit[0] ? " " : "", unit);
+        /* a choice by its key and word ("timing = after": the word alone can
+         * read as a run's name) */
+        int choice = key_type(o->key) == KICK_KEY_CHOICE;
+        snprintf(item, sizeof item, "%s%s = %s%s%s", used ? ", " : "", name, v,
+                 !choice && unit[0] ? " " : "", choice ? "" : unit);
         size_t len = strlen(item);
         if (used + len + 1 > n)
             break; /* a label cut between items, never inside one */

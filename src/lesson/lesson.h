@@ -55,10 +55,9 @@ struct kick_run {
 
 /* What run R changes, compactly, from its override lines: physical
  * settings by their symbols with units ("\u03b7 = 0", "A = \u22120.04 m,
- * P = 0.6 N s"), choices by their word ("sine", "before"), the rest by
- * key; render.*, solver.* and events.* lines are left out (they change the
- * pictures, the numerics or when a run ends, not the walker). "" when it
- * changes nothing. */
+ * P = 0.6 N s"), the rest by key ("profile = pulse"); render.*, solver.*
+ * and events.* lines are left out (they change the pictures, the numerics
+ * or when a run ends, not the walker). "" when it changes nothing. */
 void kick_run_label(const struct kick_run *r, char *buf, size_t n);
 
 /* One axis of a [sweep]: `x = SECTION.KEY FROM TO COUNT` or a list of values. */

@@ -129,7 +129,7 @@ static void a_lone_run_gets_every_default(void **state)
 }
 
 /* A run's label says what it changes, from its own override lines, in
- * their order: symbols with units, choices by their word, and nothing of
+ * their order: symbols with units, choices by key and word, and nothing of
  * the pictures, the solver or the rules of its end. */
 static void a_run_label_says_what_its_overrides_change(void **state)
 {
@@ -150,13 +150,13 @@ static void a_run_label_says_what_its_overrides_change(void **state)
     assert_string_equal(l.runs[0].overrides[0].key, "impact.restitution");
     assert_int_equal(l.runs[0].overrides[0].line, 4);
     kick_run_label(&l.runs[1], label, sizeof label);
-    assert_string_equal(label, "pulse, A = \u22120.04 m, delay = 0.1 s");
+    assert_string_equal(label, "profile = pulse, A = \u22120.04 m, delay = 0.1 s");
     kick_run_label(&l.runs[2], label, sizeof label);
     assert_string_equal(label, "");
     /* Too small a buffer cuts between items, never inside one. */
-    char small[12];
+    char small[20];
     kick_run_label(&l.runs[1], small, sizeof small);
-    assert_string_equal(small, "pulse");
+    assert_string_equal(small, "profile = pulse");
     kick_lesson_free(&l);
 }
 
