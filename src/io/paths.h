@@ -15,7 +15,7 @@
  *       steps.csv, trajectory.csv, summary.txt   kick run
  *       fixpoint.csv                              kick fixpoint (kept by run)
  *       walker/ phase/ angles/ slide/ frame_00001.png ...
- *       poster.png, slide.mp4, slide.webm, slide.gif
+ *       poster.png, energy.png, slide.mp4, slide.webm, slide.gif
  *
  * Everything a command writes sits in one folder that only that command
  * writes (kick_outdir swaps it in whole), so two commands never write into
@@ -37,6 +37,7 @@
 #define KICK_FILE_SUMMARY "summary.txt"
 #define KICK_FILE_FIXPOINT "fixpoint.csv"
 #define KICK_FILE_POSTER "poster.png"
+#define KICK_FILE_ENERGY "energy.png" /* render.pictures energy (render/scene.c's table) */
 #define KICK_DIR_WALKER "walker"
 #define KICK_DIR_PHASE "phase"
 #define KICK_DIR_ANGLES "angles"
