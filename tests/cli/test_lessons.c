@@ -114,6 +114,11 @@ static void lesson1_figure2_start_scuffs_and_tips_back(void **state)
     assert_true(csv("01-double-pendulum/figure2/steps.csv", 1, "step_length") < 0.15);
     assert_string_equal(summary("01-double-pendulum/scuff_is_a_fall", "steps"), "0");
     assert_non_null(strstr(summary("01-double-pendulum/scuff_is_a_fall", "reason"), "scuffed"));
+    /* events.backward = allow: the same start rocks back and the run goes on */
+    assert_int_equal(kick("run lessons/01-double-pendulum.lesson --run figure2 --no-frames "
+                          "--set events.backward=allow"), 0);
+    assert_null(strstr(summary("01-double-pendulum/figure2", "reason"), "tipped backwards"));
+    assert_true(atof(summary("01-double-pendulum/figure2", "t_end")) > 0.5);
 }
 
 /* Lesson 2: "the strike comes at t = 0.36 s with phi1 = phi2 = -0.20 rad";
