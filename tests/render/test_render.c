@@ -1313,7 +1313,8 @@ static void test_a_run_without_pictures_is_left_off_the_slide(void **state)
     mkdir(dir, 0700);
     const struct kick_render_run_input only[1] = {{"hidden", &none, &b, NULL}};
     assert_int_equal(kick_render_lesson_slide("Hide", only, 1, dir, &st, err, sizeof err), 0);
-    snprintf(path, sizeof path, "%s/frame_00001.png", dir);
+    assert_non_null(dir);
+    snprintf(path, sizeof path, "%s/frame_00001.png", dir ? dir : ".");
     assert_int_not_equal(access(path, F_OK), 0);
     remove_tree(dir);
     free(dir);
