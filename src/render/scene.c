@@ -1037,7 +1037,10 @@ static int base_index(enum kick_view v) { return kick_picture_kind(v)->layer; }
 /* The curves of one run in a layer: phase φ2, φ1, angles φ2, φ1, lengths A, B. */
 static struct kick_curve_state *curves_of(struct kick_scene *sc, enum kick_view v, size_t run)
 {
-    struct kick_base *b = &sc->base[base_index(v)];
+    const int layer = base_index(v);
+    if (layer < 0)
+        return NULL; /* a still (poster, energy) keeps no layer: its curves are drawn whole */
+    struct kick_base *b = &sc->base[layer];
     return b->curves ? b->curves + KICK_CURVES_PER_RUN * run : NULL;
 }
 
