@@ -95,8 +95,10 @@ static void set_works_on_every_subcommand(void **state)
     for (size_t i = 0; i < sizeof cmds / sizeof cmds[0]; i++) {
         int st = kick(NULL, &err, "%s %s --out '%s/every' --set run.steps=0", cmds[i], l,
                       tmp_root);
-        if (strcmp(cmds[i], "check") == 0) /* check has no --out */
+        if (strcmp(cmds[i], "check") == 0) { /* check has no --out */
+            free(err);
             st = kick(NULL, &err, "check %s --set run.steps=0", l);
+        }
         if (st != 2)
             fail_msg("kick %s --set run.steps=0 exited %d, expected 2:\n%s", cmds[i], st, err);
         assert_non_null(strstr(err, "run.steps = 0 is out of range"));
@@ -221,6 +223,20 @@ static char *lines_under(const char *a, const char *prefix)
     return r;
 }
 
+/* The lines of A and B under PREFIX are the same. */
+static void same_under(const char *a, const char *b, const char *prefix)
+{
+    char *la = lines_under(a, prefix), *lb = lines_under(b, prefix);
+    assert_non_null(la);
+    assert_non_null(lb);
+    const int same = !strcmp(la, lb);
+    if (!same)
+        print_error("under %s:\n%s\nbecame\n%s\n", prefix, la, lb);
+    free(la);
+    free(lb);
+    assert_true(same);
+}
+
 /* run, fixpoint, sweep (whole and sharded) each write only their own
  * folder: what one wrote is, file for file (inode, size, time), still
  * there after the others, except the fixpoint.csv that fixpoint adds to a
@@ -257,30 +273,24 @@ static void no_subcommand_writes_into_another_s_folder(void **state)
         if (!strstr(fix_a, line))
             fail_msg("fixpoint changed run a's file: %s", line);
     }
-    assert_string_equal(lines_under(after_run, "./folders/b/"),
-                        lines_under(after_fix, "./folders/b/"));
-    assert_string_equal(lines_under(after_run, "./folders/slide/"),
-                        lines_under(after_fix, "./folders/slide/"));
+    same_under(after_run, after_fix, "./folders/b/");
+    same_under(after_run, after_fix, "./folders/slide/");
 
     assert_int_equal(kick(NULL, NULL, "sweep '%s' --jobs 2 --out '%s'", lesson, out), 0);
     assert_int_equal(kick(NULL, NULL, "sweep '%s' --sweep two --shard 1/2 --out '%s'", lesson,
                           out), 0);
     char *after_sweep = tree(out);
     /* the sweeps added their own folders and changed nothing of the runs' */
-    assert_string_equal(lines_under(after_fix, "./folders/a/"),
-                        lines_under(after_sweep, "./folders/a/"));
-    assert_string_equal(lines_under(after_fix, "./folders/b/"),
-                        lines_under(after_sweep, "./folders/b/"));
-    assert_string_equal(lines_under(after_fix, "./folders/slide/"),
-                        lines_under(after_sweep, "./folders/slide/"));
+    same_under(after_fix, after_sweep, "./folders/a/");
+    same_under(after_fix, after_sweep, "./folders/b/");
+    same_under(after_fix, after_sweep, "./folders/slide/");
     assert_non_null(strstr(after_sweep, "./folders/sweep/sweep.csv "));
     assert_non_null(strstr(after_sweep, "./folders/sweep-two-shards/1-of-2/sweep-1-of-2.csv "));
 
     /* running again replaces the runs' and slide's files, not the sweeps' */
     assert_int_equal(kick(NULL, NULL, "run '%s' --out '%s'", lesson, out), 0);
     char *again = tree(out);
-    assert_string_equal(lines_under(after_sweep, "./folders/sweep"),
-                        lines_under(again, "./folders/sweep"));
+    same_under(after_sweep, again, "./folders/sweep");
     /* and keeps fixpoint's file as it was */
     char *fix_csv = lines_under(after_sweep, "./folders/a/fixpoint.csv");
     assert_true(strlen(fix_csv) > 0);
