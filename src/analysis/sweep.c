@@ -230,9 +230,58 @@ static void undefined_cell(struct kick_sweep_cell *c)
         c->alpha[k] = NAN;
 }
 
-long kick_sweep_compute_cell(const struct kick_sweep_result *r,
-                             const struct kick_params *base, size_t i,
-                             struct kick_sweep_cell *c)
+/* Where a cell of a continued row starts: the last post-strike state of
+ * the cell before it. */
+struct handoff {
+    int valid;                           /* 0: start from the run's own state */
+    double post[4];                      /* phi1, phi2, dphi1, dphi2 just after the strike */
+    double phase;                        /* rad, the sine's phase there */
+    double prior[KICK_STRIDE_MAX_CARRY]; /* earlier strikes, s before it, most recent first */
+    int n_prior;
+};
+
+/* Puts Q on the state FROM hands on. */
+static void start_from(struct kick_params *q, const struct handoff *from, double *prior,
+                       int *n_prior)
+{
+    q->run.phi1 = from->post[0];
+    q->run.phi2 = from->post[1];
+    q->run.dphi1 = from->post[2];
+    q->run.dphi2 = from->post[3];
+    q->run.start = KICK_START_INITIAL;
+    if (q->actuation.profile == KICK_PROFILE_SINE)
+        q->actuation.phase = from->phase;
+    *n_prior = kick_drives_carry(q) == KICK_CARRY_DURATIONS ? from->n_prior : 0;
+    for (int k = 0; k < *n_prior; k++)
+        prior[k] = from->prior[k];
+}
+
+/* What the run TR of settings Q hands on to the next cell: its last
+ * strike, the sine's phase and the strikes before it (t = 0 counts as one). */
+static void hand_on(const struct kick_params *q, const struct kick_trajectory *tr,
+                    struct handoff *to)
+{
+    const size_t n = tr->n_strikes;
+    if (n == 0)
+        return; /* no strike: the next cell starts where this one did */
+    const struct kick_strike *last = &tr->strikes[n - 1];
+    to->valid = 1;
+    for (int k = 0; k < 4; k++)
+        to->post[k] = last->post[k];
+    to->phase = kick_wrap_angle(q->actuation.omega * last->t + q->actuation.phase);
+    to->n_prior = 0;
+    for (size_t k = n - 1; to->n_prior < KICK_STRIDE_MAX_CARRY; k--) {
+        to->prior[to->n_prior++] = (k > 0 ? tr->strikes[k - 1].t : 0.0) - last->t;
+        if (k == 0)
+            break;
+    }
+}
+
+/* One cell; with FROM (start = continue) from the state it holds, and what
+ * the cell hands on in TO. */
+static long compute_cell(const struct kick_sweep_result *r, const struct kick_params *base,
+                         size_t i, const struct handoff *from, struct handoff *to,
+                         struct kick_sweep_cell *c)
 {
     struct kick_params q;
     char err[512];
@@ -252,12 +301,14 @@ long kick_sweep_compute_cell(const struct kick_sweep_result *r,
         c->status = KICK_CELL_NO_GAIT;
         return 0;
     }
-    if (r->start == KICK_START_FIXPOINT) {
+    if (r->start == KICK_SWEEP_START_FIXPOINT) {
         if (kick_fixpoint_start_prior(&q, prior, &n_prior, &fp, err, sizeof err)) {
             c->status = KICK_CELL_NO_GAIT;
             return 0;
         }
         have_fp = 1;
+    } else if (from && from->valid) {
+        start_from(&q, from, prior, &n_prior);
     }
     const struct kick_sim_options o = {.record_samples = 0, .prior_strikes = prior,
                                        .n_prior_strikes = n_prior};
@@ -289,19 +340,39 @@ long kick_sweep_compute_cell(const struct kick_sweep_result *r,
     struct kick_settle settle;
     kick_settle_assess(&tr, &settle);
     c->settled = settle.settled ? 1.0 : 0.0;
+    if (to)
+        hand_on(&q, &tr, to);
     kick_trajectory_free(&tr);
 
     if (wants(r, KICK_MEASURE_LAMBDA_MAX)) {
         if (!have_fp) {
-            /* from the cell's own initial state, before any fixpoint start */
+            /* from the state the cell started from, before any fixpoint start */
             struct kick_params g;
-            if (kick_sweep_cell_params(r, base, i, &g, err, sizeof err) == 0
-                && kick_fixpoint_find(&g, NULL, &fp) == 0 && fp.found)
-                have_fp = 1;
+            if (kick_sweep_cell_params(r, base, i, &g, err, sizeof err) == 0) {
+                if (from && from->valid)
+                    start_from(&g, from, prior, &n_prior);
+                if (kick_fixpoint_find(&g, NULL, &fp) == 0 && fp.found)
+                    have_fp = 1;
+            }
         }
         c->lambda_max = have_fp && fp.found ? fp.lambda_max : NAN;
     }
     return (long)n;
+}
+
+long kick_sweep_compute_cell(const struct kick_sweep_result *r,
+                             const struct kick_params *base, size_t i,
+                             struct kick_sweep_cell *c)
+{
+    return compute_cell(r, base, i, NULL, NULL, c);
+}
+
+int kick_sweep_shard_of(const struct kick_sweep_result *r, size_t i, int shards)
+{
+    if (shards <= 1)
+        return 0;
+    const size_t unit = r->start == KICK_SWEEP_START_CONTINUE ? i / (size_t)r->axis[0].count : i;
+    return (int)(unit % (size_t)shards);
 }
 
 /* ---- in parallel --------------------------------------------------------- */
@@ -309,12 +380,32 @@ long kick_sweep_compute_cell(const struct kick_sweep_result *r,
 struct pool {
     struct kick_sweep_result *r;
     const struct kick_params *base;
-    const size_t *todo; /* cell indices */
+    const size_t *todo; /* cell indices; start = continue: the first cell of each row */
     size_t n_todo;
-    atomic_size_t next, done;
+    size_t n_cells;     /* cells the todo list stands for */
+    atomic_size_t next, done; /* next: of todo; done: cells */
     atomic_long strikes;
     volatile sig_atomic_t *stop;
 };
+
+/* A cell, or with start = continue the row that starts at cell i, from
+ * left to right, each cell started where the one before it ended. */
+static void work_on(struct pool *pl, size_t i)
+{
+    const int chain = pl->r->start == KICK_SWEEP_START_CONTINUE;
+    const size_t nx = chain ? (size_t)pl->r->axis[0].count : 1;
+    struct handoff h = {.valid = 0};
+    for (size_t k = 0; k < nx; k++) {
+        if (k > 0 && pl->stop && *pl->stop)
+            break;
+        struct kick_sweep_cell cell;
+        const long s = compute_cell(pl->r, pl->base, i + k, chain ? &h : NULL,
+                                    chain ? &h : NULL, &cell);
+        pl->r->cells[i + k] = cell; /* each index is written by one thread only */
+        atomic_fetch_add(&pl->strikes, s);
+        atomic_fetch_add(&pl->done, 1);
+    }
+}
 
 static void *worker(void *arg)
 {
@@ -325,12 +416,7 @@ static void *worker(void *arg)
         const size_t k = atomic_fetch_add(&pl->next, 1);
         if (k >= pl->n_todo)
             break;
-        const size_t i = pl->todo[k];
-        struct kick_sweep_cell cell;
-        const long s = kick_sweep_compute_cell(pl->r, pl->base, i, &cell);
-        pl->r->cells[i] = cell; /* each index is written by one thread only */
-        atomic_fetch_add(&pl->strikes, s);
-        atomic_fetch_add(&pl->done, 1);
+        work_on(pl, pl->todo[k]);
     }
     return NULL;
 }
@@ -366,9 +452,14 @@ int kick_sweep_compute(struct kick_sweep_result *r, const struct kick_params *ba
         snprintf(err, errlen, "out of memory");
         return -1;
     }
+    /* Cells, or with start = continue the first cell of each row. */
+    const int chain = r->start == KICK_SWEEP_START_CONTINUE;
+    const size_t unit = chain ? (size_t)r->axis[0].count : 1;
     size_t n_todo = 0;
-    for (size_t i = (size_t)(shard - 1); i < r->n_cells; i += (size_t)shards)
-        todo[n_todo++] = i;
+    for (size_t i = 0; i < r->n_cells; i += unit)
+        if (kick_sweep_shard_of(r, i, shards) == shard - 1)
+            todo[n_todo++] = i;
+    const size_t n_cells = n_todo * unit;
 
     int jobs = o->jobs;
     if (jobs <= 0) {
@@ -384,6 +475,7 @@ int kick_sweep_compute(struct kick_sweep_result *r, const struct kick_params *ba
     pl.base = base;
     pl.todo = todo;
     pl.n_todo = n_todo;
+    pl.n_cells = n_cells;
     atomic_init(&pl.next, 0);
     atomic_init(&pl.done, 0);
     atomic_init(&pl.strikes, 0);
@@ -408,8 +500,8 @@ int kick_sweep_compute(struct kick_sweep_result *r, const struct kick_params *ba
         started++;
     }
     if (o->progress && started > 0) {
-        while (atomic_load(&pl.done) < n_todo && !(o->stop && *o->stop)) {
-            show_progress(atomic_load(&pl.done), n_todo, now_seconds() - t0, 0);
+        while (atomic_load(&pl.done) < n_cells && !(o->stop && *o->stop)) {
+            show_progress(atomic_load(&pl.done), n_cells, now_seconds() - t0, 0);
             const struct timespec ts = {0, 200 * 1000 * 1000};
             nanosleep(&ts, NULL);
             if (atomic_load(&pl.next) >= n_todo + (size_t)started)
@@ -419,14 +511,14 @@ int kick_sweep_compute(struct kick_sweep_result *r, const struct kick_params *ba
     for (int j = 0; j < started; j++)
         pthread_join(th[j], NULL);
     if (o->progress && started > 0)
-        show_progress(atomic_load(&pl.done), n_todo, now_seconds() - t0, 1);
+        show_progress(atomic_load(&pl.done), n_cells, now_seconds() - t0, 1);
     free(th);
     free(todo);
     r->wall_seconds = now_seconds() - t0;
     r->strikes = atomic_load(&pl.strikes);
     if (rc)
         return rc;
-    return atomic_load(&pl.done) < n_todo ? 1 : 0;
+    return atomic_load(&pl.done) < n_cells ? 1 : 0;
 }
 
 /* ---- values -------------------------------------------------------------- */
@@ -526,7 +618,9 @@ void kick_sweep_write_rows(FILE *f, const struct kick_sweep_result *r, int shard
         fprintf(f, "# kick sweep shard %d of %d, cells %zu, settings %016llx\n", shard, shards,
                 r->n_cells, (unsigned long long)r->fingerprint);
         shard_header(f, r);
-        for (size_t i = (size_t)(shard - 1); i < r->n_cells; i += (size_t)shards) {
+        for (size_t i = 0; i < r->n_cells; i++) {
+            if (kick_sweep_shard_of(r, i, shards) != shard - 1)
+                continue;
             fprintf(f, "%zu,%d", i, r->cells[i].n_alpha);
             axes_row(f, r, i, 1);
             row_measures(f, &r->cells[i], all_measures, KICK_MEASURE_COUNT);
@@ -619,7 +713,8 @@ int kick_sweep_read_shard(FILE *f, const char *shown, int k, int n, struct kick_
             want_fields += kick_measure_info(all_measures[m])->columns;
         char *end;
         const unsigned long long i = strtoull(fl[0], &end, 10);
-        if (nf != want_fields || *end || i >= r->n_cells || (int)(i % (size_t)n) != k - 1) {
+        if (nf != want_fields || *end || i >= r->n_cells
+            || kick_sweep_shard_of(r, (size_t)i, n) != k - 1) {
             snprintf(err, errlen, "%s: row %zu is not a row of this shard", shown, rows + 1);
             return -1;
         }

@@ -10,12 +10,22 @@
  * in analysis/measures.h and measures.c).
  * Undefined values (no strike, no gait) are NaN, written `nan`.
  *
+ * With start = continue each cell starts instead from the last post-strike
+ * state (phi1, phi2, dphi1, dphi2) of the cell before it along x, for the
+ * sine at the phase it reached, for pulses that run through strikes with
+ * its last strikes still pending (the first cell of a row starts from the
+ * run's state; a cell without a strike hands on what it started from), so
+ * that a bifurcation sweep follows the branch it is on instead of
+ * starting every setting from one state.
+ *
  * Cells are numbered x fastest: cell i has ix = i % nx, iy = i / nx. They
  * are computed in parallel (one thread per job, each simulation with its
  * own solver memory) and stored by index, so the results do not depend on
- * the number of jobs. A shard K of N (1 <= K <= N) computes the cells with
- * i % N == K - 1 (interleaved, so that slow regions of the grid spread over
- * all shards).
+ * the number of jobs. With start = continue a row is a chain, so a thread
+ * takes a whole row and computes it from left to right. A shard K of N
+ * (1 <= K <= N) computes the cells with i % N == K - 1 (interleaved, so that
+ * slow regions of the grid spread over all shards), with start = continue
+ * the rows with iy % N == K - 1 (kick_sweep_shard_of).
  *
  * Files (named and written by io/sweep_files.c, through atomic output
  * folders): sweep.csv, the whole grid, and one file per shard.
@@ -72,7 +82,7 @@ struct kick_sweep_result {
     enum kick_measure measure[KICK_SWEEP_MAX_MEASURES];
     size_t n_cells;                    /* axis[0].count * axis[1].count */
     struct kick_sweep_cell *cells;     /* cell i at (i % nx, i / nx) */
-    enum kick_start_kind start;
+    enum kick_sweep_start start;       /* how the cells start (lesson.h) */
     char run[KICK_NAME_MAX];           /* the run every cell starts from */
     uint64_t fingerprint;              /* of the run's settings and the grid */
     long strikes;                      /* heel strikes simulated, all cells */
@@ -108,8 +118,13 @@ int kick_sweep_prepare(const struct kick_sweep *sw, const struct kick_params *ba
 int kick_sweep_cell_params(const struct kick_sweep_result *r, const struct kick_params *base,
                            size_t i, struct kick_params *out, char *err, size_t errlen);
 
-/* Computes one cell (used by the threads and by tests). Returns the number
- * of heel strikes simulated. */
+/* The shard (0..shards-1) that computes cell i: i % shards, or with
+ * start = continue its row's iy % shards. */
+int kick_sweep_shard_of(const struct kick_sweep_result *r, size_t i, int shards);
+
+/* Computes one cell (used by the threads and by tests); with start =
+ * continue as the first of its row, from the run's state. Returns the
+ * number of heel strikes simulated. */
 long kick_sweep_compute_cell(const struct kick_sweep_result *r,
                              const struct kick_params *base, size_t i,
                              struct kick_sweep_cell *out);

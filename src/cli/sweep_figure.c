@@ -119,7 +119,9 @@ static void subtitle(char *buf, size_t n, const struct kick_sweep_result *r)
     if (pending)
         snprintf(extra, sizeof extra, " \u00b7 %zu not computed", pending);
     snprintf(buf, n, "Sweep of run %s \u00b7 start: %s \u00b7 %s, %zu kept walking%s \u00b7 showing %s",
-             r->run[0] ? r->run : "?", r->start == KICK_START_FIXPOINT ? "fixpoint" : "initial",
+             r->run[0] ? r->run : "?", r->start == KICK_SWEEP_START_FIXPOINT   ? "fixpoint"
+             : r->start == KICK_SWEEP_START_CONTINUE ? "continued along x"
+                                                      : "initial",
              grid, walking, extra, kick_measure_name(r->measure[0]));
 }
 

@@ -183,8 +183,10 @@
       "second axis, optional, written like x")                                                  \
     O("sweep", "run", TEXT, TEXT, 0, 0, "", "", "",                                             \
       "the run whose settings every cell starts from (empty: the first run)")                   \
-    O("sweep", "start", CHOICE, CHOICE, 0, 0, "initial | fixpoint", "initial", "",              \
-      "initial: every cell starts from the run's state; fixpoint: on its periodic gait")        \
+    O("sweep", "start", CHOICE, CHOICE, 0, 0, "initial | fixpoint | continue", "initial", "",   \
+      "initial: every cell starts from the run's state; fixpoint: on its periodic gait; "       \
+      "continue: from the last post-strike state of the cell before it along x (the first "     \
+      "from the run's state), following a branch")                                              \
     O("sweep", "measure", LIST, LIST, 0, 0,                                                     \
       "steps | outcome | lambda_max | speed | step_length | energy_per_step | "                 \
       "cost_of_transport | alpha | settled",                                                              \

@@ -69,6 +69,16 @@ struct kick_sweep_axis {
     char **choices;   /* count strings when !numeric */
 };
 
+/* How a sweep's cells start (the [sweep]'s start key; the order of its
+ * choices in lesson/keys.c). */
+enum kick_sweep_start {
+    KICK_SWEEP_START_INITIAL,  /* every cell from the run's initial state */
+    KICK_SWEEP_START_FIXPOINT, /* every cell on its own periodic gait, searched from there */
+    KICK_SWEEP_START_CONTINUE  /* each cell from the last post-strike state of the cell before
+                                  it along x (the first of a row from the run's state): a
+                                  branch followed as the setting changes (continuation) */
+};
+
 #define KICK_SWEEP_MAX_MEASURES 8
 #define KICK_MAX_SWEEPS 8 /* [sweep NAME] sections per lesson */
 struct kick_sweep {
@@ -78,7 +88,7 @@ struct kick_sweep {
     int n_axes;                      /* 1 or 2 */
     struct kick_sweep_axis axis[2];  /* x then y */
     char run[KICK_NAME_MAX];         /* the run whose settings each cell starts from */
-    enum kick_start_kind start;      /* initial | fixpoint */
+    enum kick_sweep_start start;     /* initial | fixpoint | continue */
     int n_measures;
     char measures[KICK_SWEEP_MAX_MEASURES][32]; /* the first one is drawn */
 };

@@ -3,7 +3,9 @@
  *
  * An axis is `SECTION.KEY FROM TO COUNT` for a number key (COUNT values
  * evenly spaced from FROM to TO, both included) or `SECTION.KEY VALUE ...`
- * for a choice key. Every value along an axis is set on a scratch copy of
+ * for a choice key. `start` says where each cell starts: the run's state,
+ * its periodic gait, or (continue) where the cell before it along x ended.
+ * Every value along an axis is set on a scratch copy of
  * the run's settings when the axis is read, so a sweep never starts a cell
  * with a value the lesson parser would have refused.
  */
@@ -366,13 +368,13 @@ int kick_sweep_set(struct kick_sweep *s, const struct kick_lesson *l, const char
         snprintf(word, sizeof word, "%.*s", (int)(n < 63 ? n : 63), v);
         if (v[n] && v[n + strspn(v + n, " \t\r\n")]) {
             snprintf(err, errlen, "sweep.start = `%s` is not allowed: write one of initial, "
-                                  "fixpoint", v);
+                                  "fixpoint, continue", v);
             return -1;
         }
         int i = kick_key_choice("sweep", "start", word, err, errlen);
         if (i < 0)
             return -1;
-        s->start = (enum kick_start_kind)i;
+        s->start = (enum kick_sweep_start)i;
         return 0;
     }
     if (!strcmp(key, "x") || !strcmp(key, "y")) {

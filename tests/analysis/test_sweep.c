@@ -233,6 +233,90 @@ static void jobs_do_not_matter(void **state)
     remove_tree(o2);
 }
 
+/* The last post-strike state of a run of Q (started from FROM when not
+ * NULL) into POST; the run's strikes into *STEPS and its alphas into A. */
+static void run_by_hand(struct kick_params *q, const double *from, double *post, int *steps,
+                        double *a)
+{
+    if (from) {
+        q->run.phi1 = from[0];
+        q->run.phi2 = from[1];
+        q->run.dphi1 = from[2];
+        q->run.dphi2 = from[3];
+    }
+    const struct kick_sim_options o = {.record_samples = 0};
+    struct kick_trajectory tr;
+    assert_int_equal(kick_simulate(q, &o, &tr), 0);
+    *steps = (int)tr.n_strikes;
+    if (tr.n_strikes > 0)
+        memcpy(post, tr.strikes[tr.n_strikes - 1].post, 4 * sizeof *post);
+    const size_t n = tr.n_strikes, na = n < KICK_SWEEP_ALPHA ? n : KICK_SWEEP_ALPHA;
+    for (size_t k = 0; k < na; k++)
+        a[k] = tr.strikes[n - na + k].post[0];
+    kick_trajectory_free(&tr);
+}
+
+/* start = continue: along each row every cell starts from the last
+ * post-strike state of the cell before it (the first from the run's
+ * state), whatever the number of jobs; that is not what start = initial
+ * gives; shards take whole rows. */
+static void continue_starts_each_cell_where_the_one_before_ended(void **state)
+{
+    (void)state;
+    struct kick_lesson L;
+    char err[256];
+    load(&L);
+    L.sweeps[0].start = KICK_SWEEP_START_CONTINUE;
+    const struct kick_params *base = &L.runs[0].params;
+    struct kick_sweep_result r, r1, plain, half;
+    assert_int_equal(kick_sweep_prepare(&L.sweeps[0], base, "gait", &r, err, sizeof err), 0);
+    assert_int_equal(kick_sweep_prepare(&L.sweeps[0], base, "gait", &r1, err, sizeof err), 0);
+    assert_int_equal(kick_sweep_prepare(&L.sweeps[0], base, "gait", &half, err, sizeof err), 0);
+    const struct kick_sweep_options j1 = {.jobs = 1}, j2 = {.jobs = 2},
+                                    s2 = {.jobs = 2, .shard = 2, .shards = 2};
+    assert_int_equal(kick_sweep_compute(&r, base, &j2, err, sizeof err), 0);
+    assert_int_equal(kick_sweep_compute(&r1, base, &j1, err, sizeof err), 0);
+    assert_int_equal(kick_sweep_compute(&half, base, &s2, err, sizeof err), 0);
+    L.sweeps[0].start = KICK_SWEEP_START_INITIAL;
+    assert_int_equal(kick_sweep_prepare(&L.sweeps[0], base, "gait", &plain, err, sizeof err), 0);
+    assert_int_equal(kick_sweep_compute(&plain, base, &j2, err, sizeof err), 0);
+
+    const size_t nx = (size_t)r.axis[0].count;
+    int differs = 0;
+    for (size_t iy = 0; iy < (size_t)r.axis[1].count; iy++) {
+        double post[4] = {0};
+        int have = 0;
+        for (size_t ix = 0; ix < nx; ix++) {
+            const size_t i = iy * nx + ix;
+            struct kick_params q;
+            int steps = 0;
+            double a[KICK_SWEEP_ALPHA];
+            assert_int_equal(kick_sweep_cell_params(&r, base, i, &q, err, sizeof err), 0);
+            run_by_hand(&q, have ? post : NULL, post, &steps, a);
+            have = have || steps > 0;
+            assert_int_equal(r.cells[i].steps, steps);
+            assert_memory_equal(r.cells[i].alpha, a,
+                                (size_t)r.cells[i].n_alpha * sizeof *a);
+            assert_memory_equal(&r.cells[i], &r1.cells[i], sizeof r.cells[i]);
+            /* shard 2 of 2 is row 1, whole */
+            assert_int_equal(kick_sweep_shard_of(&r, i, 2), (int)(iy % 2));
+            if (iy % 2 == 1)
+                assert_memory_equal(&half.cells[i], &r.cells[i], sizeof r.cells[i]);
+            else
+                assert_int_equal(half.cells[i].status, KICK_CELL_PENDING);
+            if (ix > 0 && r.cells[i].n_alpha > 0 && plain.cells[i].n_alpha > 0
+                && r.cells[i].alpha[0] != plain.cells[i].alpha[0])
+                differs = 1;
+        }
+    }
+    assert_true(differs);
+    kick_sweep_result_free(&r);
+    kick_sweep_result_free(&r1);
+    kick_sweep_result_free(&half);
+    kick_sweep_result_free(&plain);
+    kick_lesson_free(&L);
+}
+
 /* Three shards merged give the unsharded sweep.csv byte for byte; a
  * missing shard or one from other settings is refused. */
 static void shards_merge_to_the_whole(void **state)
@@ -364,6 +448,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(grid_matches_cells),
         cmocka_unit_test(jobs_do_not_matter),
+        cmocka_unit_test(continue_starts_each_cell_where_the_one_before_ended),
         cmocka_unit_test(shards_merge_to_the_whole),
         cmocka_unit_test(fixpoint_command),
         cmocka_unit_test(measure_words_are_the_lessons),

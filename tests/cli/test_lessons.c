@@ -250,9 +250,34 @@ static void lesson5_sweeps_answer_when_and_where(void **state)
         assert_true(csv("05-when-and-where/sweep-sine/sweep.csv", row, "steps") < 30);
 }
 
+/* The period of the stance angles alpha_1..alpha_16 in row ROW of the
+ * sweep F: the smallest P of 1, 2, 4, 8 with alpha_k = alpha_{k+P} (within
+ * 1e-5 rad, far below the 1e-3 rad between the branches), 0 when none is
+ * (the strides do not repeat within 16). */
+static int alpha_period(const char *f, int row)
+{
+    double a[17];
+    for (int k = 1; k <= 16; k++) {
+        char col[16];
+        snprintf(col, sizeof col, "alpha_%d", k);
+        a[k] = csv(f, row, col);
+    }
+    for (int p = 1; p <= 8; p *= 2) {
+        int repeats = 1;
+        for (int k = 1; k + p <= 16; k++)
+            if (!(fabs(a[k] - a[k + p]) < 1e-5))
+                repeats = 0;
+        if (repeats)
+            return p;
+    }
+    return 0;
+}
+
 /* Lesson 6: kick fixpoint agrees with Garcia et al. (alpha 0.20031, rate
- * -0.19983, stable), and the slope sweep shows period one below 0.015 and
- * period two above it. */
+ * -0.19983, stable), and the slope sweep, each slope continued from the
+ * one before it, shows what Garcia et al. report: period one below 0.015,
+ * period two at 0.016, four at 0.018, eight at 0.0182, strides that never
+ * repeat from 0.0184 through 0.0190, a fall at 0.0192. */
 static void lesson6_agrees_with_garcia_and_doubles_its_period(void **state)
 {
     (void)state;
@@ -266,12 +291,26 @@ static void lesson6_agrees_with_garcia_and_doubles_its_period(void **state)
     assert_string_equal(summary("06-downhill/gait", "steps"), "20");
     assert_int_equal(kick("sweep lessons/06-downhill.lesson"), 0);
     const char *f = "06-downhill/sweep/sweep.csv";
-    /* row 21: slope 0.014, one alpha; row 31: slope 0.016, two alternating */
-    assert_near(csv(f, 21, "model.slope"), 0.014, 1e-9);
-    assert_near(csv(f, 21, "alpha_1"), csv(f, 21, "alpha_2"), 1e-6);
-    assert_near(csv(f, 31, "model.slope"), 0.016, 1e-9);
+    /* row r is slope 0.010 + 0.0002 (r - 1) */
+    static const struct {
+        int row;
+        double slope;
+        int period; /* 0: irregular */
+    } expect[] = {
+        {21, 0.014, 1}, {31, 0.016, 2}, {41, 0.018, 4}, {42, 0.0182, 8}, {43, 0.0184, 0},
+        {44, 0.0186, 0}, {45, 0.0188, 0}, {46, 0.019, 0},
+    };
+    for (size_t k = 0; k < sizeof expect / sizeof expect[0]; k++) {
+        assert_near(csv(f, expect[k].row, "model.slope"), expect[k].slope, 1e-9);
+        assert_near(csv(f, expect[k].row, "steps"), 200, 0);
+        if (alpha_period(f, expect[k].row) != expect[k].period)
+            fail_msg("slope %g: period %d, expected %d", expect[k].slope,
+                     alpha_period(f, expect[k].row), expect[k].period);
+    }
+    /* period two's branches are far apart; the walker falls at 0.0192 */
     assert_true(fabs(csv(f, 31, "alpha_1") - csv(f, 31, "alpha_2")) > 0.005);
-    assert_near(csv(f, 31, "alpha_1"), csv(f, 31, "alpha_3"), 1e-6);
+    assert_near(csv(f, 47, "model.slope"), 0.0192, 1e-9);
+    assert_true(csv(f, 47, "steps") < 200);
     if (KICK_HAVE_RENDER) {
         char path[700];
         snprintf(path, sizeof path, "%s/06-downhill/sweep/sweep.png", out);

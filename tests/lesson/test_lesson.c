@@ -277,7 +277,7 @@ static void a_sweep_has_numeric_and_choice_axes(void **state)
     assert_int_equal(w->axis[1].count, 3);
     assert_string_equal(w->axis[1].choices[2], "swing");
     assert_string_equal(w->run, "kick");
-    assert_int_equal(w->start, KICK_START_FIXPOINT);
+    assert_int_equal(w->start, KICK_SWEEP_START_FIXPOINT);
     assert_int_equal(w->n_measures, 2);
     assert_string_equal(w->measures[0], "lambda_max");
     assert_string_equal(w->measures[1], "speed");
@@ -297,10 +297,27 @@ static void a_sweep_defaults_to_the_first_run_and_steps(void **state)
     assert_int_equal(l.sweeps[0].n_axes, 1);
     assert_string_equal(l.sweeps[0].axis[0].key, "run.phi1");
     assert_string_equal(l.sweeps[0].run, "first");
-    assert_int_equal(l.sweeps[0].start, KICK_START_INITIAL);
+    assert_int_equal(l.sweeps[0].start, KICK_SWEEP_START_INITIAL);
     assert_int_equal(l.sweeps[0].n_measures, 1);
     assert_string_equal(l.sweeps[0].measures[0], "steps");
     kick_lesson_free(&l);
+}
+
+/* start = continue is a sweep's word only: a run cannot start so. */
+static void a_sweep_may_continue_along_x_but_a_run_may_not(void **state)
+{
+    struct scratch *s = *state;
+    struct kick_lesson l;
+    load_good(write_file(s, "sweep3.lesson",
+                         "[run first]\n"
+                         "[sweep]\n"
+                         "x = model.slope 0.01 0.02 3\n"
+                         "start = continue\n"),
+              &l);
+    assert_int_equal(l.sweeps[0].start, KICK_SWEEP_START_CONTINUE);
+    kick_lesson_free(&l);
+    load_bad(write_file(s, "run-continue.lesson", "[run first]\nstart = continue\n"), 2,
+             "run.start = `continue` is not allowed");
 }
 
 static void windows_line_ends_and_a_bom_are_read(void **state)
@@ -482,6 +499,7 @@ int main(void)
         cmocka_unit_test(a_list_may_continue_on_indented_lines),
         cmocka_unit_test(a_sweep_has_numeric_and_choice_axes),
         cmocka_unit_test(a_sweep_defaults_to_the_first_run_and_steps),
+        cmocka_unit_test(a_sweep_may_continue_along_x_but_a_run_may_not),
         cmocka_unit_test(windows_line_ends_and_a_bom_are_read),
         cmocka_unit_test(the_stem_drops_folder_and_extension),
         cmocka_unit_test(the_lessons_in_tests_good_load),
