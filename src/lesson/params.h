@@ -7,7 +7,7 @@
  * Because the initial state is a setting like any other, a sweep axis can
  * name `run.phi1` as easily as `actuation.delay`.
  *
- * Units are SI throughout; angles follow the paper (physics.md): the hip is
+ * Units are SI throughout; angles follow the paper (docs/physics.md): the hip is
  * at l1 (sin phi1, cos phi1) from the stance foot, the swing foot at
  * hip + l2 (sin phi2, -cos phi2), and the walker advances toward -x.
  */

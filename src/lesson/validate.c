@@ -1,5 +1,5 @@
 /* validate.c - checks of settings taken together, which no single key's
- * range can express: the actuation the model can represent (physics.md,
+ * range can express: the actuation the model can represent (docs/physics.md,
  * "Actuation that the model can represent"), the printed equations' limits,
  * a start the walker can have, and budgets of time and frames. */
 #include <math.h>
@@ -40,8 +40,9 @@ int kick_params_check(const struct kick_params *p, kick_report_fn report, void *
 
     if (a->profile == KICK_PROFILE_SINE && a->legs != KICK_LEGS_BOTH)
         REPORT("actuation.legs = %s with profile = sine: a sine on one role would make both "
-               "legs' lengths jump at every heel strike (physics.md: a leg whose length jumps "
-               "is an impulse the model cannot represent); use profile = pulse to kick one leg",
+               "legs' lengths jump at every heel strike (docs/physics.md, \"Actuation that the "
+               "model can represent\": a leg whose length jumps is an impulse the model cannot "
+               "represent); use profile = pulse to kick one leg",
                legs_name(a->legs));
 
     if (a->profile == KICK_PROFILE_PULSE && a->legs != KICK_LEGS_BOTH &&

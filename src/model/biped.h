@@ -1,6 +1,6 @@
 /* biped.h - the paper's walker: three point masses on two massless legs.
  *
- * Coordinates (physics.md, the paper's own): the stance foot S is pinned at
+ * Coordinates (docs/physics.md, the paper's own): the stance foot S is pinned at
  * the origin of the floor frame (x along the floor, y up from it); the hip
  * and the swing foot are
  *

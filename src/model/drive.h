@@ -7,7 +7,7 @@
  * make, any of which may be NULL:
  *
  *   leg        lengths of the physical legs l, l', l'' (added to l0; the
- *              lengths and rates must stay continuous, physics.md)
+ *              lengths and rates must stay continuous, docs/physics.md)
  *   force      a generalised force (Q1, Q2) on (phi1, phi2), N m; its power
  *              Q . dphi is the drive's work rate
  *   pushoff    an impulse along the trailing leg at a heel strike, just

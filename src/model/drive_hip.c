@@ -4,7 +4,8 @@
  * convention (positive while the swing foot is behind), a torque tau that
  * acts between the legs (on the swing leg, its reaction on the stance leg)
  * has the generalised forces Q1 = Q2 = tau, since theta's rate is
- * dphi1 + dphi2; its power is tau dtheta/dt (physics.md, "Hip spring").
+ * dphi1 + dphi2; its power is tau dtheta/dt (docs/physics.md, "Hip spring
+ * and hip torques").
  *   spring: tau = -k (theta - theta0), Kuo's hip spring;
  *   pulse:  tau = -T sin^2(pi (t - t_s) / width) for t_s <= t <= t_s + width,
  *           t_s = t_strike + delay: T > 0 closes theta, swinging the swing

@@ -1,7 +1,7 @@
 /* drive_sine.c - the paper's actuation: both legs l0 + A sin(omega t + phase).
  *
  * One clock for the whole run, so both legs always have the same length and
- * the swap at a strike changes nothing (physics.md, "Actuation that the
+ * the swap at a strike changes nothing (docs/physics.md, "Actuation that the
  * model can represent"). Across the stride map's section it carries its
  * phase at the strike.
  */

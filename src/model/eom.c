@@ -27,7 +27,7 @@
  *          - 2 m l2 dl1 dphi1 C                  Coriolis of the lengthening stance leg
  *          - m l2 ddl1 S                         the stance leg's extension accelerates the hip
  * With l1 = l2 = l constant and gamma = 0 this is the paper's Eq. (2) and,
- * up to the sign of its gravity term, Eq. (3) (physics.md, point 1).
+ * up to the sign of its gravity term, Eq. (3) (docs/physics.md, section 3).
  *
  * PAPER (equations = paper). The printed Eqs. (2)-(5) exactly as printed,
  * with one length l = l1 = l2 (the lesson validator ensures it) on a level

@@ -98,7 +98,7 @@ static void strike(const struct kick_biped *b, double restitution,
     /* After a push the stance leg's prescribed rate changes through the
      * strike (u before, L->dl1 after), and so does the momentum its rate
      * carries, B = sum_k m_k J_k^T w_k: D u+ + B+ = D u- + B- + J_F^T Lambda
-     * (physics.md). With y = D^-1 (B+ - B-),
+     * (docs/physics.md). With y = D^-1 (B+ - B-),
      *   u+ = u- - y + X Lambda,  J_F X Lambda = target - (J_F u- + w_F+) + J_F y. */
     double y[4] = {0, 0, 0, 0};
     if (pushed) {

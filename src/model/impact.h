@@ -1,4 +1,4 @@
-/* impact.h - the heel-strike map (physics.md, "Heel strike").
+/* impact.h - the heel-strike map (docs/physics.md, "Heel strike").
  *
  * At the instant the swing foot F reaches the floor ahead of the stance foot
  * S, an impulse acts at F only. The three masses are treated as a free
@@ -25,7 +25,7 @@
  *     rate jumps from its profile's dl1 to u; the strike follows at once and
  *     its impulse-momentum balance carries the prescribed velocity parts
  *     before (rate u) and after (rate dl1): D u+ + B+ = D u- + B- + J_F^T
- *     Lambda (physics.md, "Push-off"). Work: P (dl1 + u) / 2.
+ *     Lambda (docs/physics.md, "Push-off"). Work: P (dl1 + u) / 2.
  *   after: just after the strike and the pin, along the trailing leg (the
  *     new swing leg, whose foot is still at the floor): the hip receives P
  *     along the leg from its foot to the hip, the pinned stance leg takes
