@@ -1,14 +1,16 @@
 /* fixpoint.c - `kick fixpoint`: the period-one gait of each run and its
- * stability, written as OUT/<lesson>/<run>/fixpoint.csv beside what
- * `kick run` wrote there. */
+ * stability, written as OUT/<lesson>/<run>/fixpoint.csv and fixpoint.png
+ * (cli/fixpoint_figure.h) beside what `kick run` wrote there. */
 #include <errno.h>
 #include <stdio.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "analysis/fixpoint.h"
 #include "analysis/stride.h"
 #include "cli/commands.h"
 #include "cli/common.h"
+#include "cli/fixpoint_figure.h"
 #include "io/outdir.h"
 #include "io/paths.h"
 #include "io/results.h"
@@ -23,7 +25,10 @@ static const char usage_fixpoint[] =
     "evaluation simulates one step. Prints the gait (stance angle alpha, rates,\n"
     "period, step length, speed, cost of transport) and the eigenvalues of the\n"
     "step-to-step map's Jacobian: the gait is stable when all have modulus < 1.\n"
-    "Writes OUT/<lesson>/<run>/fixpoint.csv, keeping the other files of that folder.\n"
+    "Writes OUT/<lesson>/<run>/fixpoint.csv and, when the build has the renderer,\n"
+    "fixpoint.png (the eigenvalues and the unit circle, the return map of the\n"
+    "post-strike stance rate from a nudged start, the gait's step in the phase\n"
+    "plane), keeping the other files of that folder.\n"
     "\n"
     "  --run NAME   only the run called NAME\n"
     "  --out DIR    output folder (default out)\n"
@@ -66,7 +71,12 @@ static int fixpoint_one(const struct kick_lesson *L, const struct kick_run *r,
         kick_cli_say_kept(out, &folder);
         return KICK_EXIT_FAILED;
     }
-    if (kick_outdir_keep_all_but(&od, KICK_FILE_FIXPOINT) != 0) {
+    /* the old fixpoint.png's link is dropped before the new one is written:
+     * writing through a shared inode would change the old output */
+    char png[4200];
+    snprintf(png, sizeof png, "%s/" KICK_FILE_FIXPOINT_PNG, od.tmp_path);
+    if (kick_outdir_keep_all_but(&od, KICK_FILE_FIXPOINT) != 0
+        || (unlink(png) != 0 && errno != ENOENT)) {
         fprintf(stderr, "kick: %s: cannot keep its other files: %s\n", od.final_path,
                 strerror(errno));
         kick_outdir_abort(&od);
@@ -79,12 +89,22 @@ static int fixpoint_one(const struct kick_lesson *L, const struct kick_run *r,
         kick_cli_say_kept(out, &folder);
         return KICK_EXIT_FAILED;
     }
+    const int drawn = kick_fixpoint_figure_png(&m, &fp, L->title ? L->title : L->stem, r->name,
+                                               od.tmp_path, err, sizeof err);
+    if (drawn < 0) {
+        fprintf(stderr, "kick: %s: drawing " KICK_FILE_FIXPOINT_PNG " failed: %s\n",
+                od.final_path, err);
+        kick_outdir_abort(&od);
+        kick_cli_say_kept(out, &folder);
+        return KICK_EXIT_FAILED;
+    }
     if (kick_outdir_commit(&od, err, sizeof err)) {
         fprintf(stderr, "kick: %s\n", err);
         kick_cli_say_kept(out, &folder);
         return KICK_EXIT_FAILED;
     }
-    printf("  -> %s/" KICK_FILE_FIXPOINT "\n", od.final_path);
+    printf("  -> %s/" KICK_FILE_FIXPOINT "%s\n", od.final_path,
+           drawn == 0 ? ", " KICK_FILE_FIXPOINT_PNG : "");
     return KICK_EXIT_OK;
 }
 

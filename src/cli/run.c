@@ -103,7 +103,8 @@ static int write_run(const struct kick_lesson *L, const struct kick_run *r,
         return kick_cli_interrupted_status();
     }
     /* what `kick fixpoint` wrote beside the run's results stays */
-    if (kick_outdir_keep_file(&od, KICK_FILE_FIXPOINT)) {
+    if (kick_outdir_keep_file(&od, KICK_FILE_FIXPOINT)
+        || kick_outdir_keep_file(&od, KICK_FILE_FIXPOINT_PNG)) {
         fprintf(stderr, "kick: %s/" KICK_FILE_FIXPOINT " could not be kept: %s\n",
                 od.final_path, strerror(errno));
         kick_outdir_abort(&od);

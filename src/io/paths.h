@@ -36,6 +36,7 @@
 #define KICK_FILE_TRAJECTORY "trajectory.csv"
 #define KICK_FILE_SUMMARY "summary.txt"
 #define KICK_FILE_FIXPOINT "fixpoint.csv"
+#define KICK_FILE_FIXPOINT_PNG "fixpoint.png"
 #define KICK_FILE_POSTER "poster.png"
 #define KICK_FILE_ENERGY "energy.png" /* render.pictures energy (render/scene.c's table) */
 #define KICK_DIR_WALKER "walker"

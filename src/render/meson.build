@@ -13,6 +13,7 @@ if osmesa_dep.found() and png_dep.found() and freetype_dep.found() and fontconfi
     '../io/png.c',
     'canvas.c',
     'encode.c',
+    'fixpoint_plot.c',
     'gl.c',
     'plot.c',
     'render.c',

@@ -5,7 +5,7 @@ test_fixpoint = executable('test_fixpoint', 'test_fixpoint.c',
 test('fixpoint', test_fixpoint, env : test_env, suite : 'analysis', timeout : 300)
 
 test_sweep = executable('test_sweep', 'test_sweep.c',
-  include_directories : include_directories('../core'),
+  include_directories : [include_directories('../core'), config_inc],
   dependencies : [kickcli_dep, cmocka_dep])
 # A suite of its own, outside the valgrind pass: it draws sweep.png through the
 # renderer, whose FFmpeg libraries (libjxl's libhwy) run instructions at load

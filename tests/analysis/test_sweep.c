@@ -14,6 +14,7 @@
 #include <unistd.h>
 
 #include "common.h"
+#include "kick_config.h"
 
 #include "cli/commands.h"
 #include "analysis/fixpoint.h"
@@ -371,6 +372,21 @@ static void fixpoint_command(void **state)
                     (char *)"gait", (char *)"--out", (char *)out, NULL};
     assert_int_equal(kick_cmd_fixpoint(5, argv), 0);
 
+    /* with the renderer, fixpoint.png beside fixpoint.csv; a second search
+     * writes a new one and leaves the old file as it was (atomic output) */
+    char png[4200], saved[4200];
+    char *first = NULL;
+    snprintf(png, sizeof png, "%s/fixpoint.png", dir);
+    snprintf(saved, sizeof saved, "%s/saved.png", out);
+    if (KICK_HAVE_RENDER) {
+        first = read_file(png);
+        assert_non_null(first);
+        assert_memory_equal(first, "\x89PNG", 4);
+        assert_int_equal(link(png, saved), 0);
+    } else {
+        assert_int_equal(access(png, F_OK), -1);
+    }
+
     /* a file kick run would have left there survives a second search */
     snprintf(path, sizeof path, "%s/steps.csv", dir);
     FILE *f = fopen(path, "w");
@@ -382,6 +398,17 @@ static void fixpoint_command(void **state)
     assert_non_null(kept);
     assert_string_equal(kept, "kept\n");
     free(kept);
+    if (KICK_HAVE_RENDER) {
+        struct stat a, b;
+        assert_int_equal(stat(png, &a), 0);
+        assert_int_equal(stat(saved, &b), 0);
+        assert_true(a.st_ino != b.st_ino);
+        char *old = read_file(saved);
+        assert_non_null(old);
+        assert_memory_equal(old, first, (size_t)b.st_size);
+        free(old);
+        free(first);
+    }
 
     snprintf(path, sizeof path, "%s/fixpoint.csv", dir);
     char *csv = read_file(path);

@@ -38,3 +38,10 @@ if kick_render_dep.length() > 0 and have_video
     link_with : render_synth, dependencies : render_test_deps)
   test('video', test_video, env : test_env, suite : 'render', timeout : 300)
 endif
+
+# fixpoint.png from hand-made gaits and from kick fixpoint's description.
+if kick_render_dep.length() > 0
+  test_fixpoint_plot = executable('test_fixpoint_plot', 'test_fixpoint_plot.c',
+    dependencies : render_test_deps + [kickcli_dep])
+  test('fixpoint_plot', test_fixpoint_plot, env : test_env, suite : 'render', timeout : 300)
+endif

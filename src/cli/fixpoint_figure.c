@@ -1,0 +1,250 @@
+/* fixpoint_figure.c - a periodic gait described for render (see
+ * fixpoint_figure.h). */
+#include "cli/fixpoint_figure.h"
+
+#include <stdio.h>
+
+#include "kick_config.h"
+
+#if KICK_HAVE_RENDER
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "render/fixpoint_plot.h"
+#include "sim/sim.h"
+
+struct kick_fixpoint_figure {
+    struct kick_gait_figure fig;    /* what render/fixpoint_plot.h draws */
+    struct kick_trajectory orbit;   /* one step on the gait, with samples */
+    double returns[KICK_FIXPOINT_FIGURE_STRIDES + 1]; /* post-strike dphi1, the start first */
+    char subtitle[400];             /* the run and its gait */
+    char eig_note[300];             /* what the largest |lambda| says, and the eigenvalues */
+    char return_note[300];          /* the perturbation and how many strides */
+    char orbit_note[300];           /* the step's period, length, speed */
+};
+
+/* A run of the map's settings from section state X for STEPS steps, with
+ * samples SAMPLE_DT apart when it is > 0. 0, or -1 with a message. */
+static int run_from(const struct kick_stride_map *m, const double *x, int steps,
+                    double sample_dt, struct kick_trajectory *tr, char *err, size_t errlen)
+{
+    struct kick_params p;
+    double prior[KICK_STRIDE_MAX_CARRY];
+    int n_prior = 0;
+    if (kick_stride_start(m, x, &p, prior, &n_prior, err, errlen))
+        return -1;
+    p.run.steps = steps;
+    p.run.duration = steps * (p.events.max_step_time + 1.0);
+    p.solver.max_time = fmax(p.solver.max_time, p.run.duration);
+    const struct kick_sim_options o = {.record_samples = sample_dt > 0.0,
+                                       .sample_dt = sample_dt, .prior_strikes = prior,
+                                       .n_prior_strikes = n_prior};
+    if (kick_simulate(&p, &o, tr)) {
+        snprintf(err, errlen, "%s", tr->reason);
+        kick_trajectory_free(tr);
+        return -1;
+    }
+    return 0;
+}
+
+/* "−0.19 ± 0.558i, 0.0012": the eigenvalues, a complex pair once. */
+static void eigen_list(char *buf, size_t n, const struct kick_fixpoint *fp)
+{
+    size_t at = 0;
+    buf[0] = '\0';
+    for (int k = 0; k < fp->n && at < n; k++) {
+        const double re = fp->eig_re[k], im = fp->eig_im[k];
+        if (im < 0 && k > 0 && fp->eig_im[k - 1] == -im)
+            continue; /* the conjugate of the one before */
+        int w;
+        if (hypot(re, im) < 1e-4)
+            w = snprintf(buf + at, n - at, "%s\u2248 0", at ? ", " : "");
+        else if (im != 0)
+            w = snprintf(buf + at, n - at, "%s%.3g \u00b1 %.3gi", at ? ", " : "", re, fabs(im));
+        else
+            w = snprintf(buf + at, n - at, "%s%.3g", at ? ", " : "", re);
+        at += w > 0 ? (size_t)w : 0;
+    }
+}
+
+static int describe(struct kick_fixpoint_figure *f, const struct kick_stride_map *m,
+                    const struct kick_fixpoint *fp, const char *title, const char *run,
+                    char *err, size_t errlen)
+{
+    struct kick_gait_figure *g = &f->fig;
+    if (!fp || !fp->found) {
+        snprintf(err, errlen, "no gait to draw");
+        return -1;
+    }
+    const struct kick_params *p = &m->p;
+    g->w = p->render.width;
+    g->h = p->render.height;
+    g->compression = p->render.compression;
+    g->title = title;
+    snprintf(f->subtitle, sizeof f->subtitle,
+             "Periodic gait of run %s \u00b7 stance angle \u03b1 = %.5g rad, after the strike "
+             "\u03c6\u03071 = %.5g and \u03c6\u03072 = %.5g rad/s \u00b7 %s",
+             run ? run : "?", fp->alpha, fp->dphi1, fp->dphi2, fp->stable ? "stable" : "unstable");
+    g->subtitle = f->subtitle;
+
+    /* The eigenvalues. */
+    g->n_eig = (size_t)fp->n < KICK_FIXPOINT_FIGURE_MAX_EIG ? (size_t)fp->n
+                                                            : KICK_FIXPOINT_FIGURE_MAX_EIG;
+    for (size_t k = 0; k < g->n_eig; k++) {
+        g->eig_re[k] = fp->eig_re[k];
+        g->eig_im[k] = fp->eig_im[k];
+    }
+    char list[200];
+    eigen_list(list, sizeof list, fp);
+    snprintf(f->eig_note, sizeof f->eig_note,
+             "largest |\u03bb| = %.3g %s 1: %s\nby about that factor a step. \u03bb = %s",
+             fp->lambda_max, fp->stable ? "<" : ">",
+             fp->stable ? "stable, a small perturbation shrinks" : "unstable, a small "
+                                                                   "perturbation grows",
+             list);
+    g->eig_note = f->eig_note;
+
+    /* The return map: post-strike dphi1 of strides from a nudged start. */
+    double x[KICK_STRIDE_MAX_DIM];
+    memcpy(x, fp->x, sizeof x);
+    const double nudge = KICK_FIXPOINT_FIGURE_NUDGE * (fabs(x[1]) > 1e-6 ? x[1] : 1.0);
+    x[1] += nudge;
+    struct kick_trajectory tr;
+    size_t n = 0;
+    f->returns[n++] = x[1];
+    if (run_from(m, x, KICK_FIXPOINT_FIGURE_STRIDES, 0.0, &tr, err, errlen) == 0) {
+        for (size_t k = 0; k < tr.n_strikes && n <= KICK_FIXPOINT_FIGURE_STRIDES; k++)
+            f->returns[n++] = tr.strikes[k].post[2];
+        char end[80] = "";
+        if (tr.outcome != KICK_OUTCOME_WALKING)
+            snprintf(end, sizeof end, ", then it %s",
+                     tr.outcome == KICK_OUTCOME_FELL ? "fell" : kick_outcome_name(tr.outcome));
+        snprintf(f->return_note, sizeof f->return_note,
+                 "start: the gait with \u03c6\u03071 changed by %.0f %% (%+.3g rad/s); %zu "
+                 "strides%s",
+                 100 * KICK_FIXPOINT_FIGURE_NUDGE, nudge, n - 1, end);
+        kick_trajectory_free(&tr);
+    } else {
+        snprintf(f->return_note, sizeof f->return_note, "no run from the nudged gait: %s", err);
+    }
+    size_t len = strlen(f->return_note);
+    snprintf(f->return_note + len, sizeof f->return_note - len, "\n%s",
+             fp->stable ? "the staircase closes in on the gait (the ring): stable"
+                        : "the staircase runs away from the gait (the ring): unstable");
+    g->returns = f->returns;
+    g->n_returns = n;
+    g->fixed = fp->dphi1;
+    g->return_label = "\u03c6\u03071";
+    g->return_unit = "rad/s";
+    g->return_note = f->return_note;
+
+    /* One step on the gait. */
+    const double dt = fp->period > 0 ? fp->period / 400.0 : 0.005;
+    if (run_from(m, fp->x, 1, dt, &f->orbit, err, errlen))
+        return -1;
+    g->orbit = f->orbit.samples;
+    g->n_orbit = f->orbit.n_samples;
+    g->orbit_xlabel = "leg angle \u03c6\u2081, \u03c6\u2082 (rad)";
+    g->orbit_ylabel = "its rate (rad/s)";
+    snprintf(f->orbit_note, sizeof f->orbit_note,
+             "one step: %.3g s, %.3g m at %.3g m/s\nfrom \u03c6\u2081 = \u03b1 = %.4g rad "
+             "(dots) to the heel strike at \u03c6\u2081 = \u03c6\u2082",
+             fp->period, fp->step_length, fp->speed, fp->alpha);
+    g->orbit_note = f->orbit_note;
+    return 0;
+}
+
+struct kick_fixpoint_figure *kick_fixpoint_figure_new(const struct kick_stride_map *m,
+                                                      const struct kick_fixpoint *fp,
+                                                      const char *title, const char *run,
+                                                      char *err, size_t errlen)
+{
+    struct kick_fixpoint_figure *f = calloc(1, sizeof *f);
+    if (!f) {
+        snprintf(err, errlen, "out of memory");
+        return NULL;
+    }
+    if (describe(f, m, fp, title, run, err, errlen)) {
+        kick_fixpoint_figure_free(f);
+        return NULL;
+    }
+    return f;
+}
+
+const struct kick_gait_figure *kick_fixpoint_figure_get(const struct kick_fixpoint_figure *f)
+{
+    return &f->fig;
+}
+
+const double *kick_fixpoint_figure_returns(const struct kick_fixpoint_figure *f, size_t *n)
+{
+    *n = f->fig.n_returns;
+    return f->returns;
+}
+
+void kick_fixpoint_figure_free(struct kick_fixpoint_figure *f)
+{
+    if (!f)
+        return;
+    kick_trajectory_free(&f->orbit);
+    free(f);
+}
+
+int kick_fixpoint_figure_png(const struct kick_stride_map *m, const struct kick_fixpoint *fp,
+                             const char *title, const char *run, const char *dir, char *err,
+                             size_t errlen)
+{
+    struct kick_fixpoint_figure *f = kick_fixpoint_figure_new(m, fp, title, run, err, errlen);
+    if (!f)
+        return -1;
+    const int rc = kick_fixpoint_plot_png(&f->fig, dir, err, errlen);
+    kick_fixpoint_figure_free(f);
+    return rc ? -1 : 0;
+}
+
+#else /* no renderer in this build */
+
+struct kick_fixpoint_figure *kick_fixpoint_figure_new(const struct kick_stride_map *m,
+                                                      const struct kick_fixpoint *fp,
+                                                      const char *title, const char *run,
+                                                      char *err, size_t errlen)
+{
+    (void)m;
+    (void)fp;
+    (void)title;
+    (void)run;
+    snprintf(err, errlen, "this build has no renderer");
+    return NULL;
+}
+
+const struct kick_gait_figure *kick_fixpoint_figure_get(const struct kick_fixpoint_figure *f)
+{
+    (void)f;
+    return NULL;
+}
+
+const double *kick_fixpoint_figure_returns(const struct kick_fixpoint_figure *f, size_t *n)
+{
+    (void)f;
+    *n = 0;
+    return NULL;
+}
+
+void kick_fixpoint_figure_free(struct kick_fixpoint_figure *f) { (void)f; }
+
+int kick_fixpoint_figure_png(const struct kick_stride_map *m, const struct kick_fixpoint *fp,
+                             const char *title, const char *run, const char *dir, char *err,
+                             size_t errlen)
+{
+    (void)m;
+    (void)fp;
+    (void)title;
+    (void)run;
+    (void)dir;
+    snprintf(err, errlen, "this build has no renderer");
+    return 1;
+}
+
+#endif
