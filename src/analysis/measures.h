@@ -64,6 +64,8 @@ struct kick_measure_info {
     enum kick_measure id;            /* its row in the table */
     enum kick_measure_values values; /* what kind of values */
     enum kick_measure_best best;     /* which cell is best */
+    const char *best_words;          /* what the best cell is best at ("lowest cost of
+                                        transport"); NULL with KICK_BEST_NONE */
     int best_walking_only;           /* 1: the best among the cells that kept walking, if any did */
     int log_scale;                   /* 1: positive values spanning decades read better on a log scale */
     int columns;                     /* CSV columns it takes (alpha: KICK_SWEEP_ALPHA) */

@@ -536,7 +536,11 @@ double kick_sweep_value(const struct kick_sweep_result *r, size_t i, enum kick_m
 
 size_t kick_sweep_best(const struct kick_sweep_result *r)
 {
-    const enum kick_measure m = r->measure[0];
+    return kick_sweep_best_of(r, r->measure[0]);
+}
+
+size_t kick_sweep_best_of(const struct kick_sweep_result *r, enum kick_measure m)
+{
     const struct kick_measure_info *mi = kick_measure_info(m);
     if (!mi || mi->best == KICK_BEST_NONE)
         return (size_t)-1;

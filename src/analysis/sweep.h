@@ -98,6 +98,8 @@ double kick_sweep_value(const struct kick_sweep_result *r, size_t i, enum kick_m
  * transport, smallest lambda_max, ...), or (size_t)-1 when none is
  * defined. */
 size_t kick_sweep_best(const struct kick_sweep_result *r);
+/* The same for measure M. */
+size_t kick_sweep_best_of(const struct kick_sweep_result *r, enum kick_measure m);
 
 struct kick_sweep_options {
     int jobs;          /* threads; <= 0: the number of online cores */

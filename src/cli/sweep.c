@@ -67,9 +67,9 @@ static void print_sweep_summary(const struct kick_sweep_result *r, size_t comput
     const size_t b = kick_sweep_best(r);
     if (b != (size_t)-1) {
         const size_t nx = (size_t)r->axis[0].count;
-        printf("  best %s: %.6g at %s = %s", kick_measure_name(r->measure[0]),
-               kick_sweep_value(r, b, r->measure[0]), r->axis[0].key,
-               r->axis[0].text[b % nx]);
+        printf("  %s (%s): %.6g at %s = %s", kick_measure_info(r->measure[0])->best_words,
+               kick_measure_name(r->measure[0]), kick_sweep_value(r, b, r->measure[0]),
+               r->axis[0].key, r->axis[0].text[b % nx]);
         if (r->n_axes == 2)
             printf(", %s = %s", r->axis[1].key, r->axis[1].text[b / nx]);
         printf("\n");

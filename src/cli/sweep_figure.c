@@ -12,26 +12,35 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "analysis/fixpoint.h"
 #include "analysis/measures.h"
 #include "lesson/lesson.h"
 #include "render/sweep_plot.h"
 
-struct kick_sweep_figure {
-    struct kick_figure fig;            /* what render/sweep_plot.h draws */
-    double *values;                    /* kick_sweep_value of each cell for the first measure */
+/* What one panel's pointers point into. */
+struct panel_store {
+    double *values;                    /* the measure's value of each cell (NaN: undefined) */
+    unsigned char *why;                /* each undefined cell's reason (enum reason) */
     struct kick_figure_points *points; /* alpha: each cell's stance angles */
-    struct kick_figure_category categories[8]; /* the outcomes */
-    char xlabel[200], ylabel[200];     /* "section.key (unit)" of the axes */
     char vlabel[200];                  /* the measure's "name (unit)" */
-    char subtitle[400];                /* the run, its start, the grid, how many kept walking */
     char points_legend[80];            /* alpha: "α after each of the last N heel strikes" */
 };
 
-/* The outcomes as kick_sweep_value gives them, in the legend's order (the
- * first five always in it, the others when some cell has them), each with
- * the next colour of render's palette. */
+struct kick_sweep_figure {
+    struct kick_figure fig;            /* what render/sweep_plot.h draws */
+    struct panel_store store[KICK_FIGURE_MAX_PANELS]; /* one per measure drawn */
+    struct kick_figure_category categories[8]; /* the outcomes */
+    char xlabel[200], ylabel[200];     /* "section.key (unit)" of the axes */
+    char subtitle[400];                /* the run, its start, the grid, how many kept walking */
+    char gait_legend[200];             /* the gait's mark: where it is */
+};
+
+/* The outcomes of a run, as kick_sweep_value gives them, in the legend's
+ * order (the first four always in it), each with the next colour of
+ * render's categorical palette. Cells without a run have no outcome: they
+ * are undefined, with their reason. */
 static const struct {
-    double value;      /* enum kick_outcome, -1 settings refused, -2 no gait */
+    double value;      /* enum kick_outcome */
     const char *label; /* in the legend */
     int always;        /* 1: listed even when no cell has it */
 } outcomes[] = {
@@ -39,11 +48,44 @@ static const struct {
     {KICK_OUTCOME_FELL, "fell", 1},
     {KICK_OUTCOME_DOUBLE_SUPPORT, "double support", 1},
     {KICK_OUTCOME_SOLVER_FAILED, "solver failed", 1},
-    {-2, "no gait", 1},
-    {-1, "settings refused", 0},
     {KICK_OUTCOME_INTERRUPTED, "interrupted", 0},
 };
 #define N_OUTCOMES (sizeof outcomes / sizeof outcomes[0])
+
+/* Why a cell has no value, in the legend's order. */
+enum reason {
+    REASON_NO_GAIT,   /* no periodic gait was found (start = fixpoint, or lambda_max) */
+    REASON_FELL,      /* the run fell before its first heel strike */
+    REASON_NO_STRIKE, /* the run ended without a heel strike, not by falling */
+    REASON_INVALID,   /* the cell's settings were refused */
+    REASON_PENDING,   /* not computed (another shard's, or interrupted) */
+    N_REASONS
+};
+
+static const struct kick_figure_reason reasons[N_REASONS] = {
+    [REASON_NO_GAIT] = {.label = "no gait", .color = {0xc4, 0xc4, 0xc4, 255}, .hatch = 0},
+    [REASON_FELL] = {.label = "fell before its first strike", .color = {0xdc, 0xdc, 0xdc, 255},
+                     .hatch = 1},
+    [REASON_NO_STRIKE] = {.label = "no heel strike", .color = {0xea, 0xea, 0xea, 255},
+                          .hatch = 1},
+    [REASON_INVALID] = {.label = "invalid settings", .color = {0xdc, 0xdc, 0xdc, 255},
+                        .hatch = 2},
+    [REASON_PENDING] = {.label = "not computed", .color = {0xf2, 0xf2, 0xf2, 255}, .hatch = 0},
+};
+
+/* The reason cell C has no value of measure M. */
+static enum reason reason_of(const struct kick_sweep_cell *c, enum kick_measure m)
+{
+    switch (c->status) {
+    case KICK_CELL_PENDING: return REASON_PENDING;
+    case KICK_CELL_INVALID: return REASON_INVALID;
+    case KICK_CELL_NO_GAIT: return REASON_NO_GAIT;
+    case KICK_CELL_DONE: break;
+    }
+    if (m == KICK_MEASURE_LAMBDA_MAX)
+        return REASON_NO_GAIT;
+    return c->outcome == KICK_OUTCOME_WALKING ? REASON_NO_STRIKE : REASON_FELL;
+}
 
 /* What a measure's limit says, where it is drawn. */
 static const struct {
@@ -118,20 +160,22 @@ static void subtitle(char *buf, size_t n, const struct kick_sweep_result *r)
     char extra[80] = "";
     if (pending)
         snprintf(extra, sizeof extra, " \u00b7 %zu not computed", pending);
-    snprintf(buf, n, "Sweep of run %s \u00b7 start: %s \u00b7 %s, %zu kept walking%s \u00b7 showing %s",
-             r->run[0] ? r->run : "?", r->start == KICK_SWEEP_START_FIXPOINT   ? "fixpoint"
-             : r->start == KICK_SWEEP_START_CONTINUE ? "continued along x"
-                                                      : "initial",
-             grid, walking, extra, kick_measure_name(r->measure[0]));
+    const char *start = r->start == KICK_SWEEP_START_FIXPOINT   ? "each cell on its own gait"
+                        : r->start == KICK_SWEEP_START_CONTINUE ? "each cell where the one "
+                                                                  "before it along x ended"
+                                                                : "the run's state";
+    snprintf(buf, n, "Sweep of run %s \u00b7 start: %s \u00b7 %s, %zu kept walking%s",
+             r->run[0] ? r->run : "?", start, grid, walking, extra);
 }
 
 /* The paper's point when the grid's axes are its two keys (either way
  * round), or its value on one of them when the run's other setting is the
  * paper's. Render draws it only when it lies in the grid. */
-static void paper_point(struct kick_figure *fig, const struct kick_sweep_result *r,
+static void paper_point(struct kick_figure_panel *fig, const struct kick_sweep_result *r,
                         const struct kick_params *base)
 {
-    struct kick_figure_mark m = {.kind = KICK_MARK_POINT, .label = "paper",
+    struct kick_figure_mark m = {.kind = KICK_MARK_POINT, .style = KICK_POINT_CROSS,
+                                 .label = "paper",
                                  .legend = "the paper's point: A\u00a0=\u00a00.1\u00a0m, "
                                            "\u03c9\u00a0=\u00a010\u00a0s\u207b\u00b9",
                                  .legend_xy = "the paper's value"};
@@ -162,6 +206,167 @@ static void paper_point(struct kick_figure *fig, const struct kick_sweep_result 
     fig->marks[fig->n_marks++] = m;
 }
 
+/* The run's state variable a key of [run] sets, in the gait FP (NULL: the
+ * key is not one). */
+static const double *gait_value(const char *key, const struct kick_fixpoint *fp)
+{
+    if (!strcmp(key, "run.phi1"))
+        return &fp->alpha;
+    if (!strcmp(key, "run.phi2"))
+        return &fp->phi2;
+    if (!strcmp(key, "run.dphi1"))
+        return &fp->dphi1;
+    if (!strcmp(key, "run.dphi2"))
+        return &fp->dphi2;
+    return NULL;
+}
+
+/* A basin plot (every axis a key of the run's initial state): the gait
+ * near the run's state, found as `kick fixpoint` finds it, marked where
+ * it lies. 0 and the mark, or -1 when the axes are not such keys or there
+ * is no gait. */
+static int gait_point(struct kick_sweep_figure *f, const struct kick_sweep_result *r,
+                      const struct kick_params *base, struct kick_figure_mark *m)
+{
+    if (!base)
+        return -1;
+    for (int a = 0; a < r->n_axes; a++)
+        if (!r->axis[a].numeric || !gait_value(r->axis[a].key, &(struct kick_fixpoint){0}))
+            return -1;
+    struct kick_params q = *base;
+    struct kick_fixpoint fp;
+    char err[256];
+    if (kick_feedback_resolve(&q, err, sizeof err) || kick_fixpoint_find(&q, NULL, &fp) != 0
+        || !fp.found)
+        return -1;
+    const double x = *gait_value(r->axis[0].key, &fp);
+    const double y = r->n_axes == 2 ? *gait_value(r->axis[1].key, &fp) : 0.0;
+    if (r->n_axes == 2)
+        snprintf(f->gait_legend, sizeof f->gait_legend,
+                 "the run's periodic gait: %s\u00a0=\u00a0%.3g, %s\u00a0=\u00a0%.3g (%s)",
+                 r->axis[0].key + 4, x, r->axis[1].key + 4, y,
+                 fp.stable ? "stable" : "unstable");
+    else
+        snprintf(f->gait_legend, sizeof f->gait_legend,
+                 "the run's periodic gait: %s\u00a0=\u00a0%.3g (%s)", r->axis[0].key + 4, x,
+                 fp.stable ? "stable" : "unstable");
+    *m = (struct kick_figure_mark){.kind = KICK_MARK_POINT, .style = KICK_POINT_DIAMOND,
+                                   .x = x, .y = y, .label = "gait", .legend = f->gait_legend,
+                                   .legend_xy = f->gait_legend};
+    return 0;
+}
+
+/* Panel K: measure M of every cell. */
+static int describe_panel(struct kick_sweep_figure *f, size_t k, const struct kick_sweep_result *r,
+                          enum kick_measure m, const struct kick_params *base,
+                          const struct kick_figure_mark *gait, char *err, size_t errlen)
+{
+    struct kick_figure_panel *pn = &f->fig.panels[k];
+    struct panel_store *st = &f->store[k];
+    const struct kick_measure_info *mi = kick_measure_info(m);
+    const int categories = mi->values == KICK_VALUES_CATEGORY;
+    if (r->n_axes == 2 || categories)
+        pn->kind = KICK_SWEEP_PLOT_HEATMAP;
+    else if (mi->values == KICK_VALUES_PER_STRIDE)
+        pn->kind = KICK_SWEEP_PLOT_BIFURCATION;
+    else
+        pn->kind = r->axis[0].numeric ? KICK_SWEEP_PLOT_LINE : KICK_SWEEP_PLOT_BARS;
+
+    st->values = malloc(r->n_cells * sizeof *st->values);
+    st->why = calloc(r->n_cells, 1);
+    if (!st->values || !st->why) {
+        snprintf(err, errlen, "out of memory");
+        return -1;
+    }
+    for (size_t i = 0; i < r->n_cells; i++) {
+        const struct kick_sweep_cell *c = &r->cells[i];
+        /* a value only of a run; settings refused, no gait: undefined with
+         * the reason (sweep.csv writes 0 steps for them, the picture says
+         * why) */
+        st->values[i] = c->status != KICK_CELL_DONE ? NAN : kick_sweep_value(r, i, m);
+        if (!isfinite(st->values[i]))
+            st->why[i] = (unsigned char)reason_of(c, m);
+    }
+    pn->why = st->why;
+    for (size_t q = 0; q < N_REASONS; q++)
+        pn->reasons[q] = reasons[q];
+    pn->n_reasons = N_REASONS;
+
+    if (pn->kind == KICK_SWEEP_PLOT_BIFURCATION)
+        snprintf(st->vlabel, sizeof st->vlabel, "%s (%s): post-strike stance angle", mi->name,
+                 mi->unit);
+    else if (mi->unit[0])
+        snprintf(st->vlabel, sizeof st->vlabel, "%s (%s)", mi->name, mi->unit);
+    else
+        snprintf(st->vlabel, sizeof st->vlabel, "%s", mi->name);
+    pn->values = (struct kick_figure_values){
+        .v = st->values, .name = mi->name, .label = st->vlabel, .about = mi->about,
+        .tail = mi->tail, .tail_one = mi->tail_one, .count = mi->values == KICK_VALUES_COUNT,
+        .log_ok = mi->log_scale};
+
+    if (categories) {
+        pn->categories = f->categories;
+        pn->n_categories = N_OUTCOMES;
+    }
+
+    if (pn->kind == KICK_SWEEP_PLOT_BIFURCATION) {
+        st->points = calloc(r->n_cells, sizeof *st->points);
+        if (!st->points) {
+            snprintf(err, errlen, "out of memory");
+            return -1;
+        }
+        int most = 0, walking = 0;
+        for (size_t i = 0; i < r->n_cells; i++)
+            walking |= r->cells[i].status == KICK_CELL_DONE
+                       && r->cells[i].outcome == KICK_OUTCOME_WALKING;
+        for (size_t i = 0; i < r->n_cells; i++) {
+            const struct kick_sweep_cell *c = &r->cells[i];
+            if (c->n_alpha > most)
+                most = c->n_alpha;
+            if (c->status != KICK_CELL_DONE)
+                continue;
+            /* the runs that fell faded, when others kept walking */
+            st->points[i] = (struct kick_figure_points){
+                .n = c->n_alpha < KICK_SWEEP_ALPHA ? c->n_alpha : KICK_SWEEP_ALPHA,
+                .y = c->alpha, .faded = walking && c->outcome != KICK_OUTCOME_WALKING};
+        }
+        if (most < KICK_SWEEP_ALPHA)
+            snprintf(st->points_legend, sizeof st->points_legend,
+                     "\u03b1 after each heel strike");
+        else
+            snprintf(st->points_legend, sizeof st->points_legend,
+                     "\u03b1 after each of the last %d heel strikes", most);
+        pn->points = st->points;
+        pn->points_legend = st->points_legend;
+        pn->faded_legend = "run did not keep walking";
+    }
+
+    /* The marks, in the legend's order: the limit, the best cell, the
+     * paper's point, the gait. */
+    for (size_t q = 0; q < sizeof limits / sizeof limits[0]; q++)
+        if (limits[q].m == m && isfinite(mi->limit))
+            pn->marks[pn->n_marks++] = (struct kick_figure_mark){
+                .kind = KICK_MARK_LIMIT, .x = mi->limit, .label = limits[q].label,
+                .note = limits[q].note, .legend = limits[q].legend,
+                .legend_xy = limits[q].legend_xy, .all_below = limits[q].all_below,
+                .all_above = limits[q].all_above};
+    /* The best only where it means something: a measure with a best, one
+     * cell alone at it (a tie of many, as of every cell that survived the
+     * step budget, says nothing). */
+    const size_t best = kick_sweep_best_of(r, m);
+    size_t ties = 0;
+    if (best != (size_t)-1)
+        for (size_t i = 0; i < r->n_cells; i++)
+            ties += st->values[i] == st->values[best];
+    if (best != (size_t)-1 && ties == 1)
+        pn->marks[pn->n_marks++] = (struct kick_figure_mark){
+            .kind = KICK_MARK_BEST, .cell = best, .label = mi->best_words};
+    paper_point(pn, r, base);
+    if (gait)
+        pn->marks[pn->n_marks++] = *gait;
+    return 0;
+}
+
 static int describe(struct kick_sweep_figure *f, const struct kick_sweep_result *r,
                     const struct kick_params *base, const char *title, char *err, size_t errlen)
 {
@@ -171,93 +376,34 @@ static int describe(struct kick_sweep_figure *f, const struct kick_sweep_result 
         snprintf(err, errlen, "the sweep has no cells to draw");
         return -1;
     }
-    const enum kick_measure m = r->measure[0];
-    const struct kick_measure_info *mi = kick_measure_info(m);
-    const int categories = mi->values == KICK_VALUES_CATEGORY;
     fig->w = base ? base->render.width : 1920;
     fig->h = base ? base->render.height : 1080;
     fig->compression = base ? base->render.compression : 6;
     fig->title = title;
     subtitle(f->subtitle, sizeof f->subtitle, r);
     fig->subtitle = f->subtitle;
-    if (r->n_axes == 2 || categories)
-        fig->kind = KICK_SWEEP_PLOT_HEATMAP;
-    else if (mi->values == KICK_VALUES_PER_STRIDE)
-        fig->kind = KICK_SWEEP_PLOT_BIFURCATION;
-    else
-        fig->kind = r->axis[0].numeric ? KICK_SWEEP_PLOT_LINE : KICK_SWEEP_PLOT_BARS;
     axis_of(&fig->x, &r->axis[0], f->xlabel, sizeof f->xlabel);
     if (r->n_axes == 2)
         axis_of(&fig->y, &r->axis[1], f->ylabel, sizeof f->ylabel);
     else
         fig->y = (struct kick_figure_axis){.kind = KICK_FIGURE_AXIS_NONE, .count = 1};
     fig->n_cells = r->n_cells;
+    for (size_t k = 0; k < N_OUTCOMES; k++)
+        f->categories[k] = (struct kick_figure_category){
+            .value = outcomes[k].value, .label = outcomes[k].label,
+            .color = kick_sweep_plot_palette(k), .always = outcomes[k].always};
 
-    f->values = malloc(r->n_cells * sizeof *f->values);
-    if (!f->values) {
-        snprintf(err, errlen, "out of memory");
-        return -1;
-    }
-    for (size_t i = 0; i < r->n_cells; i++)
-        f->values[i] = kick_sweep_value(r, i, m);
-    if (fig->kind == KICK_SWEEP_PLOT_BIFURCATION)
-        snprintf(f->vlabel, sizeof f->vlabel, "%s (%s): post-strike stance angle", mi->name,
-                 mi->unit);
-    else if (mi->unit[0])
-        snprintf(f->vlabel, sizeof f->vlabel, "%s (%s)", mi->name, mi->unit);
-    else
-        snprintf(f->vlabel, sizeof f->vlabel, "%s", mi->name);
-    fig->values = (struct kick_figure_values){
-        .v = f->values, .name = mi->name, .label = f->vlabel, .about = mi->about,
-        .tail = mi->tail, .tail_one = mi->tail_one, .count = mi->values == KICK_VALUES_COUNT,
-        .log_ok = mi->log_scale};
-
-    if (categories) {
-        for (size_t k = 0; k < N_OUTCOMES; k++)
-            f->categories[k] = (struct kick_figure_category){
-                .value = outcomes[k].value, .label = outcomes[k].label,
-                .color = kick_sweep_plot_palette(k), .always = outcomes[k].always};
-        fig->categories = f->categories;
-        fig->n_categories = N_OUTCOMES;
-    }
-
-    if (fig->kind == KICK_SWEEP_PLOT_BIFURCATION) {
-        f->points = calloc(r->n_cells, sizeof *f->points);
-        if (!f->points) {
-            snprintf(err, errlen, "out of memory");
+    struct kick_figure_mark gait;
+    const int have_gait = gait_point(f, r, base, &gait) == 0;
+    /* every measure listed, a panel each, in the lesson's order */
+    for (int k = 0; k < r->n_measures && k < KICK_FIGURE_MAX_PANELS; k++) {
+        if (!kick_measure_info(r->measure[k]))
+            continue;
+        if (describe_panel(f, fig->n_panels, r, r->measure[k], base, have_gait ? &gait : NULL,
+                           err, errlen))
             return -1;
-        }
-        int most = 0;
-        for (size_t i = 0; i < r->n_cells; i++) {
-            const struct kick_sweep_cell *c = &r->cells[i];
-            if (c->n_alpha > most)
-                most = c->n_alpha;
-            if (c->status != KICK_CELL_DONE)
-                continue;
-            f->points[i] = (struct kick_figure_points){
-                .n = c->n_alpha < KICK_SWEEP_ALPHA ? c->n_alpha : KICK_SWEEP_ALPHA,
-                .y = c->alpha, .faded = c->outcome != KICK_OUTCOME_WALKING};
-        }
-        snprintf(f->points_legend, sizeof f->points_legend,
-                 "\u03b1 after each of the last %d heel strikes", most);
-        fig->points = f->points;
-        fig->points_legend = f->points_legend;
-        fig->faded_legend = "run did not keep walking";
+        fig->n_panels++;
     }
-
-    /* The marks, in the legend's order: the limit, the best cell, the paper. */
-    for (size_t k = 0; k < sizeof limits / sizeof limits[0]; k++)
-        if (limits[k].m == m && isfinite(mi->limit))
-            fig->marks[fig->n_marks++] = (struct kick_figure_mark){
-                .kind = KICK_MARK_LIMIT, .x = mi->limit, .label = limits[k].label,
-                .note = limits[k].note, .legend = limits[k].legend,
-                .legend_xy = limits[k].legend_xy, .all_below = limits[k].all_below,
-                .all_above = limits[k].all_above};
-    const size_t best = kick_sweep_best(r);
-    if (best != (size_t)-1)
-        fig->marks[fig->n_marks++] = (struct kick_figure_mark){.kind = KICK_MARK_BEST,
-                                                               .cell = best};
-    paper_point(fig, r, base);
     return 0;
 }
 
@@ -286,8 +432,11 @@ void kick_sweep_figure_free(struct kick_sweep_figure *f)
 {
     if (!f)
         return;
-    free(f->values);
-    free(f->points);
+    for (size_t k = 0; k < KICK_FIGURE_MAX_PANELS; k++) {
+        free(f->store[k].values);
+        free(f->store[k].why);
+        free(f->store[k].points);
+    }
     free(f);
 }
 

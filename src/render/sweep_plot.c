@@ -63,13 +63,29 @@ struct kick_color kick_sweep_plot_mark_color(void)
     return (struct kick_color){0x11, 0x11, 0x11, 255};
 }
 
+struct kick_color kick_sweep_plot_hatch_color(void)
+{
+    return (struct kick_color){0x6e, 0x6e, 0x6e, 255};
+}
+
+/* A reason's colour where it is a dot (a plot's undefined values): its
+ * fill, darkened when hatched, so that the reasons stay apart. */
+static struct kick_color reason_dot(const struct kick_figure_reason *w)
+{
+    return w->hatch ? kick_color_mix(w->color, kick_sweep_plot_hatch_color(), 0.5 * w->hatch)
+                    : w->color;
+}
+
 static const struct kick_color white = {255, 255, 255, 255};
 
-/* Okabe-Ito's colours and a dark grey. */
+/* Categories: colours that lie away from viridis' purple-blue-green-yellow
+ * path (each at least 90 apart in RGB from every colour of the map; a test
+ * holds them to it), so that a category is never read as a value:
+ * Okabe-Ito's sky blue, vermillion and reddish purple, a brown, Tol's
+ * purple and pale pink. */
 static const struct kick_color palette[] = {
-    {0x00, 0x9e, 0x73, 255}, {0xd5, 0x5e, 0x00, 255}, {0xcc, 0x79, 0xa7, 255},
-    {0x3a, 0x3a, 0x3a, 255}, {0xf0, 0xe4, 0x42, 255}, {0x00, 0x72, 0xb2, 255},
-    {0x56, 0xb4, 0xe9, 255},
+    {0x56, 0xb4, 0xe9, 255}, {0xd5, 0x5e, 0x00, 255}, {0xcc, 0x79, 0xa7, 255},
+    {0x88, 0x44, 0x11, 255}, {0xaa, 0x33, 0x77, 255}, {0xff, 0xaa, 0xbb, 255},
 };
 
 struct kick_color kick_sweep_plot_palette(size_t k)
@@ -78,7 +94,7 @@ struct kick_color kick_sweep_plot_palette(size_t k)
 }
 
 /* The category of value V, or -1. */
-static int category_of(const struct kick_figure *d, double v)
+static int category_of(const struct kick_figure_panel *d, double v)
 {
     if (isnan(v))
         return -1;
@@ -88,7 +104,7 @@ static int category_of(const struct kick_figure *d, double v)
     return -1;
 }
 
-struct kick_color kick_sweep_plot_category_color(const struct kick_figure *d, double v)
+struct kick_color kick_sweep_plot_category_color(const struct kick_figure_panel *d, double v)
 {
     int k = category_of(d, v);
     return k < 0 ? kick_sweep_plot_undefined_color() : d->categories[k].color;
@@ -383,27 +399,36 @@ enum swatch {
 struct legend_row {
     enum swatch kind;        /* its swatch */
     struct kick_color color; /* the swatch's colour (FILL, LINE, EDGE) */
+    int hatch;               /* FILL: a reason's hatching (0 none, 1 diagonal, 2 crossed) */
+    enum kick_figure_point_style style; /* POINT: the marker */
     char text[200];          /* up to two lines beside it */
 };
 #define MAX_ROWS 12
 
+#define MAX_XY_LEGEND 10 /* items of a plot's legend */
+
 /* The description and what the layout made of it. */
 struct fig {
     struct kick_sweep_plot_layout L; /* the public part of the layout */
-    const struct kick_figure *d;     /* what is drawn */
+    const struct kick_figure *d;     /* what is drawn: the page and the grid */
+    const struct kick_figure_panel *p; /* the panel this lays out */
     const struct kick_theme *th;     /* the theme in use */
-    const double *val;               /* d->values.v */
+    const double *val;               /* p->values.v */
     size_t best;                     /* the best cell, (size_t)-1: none */
     size_t ties;                     /* cells with the best value */
     size_t n_undefined;              /* cells without a value (or an unknown category) */
-    const struct kick_figure_mark *point; /* the reference point, when in the grid (else NULL) */
+    size_t n_why[KICK_FIGURE_MAX_REASONS]; /* of those, for each reason */
+    const struct kick_figure_mark *points[KICK_FIGURE_MAX_MARKS]; /* the reference points
+                                                                     in the grid */
+    size_t n_points;
     const struct kick_figure_mark *limit; /* the limit (NULL: none) */
+    double page_s;                    /* the title bar's scale (L.s: the panel's) */
     struct kick_rect title_r, sub_r;  /* title and subtitle lines */
     struct kick_rect body, panel;     /* below the title bar; a heatmap's right-hand panel */
     double rule_y;                    /* the rule under the title bar */
     struct ax x, y;                   /* own frame (heatmap, choice axes) */
     int own_frame;                    /* 1: x and y above; 0: kick_plot_frame */
-    struct kick_legend_item legend[4]; /* a plot's legend */
+    struct kick_legend_item legend[MAX_XY_LEGEND]; /* a plot's legend */
     size_t nlegend;
     int cell_values;                  /* heatmap: every cell's value written in it */
     double cell_fs;                   /* px: the size they are written at */
@@ -418,12 +443,14 @@ static int is_numeric(const struct kick_figure_axis *a)
     return a->kind == KICK_FIGURE_AXIS_NUMERIC;
 }
 
-/* The reference point, when the description has one and it lies in the
- * grid (two numeric axes: both its coordinates; one: its x). */
-static const struct kick_figure_mark *find_point(const struct kick_figure *d)
+/* The reference points (in the description's order) that lie in the grid
+ * (two numeric axes: both their coordinates; one: their x). */
+static void find_points(struct fig *f)
 {
-    for (size_t k = 0; k < d->n_marks; k++) {
-        const struct kick_figure_mark *m = &d->marks[k];
+    const struct kick_figure *d = f->d;
+    f->n_points = 0;
+    for (size_t k = 0; k < f->p->n_marks; k++) {
+        const struct kick_figure_mark *m = &f->p->marks[k];
         if (m->kind != KICK_MARK_POINT || !is_numeric(&d->x))
             continue;
         double lo, hi;
@@ -437,17 +464,25 @@ static const struct kick_figure_mark *find_point(const struct kick_figure *d)
             if (!(m->y >= lo && m->y <= hi))
                 continue;
         }
-        return m;
+        f->points[f->n_points++] = m;
     }
-    return NULL;
 }
 
-static const struct kick_figure_mark *find_mark(const struct kick_figure *d,
+/* 1 when M is one of the points drawn. */
+static int is_drawn_point(const struct fig *f, const struct kick_figure_mark *m)
+{
+    for (size_t k = 0; k < f->n_points; k++)
+        if (f->points[k] == m)
+            return 1;
+    return 0;
+}
+
+static const struct kick_figure_mark *find_mark(const struct kick_figure_panel *p,
                                                 enum kick_figure_mark_kind kind)
 {
-    for (size_t k = 0; k < d->n_marks; k++)
-        if (d->marks[k].kind == kind)
-            return &d->marks[k];
+    for (size_t k = 0; k < p->n_marks; k++)
+        if (p->marks[k].kind == kind)
+            return &p->marks[k];
     return NULL;
 }
 
@@ -456,9 +491,32 @@ static void add_row(struct fig *f, enum swatch kind, struct kick_color col, cons
     if (f->n_rows >= MAX_ROWS)
         return;
     struct legend_row *it = &f->rows[f->n_rows++];
+    memset(it, 0, sizeof *it);
     it->kind = kind;
     it->color = col;
     snprintf(it->text, sizeof it->text, "%s", text ? text : "");
+}
+
+/* Rows for the cells without a value: each reason that some cell has,
+ * with its count, and the cells without a reason. */
+static void add_reason_rows(struct fig *f)
+{
+    char buf[200];
+    size_t with = 0;
+    for (size_t k = 0; k < f->p->n_reasons; k++) {
+        with += f->n_why[k];
+        if (!f->n_why[k])
+            continue;
+        const struct kick_figure_reason *w = &f->p->reasons[k];
+        snprintf(buf, sizeof buf, "%s \u00b7 %zu", w->label ? w->label : "undefined",
+                 f->n_why[k]);
+        add_row(f, SWATCH_FILL, w->color, buf);
+        f->rows[f->n_rows - 1].hatch = w->hatch;
+    }
+    if (f->n_undefined > with) {
+        snprintf(buf, sizeof buf, "undefined \u00b7 %zu", f->n_undefined - with);
+        add_row(f, SWATCH_FILL, kick_sweep_plot_undefined_color(), buf);
+    }
 }
 
 /* The colour range of the values: the defined values' extent (a single
@@ -466,7 +524,7 @@ static void add_row(struct fig *f, enum swatch kind, struct kick_color col, cons
  * a log scale when the description allows it. */
 static void value_range(struct fig *f)
 {
-    const struct kick_figure_values *fv = &f->d->values;
+    const struct kick_figure_values *fv = &f->p->values;
     double lo = INFINITY, hi = -INFINITY;
     for (size_t i = 0; i < f->d->n_cells; i++)
         if (isfinite(f->val[i])) {
@@ -503,9 +561,44 @@ struct kick_color kick_sweep_plot_value_color(const struct kick_sweep_plot_layou
 
 static struct kick_color cell_color(const struct fig *f, double v)
 {
-    if (f->d->n_categories)
-        return kick_sweep_plot_category_color(f->d, v);
+    if (f->p->n_categories)
+        return kick_sweep_plot_category_color(f->p, v);
     return kick_sweep_plot_value_color(&f->L, v);
+}
+
+static int why_of(const struct fig *f, size_t i);
+
+/* Cell I's fill: its value's colour, or its reason's. */
+static struct kick_color cell_fill(const struct fig *f, size_t i)
+{
+    const int w = isfinite(f->val[i]) ? -1 : why_of(f, i);
+    return w >= 0 ? f->p->reasons[w].color : cell_color(f, f->val[i]);
+}
+
+/* The dot of undefined cell I in a plot: its reason's, or plain grey. */
+static struct kick_color undefined_dot(const struct fig *f, size_t i)
+{
+    const int w = why_of(f, i);
+    return w >= 0 ? reason_dot(&f->p->reasons[w]) : kick_sweep_plot_undefined_color();
+}
+
+/* Hatching over box R: diagonal lines (1), or crossed (2), every 8 px, on
+ * a lattice fixed to the picture so that neighbouring cells' lines meet. */
+static void hatch_box(struct kick_canvas *c, const struct fig *f, struct kick_rect r, int style)
+{
+    if (style <= 0)
+        return;
+    const double s = sc(f), gap = 8 * s, lw = 1.3 * s;
+    const struct kick_color hc = kick_sweep_plot_hatch_color();
+    kick_canvas_clip(c, r.x, r.y, r.w, r.h);
+    /* lines x - y = k (down to the right), from (r.y + k, r.y) */
+    for (double k = floor((r.x - r.y - r.h) / gap) * gap; k <= r.x + r.w - r.y; k += gap)
+        kick_canvas_line(c, r.y + k, r.y, r.y + r.h + k, r.y + r.h, lw, KICK_CAP_BUTT, hc);
+    /* crossed: x + y = k */
+    for (double k = floor((r.x + r.y) / gap) * gap; style >= 2 && k <= r.x + r.w + r.y + r.h;
+         k += gap)
+        kick_canvas_line(c, k - r.y, r.y, k - r.y - r.h, r.y + r.h, lw, KICK_CAP_BUTT, hc);
+    kick_canvas_unclip(c);
 }
 
 /* A value's position along the colour bar, 0 (bottom) .. 1 (top). */
@@ -523,18 +616,41 @@ static struct kick_rect rect(double x, double y, double w, double h)
     return r;
 }
 
-/* Title, subtitle and body. */
+/* The panels' grid: one axis, up to three stacked; else two columns. */
+static void panel_grid(const struct kick_figure *d, int *cols, int *rows)
+{
+    const int n = (int)d->n_panels;
+    if (n <= 1) {
+        *cols = *rows = 1;
+    } else if (d->y.kind == KICK_FIGURE_AXIS_NONE && n <= 3) {
+        *cols = 1;
+        *rows = n;
+    } else {
+        *cols = 2;
+        *rows = (n + 1) / 2;
+    }
+}
+
+/* Title, subtitle, and the body of the panel f->L.panel. */
 static void layout_page(struct fig *f)
 {
     const struct kick_theme *th = f->th;
-    double s = sc(f), W = f->L.w, H = f->L.h, m = 28 * s;
+    double s = f->page_s, W = f->L.w, H = f->L.h, m = 28 * s;
     double th_ = kick_text_line_height(KICK_FACE_BOLD, th->font.title * s);
     double sh = kick_text_line_height(KICK_FACE_REGULAR, th->font.label * s);
     f->title_r = rect(m, 0.5 * m, W - 2 * m, th_);
     f->sub_r = rect(m, f->title_r.y + th_ + 0.1 * m, W - 2 * m, sh);
     f->rule_y = f->sub_r.y + sh + 0.35 * m;
     double y = f->rule_y + 0.6 * m;
-    f->body = rect(m, y, W - 2 * m, H - y - 0.6 * m);
+    const struct kick_rect all = rect(m, y, W - 2 * m, H - y - 0.6 * m);
+    int cols, rows;
+    panel_grid(f->d, &cols, &rows);
+    const double gx = 2.0 * m, gy = 1.0 * m;
+    const double pw = (all.w - (cols - 1) * gx) / cols, ph = (all.h - (rows - 1) * gy) / rows;
+    const int k = (int)f->L.panel, col = k % cols, row = k / cols;
+    f->body = rect(round(all.x + col * (pw + gx)), round(all.y + row * (ph + gy)), floor(pw),
+                   floor(ph));
+    f->L.body = f->body;
 }
 
 #define MAX_TICKS 64
@@ -580,7 +696,7 @@ static void own_frame_layout(struct fig *f, struct kick_rect F)
     if (y->kind == AX_NUMERIC) {
         y->at_values = 0;
         y->step = choose_step(y->lo, y->hi, a->h, 2.2 * tick_fs, 0, tick_fs,
-                              !y->g && f->d->values.count);
+                              !y->g && f->p->values.count);
         if (y->g && y->g->count <= 12 && round_values(y->g)
             && a->h / y->g->count >= 1.3 * kick_text_line_height(KICK_FACE_REGULAR, tick_fs)) {
             y->at_values = 1;
@@ -729,15 +845,25 @@ static void own_frame_draw(struct kick_canvas *c, const struct fig *f, int grid)
     }
 }
 
-/* The measure's name and unit: "speed (m/s)". */
-static void best_text(const struct fig *f, char *buf, size_t n)
+/* What the best cell is best at, and its value: "lowest cost of
+ * transport: 0.012" (the mark's label; none given: "best"). */
+static void best_label(const struct fig *f, char *buf, size_t n)
 {
     char v[96];
-    fmt_value(v, sizeof v, &f->d->values, f->val[f->best]);
+    const struct kick_figure_mark *m = find_mark(f->p, KICK_MARK_BEST);
+    fmt_value(v, sizeof v, &f->p->values, f->val[f->best]);
+    snprintf(buf, n, "%s: %s", m && m->label && m->label[0] ? m->label : "best", v);
+}
+
+/* The same for the legend, with ties counted. */
+static void best_text(const struct fig *f, char *buf, size_t n)
+{
+    char t[128];
+    best_label(f, t, sizeof t);
     if (f->ties > 1)
-        snprintf(buf, n, "best: %s (one of %zu cells with it)", v, f->ties);
+        snprintf(buf, n, "%s (one of %zu cells with it)", t, f->ties);
     else
-        snprintf(buf, n, "best: %s", v);
+        snprintf(buf, n, "%s", t);
 }
 
 static void draw_panel(struct kick_canvas *c, struct fig *f, int draw);
@@ -782,7 +908,7 @@ static void layout_heatmap(struct fig *f)
 
     /* Every cell's value written in it, when all of them fit. */
     f->cell_values = 0;
-    if (!d->n_categories) {
+    if (!f->p->n_categories) {
         f->cell_fs = th->font.legend * s;
         int fits = 1;
         for (size_t i = 0; i < d->n_cells && fits; i++) {
@@ -801,21 +927,19 @@ static void layout_heatmap(struct fig *f)
     /* The legend of the marks: undefined cells, then the marks in the
      * description's order. */
     char buf[200];
-    if (f->n_undefined && !d->n_categories) {
-        snprintf(buf, sizeof buf, "undefined (%zu cell%s)", f->n_undefined,
-                 f->n_undefined == 1 ? "" : "s");
-        add_row(f, SWATCH_FILL, kick_sweep_plot_undefined_color(), buf);
-    }
-    for (size_t k = 0; k < d->n_marks; k++) {
-        const struct kick_figure_mark *mk = &d->marks[k];
+    add_reason_rows(f);
+    for (size_t k = 0; k < f->p->n_marks; k++) {
+        const struct kick_figure_mark *mk = &f->p->marks[k];
         if (mk == f->limit && limit_edges(NULL, f) > 0)
             add_row(f, SWATCH_EDGE, white, mk->legend);
         if (mk->kind == KICK_MARK_BEST && f->best != (size_t)-1) {
             best_text(f, buf, sizeof buf);
             add_row(f, SWATCH_BEST, kick_sweep_plot_mark_color(), buf);
         }
-        if (mk == f->point)
+        if (is_drawn_point(f, mk)) {
             add_row(f, SWATCH_POINT, kick_sweep_plot_mark_color(), mk->legend);
+            f->rows[f->n_rows - 1].style = mk->style;
+        }
     }
     draw_panel(NULL, f, 0);
 }
@@ -829,15 +953,15 @@ static void layout_xy(struct fig *f)
     const struct kick_theme *th = f->th;
     double s = sc(f);
     const struct kick_figure_axis *g = &d->x;
-    int points = d->kind == KICK_SWEEP_PLOT_BIFURCATION;
-    f->L.kind = d->kind;
+    int points = f->p->kind == KICK_SWEEP_PLOT_BIFURCATION;
+    f->L.kind = f->p->kind;
     const char *xlabel = g->label ? g->label : "";
-    const char *ylabel = d->values.label ? d->values.label : "";
+    const char *ylabel = f->p->values.label ? f->p->values.label : "";
     /* y: every value drawn (bifurcation: every point). */
     double lo = INFINITY, hi = -INFINITY;
     for (size_t i = 0; i < d->n_cells; i++) {
         if (points) {
-            const struct kick_figure_points *pt = &d->points[i];
+            const struct kick_figure_points *pt = &f->p->points[i];
             for (int k = 0; k < pt->n; k++)
                 if (isfinite(pt->y[k])) {
                     lo = fmin(lo, pt->y[k]);
@@ -852,7 +976,7 @@ static void layout_xy(struct fig *f)
         lo = 0;
         hi = 1;
     }
-    if (d->values.count || f->L.kind == KICK_SWEEP_PLOT_BARS) {
+    if (f->p->values.count || f->L.kind == KICK_SWEEP_PLOT_BARS) {
         lo = fmin(lo, 0);
         hi = fmax(hi, 0);
     }
@@ -864,7 +988,7 @@ static void layout_xy(struct fig *f)
     kick_axis_nice(&ya, lo, hi, 0.08, 6);
     if (f->L.kind == KICK_SWEEP_PLOT_BARS && lo >= 0)
         ya.lo = fmax(ya.lo, 0); /* bars stand on zero */
-    if (d->values.count && ya.step < 1)
+    if (f->p->values.count && ya.step < 1)
         ya.step = 1; /* whole numbers */
     f->L.lo = lo;
     f->L.hi = hi;
@@ -873,25 +997,33 @@ static void layout_xy(struct fig *f)
     f->nlegend = 0;
     struct kick_legend_item *lg = f->legend;
     if (points) {
-        lg[f->nlegend++] = (struct kick_legend_item){d->points_legend, th->color.hip, 2};
+        lg[f->nlegend++] = (struct kick_legend_item){f->p->points_legend, th->color.hip, 2};
         int faded = 0;
         for (size_t i = 0; i < d->n_cells; i++)
-            if (d->points[i].faded && d->points[i].n > 0)
+            if (f->p->points[i].faded && f->p->points[i].n > 0)
                 faded = 1;
         if (faded)
             lg[f->nlegend++] = (struct kick_legend_item){
-                d->faded_legend, kick_color_mix(th->color.hip, th->color.background, 0.7), 2};
+                f->p->faded_legend, kick_color_mix(th->color.hip, th->color.background, 0.7), 2};
     } else {
-        lg[f->nlegend++] = (struct kick_legend_item){d->values.name, th->color.hip,
+        lg[f->nlegend++] = (struct kick_legend_item){f->p->values.name, th->color.hip,
                                                      is_numeric(g) ? 0 : 3};
-        if (f->n_undefined)
-            lg[f->nlegend++] = (struct kick_legend_item){"undefined",
-                                                         kick_sweep_plot_undefined_color(), 2};
         if (f->limit)
             lg[f->nlegend++] = (struct kick_legend_item){f->limit->legend_xy, th->color.fall, 1};
     }
-    if (f->point)
-        lg[f->nlegend++] = (struct kick_legend_item){f->point->legend_xy,
+    /* Undefined values: a dot under the axis in their reason's grey. */
+    size_t with = 0;
+    for (size_t k = 0; k < f->p->n_reasons && f->nlegend < MAX_XY_LEGEND; k++) {
+        with += f->n_why[k];
+        if (f->n_why[k])
+            lg[f->nlegend++] = (struct kick_legend_item){f->p->reasons[k].label,
+                                                         reason_dot(&f->p->reasons[k]), 2};
+    }
+    if (f->n_undefined > with && f->nlegend < MAX_XY_LEGEND)
+        lg[f->nlegend++] = (struct kick_legend_item){"undefined",
+                                                     kick_sweep_plot_undefined_color(), 2};
+    for (size_t k = 0; k < f->n_points && f->nlegend < MAX_XY_LEGEND; k++)
+        lg[f->nlegend++] = (struct kick_legend_item){f->points[k]->legend_xy,
                                                      kick_sweep_plot_mark_color(), 1};
 
     if (is_numeric(g)) {
@@ -934,7 +1066,7 @@ static void layout_xy(struct fig *f)
 /* Refuses a description that cannot be drawn. 0, or -1 with a message. */
 static int check(const struct kick_figure *d, char *err, size_t errlen)
 {
-    if (!d || d->n_cells == 0 || !d->values.v) {
+    if (!d || d->n_cells == 0 || d->n_panels < 1 || d->n_panels > KICK_FIGURE_MAX_PANELS) {
         snprintf(err, errlen, "the sweep has no cells to draw");
         return -1;
     }
@@ -954,56 +1086,132 @@ static int check(const struct kick_figure *d, char *err, size_t errlen)
         snprintf(err, errlen, "the sweep has %zu cells, its axes %zu", d->n_cells, nx * ny);
         return -1;
     }
-    if (d->kind != KICK_SWEEP_PLOT_HEATMAP && d->y.kind != KICK_FIGURE_AXIS_NONE) {
-        snprintf(err, errlen, "only a heatmap has a second axis");
-        return -1;
-    }
-    if ((d->kind == KICK_SWEEP_PLOT_LINE && !is_numeric(&d->x))
-        || (d->kind == KICK_SWEEP_PLOT_BARS && d->x.kind != KICK_FIGURE_AXIS_CHOICE)
-        || (d->kind == KICK_SWEEP_PLOT_BIFURCATION && !d->points)) {
-        snprintf(err, errlen, "this kind of sweep picture does not go with its axes");
-        return -1;
-    }
     if (d->w < 16 || d->h < 16 || d->w > 8192 || d->h > 8192) {
         snprintf(err, errlen, "picture size %dx%d is outside 16..8192", d->w, d->h);
         return -1;
     }
-    for (size_t k = 0; k < d->n_marks; k++)
-        if (d->marks[k].kind == KICK_MARK_BEST && d->marks[k].cell >= d->n_cells) {
-            snprintf(err, errlen, "the best cell %zu is not in the grid", d->marks[k].cell);
+    for (size_t q = 0; q < d->n_panels; q++) {
+        const struct kick_figure_panel *p = &d->panels[q];
+        if (!p->values.v) {
+            snprintf(err, errlen, "the sweep has no cells to draw");
             return -1;
         }
+        if (p->kind != KICK_SWEEP_PLOT_HEATMAP && d->y.kind != KICK_FIGURE_AXIS_NONE) {
+            snprintf(err, errlen, "only a heatmap has a second axis");
+            return -1;
+        }
+        if ((p->kind == KICK_SWEEP_PLOT_LINE && !is_numeric(&d->x))
+            || (p->kind == KICK_SWEEP_PLOT_BARS && d->x.kind != KICK_FIGURE_AXIS_CHOICE)
+            || (p->kind == KICK_SWEEP_PLOT_BIFURCATION && !p->points)) {
+            snprintf(err, errlen, "this kind of sweep picture does not go with its axes");
+            return -1;
+        }
+        if (p->n_marks > KICK_FIGURE_MAX_MARKS || p->n_reasons > KICK_FIGURE_MAX_REASONS) {
+            snprintf(err, errlen, "a panel has too many marks or reasons");
+            return -1;
+        }
+        for (size_t k = 0; k < p->n_marks; k++)
+            if (p->marks[k].kind == KICK_MARK_BEST && p->marks[k].cell >= d->n_cells) {
+                snprintf(err, errlen, "the best cell %zu is not in the grid", p->marks[k].cell);
+                return -1;
+            }
+        if (p->why)
+            for (size_t i = 0; i < d->n_cells; i++)
+                if (p->why[i] >= p->n_reasons && !isfinite(p->values.v[i])) {
+                    snprintf(err, errlen, "cell %zu's reason is not listed", i);
+                    return -1;
+                }
+    }
     return 0;
 }
 
-static int fig_init(struct fig *f, const struct kick_figure *d, char *err, size_t errlen)
+/* The reason of undefined cell I (-1: none given, plain undefined). */
+static int why_of(const struct fig *f, size_t i)
+{
+    if (!f->p->why || f->p->why[i] >= f->p->n_reasons)
+        return -1;
+    return f->p->why[i];
+}
+
+static int fig_layout(struct fig *f, const struct kick_figure *d, size_t panel, char *err,
+                      size_t errlen);
+
+/* Stacked panels share their x axis: every panel's data area from the
+ * rightmost left edge to the leftmost right edge of them all. */
+static int align_stacked(struct fig *f, char *err, size_t errlen)
+{
+    int cols, rows;
+    panel_grid(f->d, &cols, &rows);
+    if (cols != 1 || f->d->n_panels < 2)
+        return 0;
+    struct fig *g = malloc(sizeof *g);
+    if (!g) {
+        snprintf(err, errlen, "out of memory");
+        return -1;
+    }
+    double x0 = -INFINITY, x1 = INFINITY;
+    for (size_t k = 0; k < f->d->n_panels; k++) {
+        if (fig_layout(g, f->d, k, err, errlen)) {
+            free(g);
+            return -1;
+        }
+        x0 = fmax(x0, g->L.plot.area.x);
+        x1 = fmin(x1, g->L.plot.area.x + g->L.plot.area.w);
+    }
+    free(g);
+    if (x1 - x0 > 10) {
+        f->L.plot.area.x = x0;
+        f->L.plot.area.w = x1 - x0;
+    }
+    return 0;
+}
+
+static int fig_init(struct fig *f, const struct kick_figure *d, size_t panel, char *err,
+                    size_t errlen)
+{
+    return fig_layout(f, d, panel, err, errlen) || align_stacked(f, err, errlen) ? -1 : 0;
+}
+
+/* Panel PANEL's layout on its own (fig_init lines it up with the others). */
+static int fig_layout(struct fig *f, const struct kick_figure *d, size_t panel, char *err,
+                      size_t errlen)
 {
     memset(f, 0, sizeof *f);
     if (check(d, err, errlen))
         return -1;
+    if (panel >= d->n_panels) {
+        snprintf(err, errlen, "the sweep picture has no panel %zu", panel + 1);
+        return -1;
+    }
     f->d = d;
+    f->p = &d->panels[panel];
     f->th = kick_render_theme();
     f->L.w = d->w;
     f->L.h = d->h;
-    f->L.s = kick_theme_scale(d->w, d->h);
-    f->val = d->values.v;
+    f->L.panel = panel;
+    f->page_s = kick_theme_scale(d->w, d->h);
+    /* Several panels: smaller text and marks, so that each keeps room. */
+    f->L.s = f->page_s * (d->n_panels > 1 ? 0.8 : 1.0);
+    f->val = f->p->values.v;
     for (size_t i = 0; i < d->n_cells; i++) {
-        if (!isfinite(f->val[i]) || category_of(d, f->val[i]) < 0) {
-            if (!d->n_categories ? !isfinite(f->val[i]) : 1)
-                f->n_undefined++;
+        if (!isfinite(f->val[i]) || (f->p->n_categories && category_of(f->p, f->val[i]) < 0)) {
+            f->n_undefined++;
+            const int w = why_of(f, i);
+            if (w >= 0)
+                f->n_why[w]++;
         }
     }
-    const struct kick_figure_mark *best = find_mark(d, KICK_MARK_BEST);
+    const struct kick_figure_mark *best = find_mark(f->p, KICK_MARK_BEST);
     f->best = best ? best->cell : (size_t)-1;
     if (f->best != (size_t)-1)
         for (size_t i = 0; i < d->n_cells; i++)
             if (f->val[i] == f->val[f->best])
                 f->ties++;
-    f->point = find_point(d);
-    f->limit = find_mark(d, KICK_MARK_LIMIT);
+    find_points(f);
+    f->limit = find_mark(f->p, KICK_MARK_LIMIT);
     value_range(f);
     layout_page(f);
-    if (d->kind == KICK_SWEEP_PLOT_HEATMAP)
+    if (f->p->kind == KICK_SWEEP_PLOT_HEATMAP)
         layout_heatmap(f);
     else
         layout_xy(f);
@@ -1013,12 +1221,18 @@ static int fig_init(struct fig *f, const struct kick_figure *d, char *err, size_
 int kick_sweep_plot_layout(const struct kick_figure *d, struct kick_sweep_plot_layout *L,
                            char *err, size_t errlen)
 {
+    return kick_sweep_plot_panel_layout(d, 0, L, err, errlen);
+}
+
+int kick_sweep_plot_panel_layout(const struct kick_figure *d, size_t k,
+                                 struct kick_sweep_plot_layout *L, char *err, size_t errlen)
+{
     struct fig *f = malloc(sizeof *f);
     if (!f) {
         snprintf(err, errlen, "out of memory");
         return -1;
     }
-    int rc = fig_init(f, d, err, errlen);
+    int rc = fig_init(f, d, k, err, errlen);
     if (rc == 0)
         *L = f->L;
     free(f);
@@ -1047,7 +1261,7 @@ struct kick_rect kick_sweep_plot_cell(const struct kick_sweep_plot_layout *L,
 static void draw_page(struct kick_canvas *c, const struct fig *f)
 {
     const struct kick_theme *th = f->th;
-    double s = sc(f);
+    double s = f->page_s;
     const char *title = f->d->title && f->d->title[0] ? f->d->title : "kick sweep";
     kick_text_fit(c, KICK_FACE_BOLD, th->font.title * s, f->title_r.x, f->title_r.y, KICK_LEFT,
                   KICK_TOP, th->color.title, title, f->title_r.w);
@@ -1095,7 +1309,7 @@ static int inside(const struct kick_rect *a, const struct kick_rect *in)
 
 /* Places a box of W x H beside ANCHOR (right, left, above, below), inside
  * ROOM and clear of the AVOID boxes; the first that works, else the first
- * inside the picture. */
+ * inside the panel's part of the picture. */
 static struct kick_rect place(const struct fig *f, struct kick_rect anchor, double w, double h,
                               const struct kick_rect *room, const struct kick_rect *avoid, int navoid)
 {
@@ -1106,17 +1320,25 @@ static struct kick_rect place(const struct fig *f, struct kick_rect anchor, doub
         {anchor.x + 0.5 * (anchor.w - w), anchor.y - g - h, w, h},
         {anchor.x + 0.5 * (anchor.w - w), anchor.y + anchor.h + g, w, h},
     };
-    struct kick_rect page = {0, 0, f->L.w, f->L.h};
-    for (int pass = 0; pass < 2; pass++)
+    /* Passes: as they are inside ROOM; above or below, slid along inside
+     * ROOM; anywhere in the panel's own part of the picture. */
+    const struct kick_rect page = f->body;
+    for (int pass = 0; pass < 3; pass++)
         for (int k = 0; k < 4; k++) {
-            if (!inside(&cand[k], pass ? &page : room))
+            struct kick_rect b = cand[k];
+            if (pass == 1) {
+                if (k < 2 || w > room->w)
+                    continue;
+                b.x = fmin(fmax(b.x, room->x), room->x + room->w - w);
+            }
+            if (!inside(&b, pass == 2 ? &page : room))
                 continue;
             int clear = 1;
             for (int j = 0; j < navoid; j++)
-                if (overlaps(&cand[k], &avoid[j]))
+                if (overlaps(&b, &avoid[j]))
                     clear = 0;
-            if (clear || pass)
-                return cand[k];
+            if (clear || pass == 2)
+                return b;
         }
     return cand[0];
 }
@@ -1147,10 +1369,21 @@ static void draw_best_outline(struct kick_canvas *c, const struct fig *f, struct
 /* The paper's point: a dark cross in a dark ring, both edged in white. */
 static double point_radius(const struct fig *f) { return 14 * sc(f); }
 
-static void draw_point_marker(struct kick_canvas *c, const struct fig *f, double x, double y)
+static void draw_point_marker(struct kick_canvas *c, const struct fig *f,
+                              enum kick_figure_point_style style, double x, double y)
 {
     double s = sc(f), R = point_radius(f), arm = 0.62 * R;
     struct kick_color dark = kick_sweep_plot_mark_color();
+    if (style == KICK_POINT_DIAMOND) {
+        /* a white diamond edged dark, a dark dot in it */
+        const double q = 1.15 * R, e = q + 3 * s;
+        const double outer[8] = {x, y - e, x + e, y, x, y + e, x - e, y};
+        const double inner[8] = {x, y - q, x + q, y, x, y + q, x - q, y};
+        kick_canvas_quad_flat(c, outer, dark);
+        kick_canvas_quad_flat(c, inner, white);
+        kick_canvas_disc(c, x, y, 0.32 * R, dark);
+        return;
+    }
     kick_canvas_ring(c, x, y, R + 2.5 * s, 8 * s, white);
     kick_canvas_ring(c, x, y, R, 3 * s, dark);
     kick_canvas_line(c, x - arm, y - arm, x + arm, y + arm, 6.5 * s, KICK_CAP_ROUND, white);
@@ -1200,11 +1433,17 @@ static void draw_heatmap(struct kick_canvas *c, const struct fig *f)
     for (size_t i = 0; i < d->n_cells; i++) {
         struct kick_rect cr = kick_sweep_plot_cell(&f->L, d, i);
         if (cr.w >= 1 && cr.h >= 1)
-            kick_canvas_rect(c, cr.x, cr.y, cr.w, cr.h, 0, cell_color(f, f->val[i]));
+            kick_canvas_rect(c, cr.x, cr.y, cr.w, cr.h, 0, cell_fill(f, i));
     }
-    double ppx = 0, ppy = 0, R = point_radius(f) + 3 * s;
-    if (f->point)
-        kick_plot_project(&f->L.plot, f->point->x, f->point->y, &ppx, &ppy);
+    for (size_t i = 0; i < d->n_cells; i++) {
+        const int w = isfinite(f->val[i]) ? -1 : why_of(f, i);
+        if (w >= 0 && f->p->reasons[w].hatch)
+            hatch_box(c, f, kick_sweep_plot_cell(&f->L, d, i), f->p->reasons[w].hatch);
+    }
+    double ppx[KICK_FIGURE_MAX_MARKS] = {0}, ppy[KICK_FIGURE_MAX_MARKS] = {0};
+    const double R = point_radius(f) + 3 * s;
+    for (size_t k = 0; k < f->n_points; k++)
+        kick_plot_project(&f->L.plot, f->points[k]->x, f->points[k]->y, &ppx[k], &ppy[k]);
     if (f->cell_values) {
         char buf[64];
         for (size_t i = 0; i < d->n_cells; i++) {
@@ -1216,14 +1455,19 @@ static void draw_heatmap(struct kick_canvas *c, const struct fig *f)
             struct kick_color tc = luminance(bg) > 0.5 ? th->color.text : white;
             enum kick_face face = i == f->best ? KICK_FACE_BOLD : KICK_FACE_REGULAR;
             double tx = cr.x + 0.5 * cr.w, tw = kick_text_width(face, f->cell_fs, buf);
-            if (f->point && ppx + R > cr.x && ppx - R < cr.x + cr.w && ppy + R > cr.y
-                && ppy - R < cr.y + cr.h) {
-                /* The point's marker is in this cell: the value beside it, or none. */
-                double room = ppx - R - cr.x;
-                if (room < tw + 0.4 * f->cell_fs)
-                    continue;
-                tx = cr.x + 0.5 * room;
-            }
+            int hidden = 0;
+            for (size_t k = 0; k < f->n_points; k++)
+                if (ppx[k] + R > cr.x && ppx[k] - R < cr.x + cr.w && ppy[k] + R > cr.y
+                    && ppy[k] - R < cr.y + cr.h) {
+                    /* A point's marker is in this cell: the value beside it, or none. */
+                    double room = ppx[k] - R - cr.x;
+                    if (room < tw + 0.4 * f->cell_fs)
+                        hidden = 1;
+                    else
+                        tx = cr.x + 0.5 * room;
+                }
+            if (hidden)
+                continue;
             kick_text_draw(c, face, f->cell_fs, tx, cr.y + 0.5 * cr.h, KICK_CENTER, KICK_MIDDLE, tc,
                            buf, NULL);
         }
@@ -1232,40 +1476,41 @@ static void draw_heatmap(struct kick_canvas *c, const struct fig *f)
     own_frame_draw(c, f, 0);
 
     /* The marks and their labels, kept apart. */
-    struct kick_rect avoid[4];
+    struct kick_rect avoid[2 * KICK_FIGURE_MAX_MARKS + 2];
     int navoid = 0;
-    struct kick_rect best_o = {0, 0, 0, 0}, point_a = {0, 0, 0, 0};
+    struct kick_rect best_o = {0, 0, 0, 0}, point_a[KICK_FIGURE_MAX_MARKS];
     if (f->best != (size_t)-1) {
         best_o = best_outline(f, kick_sweep_plot_cell(&f->L, d, f->best));
         avoid[navoid++] = best_o;
     }
-    if (f->point) {
-        point_a = (struct kick_rect){ppx - R, ppy - R, 2 * R, 2 * R};
-        avoid[navoid++] = point_a;
+    for (size_t k = 0; k < f->n_points; k++) {
+        point_a[k] = (struct kick_rect){ppx[k] - R, ppy[k] - R, 2 * R, 2 * R};
+        avoid[navoid++] = point_a[k];
     }
     if (f->best != (size_t)-1)
         draw_best_outline(c, f, best_o);
-    if (f->point)
-        draw_point_marker(c, f, ppx, ppy);
+    for (size_t k = 0; k < f->n_points; k++)
+        draw_point_marker(c, f, f->points[k]->style, ppx[k], ppy[k]);
     /* Labels beside the marks, unless every cell has its value written in
      * it (they would hide their neighbours'; the legend names the marks). */
     if (f->cell_values)
         return;
     struct kick_rect box;
     if (f->best != (size_t)-1) {
-        char v[96];
-        fmt_value(v, sizeof v, &f->d->values, f->val[f->best]);
-        char t[128];
-        snprintf(t, sizeof t, "best %s", v);
+        char t[200];
+        best_label(f, t, sizeof t);
         label_box(c, f, 0, 0, t, &box, 0);
         box = place(f, best_o, box.w, box.h, a, avoid, navoid);
         label_box(c, f, box.x, box.y, t, &box, 1);
         avoid[navoid++] = box;
     }
-    if (f->point && f->point->label) {
-        label_box(c, f, 0, 0, f->point->label, &box, 0);
-        box = place(f, point_a, box.w, box.h, a, avoid, navoid);
-        label_box(c, f, box.x, box.y, f->point->label, &box, 1);
+    for (size_t k = 0; k < f->n_points; k++) {
+        if (!f->points[k]->label)
+            continue;
+        label_box(c, f, 0, 0, f->points[k]->label, &box, 0);
+        box = place(f, point_a[k], box.w, box.h, a, avoid, navoid);
+        label_box(c, f, box.x, box.y, f->points[k]->label, &box, 1);
+        avoid[navoid++] = box;
     }
 }
 
@@ -1284,7 +1529,7 @@ static void draw_swatch(struct kick_canvas *c, const struct fig *f, const struct
     case SWATCH_POINT: {
         double cx = x + 0.5 * w, cy = y + 0.5 * h;
         kick_canvas_rect(c, x, y, w, h, 0, kick_sweep_plot_colormap(0.35));
-        draw_point_marker(c, f, cx, cy);
+        draw_point_marker(c, f, it->style, cx, cy);
         break;
     }
     case SWATCH_LINE:
@@ -1297,6 +1542,7 @@ static void draw_swatch(struct kick_canvas *c, const struct fig *f, const struct
         break;
     case SWATCH_FILL:
         kick_canvas_rect(c, x, y, w, h, 0, it->color);
+        hatch_box(c, f, (struct kick_rect){x, y, w, h}, it->hatch);
         kick_canvas_rect_outline(c, x, y, w, h, 0, 1 * s,
                                  kick_color_mix(it->color, f->th->color.axis, 0.35));
     }
@@ -1352,7 +1598,7 @@ static void draw_panel(struct kick_canvas *c, struct fig *f, int draw)
     double y = P->y;
     char lines[WRAP_MAX][WRAP_LEN];
     /* The measure: its name, and what it is. */
-    int nl = wrap(KICK_FACE_BOLD, label_fs, d->values.label ? d->values.label : "", P->w, lines,
+    int nl = wrap(KICK_FACE_BOLD, label_fs, f->p->values.label ? f->p->values.label : "", P->w, lines,
                   2);
     for (int j = 0; j < nl; j++) {
         if (draw)
@@ -1361,7 +1607,7 @@ static void draw_panel(struct kick_canvas *c, struct fig *f, int draw)
         y += kick_text_line_height(KICK_FACE_BOLD, label_fs);
     }
     char about[300];
-    snprintf(about, sizeof about, "%s%s", d->values.about ? d->values.about : "",
+    snprintf(about, sizeof about, "%s%s", f->p->values.about ? f->p->values.about : "",
              f->L.log_scale ? " (log scale)" : "");
     nl = wrap(KICK_FACE_REGULAR, leg_fs, about, P->w, lines, 3);
     for (int j = 0; j < nl; j++) {
@@ -1372,30 +1618,25 @@ static void draw_panel(struct kick_canvas *c, struct fig *f, int draw)
     }
     y += 1.2 * pad;
 
-    if (d->n_categories) {
+    if (f->p->n_categories) {
         f->L.colorbar = (struct kick_rect){0, 0, 0, 0};
         if (!draw)
             return;
         /* The categories, with their counts. */
         struct legend_row items[MAX_ROWS];
         int n = 0;
-        for (size_t k = 0; k < d->n_categories && n < MAX_ROWS - 1; k++) {
-            const struct kick_figure_category *cat = &d->categories[k];
+        for (size_t k = 0; k < f->p->n_categories && n < MAX_ROWS - 1; k++) {
+            const struct kick_figure_category *cat = &f->p->categories[k];
             size_t count = 0;
             for (size_t i = 0; i < d->n_cells; i++)
                 if (f->val[i] == cat->value)
                     count++;
             if (!cat->always && count == 0)
                 continue;
+            memset(&items[n], 0, sizeof items[n]);
             items[n].kind = SWATCH_FILL;
             items[n].color = cat->color;
             snprintf(items[n].text, sizeof items[n].text, "%s \u00b7 %zu", cat->label, count);
-            n++;
-        }
-        if (f->n_undefined) {
-            items[n].kind = SWATCH_FILL;
-            items[n].color = kick_sweep_plot_undefined_color();
-            snprintf(items[n].text, sizeof items[n].text, "undefined \u00b7 %zu", f->n_undefined);
             n++;
         }
         y += draw_rows(c, f, items, n, P->x, y, P->w, 1) + pad;
@@ -1433,7 +1674,7 @@ static void draw_panel(struct kick_canvas *c, struct fig *f, int draw)
         nt = log_ticks(f->L.lo, f->L.hi, tv, 64);
     } else {
         step = choose_step(f->L.lo, f->L.hi, bar.h, 2.2 * tick_fs, 0, tick_fs,
-                           d->values.count);
+                           f->p->values.count);
         int n = n_ticks(f->L.lo, f->L.hi, step);
         for (int k = 0; k < n && nt < 64; k++)
             tv[nt++] = first_tick(f->L.lo, step) + k * step;
@@ -1538,8 +1779,8 @@ static void draw_xy(struct kick_canvas *c, const struct fig *f)
         kick_canvas_dashed(c, a->x, py, a->x + a->w, py, th->line.strike * s * 1.2,
                            th->line.dash * s, th->line.gap * s, th->color.fall);
     }
-    if (f->point) {
-        kick_plot_project(p, f->point->x, p->y.lo, &px, &py);
+    for (size_t k = 0; k < f->n_points; k++) {
+        kick_plot_project(p, f->points[k]->x, p->y.lo, &px, &py);
         kick_canvas_dashed(c, px, a->y, px, a->y + a->h, th->line.strike * s * 1.2, th->line.dash * s,
                            th->line.gap * s, dark);
     }
@@ -1548,17 +1789,16 @@ static void draw_xy(struct kick_canvas *c, const struct fig *f)
     double ymark;
     kick_plot_project(p, p->x.lo, p->y.lo, &px, &ymark);
     ymark -= 12 * s; /* where undefined values are shown */
-    const struct kick_color undef = kick_sweep_plot_undefined_color();
     if (f->L.kind == KICK_SWEEP_PLOT_BIFURCATION) {
         struct kick_color faded = kick_color_mix(line, th->color.background, 0.7);
         for (int pass = 0; pass < 2; pass++)
             for (size_t i = 0; i < d->n_cells; i++) {
-                const struct kick_figure_points *pt = &d->points[i];
+                const struct kick_figure_points *pt = &f->p->points[i];
                 double xv = is_numeric(g) ? g->value[i] : (double)i;
                 if (pt->n <= 0) {
                     if (pass == 1) {
                         kick_plot_project(p, xv, p->y.lo, &px, &py);
-                        kick_canvas_disc(c, px, ymark, 4 * s, undef);
+                        kick_canvas_disc(c, px, ymark, 4 * s, undefined_dot(f, i));
                     }
                     continue;
                 }
@@ -1580,15 +1820,18 @@ static void draw_xy(struct kick_canvas *c, const struct fig *f)
         for (size_t i = 0; i < d->n_cells; i++) {
             kick_plot_project(p, (double)i, 0, &px, &py);
             if (!isfinite(f->val[i])) {
+                const int w = why_of(f, i);
+                const char *why = w >= 0 && f->p->reasons[w].label ? f->p->reasons[w].label
+                                                                   : "undefined";
                 kick_text_draw(c, KICK_FACE_REGULAR, th->font.legend * s, px, base_y - 6 * s,
-                               KICK_CENTER, KICK_BOTTOM, th->color.muted, "undefined", NULL);
+                               KICK_CENTER, KICK_BOTTOM, th->color.muted, why, NULL);
                 continue;
             }
             kick_plot_project(p, (double)i, f->val[i], &px1, &py1);
             double y0 = fmin(base_y, py1), h = fabs(base_y - py1);
             kick_canvas_rect(c, px - 0.5 * bw, y0, bw, fmax(h, 1), 0, line);
             char v[96];
-            fmt_value(v, sizeof v, &f->d->values, f->val[i]);
+            fmt_value(v, sizeof v, &f->p->values, f->val[i]);
             int up = py1 <= base_y;
             kick_text_draw(c, i == f->best ? KICK_FACE_BOLD : KICK_FACE_REGULAR,
                            th->font.legend * s, px, up ? py1 - 6 * s : py1 + 6 * s, KICK_CENTER,
@@ -1618,7 +1861,7 @@ static void draw_xy(struct kick_canvas *c, const struct fig *f)
     for (size_t i = 0; i < d->n_cells; i++) {
         if (!isfinite(f->val[i])) {
             kick_plot_project(p, g->value[i], p->y.lo, &px, &py);
-            kick_canvas_disc(c, px, ymark, 4 * s, undef);
+            kick_canvas_disc(c, px, ymark, 4 * s, undefined_dot(f, i));
             continue;
         }
         kick_plot_project(p, g->value[i], f->val[i], &px, &py);
@@ -1631,9 +1874,8 @@ static void draw_xy(struct kick_canvas *c, const struct fig *f)
         double R = 13 * s;
         kick_canvas_ring(c, px, py, R + 2 * s, 7 * s, white);
         kick_canvas_ring(c, px, py, R, 3 * s, dark);
-        char v[96], t[128];
-        fmt_value(v, sizeof v, &f->d->values, f->val[f->best]);
-        snprintf(t, sizeof t, "best %s", v);
+        char t[200];
+        best_label(f, t, sizeof t);
         struct kick_rect box;
         label_box(c, f, 0, 0, t, &box, 0);
         /* Around the ring, where the box covers the least of the line. */
@@ -1658,7 +1900,6 @@ static void draw_xy(struct kick_canvas *c, const struct fig *f)
 
 static void draw(struct kick_canvas *c, struct fig *f)
 {
-    draw_page(c, f);
     if (f->L.kind == KICK_SWEEP_PLOT_HEATMAP) {
         draw_heatmap(c, f);
         draw_panel(c, f, 1);
@@ -1678,7 +1919,7 @@ int kick_sweep_plot_render(const struct kick_figure *d, uint8_t *rgba, char *err
         snprintf(err, errlen, "out of memory");
         return -1;
     }
-    if (fig_init(f, d, err, errlen)) {
+    if (fig_init(f, d, 0, err, errlen)) {
         free(f);
         return -1;
     }
@@ -1689,7 +1930,14 @@ int kick_sweep_plot_render(const struct kick_figure *d, uint8_t *rgba, char *err
         snprintf(err, errlen, "%s", c.err);
         rc = -1;
     } else {
-        draw(&c, f);
+        draw_page(&c, f);
+        for (size_t k = 0; k < d->n_panels && rc == 0; k++) {
+            if (k > 0 && fig_init(f, d, k, err, errlen)) {
+                rc = -1;
+                break;
+            }
+            draw(&c, f);
+        }
         kick_canvas_end(&c, rgba);
         if (c.err[0]) {
             snprintf(err, errlen, "%s", c.err);

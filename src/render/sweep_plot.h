@@ -17,8 +17,11 @@
  *   bifurcation  for each axis value, a dot for each of a cell's points
  *                (faded cells first, under the others).
  * The picture is fig->w x fig->h: a title bar (title, subtitle), then the
- * body. Heatmap cells have their edges on whole pixels, so neighbours meet
- * without a seam and every cell is exactly its colour.
+ * body, split into one part per panel (each a measure of the same grid):
+ * one axis, up to three panels stacked (their x axes line up), else two
+ * columns. Heatmap cells have their edges on whole pixels, so neighbours
+ * meet without a seam and every cell is exactly its colour. Cells without
+ * a value are grey, or with their reason's grey and hatching.
  *
  * Needs the renderer: kick_sweep_plot_png initialises it itself when
  * kick_render_init has not been called (and shuts it down again); the other
@@ -75,12 +78,26 @@ struct kick_figure_category {
     int always;             /* 1: in the legend even when no cell has it */
 };
 
+/* Why some cells have no value, and how they look: a grey of their own,
+ * hatched, listed in the legend with their count ("no gait · 12"). */
+struct kick_figure_reason {
+    const char *label;       /* in the legend ("no gait", "settings refused") */
+    struct kick_color color; /* the cells' fill */
+    int hatch;               /* 0 plain, 1 diagonal lines, 2 crossed lines */
+};
+
 enum kick_figure_mark_kind {
-    KICK_MARK_BEST,  /* the best cell: outlined (a heatmap) or ringed, labelled "best <value>" */
-    KICK_MARK_POINT, /* a reference point: a cross in a ring, or a dashed line at x on one axis;
-                        drawn only when it lies in the grid */
+    KICK_MARK_BEST,  /* the best cell: outlined (a heatmap) or ringed, labelled "<label>: <value>" */
+    KICK_MARK_POINT, /* a reference point: a marker of its style, or a dashed line at x on one
+                        axis; drawn only when it lies in the grid */
     KICK_MARK_LIMIT  /* a value that divides good from bad: on the colour bar, as white edges
                         between the cells either side, as a dashed line across a plot */
+};
+
+/* How a reference point is drawn. */
+enum kick_figure_point_style {
+    KICK_POINT_CROSS,  /* a cross in a ring (the paper's setting) */
+    KICK_POINT_DIAMOND /* a white diamond with a dark dot (the gait's state) */
 };
 
 struct kick_figure_mark {
@@ -88,7 +105,9 @@ struct kick_figure_mark {
     size_t cell;            /* BEST: the cell */
     double x, y;            /* POINT: where, in axis values (one axis: y unused); LIMIT: x is
                                the value */
-    const char *label;      /* POINT: beside the marker; LIMIT: at its value on the colour bar */
+    enum kick_figure_point_style style; /* POINT: its marker */
+    const char *label;      /* BEST: what best means ("lowest cost of transport"); POINT:
+                               beside the marker; LIMIT: at its value on the colour bar */
     const char *note;       /* LIMIT: under its label on the colour bar ("stable below") */
     const char *legend;     /* POINT, LIMIT: its row in a heatmap's legend */
     const char *legend_xy;  /* POINT, LIMIT: its item in a plot's legend */
@@ -103,26 +122,38 @@ struct kick_figure_points {
     int faded;       /* 1: drawn faded, under the others */
 };
 
-#define KICK_FIGURE_MAX_MARKS 4
+#define KICK_FIGURE_MAX_MARKS 5
+#define KICK_FIGURE_MAX_REASONS 6
+#define KICK_FIGURE_MAX_PANELS 8
 
-/* Everything the picture shows. Pointers are the caller's and must live
- * while the figure is drawn. */
-struct kick_figure {
+/* One panel: one value per cell of the figure's grid, drawn as its kind. */
+struct kick_figure_panel {
     enum kick_sweep_plot_kind kind;
-    int w, h;                    /* px, 16..8192 */
-    int compression;             /* PNG zlib level 0..9 */
-    const char *title;           /* the title bar (NULL or "": "kick sweep") */
-    const char *subtitle;        /* the line under it */
-    struct kick_figure_axis x, y; /* the grid: cell i at (i % x.count, i / x.count) */
-    size_t n_cells;              /* x.count * y.count */
     struct kick_figure_values values;
     const struct kick_figure_category *categories; /* n_categories > 0: a heatmap of them */
     size_t n_categories;
     const struct kick_figure_points *points;       /* BIFURCATION: one per cell */
     const char *points_legend;   /* BIFURCATION: the legend of the points */
     const char *faded_legend;    /* BIFURCATION: the legend of faded points */
+    const unsigned char *why;    /* per cell: the reason (index into reasons) an undefined
+                                    cell has no value; NULL: all plain undefined */
+    struct kick_figure_reason reasons[KICK_FIGURE_MAX_REASONS];
+    size_t n_reasons;
     struct kick_figure_mark marks[KICK_FIGURE_MAX_MARKS]; /* in legend order */
     size_t n_marks;
+};
+
+/* Everything the picture shows. Pointers are the caller's and must live
+ * while the figure is drawn. */
+struct kick_figure {
+    int w, h;                    /* px, 16..8192 */
+    int compression;             /* PNG zlib level 0..9 */
+    const char *title;           /* the title bar (NULL or "": "kick sweep") */
+    const char *subtitle;        /* the line under it */
+    struct kick_figure_axis x, y; /* the grid: cell i at (i % x.count, i / x.count) */
+    size_t n_cells;              /* x.count * y.count */
+    struct kick_figure_panel panels[KICK_FIGURE_MAX_PANELS]; /* side by side, in order */
+    size_t n_panels;             /* 1..KICK_FIGURE_MAX_PANELS */
 };
 
 /* Draws DIR/sweep.png. Returns 0, or -1 with a message. */
@@ -134,7 +165,9 @@ int kick_sweep_plot_render(const struct kick_figure *f, uint8_t *rgba, char *err
 
 /* Where things are, so tests can find the pixel a value lands on. */
 struct kick_sweep_plot_layout {
-    enum kick_sweep_plot_kind kind;
+    enum kick_sweep_plot_kind kind; /* of the panel */
+    size_t panel;               /* which panel of the figure */
+    struct kick_rect body;      /* the panel's part of the picture */
     int w, h;                   /* px */
     double s;                   /* picture scale */
     /* The data area and its axes: kick_plot_project(&plot, x, y, ...) maps
@@ -147,9 +180,12 @@ struct kick_sweep_plot_layout {
     int log_scale;              /* 1: colours follow log10 of the value */
 };
 
-/* The layout of F's picture. 0, or -1 with a message (nothing to draw). */
+/* The layout of F's first panel. 0, or -1 with a message (nothing to draw). */
 int kick_sweep_plot_layout(const struct kick_figure *f, struct kick_sweep_plot_layout *L,
                            char *err, size_t errlen);
+/* The layout of panel K of F. 0, or -1 with a message. */
+int kick_sweep_plot_panel_layout(const struct kick_figure *f, size_t k,
+                                 struct kick_sweep_plot_layout *L, char *err, size_t errlen);
 
 /* A heatmap cell's pixel rectangle (edges on whole pixels). */
 struct kick_rect kick_sweep_plot_cell(const struct kick_sweep_plot_layout *L,
@@ -161,10 +197,13 @@ struct kick_color kick_sweep_plot_colormap(double t);
 struct kick_color kick_sweep_plot_value_color(const struct kick_sweep_plot_layout *L, double v);
 /* The colour of cells without a value. */
 struct kick_color kick_sweep_plot_undefined_color(void);
-/* The colour of a cell of value V in F's categories (none: undefined). */
-struct kick_color kick_sweep_plot_category_color(const struct kick_figure *f, double v);
-/* Colours for categories, told apart by most colour-blind readers
- * (Okabe-Ito, with a dark grey); K wraps around. */
+/* The colour of a cell of value V in panel P's categories (none: undefined). */
+struct kick_color kick_sweep_plot_category_color(const struct kick_figure_panel *p, double v);
+/* The lines a hatched reason's cells are crossed with. */
+struct kick_color kick_sweep_plot_hatch_color(void);
+/* Colours for categories, told apart by most colour-blind readers and
+ * at least 90 apart in RGB from every colour of the colour map, so that no
+ * category reads as a value; K wraps around. */
 struct kick_color kick_sweep_plot_palette(size_t k);
 
 /* The best cell's outline and the reference point's marker are drawn in

@@ -137,17 +137,25 @@ static void lesson2_first_step_lands_at_the_mirror_angle(void **state)
         assert_non_null(f);
         fclose(f);
     }
-    /* the sweep's window: some starts land within 0.01 rad of the mirror */
+    /* the sweep's window (Q2, from the alpha measure): the first strike's
+     * post-strike stance angle alpha_1 is within 0.01 rad of the mirror
+     * angle 0.2 rad for one run of neighbouring starts, and the starts on
+     * either side land short of it and beyond it */
     assert_int_equal(kick("sweep lessons/02-first-step.lesson"), 0);
-    int near = 0, far = 0;
+    int near = 0, first = 0, last = 0, below = 0, above = 0;
     for (int row = 1; row <= 41; row++) {
-        double len = csv("02-first-step/sweep/sweep.csv", row, "step_length");
-        if (fabs(len - 2 * sin(0.2)) < 0.02)
+        const double a = csv("02-first-step/sweep/sweep.csv", row, "alpha_1");
+        if (fabs(a - 0.2) < 0.01) {
             near++;
-        else
-            far++;
+            first = first ? first : row;
+            last = row;
+        }
+        below |= a < 0.19;
+        above |= a > 0.21;
     }
-    assert_true(near >= 1 && far > near);
+    assert_true(near >= 1 && near < 10);
+    assert_int_equal(last - first + 1, near);
+    assert_true(below && above);
 }
 
 /* Lesson 3: every run makes one step and collapses; the elastic strike,

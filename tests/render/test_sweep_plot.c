@@ -25,6 +25,7 @@
 #include <unistd.h>
 
 #include "../core/common.h"
+#include "analysis/fixpoint.h"
 #include "analysis/sweep.h"
 #include "cli/sweep_figure.h"
 #include "io/png.h"
@@ -99,6 +100,29 @@ static void draw(const struct kick_figure *F, struct picture *pic)
         nftw(dir, rm_entry, 8, FTW_DEPTH | FTW_PHYS);
     else
         fprintf(stderr, "kept %s\n", path);
+}
+
+/* Undefined cell I of panel K in its reason's colour: most of its pixels
+ * the reason's fill, and a hatched reason's lines crossing it (an
+ * unhatched one has none). */
+static void assert_reason_cell(const struct picture *pic, const struct kick_sweep_plot_layout *L,
+                               const struct kick_figure *F, size_t k, size_t i)
+{
+    const struct kick_figure_panel *p = &F->panels[k];
+    assert_non_null(p->why);
+    assert_true(p->why[i] < p->n_reasons);
+    const struct kick_figure_reason *w = &p->reasons[p->why[i]];
+    const struct kick_rect c = kick_sweep_plot_cell(L, F, i);
+    long fill = 0, hatch = 0, n = 0;
+    for (double y = c.y + 2; y < c.y + c.h - 2; y += 1)
+        for (double x = c.x + 2; x < c.x + c.w - 2; x += 1, n++) {
+            const uint8_t *px = at(pic, x, y);
+            fill += near_color(px, w->color, 3);
+            hatch += near_color(px, kick_sweep_plot_hatch_color(), 50);
+        }
+    if (!(n > 0 && fill > n / 3 && (w->hatch ? hatch > n / 30 : hatch == 0)))
+        fail_msg("cell %zu (%s): %ld of %ld pixels its fill, %ld hatched", i, w->label, fill, n,
+                 hatch);
 }
 
 static void layout(const struct kick_figure *F, struct kick_sweep_plot_layout *L)
@@ -223,7 +247,9 @@ static void test_heatmap(void **state)
     const size_t i_max = 9, i_min = 90; /* (0.2, 2) and (0.02, 20) */
     const size_t i_pending = 55, i_nan = 23;
     r.cells[i_pending].status = KICK_CELL_PENDING;
-    r.cells[i_nan].speed = NAN;
+    r.cells[i_nan].speed = NAN; /* it fell before its first strike */
+    r.cells[i_nan].outcome = KICK_OUTCOME_FELL;
+    r.cells[i_nan].steps = 0;
     struct kick_params base;
     base_params(&base, 1920, 1080);
     assert_int_equal(kick_sweep_best(&r), i_max);
@@ -245,10 +271,12 @@ static void test_heatmap(void **state)
     assert_color(&pic, x, y, kick_sweep_plot_colormap(1.0), 1);
     inside_cell(&L, F, i_min, &x, &y);
     assert_color(&pic, x, y, kick_sweep_plot_colormap(0.0), 1);
-    inside_cell(&L, F, i_nan, &x, &y);
-    assert_color(&pic, x, y, kick_sweep_plot_undefined_color(), 1);
-    inside_cell(&L, F, i_pending, &x, &y);
-    assert_color(&pic, x, y, kick_sweep_plot_undefined_color(), 1);
+    /* Undefined cells in their reasons' greys: a run without a strike
+     * (hatched), a cell not computed (plain). */
+    assert_reason_cell(&pic, &L, F, 0, i_nan);
+    assert_reason_cell(&pic, &L, F, 0, i_pending);
+    assert_int_equal(F->panels[0].why[i_nan], 1);     /* fell before its first strike */
+    assert_int_equal(F->panels[0].why[i_pending], 4); /* not computed */
     /* A cell in between has the colour its value maps to. */
     inside_cell(&L, F, 34, &x, &y);
     assert_color(&pic, x, y, kick_sweep_plot_value_color(&L, r.cells[34].speed), 1);
@@ -361,17 +389,24 @@ static void test_heatmap_outcome(void **state)
     assert_int_equal(L.colorbar.w, 0);
     struct picture pic;
     draw(F, &pic);
-    for (size_t i = 0; i < r.n_cells; i++) {
+    /* Runs in their outcome's colour; no run (no gait, settings refused,
+     * not computed) undefined, with the reason's grey and hatching. */
+    for (size_t i = 0; i < 4; i++) {
         double x, y;
         struct kick_rect c = kick_sweep_plot_cell(&L, F, i);
         x = c.x + 0.5 * c.w;
         y = c.y + 0.5 * c.h;
-        assert_color(&pic, x, y, kick_sweep_plot_category_color(F, kick_sweep_value(&r, i, r.measure[0])),
+        assert_color(&pic, x, y,
+                     kick_sweep_plot_category_color(&F->panels[0],
+                                                    kick_sweep_value(&r, i, r.measure[0])),
                      1);
     }
-    assert_true(near_color(at(&pic, kick_sweep_plot_cell(&L, F, 6).x + 5,
-                              kick_sweep_plot_cell(&L, F, 6).y + 5),
-                           kick_sweep_plot_undefined_color(), 1));
+    for (size_t i = 4; i < 7; i++)
+        assert_reason_cell(&pic, &L, F, 0, i);
+    assert_int_equal(F->panels[0].why[4], 0); /* no gait */
+    assert_int_equal(F->panels[0].why[5], 3); /* invalid settings */
+    assert_int_equal(F->panels[0].why[6], 4); /* not computed */
+    assert_int_not_equal(F->panels[0].reasons[0].hatch, F->panels[0].reasons[3].hatch);
     /* The columns go both, stance, swing from left to right. */
     assert_true(kick_sweep_plot_cell(&L, F, 0).x < kick_sweep_plot_cell(&L, F, 1).x);
     assert_true(kick_sweep_plot_cell(&L, F, 1).x < kick_sweep_plot_cell(&L, F, 2).x);
@@ -518,6 +553,216 @@ static void test_bifurcation(void **state)
     kick_sweep_result_free(&r);
 }
 
+/* ---- several measures, marks, colours -------------------------------- */
+
+/* Every listed measure is drawn, a panel each: two measures of a two-axis
+ * grid side by side, each cell in each panel the colour of its own value
+ * in that panel's colour map. */
+static void test_every_measure_a_panel(void **state)
+{
+    (void)state;
+    struct kick_sweep_result r;
+    memset(&r, 0, sizeof r);
+    r.n_axes = 2;
+    numeric_axis(&r.axis[0], "actuation.delay", 0, 0.5, 6);
+    numeric_axis(&r.axis[1], "actuation.amplitude", 0.02, 0.1, 5);
+    cells(&r, KICK_MEASURE_SPEED);
+    r.n_measures = 2;
+    r.measure[1] = KICK_MEASURE_COST_OF_TRANSPORT;
+    for (size_t i = 0; i < r.n_cells; i++) {
+        r.cells[i].speed = 0.1 + 0.01 * (double)i;           /* rises along the cells */
+        r.cells[i].cost_of_transport = 1.0 - 0.02 * (double)i; /* falls */
+    }
+    struct kick_params base;
+    base_params(&base, 1920, 1080);
+    struct kick_sweep_figure *sf = describe(&r, &base);
+    const struct kick_figure *F = kick_sweep_figure_get(sf);
+    assert_int_equal(F->n_panels, 2);
+    struct kick_sweep_plot_layout L0, L1;
+    char err[256];
+    assert_int_equal(kick_sweep_plot_panel_layout(F, 0, &L0, err, sizeof err), 0);
+    assert_int_equal(kick_sweep_plot_panel_layout(F, 1, &L1, err, sizeof err), 0);
+    assert_true(L1.body.x >= L0.body.x + L0.body.w); /* side by side */
+    assert_near(L1.body.y, L0.body.y, 0.5);
+    struct picture pic;
+    draw(F, &pic);
+    const size_t probe[] = {0, 7, 29};
+    for (size_t k = 0; k < 3; k++) {
+        double x, y;
+        const size_t i = probe[k];
+        inside_cell(&L0, F, i, &x, &y);
+        assert_color(&pic, x, y, kick_sweep_plot_value_color(&L0, r.cells[i].speed), 1);
+        inside_cell(&L1, F, i, &x, &y);
+        assert_color(&pic, x, y, kick_sweep_plot_value_color(&L1, r.cells[i].cost_of_transport),
+                     1);
+    }
+    /* the first cell is slowest (bottom of panel 0's map) and dearest (top
+     * of panel 1's) */
+    double x, y;
+    inside_cell(&L1, F, 0, &x, &y);
+    assert_color(&pic, x, y, kick_sweep_plot_colormap(1.0), 1);
+    free(pic.rgb);
+    kick_sweep_figure_free(sf);
+
+    /* One axis: the panels stacked, their x axes lined up. */
+    kick_sweep_result_free(&r);
+    memset(&r, 0, sizeof r);
+    r.n_axes = 1;
+    numeric_axis(&r.axis[0], "model.slope", 0.01, 0.02, 6);
+    single_y(&r.axis[1]);
+    cells(&r, KICK_MEASURE_SPEED);
+    r.n_measures = 2;
+    r.measure[1] = KICK_MEASURE_STEPS;
+    for (size_t i = 0; i < r.n_cells; i++) {
+        r.cells[i].speed = 1000.0 * (double)i; /* wide tick labels on panel 0 */
+        r.cells[i].steps = (int)i;
+    }
+    sf = describe(&r, &base);
+    F = kick_sweep_figure_get(sf);
+    assert_int_equal(kick_sweep_plot_panel_layout(F, 0, &L0, err, sizeof err), 0);
+    assert_int_equal(kick_sweep_plot_panel_layout(F, 1, &L1, err, sizeof err), 0);
+    assert_true(L1.body.y >= L0.body.y + L0.body.h); /* stacked */
+    assert_near(L1.plot.area.x, L0.plot.area.x, 1e-9);
+    assert_near(L1.plot.area.w, L0.plot.area.w, 1e-9);
+    assert_int_equal(L1.kind, KICK_SWEEP_PLOT_LINE);
+    kick_sweep_figure_free(sf);
+    kick_sweep_result_free(&r);
+}
+
+/* "Best" only where it means something, saying best of what: a unique
+ * cheapest cell is marked "lowest cost of transport"; when many cells
+ * share the most steps (every one that survived the budget), none is. */
+static void test_best_says_what_and_only_when_alone(void **state)
+{
+    (void)state;
+    struct kick_sweep_result r;
+    memset(&r, 0, sizeof r);
+    r.n_axes = 2;
+    numeric_axis(&r.axis[0], "run.dphi1", -0.3, -0.1, 5);
+    numeric_axis(&r.axis[1], "actuation.amplitude", 0.02, 0.1, 4);
+    cells(&r, KICK_MEASURE_COST_OF_TRANSPORT);
+    r.n_measures = 2;
+    r.measure[1] = KICK_MEASURE_STEPS;
+    for (size_t i = 0; i < r.n_cells; i++) {
+        r.cells[i].cost_of_transport = 0.5 + 0.01 * (double)((i * 7) % 20);
+        r.cells[i].steps = i % 3 ? 30 : 4; /* 13 cells tie at 30 */
+    }
+    r.cells[13].cost_of_transport = 0.2;
+    struct kick_params base;
+    base_params(&base, 1920, 1080);
+    struct kick_sweep_figure *sf = describe(&r, &base);
+    const struct kick_figure *F = kick_sweep_figure_get(sf);
+    int cot_best = 0, steps_best = 0;
+    for (size_t k = 0; k < F->panels[0].n_marks; k++)
+        if (F->panels[0].marks[k].kind == KICK_MARK_BEST) {
+            cot_best = 1;
+            assert_int_equal(F->panels[0].marks[k].cell, 13);
+            assert_string_equal(F->panels[0].marks[k].label, "lowest cost of transport");
+        }
+    for (size_t k = 0; k < F->panels[1].n_marks; k++)
+        steps_best |= F->panels[1].marks[k].kind == KICK_MARK_BEST;
+    assert_true(cot_best);
+    assert_false(steps_best);
+    /* the picture outlines the cheapest cell, and no cell of the steps panel */
+    struct kick_sweep_plot_layout L0, L1;
+    char err[256];
+    assert_int_equal(kick_sweep_plot_panel_layout(F, 0, &L0, err, sizeof err), 0);
+    assert_int_equal(kick_sweep_plot_panel_layout(F, 1, &L1, err, sizeof err), 0);
+    struct picture pic;
+    draw(F, &pic);
+    struct kick_rect c = kick_sweep_plot_cell(&L0, F, 13);
+    int dark = 0;
+    for (double dx = -3; dx <= 3; dx += 1)
+        dark |= near_color(at(&pic, c.x + dx, c.y + 0.5 * c.h), kick_sweep_plot_mark_color(), 40);
+    assert_true(dark);
+    for (size_t i = 0; i < r.n_cells; i++) {
+        struct kick_rect q = kick_sweep_plot_cell(&L1, F, i);
+        if (q.x <= L1.plot.area.x + 2)
+            continue; /* the axis line runs along the left column */
+        assert_false(near_color(at(&pic, q.x, q.y + 0.5 * q.h), kick_sweep_plot_mark_color(),
+                                40));
+    }
+    free(pic.rgb);
+    kick_sweep_figure_free(sf);
+    kick_sweep_result_free(&r);
+}
+
+/* Outcome colours cannot be read as the colour map's values: each is at
+ * least 90 apart in RGB from every colour of the map. */
+static void test_outcome_colours_are_not_on_the_colour_map(void **state)
+{
+    (void)state;
+    for (size_t k = 0; k < 6; k++) {
+        const struct kick_color p = kick_sweep_plot_palette(k);
+        double nearest = INFINITY;
+        for (int j = 0; j <= 512; j++) {
+            const struct kick_color v = kick_sweep_plot_colormap(j / 512.0);
+            nearest = fmin(nearest, sqrt(pow(p.r - v.r, 2) + pow(p.g - v.g, 2)
+                                         + pow(p.b - v.b, 2)));
+        }
+        if (nearest < 90)
+            fail_msg("palette colour %zu (#%02x%02x%02x) is %.0f from the colour map", k, p.r,
+                     p.g, p.b, nearest);
+    }
+}
+
+/* A basin plot (axes of the run's initial state) marks the run's gait:
+ * the simplest walker's, as kick fixpoint finds it, a diamond with a dark
+ * dot at (dphi1*, dphi2*). */
+static void test_basin_marks_the_gait(void **state)
+{
+    (void)state;
+    struct kick_params base;
+    simplest_walker(&base);
+    base.render.width = 1280;
+    base.render.height = 720;
+    struct kick_fixpoint fp;
+    assert_int_equal(kick_fixpoint_find(&base, NULL, &fp), 0);
+    struct kick_sweep_result r;
+    memset(&r, 0, sizeof r);
+    r.n_axes = 2;
+    numeric_axis(&r.axis[0], "run.dphi1", -0.3, -0.1, 9);
+    numeric_axis(&r.axis[1], "run.dphi2", 0.1, 0.3, 9);
+    cells(&r, KICK_MEASURE_STEPS);
+    struct kick_sweep_figure *sf = describe(&r, &base);
+    const struct kick_figure *F = kick_sweep_figure_get(sf);
+    const struct kick_figure_mark *g = NULL;
+    for (size_t k = 0; k < F->panels[0].n_marks; k++)
+        if (F->panels[0].marks[k].kind == KICK_MARK_POINT
+            && F->panels[0].marks[k].style == KICK_POINT_DIAMOND)
+            g = &F->panels[0].marks[k];
+    assert_non_null(g);
+    assert_near(g->x, fp.dphi1, 1e-12);
+    assert_near(g->y, fp.dphi2, 1e-12);
+    assert_non_null(strstr(g->legend, "periodic gait"));
+    struct kick_sweep_plot_layout L;
+    layout(F, &L);
+    struct picture pic;
+    draw(F, &pic);
+    double px, py;
+    kick_plot_project(&L.plot, fp.dphi1, fp.dphi2, &px, &py);
+    const double R = 14 * L.s;
+    assert_color(&pic, px, py, kick_sweep_plot_mark_color(), 40);          /* the dot */
+    assert_color(&pic, px + 0.6 * R, py, ((struct kick_color){255, 255, 255, 255}), 40);
+    assert_color(&pic, px, py - 1.15 * R - 1.5 * L.s, kick_sweep_plot_mark_color(), 60);
+    free(pic.rgb);
+    kick_sweep_figure_free(sf);
+    kick_sweep_result_free(&r);
+    /* not a basin (an axis of another key): no gait marked */
+    memset(&r, 0, sizeof r);
+    r.n_axes = 2;
+    numeric_axis(&r.axis[0], "run.dphi1", -0.3, -0.1, 3);
+    numeric_axis(&r.axis[1], "model.slope", 0.005, 0.01, 3);
+    cells(&r, KICK_MEASURE_STEPS);
+    sf = describe(&r, &base);
+    F = kick_sweep_figure_get(sf);
+    for (size_t k = 0; k < F->panels[0].n_marks; k++)
+        assert_false(F->panels[0].marks[k].kind == KICK_MARK_POINT
+                     && F->panels[0].marks[k].style == KICK_POINT_DIAMOND);
+    kick_sweep_figure_free(sf);
+    kick_sweep_result_free(&r);
+}
+
 /* A result without cells is refused with a message. */
 static void test_refuses_empty(void **state)
 {
@@ -543,6 +788,10 @@ int main(void)
         cmocka_unit_test(test_line),
         cmocka_unit_test(test_bars),
         cmocka_unit_test(test_bifurcation),
+        cmocka_unit_test(test_every_measure_a_panel),
+        cmocka_unit_test(test_best_says_what_and_only_when_alone),
+        cmocka_unit_test(test_outcome_colours_are_not_on_the_colour_map),
+        cmocka_unit_test(test_basin_marks_the_gait),
         cmocka_unit_test(test_refuses_empty),
     };
     return cmocka_run_group_tests(tests, group_setup, group_teardown);
