@@ -61,11 +61,11 @@ struct kick_measure_info {
     const char *about;               /* one line for the reader */
     const char *tail;                /* after a value: "steps", "m/s" ("" none) */
     const char *tail_one;            /* after the value 1 ("step"); NULL: tail */
+    const char *best_words;          /* what the best cell is best at ("lowest cost of
+                                        transport"); NULL with KICK_BEST_NONE */
     enum kick_measure id;            /* its row in the table */
     enum kick_measure_values values; /* what kind of values */
     enum kick_measure_best best;     /* which cell is best */
-    const char *best_words;          /* what the best cell is best at ("lowest cost of
-                                        transport"); NULL with KICK_BEST_NONE */
     int best_walking_only;           /* 1: the best among the cells that kept walking, if any did */
     int log_scale;                   /* 1: positive values spanning decades read better on a log scale */
     int columns;                     /* CSV columns it takes (alpha: KICK_SWEEP_ALPHA) */

@@ -106,35 +106,63 @@ static int describe(struct kick_fixpoint_figure *f, const struct kick_stride_map
              list);
     g->eig_note = f->eig_note;
 
-    /* The return map: post-strike dphi1 of strides from a nudged start. */
-    double x[KICK_STRIDE_MAX_DIM];
-    memcpy(x, fp->x, sizeof x);
-    const double nudge = KICK_FIXPOINT_FIGURE_NUDGE * (fabs(x[1]) > 1e-6 ? x[1] : 1.0);
-    x[1] += nudge;
-    struct kick_trajectory tr;
-    size_t n = 0;
-    f->returns[n++] = x[1];
-    if (run_from(m, x, KICK_FIXPOINT_FIGURE_STRIDES, 0.0, &tr, err, errlen) == 0) {
+    /* The return map: post-strike dphi1 of strides from a nudged start,
+     * the largest nudge of the list whose run keeps walking (a stable
+     * gait's basin may be narrower than the first), else the one that
+     * walks longest. */
+    static const double nudges[] = {1.0, 0.4, 0.2, 0.1, 0.04, 0.02}; /* of the largest */
+    double best_nudge = 0.0;
+    size_t best_n = 0;
+    int best_walked = 0;
+    enum kick_outcome best_outcome = KICK_OUTCOME_FELL;
+    char why[256] = "";
+    for (size_t q = 0; q < sizeof nudges / sizeof nudges[0] && !best_walked; q++) {
+        double x[KICK_STRIDE_MAX_DIM];
+        memcpy(x, fp->x, sizeof x);
+        const double nudge = nudges[q] * KICK_FIXPOINT_FIGURE_NUDGE
+                             * (fabs(x[1]) > 1e-6 ? x[1] : 1.0);
+        x[1] += nudge;
+        struct kick_trajectory tr;
+        double v[KICK_FIXPOINT_FIGURE_STRIDES + 1];
+        size_t n = 0;
+        v[n++] = x[1];
+        if (run_from(m, x, KICK_FIXPOINT_FIGURE_STRIDES, 0.0, &tr, why, sizeof why)) {
+            continue;
+        }
         for (size_t k = 0; k < tr.n_strikes && n <= KICK_FIXPOINT_FIGURE_STRIDES; k++)
-            f->returns[n++] = tr.strikes[k].post[2];
-        char end[80] = "";
-        if (tr.outcome != KICK_OUTCOME_WALKING)
-            snprintf(end, sizeof end, ", then it %s",
-                     tr.outcome == KICK_OUTCOME_FELL ? "fell" : kick_outcome_name(tr.outcome));
-        snprintf(f->return_note, sizeof f->return_note,
-                 "start: the gait with \u03c6\u03071 changed by %.0f %% (%+.3g rad/s); %zu "
-                 "strides%s",
-                 100 * KICK_FIXPOINT_FIGURE_NUDGE, nudge, n - 1, end);
+            v[n++] = tr.strikes[k].post[2];
+        const int walked = tr.outcome == KICK_OUTCOME_WALKING;
+        if (best_n == 0 || walked || n > best_n) {
+            best_nudge = nudge;
+            best_n = n;
+            best_walked = walked;
+            best_outcome = tr.outcome;
+            memcpy(f->returns, v, n * sizeof *v);
+        }
         kick_trajectory_free(&tr);
+    }
+    const size_t n = best_n;
+    if (n == 0) {
+        f->returns[0] = fp->x[1];
+        snprintf(f->return_note, sizeof f->return_note, "no run from the nudged gait: %s", why);
     } else {
-        snprintf(f->return_note, sizeof f->return_note, "no run from the nudged gait: %s", err);
+        char end[80] = "";
+        if (!best_walked)
+            snprintf(end, sizeof end, ", then it %s",
+                     best_outcome == KICK_OUTCOME_FELL ? "fell" : kick_outcome_name(best_outcome));
+        snprintf(f->return_note, sizeof f->return_note,
+                 "start: the gait with \u03c6\u03071 changed by %.2g %% (%+.3g rad/s); %zu "
+                 "strides%s",
+                 100 * best_nudge / (fabs(fp->x[1]) > 1e-6 ? fp->x[1] : 1.0), best_nudge,
+                 n - 1, end);
     }
     size_t len = strlen(f->return_note);
     snprintf(f->return_note + len, sizeof f->return_note - len, "\n%s",
-             fp->stable ? "the staircase closes in on the gait (the ring): stable"
-                        : "the staircase runs away from the gait (the ring): unstable");
+             fp->stable && best_walked ? "the staircase closes in on the gait (the ring): stable"
+             : fp->stable ? "stable, but even the smallest nudge tried left its basin"
+                          : "the staircase runs away from the gait (the ring): unstable");
     g->returns = f->returns;
-    g->n_returns = n;
+    g->n_returns = n > 0 ? n : 1;
     g->fixed = fp->dphi1;
     g->return_label = "\u03c6\u03071";
     g->return_unit = "rad/s";

@@ -7,8 +7,10 @@
  *     started on the fixed point as kick_stride_start puts a run there;
  *   - a run of KICK_FIXPOINT_FIGURE_STRIDES strides from the gait with its
  *     post-strike stance rate dphi1 changed by KICK_FIXPOINT_FIGURE_NUDGE
- *     of itself, whose successive post-strike dphi1 make the return map (a
- *     run that falls gives fewer);
+ *     of itself (or by 2/5, 1/5, 1/10, 1/25, 1/50 of that, the largest
+ *     whose run keeps walking: a stable gait's basin may be narrow), whose
+ *     successive post-strike dphi1 make the return map (a run that falls
+ *     gives fewer);
  * and the words: the run, the gait, what the largest eigenvalue modulus
  * says about a perturbation, the perturbation, the step's period, length
  * and speed.
@@ -26,7 +28,7 @@
 #include "analysis/stride.h"
 
 #define KICK_FIXPOINT_FIGURE_STRIDES 20  /* strides of the return map's run */
-#define KICK_FIXPOINT_FIGURE_NUDGE 0.05  /* its start: dphi1 of the gait times 1 + this */
+#define KICK_FIXPOINT_FIGURE_NUDGE 0.05  /* its start: dphi1 of the gait times 1 + this, at most */
 
 /* Draws DIR/fixpoint.png of the gait FP (found) of the map M (TITLE: the
  * lesson's title or stem; RUN: the run's name). Returns 0, 1 when this

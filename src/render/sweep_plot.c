@@ -181,7 +181,9 @@ static void fmt_value(char *buf, size_t n, const struct kick_figure_values *fv, 
 static void tick_label(char *buf, size_t n, double v, double step, double lo, double hi)
 {
     double big = fmax(fabs(lo), fabs(hi));
-    if ((big < 1e-3 || big >= 1e5) && fabs(v) > 1e-9 * step)
+    if ((big < 1e-3 || big >= 1e5) && fabs(v) <= 1e-9 * step)
+        snprintf(buf, n, "0");
+    else if (big < 1e-3 || big >= 1e5)
         fmt_num(buf, n, v);
     else
         kick_axis_label(buf, n, v, step);
@@ -429,6 +431,7 @@ struct fig {
     struct ax x, y;                   /* own frame (heatmap, choice axes) */
     int own_frame;                    /* 1: x and y above; 0: kick_plot_frame */
     struct kick_legend_item legend[MAX_XY_LEGEND]; /* a plot's legend */
+    char best_legend[160];            /* bars: the legend item of the outlined best bar */
     size_t nlegend;
     int cell_values;                  /* heatmap: every cell's value written in it */
     double cell_fs;                   /* px: the size they are written at */
@@ -1022,6 +1025,12 @@ static void layout_xy(struct fig *f)
     if (f->n_undefined > with && f->nlegend < MAX_XY_LEGEND)
         lg[f->nlegend++] = (struct kick_legend_item){"undefined",
                                                      kick_sweep_plot_undefined_color(), 2};
+    if (f->p->kind == KICK_SWEEP_PLOT_BARS && f->best != (size_t)-1) {
+        /* bars: the best one outlined, its value bold; the legend says of what */
+        best_label(f, f->best_legend, sizeof f->best_legend);
+        lg[f->nlegend++] = (struct kick_legend_item){f->best_legend,
+                                                     kick_sweep_plot_mark_color(), 2};
+    }
     for (size_t k = 0; k < f->n_points && f->nlegend < MAX_XY_LEGEND; k++)
         lg[f->nlegend++] = (struct kick_legend_item){f->points[k]->legend_xy,
                                                      kick_sweep_plot_mark_color(), 1};

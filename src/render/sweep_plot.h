@@ -102,10 +102,10 @@ enum kick_figure_point_style {
 
 struct kick_figure_mark {
     enum kick_figure_mark_kind kind;
+    enum kick_figure_point_style style; /* POINT: its marker */
     size_t cell;            /* BEST: the cell */
     double x, y;            /* POINT: where, in axis values (one axis: y unused); LIMIT: x is
                                the value */
-    enum kick_figure_point_style style; /* POINT: its marker */
     const char *label;      /* BEST: what best means ("lowest cost of transport"); POINT:
                                beside the marker; LIMIT: at its value on the colour bar */
     const char *note;       /* LIMIT: under its label on the colour bar ("stable below") */
