@@ -296,6 +296,13 @@ static void lesson6_agrees_with_garcia_and_doubles_its_period(void **state)
     /* kick run replaces the run's folder but keeps what kick fixpoint wrote */
     assert_int_equal(kick("run lessons/06-downhill.lesson --no-frames"), 0);
     assert_near(csv("06-downhill/gait/fixpoint.csv", 1, "alpha"), 0.20031, 1e-5);
+    if (KICK_HAVE_RENDER) { /* ... and the fixpoint.png beside it */
+        char path[700];
+        snprintf(path, sizeof path, "%s/06-downhill/gait/fixpoint.png", out);
+        FILE *png = fopen(path, "rb");
+        assert_non_null(png);
+        fclose(png);
+    }
     assert_string_equal(summary("06-downhill/gait", "steps"), "20");
     assert_int_equal(kick("sweep lessons/06-downhill.lesson"), 0);
     const char *f = "06-downhill/sweep/sweep.csv";
