@@ -243,12 +243,12 @@ static int gait_point(struct kick_sweep_figure *f, const struct kick_sweep_resul
     const double y = r->n_axes == 2 ? *gait_value(r->axis[1].key, &fp) : 0.0;
     if (r->n_axes == 2)
         snprintf(f->gait_legend, sizeof f->gait_legend,
-                 "the run's periodic gait: %s\u00a0=\u00a0%.3g, %s\u00a0=\u00a0%.3g (%s)",
+                 "periodic gait, %s = %.3g, %s = %.3g (%s)",
                  r->axis[0].key + 4, x, r->axis[1].key + 4, y,
                  fp.stable ? "stable" : "unstable");
     else
         snprintf(f->gait_legend, sizeof f->gait_legend,
-                 "the run's periodic gait: %s\u00a0=\u00a0%.3g (%s)", r->axis[0].key + 4, x,
+                 "periodic gait, %s = %.3g (%s)", r->axis[0].key + 4, x,
                  fp.stable ? "stable" : "unstable");
     *m = (struct kick_figure_mark){.kind = KICK_MARK_POINT, .style = KICK_POINT_DIAMOND,
                                    .x = x, .y = y, .label = "gait", .legend = f->gait_legend,

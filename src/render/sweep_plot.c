@@ -543,7 +543,8 @@ static void value_range(struct fig *f)
         double pad = fabs(lo) > 0 ? 0.1 * fabs(lo) : 0.5;
         if (fv->count)
             pad = fmax(pad, 1);
-        lo -= pad;
+        /* counts stay whole and not below zero: one value v shows as v-1..v+1 or 0..1 */
+        lo = fv->count && lo >= 0 ? fmax(lo - pad, 0) : lo - pad;
         hi += pad;
     }
     f->L.lo = lo;
@@ -1557,7 +1558,7 @@ static void draw_swatch(struct kick_canvas *c, const struct fig *f, const struct
     }
 }
 
-/* Legend rows: swatch and up to two lines of text. Returns the height used
+/* Legend rows: swatch and up to three lines of text. Returns the height used
  * (DRAW 0: measures only). */
 static double draw_rows(struct kick_canvas *c, const struct fig *f, const struct legend_row *items,
                         int n, double x, double y, double w, int draw)
@@ -1567,7 +1568,7 @@ static double draw_rows(struct kick_canvas *c, const struct fig *f, const struct
     double sw = 1.9 * fs, sh = 1.3 * fs, tx = x + sw + 0.6 * fs, y0 = y;
     for (int k = 0; k < n; k++) {
         char lines[WRAP_MAX][WRAP_LEN];
-        int nl = wrap(KICK_FACE_REGULAR, fs, items[k].text, x + w - tx, lines, 2);
+        int nl = wrap(KICK_FACE_REGULAR, fs, items[k].text, x + w - tx, lines, 3);
         double rh = fmax(sh, nl * lh);
         if (draw) {
             draw_swatch(c, f, &items[k], x, y + 0.5 * (rh - sh), sw, sh);

@@ -735,6 +735,7 @@ static void test_basin_marks_the_gait(void **state)
     assert_near(g->x, fp.dphi1, 1e-12);
     assert_near(g->y, fp.dphi2, 1e-12);
     assert_non_null(strstr(g->legend, "periodic gait"));
+    assert_non_null(strstr(g->legend, "stable"));
     struct kick_sweep_plot_layout L;
     layout(F, &L);
     struct picture pic;
