@@ -1362,30 +1362,34 @@ static void draw_walker(struct kick_canvas *c, struct kick_scene *sc, size_t run
         draw_walker_panel(c, sc, KICK_VIEW_WALKER, run, frame, 0, pass);
 }
 
-static void draw_phase(struct kick_canvas *c, struct kick_scene *sc, size_t run, size_t frame,
-                       enum kick_pass pass)
+typedef void (*panel_fn)(struct kick_canvas *c, struct kick_scene *sc, enum kick_view v,
+                         size_t run, size_t frame, enum kick_pass pass);
+
+/* A one-panel picture of one run: its header ("WHAT · run"), then the panel. */
+static void draw_one_panel(struct kick_canvas *c, struct kick_scene *sc, enum kick_view v,
+                           const char *what, panel_fn panel, size_t run, size_t frame,
+                           enum kick_pass pass)
 {
     if (pass == KICK_PASS_STATIC) {
         struct kick_layout L;
-        kick_scene_layout(sc, KICK_VIEW_PHASE, run, &L);
+        kick_scene_layout(sc, v, run, &L);
         char head[300];
-        snprintf(head, sizeof head, "Phase portrait \u00b7 %s", run_name(sc, run));
+        snprintf(head, sizeof head, "%s \u00b7 %s", what, run_name(sc, run));
         draw_header(c, sc, &L.header, head, sc->title);
     }
-    draw_phase_panel(c, sc, KICK_VIEW_PHASE, run, frame, pass);
+    panel(c, sc, v, run, frame, pass);
+}
+
+static void draw_phase(struct kick_canvas *c, struct kick_scene *sc, size_t run, size_t frame,
+                       enum kick_pass pass)
+{
+    draw_one_panel(c, sc, KICK_VIEW_PHASE, "Phase portrait", draw_phase_panel, run, frame, pass);
 }
 
 static void draw_angles(struct kick_canvas *c, struct kick_scene *sc, size_t run, size_t frame,
                         enum kick_pass pass)
 {
-    if (pass == KICK_PASS_STATIC) {
-        struct kick_layout L;
-        kick_scene_layout(sc, KICK_VIEW_ANGLES, run, &L);
-        char head[300];
-        snprintf(head, sizeof head, "Leg angles \u00b7 %s", run_name(sc, run));
-        draw_header(c, sc, &L.header, head, sc->title);
-    }
-    draw_angles_panel(c, sc, KICK_VIEW_ANGLES, run, frame, pass);
+    draw_one_panel(c, sc, KICK_VIEW_ANGLES, "Leg angles", draw_angles_panel, run, frame, pass);
 }
 
 static void draw_slide(struct kick_canvas *c, struct kick_scene *sc, size_t run, size_t frame,
