@@ -105,8 +105,14 @@ static void coarsen(struct kick_axis *a, double len_px, double min_px)
         if (n <= 1 || len_px / n >= min_px)
             return;
         double next = next_step(a->step);
-        if (ticks_in(a, next) < 2)
+        if (ticks_in(a, next) < 2) {
+            /* The next 1-2-5 step leaves one tick: every other tick of this
+             * one still gives two, further apart (0.96 and 1.00, not 0.96,
+             * 0.98, 1.00 crowded into a short panel). */
+            if (ticks_in(a, 2 * a->step) >= 2)
+                a->step *= 2;
             return; /* two ticks, even if close, say more than one */
+        }
         a->step = next;
     }
 }

@@ -457,6 +457,7 @@ void kick_scene_walker_view(const struct kick_scene *sc, enum kick_view v, size_
     memset(wv, 0, sizeof *wv);
     wv->r = L.walker;
     wv->slope = tk->in.params->model.slope;
+    wv->length_unit = kick_scene_unit(sc, run, KICK_Q_LENGTH);
     const struct kick_rect *r = &wv->r;
     if (kick_picture_kind(v)->still || tk->in.params->render.view == KICK_RENDER_FIXED) {
         /* Fit the whole path: floor, feet and the walker's height (the
@@ -1496,15 +1497,17 @@ static double masses_note_h(const struct kick_scene *sc)
 }
 
 static const struct kick_legend_item *energy_legend(const struct kick_theme *th, int work,
-                                                    int spring, size_t *n)
+                                                    int spring, int push, size_t *n)
 {
-    static struct kick_legend_item it[5];
+    static struct kick_legend_item it[6];
     *n = 0;
     it[(*n)++] = (struct kick_legend_item){"kinetic", th->color.hip, 0};
     it[(*n)++] = (struct kick_legend_item){spring ? "potential (gravity, hip spring)" : "potential",
                                            th->color.leg_a, 0};
     it[(*n)++] = (struct kick_legend_item){"total", th->color.text, 0};
     it[(*n)++] = (struct kick_legend_item){"lost at a strike", th->color.impulse, 0};
+    if (push)
+        it[(*n)++] = (struct kick_legend_item){"put in by its push-off", th->color.push, 0};
     if (work)
         it[(*n)++] = (struct kick_legend_item){"start + drives' work", th->color.push, 1};
     return it;
@@ -1537,7 +1540,8 @@ void kick_scene_energy_plots(const struct kick_scene *sc, size_t run, struct kic
     const char *eunit = kick_scene_unit(sc, run, KICK_Q_ENERGY);
     snprintf(el, sizeof el, "E (%s)", eunit);
     size_t nl;
-    const struct kick_legend_item *leg = energy_legend(th, work, tk->in.params->hip.stiffness > 0, &nl);
+    const struct kick_legend_item *leg =
+        energy_legend(th, work, tk->in.params->hip.stiffness > 0, has_push(tr), &nl);
     kick_plot_layout(energy, L.energy, tk->time, ey, tl, el, leg, nl, th, s);
     energy->x_unit = tk->t_unit;
     /* The ledger: each step's loss at its strike and the drives' work over it. */
@@ -1639,6 +1643,43 @@ static void bar(struct kick_canvas *c, const struct kick_plot *p, double x0, dou
     kick_canvas_rect(c, px0, top, fmax(px1 - px0, 1), h, 0, col);
 }
 
+/* A strike's jump of the total energy at its instant, drawn apart from
+ * what a push-off at the same instant puts in: a push before the strike
+ * rises (push colour) and the strike's loss then drops (loss colour) a
+ * line's width to its right, so a push that pays for the strike exactly
+ * reads as a spike, not as no change; a push after the strike rises after
+ * the drop. Without a push, one drop. */
+static void strike_jump(struct kick_canvas *c, const struct kick_plot *pe,
+                        const struct kick_params *pp, const struct kick_strike *st, double eu,
+                        double w)
+{
+    const struct kick_theme *th = pe->th;
+    const double us = spring_energy(pp, st->pre[0], st->pre[1]);
+    const double e0 = (st->energy_pre + us) / eu, push = st->push_work / eu;
+    const double loss = st->impact_loss / eu;
+    const double lw = 2.2 * w;
+    double px, py0, py1, py2;
+    if (push == 0.0) {
+        kick_plot_project(pe, st->t, e0, &px, &py0);
+        kick_plot_project(pe, st->t, e0 - loss, &px, &py1);
+        if (isfinite(py0) && isfinite(py1))
+            kick_canvas_line(c, px, py0, px, py1, lw, KICK_CAP_BUTT, th->color.impulse);
+        return;
+    }
+    /* the middle level: after the push (before) or after the strike (after) */
+    const double mid = st->push_after ? e0 - loss : e0 + push;
+    kick_plot_project(pe, st->t, e0, &px, &py0);
+    kick_plot_project(pe, st->t, mid, &px, &py1);
+    kick_plot_project(pe, st->t, mid + (st->push_after ? push : -loss), &px, &py2);
+    if (!isfinite(py0) || !isfinite(py1) || !isfinite(py2))
+        return;
+    const double x0 = px - 0.5 * lw, x1 = px + 0.5 * lw;
+    const struct kick_color first = st->push_after ? th->color.impulse : th->color.push;
+    const struct kick_color second = st->push_after ? th->color.push : th->color.impulse;
+    kick_canvas_line(c, x0, py0, x0, py1, lw, KICK_CAP_BUTT, first);
+    kick_canvas_line(c, x1, py1, x1, py2, lw, KICK_CAP_BUTT, second);
+}
+
 static void draw_energy(struct kick_canvas *c, struct kick_scene *sc, size_t run, size_t frame,
                         enum kick_pass pass)
 {
@@ -1686,14 +1727,8 @@ static void draw_energy(struct kick_canvas *c, struct kick_scene *sc, size_t run
         energy_curve(c, &pe, tk->in.params, tr, E_INPUT, eu, w, th->color.push, 1);
     energy_curve(c, &pe, tk->in.params, tr, E_TOTAL, eu, 1.3 * w, th->color.text, 0);
     kick_canvas_clip(c, pe.area.x, pe.area.y, pe.area.w, pe.area.h);
-    for (size_t k = 0; k < tr->n_strikes; k++) {
-        const struct kick_strike *st = &tr->strikes[k];
-        double px, py0, py1, us = spring_energy(tk->in.params, st->pre[0], st->pre[1]);
-        kick_plot_project(&pe, st->t, (st->energy_pre + us) / eu, &px, &py0);
-        kick_plot_project(&pe, st->t, (st->energy_post + us) / eu, &px, &py1);
-        if (isfinite(py0) && isfinite(py1))
-            kick_canvas_line(c, px, py0, px, py1, 2.2 * w, KICK_CAP_BUTT, th->color.impulse);
-    }
+    for (size_t k = 0; k < tr->n_strikes; k++)
+        strike_jump(c, &pe, tk->in.params, &tr->strikes[k], eu, w);
     kick_canvas_unclip(c);
 
     /* The ledger per step. */

@@ -62,7 +62,8 @@ void kick_walker_floor(struct kick_canvas *c, const struct kick_walker_view *v,
                          th->color.floor_tick);
         if (labels && metre) {
             char buf[32];
-            snprintf(buf, sizeof buf, "%s%ld m", k < 0 ? "\u2212" : "", labs(k / 10));
+            snprintf(buf, sizeof buf, "%s%ld %s", k < 0 ? "\u2212" : "", labs(k / 10),
+                     v->length_unit ? v->length_unit : "m");
             double hw = 0.5 * kick_text_width(KICK_FACE_REGULAR, tick_fs, buf) + 2;
             double lxp = px + nx * (major + 0.4 * tick_fs);
             if (lxp - hw < r->x || lxp + hw > r->x + r->w)

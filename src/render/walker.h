@@ -20,6 +20,7 @@ struct kick_walker_view {
     double slope;       /* rad, gamma */
     double cam_u;       /* m: forward floor coordinate (u = -x) drawn at the anchor */
     double ax, ay;      /* px: the anchor, where floor point cam_u appears */
+    const char *length_unit; /* the floor labels' unit: "m", or "l" in scaled units */
 };
 
 /* World (x, y) in the floor frame to pixel coordinates. */

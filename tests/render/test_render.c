@@ -461,6 +461,31 @@ static void test_nice_axes(void **state)
     assert_string_equal(buf, "10");
 }
 
+/* A panel too short for three ticks of a 1-2-5 step keeps two, every other
+ * one (lesson 4's leg lengths, 0.955..1.005 m on a poster: 0.96 and 1.00,
+ * not 0.96, 0.98 and 1.00 on top of each other). */
+static void test_short_panel_keeps_two_ticks_apart(void **state)
+{
+    (void)state;
+    const struct kick_theme *th = kick_render_theme();
+    struct kick_axis x, y;
+    kick_axis_nice(&x, 0, 10, 0, 6);
+    kick_axis_nice(&y, 0.955, 1.005, 0, 4);
+    assert_true(fabs(y.step - 0.01) < 1e-12 || fabs(y.step - 0.02) < 1e-12);
+    struct kick_plot p;
+    const double tick_fs = th->font.tick;
+    const double h = 3.0 * tick_fs + 2.0 * kick_text_line_height(KICK_FACE_REGULAR, th->font.label);
+    kick_plot_layout(&p, (struct kick_rect){0, 0, 800, h + 60}, x, y, "t (s)", "l (m)", NULL, 0,
+                     th, 1.0);
+    const double lo = ceil(p.y.lo / p.y.step - 1e-9), hi = floor(p.y.hi / p.y.step + 1e-9);
+    assert_true(hi - lo >= 1); /* two ticks at least */
+    const double gap = p.area.h * p.y.step / (p.y.hi - p.y.lo);
+    if (gap < kick_text_line_height(KICK_FACE_REGULAR, tick_fs))
+        fail_msg("ticks %.1f px apart on a %.1f px panel (step %g): labels overlap", gap,
+                 p.area.h, p.y.step);
+    assert_true(fabs(p.y.step - 0.04) < 1e-12);
+}
+
 /* ---- text ---------------------------------------------------------- */
 
 static void test_text_inside_its_box(void **state)
@@ -1227,6 +1252,56 @@ static void test_energy_per_mass_bars(void **state)
     synth_free(&tr);
 }
 
+/* A push-off just before the strike that pays for it exactly (lesson 4):
+ * the total does not move across the strike, but the picture still shows
+ * both, a rise in the push colour and beside it the drop in the loss
+ * colour, each as tall as its energy. */
+static void test_energy_push_and_strike_drawn_apart(void **state)
+{
+    (void)state;
+    const struct kick_theme *th = kick_render_theme();
+    struct kick_params p;
+    synth_params(&p, 1280, 720, 30, 1);
+    struct kick_trajectory tr;
+    energy_walk(&tr, &p);
+    for (size_t k = 0; k < tr.n_strikes; k++) {
+        struct kick_strike *st = &tr.strikes[k];
+        st->push_work = 1.2; /* puts back what the strike takes */
+        st->push_impulse = 0.5;
+        st->push_after = 0;
+        st->energy_post = st->energy_pre;
+        for (size_t i = 1; i < tr.n_samples; i++)
+            if (tr.samples[i].t == st->t && tr.samples[i - 1].t == st->t)
+                tr.samples[i].energy = st->energy_post;
+    }
+    struct kick_render_run_input in = {"push", &p, &tr, NULL};
+    struct kick_scene sc;
+    char err[512];
+    assert_int_equal(kick_scene_init(&sc, "Push", &in, 1, err, sizeof err), 0);
+    struct picture pic;
+    render(&sc, KICK_VIEW_ENERGY, 0, 0, &pic);
+    struct kick_plot pe, pl, pm;
+    kick_scene_energy_plots(&sc, 0, &pe, &pl, &pm);
+    const struct kick_strike *st = &tr.strikes[0];
+    const double lw = 2.2 * th->line.curve * kick_scene_scale(&sc);
+    double px, py0, py1;
+    kick_plot_project(&pe, st->t, st->energy_pre, &px, &py0);
+    kick_plot_project(&pe, st->t, st->energy_pre + 1.2, &px, &py1);
+    /* two thirds of the way up, left of the strike: the push; right: the loss */
+    const double y = py0 + (py1 - py0) * 0.66;
+    assert_color(&pic, px - 0.5 * lw, y, th->color.push, 40);
+    assert_color(&pic, px + 0.5 * lw, y, th->color.impulse, 40);
+    /* the spike's top stands where the push took the total */
+    int top = (int)floor(y);
+    while (top > pe.area.y && near_color(at(&pic, (int)(px - 0.5 * lw), top - 1), th->color.push, 40))
+        top--;
+    if (fabs(top - py1) > 2.5)
+        fail_msg("the push's rise ends at %d px, expected %.1f", top, py1);
+    free(pic.px);
+    kick_scene_free(&sc);
+    synth_free(&tr);
+}
+
 static void test_own_or_shared_axes(void **state)
 {
     (void)state;
@@ -1363,6 +1438,10 @@ static void test_scaled_units_label_time_and_energy(void **state)
         assert_int_equal(sc.tracks[0].scaled, k > 0);
         assert_string_equal(kick_scene_unit(&sc, 0, KICK_Q_ENERGY), k ? "M g l" : "J");
         assert_true(fabs(sc.tracks[0].e_unit - (k == 1 ? 2.0 : k == 2 ? 0.1 * 9.8 : 1)) < 1e-12);
+        /* The floor's metre labels read in leg lengths when scaled. */
+        struct kick_walker_view wv;
+        kick_scene_walker_view(&sc, KICK_VIEW_WALKER, 0, 0, &wv);
+        assert_string_equal(wv.length_unit, k ? "l" : "m");
         struct picture pic;
         render(&sc, KICK_VIEW_ANGLES, 0, 0, &pic);
         struct kick_plot ap;
@@ -1474,6 +1553,7 @@ int main(void)
         cmocka_unit_test(test_phase_curve_pixels),
         cmocka_unit_test(test_frames_out_of_order_are_exact),
         cmocka_unit_test(test_nice_axes),
+        cmocka_unit_test(test_short_panel_keeps_two_ticks_apart),
         cmocka_unit_test(test_text_inside_its_box),
         cmocka_unit_test(test_png_round_trip),
         cmocka_unit_test(test_run_files_match_memory),
@@ -1492,6 +1572,7 @@ int main(void)
         cmocka_unit_test(test_impulse_arrows_at_a_push_off_and_torque_arc),
         cmocka_unit_test(test_energy_picture_curves_steps_and_bars),
         cmocka_unit_test(test_energy_per_mass_bars),
+        cmocka_unit_test(test_energy_push_and_strike_drawn_apart),
         cmocka_unit_test(test_own_or_shared_axes),
         cmocka_unit_test(test_a_run_without_pictures_is_left_off_the_slide),
         cmocka_unit_test(test_scaled_units_label_time_and_energy),
