@@ -32,6 +32,17 @@ struct solve_ctx {
     double best_x[KICK_STRIDE_MAX_DIM];
     char last_reason[256];
     char kin_msg[200];
+    /* The last step simulated, handed back when the same point is asked
+     * for again with the same map: KINSOL evaluates P at an iterate and
+     * then its Jacobian there, which starts from P at that same iterate, and
+     * the search checks the point KINSOL stopped at once more. The step is
+     * deterministic, so the answer is bit for bit the one a new simulation
+     * would give; about one step in eight of a search is saved. */
+    const struct kick_stride_map *memo_map; /* NULL: nothing held */
+    double memo_rtol, memo_atol;            /* the map's tolerances then */
+    double memo_x[KICK_STRIDE_MAX_DIM];     /* the point */
+    struct kick_stride memo;                /* the step from it */
+    int memo_rc;                            /* and kick_stride_apply's return */
 };
 
 static double max_norm(int n, const double *r)
@@ -50,8 +61,22 @@ static double tolerance_of(const struct kick_params *p)
 /* P at x; returns 0, or nonzero when undefined (out->reason says why). */
 static int eval_map(struct solve_ctx *c, const double *x, struct kick_stride *s)
 {
+    const size_t bytes = (size_t)c->m->n * sizeof *x;
+    if (c->memo_map == c->m && c->memo_rtol == c->m->p.solver.rtol
+        && c->memo_atol == c->m->p.solver.atol && memcmp(c->memo_x, x, bytes) == 0) {
+        *s = c->memo;
+        if (c->memo_rc != 0)
+            snprintf(c->last_reason, sizeof c->last_reason, "%s", s->reason);
+        return c->memo_rc;
+    }
     const int rc = kick_stride_apply(c->m, x, s);
     c->evals++;
+    c->memo_map = c->m;
+    c->memo_rtol = c->m->p.solver.rtol;
+    c->memo_atol = c->m->p.solver.atol;
+    memcpy(c->memo_x, x, bytes);
+    c->memo = *s;
+    c->memo_rc = rc;
     if (c->o && c->o->verbose) {
         fprintf(stderr, "fixpoint: P(");
         for (int i = 0; i < c->m->n; i++)
@@ -144,7 +169,10 @@ static int stability_jacobian(struct solve_ctx *c, const double *x, double *jac)
     struct kick_stride_map tight = *c->m;
     tight.p.solver.rtol = fmin(tight.p.solver.rtol, STABILITY_TOL);
     tight.p.solver.atol = fmin(tight.p.solver.atol, STABILITY_TOL);
-    return jacobian_of(c, &tight, STABILITY_DELTA, x, jac, NULL);
+    const int rc = jacobian_of(c, &tight, STABILITY_DELTA, x, jac, NULL);
+    if (c->memo_map == &tight)
+        c->memo_map = NULL; /* the memo may not outlive the map it names */
+    return rc;
 }
 
 int kick_stride_jacobian(const struct kick_stride_map *m, const double *x, double *jac,
