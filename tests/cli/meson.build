@@ -5,6 +5,9 @@ test('cli', test_cli, env : test_env, suite : 'cli', timeout : 300, depends : ki
 bench_memory = executable('bench_memory', 'bench_memory.c')
 benchmark('memory', bench_memory, env : test_env, suite : 'cli', timeout : 600, depends : kick)
 
+bench_run = executable('bench_run', 'bench_run.c', dependencies : [m_dep])
+benchmark('whole_run', bench_run, env : test_env, suite : 'cli', timeout : 600, depends : kick)
+
 test_lessons = executable('test_lessons', 'test_lessons.c',
   dependencies : [cmocka_dep, m_dep], include_directories : [config_inc, inc,
     include_directories('../core')])
