@@ -70,8 +70,22 @@ kickcli = static_library('kickcli', cli_src,
 kickcli_dep = declare_dependency(link_with : kickcli, include_directories : inc,
   dependencies : [kickcore_dep] + kick_render_dep)
 
-kick = executable('kick', cli_main,
-  include_directories : [inc, config_inc], dependencies : [kickcli_dep])
+# The program itself does not link the renderer: it loads kick-render.so,
+# built beside it, when a command first draws (src/cli/render_gate.h), so
+# `kick run --no-frames`, `kick check` and `kick keys` start without loading
+# OSMesa, LLVM and FFmpeg (0.2 s of a 0.5 s run of 2000 strikes). Its cli
+# files are compiled once more for that, with KICK_RENDER_DLOPEN; the kickcli
+# library above, which the tests link, has the renderer linked in.
+if render_src.length() > 0
+  kick_render_module = shared_module('kick-render', link_whole : kickrender,
+    link_with : kickcore, dependencies : render_deps, name_prefix : '')
+  kick = executable('kick', cli_main + cli_src,
+    include_directories : [inc, config_inc], dependencies : [kickcore_dep, cc.find_library('dl')],
+    c_args : ['-DKICK_RENDER_DLOPEN=1'], link_depends : kick_render_module)
+else
+  kick = executable('kick', cli_main,
+    include_directories : [inc, config_inc], dependencies : [kickcli_dep])
+endif
 
 if get_option('tests')
   subdir('tests')

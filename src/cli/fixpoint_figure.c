@@ -12,6 +12,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "cli/render_gate.h"
 #include "render/fixpoint_plot.h"
 #include "sim/sim.h"
 
@@ -224,10 +225,13 @@ int kick_fixpoint_figure_png(const struct kick_stride_map *m, const struct kick_
                              const char *title, const char *run, const char *dir, char *err,
                              size_t errlen)
 {
+    const struct kick_render_module *R = kick_cli_renderer(err, errlen);
+    if (!R)
+        return -1;
     struct kick_fixpoint_figure *f = kick_fixpoint_figure_new(m, fp, title, run, err, errlen);
     if (!f)
         return -1;
-    const int rc = kick_fixpoint_plot_png(&f->fig, dir, err, errlen);
+    const int rc = R->fixpoint_png(&f->fig, dir, err, errlen);
     kick_fixpoint_figure_free(f);
     return rc ? -1 : 0;
 }

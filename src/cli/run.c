@@ -19,7 +19,7 @@
 #include "lesson/lesson.h"
 #include "sim/sim.h"
 #if KICK_HAVE_RENDER
-#include "render/render.h"
+#include "cli/render_gate.h"
 #endif
 
 static const char usage_run[] =
@@ -86,8 +86,9 @@ static int write_run(const struct kick_lesson *L, const struct kick_run *r,
         const struct kick_render_run_input in = {.name = r->name, .params = p, .tr = tr,
                                                  .label = label};
         const struct kick_render_status st = {&kick_stop_signal, isatty(STDERR_FILENO)};
-        int rc = kick_render_run(L->title ? L->title : L->stem, &in, od.tmp_path, &st, err,
-                                 sizeof err);
+        const struct kick_render_module *R = kick_cli_renderer(err, sizeof err);
+        int rc = R ? R->run(L->title ? L->title : L->stem, &in, od.tmp_path, &st, err, sizeof err)
+                   : -1;
         if (rc != 0) {
             kick_outdir_abort(&od);
             if (rc > 0 || kick_stop_signal)
@@ -150,7 +151,8 @@ static int write_lesson_slide(const struct kick_lesson *L, struct kick_trajector
         return KICK_EXIT_FAILED;
     }
     const struct kick_render_status st = {&kick_stop_signal, isatty(STDERR_FILENO)};
-    int rc = kick_render_lesson(L->title ? L->title : L->stem, in, n,
+    const struct kick_render_module *R = kick_cli_renderer(err, sizeof err);
+    int rc = !R ? -1 : R->lesson(L->title ? L->title : L->stem, in, n,
                                 frames ? od.tmp_path : NULL,
                                 params[0].render.pictures & KICK_PIC_VIDEOS ? video_dir : NULL,
                                 &st, err, sizeof err);
@@ -325,7 +327,8 @@ int kick_cmd_run(int argc, char **argv)
 
 #if KICK_HAVE_RENDER
     char err[512];
-    if (o.frames && kick_render_init(err, sizeof err)) {
+    const struct kick_render_module *R = o.frames ? kick_cli_renderer(err, sizeof err) : NULL;
+    if (o.frames && (!R || R->init(err, sizeof err))) {
         fprintf(stderr, "kick: cannot render: %s (use --no-frames for numbers only)\n", err);
         return KICK_EXIT_FAILED;
     }
@@ -343,7 +346,7 @@ int kick_cmd_run(int argc, char **argv)
     }
 #if KICK_HAVE_RENDER
     if (o.frames)
-        kick_render_shutdown();
+        R->shutdown();
 #endif
     if (kick_stop_signal) {
         fprintf(stderr, "kick: interrupted; the previous output was left as it was\n");

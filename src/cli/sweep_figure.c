@@ -15,6 +15,7 @@
 #include "analysis/fixpoint.h"
 #include "analysis/measures.h"
 #include "lesson/lesson.h"
+#include "cli/render_gate.h"
 #include "render/sweep_plot.h"
 
 /* What one panel's pointers point into. */
@@ -370,6 +371,9 @@ static int describe_panel(struct kick_sweep_figure *f, size_t k, const struct ki
 static int describe(struct kick_sweep_figure *f, const struct kick_sweep_result *r,
                     const struct kick_params *base, const char *title, char *err, size_t errlen)
 {
+    const struct kick_render_module *R = kick_cli_renderer(err, errlen); /* its palette */
+    if (!R)
+        return -1;
     struct kick_figure *fig = &f->fig;
     if (!r || r->n_cells == 0 || !r->cells || r->n_axes < 1 || r->n_axes > 2
         || r->n_measures < 1 || !kick_measure_info(r->measure[0])) {
@@ -391,7 +395,7 @@ static int describe(struct kick_sweep_figure *f, const struct kick_sweep_result 
     for (size_t k = 0; k < N_OUTCOMES; k++)
         f->categories[k] = (struct kick_figure_category){
             .value = outcomes[k].value, .label = outcomes[k].label,
-            .color = kick_sweep_plot_palette(k), .always = outcomes[k].always};
+            .color = R->sweep_palette(k), .always = outcomes[k].always};
 
     struct kick_figure_mark gait;
     const int have_gait = gait_point(f, r, base, &gait) == 0;
@@ -443,10 +447,13 @@ void kick_sweep_figure_free(struct kick_sweep_figure *f)
 int kick_sweep_figure_png(const struct kick_sweep_result *r, const struct kick_params *base,
                           const char *title, const char *dir, char *err, size_t errlen)
 {
+    const struct kick_render_module *R = kick_cli_renderer(err, errlen);
+    if (!R)
+        return -1;
     struct kick_sweep_figure *f = kick_sweep_figure_new(r, base, title, err, errlen);
     if (!f)
         return -1;
-    int rc = kick_sweep_plot_png(&f->fig, dir, err, errlen);
+    int rc = R->sweep_png(&f->fig, dir, err, errlen);
     kick_sweep_figure_free(f);
     return rc ? -1 : 0;
 }

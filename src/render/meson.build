@@ -15,6 +15,7 @@ if osmesa_dep.found() and png_dep.found() and freetype_dep.found() and fontconfi
     'encode.c',
     'fixpoint_plot.c',
     'gl.c',
+    'module.c',
     'plot.c',
     'render.c',
     'scene.c',

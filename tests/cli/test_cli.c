@@ -166,6 +166,41 @@ static void run_writes_the_stable_output_files(void **state)
     assert_int_equal(count_entries(path), 1);
 }
 
+/* The program loads its renderer (kick-render.so beside it) only to draw:
+ * a copy of kick without the module still writes numbers with --no-frames,
+ * and a run that draws exits 1 naming the missing module and writing
+ * nothing. */
+static void renderer_is_loaded_only_to_draw(void **state)
+{
+    (void)state;
+    if (!KICK_HAVE_RENDER)
+        skip();
+    char dir[512], cmd[1200], path[700], bin[600];
+    snprintf(dir, sizeof dir, "%s/alone", tmp_root);
+    snprintf(cmd, sizeof cmd, "mkdir -p '%s' && cp '%s' '%s/kick'", dir, kick_bin, dir);
+    assert_int_equal(system(cmd), 0);
+    snprintf(bin, sizeof bin, "%s/kick", dir);
+    const char *saved = kick_bin;
+    kick_bin = bin;
+    const int numbers = kick(NULL, NULL, "run lessons/02-first-step.lesson --no-frames --out '%s/n'",
+                             tmp_root);
+    char *err = NULL;
+    const int drawing = kick(NULL, &err, "run lessons/02-first-step.lesson --out '%s/f'", tmp_root);
+    kick_bin = saved; /* before any assertion: the other tests use it */
+    assert_int_equal(numbers, 0);
+    assert_int_equal(drawing, 1);
+    snprintf(path, sizeof path, "%s/n/02-first-step/figure3/steps.csv", tmp_root);
+    char *steps = slurp(path);
+    assert_non_null(steps);
+    free(steps);
+    assert_non_null(strstr(err, "kick-render.so could not be loaded"));
+    assert_non_null(strstr(err, "--no-frames"));
+    free(err);
+    snprintf(path, sizeof path, "%s/f/02-first-step/figure3", tmp_root);
+    struct stat st;
+    assert_int_not_equal(stat(path, &st), 0);
+}
+
 /* A run that fails (here: CVODE gives up) exits 1 with CVODE's message and
  * leaves the earlier good output of the same run byte for byte. */
 static void failed_run_keeps_the_previous_output(void **state)
@@ -336,6 +371,7 @@ int main(void)
         cmocka_unit_test(missing_file_and_directory_are_refused),
         cmocka_unit_test(usage_errors_exit_2_and_help_has_an_example),
         cmocka_unit_test(run_writes_the_stable_output_files),
+        cmocka_unit_test(renderer_is_loaded_only_to_draw),
         cmocka_unit_test(failed_run_keeps_the_previous_output),
         cmocka_unit_test(symlink_inside_out_is_not_followed),
         cmocka_unit_test(out_through_dotdot_is_refused),
