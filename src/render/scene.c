@@ -942,10 +942,17 @@ static void draw_walker_panel(struct kick_canvas *c, const struct kick_scene *sc
         /* The legend, on the ground's bottom line (the end-of-run note
          * covers it when the run is over). */
         char hip[64], foot[64], mh[40], mf[40];
-        fmt_mass(mh, sizeof mh, tk->in.params->model.hip_mass);
-        fmt_mass(mf, sizeof mf, tk->in.params->model.foot_mass);
-        snprintf(hip, sizeof hip, "hip %s kg", mh);
-        snprintf(foot, sizeof foot, "each foot %s kg", mf);
+        const struct kick_model *md = &tk->in.params->model;
+        if (tk->scaled) { /* masses in the hip's mass M, the unit of M g l */
+            fmt_mass(mf, sizeof mf, md->foot_mass / md->hip_mass);
+            snprintf(hip, sizeof hip, "hip M");
+            snprintf(foot, sizeof foot, "each foot %s M", mf);
+        } else {
+            fmt_mass(mh, sizeof mh, md->hip_mass);
+            fmt_mass(mf, sizeof mf, md->foot_mass);
+            snprintf(hip, sizeof hip, "hip %s kg", mh);
+            snprintf(foot, sizeof foot, "each foot %s kg", mf);
+        }
         struct kick_color glow = th->color.actuated;
         glow.a = (uint8_t)(glow.a * 0.6);
         /* The legs by their own colours (the plots' are by role), what
