@@ -6,10 +6,10 @@
 /* c_k: the largest change of the post-strike state from strike k-1 to k. */
 static double change(const struct kick_strike *a, const struct kick_strike *b)
 {
-    double c = 0.0;
-    for (int i = 0; i < 4; i++)
-        c = fmax(c, fabs(b->post[i] - a->post[i]));
-    return c;
+    double c = fabs(b->post.phi1 - a->post.phi1);
+    c = fmax(c, fabs(b->post.phi2 - a->post.phi2));
+    c = fmax(c, fabs(b->post.dphi1 - a->post.dphi1));
+    return fmax(c, fabs(b->post.dphi2 - a->post.dphi2));
 }
 
 void kick_settle_assess(const struct kick_trajectory *tr, struct kick_settle *out)

@@ -236,13 +236,13 @@ int kick_stride_apply(const struct kick_stride_map *m, const double *x,
     out->step_length = s->step_length;
     out->impact_loss = s->impact_loss;
     out->actuator_work = s->actuator_work;
-    memcpy(out->pre, s->pre, sizeof out->pre);
-    memcpy(out->post, s->post, sizeof out->post);
+    out->pre = s->pre;
+    out->post = s->post;
     kick_trajectory_free(&tr);
 
-    out->x_next[0] = out->post[0];
-    out->x_next[1] = out->post[2];
-    out->x_next[2] = out->post[3];
+    out->x_next[0] = out->post.phi1;
+    out->x_next[1] = out->post.dphi1;
+    out->x_next[2] = out->post.dphi2;
     if (m->carry == KICK_CARRY_PHASE) {
         double th = fmod(x[3] + m->p.actuation.omega * T, 2.0 * M_PI);
         out->x_next[3] = th < 0.0 ? th + 2.0 * M_PI : th;

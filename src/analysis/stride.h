@@ -55,7 +55,7 @@ struct kick_stride {
     double step_length;     /* m */
     double impact_loss;     /* J, at the strike that ends the step */
     double actuator_work;   /* J, over the step */
-    double pre[4], post[4]; /* the strike, as in struct kick_strike */
+    struct kick_state pre, post; /* the strike, as in struct kick_strike */
     enum kick_outcome outcome; /* walking when the step ended with a heel strike */
     char reason[256];
 };

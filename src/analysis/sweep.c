@@ -234,7 +234,7 @@ static void undefined_cell(struct kick_sweep_cell *c)
  * the cell before it. */
 struct handoff {
     int valid;                           /* 0: start from the run's own state */
-    double post[4];                      /* phi1, phi2, dphi1, dphi2 just after the strike */
+    struct kick_state post;              /* just after the strike */
     double phase;                        /* rad, the sine's phase there */
     double prior[KICK_STRIDE_MAX_CARRY]; /* earlier strikes, s before it, most recent first */
     int n_prior;
@@ -244,10 +244,10 @@ struct handoff {
 static void start_from(struct kick_params *q, const struct handoff *from, double *prior,
                        int *n_prior)
 {
-    q->run.phi1 = from->post[0];
-    q->run.phi2 = from->post[1];
-    q->run.dphi1 = from->post[2];
-    q->run.dphi2 = from->post[3];
+    q->run.phi1 = from->post.phi1;
+    q->run.phi2 = from->post.phi2;
+    q->run.dphi1 = from->post.dphi1;
+    q->run.dphi2 = from->post.dphi2;
     q->run.start = KICK_START_INITIAL;
     if (q->actuation.profile == KICK_PROFILE_SINE)
         q->actuation.phase = from->phase;
@@ -266,8 +266,7 @@ static void hand_on(const struct kick_params *q, const struct kick_trajectory *t
         return; /* no strike: the next cell starts where this one did */
     const struct kick_strike *last = &tr->strikes[n - 1];
     to->valid = 1;
-    for (int k = 0; k < 4; k++)
-        to->post[k] = last->post[k];
+    to->post = last->post;
     to->phase = kick_wrap_angle(q->actuation.omega * last->t + q->actuation.phase);
     to->n_prior = 0;
     for (size_t k = n - 1; to->n_prior < KICK_STRIDE_MAX_CARRY; k--) {
@@ -335,7 +334,7 @@ static long compute_cell(const struct kick_sweep_result *r, const struct kick_pa
         const size_t na = n < KICK_SWEEP_ALPHA ? n : KICK_SWEEP_ALPHA;
         c->n_alpha = (int)na;
         for (size_t k = 0; k < na; k++)
-            c->alpha[k] = tr.strikes[n - na + k].post[0];
+            c->alpha[k] = tr.strikes[n - na + k].post.phi1;
     }
     struct kick_settle settle;
     kick_settle_assess(&tr, &settle);

@@ -130,7 +130,7 @@ static int describe(struct kick_fixpoint_figure *f, const struct kick_stride_map
             continue;
         }
         for (size_t k = 0; k < tr.n_strikes && n <= KICK_FIXPOINT_FIGURE_STRIDES; k++)
-            v[n++] = tr.strikes[k].post[2];
+            v[n++] = tr.strikes[k].post.dphi1;
         const int walked = tr.outcome == KICK_OUTCOME_WALKING;
         if (best_n == 0 || walked || n > best_n) {
             best_nudge = nudge;

@@ -48,8 +48,8 @@ static int write_steps(const char *dir, const struct kick_trajectory *tr, char *
         const struct kick_strike *s = &tr->strikes[i];
         fprintf(f, "%d,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,"
                    "%.12g,%.12g,%.12g,%.12g,%.12g\n",
-                s->step, s->t, s->pre[0], s->pre[1], s->pre[2], s->pre[3], s->post[0],
-                s->post[1], s->post[2], s->post[3], s->energy_pre, s->energy_post,
+                s->step, s->t, s->pre.phi1, s->pre.phi2, s->pre.dphi1, s->pre.dphi2, s->post.phi1,
+                s->post.phi2, s->post.dphi1, s->post.dphi2, s->energy_pre, s->energy_post,
                 s->impact_loss, s->actuator_work, s->step_length, s->impulse_normal,
                 s->friction_needed);
     }

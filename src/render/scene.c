@@ -1654,7 +1654,7 @@ static void strike_jump(struct kick_canvas *c, const struct kick_plot *pe,
                         double w)
 {
     const struct kick_theme *th = pe->th;
-    const double us = spring_energy(pp, st->pre[0], st->pre[1]);
+    const double us = spring_energy(pp, st->pre.phi1, st->pre.phi2);
     const double e0 = (st->energy_pre + us) / eu, push = st->push_work / eu;
     const double loss = st->impact_loss / eu;
     const double lw = 2.2 * w;

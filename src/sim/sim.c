@@ -460,7 +460,7 @@ static enum stretch_end heel_strike(struct sim *s, struct kick_integrator *mem, 
     *ks = (struct kick_strike){
         .step = step + 1,
         .t = t,
-        .pre = {pre.phi1, pre.phi2, pre.dphi1, pre.dphi2},
+        .pre = pre,
         .actuator_work = y[4] + push_work,
         .push_work = push_work,
         .step_length = -res.foot_step[0],
@@ -481,10 +481,7 @@ static enum stretch_end heel_strike(struct sim *s, struct kick_integrator *mem, 
     s->stance_x += res.foot_step[0];
     s->stance_leg = 1 - s->stance_leg;
     ks->stance_x = s->stance_x;
-    ks->post[0] = res.post.phi1;
-    ks->post[1] = res.post.phi2;
-    ks->post[2] = res.post.dphi1;
-    ks->post[3] = res.post.dphi2;
+    ks->post = res.post;
     ks->energy_pre = e_pre;
     ks->energy_post = total_energy(s, t, &res.post);
     /* what the event put in (the pushes) less what it took out */

@@ -10,6 +10,8 @@
 
 #include <stddef.h>
 
+#include "model/biped.h"
+
 /* One instant of the run. Samples come on the frame clock plus every event
  * instant; a heel strike gives two samples with the same t (pre, post). */
 struct kick_sample {
@@ -36,8 +38,8 @@ struct kick_sample {
 struct kick_strike {
     int step;              /* 1 for the first strike */
     double t;              /* s */
-    double pre[4];         /* phi1, phi2, dphi1, dphi2 before */
-    double post[4];        /* the same after, roles swapped */
+    struct kick_state pre;  /* just before the impulse */
+    struct kick_state post; /* just after it, roles swapped */
     double energy_pre, energy_post; /* J */
     double impact_loss;    /* J, energy_pre - energy_post */
     double actuator_work;  /* J, done by the actuators over the step ending here,

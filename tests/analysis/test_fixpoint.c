@@ -201,9 +201,9 @@ static void actuated_gait_repeats(void **state)
     double dev = 0.0, dt = 0.0, t_prev = 0.0;
     for (size_t i = 0; i < tr.n_strikes; i++) {
         const struct kick_strike *s = &tr.strikes[i];
-        dev = fmax(dev, fabs(s->post[0] - fp.alpha));
-        dev = fmax(dev, fabs(s->post[2] - fp.dphi1));
-        dev = fmax(dev, fabs(s->post[3] - fp.dphi2));
+        dev = fmax(dev, fabs(s->post.phi1 - fp.alpha));
+        dev = fmax(dev, fabs(s->post.dphi1 - fp.dphi1));
+        dev = fmax(dev, fabs(s->post.dphi2 - fp.dphi2));
         dt = fmax(dt, fabs(s->t - t_prev - fp.period));
         t_prev = s->t;
     }
@@ -254,11 +254,11 @@ static void map_composes_like_a_run(void **state)
         assert_int_equal(kick_simulate(&q, &o, &tr), 0);
         assert_int_equal(tr.n_strikes, 2);
         print_message("case %d (n = %d): x2 = %.10f %.10f %.10f, run %.10f %.10f %.10f\n", c,
-                      m.n, s2.x_next[0], s2.x_next[1], s2.x_next[2], tr.strikes[1].post[0],
-                      tr.strikes[1].post[2], tr.strikes[1].post[3]);
-        assert_near(s2.x_next[0], tr.strikes[1].post[0], 1e-8);
-        assert_near(s2.x_next[1], tr.strikes[1].post[2], 1e-8);
-        assert_near(s2.x_next[2], tr.strikes[1].post[3], 1e-8);
+                      m.n, s2.x_next[0], s2.x_next[1], s2.x_next[2], tr.strikes[1].post.phi1,
+                      tr.strikes[1].post.dphi1, tr.strikes[1].post.dphi2);
+        assert_near(s2.x_next[0], tr.strikes[1].post.phi1, 1e-8);
+        assert_near(s2.x_next[1], tr.strikes[1].post.dphi1, 1e-8);
+        assert_near(s2.x_next[2], tr.strikes[1].post.dphi2, 1e-8);
         assert_near(s1.period + s2.period, tr.strikes[1].t, 1e-8);
         if (m.carry == KICK_CARRY_PHASE)
             assert_near(kick_wrap_angle(s2.x_next[3] - (0.3 + 1.0 * tr.strikes[1].t)), 0.0,
@@ -290,23 +290,23 @@ static void map_carries_pending_kicks(void **state)
     assert_int_equal(kick_simulate(&p, NULL, &tr), 0);
     assert_int_equal(tr.n_strikes, 5);
     const struct kick_strike *s = tr.strikes;
-    double x[KICK_STRIDE_MAX_DIM] = {s[1].post[0], s[1].post[2], s[1].post[3]};
+    double x[KICK_STRIDE_MAX_DIM] = {s[1].post.phi1, s[1].post.dphi1, s[1].post.dphi2};
     const double t_strikes[3] = {s[1].t, s[0].t, 0.0}; /* 2, 1 and the start */
     for (int k = 0; k < m.n_durations; k++)
         x[3 + k] = k < 2 ? t_strikes[k] - t_strikes[k + 1] : 10.0; /* long over */
     struct kick_stride s3, s4;
     assert_int_equal(kick_stride_apply(&m, x, &s3), 0);
-    assert_near(s3.phi2, s[1].post[1], 1e-9);
+    assert_near(s3.phi2, s[1].post.phi2, 1e-9);
     assert_int_equal(kick_stride_apply(&m, s3.x_next, &s4), 0);
     const struct kick_stride *got[2] = {&s3, &s4};
     for (int k = 0; k < 2; k++) {
         const struct kick_strike *w = &s[2 + k];
         print_message("strike %d: map %.10f %.10f %.10f, run %.10f %.10f %.10f\n", 3 + k,
-                      got[k]->x_next[0], got[k]->x_next[1], got[k]->x_next[2], w->post[0],
-                      w->post[2], w->post[3]);
-        assert_near(got[k]->x_next[0], w->post[0], 1e-8);
-        assert_near(got[k]->x_next[1], w->post[2], 1e-8);
-        assert_near(got[k]->x_next[2], w->post[3], 1e-8);
+                      got[k]->x_next[0], got[k]->x_next[1], got[k]->x_next[2], w->post.phi1,
+                      w->post.dphi1, w->post.dphi2);
+        assert_near(got[k]->x_next[0], w->post.phi1, 1e-8);
+        assert_near(got[k]->x_next[1], w->post.dphi1, 1e-8);
+        assert_near(got[k]->x_next[2], w->post.dphi2, 1e-8);
         assert_near(got[k]->period, w->t - s[1 + k].t, 1e-8);
         assert_near(got[k]->actuator_work, w->actuator_work, 1e-8);
     }
@@ -331,7 +331,7 @@ static void start_on_the_gait(void **state)
     assert_int_equal(kick_simulate(&p, NULL, &tr), 0);
     assert_int_equal(tr.n_strikes, 20);
     for (size_t i = 0; i < tr.n_strikes; i++)
-        assert_near(tr.strikes[i].post[0], p.run.phi1, 1e-7);
+        assert_near(tr.strikes[i].post.phi1, p.run.phi1, 1e-7);
     kick_trajectory_free(&tr);
 
     struct kick_fixpoint fp;

@@ -168,7 +168,7 @@ static void grid_matches_cells(void **state)
             k += snprintf(want + k, sizeof want - (size_t)k, ",%s", b);
             const size_t na = n < 16 ? n : 16;
             for (size_t a = 0; a < 16; a++) {
-                num_text(b, sizeof b, a < na ? tr.strikes[n - na + a].post[0] : NAN);
+                num_text(b, sizeof b, a < na ? tr.strikes[n - na + a].post.phi1 : NAN);
                 k += snprintf(want + k, sizeof want - (size_t)k, ",%s", b);
             }
             line = strtok(NULL, "\n");
@@ -236,24 +236,24 @@ static void jobs_do_not_matter(void **state)
 
 /* The last post-strike state of a run of Q (started from FROM when not
  * NULL) into POST; the run's strikes into *STEPS and its alphas into A. */
-static void run_by_hand(struct kick_params *q, const double *from, double *post, int *steps,
-                        double *a)
+static void run_by_hand(struct kick_params *q, const struct kick_state *from,
+                        struct kick_state *post, int *steps, double *a)
 {
     if (from) {
-        q->run.phi1 = from[0];
-        q->run.phi2 = from[1];
-        q->run.dphi1 = from[2];
-        q->run.dphi2 = from[3];
+        q->run.phi1 = from->phi1;
+        q->run.phi2 = from->phi2;
+        q->run.dphi1 = from->dphi1;
+        q->run.dphi2 = from->dphi2;
     }
     const struct kick_sim_options o = {.record_samples = 0};
     struct kick_trajectory tr;
     assert_int_equal(kick_simulate(q, &o, &tr), 0);
     *steps = (int)tr.n_strikes;
     if (tr.n_strikes > 0)
-        memcpy(post, tr.strikes[tr.n_strikes - 1].post, 4 * sizeof *post);
+        *post = tr.strikes[tr.n_strikes - 1].post;
     const size_t n = tr.n_strikes, na = n < KICK_SWEEP_ALPHA ? n : KICK_SWEEP_ALPHA;
     for (size_t k = 0; k < na; k++)
-        a[k] = tr.strikes[n - na + k].post[0];
+        a[k] = tr.strikes[n - na + k].post.phi1;
     kick_trajectory_free(&tr);
 }
 
@@ -285,7 +285,7 @@ static void continue_starts_each_cell_where_the_one_before_ended(void **state)
     const size_t nx = (size_t)r.axis[0].count;
     int differs = 0;
     for (size_t iy = 0; iy < (size_t)r.axis[1].count; iy++) {
-        double post[4] = {0};
+        struct kick_state post = {0};
         int have = 0;
         for (size_t ix = 0; ix < nx; ix++) {
             const size_t i = iy * nx + ix;
@@ -293,7 +293,7 @@ static void continue_starts_each_cell_where_the_one_before_ended(void **state)
             int steps = 0;
             double a[KICK_SWEEP_ALPHA];
             assert_int_equal(kick_sweep_cell_params(&r, base, i, &q, err, sizeof err), 0);
-            run_by_hand(&q, have ? post : NULL, post, &steps, a);
+            run_by_hand(&q, have ? &post : NULL, &post, &steps, a);
             have = have || steps > 0;
             assert_int_equal(r.cells[i].steps, steps);
             assert_memory_equal(r.cells[i].alpha, a,

@@ -402,8 +402,8 @@ static void feedback_stabilises_an_unstable_gait(void **state)
     double e[2];
     for (int k = 0; k < 2; k++) {
         const struct kick_strike *s = &tr.strikes[k ? 15 : 5];
-        e[k] = hypot(hypot(s->post[0] - closed.alpha, s->post[2] - closed.dphi1),
-                     s->post[3] - closed.dphi2);
+        e[k] = hypot(hypot(s->post.phi1 - closed.alpha, s->post.dphi1 - closed.dphi1),
+                     s->post.dphi2 - closed.dphi2);
     }
     const double rate = pow(e[1] / e[0], 1.0 / 10.0);
     print_message("measured decay per step %.5f\n", rate);

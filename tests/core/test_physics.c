@@ -280,10 +280,10 @@ static void figure3_start_makes_one_symmetric_step(void **state)
     assert_true(tr.n_strikes >= 1);
     const struct kick_strike *s = &tr.strikes[0];
     assert_near(s->t, 0.36, 0.01);
-    assert_near(s->pre[0], -0.20, 0.002);
-    assert_near(s->pre[1], -0.20, 0.002);
+    assert_near(s->pre.phi1, -0.20, 0.002);
+    assert_near(s->pre.phi2, -0.20, 0.002);
     /* the strike is located to the solver's tolerance: phi1 = phi2 there */
-    assert_near(s->pre[0], s->pre[1], 1e-8);
+    assert_near(s->pre.phi1, s->pre.phi2, 1e-8);
     /* Figure 4: the second step fails */
     assert_int_equal(tr.n_strikes, 1);
     assert_int_equal(tr.outcome, KICK_OUTCOME_FELL);
@@ -316,8 +316,8 @@ static void simplest_walking_model_reaches_garcias_gait(void **state)
     assert_int_equal(tr.outcome, KICK_OUTCOME_WALKING);
     assert_int_equal(tr.n_strikes, 20);
     const struct kick_strike *s = &tr.strikes[19];
-    assert_near(s->post[0], 0.20031, 1e-4);
-    assert_near(s->post[2], -0.19983, 1e-4);
+    assert_near(s->post.phi1, 0.20031, 1e-4);
+    assert_near(s->post.dphi1, -0.19983, 1e-4);
     /* passive walking: what the slope gives per step, the strike takes */
     const double drop = p.model.hip_mass * p.model.gravity * sin(p.model.slope) * s->step_length;
     assert_near(s->impact_loss, drop, 1e-4 * drop + 1e-7);
@@ -455,22 +455,25 @@ static void a_run_can_start_mid_walk_with_kicks_pending(void **state)
     assert_true(k1->t > 0.3 && k1->t < 0.8);
 
     struct kick_params q = p;
-    q.run = (struct kick_start){k1->post[0], k1->post[2], k1->post[1], k1->post[3], 1, 10.0,
-                                KICK_START_INITIAL};
+    q.run = (struct kick_start){k1->post.phi1, k1->post.dphi1, k1->post.phi2, k1->post.dphi2,
+                                1, 10.0, KICK_START_INITIAL};
     const double prior[1] = {-k1->t};
     const struct kick_sim_options o = {0.0, 0, NULL, 0, prior, 1};
     assert_int_equal(kick_simulate(&q, &o, &rest), 0);
     assert_int_equal(rest.n_strikes, 1);
     assert_near(rest.strikes[0].t, k2->t - k1->t, 1e-8);
-    for (int i = 0; i < 4; i++)
-        assert_near(rest.strikes[0].post[i], k2->post[i], 1e-7);
+    const struct kick_state *got = &rest.strikes[0].post, *want = &k2->post;
+    assert_near(got->phi1, want->phi1, 1e-7);
+    assert_near(got->phi2, want->phi2, 1e-7);
+    assert_near(got->dphi1, want->dphi1, 1e-7);
+    assert_near(got->dphi2, want->dphi2, 1e-7);
     assert_near(rest.strikes[0].actuator_work, k2->actuator_work, 1e-8);
 
     /* without the prior strike the pending kick is missing: another step */
     const struct kick_sim_options none = {0.0, 0, NULL, 0, NULL, 0};
     struct kick_trajectory wrong;
     assert_int_equal(kick_simulate(&q, &none, &wrong), 0);
-    assert_true(wrong.n_strikes == 0 || fabs(wrong.strikes[0].post[0] - k2->post[0]) > 1e-4);
+    assert_true(wrong.n_strikes == 0 || fabs(wrong.strikes[0].post.phi1 - k2->post.phi1) > 1e-4);
     kick_trajectory_free(&wrong);
     kick_trajectory_free(&whole);
     kick_trajectory_free(&rest);

@@ -116,8 +116,8 @@ static void strikes(struct kick_trajectory *tr, size_t n, double (*f)(size_t),
     memset(s, 0, sizeof s);
     for (size_t k = 0; k < n; k++) {
         s[k].step = (int)k + 1;
-        s[k].post[0] = f(k);
-        s[k].post[2] = -1.0; /* the same every step */
+        s[k].post.phi1 = f(k);
+        s[k].post.dphi1 = -1.0; /* the same every step */
     }
     memset(tr, 0, sizeof *tr);
     tr->strikes = s;

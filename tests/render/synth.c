@@ -150,8 +150,9 @@ int synth_walk(struct kick_trajectory *tr, const struct kick_params *p,
             struct kick_strike *st = &tr->strikes[tr->n_strikes++];
             st->step = step + 1;
             st->t = t_strike;
-            st->pre[0] = pre.phi1; st->pre[1] = pre.phi2;
-            st->pre[2] = pre.dphi1; st->pre[3] = pre.dphi2;
+            st->pre = (struct kick_state){
+                .phi1 = pre.phi1, .phi2 = pre.phi2, .dphi1 = pre.dphi1, .dphi2 = pre.dphi2,
+            };
             st->energy_pre = pre.energy;
             double new_stance = pre.foot_x;
             st->step_length = fabs(new_stance - stance_x);
@@ -172,8 +173,9 @@ int synth_walk(struct kick_trajectory *tr, const struct kick_params *p,
             }
             synth_positions(&post);
             post.energy = energy(p, &post) * 0.97;
-            st->post[0] = post.phi1; st->post[1] = post.phi2;
-            st->post[2] = post.dphi1; st->post[3] = post.dphi2;
+            st->post = (struct kick_state){
+                .phi1 = post.phi1, .phi2 = post.phi2, .dphi1 = post.dphi1, .dphi2 = post.dphi2,
+            };
             st->energy_post = post.energy;
             st->impact_loss = st->energy_pre - st->energy_post;
             if (push(tr, &post))
