@@ -23,7 +23,8 @@ double kick_wrap_angle(double a)
 /* Pulses whose bumps may outlast their step (the drives say what they carry). */
 static int pulses(const struct kick_params *p)
 {
-    return kick_drives_carry(p) == KICK_CARRY_DURATIONS;
+    const struct kick_drive_settings ds = kick_params_drives(p);
+    return kick_drives_carry(&ds) == KICK_CARRY_DURATIONS;
 }
 
 int kick_stride_is_phase(const struct kick_stride_map *m, int i)
@@ -68,7 +69,8 @@ int kick_stride_init_k(struct kick_stride_map *m, const struct kick_params *p, i
     m->p = *p;
     m->n = 3;
     m->carry = KICK_CARRY_NONE;
-    const enum kick_carry carry = kick_drives_carry(p);
+    const struct kick_drive_settings ds = kick_params_drives(p);
+    const enum kick_carry carry = kick_drives_carry(&ds);
     if (carry == KICK_CARRY_PHASE) {
         m->carry = KICK_CARRY_PHASE;
         m->n = 4;
@@ -176,7 +178,8 @@ int kick_stride_start(const struct kick_stride_map *m, const double *x,
     struct kick_drives a;
     struct kick_leg_lengths L;
     const struct kick_state st0 = {.phi1 = x[0], .phi2 = x[0], .dphi1 = x[1], .dphi2 = x[2]};
-    kick_drives_init(&a, &m->p, m->p.model.leg_length);
+    const struct kick_drive_settings ds = kick_params_drives(&m->p);
+    kick_drives_init(&a, &ds, m->p.model.leg_length);
     for (int i = *n_prior - 1; i >= 0; i--)
         /* prior[0..n_prior) was filled above */
         if (kick_drives_strike(&a, prior[i], (i + 1) % 2, NULL)) { // NOLINT(clang-analyzer-core.CallAndMessage)

@@ -251,7 +251,8 @@ static void start_from(struct kick_params *q, const struct handoff *from, double
     q->run.start = KICK_START_INITIAL;
     if (q->actuation.profile == KICK_PROFILE_SINE)
         q->actuation.phase = from->phase;
-    *n_prior = kick_drives_carry(q) == KICK_CARRY_DURATIONS ? from->n_prior : 0;
+    const struct kick_drive_settings ds = kick_params_drives(q);
+    *n_prior = kick_drives_carry(&ds) == KICK_CARRY_DURATIONS ? from->n_prior : 0;
     for (int k = 0; k < *n_prior; k++)
         prior[k] = from->prior[k];
 }

@@ -7,6 +7,10 @@
  * Because the initial state is a setting like any other, a sweep axis can
  * name `run.phi1` as easily as `actuation.delay`.
  *
+ * The physical sections' types (the walker, the strike, the drives) are the
+ * model's, in model/params.h; this header adds the run's events, solver,
+ * pictures and start, and composes them.
+ *
  * Units are SI throughout; angles follow the paper (docs/physics.md): the hip is
  * at l1 (sin phi1, cos phi1) from the stance foot, the swing foot at
  * hip + l2 (sin phi2, -cos phi2), and the walker advances toward -x.
@@ -16,44 +20,16 @@
 
 #include <stdbool.h>
 
-enum kick_equations {
-    KICK_EQ_DERIVED, /* our own derivation from the Lagrangian (default) */
-    KICK_EQ_PAPER    /* the paper's Eqs. (2)-(5) exactly as printed */
-};
+#include "model/params.h"
 
 enum kick_scuffing {
     KICK_SCUFF_IGNORE, /* the swing foot may pass through the floor at mid-stance */
     KICK_SCUFF_FALL    /* touching the floor anywhere but ahead ends the run */
 };
 
-enum kick_profile {
-    KICK_PROFILE_NONE,  /* constant legs, l = l0 */
-    KICK_PROFILE_SINE,  /* both legs l0 + A sin(omega t + phase), one clock */
-    KICK_PROFILE_PULSE  /* a sin^2 bump per heel strike on the chosen legs */
-};
-
-enum kick_legs {
-    KICK_LEGS_BOTH,   /* both legs get the bump */
-    KICK_LEGS_STANCE, /* the leg that is the stance leg after the strike */
-    KICK_LEGS_SWING   /* the leg that is the swing leg after the strike */
-};
-
-enum kick_pushoff_timing {
-    KICK_PUSH_BEFORE, /* just before the heel strike, the leading foot still in the air */
-    KICK_PUSH_AFTER   /* just after it, the new stance foot pinned */
-};
-
 enum kick_events_backward {
     KICK_BACKWARD_FALL, /* the stance leg rotating back past its start ends the run */
     KICK_BACKWARD_ALLOW /* it may rock back and walk on */
-};
-
-/* The setting a feedback drive sets after each strike. */
-enum kick_feedback_setting {
-    KICK_FEEDBACK_NONE,            /* no feedback */
-    KICK_FEEDBACK_PUSHOFF_IMPULSE, /* pushoff.impulse */
-    KICK_FEEDBACK_AMPLITUDE,       /* actuation.amplitude of the pulses */
-    KICK_FEEDBACK_HIP_TORQUE       /* hip.torque */
 };
 
 enum kick_start_kind {
@@ -95,66 +71,11 @@ enum kick_render_units {
     KICK_UNITS_SCALED /* time in sqrt(l0/g), energy in M g l0 */
 };
 
-struct kick_model {
-    double hip_mass;   /* M, kg, > 0 */
-    double foot_mass;  /* m, kg, > 0 (each foot) */
-    double leg_length; /* l0, m, > 0: the unactuated length of both legs */
-    double gravity;    /* g, m/s^2, > 0 */
-    double slope;      /* gamma, rad, floor tilt, downhill toward -x */
-    enum kick_equations equations;
-};
-
-struct kick_impact {
-    double restitution; /* eta, 0..1: v_n+ = -eta v_n- at the striking foot */
-};
-
 struct kick_events {
     enum kick_scuffing scuffing;
     double min_step;      /* rad: a strike counts when phi1 <= -min_step */
     double max_step_time; /* s: no heel strike within this long is a fall */
     enum kick_events_backward backward; /* what tipping back past the start means */
-};
-
-struct kick_actuation {
-    enum kick_profile profile;
-    double amplitude; /* A, m, |A| < l0 */
-    double omega;     /* sine: rad/s */
-    double phase;     /* sine: rad */
-    double delay;     /* pulse: s after the strike the bump starts, >= 0 */
-    double width;     /* pulse: s the bump lasts, > 0 */
-    enum kick_legs legs; /* pulse: which role gets the bump */
-};
-
-/* A push along the trailing leg at each heel strike (Kuo 2002). */
-struct kick_pushoff {
-    double impulse; /* P, N s, >= 0: delivered along the trailing leg */
-    enum kick_pushoff_timing timing;
-};
-
-/* Torques between the legs: a spring and a sin^2 pulse after each strike. */
-struct kick_hip {
-    double stiffness;  /* k, N m/rad, >= 0: torque -k (theta - rest_angle) */
-    double rest_angle; /* theta0, rad: the spring's rest angle between the legs */
-    double torque;     /* N m, peak of the pulse; > 0 swings the swing leg forward */
-    double delay;      /* s from the heel strike to the pulse's start, >= 0 */
-    double width;      /* s the pulse lasts, > 0 (cut short by the next strike) */
-};
-
-/* The target of a feedback: the open-loop gait, or a given post-strike state. */
-struct kick_feedback_target {
-    int fixpoint;    /* 1: the open-loop periodic gait's post-strike state */
-    double value[3]; /* alpha (rad), dphi1, dphi2 (rad/s) when not fixpoint, or once resolved */
-    int resolved;    /* 1: value[] holds the target (set by analysis for fixpoint) */
-};
-
-/* Step-to-step feedback: after each strike one setting becomes its lesson
- * value plus the gains times the post-strike state's distance from target. */
-struct kick_feedback {
-    enum kick_feedback_setting setting;
-    double gain_alpha;             /* setting's unit per rad */
-    double gain_dphi1, gain_dphi2; /* setting's unit per rad/s */
-    struct kick_feedback_target target;
-    double min, max;               /* the setting is clamped to [min, max] */
 };
 
 /* The integrator (sim/integrator.h). */
@@ -195,17 +116,28 @@ struct kick_start {
 };
 
 struct kick_params {
-    struct kick_model model;
-    struct kick_impact impact;
-    struct kick_events events;
-    struct kick_actuation actuation;
-    struct kick_pushoff pushoff;
-    struct kick_hip hip;
-    struct kick_feedback feedback;
-    struct kick_solver solver;
-    struct kick_render render;
-    struct kick_start run;
+    struct kick_model model;         /* [model]: the walker and its floor (model/params.h) */
+    struct kick_impact impact;       /* [impact]: the heel-strike law (model/params.h) */
+    struct kick_events events;       /* [events]: what ends a step or the run */
+    struct kick_actuation actuation; /* [actuation]: leg lengths (model/params.h) */
+    struct kick_pushoff pushoff;     /* [pushoff] (model/params.h) */
+    struct kick_hip hip;             /* [hip] (model/params.h) */
+    struct kick_feedback feedback;   /* [feedback] (model/params.h) */
+    struct kick_solver solver;       /* [solver]: the integrator's settings */
+    struct kick_render render;       /* [render]: the pictures */
+    struct kick_start run;           /* [run NAME]: the initial state and budget */
 };
+
+/* The drives' view of P (model/drive.h): pointers into it. */
+static inline struct kick_drive_settings kick_params_drives(const struct kick_params *p)
+{
+    return (struct kick_drive_settings){
+        .actuation = &p->actuation,
+        .pushoff = &p->pushoff,
+        .hip = &p->hip,
+        .feedback = &p->feedback,
+    };
+}
 
 /* The defaults every lesson starts from (the paper's biped, level floor). */
 void kick_params_default(struct kick_params *p);

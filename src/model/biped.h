@@ -15,7 +15,7 @@
 #ifndef KICK_BIPED_H
 #define KICK_BIPED_H
 
-#include "lesson/params.h"
+#include "model/params.h"
 
 /* The constants of the equations of motion. */
 struct kick_biped {

@@ -20,7 +20,7 @@ const struct kick_drive_type *kick_drive_type_of(enum kick_drive_id id)
     return (int)id >= 0 && id < KICK_N_DRIVES ? drive_table[id] : NULL;
 }
 
-void kick_drives_init(struct kick_drives *d, const struct kick_params *p, double l0)
+void kick_drives_init(struct kick_drives *d, const struct kick_drive_settings *p, double l0)
 {
     memset(d, 0, sizeof *d);
     d->l0 = l0;
@@ -36,7 +36,7 @@ void kick_drives_init(struct kick_drives *d, const struct kick_params *p, double
     }
 }
 
-int kick_drives_any(const struct kick_params *p)
+int kick_drives_any(const struct kick_drive_settings *p)
 {
     for (int i = 0; i < KICK_N_DRIVES; i++)
         if (drive_table[i]->active(p))
@@ -110,7 +110,7 @@ int kick_drives_strike(struct kick_drives *d, double t, int stance_leg,
     return rc;
 }
 
-enum kick_carry kick_drives_carry(const struct kick_params *p)
+enum kick_carry kick_drives_carry(const struct kick_drive_settings *p)
 {
     for (int i = 0; i < KICK_N_DRIVES; i++) {
         const struct kick_drive_type *t = drive_table[i];

@@ -34,7 +34,7 @@
 #ifndef KICK_DRIVE_H
 #define KICK_DRIVE_H
 
-#include "lesson/params.h"
+#include "model/params.h"
 #include "model/biped.h"
 
 #define KICK_MAX_BUMPS 64 /* pulses pending or running at one time */
@@ -127,8 +127,8 @@ struct kick_drive_type {
     const char *name; /* as in lesson files: the section or profile that turns it on */
     const char *doc;  /* one line: what it does */
     const char *keys; /* the lesson keys it reads */
-    int (*active)(const struct kick_params *p);
-    void (*init)(struct kick_drives *d, const struct kick_params *p);
+    int (*active)(const struct kick_drive_settings *p);
+    void (*init)(struct kick_drives *d, const struct kick_drive_settings *p);
     void (*leg)(const struct kick_drives *d, double t, int leg, double *l, double *dl,
                 double *ddl);
     void (*force)(const struct kick_drives *d, double t, const struct kick_state *s,
@@ -137,7 +137,7 @@ struct kick_drive_type {
     double (*next_break)(const struct kick_drives *d, double t);
     void (*segment)(struct kick_drives *d, double t0, double t1);
     int (*strike)(struct kick_drives *d, double t, int stance_leg, const struct kick_state *post);
-    enum kick_carry (*carry)(const struct kick_params *p);
+    enum kick_carry (*carry)(const struct kick_drive_settings *p);
 };
 
 extern const struct kick_drive_type kick_drive_sine_type, kick_drive_pulse_type,
@@ -147,7 +147,7 @@ extern const struct kick_drive_type kick_drive_sine_type, kick_drive_pulse_type,
 const struct kick_drive_type *kick_drive_type_of(enum kick_drive_id id);
 
 /* Sets up the drives the settings p switch on, with legs of length l0. */
-void kick_drives_init(struct kick_drives *d, const struct kick_params *p, double l0);
+void kick_drives_init(struct kick_drives *d, const struct kick_drive_settings *p, double l0);
 
 /* Length, rate and acceleration of physical leg `leg` at t. */
 void kick_drives_leg(const struct kick_drives *d, double t, int leg, double *l, double *dl,
@@ -178,9 +178,9 @@ int kick_drives_strike(struct kick_drives *d, double t, int stance_leg,
                        const struct kick_state *post);
 
 /* What the run's drives carry across the section (the first that carries). */
-enum kick_carry kick_drives_carry(const struct kick_params *p);
+enum kick_carry kick_drives_carry(const struct kick_drive_settings *p);
 
 /* 1 when the settings switch some drive on. */
-int kick_drives_any(const struct kick_params *p);
+int kick_drives_any(const struct kick_drive_settings *p);
 
 #endif

@@ -15,25 +15,25 @@
 
 #include <math.h>
 
-static int feedback_active(const struct kick_params *p)
+static int feedback_active(const struct kick_drive_settings *p)
 {
-    return p->feedback.setting != KICK_FEEDBACK_NONE;
+    return p->feedback->setting != KICK_FEEDBACK_NONE;
 }
 
-static double base_value(const struct kick_params *p)
+static double base_value(const struct kick_drive_settings *p)
 {
-    switch (p->feedback.setting) {
-    case KICK_FEEDBACK_PUSHOFF_IMPULSE: return p->pushoff.impulse;
-    case KICK_FEEDBACK_AMPLITUDE: return p->actuation.amplitude;
-    case KICK_FEEDBACK_HIP_TORQUE: return p->hip.torque;
+    switch (p->feedback->setting) {
+    case KICK_FEEDBACK_PUSHOFF_IMPULSE: return p->pushoff->impulse;
+    case KICK_FEEDBACK_AMPLITUDE: return p->actuation->amplitude;
+    case KICK_FEEDBACK_HIP_TORQUE: return p->hip->torque;
     case KICK_FEEDBACK_NONE: break;
     }
     return 0.0;
 }
 
-static void feedback_init(struct kick_drives *d, const struct kick_params *p)
+static void feedback_init(struct kick_drives *d, const struct kick_drive_settings *p)
 {
-    const struct kick_feedback *f = &p->feedback;
+    const struct kick_feedback *f = p->feedback;
     d->feedback = (struct kick_drive_feedback){
         .setting = f->setting,
         .base = base_value(p),

@@ -19,20 +19,20 @@
 
 #include <math.h>
 
-static int hip_active(const struct kick_params *p)
+static int hip_active(const struct kick_drive_settings *p)
 {
-    return p->hip.stiffness != 0.0 || p->hip.torque != 0.0
-        || p->feedback.setting == KICK_FEEDBACK_HIP_TORQUE;
+    return p->hip->stiffness != 0.0 || p->hip->torque != 0.0
+        || p->feedback->setting == KICK_FEEDBACK_HIP_TORQUE;
 }
 
-static void hip_init(struct kick_drives *d, const struct kick_params *p)
+static void hip_init(struct kick_drives *d, const struct kick_drive_settings *p)
 {
     d->hip = (struct kick_drive_hip){
-        .stiffness = p->hip.stiffness,
-        .rest_angle = p->hip.rest_angle,
-        .torque = p->hip.torque,
-        .delay = p->hip.delay,
-        .width = p->hip.width,
+        .stiffness = p->hip->stiffness,
+        .rest_angle = p->hip->rest_angle,
+        .torque = p->hip->torque,
+        .delay = p->hip->delay,
+        .width = p->hip->width,
         .t_start = INFINITY, /* no pulse before the first strike hook */
     };
 }

@@ -12,18 +12,18 @@
 
 #include <math.h>
 
-static int pulse_active(const struct kick_params *p)
+static int pulse_active(const struct kick_drive_settings *p)
 {
-    return p->actuation.profile == KICK_PROFILE_PULSE;
+    return p->actuation->profile == KICK_PROFILE_PULSE;
 }
 
-static void pulse_init(struct kick_drives *d, const struct kick_params *p)
+static void pulse_init(struct kick_drives *d, const struct kick_drive_settings *p)
 {
     d->pulse = (struct kick_drive_pulse){
-        .amplitude = p->actuation.amplitude,
-        .delay = p->actuation.delay,
-        .width = p->actuation.width,
-        .legs = p->actuation.legs,
+        .amplitude = p->actuation->amplitude,
+        .delay = p->actuation->delay,
+        .width = p->actuation->width,
+        .legs = p->actuation->legs,
     };
 }
 
@@ -108,11 +108,11 @@ static double pulse_next_break(const struct kick_drives *d, double t)
     return next;
 }
 
-static enum kick_carry pulse_carry(const struct kick_params *p)
+static enum kick_carry pulse_carry(const struct kick_drive_settings *p)
 {
     /* whether the bumps outlast a step is known only from a simulated
      * step: analysis/stride.c sizes the carried durations */
-    return p->actuation.amplitude != 0.0 || p->feedback.setting == KICK_FEEDBACK_AMPLITUDE
+    return p->actuation->amplitude != 0.0 || p->feedback->setting == KICK_FEEDBACK_AMPLITUDE
                ? KICK_CARRY_DURATIONS : KICK_CARRY_NONE;
 }
 

@@ -9,16 +9,16 @@
  */
 #include "model/drive.h"
 
-static int pushoff_active(const struct kick_params *p)
+static int pushoff_active(const struct kick_drive_settings *p)
 {
-    return p->pushoff.impulse != 0.0 || p->feedback.setting == KICK_FEEDBACK_PUSHOFF_IMPULSE;
+    return p->pushoff->impulse != 0.0 || p->feedback->setting == KICK_FEEDBACK_PUSHOFF_IMPULSE;
 }
 
-static void pushoff_init(struct kick_drives *d, const struct kick_params *p)
+static void pushoff_init(struct kick_drives *d, const struct kick_drive_settings *p)
 {
     d->pushoff = (struct kick_drive_pushoff){
-        .impulse = p->pushoff.impulse,
-        .timing = p->pushoff.timing,
+        .impulse = p->pushoff->impulse,
+        .timing = p->pushoff->timing,
     };
 }
 

@@ -9,17 +9,17 @@
 
 #include <math.h>
 
-static int sine_active(const struct kick_params *p)
+static int sine_active(const struct kick_drive_settings *p)
 {
-    return p->actuation.profile == KICK_PROFILE_SINE;
+    return p->actuation->profile == KICK_PROFILE_SINE;
 }
 
-static void sine_init(struct kick_drives *d, const struct kick_params *p)
+static void sine_init(struct kick_drives *d, const struct kick_drive_settings *p)
 {
     d->sine = (struct kick_drive_sine){
-        .amplitude = p->actuation.amplitude,
-        .omega = p->actuation.omega,
-        .phase = p->actuation.phase,
+        .amplitude = p->actuation->amplitude,
+        .omega = p->actuation->omega,
+        .phase = p->actuation->phase,
     };
 }
 
@@ -34,9 +34,9 @@ static void sine_leg(const struct kick_drives *d, double t, int leg, double *l, 
     *ddl += -s->amplitude * w * w * sin(arg);
 }
 
-static enum kick_carry sine_carry(const struct kick_params *p)
+static enum kick_carry sine_carry(const struct kick_drive_settings *p)
 {
-    return p->actuation.amplitude != 0.0 && p->actuation.omega != 0.0 ? KICK_CARRY_PHASE
+    return p->actuation->amplitude != 0.0 && p->actuation->omega != 0.0 ? KICK_CARRY_PHASE
                                                                        : KICK_CARRY_NONE;
 }
 

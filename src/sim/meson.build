@@ -1,3 +1,3 @@
 # sim: hybrid integration (CVODE, root functions) into a trajectory. May
-# include lesson/, model/ and sim/ (tests/layers).
+# include model/, lesson/ and sim/ (tests/layers).
 core_src += files('sim.c', 'integrator.c')

@@ -563,7 +563,8 @@ int kick_simulate(const struct kick_params *p, const struct kick_sim_options *o,
     s.p = p;
     s.no_events = o->no_events;
     kick_biped_init(&s.biped, &p->model);
-    kick_drives_init(&s.drv, p, p->model.leg_length);
+    const struct kick_drive_settings ds = kick_params_drives(p);
+    kick_drives_init(&s.drv, &ds, p->model.leg_length);
     /* earlier strikes first, oldest first, so bumps keep their order */
     for (int k = o->n_prior_strikes - 1; k >= 0; k--) {
         if (!(o->prior_strikes[k] < 0.0)) {

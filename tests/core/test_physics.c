@@ -384,7 +384,8 @@ static void kick_bump_has_exact_rates_and_starts_and_ends_at_rest(void **state)
     p.actuation = (struct kick_actuation){.profile = KICK_PROFILE_PULSE, .amplitude = 0.08,
                                           .delay = 0.1, .width = 0.3, .legs = KICK_LEGS_STANCE};
     struct kick_drives act;
-    kick_drives_init(&act, &p, 1.0);
+    const struct kick_drive_settings ds = kick_params_drives(&p);
+    kick_drives_init(&act, &ds, 1.0);
     kick_drives_strike(&act, 0.0, 0, NULL);
     double l, dl, ddl;
     kick_drives_leg(&act, 0.1, 0, &l, &dl, &ddl);

@@ -5,8 +5,11 @@
 # written; each src/FOLDER/meson.build says in its first comment what the
 # folder owns and may include.
 #
-#   lesson < model < sim < analysis < render < io < cli
+#   model < lesson < sim < analysis < render < io < cli
 #
+# model/ is the lowest: the physics and its own parameter types
+# (model/params.h), which the parser (lesson/) fills; model/ includes nothing
+# of the parser, so the equations read and build without it.
 # Exceptions: render draws from plain descriptions, so it may not include
 # analysis/ (src/render/render.h says why), but it may include the writers it
 # encodes frames with, io/png.h and io/video.h (built into the render
@@ -14,7 +17,7 @@
 # Any layer may include the generated kick_config.h (what the build has).
 # Prints every include that breaks the rule and exits 1 if there was one.
 root=${1:-.}
-order="lesson model sim analysis render io cli"
+order="model lesson sim analysis render io cli"
 status=0
 # rank NAME: sets r to NAME's place in the order (0 lowest), -1 when not a layer
 rank() { r=-1; i=0; for l in $order; do [ "$l" = "$1" ] && r=$i; i=$((i + 1)); done; }
