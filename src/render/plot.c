@@ -6,6 +6,9 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "io/png.h"
+#include "render/gl.h"
+#include "render/render.h"
 #include "render/text.h"
 
 /* The 1-2-5 number nearest to RAW (in ratio). */
@@ -507,4 +510,26 @@ void kick_plot_curve(struct kick_canvas *c, const struct kick_plot *p, enum kick
     kick_curve_advance(c, p, k, s, n, st, to, width, col, strike_col);
     kick_curve_tail(c, p, st, width, col);
     free(st);
+}
+
+int kick_plot_png(kick_plot_render_fn render, const void *desc, int w, int h, int compression,
+                  const char *dir, const char *name, char *err, size_t errlen)
+{
+    const int own = !kick_gl_ready();
+    if (own && kick_render_init(err, errlen))
+        return -1;
+    int rc = -1;
+    uint8_t *rgba = malloc((size_t)w * (size_t)h * 4);
+    if (!rgba)
+        snprintf(err, errlen, "out of memory");
+    else if (render(desc, rgba, err, errlen) == 0) {
+        char path[4096];
+        snprintf(path, sizeof path, "%s/%s", dir, name);
+        rc = kick_png_write(path, rgba, w, h, 4, (size_t)w * 4, compression,
+                            KICK_PNG_DEFAULT_FILTER, err, errlen);
+    }
+    free(rgba);
+    if (own)
+        kick_render_shutdown();
+    return rc;
 }

@@ -5,6 +5,7 @@
 #define KICK_RENDER_PLOT_H
 
 #include <stddef.h>
+#include <stdint.h>
 
 #include "render/canvas.h"
 #include "render/theme.h"
@@ -108,5 +109,17 @@ void kick_curve_tail(struct kick_canvas *c, const struct kick_plot *p,
 void kick_plot_curve(struct kick_canvas *c, const struct kick_plot *p, enum kick_curve k,
                      const struct kick_sample *s, size_t n, size_t from, size_t to, double width,
                      struct kick_color col, struct kick_color strike_col);
+
+/* Fills RGBA (4 * w * h bytes, rows top first) with the picture DESC
+ * describes: 0, or -1 with a message. */
+typedef int (*kick_plot_render_fn)(const void *desc, uint8_t *rgba, char *err, size_t errlen);
+
+/* Renders the W x H figure DESC with RENDER and writes it to DIR/NAME as a
+ * PNG at zlib level COMPRESSION: the one render-to-file path of the
+ * analysis pictures (fixpoint.png, sweep.png). Opens the GL context for the
+ * call (and shuts it down again) when kick_render_init has not been called.
+ * A failed render writes nothing. 0, or -1 with a message. */
+int kick_plot_png(kick_plot_render_fn render, const void *desc, int w, int h, int compression,
+                  const char *dir, const char *name, char *err, size_t errlen);
 
 #endif

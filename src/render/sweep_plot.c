@@ -16,10 +16,9 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "io/png.h"
+#include "io/paths.h"
 #include "render/canvas.h"
 #include "render/gl.h"
-#include "render/render.h"
 #include "render/scene.h"
 #include "render/text.h"
 
@@ -1959,25 +1958,16 @@ int kick_sweep_plot_render(const struct kick_figure *d, uint8_t *rgba, char *err
     return rc;
 }
 
+/* kick_sweep_plot_render as a kick_plot_render_fn. */
+static int render_figure(const void *d, uint8_t *rgba, char *err, size_t errlen)
+{
+    return kick_sweep_plot_render(d, rgba, err, errlen);
+}
+
 int kick_sweep_plot_png(const struct kick_figure *d, const char *dir, char *err, size_t errlen)
 {
     if (check(d, err, errlen))
         return -1;
-    int own = !kick_gl_ready();
-    if (own && kick_render_init(err, errlen))
-        return -1;
-    int rc = -1;
-    uint8_t *rgba = malloc((size_t)d->w * d->h * 4);
-    if (!rgba)
-        snprintf(err, errlen, "out of memory");
-    else if (kick_sweep_plot_render(d, rgba, err, errlen) == 0) {
-        char path[4096];
-        snprintf(path, sizeof path, "%s/sweep.png", dir);
-        rc = kick_png_write(path, rgba, d->w, d->h, 4, (size_t)d->w * 4, d->compression,
-                            KICK_PNG_DEFAULT_FILTER, err, errlen);
-    }
-    free(rgba);
-    if (own)
-        kick_render_shutdown();
-    return rc;
+    return kick_plot_png(render_figure, d, d->w, d->h, d->compression, dir,
+                         KICK_FILE_SWEEP_PNG, err, errlen);
 }
