@@ -20,6 +20,14 @@ const struct kick_drive_type *kick_drive_type_of(enum kick_drive_id id)
     return (int)id >= 0 && id < KICK_N_DRIVES ? drive_table[id] : NULL;
 }
 
+const struct kick_drive_type *kick_drive_owner_of(enum kick_feedback_setting s)
+{
+    for (int i = 0; i < KICK_N_DRIVES; i++)
+        if (s != KICK_FEEDBACK_NONE && drive_table[i]->owns == s)
+            return drive_table[i];
+    return NULL;
+}
+
 void kick_drives_init(struct kick_drives *d, const struct kick_drive_settings *p, double l0)
 {
     memset(d, 0, sizeof *d);

@@ -21,6 +21,11 @@
  *              which counts as a strike): schedule what the strike starts
  *   carry      what of the drive crosses the stride map's section, beyond
  *              the post-strike state (analysis/stride.h)
+ *   owns, setting, set
+ *              the one setting of the drive that feedback may set
+ *              (drive_feedback.c), its lesson value, and how the drive
+ *              takes a new value of it; feedback asks the owner through
+ *              these and knows nothing of the other drives' state
  *
  * Several drives act at once: lengths add, forces add, impulses of the
  * same timing add. The one switch over drives is the table in drive.c;
@@ -92,6 +97,7 @@ struct kick_drive_hip {
 /* feedback: after each strike, one setting = base + gains . (post - target). */
 struct kick_drive_feedback {
     enum kick_feedback_setting setting;
+    const struct kick_drive_type *owner; /* the drive that owns the setting (NULL: none) */
     double base;          /* the setting's lesson value */
     double gain[3];       /* per rad, per rad/s, per rad/s */
     double target[3];     /* alpha, dphi1, dphi2 */
@@ -138,6 +144,9 @@ struct kick_drive_type {
     void (*segment)(struct kick_drives *d, double t0, double t1);
     int (*strike)(struct kick_drives *d, double t, int stance_leg, const struct kick_state *post);
     enum kick_carry (*carry)(const struct kick_drive_settings *p);
+    enum kick_feedback_setting owns; /* the setting feedback may set here (NONE: none) */
+    double (*setting)(const struct kick_drive_settings *p); /* its lesson value */
+    void (*set)(struct kick_drives *d, double value);       /* takes a new value at a strike */
 };
 
 extern const struct kick_drive_type kick_drive_sine_type, kick_drive_pulse_type,
@@ -145,6 +154,9 @@ extern const struct kick_drive_type kick_drive_sine_type, kick_drive_pulse_type,
 
 /* The drive of each id, and the id of a name ("sine", "pushoff", ...; -1 if none). */
 const struct kick_drive_type *kick_drive_type_of(enum kick_drive_id id);
+
+/* The drive that owns feedback setting S (NULL for KICK_FEEDBACK_NONE). */
+const struct kick_drive_type *kick_drive_owner_of(enum kick_feedback_setting s);
 
 /* Sets up the drives the settings p switch on, with legs of length l0. */
 void kick_drives_init(struct kick_drives *d, const struct kick_drive_settings *p, double l0);

@@ -1,7 +1,7 @@
 /* drive_feedback.c - a kick that listens: step-to-step feedback.
  *
  * After each heel strike (and at the run's start) one setting of another
- * drive becomes
+ * drive (the drive that owns it says which, model/drive.h) becomes
  *     value = base + g_alpha (alpha - a*) + g_1 (dphi1 - w1*) + g_2 (dphi2 - w2*),
  * clamped to [min, max], with (alpha, dphi1, dphi2) the post-strike state
  * and (a*, w1*, w2*) the target: the open-loop gait's post-strike state
@@ -20,28 +20,20 @@ static int feedback_active(const struct kick_drive_settings *p)
     return p->feedback->setting != KICK_FEEDBACK_NONE;
 }
 
-static double base_value(const struct kick_drive_settings *p)
-{
-    switch (p->feedback->setting) {
-    case KICK_FEEDBACK_PUSHOFF_IMPULSE: return p->pushoff->impulse;
-    case KICK_FEEDBACK_AMPLITUDE: return p->actuation->amplitude;
-    case KICK_FEEDBACK_HIP_TORQUE: return p->hip->torque;
-    case KICK_FEEDBACK_NONE: break;
-    }
-    return 0.0;
-}
-
 static void feedback_init(struct kick_drives *d, const struct kick_drive_settings *p)
 {
     const struct kick_feedback *f = p->feedback;
+    const struct kick_drive_type *owner = kick_drive_owner_of(f->setting);
+    const double base = owner ? owner->setting(p) : 0.0;
     d->feedback = (struct kick_drive_feedback){
         .setting = f->setting,
-        .base = base_value(p),
+        .owner = owner,
+        .base = base,
         .gain = {f->gain_alpha, f->gain_dphi1, f->gain_dphi2},
         .target = {f->target.value[0], f->target.value[1], f->target.value[2]},
         .min = f->min,
         .max = f->max,
-        .value = base_value(p),
+        .value = base,
     };
 }
 
@@ -58,12 +50,8 @@ static int feedback_strike(struct kick_drives *d, double t, int stance_leg,
     for (int i = 0; i < 3; i++)
         v += f->gain[i] * (x[i] - f->target[i]);
     f->value = fmin(fmax(v, f->min), f->max);
-    switch (f->setting) {
-    case KICK_FEEDBACK_PUSHOFF_IMPULSE: d->pushoff.impulse = f->value; break;
-    case KICK_FEEDBACK_AMPLITUDE: d->pulse.amplitude = f->value; break;
-    case KICK_FEEDBACK_HIP_TORQUE: d->hip.torque = f->value; break;
-    case KICK_FEEDBACK_NONE: break;
-    }
+    if (f->owner)
+        f->owner->set(d, f->value);
     return 0;
 }
 

@@ -86,6 +86,16 @@ static void hip_segment(struct kick_drives *d, double t0, double t1)
     h->segment = 1;
 }
 
+static double hip_setting(const struct kick_drive_settings *p)
+{
+    return p->hip->torque;
+}
+
+static void hip_set(struct kick_drives *d, double torque)
+{
+    d->hip.torque = torque;
+}
+
 const struct kick_drive_type kick_drive_hip_type = {
     .name = "hip",
     .doc = "a spring between the legs and a sin^2 torque pulse after each strike",
@@ -96,4 +106,7 @@ const struct kick_drive_type kick_drive_hip_type = {
     .next_break = hip_next_break,
     .segment = hip_segment,
     .strike = hip_strike,
+    .owns = KICK_FEEDBACK_HIP_TORQUE,
+    .setting = hip_setting,
+    .set = hip_set,
 };

@@ -116,6 +116,17 @@ static enum kick_carry pulse_carry(const struct kick_drive_settings *p)
                ? KICK_CARRY_DURATIONS : KICK_CARRY_NONE;
 }
 
+static double pulse_setting(const struct kick_drive_settings *p)
+{
+    return p->actuation->amplitude;
+}
+
+/* The bumps scheduled from now on get AMPLITUDE; running ones keep theirs. */
+static void pulse_set(struct kick_drives *d, double amplitude)
+{
+    d->pulse.amplitude = amplitude;
+}
+
 const struct kick_drive_type kick_drive_pulse_type = {
     .name = "pulse",
     .doc = "a sin^2 bump of the legs' length after each heel strike, on the chosen roles",
@@ -127,4 +138,7 @@ const struct kick_drive_type kick_drive_pulse_type = {
     .segment = pulse_segment,
     .strike = pulse_strike,
     .carry = pulse_carry,
+    .owns = KICK_FEEDBACK_AMPLITUDE,
+    .setting = pulse_setting,
+    .set = pulse_set,
 };

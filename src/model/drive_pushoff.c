@@ -27,6 +27,16 @@ static double pushoff_impulse(const struct kick_drives *d, enum kick_pushoff_tim
     return d->pushoff.timing == when ? d->pushoff.impulse : 0.0;
 }
 
+static double pushoff_setting(const struct kick_drive_settings *p)
+{
+    return p->pushoff->impulse;
+}
+
+static void pushoff_set(struct kick_drives *d, double impulse)
+{
+    d->pushoff.impulse = impulse;
+}
+
 const struct kick_drive_type kick_drive_pushoff_type = {
     .name = "pushoff",
     .doc = "an impulse P along the trailing leg just before or just after each heel strike",
@@ -34,4 +44,7 @@ const struct kick_drive_type kick_drive_pushoff_type = {
     .active = pushoff_active,
     .init = pushoff_init,
     .pushoff = pushoff_impulse,
+    .owns = KICK_FEEDBACK_PUSHOFF_IMPULSE,
+    .setting = pushoff_setting,
+    .set = pushoff_set,
 };

@@ -411,6 +411,46 @@ static void feedback_stabilises_an_unstable_gait(void **state)
     kick_trajectory_free(&tr);
 }
 
+/* Each feedback setting has one owner among the drives (drive.h's owns),
+ * and a strike sets exactly that drive's setting: base + gain_alpha alpha
+ * for a post-strike alpha of 0.1 rad, clamped; the other settings keep
+ * their lesson values. */
+static void feedback_sets_its_setting_through_the_drive_that_owns_it(void **state)
+{
+    (void)state;
+    assert_null(kick_drive_owner_of(KICK_FEEDBACK_NONE));
+    const enum kick_feedback_setting settings[3] = {
+        KICK_FEEDBACK_PUSHOFF_IMPULSE, KICK_FEEDBACK_AMPLITUDE, KICK_FEEDBACK_HIP_TORQUE};
+    const char *owners[3] = {"pushoff", "pulse", "hip"};
+    for (int k = 0; k < 3; k++) {
+        struct kick_params p;
+        kick_params_default(&p);
+        p.actuation = (struct kick_actuation){.profile = KICK_PROFILE_PULSE, .amplitude = 0.05,
+                                              .delay = 0.1, .width = 0.3, .legs = KICK_LEGS_BOTH};
+        p.pushoff = (struct kick_pushoff){.impulse = 0.3, .timing = KICK_PUSH_BEFORE};
+        p.hip.torque = 0.02;
+        p.hip.width = 0.2;
+        p.feedback = (struct kick_feedback){
+            .setting = settings[k], .gain_alpha = 2.0, .min = -10.0, .max = 10.0,
+            .target = {.fixpoint = 0, .value = {0.0, 0.0, 0.0}, .resolved = 1}};
+        const struct kick_drive_type *owner = kick_drive_owner_of(settings[k]);
+        assert_non_null(owner);
+        assert_string_equal(owner->name, owners[k]);
+        assert_int_equal(owner->owns, settings[k]);
+
+        const struct kick_drive_settings ds = kick_params_drives(&p);
+        struct kick_drives d;
+        kick_drives_init(&d, &ds, 1.0);
+        const struct kick_state post = {.phi1 = 0.1, .phi2 = -0.1, .dphi1 = -1.0, .dphi2 = 0.5};
+        assert_int_equal(kick_drives_strike(&d, 0.0, 0, &post), 0);
+        const double got[3] = {d.pushoff.impulse, d.pulse.amplitude, d.hip.torque};
+        const double lesson[3] = {0.3, 0.05, 0.02};
+        for (int j = 0; j < 3; j++)
+            assert_near(got[j], j == k ? lesson[j] + 2.0 * 0.1 : lesson[j], 1e-15);
+        assert_near(d.feedback.value, lesson[k] + 0.2, 1e-15);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -423,6 +463,7 @@ int main(void)
         cmocka_unit_test(strike_energy_per_mass_adds_up),
         cmocka_unit_test(a_rising_foot_needs_a_pulling_floor),
         cmocka_unit_test(feedback_stabilises_an_unstable_gait),
+        cmocka_unit_test(feedback_sets_its_setting_through_the_drive_that_owns_it),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
