@@ -19,30 +19,46 @@
 #include "io/outdir.h"
 #include "io/page_assets.h"
 #include "io/page_file.h"
+#include "io/paths.h"
 
 #define MAX_KV 256          /* summary.txt lines kept */
 #define MAX_FIX 16          /* fixpoint.csv columns kept */
 
-/* Files of a run folder the page shows or links to. */
+/* Files of a run folder the page shows or links to, in the order of its
+ * list; the names are io/paths.h's. */
 enum run_file {
     RF_STEPS,
     RF_TRAJECTORY,
     RF_SUMMARY,
     RF_FIXPOINT,
     RF_POSTER,
+    RF_ENERGY,
     RF_MP4,
     RF_WEBM,
     RF_GIF,
     RF_COUNT
 };
 static const char *const run_file_name[RF_COUNT] = {
-    "steps.csv", "trajectory.csv", "summary.txt", "fixpoint.csv",
-    "poster.png", "slide.mp4", "slide.webm", "slide.gif",
+    [RF_STEPS] = KICK_FILE_STEPS,        [RF_TRAJECTORY] = KICK_FILE_TRAJECTORY,
+    [RF_SUMMARY] = KICK_FILE_SUMMARY,    [RF_FIXPOINT] = KICK_FILE_FIXPOINT,
+    [RF_POSTER] = KICK_FILE_POSTER,      [RF_ENERGY] = KICK_FILE_ENERGY,
+    [RF_MP4] = KICK_FILE_SLIDE_MP4,      [RF_WEBM] = KICK_FILE_SLIDE_WEBM,
+    [RF_GIF] = KICK_FILE_SLIDE_GIF,
 };
+
+/* The name of a picture folder's first frame (KICK_FILE_FRAME's frame 1),
+ * what the page links a folder by. */
+static void first_frame(char *buf, size_t n)
+{
+    snprintf(buf, n, KICK_FILE_FRAME, (size_t)1);
+}
 
 /* Picture sequences, in the order the player offers them. */
 enum view { VIEW_SLIDE, VIEW_WALKER, VIEW_PHASE, VIEW_ANGLES, VIEW_COUNT };
-static const char *const view_dir[VIEW_COUNT] = {"slide", "walker", "phase", "angles"};
+static const char *const view_dir[VIEW_COUNT] = {
+    [VIEW_SLIDE] = KICK_DIR_SLIDE, [VIEW_WALKER] = KICK_DIR_WALKER,
+    [VIEW_PHASE] = KICK_DIR_PHASE, [VIEW_ANGLES] = KICK_DIR_ANGLES,
+};
 static const char *const view_label[VIEW_COUNT] = {"slide", "walker", "phase portrait",
                                                    "leg angles"};
 
@@ -173,7 +189,7 @@ static const char *kv_get(const struct kv *kv, size_t n, const char *key)
 /* The heel strikes of steps.csv (step and t, its first two columns). */
 static void read_strikes(int run_fd, struct page_run *r)
 {
-    char *text = kick_page_read_at(run_fd, "steps.csv");
+    char *text = kick_page_read_at(run_fd, KICK_FILE_STEPS);
     if (!text)
         return;
     size_t cap = 0;
@@ -207,7 +223,7 @@ static void read_run(int lesson_fd, struct page_run *r)
         r->has[i] = kick_page_file_at(fd, run_file_name[i]);
     for (int v = 0; v < VIEW_COUNT; v++)
         r->frames[v] = count_frames(fd, view_dir[v]);
-    r->summary = kick_page_read_at(fd, "summary.txt");
+    r->summary = kick_page_read_at(fd, KICK_FILE_SUMMARY);
     parse_summary(r);
     const char *outcome = kv_get(r->kv, r->n_kv, "outcome");
     const char *t_end = kv_get(r->kv, r->n_kv, "t_end");
@@ -215,7 +231,7 @@ static void read_run(int lesson_fd, struct page_run *r)
     r->t_end = t_end ? strtod(t_end, NULL) : 0.0;
     if (!isfinite(r->t_end) || r->t_end < 0)
         r->t_end = 0.0;
-    r->fixpoint = kick_page_read_at(fd, "fixpoint.csv");
+    r->fixpoint = kick_page_read_at(fd, KICK_FILE_FIXPOINT);
     if (r->fixpoint)
         parse_fixpoint(r);
     read_strikes(fd, r);
@@ -225,9 +241,9 @@ static void read_run(int lesson_fd, struct page_run *r)
 static void sweep_dir(const struct kick_sweep *s, char *buf, size_t n)
 {
     if (s->name[0])
-        snprintf(buf, n, "sweep-%s", s->name);
+        snprintf(buf, n, KICK_DIR_SWEEP_PREFIX "%s", s->name);
     else
-        snprintf(buf, n, "sweep");
+        snprintf(buf, n, KICK_DIR_SWEEP);
 }
 
 /* Fills PL from OUT/<lesson> (LESSON_FD). */
@@ -247,7 +263,7 @@ static void read_lesson(int lesson_fd, const struct kick_lesson *L,
         if (kick_safe_name(r->name))
             read_run(lesson_fd, r);
     }
-    pl->slide_frames = count_frames(lesson_fd, "slide");
+    pl->slide_frames = count_frames(lesson_fd, KICK_DIR_SLIDE);
     for (int v = 0; v < 3; v++)
         pl->has_video[v] = kick_page_file_at(lesson_fd, run_file_name[RF_MP4 + v]);
     for (size_t i = 0; i < L->n_sweeps; i++) {
@@ -255,8 +271,8 @@ static void read_lesson(int lesson_fd, const struct kick_lesson *L,
         sweep_dir(&L->sweeps[i], dir, sizeof dir);
         int fd = kick_safe_name(dir) ? kick_page_dir_at(lesson_fd, dir) : -1;
         if (fd >= 0) {
-            pl->sweep_png[i] = kick_page_file_at(fd, "sweep.png");
-            pl->sweep_csv[i] = kick_page_file_at(fd, "sweep.csv");
+            pl->sweep_png[i] = kick_page_file_at(fd, KICK_FILE_SWEEP_PNG);
+            pl->sweep_csv[i] = kick_page_file_at(fd, KICK_FILE_SWEEP_CSV);
             close(fd);
         }
     }
@@ -318,11 +334,11 @@ static void json_videos(FILE *f, const char *dir, int mp4, int webm)
     fputs(",\"videos\":[", f);
     if (mp4) {
         fputs("{\"src\":", f);
-        fprintf(f, "\"%sslide.mp4\",\"type\":\"video/mp4\"}", dir);
+        fprintf(f, "\"%s%s\",\"type\":\"video/mp4\"}", dir, KICK_FILE_SLIDE_MP4);
     }
     if (webm) {
         fputs(mp4 ? ",{\"src\":" : "{\"src\":", f);
-        fprintf(f, "\"%sslide.webm\",\"type\":\"video/webm\"}", dir);
+        fprintf(f, "\"%s%s\",\"type\":\"video/webm\"}", dir, KICK_FILE_SLIDE_WEBM);
     }
     fputc(']', f);
 }
@@ -368,7 +384,7 @@ static int write_data(FILE *f, const struct page_lesson *pl)
         for (size_t i = 0; i < pl->n_runs; i++)
             if (pl->runs[i].present && pl->runs[i].t_end > t_end)
                 t_end = pl->runs[i].t_end;
-        fputs("{\"label\":\"All runs side by side\",\"dir\":\"slide/\",\"alt\":\"", f);
+        fputs("{\"label\":\"All runs side by side\",\"dir\":\"" KICK_DIR_SLIDE "/\",\"alt\":\"", f);
         fputs("The runs ", f);
         write_run_names(f, pl, 1);
         fputs(" side by side on one time base: each walker, its phase portrait and its leg "
@@ -379,7 +395,7 @@ static int write_data(FILE *f, const struct page_lesson *pl)
         fputs(",\"t_end\":", f);
         json_number(f, t_end);
         if (pr)
-            fprintf(f, ",\"poster\":\"%s/poster.png\"", pr->name);
+            fprintf(f, ",\"poster\":\"%s/" KICK_FILE_POSTER "\"", pr->name);
         json_videos(f, "", pl->has_video[0], pl->has_video[1]);
         fputs(",\"marks\":[", f);
         int first = 1;
@@ -410,7 +426,7 @@ static int write_data(FILE *f, const struct page_lesson *pl)
             fputs(",\"t_end\":", f);
             json_number(f, r->t_end);
             if (r->has[RF_POSTER])
-                fprintf(f, ",\"poster\":\"%s/poster.png\"", r->name);
+                fprintf(f, ",\"poster\":\"%s/" KICK_FILE_POSTER "\"", r->name);
             if (video) {
                 char dir[KICK_NAME_MAX + 2];
                 snprintf(dir, sizeof dir, "%s/", r->name);
@@ -535,9 +551,9 @@ static void write_run(FILE *f, const struct page_run *r)
     }
     fputs("</h3>\n", f);
     if (r->has[RF_POSTER]) {
-        fprintf(f, "<a href=\"%s/poster.png\"><img src=\"%s/poster.png\" loading=\"lazy\" "
-                   "alt=\"Poster of run %s: the walker's path, phase portrait and leg angles "
-                   "over the whole run",
+        fprintf(f, "<a href=\"%s/" KICK_FILE_POSTER "\"><img src=\"%s/" KICK_FILE_POSTER
+                   "\" loading=\"lazy\" alt=\"Poster of run %s: the walker's path, phase "
+                   "portrait and leg angles over the whole run",
                 r->name, r->name, r->name);
         if (outcome) {
             fputs(" (", f);
@@ -546,29 +562,44 @@ static void write_run(FILE *f, const struct page_run *r)
         }
         fputs("\"></a>\n", f);
     }
+    if (r->has[RF_ENERGY])
+        fprintf(f, "<a href=\"%s/" KICK_FILE_ENERGY "\"><img src=\"%s/" KICK_FILE_ENERGY
+                   "\" loading=\"lazy\" alt=\"Energy of run %s: kinetic, potential and total "
+                   "energy over time, what each step lost at its heel strike, and each "
+                   "mass's kinetic energy at the first strike\"></a>\n",
+                r->name, r->name, r->name);
     if (r->n_kv)
-        write_table(f, "summary.txt", summary_rows, sizeof summary_rows / sizeof summary_rows[0],
+        write_table(f, KICK_FILE_SUMMARY, summary_rows, sizeof summary_rows / sizeof summary_rows[0],
                     r->kv, r->n_kv, "summary");
     if (r->n_fix)
-        write_table(f, "The periodic gait (fixpoint.csv)", fixpoint_rows,
+        write_table(f, "The periodic gait (" KICK_FILE_FIXPOINT ")", fixpoint_rows,
                     sizeof fixpoint_rows / sizeof fixpoint_rows[0], r->fix, r->n_fix,
                     "fixpoint");
     fputs("<ul class=\"files\">\n", f);
     static const char *const what[RF_COUNT] = {
-        "one row per heel strike", "the samples on the frame clock", "every number of the run",
-        "the periodic gait and its stability", "one picture of the whole run",
-        "the slide as video (H.264)", "the slide as video (VP9)", "the slide as animated GIF",
+        [RF_STEPS] = "one row per heel strike",
+        [RF_TRAJECTORY] = "the samples on the frame clock",
+        [RF_SUMMARY] = "every number of the run",
+        [RF_FIXPOINT] = "the periodic gait and its stability",
+        [RF_POSTER] = "one picture of the whole run",
+        [RF_ENERGY] = "the energies over the run and the ledger of each heel strike",
+        [RF_MP4] = "the slide as video (H.264)",
+        [RF_WEBM] = "the slide as video (VP9)",
+        [RF_GIF] = "the slide as animated GIF",
     };
     for (int i = 0; i < RF_COUNT; i++)
         if (r->has[i])
             write_link(f, r->name, run_file_name[i], what[i]);
+    char first[32];
+    first_frame(first, sizeof first);
     for (int v = 0; v < VIEW_COUNT; v++)
         if (r->frames[v])
-            fprintf(f, "<li><a href=\"%s/%s/frame_00001.png\">%s/</a> %ld frame%s</li>\n",
-                    r->name, view_dir[v], view_dir[v], r->frames[v], r->frames[v] == 1 ? "" : "s");
+            fprintf(f, "<li><a href=\"%s/%s/%s\">%s/</a> %ld frame%s</li>\n", r->name,
+                    view_dir[v], first, view_dir[v], r->frames[v], r->frames[v] == 1 ? "" : "s");
     fputs("</ul>\n", f);
     if (r->n_kv) {
-        fputs("<details><summary>All of summary.txt</summary>\n<table class=\"all\">\n", f);
+        fputs("<details><summary>All of " KICK_FILE_SUMMARY "</summary>\n<table class=\"all\">\n",
+              f);
         for (size_t i = 0; i < r->n_kv; i++) {
             fputs("<tr><th scope=\"row\"><code>", f);
             kick_html_text(f, r->kv[i].key);
@@ -597,8 +628,8 @@ static void write_sweeps(FILE *f, const struct page_lesson *pl)
         sweep_dir(s, dir, sizeof dir);
         fprintf(f, "<figure class=\"card sweep\" id=\"%s\">\n", dir);
         if (pl->sweep_png[i]) {
-            fprintf(f, "<a href=\"%s/sweep.png\"><img src=\"%s/sweep.png\" loading=\"lazy\" "
-                       "alt=\"The sweep%s%s: ", dir, dir, s->name[0] ? " " : "", s->name);
+            fprintf(f, "<a href=\"%s/" KICK_FILE_SWEEP_PNG "\"><img src=\"%s/" KICK_FILE_SWEEP_PNG
+                       "\" loading=\"lazy\" alt=\"The sweep%s%s: ", dir, dir, s->name[0] ? " " : "", s->name);
             kick_html_text(f, s->n_measures ? s->measures[0] : "the outcome");
             fputs(" over ", f);
             kick_html_text(f, s->axis[0].key);
@@ -615,7 +646,8 @@ static void write_sweeps(FILE *f, const struct page_lesson *pl)
             kick_html_text(f, s->axis[1].key);
         }
         if (pl->sweep_csv[i])
-            fprintf(f, " · <a href=\"%s/sweep.csv\">sweep.csv</a>", dir);
+            fprintf(f, " · <a href=\"%s/" KICK_FILE_SWEEP_CSV "\">" KICK_FILE_SWEEP_CSV "</a>",
+                    dir);
         fputs("</figcaption>\n</figure>\n", f);
     }
     fputs("</div>\n</section>\n", f);
@@ -659,11 +691,11 @@ static void write_lesson_page(FILE *f, const struct page_lesson *pl)
         fputs("\">\n", f);
     }
     if (pr)
-        fprintf(f, "<meta name=\"kick-poster\" content=\"%s/poster.png\">\n", pr->name);
+        fprintf(f, "<meta name=\"kick-poster\" content=\"%s/" KICK_FILE_POSTER "\">\n", pr->name);
     fputs("<title>", f);
     kick_html_text(f, title);
     fprintf(f, "</title>\n<style>\n%s</style>\n</head>\n<body>\n", kick_page_css);
-    fputs("<header class=\"band\">\n<nav><a href=\"../index.html\">All lessons</a></nav>\n<h1>", f);
+    fputs("<header class=\"band\">\n<nav><a href=\"../" KICK_FILE_INDEX "\">All lessons</a></nav>\n<h1>", f);
     kick_html_text(f, title);
     fputs("</h1>\n</header>\n<main>\n", f);
     if (L->goal) {
@@ -675,7 +707,7 @@ static void write_lesson_page(FILE *f, const struct page_lesson *pl)
     /* the player: the poster until the script takes over */
     fputs("<section class=\"player\" id=\"player\" aria-label=\"Player\">\n<figure class=\"screen\">", f);
     if (pr)
-        fprintf(f, "<img class=\"still\" src=\"%s/poster.png\" alt=\"Poster of run %s: the "
+        fprintf(f, "<img class=\"still\" src=\"%s/" KICK_FILE_POSTER "\" alt=\"Poster of run %s: the "
                    "walker's path, phase portrait and leg angles over the whole run\">",
                 pr->name, pr->name);
     else
@@ -718,9 +750,11 @@ static void write_lesson_page(FILE *f, const struct page_lesson *pl)
         for (int v = 0; v < 3; v++)
             if (pl->has_video[v])
                 write_link(f, ".", run_file_name[RF_MP4 + v], what[v]);
+        char first[32];
+        first_frame(first, sizeof first);
         if (pl->slide_frames)
-            fprintf(f, "<li><a href=\"slide/frame_00001.png\">slide/</a> %ld frame%s</li>\n",
-                    pl->slide_frames, pl->slide_frames == 1 ? "" : "s");
+            fprintf(f, "<li><a href=\"%s/%s\">%s/</a> %ld frame%s</li>\n", KICK_DIR_SLIDE,
+                    first, KICK_DIR_SLIDE, pl->slide_frames, pl->slide_frames == 1 ? "" : "s");
         fputs("</ul>\n</section>\n", f);
     }
     fputs("</main>\n<footer>Made by kick from <code>", f);

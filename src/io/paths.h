@@ -47,9 +47,10 @@
 
 /* ---- the lesson level: OUT/<stem>/ (and the top: OUT/) ---- */
 #define KICK_FILE_INDEX "index.html"
-#define KICK_FILE_SLIDE_MP4 "slide.mp4"
-#define KICK_FILE_SLIDE_WEBM "slide.webm"
-#define KICK_FILE_SLIDE_GIF "slide.gif"
+#define KICK_NAME_SLIDE_VIDEO "slide" /* the videos' name without extension (io/video.h) */
+#define KICK_FILE_SLIDE_MP4 KICK_NAME_SLIDE_VIDEO ".mp4"
+#define KICK_FILE_SLIDE_WEBM KICK_NAME_SLIDE_VIDEO ".webm"
+#define KICK_FILE_SLIDE_GIF KICK_NAME_SLIDE_VIDEO ".gif"
 #define KICK_DIR_SWEEP "sweep"
 #define KICK_DIR_SWEEP_PREFIX "sweep-" /* sweep-NAME, sweep-shards, sweep-NAME-shards */
 #define KICK_FILE_SWEEP_CSV "sweep.csv"

@@ -12,6 +12,7 @@
 #include <unistd.h>
 
 #include "kick_config.h"
+#include "io/paths.h"
 #include "render/encode.h"
 #if KICK_HAVE_VIDEO
 #include "io/video.h"
@@ -174,9 +175,9 @@ static void frame_path(char *path, size_t len, const char *dir, int flat, enum k
                        size_t k)
 {
     if (flat)
-        snprintf(path, len, "%s/frame_%05zu.png", dir, k + 1);
+        snprintf(path, len, "%s/" KICK_FILE_FRAME, dir, k + 1);
     else
-        snprintf(path, len, "%s/%s/frame_%05zu.png", dir, view_dir(v), k + 1);
+        snprintf(path, len, "%s/%s/" KICK_FILE_FRAME, dir, view_dir(v), k + 1);
 }
 
 /* The frame loop shared by both entry points. PICS lists what each frame
@@ -284,7 +285,7 @@ static int open_videos(const struct kick_scene *sc, const struct kick_params *p,
                                          .gif_fps = p->render.gif_fps};
     static_assert(KICK_VIDEO_MP4 == 1u && KICK_VIDEO_WEBM == 2u && KICK_VIDEO_GIF == 4u,
                   "video_formats() spells the formats' bits");
-    *v = kick_video_open(dir, "slide", formats, &spec, err, errlen);
+    *v = kick_video_open(dir, KICK_NAME_SLIDE_VIDEO, formats, &spec, err, errlen);
     return *v ? 0 : -1;
 #else
     (void)sc;

@@ -352,7 +352,7 @@ def test_each_run_has_its_summary_as_a_table(c):
         check(got.get("reason") == kv["reason"], "%s: reason %r" % (run, got.get("reason")))
         want = "%.4g m" % float(kv["distance"])
         check(got.get("distance") == want, "%s: distance %r, not %r" % (run, got.get("distance"), want))
-        for f in ("steps.csv", "trajectory.csv", "summary.txt", "poster.png"):
+        for f in ("steps.csv", "trajectory.csv", "summary.txt", "poster.png", "energy.png"):
             check(b.js("!!document.querySelector('#run-%s a[href=\"%s/%s\"]')" % (run, run, f)),
                   "%s: no link to %s" % (run, f))
 

@@ -175,6 +175,35 @@ static void settings_of_the_runs_just_made_set_the_frame_clock(void **state)
     kick_lesson_free(&L);
 }
 
+/* energy.png (render.pictures energy) is shown and linked on the run's card
+ * when the run's folder holds one, and not mentioned when it does not. */
+static void energy_picture_is_linked_when_the_run_wrote_one(void **state)
+{
+    (void)state;
+    struct kick_lesson L;
+    load(&L);
+    char err[512] = "";
+    assert_int_equal(kick_page_write_lesson(out, &L, NULL, NULL, 0, err, sizeof err), 0);
+    char *page = slurp("lesson/index.html");
+    assert_null(strstr(page, "energy.png"));
+    free(page);
+
+    put("lesson/a/energy.png", "png");
+    assert_int_equal(kick_page_write_lesson(out, &L, NULL, NULL, 0, err, sizeof err), 0);
+    page = slurp("lesson/index.html");
+    const char *card = strstr(page, "id=\"run-a\"");
+    assert_non_null(card);
+    assert_non_null(strstr(card, "<a href=\"a/energy.png\"><img src=\"a/energy.png\""));
+    assert_non_null(strstr(card, "<li><a href=\"a/energy.png\">energy.png</a> "));
+    /* the link is relative to the page and names the file the run wrote */
+    char path[600];
+    snprintf(path, sizeof path, "%s/lesson/a/energy.png", out);
+    assert_int_equal(access(path, R_OK), 0);
+    free(page);
+    assert_int_equal(unlink(path), 0);
+    kick_lesson_free(&L);
+}
+
 static void no_pictures_no_page(void **state)
 {
     (void)state;
@@ -261,6 +290,7 @@ int main(void)
         cmocka_unit_test(lesson_page_escapes_the_lesson_and_shows_the_runs_in_out),
         cmocka_unit_test(settings_of_the_runs_just_made_set_the_frame_clock),
         cmocka_unit_test(no_pictures_no_page),
+        cmocka_unit_test(energy_picture_is_linked_when_the_run_wrote_one),
         cmocka_unit_test(index_lists_kick_pages_in_name_order_and_checks_posters),
         cmocka_unit_test(refresh_brings_an_existing_page_up_to_date_and_makes_none),
     };
