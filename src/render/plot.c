@@ -78,6 +78,158 @@ void kick_axis_label(char *buf, size_t n, double v, double step)
     snprintf(buf, n, "%s%s", v < 0 ? "\u2212" : "", tmp);
 }
 
+void kick_format_number(char *buf, size_t n, double v)
+{
+    if (!isfinite(v)) {
+        snprintf(buf, n, "undefined");
+        return;
+    }
+    const char *minus = v < 0 ? "\u2212" : "";
+    double a = fabs(v);
+    char tmp[64];
+    if (a == 0) {
+        snprintf(buf, n, "0");
+        return;
+    }
+    if (a >= 1e-3 && a < 1e6) {
+        int e = (int)floor(log10(a));
+        int dec = 2 - e;
+        if (dec < 0)
+            dec = 0;
+        snprintf(tmp, sizeof tmp, "%.*f", dec, a);
+        if (strchr(tmp, '.')) {
+            size_t l = strlen(tmp);
+            while (l > 0 && tmp[l - 1] == '0')
+                tmp[--l] = 0;
+            if (l > 0 && tmp[l - 1] == '.')
+                tmp[--l] = 0;
+        }
+        snprintf(buf, n, "%s%s", minus, tmp);
+        return;
+    }
+    static const char *const sup[10] = {"\u2070", "\u00b9", "\u00b2", "\u00b3", "\u2074",
+                                        "\u2075", "\u2076", "\u2077", "\u2078", "\u2079"};
+    int e = (int)floor(log10(a));
+    double mant = a / pow(10, e);
+    if (mant >= 9.995) {
+        mant /= 10;
+        e++;
+    }
+    char ex[64] = "";
+    if (e < 0)
+        strcat(ex, "\u207b");
+    char digits[16];
+    snprintf(digits, sizeof digits, "%d", abs(e));
+    for (const char *d = digits; *d; d++)
+        strcat(ex, sup[*d - '0']);
+    if (fabs(mant - 1) < 5e-3)
+        snprintf(buf, n, "%s10%s", minus, ex);
+    else
+        snprintf(buf, n, "%s%.3g\u00d710%s", minus, mant, ex);
+}
+
+void kick_format_sig(char *buf, size_t n, double v, int digits)
+{
+    char tmp[64];
+    if (v == 0 || !isfinite(v)) {
+        snprintf(buf, n, "%s", v == 0 ? "0" : "?");
+        return;
+    }
+    int e = (int)floor(log10(fabs(v)));
+    int dec = digits - 1 - e;
+    if (dec < 0)
+        dec = 0;
+    if (dec > 12)
+        dec = 12;
+    snprintf(tmp, sizeof tmp, "%.*f", dec, fabs(v));
+    if (strchr(tmp, '.')) {
+        size_t l = strlen(tmp);
+        while (l > 0 && tmp[l - 1] == '0')
+            tmp[--l] = 0;
+        if (l > 0 && tmp[l - 1] == '.')
+            tmp[--l] = 0;
+    }
+    snprintf(buf, n, "%s%s", v < 0 ? "\u2212" : "", tmp);
+}
+
+int kick_values_digits(const double *v, int n)
+{
+    for (int d = 2; d <= 6; d++) {
+        int ok = 1;
+        for (int i = 1; i < n && ok; i++) {
+            char a[64], b[64];
+            kick_format_sig(a, sizeof a, v[i - 1], d);
+            kick_format_sig(b, sizeof b, v[i], d);
+            if (!strcmp(a, b))
+                ok = 0;
+        }
+        if (ok)
+            return d;
+    }
+    return 6;
+}
+
+int kick_values_round(const double *v, int n)
+{
+    for (int i = 0; i < n; i++) {
+        if (v[i] == 0)
+            continue;
+        if (!isfinite(v[i]))
+            return 0;
+        double q = pow(10, floor(log10(fabs(v[i]))) - 3);
+        if (fabs(v[i] - round(v[i] / q) * q) > 1e-9 * fabs(v[i]))
+            return 0;
+    }
+    return 1;
+}
+
+int kick_axis_ticks(const struct kick_axis *a, double *v, int max)
+{
+    int n = 0;
+    /* accumulated, as the slides' frames always placed them */
+    for (double t = ceil(a->lo / a->step - 1e-9) * a->step; t <= a->hi + 1e-9 * a->step && n < max;
+         t += a->step)
+        v[n++] = t;
+    return n;
+}
+
+void kick_axis_tick_label(char *buf, size_t n, double v, const struct kick_axis *a)
+{
+    const double big = fmax(fabs(a->lo), fabs(a->hi));
+    if ((big < 1e-3 || big >= 1e5) && fabs(v) <= 1e-9 * a->step)
+        snprintf(buf, n, "0");
+    else if (big < 1e-3 || big >= 1e5)
+        kick_format_number(buf, n, v);
+    else
+        kick_axis_label(buf, n, v, a->step);
+}
+
+double kick_axis_widest_label(const struct kick_axis *a, double fs)
+{
+    double v[KICK_AXIS_MAX_TICKS], w = 0;
+    char buf[64];
+    const int n = kick_axis_ticks(a, v, KICK_AXIS_MAX_TICKS);
+    for (int k = 0; k < n; k++) {
+        kick_axis_tick_label(buf, sizeof buf, v[k], a);
+        w = fmax(w, kick_text_width(KICK_FACE_REGULAR, fs, buf));
+    }
+    return w;
+}
+
+int kick_axis_log_ticks(double lo, double hi, double *t, int max)
+{
+    int n = 0, k0 = (int)floor(log10(lo)), k1 = (int)ceil(log10(hi));
+    static const double m125[3] = {1, 2, 5};
+    int decades = k1 - k0, nm = decades >= 3 ? 1 : 3;
+    for (int k = k0; k <= k1; k++)
+        for (int j = 0; j < nm; j++) {
+            double v = m125[j] * pow(10, k);
+            if (v >= lo * (1 - 1e-9) && v <= hi * (1 + 1e-9) && n < max)
+                t[n++] = v;
+        }
+    return n;
+}
+
 double kick_legend_width(const struct kick_legend_item *items, size_t n,
                          const struct kick_theme *th, double s)
 {
@@ -95,13 +247,13 @@ static double legend_width(const struct kick_plot *p)
     return kick_legend_width(p->legend, p->nlegend, p->th, p->s);
 }
 
-/* A larger 1-2-5 step while ticks would stand closer than MIN_PX. */
+/* How many multiples of STEP lie in a's range. */
 static int ticks_in(const struct kick_axis *a, double step)
 {
     return (int)(floor(a->hi / step + 1e-9) - ceil(a->lo / step - 1e-9)) + 1;
 }
 
-static void coarsen(struct kick_axis *a, double len_px, double min_px)
+void kick_axis_coarsen(struct kick_axis *a, double len_px, double min_px)
 {
     for (int i = 0; i < 20; i++) {
         double n = (a->hi - a->lo) / a->step;
@@ -116,6 +268,28 @@ static void coarsen(struct kick_axis *a, double len_px, double min_px)
                 a->step *= 2;
             return; /* two ticks, even if close, say more than one */
         }
+        a->step = next;
+    }
+}
+
+void kick_axis_fit(struct kick_axis *a, double len_px, double min_px, double label_fs, int whole)
+{
+    const double lo = a->lo, hi = a->hi;
+    kick_axis_nice(a, lo, hi, 0, 10);
+    a->lo = lo;
+    a->hi = hi;
+    if (whole && a->step < 1 && hi - lo >= 1)
+        a->step = 1;
+    for (int i = 0; i < 20; i++) {
+        double need = min_px;
+        if (label_fs > 0)
+            need = fmax(need, kick_axis_widest_label(a, label_fs) + 1.5 * label_fs);
+        const double n = (hi - lo) / a->step;
+        if (n <= 1 || len_px / n >= need)
+            return;
+        const double next = next_step(a->step);
+        if (ticks_in(a, next) < 2)
+            return; /* two ticks, even if close, say more than one */
         a->step = next;
     }
 }
@@ -138,14 +312,7 @@ void kick_plot_layout(struct kick_plot *p, struct kick_rect outer, struct kick_a
     double tick_fs = th->font.tick * s, label_fs = th->font.label * s;
     double tl = th->line.tick_length * s, pad = 0.45 * tick_fs;
     /* Widest y tick label. */
-    double wmax = 0;
-    char buf[64];
-    for (double v = ceil(y.lo / y.step - 1e-9) * y.step; v <= y.hi + 1e-9 * y.step; v += y.step) {
-        kick_axis_label(buf, sizeof buf, v, y.step);
-        double w = kick_text_width(KICK_FACE_REGULAR, tick_fs, buf);
-        if (w > wmax)
-            wmax = w;
-    }
+    const double wmax = kick_axis_widest_label(&y, tick_fs);
     double left = wmax + tl + 2 * pad;
     double bottom = tl + pad + kick_text_line_height(KICK_FACE_REGULAR, tick_fs)
                     + (xlabel ? pad + kick_text_line_height(KICK_FACE_REGULAR, label_fs) : 0)
@@ -163,14 +330,9 @@ void kick_plot_layout(struct kick_plot *p, struct kick_rect outer, struct kick_a
     p->area.w = fmax(outer.w - left - right, 10);
     p->area.h = fmax(outer.h - top - bottom, 10);
     /* Ticks no closer than two lines of numbers (y) or a wide number (x). */
-    coarsen(&p->y, p->area.h, 2.2 * tick_fs);
-    double xw = 0;
-    for (double v = ceil(p->x.lo / p->x.step - 1e-9) * p->x.step; v <= p->x.hi + 1e-9 * p->x.step;
-         v += p->x.step) {
-        kick_axis_label(buf, sizeof buf, v, p->x.step);
-        xw = fmax(xw, kick_text_width(KICK_FACE_REGULAR, tick_fs, buf));
-    }
-    coarsen(&p->x, p->area.w, xw + 1.5 * tick_fs);
+    kick_axis_coarsen(&p->y, p->area.h, 2.2 * tick_fs);
+    const double xw = kick_axis_widest_label(&p->x, tick_fs);
+    kick_axis_coarsen(&p->x, p->area.w, xw + 1.5 * tick_fs);
 }
 
 void kick_plot_project(const struct kick_plot *p, double x, double y, double *px, double *py)
@@ -231,10 +393,12 @@ void kick_plot_frame(struct kick_canvas *c, const struct kick_plot *p)
 
     /* Grid, then the zero lines a little darker. */
     struct kick_color zero = kick_color_mix(th->color.grid, th->color.axis, 0.3);
+    double tv[KICK_AXIS_MAX_TICKS];
     for (int pass = 0; pass < 2; pass++) {
         const struct kick_axis *ax = pass ? &p->y : &p->x;
-        for (double v = ceil(ax->lo / ax->step - 1e-9) * ax->step; v <= ax->hi + 1e-9 * ax->step;
-             v += ax->step) {
+        const int n = kick_axis_ticks(ax, tv, KICK_AXIS_MAX_TICKS);
+        for (int k = 0; k < n; k++) {
+            const double v = tv[k];
             int is_zero = fabs(v) < ax->step * 1e-6;
             struct kick_color col = is_zero ? zero : th->color.grid;
             double w = th->line.grid * s * (is_zero ? 1.6 : 1.0);
@@ -253,21 +417,22 @@ void kick_plot_frame(struct kick_canvas *c, const struct kick_plot *p)
     kick_canvas_line(c, a->x - aw * 0.5, a->y + a->h, a->x + a->w, a->y + a->h, aw, KICK_CAP_BUTT,
                      th->color.axis);
     /* Ticks and numbers. */
-    for (double v = ceil(p->x.lo / p->x.step - 1e-9) * p->x.step;
-         v <= p->x.hi + 1e-9 * p->x.step; v += p->x.step) {
-        kick_plot_project(p, v, p->y.lo, &px, &py);
+    const double xu = p->x_unit > 0 ? p->x_unit : 1;
+    const struct kick_axis x_shown = {p->x.lo / xu, p->x.hi / xu, p->x.step / xu};
+    int n = kick_axis_ticks(&p->x, tv, KICK_AXIS_MAX_TICKS);
+    for (int k = 0; k < n; k++) {
+        kick_plot_project(p, tv[k], p->y.lo, &px, &py);
         kick_canvas_line(c, px, a->y + a->h, px, a->y + a->h + tl, th->line.tick * s, KICK_CAP_BUTT,
                          th->color.axis);
-        double xu = p->x_unit > 0 ? p->x_unit : 1;
-        kick_axis_label(buf, sizeof buf, v / xu, p->x.step / xu);
+        kick_axis_tick_label(buf, sizeof buf, tv[k] / xu, &x_shown);
         kick_text_draw(c, KICK_FACE_REGULAR, tick_fs, px, a->y + a->h + tl + pad * 0.6, KICK_CENTER,
                        KICK_TOP, th->color.text, buf, NULL);
     }
-    for (double v = ceil(p->y.lo / p->y.step - 1e-9) * p->y.step;
-         v <= p->y.hi + 1e-9 * p->y.step; v += p->y.step) {
-        kick_plot_project(p, p->x.lo, v, &px, &py);
+    n = kick_axis_ticks(&p->y, tv, KICK_AXIS_MAX_TICKS);
+    for (int k = 0; k < n; k++) {
+        kick_plot_project(p, p->x.lo, tv[k], &px, &py);
         kick_canvas_line(c, a->x - tl, py, a->x, py, th->line.tick * s, KICK_CAP_BUTT, th->color.axis);
-        kick_axis_label(buf, sizeof buf, v, p->y.step);
+        kick_axis_tick_label(buf, sizeof buf, tv[k], &p->y);
         kick_text_draw(c, KICK_FACE_REGULAR, tick_fs, a->x - tl - pad, py, KICK_RIGHT, KICK_MIDDLE,
                        th->color.text, buf, NULL);
     }

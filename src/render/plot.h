@@ -27,6 +27,42 @@ void kick_axis_nice(struct kick_axis *a, double lo, double hi, double margin, in
 /* Tick label of V for STEP: just enough decimals, a real minus sign (U+2212). */
 void kick_axis_label(char *buf, size_t n, double v, double step);
 
+/* The one tick toolkit of every picture's axes (the slides' plots, fixpoint.png,
+ * sweep.png): where ticks go, what they read, how far apart they stand. */
+#define KICK_AXIS_MAX_TICKS 64 /* ticks of one axis at most */
+/* The ticks of A, the multiples of a->step in lo..hi, into V (at most MAX); their count. */
+int kick_axis_ticks(const struct kick_axis *a, double *v, int max);
+/* Tick label of V on A: kick_axis_label's, or on a range whose largest
+ * magnitude is below 1e-3 or at least 1e5, kick_format_number's 4×10⁻⁷
+ * rather than 0.0000004. */
+void kick_axis_tick_label(char *buf, size_t n, double v, const struct kick_axis *a);
+/* Width in px of A's widest tick label at font size FS. */
+double kick_axis_widest_label(const struct kick_axis *a, double fs);
+/* A larger 1-2-5 step while ticks on LEN_PX would stand closer than MIN_PX
+ * (never fewer than two ticks). */
+void kick_axis_coarsen(struct kick_axis *a, double len_px, double min_px);
+/* A's step chosen afresh for its lo..hi on LEN_PX: the finest 1-2-5 step
+ * (about ten ticks) coarsened while ticks stand closer than MIN_PX or, with
+ * LABEL_FS > 0 (labels side by side), than the widest label and 1.5
+ * LABEL_FS. WHOLE: counts, no step below 1 on a range of 1 or more. */
+void kick_axis_fit(struct kick_axis *a, double len_px, double min_px, double label_fs, int whole);
+
+/* Ticks of a log axis LO..HI (0 < LO < HI) into T (at most MAX): 1, 2, 5
+ * times the powers of ten in range, only the powers over three decades or
+ * more. Their count. */
+int kick_axis_log_ticks(double lo, double hi, double *t, int max);
+
+/* A number for people: 3 significant digits, no trailing zeros, a real
+ * minus sign, 1.2×10⁻⁵ rather than 1.2e-05, "undefined" when not finite. */
+void kick_format_number(char *buf, size_t n, double v);
+/* V to DIGITS significant digits, trailing zeros dropped, a real minus sign. */
+void kick_format_sig(char *buf, size_t n, double v, int digits);
+/* The fewest significant digits (2..6) that tell V[0..N) apart (as ticks at grid values). */
+int kick_values_digits(const double *v, int n);
+/* 1 when every V[i] is a round number (at most 4 significant digits), so
+ * ticks at the values say them exactly. */
+int kick_values_round(const double *v, int n);
+
 struct kick_legend_item {
     const char *label;
     struct kick_color color;

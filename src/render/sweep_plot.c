@@ -109,63 +109,11 @@ struct kick_color kick_sweep_plot_category_color(const struct kick_figure_panel 
     return k < 0 ? kick_sweep_plot_undefined_color() : d->categories[k].color;
 }
 
-/* A number for people: 3 significant digits, no trailing zeros, a real
- * minus sign, 1.2×10⁻⁵ rather than 1.2e-05. */
-static void fmt_num(char *buf, size_t n, double v)
-{
-    if (!isfinite(v)) {
-        snprintf(buf, n, "undefined");
-        return;
-    }
-    const char *minus = v < 0 ? "\u2212" : "";
-    double a = fabs(v);
-    char tmp[64];
-    if (a == 0) {
-        snprintf(buf, n, "0");
-        return;
-    }
-    if (a >= 1e-3 && a < 1e6) {
-        int e = (int)floor(log10(a));
-        int dec = 2 - e;
-        if (dec < 0)
-            dec = 0;
-        snprintf(tmp, sizeof tmp, "%.*f", dec, a);
-        if (strchr(tmp, '.')) {
-            size_t l = strlen(tmp);
-            while (l > 0 && tmp[l - 1] == '0')
-                tmp[--l] = 0;
-            if (l > 0 && tmp[l - 1] == '.')
-                tmp[--l] = 0;
-        }
-        snprintf(buf, n, "%s%s", minus, tmp);
-        return;
-    }
-    static const char *const sup[10] = {"\u2070", "\u00b9", "\u00b2", "\u00b3", "\u2074",
-                                        "\u2075", "\u2076", "\u2077", "\u2078", "\u2079"};
-    int e = (int)floor(log10(a));
-    double mant = a / pow(10, e);
-    if (mant >= 9.995) {
-        mant /= 10;
-        e++;
-    }
-    char ex[64] = "";
-    if (e < 0)
-        strcat(ex, "\u207b");
-    char digits[16];
-    snprintf(digits, sizeof digits, "%d", abs(e));
-    for (const char *d = digits; *d; d++)
-        strcat(ex, sup[*d - '0']);
-    if (fabs(mant - 1) < 5e-3)
-        snprintf(buf, n, "%s10%s", minus, ex);
-    else
-        snprintf(buf, n, "%s%.3g\u00d710%s", minus, mant, ex);
-}
-
 /* A value with what it counts: "30 steps", "0.41 m/s". */
 static void fmt_value(char *buf, size_t n, const struct kick_figure_values *fv, double v)
 {
     char num[64];
-    fmt_num(num, sizeof num, v);
+    kick_format_number(num, sizeof num, v);
     const char *tail = fv->tail ? fv->tail : "";
     if (v == 1 && fv->tail_one)
         tail = fv->tail_one;
@@ -173,19 +121,6 @@ static void fmt_value(char *buf, size_t n, const struct kick_figure_values *fv, 
         snprintf(buf, n, "%s %s", num, tail);
     else
         snprintf(buf, n, "%s", num);
-}
-
-/* A tick label on an axis LO..HI with STEP: kick_axis_label's, or for
- * very small or very large numbers 1.05×10⁻⁵ rather than 0.0000105. */
-static void tick_label(char *buf, size_t n, double v, double step, double lo, double hi)
-{
-    double big = fmax(fabs(lo), fabs(hi));
-    if ((big < 1e-3 || big >= 1e5) && fabs(v) <= 1e-9 * step)
-        snprintf(buf, n, "0");
-    else if (big < 1e-3 || big >= 1e5)
-        fmt_num(buf, n, v);
-    else
-        kick_axis_label(buf, n, v, step);
 }
 
 /* ------------------------------------------------------------------ */
@@ -246,108 +181,6 @@ struct ax {
     double name_fs;                       /* choices: the size their names fit at */
     int name_every;                       /* choices: name every k-th */
 };
-
-/* Ticks inside lo..hi for STEP. */
-static int n_ticks(double lo, double hi, double step)
-{
-    return (int)(floor(hi / step + 1e-9) - ceil(lo / step - 1e-9)) + 1;
-}
-
-static double first_tick(double lo, double step) { return ceil(lo / step - 1e-9) * step; }
-
-/* Widest tick label of a numeric range. */
-static double widest_tick(double lo, double hi, double step, double fs)
-{
-    char buf[64];
-    double w = 0;
-    int n = n_ticks(lo, hi, step);
-    for (int k = 0; k < n && k < 200; k++) {
-        tick_label(buf, sizeof buf, first_tick(lo, step) + k * step, step, lo, hi);
-        w = fmax(w, kick_text_width(KICK_FACE_REGULAR, fs, buf));
-    }
-    return w;
-}
-
-/* A 1-2-5 tick step for LO..HI on LEN px: ticks at least MIN_PX apart
- * (horizontal: also at least a label and a bit). INTEGER: no fractions. */
-static double choose_step(double lo, double hi, double len, double min_px, int horizontal,
-                          double fs, int integer)
-{
-    struct kick_axis a = {lo, hi, 1};
-    for (int ticks = 10; ticks >= 2; ticks--) {
-        kick_axis_nice(&a, lo, hi, 0, ticks);
-        if (integer && a.step < 1 && hi - lo >= 1)
-            a.step = 1;
-        double gap = len / ((hi - lo) / a.step);
-        double need = min_px;
-        if (horizontal)
-            need = fmax(need, widest_tick(lo, hi, a.step, fs) + 1.5 * fs);
-        if (gap >= need)
-            return a.step;
-    }
-    return a.step;
-}
-
-/* A grid value's tick label: DIGITS significant digits, trailing zeros
- * dropped, a real minus sign. */
-static void fmt_sig(char *buf, size_t n, double v, int digits)
-{
-    char tmp[64];
-    if (v == 0 || !isfinite(v)) {
-        snprintf(buf, n, "%s", v == 0 ? "0" : "?");
-        return;
-    }
-    int e = (int)floor(log10(fabs(v)));
-    int dec = digits - 1 - e;
-    if (dec < 0)
-        dec = 0;
-    if (dec > 12)
-        dec = 12;
-    snprintf(tmp, sizeof tmp, "%.*f", dec, fabs(v));
-    if (strchr(tmp, '.')) {
-        size_t l = strlen(tmp);
-        while (l > 0 && tmp[l - 1] == '0')
-            tmp[--l] = 0;
-        if (l > 0 && tmp[l - 1] == '.')
-            tmp[--l] = 0;
-    }
-    snprintf(buf, n, "%s%s", v < 0 ? "\u2212" : "", tmp);
-}
-
-/* The fewest significant digits (2..6) that tell the grid's values apart. */
-static int distinct_digits(const struct kick_figure_axis *g)
-{
-    for (int d = 2; d <= 6; d++) {
-        int ok = 1;
-        for (int i = 1; i < g->count && ok; i++) {
-            char a[64], b[64];
-            fmt_sig(a, sizeof a, g->value[i - 1], d);
-            fmt_sig(b, sizeof b, g->value[i], d);
-            if (!strcmp(a, b))
-                ok = 0;
-        }
-        if (ok)
-            return d;
-    }
-    return 6;
-}
-
-/* 1 when every grid value is a round number (at most 4 significant
- * digits), so that labels at the values say them exactly. */
-static int round_values(const struct kick_figure_axis *g)
-{
-    for (int i = 0; i < g->count; i++) {
-        double v = g->value[i];
-        if (v == 0)
-            continue;
-        if (!isfinite(v))
-            return 0;
-        double q = pow(10, floor(log10(fabs(v))) - 3);
-        if (fabs(v - round(v / q) * q) > 1e-9 * fabs(v))
-            return 0;
-    }
-    return 1;
-}
 
 /* A heatmap axis over a grid axis: numeric cells span the midpoints
  * between neighbouring values, choices the unit around their index. */
@@ -656,7 +489,17 @@ static void layout_page(struct fig *f)
     f->L.body = f->body;
 }
 
-#define MAX_TICKS 64
+#define MAX_TICKS KICK_AXIS_MAX_TICKS
+
+/* A 1-2-5 step for LO..HI on LEN px (plot.c's kick_axis_fit). */
+static double fit_step(double lo, double hi, double len, double min_px, double label_fs,
+                       int whole)
+{
+    struct kick_axis a = {lo, hi, 1};
+    kick_axis_fit(&a, len, min_px, label_fs, whole);
+    return a.step;
+}
+
 /* The ticks of a numeric axis and their labels: at the grid's values, or
  * at the multiples of the step. */
 static int ax_ticks(const struct ax *x, double *v, char lab[][48])
@@ -667,15 +510,14 @@ static int ax_ticks(const struct ax *x, double *v, char lab[][48])
     if (x->at_values) {
         for (int i = 0; i < x->g->count && n < MAX_TICKS; i++, n++) {
             v[n] = x->g->value[i];
-            fmt_sig(lab[n], 48, v[n], x->digits);
+            kick_format_sig(lab[n], 48, v[n], x->digits);
         }
         return n;
     }
-    int k = n_ticks(x->lo, x->hi, x->step);
-    for (int i = 0; i < k && n < MAX_TICKS; i++, n++) {
-        v[n] = first_tick(x->lo, x->step) + i * x->step;
-        tick_label(lab[n], 48, v[n], x->step, x->lo, x->hi);
-    }
+    const struct kick_axis a = {x->lo, x->hi, x->step};
+    n = kick_axis_ticks(&a, v, MAX_TICKS);
+    for (int i = 0; i < n; i++)
+        kick_axis_tick_label(lab[i], 48, v[i], &a);
     return n;
 }
 
@@ -698,12 +540,11 @@ static void own_frame_layout(struct fig *f, struct kick_rect F)
     char tl_[MAX_TICKS][48];
     if (y->kind == AX_NUMERIC) {
         y->at_values = 0;
-        y->step = choose_step(y->lo, y->hi, a->h, 2.2 * tick_fs, 0, tick_fs,
-                              !y->g && f->p->values.count);
-        if (y->g && y->g->count <= 12 && round_values(y->g)
+        y->step = fit_step(y->lo, y->hi, a->h, 2.2 * tick_fs, 0, !y->g && f->p->values.count);
+        if (y->g && y->g->count <= 12 && kick_values_round(y->g->value, y->g->count)
             && a->h / y->g->count >= 1.3 * kick_text_line_height(KICK_FACE_REGULAR, tick_fs)) {
             y->at_values = 1;
-            y->digits = distinct_digits(y->g);
+            y->digits = kick_values_digits(y->g->value, y->g->count);
         }
         int n = ax_ticks(y, tv, tl_);
         for (int k = 0; k < n; k++)
@@ -732,10 +573,10 @@ static void own_frame_layout(struct fig *f, struct kick_rect F)
     a->h = y1 - y0;
     if (x->kind == AX_NUMERIC) {
         x->at_values = 0;
-        x->step = choose_step(x->lo, x->hi, a->w, 0, 1, tick_fs, 0);
-        if (x->g && x->g->count <= 12 && round_values(x->g)) {
+        x->step = fit_step(x->lo, x->hi, a->w, 0, tick_fs, 0);
+        if (x->g && x->g->count <= 12 && kick_values_round(x->g->value, x->g->count)) {
             x->at_values = 1;
-            x->digits = distinct_digits(x->g);
+            x->digits = kick_values_digits(x->g->value, x->g->count);
             int n = ax_ticks(x, tv, tl_);
             double wmax = 0;
             for (int k = 0; k < n; k++)
@@ -917,7 +758,7 @@ static void layout_heatmap(struct fig *f)
         for (size_t i = 0; i < d->n_cells && fits; i++) {
             struct kick_rect cr = kick_sweep_plot_cell(&f->L, d, i);
             char buf[64];
-            fmt_num(buf, sizeof buf, f->val[i]);
+            kick_format_number(buf, sizeof buf, f->val[i]);
             if (!isfinite(f->val[i]))
                 buf[0] = 0;
             if (cr.w < kick_text_width(KICK_FACE_BOLD, f->cell_fs, buf) + 0.8 * f->cell_fs
@@ -1459,7 +1300,7 @@ static void draw_heatmap(struct kick_canvas *c, const struct fig *f)
             if (!isfinite(f->val[i]))
                 continue;
             struct kick_rect cr = kick_sweep_plot_cell(&f->L, d, i);
-            fmt_num(buf, sizeof buf, f->val[i]);
+            kick_format_number(buf, sizeof buf, f->val[i]);
             struct kick_color bg = cell_color(f, f->val[i]);
             struct kick_color tc = luminance(bg) > 0.5 ? th->color.text : white;
             enum kick_face face = i == f->best ? KICK_FACE_BOLD : KICK_FACE_REGULAR;
@@ -1581,20 +1422,6 @@ static double draw_rows(struct kick_canvas *c, const struct fig *f, const struct
     return y - y0;
 }
 
-/* Log ticks: decades, or 1-2-5 in each when there are few decades. */
-static int log_ticks(double lo, double hi, double *t, int max)
-{
-    int n = 0, k0 = (int)floor(log10(lo)), k1 = (int)ceil(log10(hi));
-    static const double m125[3] = {1, 2, 5};
-    int decades = k1 - k0, nm = decades >= 3 ? 1 : 3;
-    for (int k = k0; k <= k1; k++)
-        for (int j = 0; j < nm; j++) {
-            double v = m125[j] * pow(10, k);
-            if (v >= lo * (1 - 1e-9) && v <= hi * (1 + 1e-9) && n < max)
-                t[n++] = v;
-        }
-    return n;
-}
 
 /* The panel beside a heatmap; DRAW 0: only sets the colour bar's place. */
 static void draw_panel(struct kick_canvas *c, struct fig *f, int draw)
@@ -1676,17 +1503,14 @@ static void draw_panel(struct kick_canvas *c, struct fig *f, int draw)
     }
     kick_canvas_rect_outline(c, bar.x, bar.y, bar.w, bar.h, 0, 1.2 * s, th->color.axis);
     /* Ticks. */
-    double tv[64];
+    double tv[MAX_TICKS];
     int nt = 0;
-    double step = 1;
+    struct kick_axis ba = {f->L.lo, f->L.hi, 1};
     if (f->L.log_scale) {
-        nt = log_ticks(f->L.lo, f->L.hi, tv, 64);
+        nt = kick_axis_log_ticks(f->L.lo, f->L.hi, tv, MAX_TICKS);
     } else {
-        step = choose_step(f->L.lo, f->L.hi, bar.h, 2.2 * tick_fs, 0, tick_fs,
-                           f->p->values.count);
-        int n = n_ticks(f->L.lo, f->L.hi, step);
-        for (int k = 0; k < n && nt < 64; k++)
-            tv[nt++] = first_tick(f->L.lo, step) + k * step;
+        kick_axis_fit(&ba, bar.h, 2.2 * tick_fs, 0, f->p->values.count);
+        nt = kick_axis_ticks(&ba, tv, MAX_TICKS);
     }
     const double lim = f->limit ? f->limit->x : NAN;
     int unit_mark = f->limit && f->L.lo <= lim && f->L.hi >= lim;
@@ -1701,9 +1525,9 @@ static void draw_panel(struct kick_canvas *c, struct fig *f, int draw)
         kick_canvas_line(c, bar.x + bar.w, ty, bar.x + bar.w + tl, ty, th->line.tick * s,
                          KICK_CAP_BUTT, th->color.axis);
         if (f->L.log_scale)
-            fmt_num(buf, sizeof buf, tv[k]);
+            kick_format_number(buf, sizeof buf, tv[k]);
         else
-            tick_label(buf, sizeof buf, tv[k], step, f->L.lo, f->L.hi);
+            kick_axis_tick_label(buf, sizeof buf, tv[k], &ba);
         kick_text_draw(c, KICK_FACE_REGULAR, tick_fs, bar.x + bar.w + tl + pad, ty, KICK_LEFT,
                        KICK_MIDDLE, th->color.text, buf, NULL);
     }
