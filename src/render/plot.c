@@ -382,26 +382,34 @@ void kick_legend_draw(struct kick_canvas *c, const struct kick_legend_item *item
     }
 }
 
-void kick_plot_frame(struct kick_canvas *c, const struct kick_plot *p)
+void kick_ticks_of_axis(struct kick_ticks *t, const struct kick_axis *a, double unit, double fs)
+{
+    const double u = unit > 0 ? unit : 1;
+    const struct kick_axis shown = {a->lo / u, a->hi / u, a->step / u};
+    memset(t, 0, sizeof *t);
+    t->n = kick_axis_ticks(a, t->at, KICK_AXIS_MAX_TICKS);
+    for (int k = 0; k < t->n; k++) {
+        kick_axis_tick_label(t->text[k], sizeof t->text[k], t->at[k] / u, &shown);
+        t->label[k] = t->text[k];
+    }
+    t->fs = fs;
+}
+
+void kick_plot_grid(struct kick_canvas *c, const struct kick_plot *p, const struct kick_ticks *x,
+                    const struct kick_ticks *y)
 {
     const struct kick_theme *th = p->th;
-    double s = p->s, tick_fs = th->font.tick * s, label_fs = th->font.label * s;
-    double tl = th->line.tick_length * s, pad = 0.45 * tick_fs;
     const struct kick_rect *a = &p->area;
-    char buf[64];
+    const struct kick_color zero = kick_color_mix(th->color.grid, th->color.axis, 0.3);
     double px, py;
-
-    /* Grid, then the zero lines a little darker. */
-    struct kick_color zero = kick_color_mix(th->color.grid, th->color.axis, 0.3);
-    double tv[KICK_AXIS_MAX_TICKS];
     for (int pass = 0; pass < 2; pass++) {
-        const struct kick_axis *ax = pass ? &p->y : &p->x;
-        const int n = kick_axis_ticks(ax, tv, KICK_AXIS_MAX_TICKS);
-        for (int k = 0; k < n; k++) {
-            const double v = tv[k];
-            int is_zero = fabs(v) < ax->step * 1e-6;
+        const struct kick_ticks *t = pass ? y : x;
+        const double step = pass ? p->y.step : p->x.step;
+        for (int k = 0; t && k < t->n; k++) {
+            const double v = t->at[k];
+            int is_zero = fabs(v) < step * 1e-6;
             struct kick_color col = is_zero ? zero : th->color.grid;
-            double w = th->line.grid * s * (is_zero ? 1.6 : 1.0);
+            double w = th->line.grid * p->s * (is_zero ? 1.6 : 1.0);
             if (pass == 0) {
                 kick_plot_project(p, v, p->y.lo, &px, &py);
                 kick_canvas_line(c, px, a->y, px, a->y + a->h, w, KICK_CAP_BUTT, col);
@@ -411,48 +419,104 @@ void kick_plot_frame(struct kick_canvas *c, const struct kick_plot *p)
             }
         }
     }
-    /* Axes: left and bottom. */
-    double aw = th->line.axis * s;
-    kick_canvas_line(c, a->x, a->y, a->x, a->y + a->h + aw * 0.5, aw, KICK_CAP_BUTT, th->color.axis);
+}
+
+void kick_plot_axes(struct kick_canvas *c, const struct kick_plot *p, int left)
+{
+    const struct kick_theme *th = p->th;
+    const struct kick_rect *a = &p->area;
+    double aw = th->line.axis * p->s;
+    if (left)
+        kick_canvas_line(c, a->x, a->y, a->x, a->y + a->h + aw * 0.5, aw, KICK_CAP_BUTT,
+                         th->color.axis);
     kick_canvas_line(c, a->x - aw * 0.5, a->y + a->h, a->x + a->w, a->y + a->h, aw, KICK_CAP_BUTT,
                      th->color.axis);
-    /* Ticks and numbers. */
-    const double xu = p->x_unit > 0 ? p->x_unit : 1;
-    const struct kick_axis x_shown = {p->x.lo / xu, p->x.hi / xu, p->x.step / xu};
-    int n = kick_axis_ticks(&p->x, tv, KICK_AXIS_MAX_TICKS);
-    for (int k = 0; k < n; k++) {
-        kick_plot_project(p, tv[k], p->y.lo, &px, &py);
-        kick_canvas_line(c, px, a->y + a->h, px, a->y + a->h + tl, th->line.tick * s, KICK_CAP_BUTT,
-                         th->color.axis);
-        kick_axis_tick_label(buf, sizeof buf, tv[k] / xu, &x_shown);
-        kick_text_draw(c, KICK_FACE_REGULAR, tick_fs, px, a->y + a->h + tl + pad * 0.6, KICK_CENTER,
-                       KICK_TOP, th->color.text, buf, NULL);
+}
+
+void kick_plot_ticks(struct kick_canvas *c, const struct kick_plot *p, int y_axis,
+                     const struct kick_ticks *t)
+{
+    const struct kick_theme *th = p->th;
+    const double s = p->s, tick_fs = th->font.tick * s;
+    const double tl = th->line.tick_length * s, pad = 0.45 * tick_fs;
+    const struct kick_rect *a = &p->area;
+    double px, py;
+    for (int k = 0; k < t->n; k++) {
+        double x, y;
+        enum kick_halign ha;
+        enum kick_valign va;
+        if (y_axis) {
+            kick_plot_project(p, p->x.lo, t->at[k], &px, &py);
+            kick_canvas_line(c, a->x - tl, py, a->x, py, th->line.tick * s, KICK_CAP_BUTT,
+                             th->color.axis);
+            x = a->x - tl - pad;
+            y = py;
+            ha = KICK_RIGHT;
+            va = KICK_MIDDLE;
+        } else {
+            kick_plot_project(p, t->at[k], p->y.lo, &px, &py);
+            kick_canvas_line(c, px, a->y + a->h, px, a->y + a->h + tl, th->line.tick * s,
+                             KICK_CAP_BUTT, th->color.axis);
+            x = px;
+            y = a->y + a->h + tl + pad * 0.6;
+            ha = KICK_CENTER;
+            va = KICK_TOP;
+        }
+        if (t->max_w > 0)
+            kick_text_fit(c, KICK_FACE_REGULAR, t->fs, x, y, ha, va, th->color.text, t->label[k],
+                          t->max_w);
+        else
+            kick_text_draw(c, KICK_FACE_REGULAR, t->fs, x, y, ha, va, th->color.text, t->label[k],
+                           NULL);
     }
-    n = kick_axis_ticks(&p->y, tv, KICK_AXIS_MAX_TICKS);
-    for (int k = 0; k < n; k++) {
-        kick_plot_project(p, p->x.lo, tv[k], &px, &py);
-        kick_canvas_line(c, a->x - tl, py, a->x, py, th->line.tick * s, KICK_CAP_BUTT, th->color.axis);
-        kick_axis_tick_label(buf, sizeof buf, tv[k], &p->y);
-        kick_text_draw(c, KICK_FACE_REGULAR, tick_fs, a->x - tl - pad, py, KICK_RIGHT, KICK_MIDDLE,
-                       th->color.text, buf, NULL);
-    }
-    /* Axis labels: x centred below the numbers, y above the axis. */
+}
+
+void kick_plot_labels(struct kick_canvas *c, const struct kick_plot *p, double max_w)
+{
+    const struct kick_theme *th = p->th;
+    double s = p->s, tick_fs = th->font.tick * s, label_fs = th->font.label * s;
+    double tl = th->line.tick_length * s, pad = 0.45 * tick_fs;
+    const struct kick_rect *a = &p->area;
+    /* x centred below the numbers, y above the axis */
     if (p->xlabel) {
         double a_t, d_t;
         kick_text_metrics(KICK_FACE_REGULAR, tick_fs, &a_t, &d_t, NULL);
-        kick_text_draw(c, KICK_FACE_REGULAR, label_fs, a->x + a->w * 0.5,
-                       a->y + a->h + tl + pad * 0.6 + a_t + d_t + pad, KICK_CENTER, KICK_TOP,
-                       th->color.text, p->xlabel, NULL);
+        const double x = a->x + a->w * 0.5, y = a->y + a->h + tl + pad * 0.6 + a_t + d_t + pad;
+        if (max_w > 0)
+            kick_text_fit(c, KICK_FACE_REGULAR, label_fs, x, y, KICK_CENTER, KICK_TOP,
+                          th->color.text, p->xlabel, max_w);
+        else
+            kick_text_draw(c, KICK_FACE_REGULAR, label_fs, x, y, KICK_CENTER, KICK_TOP,
+                           th->color.text, p->xlabel, NULL);
     }
     double row = kick_text_line_height(KICK_FACE_REGULAR, label_fs) + pad;
     double y_row = a->y - pad - row * 0.5; /* centre of the row just above the area */
-    if (p->ylabel)
-        kick_text_draw(c, KICK_FACE_REGULAR, label_fs, p->outer.x, y_row, KICK_LEFT, KICK_MIDDLE,
-                       th->color.text, p->ylabel, NULL);
+    if (p->ylabel) {
+        if (max_w > 0)
+            kick_text_fit(c, KICK_FACE_REGULAR, label_fs, p->outer.x, y_row, KICK_LEFT,
+                          KICK_MIDDLE, th->color.text, p->ylabel, max_w);
+        else
+            kick_text_draw(c, KICK_FACE_REGULAR, label_fs, p->outer.x, y_row, KICK_LEFT,
+                           KICK_MIDDLE, th->color.text, p->ylabel, NULL);
+    }
     if (p->nlegend) {
         double y_leg = p->legend_rows == 2 ? y_row - row : y_row;
         kick_legend_draw(c, p->legend, p->nlegend, th, s, a->x + a->w, y_leg);
     }
+}
+
+void kick_plot_frame(struct kick_canvas *c, const struct kick_plot *p)
+{
+    const double tick_fs = p->th->font.tick * p->s;
+    struct kick_ticks t[2];
+    kick_ticks_of_axis(&t[0], &p->x, p->x_unit, tick_fs);
+    kick_ticks_of_axis(&t[1], &p->y, 1, tick_fs);
+    /* grid with the zero lines a little darker, axes, ticks, labels, legend */
+    kick_plot_grid(c, p, &t[0], &t[1]);
+    kick_plot_axes(c, p, 1);
+    kick_plot_ticks(c, p, 0, &t[0]);
+    kick_plot_ticks(c, p, 1, &t[1]);
+    kick_plot_labels(c, p, 0);
 }
 
 void kick_curve_point(enum kick_curve k, const struct kick_sample *s, double *x, double *y)

@@ -96,8 +96,33 @@ void kick_plot_layout(struct kick_plot *p, struct kick_rect outer, struct kick_a
                       const struct kick_theme *th, double s);
 /* Data (X, Y) to pixel coordinates. */
 void kick_plot_project(const struct kick_plot *p, double x, double y, double *px, double *py);
-/* Grid, zero lines, axes, ticks, numbers, labels and legend. */
+/* Grid, zero lines, axes, ticks, numbers, labels and legend: the pieces
+ * below, in this order, with the ticks of p->x and p->y. */
 void kick_plot_frame(struct kick_canvas *c, const struct kick_plot *p);
+
+/* The ticks one axis shows: where, and what they read. */
+struct kick_ticks {
+    int n;                                     /* how many */
+    double at[KICK_AXIS_MAX_TICKS];            /* data coordinate of each */
+    const char *label[KICK_AXIS_MAX_TICKS];    /* what each reads (text[] or the caller's) */
+    char text[KICK_AXIS_MAX_TICKS][48];        /* storage for labels made here */
+    double fs;                                 /* px, the labels' font size */
+    double max_w;                              /* px a label may take (fitted), 0: its own */
+};
+/* A's multiples of its step, labelled by kick_axis_tick_label in units of
+ * UNIT (data per label unit; 0 or 1: the data's own), at font size FS. */
+void kick_ticks_of_axis(struct kick_ticks *t, const struct kick_axis *a, double unit, double fs);
+/* Grid lines at the ticks X (vertical) and Y (horizontal), zero a little
+ * darker; NULL: none along that axis. */
+void kick_plot_grid(struct kick_canvas *c, const struct kick_plot *p, const struct kick_ticks *x,
+                    const struct kick_ticks *y);
+/* The bottom axis line, and the left one when LEFT. */
+void kick_plot_axes(struct kick_canvas *c, const struct kick_plot *p, int left);
+/* Tick marks and labels T under the area (Y_AXIS 0) or left of it (1). */
+void kick_plot_ticks(struct kick_canvas *c, const struct kick_plot *p, int y_axis,
+                     const struct kick_ticks *t);
+/* The axis labels (fitted into MAX_W px when > 0) and the legend. */
+void kick_plot_labels(struct kick_canvas *c, const struct kick_plot *p, double max_w);
 
 /* Which quantity of a sample a curve follows. */
 enum kick_curve {

@@ -5,9 +5,11 @@
  * axes on the left and a panel on the right: the colour bar with its ticks,
  * or the categories, and below them the legend of the marks. Line plots and
  * bifurcation diagrams use kick_plot_layout / kick_plot_frame over the whole
- * body; heatmaps and choice axes draw their own frame in the same style
- * (choices are named under their column or beside their row, and heatmaps
- * have no grid).
+ * body; heatmaps and choice axes lay out their own frame (choices are
+ * named under their column or beside their row, numbers may stand at the
+ * grid's values, and heatmaps have no grid) and draw it with plot.c's
+ * pieces (kick_plot_ticks, kick_plot_axes, kick_plot_labels). Every tick
+ * step and tick label is plot.c's (kick_axis_fit, kick_axis_tick_label).
  */
 #include "render/sweep_plot.h"
 
@@ -608,85 +610,51 @@ static void own_frame_layout(struct fig *f, struct kick_rect F)
     f->L.plot.ylabel = y->label[0] ? y->label : NULL;
 }
 
-/* Axis lines, ticks, numbers or names, labels; GRID: the numeric y grid. */
+/* The ticks of our axis X in plot.c's form: numbers (at the grid's values
+ * or the step's multiples), or every name_every-th choice's name fitted
+ * into MAX_W px. */
+static void ax_ticks_of(const struct fig *f, const struct ax *x, double max_w,
+                        struct kick_ticks *t)
+{
+    const double tick_fs = f->th->font.tick * sc(f);
+    memset(t, 0, sizeof *t);
+    t->fs = tick_fs;
+    if (x->kind == AX_NUMERIC) {
+        t->n = ax_ticks(x, t->at, t->text);
+        for (int k = 0; k < t->n; k++)
+            t->label[k] = t->text[k];
+    } else if (x->kind == AX_CHOICE) {
+        for (int i = 0; i < x->g->count && t->n < KICK_AXIS_MAX_TICKS; i += x->name_every) {
+            t->at[t->n] = i;
+            t->label[t->n++] = x->g->name[i];
+        }
+        t->fs = x->name_fs;
+        t->max_w = max_w;
+    }
+}
+
+/* Ticks, numbers or names, axis lines over the cells' edges, labels (plot.c's
+ * pieces); GRID: the numeric y grid first. */
 static void own_frame_draw(struct kick_canvas *c, const struct fig *f, int grid)
 {
     const struct kick_theme *th = f->th;
     const struct kick_plot *p = &f->L.plot;
     const struct kick_rect *a = &p->area;
     const struct ax *x = &f->x, *y = &f->y;
-    double s = sc(f), tick_fs = th->font.tick * s, label_fs = th->font.label * s;
-    double tl = th->line.tick_length * s, pad = 0.45 * tick_fs, aw = th->line.axis * s;
-    double px, py;
-    double tv[MAX_TICKS];
-    char lab[MAX_TICKS][48];
-    if (grid && y->kind == AX_NUMERIC) {
-        struct kick_color zero = kick_color_mix(th->color.grid, th->color.axis, 0.3);
-        int n = ax_ticks(y, tv, lab);
-        for (int k = 0; k < n; k++) {
-            double v = tv[k];
-            int is_zero = fabs(v) < y->step * 1e-6;
-            kick_plot_project(p, x->lo, v, &px, &py);
-            kick_canvas_line(c, a->x, py, a->x + a->w, py, th->line.grid * s * (is_zero ? 1.6 : 1),
-                             KICK_CAP_BUTT, is_zero ? zero : th->color.grid);
-        }
-    }
-    /* x: ticks and numbers, or names under the columns. */
-    double ty = a->y + a->h + tl + 0.6 * pad;
-    if (x->kind == AX_NUMERIC) {
-        int n = ax_ticks(x, tv, lab);
-        for (int k = 0; k < n; k++) {
-            kick_plot_project(p, tv[k], p->y.lo, &px, &py);
-            kick_canvas_line(c, px, a->y + a->h, px, a->y + a->h + tl, th->line.tick * s,
-                             KICK_CAP_BUTT, th->color.axis);
-            kick_text_draw(c, KICK_FACE_REGULAR, tick_fs, px, ty, KICK_CENTER, KICK_TOP,
-                           th->color.text, lab[k], NULL);
-        }
-    } else if (x->kind == AX_CHOICE) {
-        double slot = a->w / x->g->count;
-        for (int i = 0; i < x->g->count; i += x->name_every) {
-            kick_plot_project(p, i, p->y.lo, &px, &py);
-            kick_canvas_line(c, px, a->y + a->h, px, a->y + a->h + tl, th->line.tick * s,
-                             KICK_CAP_BUTT, th->color.axis);
-            kick_text_fit(c, KICK_FACE_REGULAR, x->name_fs, px, ty, KICK_CENTER, KICK_TOP,
-                     th->color.text, x->g->name[i], slot * x->name_every - 0.6 * tick_fs);
-        }
-    }
-    if (y->kind == AX_NUMERIC) {
-        int n = ax_ticks(y, tv, lab);
-        for (int k = 0; k < n; k++) {
-            kick_plot_project(p, x->lo, tv[k], &px, &py);
-            kick_canvas_line(c, a->x - tl, py, a->x, py, th->line.tick * s, KICK_CAP_BUTT,
-                             th->color.axis);
-            kick_text_draw(c, KICK_FACE_REGULAR, tick_fs, a->x - tl - pad, py, KICK_RIGHT,
-                           KICK_MIDDLE, th->color.text, lab[k], NULL);
-        }
-    } else if (y->kind == AX_CHOICE) {
-        for (int i = 0; i < y->g->count; i += y->name_every) {
-            kick_plot_project(p, x->lo, i, &px, &py);
-            kick_canvas_line(c, a->x - tl, py, a->x, py, th->line.tick * s, KICK_CAP_BUTT,
-                             th->color.axis);
-            kick_text_fit(c, KICK_FACE_REGULAR, y->name_fs, a->x - tl - pad, py, KICK_RIGHT, KICK_MIDDLE,
-                     th->color.text, y->g->name[i], a->x - tl - pad - p->outer.x);
-        }
-    }
-    /* Axis lines over the cells' edges. */
-    if (y->kind != AX_NONE)
-        kick_canvas_line(c, a->x, a->y, a->x, a->y + a->h + aw * 0.5, aw, KICK_CAP_BUTT,
-                         th->color.axis);
-    kick_canvas_line(c, a->x - aw * 0.5, a->y + a->h, a->x + a->w, a->y + a->h, aw, KICK_CAP_BUTT,
-                     th->color.axis);
-    if (x->label[0]) {
-        double at, dt;
-        kick_text_metrics(KICK_FACE_REGULAR, tick_fs, &at, &dt, NULL);
-        kick_text_fit(c, KICK_FACE_REGULAR, label_fs, a->x + a->w * 0.5, ty + at + dt + pad, KICK_CENTER,
-                 KICK_TOP, th->color.text, x->label, p->outer.w);
-    }
-    if (y->label[0]) {
-        double row = kick_text_line_height(KICK_FACE_REGULAR, label_fs) + pad;
-        kick_text_fit(c, KICK_FACE_REGULAR, label_fs, p->outer.x, a->y - pad - 0.5 * row, KICK_LEFT,
-                 KICK_MIDDLE, th->color.text, y->label, p->outer.w);
-    }
+    const double s = sc(f), tick_fs = th->font.tick * s;
+    const double tl = th->line.tick_length * s, pad = 0.45 * tick_fs;
+    struct kick_ticks t[2];
+    ax_ticks_of(f, x, x->kind == AX_CHOICE ? a->w / x->g->count * x->name_every - 0.6 * tick_fs : 0,
+                &t[0]);
+    ax_ticks_of(f, y, a->x - tl - pad - p->outer.x, &t[1]);
+    if (grid && y->kind == AX_NUMERIC)
+        kick_plot_grid(c, p, NULL, &t[1]);
+    kick_plot_ticks(c, p, 0, &t[0]);
+    kick_plot_ticks(c, p, 1, &t[1]);
+    kick_plot_axes(c, p, y->kind != AX_NONE);
+    struct kick_plot bare = *p; /* the legend is the caller's to place */
+    bare.nlegend = 0;
+    kick_plot_labels(c, &bare, p->outer.w);
 }
 
 /* What the best cell is best at, and its value: "lowest cost of
