@@ -21,6 +21,11 @@
  *              which counts as a strike): schedule what the strike starts
  *   carry      what of the drive crosses the stride map's section, beyond
  *              the post-strike state (analysis/stride.h)
+ *   owns, setting, set
+ *              the one setting of the drive that feedback may set
+ *              (drive_feedback.c), its lesson value, and how the drive
+ *              takes a new value of it; feedback asks the owner through
+ *              these and knows nothing of the other drives' state
  *
  * Several drives act at once: lengths add, forces add, impulses of the
  * same timing add. The one switch over drives is the table in drive.c;
@@ -34,7 +39,7 @@
 #ifndef KICK_DRIVE_H
 #define KICK_DRIVE_H
 
-#include "lesson/params.h"
+#include "model/params.h"
 #include "model/biped.h"
 
 #define KICK_MAX_BUMPS 64 /* pulses pending or running at one time */
@@ -92,6 +97,7 @@ struct kick_drive_hip {
 /* feedback: after each strike, one setting = base + gains . (post - target). */
 struct kick_drive_feedback {
     enum kick_feedback_setting setting;
+    const struct kick_drive_type *owner; /* the drive that owns the setting (NULL: none) */
     double base;          /* the setting's lesson value */
     double gain[3];       /* per rad, per rad/s, per rad/s */
     double target[3];     /* alpha, dphi1, dphi2 */
@@ -127,8 +133,8 @@ struct kick_drive_type {
     const char *name; /* as in lesson files: the section or profile that turns it on */
     const char *doc;  /* one line: what it does */
     const char *keys; /* the lesson keys it reads */
-    int (*active)(const struct kick_params *p);
-    void (*init)(struct kick_drives *d, const struct kick_params *p);
+    int (*active)(const struct kick_drive_settings *p);
+    void (*init)(struct kick_drives *d, const struct kick_drive_settings *p);
     void (*leg)(const struct kick_drives *d, double t, int leg, double *l, double *dl,
                 double *ddl);
     void (*force)(const struct kick_drives *d, double t, const struct kick_state *s,
@@ -137,7 +143,10 @@ struct kick_drive_type {
     double (*next_break)(const struct kick_drives *d, double t);
     void (*segment)(struct kick_drives *d, double t0, double t1);
     int (*strike)(struct kick_drives *d, double t, int stance_leg, const struct kick_state *post);
-    enum kick_carry (*carry)(const struct kick_params *p);
+    enum kick_carry (*carry)(const struct kick_drive_settings *p);
+    enum kick_feedback_setting owns; /* the setting feedback may set here (NONE: none) */
+    double (*setting)(const struct kick_drive_settings *p); /* its lesson value */
+    void (*set)(struct kick_drives *d, double value);       /* takes a new value at a strike */
 };
 
 extern const struct kick_drive_type kick_drive_sine_type, kick_drive_pulse_type,
@@ -146,8 +155,11 @@ extern const struct kick_drive_type kick_drive_sine_type, kick_drive_pulse_type,
 /* The drive of each id, and the id of a name ("sine", "pushoff", ...; -1 if none). */
 const struct kick_drive_type *kick_drive_type_of(enum kick_drive_id id);
 
+/* The drive that owns feedback setting S (NULL for KICK_FEEDBACK_NONE). */
+const struct kick_drive_type *kick_drive_owner_of(enum kick_feedback_setting s);
+
 /* Sets up the drives the settings p switch on, with legs of length l0. */
-void kick_drives_init(struct kick_drives *d, const struct kick_params *p, double l0);
+void kick_drives_init(struct kick_drives *d, const struct kick_drive_settings *p, double l0);
 
 /* Length, rate and acceleration of physical leg `leg` at t. */
 void kick_drives_leg(const struct kick_drives *d, double t, int leg, double *l, double *dl,
@@ -178,9 +190,9 @@ int kick_drives_strike(struct kick_drives *d, double t, int stance_leg,
                        const struct kick_state *post);
 
 /* What the run's drives carry across the section (the first that carries). */
-enum kick_carry kick_drives_carry(const struct kick_params *p);
+enum kick_carry kick_drives_carry(const struct kick_drive_settings *p);
 
 /* 1 when the settings switch some drive on. */
-int kick_drives_any(const struct kick_params *p);
+int kick_drives_any(const struct kick_drive_settings *p);
 
 #endif

@@ -19,20 +19,20 @@
 
 #include <math.h>
 
-static int hip_active(const struct kick_params *p)
+static int hip_active(const struct kick_drive_settings *p)
 {
-    return p->hip.stiffness != 0.0 || p->hip.torque != 0.0
-        || p->feedback.setting == KICK_FEEDBACK_HIP_TORQUE;
+    return p->hip->stiffness != 0.0 || p->hip->torque != 0.0
+        || p->feedback->setting == KICK_FEEDBACK_HIP_TORQUE;
 }
 
-static void hip_init(struct kick_drives *d, const struct kick_params *p)
+static void hip_init(struct kick_drives *d, const struct kick_drive_settings *p)
 {
     d->hip = (struct kick_drive_hip){
-        .stiffness = p->hip.stiffness,
-        .rest_angle = p->hip.rest_angle,
-        .torque = p->hip.torque,
-        .delay = p->hip.delay,
-        .width = p->hip.width,
+        .stiffness = p->hip->stiffness,
+        .rest_angle = p->hip->rest_angle,
+        .torque = p->hip->torque,
+        .delay = p->hip->delay,
+        .width = p->hip->width,
         .t_start = INFINITY, /* no pulse before the first strike hook */
     };
 }
@@ -86,6 +86,16 @@ static void hip_segment(struct kick_drives *d, double t0, double t1)
     h->segment = 1;
 }
 
+static double hip_setting(const struct kick_drive_settings *p)
+{
+    return p->hip->torque;
+}
+
+static void hip_set(struct kick_drives *d, double torque)
+{
+    d->hip.torque = torque;
+}
+
 const struct kick_drive_type kick_drive_hip_type = {
     .name = "hip",
     .doc = "a spring between the legs and a sin^2 torque pulse after each strike",
@@ -96,4 +106,7 @@ const struct kick_drive_type kick_drive_hip_type = {
     .next_break = hip_next_break,
     .segment = hip_segment,
     .strike = hip_strike,
+    .owns = KICK_FEEDBACK_HIP_TORQUE,
+    .setting = hip_setting,
+    .set = hip_set,
 };

@@ -9,22 +9,32 @@
  */
 #include "model/drive.h"
 
-static int pushoff_active(const struct kick_params *p)
+static int pushoff_active(const struct kick_drive_settings *p)
 {
-    return p->pushoff.impulse != 0.0 || p->feedback.setting == KICK_FEEDBACK_PUSHOFF_IMPULSE;
+    return p->pushoff->impulse != 0.0 || p->feedback->setting == KICK_FEEDBACK_PUSHOFF_IMPULSE;
 }
 
-static void pushoff_init(struct kick_drives *d, const struct kick_params *p)
+static void pushoff_init(struct kick_drives *d, const struct kick_drive_settings *p)
 {
     d->pushoff = (struct kick_drive_pushoff){
-        .impulse = p->pushoff.impulse,
-        .timing = p->pushoff.timing,
+        .impulse = p->pushoff->impulse,
+        .timing = p->pushoff->timing,
     };
 }
 
 static double pushoff_impulse(const struct kick_drives *d, enum kick_pushoff_timing when)
 {
     return d->pushoff.timing == when ? d->pushoff.impulse : 0.0;
+}
+
+static double pushoff_setting(const struct kick_drive_settings *p)
+{
+    return p->pushoff->impulse;
+}
+
+static void pushoff_set(struct kick_drives *d, double impulse)
+{
+    d->pushoff.impulse = impulse;
 }
 
 const struct kick_drive_type kick_drive_pushoff_type = {
@@ -34,4 +44,7 @@ const struct kick_drive_type kick_drive_pushoff_type = {
     .active = pushoff_active,
     .init = pushoff_init,
     .pushoff = pushoff_impulse,
+    .owns = KICK_FEEDBACK_PUSHOFF_IMPULSE,
+    .setting = pushoff_setting,
+    .set = pushoff_set,
 };

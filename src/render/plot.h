@@ -5,6 +5,7 @@
 #define KICK_RENDER_PLOT_H
 
 #include <stddef.h>
+#include <stdint.h>
 
 #include "render/canvas.h"
 #include "render/theme.h"
@@ -25,6 +26,42 @@ struct kick_axis {
 void kick_axis_nice(struct kick_axis *a, double lo, double hi, double margin, int ticks);
 /* Tick label of V for STEP: just enough decimals, a real minus sign (U+2212). */
 void kick_axis_label(char *buf, size_t n, double v, double step);
+
+/* The one tick toolkit of every picture's axes (the slides' plots, fixpoint.png,
+ * sweep.png): where ticks go, what they read, how far apart they stand. */
+#define KICK_AXIS_MAX_TICKS 64 /* ticks of one axis at most */
+/* The ticks of A, the multiples of a->step in lo..hi, into V (at most MAX); their count. */
+int kick_axis_ticks(const struct kick_axis *a, double *v, int max);
+/* Tick label of V on A: kick_axis_label's, or on a range whose largest
+ * magnitude is below 1e-3 or at least 1e5, kick_format_number's 4×10⁻⁷
+ * rather than 0.0000004. */
+void kick_axis_tick_label(char *buf, size_t n, double v, const struct kick_axis *a);
+/* Width in px of A's widest tick label at font size FS. */
+double kick_axis_widest_label(const struct kick_axis *a, double fs);
+/* A larger 1-2-5 step while ticks on LEN_PX would stand closer than MIN_PX
+ * (never fewer than two ticks). */
+void kick_axis_coarsen(struct kick_axis *a, double len_px, double min_px);
+/* A's step chosen afresh for its lo..hi on LEN_PX: the finest 1-2-5 step
+ * (about ten ticks) coarsened while ticks stand closer than MIN_PX or, with
+ * LABEL_FS > 0 (labels side by side), than the widest label and 1.5
+ * LABEL_FS. WHOLE: counts, no step below 1 on a range of 1 or more. */
+void kick_axis_fit(struct kick_axis *a, double len_px, double min_px, double label_fs, int whole);
+
+/* Ticks of a log axis LO..HI (0 < LO < HI) into T (at most MAX): 1, 2, 5
+ * times the powers of ten in range, only the powers over three decades or
+ * more. Their count. */
+int kick_axis_log_ticks(double lo, double hi, double *t, int max);
+
+/* A number for people: 3 significant digits, no trailing zeros, a real
+ * minus sign, 1.2×10⁻⁵ rather than 1.2e-05, "undefined" when not finite. */
+void kick_format_number(char *buf, size_t n, double v);
+/* V to DIGITS significant digits, trailing zeros dropped, a real minus sign. */
+void kick_format_sig(char *buf, size_t n, double v, int digits);
+/* The fewest significant digits (2..6) that tell V[0..N) apart (as ticks at grid values). */
+int kick_values_digits(const double *v, int n);
+/* 1 when every V[i] is a round number (at most 4 significant digits), so
+ * ticks at the values say them exactly. */
+int kick_values_round(const double *v, int n);
 
 struct kick_legend_item {
     const char *label;
@@ -59,8 +96,33 @@ void kick_plot_layout(struct kick_plot *p, struct kick_rect outer, struct kick_a
                       const struct kick_theme *th, double s);
 /* Data (X, Y) to pixel coordinates. */
 void kick_plot_project(const struct kick_plot *p, double x, double y, double *px, double *py);
-/* Grid, zero lines, axes, ticks, numbers, labels and legend. */
+/* Grid, zero lines, axes, ticks, numbers, labels and legend: the pieces
+ * below, in this order, with the ticks of p->x and p->y. */
 void kick_plot_frame(struct kick_canvas *c, const struct kick_plot *p);
+
+/* The ticks one axis shows: where, and what they read. */
+struct kick_ticks {
+    int n;                                     /* how many */
+    double at[KICK_AXIS_MAX_TICKS];            /* data coordinate of each */
+    const char *label[KICK_AXIS_MAX_TICKS];    /* what each reads (text[] or the caller's) */
+    char text[KICK_AXIS_MAX_TICKS][48];        /* storage for labels made here */
+    double fs;                                 /* px, the labels' font size */
+    double max_w;                              /* px a label may take (fitted), 0: its own */
+};
+/* A's multiples of its step, labelled by kick_axis_tick_label in units of
+ * UNIT (data per label unit; 0 or 1: the data's own), at font size FS. */
+void kick_ticks_of_axis(struct kick_ticks *t, const struct kick_axis *a, double unit, double fs);
+/* Grid lines at the ticks X (vertical) and Y (horizontal), zero a little
+ * darker; NULL: none along that axis. */
+void kick_plot_grid(struct kick_canvas *c, const struct kick_plot *p, const struct kick_ticks *x,
+                    const struct kick_ticks *y);
+/* The bottom axis line, and the left one when LEFT. */
+void kick_plot_axes(struct kick_canvas *c, const struct kick_plot *p, int left);
+/* Tick marks and labels T under the area (Y_AXIS 0) or left of it (1). */
+void kick_plot_ticks(struct kick_canvas *c, const struct kick_plot *p, int y_axis,
+                     const struct kick_ticks *t);
+/* The axis labels (fitted into MAX_W px when > 0) and the legend. */
+void kick_plot_labels(struct kick_canvas *c, const struct kick_plot *p, double max_w);
 
 /* Which quantity of a sample a curve follows. */
 enum kick_curve {
@@ -108,5 +170,17 @@ void kick_curve_tail(struct kick_canvas *c, const struct kick_plot *p,
 void kick_plot_curve(struct kick_canvas *c, const struct kick_plot *p, enum kick_curve k,
                      const struct kick_sample *s, size_t n, size_t from, size_t to, double width,
                      struct kick_color col, struct kick_color strike_col);
+
+/* Fills RGBA (4 * w * h bytes, rows top first) with the picture DESC
+ * describes: 0, or -1 with a message. */
+typedef int (*kick_plot_render_fn)(const void *desc, uint8_t *rgba, char *err, size_t errlen);
+
+/* Renders the W x H figure DESC with RENDER and writes it to DIR/NAME as a
+ * PNG at zlib level COMPRESSION: the one render-to-file path of the
+ * analysis pictures (fixpoint.png, sweep.png). Opens the GL context for the
+ * call (and shuts it down again) when kick_render_init has not been called.
+ * A failed render writes nothing. 0, or -1 with a message. */
+int kick_plot_png(kick_plot_render_fn render, const void *desc, int w, int h, int compression,
+                  const char *dir, const char *name, char *err, size_t errlen);
 
 #endif
