@@ -78,6 +78,18 @@ void kick_axis_label(char *buf, size_t n, double v, double step)
     snprintf(buf, n, "%s%s", v < 0 ? "\u2212" : "", tmp);
 }
 
+/* Drops a decimal number's trailing zeros, and its point when nothing follows. */
+static void strip_zeros(char *tmp)
+{
+    if (!strchr(tmp, '.'))
+        return;
+    size_t l = strlen(tmp);
+    while (l > 0 && tmp[l - 1] == '0')
+        tmp[--l] = 0;
+    if (l > 0 && tmp[l - 1] == '.')
+        tmp[--l] = 0;
+}
+
 void kick_format_number(char *buf, size_t n, double v)
 {
     if (!isfinite(v)) {
@@ -97,13 +109,7 @@ void kick_format_number(char *buf, size_t n, double v)
         if (dec < 0)
             dec = 0;
         snprintf(tmp, sizeof tmp, "%.*f", dec, a);
-        if (strchr(tmp, '.')) {
-            size_t l = strlen(tmp);
-            while (l > 0 && tmp[l - 1] == '0')
-                tmp[--l] = 0;
-            if (l > 0 && tmp[l - 1] == '.')
-                tmp[--l] = 0;
-        }
+        strip_zeros(tmp);
         snprintf(buf, n, "%s%s", minus, tmp);
         return;
     }
@@ -142,13 +148,7 @@ void kick_format_sig(char *buf, size_t n, double v, int digits)
     if (dec > 12)
         dec = 12;
     snprintf(tmp, sizeof tmp, "%.*f", dec, fabs(v));
-    if (strchr(tmp, '.')) {
-        size_t l = strlen(tmp);
-        while (l > 0 && tmp[l - 1] == '0')
-            tmp[--l] = 0;
-        if (l > 0 && tmp[l - 1] == '.')
-            tmp[--l] = 0;
-    }
+    strip_zeros(tmp);
     snprintf(buf, n, "%s%s", v < 0 ? "\u2212" : "", tmp);
 }
 
