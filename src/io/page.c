@@ -33,6 +33,7 @@ enum run_file {
     RF_FIXPOINT,
     RF_POSTER,
     RF_ENERGY,
+    RF_FIXPOINT_PNG,
     RF_MP4,
     RF_WEBM,
     RF_GIF,
@@ -42,6 +43,7 @@ static const char *const run_file_name[RF_COUNT] = {
     [RF_STEPS] = KICK_FILE_STEPS,        [RF_TRAJECTORY] = KICK_FILE_TRAJECTORY,
     [RF_SUMMARY] = KICK_FILE_SUMMARY,    [RF_FIXPOINT] = KICK_FILE_FIXPOINT,
     [RF_POSTER] = KICK_FILE_POSTER,      [RF_ENERGY] = KICK_FILE_ENERGY,
+    [RF_FIXPOINT_PNG] = KICK_FILE_FIXPOINT_PNG,
     [RF_MP4] = KICK_FILE_SLIDE_MP4,      [RF_WEBM] = KICK_FILE_SLIDE_WEBM,
     [RF_GIF] = KICK_FILE_SLIDE_GIF,
 };
@@ -568,6 +570,12 @@ static void write_run(FILE *f, const struct page_run *r)
                    "energy over time, what each step lost at its heel strike, and each "
                    "mass's kinetic energy at the first strike\"></a>\n",
                 r->name, r->name, r->name);
+    if (r->has[RF_FIXPOINT_PNG])
+        fprintf(f, "<a href=\"%s/" KICK_FILE_FIXPOINT_PNG "\"><img src=\"%s/" KICK_FILE_FIXPOINT_PNG
+                   "\" loading=\"lazy\" alt=\"The periodic gait of run %s (kick fixpoint): the "
+                   "eigenvalues of its step-to-step map against the unit circle, the return map "
+                   "from a nudged start, and the gait's step in the phase plane\"></a>\n",
+                r->name, r->name, r->name);
     if (r->n_kv)
         write_table(f, KICK_FILE_SUMMARY, summary_rows, sizeof summary_rows / sizeof summary_rows[0],
                     r->kv, r->n_kv, "summary");
@@ -583,6 +591,7 @@ static void write_run(FILE *f, const struct page_run *r)
         [RF_FIXPOINT] = "the periodic gait and its stability",
         [RF_POSTER] = "one picture of the whole run",
         [RF_ENERGY] = "the energies over the run and the ledger of each heel strike",
+        [RF_FIXPOINT_PNG] = "the periodic gait's eigenvalues, return map and phase plane",
         [RF_MP4] = "the slide as video (H.264)",
         [RF_WEBM] = "the slide as video (VP9)",
         [RF_GIF] = "the slide as animated GIF",

@@ -204,6 +204,33 @@ static void energy_picture_is_linked_when_the_run_wrote_one(void **state)
     kick_lesson_free(&L);
 }
 
+/* fixpoint.png (kick fixpoint) likewise, beside the gait's table. */
+static void fixpoint_picture_is_linked_when_the_search_drew_one(void **state)
+{
+    (void)state;
+    struct kick_lesson L;
+    load(&L);
+    char err[512] = "";
+    assert_int_equal(kick_page_write_lesson(out, &L, NULL, NULL, 0, err, sizeof err), 0);
+    char *page = slurp("lesson/index.html");
+    assert_null(strstr(page, "fixpoint.png"));
+    free(page);
+
+    put("lesson/a/fixpoint.png", "png");
+    assert_int_equal(kick_page_write_lesson(out, &L, NULL, NULL, 0, err, sizeof err), 0);
+    page = slurp("lesson/index.html");
+    const char *card = strstr(page, "id=\"run-a\"");
+    assert_non_null(card);
+    assert_non_null(strstr(card, "<a href=\"a/fixpoint.png\"><img src=\"a/fixpoint.png\""));
+    assert_non_null(strstr(card, "<li><a href=\"a/fixpoint.png\">fixpoint.png</a> "));
+    char path[600];
+    snprintf(path, sizeof path, "%s/lesson/a/fixpoint.png", out);
+    assert_int_equal(access(path, R_OK), 0);
+    free(page);
+    assert_int_equal(unlink(path), 0);
+    kick_lesson_free(&L);
+}
+
 static void no_pictures_no_page(void **state)
 {
     (void)state;
@@ -291,6 +318,7 @@ int main(void)
         cmocka_unit_test(settings_of_the_runs_just_made_set_the_frame_clock),
         cmocka_unit_test(no_pictures_no_page),
         cmocka_unit_test(energy_picture_is_linked_when_the_run_wrote_one),
+        cmocka_unit_test(fixpoint_picture_is_linked_when_the_search_drew_one),
         cmocka_unit_test(index_lists_kick_pages_in_name_order_and_checks_posters),
         cmocka_unit_test(refresh_brings_an_existing_page_up_to_date_and_makes_none),
     };
