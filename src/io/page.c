@@ -291,6 +291,19 @@ static void free_lesson(struct page_lesson *pl)
 
 /* ---- the lesson page ---------------------------------------------------- */
 
+/* A table's SI unit as a scaled lesson labels it (kick_params_scaled_units). */
+static const char *unit_of(const char *si, int scaled)
+{
+    static const char *const map[][2] = {
+        {"s", "\u221a(l/g)"}, {"m", "l"}, {"m/s", "\u221a(g l)"}, {"J", "M g l"},
+        {"rad/s", "rad/\u221a(l/g)"},
+    };
+    for (size_t i = 0; scaled && i < sizeof map / sizeof map[0]; i++)
+        if (!strcmp(si, map[i][0]))
+            return map[i][1];
+    return si;
+}
+
 static void json_number(FILE *f, double x)
 {
     fprintf(f, "%.9g", isfinite(x) ? x : 0.0);
@@ -303,6 +316,8 @@ static void json_clock(FILE *f, const struct kick_params *p)
     json_number(f, p->render.fps > 0 ? p->render.fps : 30.0);
     fputs(",\"slowdown\":", f);
     json_number(f, p->render.slowdown > 0 ? p->render.slowdown : 1.0);
+    fputs(",\"t_unit\":", f);
+    kick_json_string(f, unit_of("s", kick_params_scaled_units(p)));
 }
 
 static void json_marks(FILE *f, const struct page_run *r, int *first)
@@ -512,7 +527,7 @@ static const struct row fixpoint_rows[] = {
 };
 
 static void write_table(FILE *f, const char *caption, const struct row *rows, size_t n_rows,
-                        const struct kv *kv, size_t n_kv, const char *cls)
+                        const struct kv *kv, size_t n_kv, const char *cls, int scaled)
 {
     fprintf(f, "<table class=\"%s\"><caption class=\"muted\">", cls);
     kick_html_text(f, caption);
@@ -528,7 +543,7 @@ static void write_table(FILE *f, const char *caption, const struct row *rows, si
             kick_html_text(f, v);
             fputs("</td>", f);
         } else {
-            write_value(f, v, rows[i].unit);
+            write_value(f, v, unit_of(rows[i].unit, scaled));
         }
         fputs("</tr>\n", f);
     }
@@ -578,11 +593,11 @@ static void write_run(FILE *f, const struct page_run *r)
                 r->name, r->name, r->name);
     if (r->n_kv)
         write_table(f, KICK_FILE_SUMMARY, summary_rows, sizeof summary_rows / sizeof summary_rows[0],
-                    r->kv, r->n_kv, "summary");
+                    r->kv, r->n_kv, "summary", r->p && kick_params_scaled_units(r->p));
     if (r->n_fix)
         write_table(f, "The periodic gait (" KICK_FILE_FIXPOINT ")", fixpoint_rows,
                     sizeof fixpoint_rows / sizeof fixpoint_rows[0], r->fix, r->n_fix,
-                    "fixpoint");
+                    "fixpoint", r->p && kick_params_scaled_units(r->p));
     fputs("<ul class=\"files\">\n", f);
     static const char *const what[RF_COUNT] = {
         [RF_STEPS] = "one row per heel strike",

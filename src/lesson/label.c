@@ -73,6 +73,13 @@ static void value_text(const char *value, char *buf, size_t n)
         snprintf(buf, n, "%s", value);
 }
 
+int kick_params_scaled_units(const struct kick_params *p)
+{
+    const enum kick_render_units u = p->render.units;
+    return u == KICK_UNITS_SCALED ||
+           (u == KICK_UNITS_AUTO && p->model.gravity == 1 && p->model.leg_length == 1);
+}
+
 void kick_run_label(const struct kick_run *r, char *buf, size_t n)
 {
     if (!n)

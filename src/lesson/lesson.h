@@ -60,6 +60,12 @@ struct kick_run {
  * or when a run ends, not the walker). "" when it changes nothing. */
 void kick_run_label(const struct kick_run *r, char *buf, size_t n);
 
+/* Whether P's numbers are labelled in scaled units (render.units): time in
+ * sqrt(l/g), lengths in l, energy in M g l. `auto` is scaled when the
+ * lesson is written with g = l0 = 1. The pictures (render/scene.c) and the
+ * lesson page (io/page.c) both ask here. */
+int kick_params_scaled_units(const struct kick_params *p);
+
 /* One axis of a [sweep]: `x = SECTION.KEY FROM TO COUNT` or a list of values. */
 struct kick_sweep_axis {
     char key[64];     /* "section.key", always a settable key */

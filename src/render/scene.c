@@ -6,6 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "lesson/lesson.h"
 #include "render/gl.h"
 #include "render/text.h"
 
@@ -125,9 +126,7 @@ static int build_track(struct kick_track *tk, const struct kick_render_run_input
         tk->l_max = 1;
     /* Labels in SI or scaled units. */
     const struct kick_model *m = &in->params->model;
-    enum kick_render_units units = in->params->render.units;
-    tk->scaled = units == KICK_UNITS_SCALED ||
-                 (units == KICK_UNITS_AUTO && m->gravity == 1 && m->leg_length == 1);
+    tk->scaled = kick_params_scaled_units(in->params);
     tk->t_unit = tk->scaled ? sqrt(m->leg_length / m->gravity) : 1;
     tk->e_unit = tk->scaled ? m->hip_mass * m->gravity * m->leg_length : 1;
     if (!(tk->t_unit > 0) || !isfinite(tk->t_unit))

@@ -350,11 +350,21 @@ def test_each_run_has_its_summary_as_a_table(c):
         check(got.get("steps") == kv["steps"], "%s: steps %r, summary.txt %r" % (run, got.get("steps"), kv["steps"]))
         check(got.get("outcome") == kv["outcome"], "%s: outcome %r" % (run, got.get("outcome")))
         check(got.get("reason") == kv["reason"], "%s: reason %r" % (run, got.get("reason")))
-        want = "%.4g m" % float(kv["distance"])
+        # the lesson is written with g = l = 1: lengths in leg lengths, time in sqrt(l/g)
+        want = "%.4g l" % float(kv["distance"])
         check(got.get("distance") == want, "%s: distance %r, not %r" % (run, got.get("distance"), want))
+        want = "%.4g \u221a(l/g)" % float(kv["t_end"])
+        check(got.get("t_end") == want, "%s: t_end %r, not %r" % (run, got.get("t_end"), want))
         for f in ("steps.csv", "trajectory.csv", "summary.txt", "poster.png", "energy.png"):
             check(b.js("!!document.querySelector('#run-%s a[href=\"%s/%s\"]')" % (run, run, f)),
                   "%s: no link to %s" % (run, f))
+
+
+def test_the_player_reads_time_in_the_lessons_units(c):
+    b = c.browser
+    b.open(c.page_url())
+    text = b.js("document.querySelector('#player .readout').textContent")
+    check(text.startswith("t = 0.000 \u221a(l/g)"), "the player's readout %r is not in sqrt(l/g)" % text)
 
 
 def test_every_link_is_relative_and_resolves(c):

@@ -149,7 +149,7 @@ static void lesson_page_escapes_the_lesson_and_shows_the_runs_in_out(void **stat
     const char *data = strstr(page, "<script type=\"application/json\" id=\"kick-data\">");
     assert_non_null(data);
     assert_non_null(strstr(data, "{\"sources\":[{\"label\":\"Run a: slide\",\"dir\":\"a/slide/\""));
-    assert_non_null(strstr(data, "\"frames\":3,\"fps\":25,\"slowdown\":2,\"t_end\":0.5"));
+    assert_non_null(strstr(data, "\"frames\":3,\"fps\":25,\"slowdown\":2,\"t_unit\":\"s\",\"t_end\":0.5"));
     assert_int_equal(count(data, "\"kind\":\"strike\""), 2);
     assert_non_null(strstr(data, "{\"kind\":\"strike\",\"run\":\"a\",\"step\":2,\"t\":0.4}"));
     assert_non_null(strstr(data, "{\"kind\":\"fall\",\"run\":\"a\",\"t\":0.5,"
