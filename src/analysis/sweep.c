@@ -108,7 +108,7 @@ static int set_axis(struct kick_sweep_grid_axis *g, const struct kick_sweep_axis
     }
     for (int i = 0; i < a->count; i++) {
         char buf[128];
-        if (kick_sweep_axis_format(a, i, buf, sizeof buf)) {
+        if (kick_lesson_sweep_axis_format(a, i, buf, sizeof buf)) {
             snprintf(err, errlen, "sweep axis %s: value %d cannot be written", a->key, i + 1);
             return -1;
         }

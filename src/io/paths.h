@@ -38,7 +38,7 @@
 #define KICK_FILE_FIXPOINT "fixpoint.csv"
 #define KICK_FILE_FIXPOINT_PNG "fixpoint.png"
 #define KICK_FILE_POSTER "poster.png"
-#define KICK_FILE_ENERGY "energy.png" /* render.pictures energy (render/scene.c's table) */
+#define KICK_FILE_ENERGY "energy.png" /* render.pictures energy */
 #define KICK_DIR_WALKER "walker"
 #define KICK_DIR_PHASE "phase"
 #define KICK_DIR_ANGLES "angles"

@@ -686,7 +686,7 @@ static void read_sweep(struct parser *ps, struct kick_lesson *l, size_t k)
     const struct kick_key_doc *docs = kick_key_docs(&n);
     for (size_t i = 0; i < n; i++)
         if (!strcmp(docs[i].section, "sweep") && docs[i].deflt[0] &&
-            kick_sweep_set(s, l, docs[i].key, docs[i].deflt, err, sizeof err))
+            kick_lesson_sweep_set(s, l, docs[i].key, docs[i].deflt, err, sizeof err))
             report(ps, s->line, "%s", err);
     if (l->n_runs)
         snprintf(s->run, sizeof s->run, "%s", l->runs[0].name);
@@ -697,7 +697,7 @@ static void read_sweep(struct parser *ps, struct kick_lesson *l, size_t k)
             const struct entry *e = &ps->entries[i];
             if (e->scope != SWEEP_SCOPE(k) || (pass == 0) != !strcmp(e->key, "run"))
                 continue;
-            int rc = kick_sweep_set(s, l, e->key, e->value, err, sizeof err);
+            int rc = kick_lesson_sweep_set(s, l, e->key, e->value, err, sizeof err);
             if (rc)
                 report(ps, e->line, "%s", err);
             if (!strcmp(e->key, "x")) {
@@ -1042,7 +1042,7 @@ void kick_lesson_free(struct kick_lesson *l)
     free(l->notes);
     free(l->runs);
     for (size_t k = 0; k < KICK_MAX_SWEEPS; k++)
-        kick_sweep_free(&l->sweeps[k]);
+        kick_lesson_sweep_free(&l->sweeps[k]);
     memset(l, 0, sizeof *l);
 }
 

@@ -222,17 +222,16 @@ const char *kick_closest_word(const char *word, const char *const *words,
  * exactly at the ends, 15 significant digits, a whole number for integer
  * keys), the I-th choice otherwise. Returns 0, or -1 when I is out of range
  * or the buffer is too small. */
-int kick_sweep_axis_format(const struct kick_sweep_axis *a, int i, char *buf,
-                           size_t n);
+int kick_lesson_sweep_axis_format(const struct kick_sweep_axis *a, int i, char *buf,
+                                  size_t n);
 
 /* Sets one key of a [sweep] section (x, y, run, start, measure) from its
  * text, as a lesson line would: an axis must name a number or choice key
  * and every value along it must be valid for that key; `run` must name one
  * of L's runs (empty: the first). Returns 0, or -1 with a message in err. */
-int kick_sweep_set(struct kick_sweep *s, const struct kick_lesson *l,
-                   const char *key, const char *value, char *err,
-                   size_t errlen);
-/* Frees what kick_sweep_set allocated (the choices of the axes). */
-void kick_sweep_free(struct kick_sweep *s);
+int kick_lesson_sweep_set(struct kick_sweep *s, const struct kick_lesson *l,
+                          const char *key, const char *value, char *err, size_t errlen);
+/* Frees what kick_lesson_sweep_set allocated (the choices of the axes). */
+void kick_lesson_sweep_free(struct kick_sweep *s);
 
 #endif

@@ -30,7 +30,7 @@ static void clear_axis(struct kick_sweep_axis *a)
     memset(a, 0, sizeof *a);
 }
 
-void kick_sweep_free(struct kick_sweep *s)
+void kick_lesson_sweep_free(struct kick_sweep *s)
 {
     if (!s)
         return;
@@ -72,7 +72,8 @@ static double axis_value(const struct kick_sweep_axis *a, int i)
     return a->from + (a->to - a->from) * i / (a->count - 1);
 }
 
-int kick_sweep_axis_format(const struct kick_sweep_axis *a, int i, char *buf, size_t n)
+int kick_lesson_sweep_axis_format(const struct kick_sweep_axis *a, int i, char *buf,
+                                  size_t n)
 {
     if (!a || i < 0 || i >= a->count || !n)
         return -1;
@@ -205,7 +206,7 @@ static int parse_axis(struct kick_sweep_axis *a, const char *name, const char *v
          * numbers); a count beyond the cell limit is reported as such. */
         for (int i = 0; i < t.count && t.count <= KICK_SWEEP_MAX_CELLS; i++) {
             char v[64];
-            if (kick_sweep_axis_format(&t, i, v, sizeof v) ||
+            if (kick_lesson_sweep_axis_format(&t, i, v, sizeof v) ||
                 kick_params_set(scratch, section, key, v, msg, sizeof msg)) {
                 snprintf(err, errlen,
                          "sweep.%s: value %d of %d: %s; choose FROM, TO and COUNT so every "
@@ -343,8 +344,8 @@ done:
     return rc;
 }
 
-int kick_sweep_set(struct kick_sweep *s, const struct kick_lesson *l, const char *key,
-                   const char *value, char *err, size_t errlen)
+int kick_lesson_sweep_set(struct kick_sweep *s, const struct kick_lesson *l, const char *key,
+                          const char *value, char *err, size_t errlen)
 {
     char local[8];
     if (!err || !errlen) {

@@ -182,7 +182,7 @@ static void frame_path(char *path, size_t len, const char *dir, int flat, enum k
 
 /* The frame loop shared by both entry points. PICS lists what each frame
  * writes: PNGs into DIR/<folder>/ (straight into DIR when FLAT), frames of a
- * video, or both; STILLS the stills, each written once as DIR/<name>.png. */
+ * video, or both; STILLS the stills, each written once as DIR/<its file> (io/paths.h). */
 static int run_frames(struct kick_scene *sc, const struct picture *pics, size_t npics, int flat,
                       const enum kick_view *stills, size_t nstills, const char *dir, int level,
                       const struct kick_render_status *st, const char *what, char *err,
@@ -204,7 +204,7 @@ static int run_frames(struct kick_scene *sc, const struct picture *pics, size_t 
     int rc = 0;
     err[0] = 0;
     for (size_t i = 0; i < nstills && rc == 0; i++) {
-        snprintf(path, sizeof path, "%s/%s.png", dir, kick_picture_kind(stills[i])->name);
+        snprintf(path, sizeof path, "%s/%s", dir, kick_picture_kind(stills[i])->file);
         if (emit(sc, enc, stills[i], 0, 0, path, NULL, level, err, errlen))
             rc = -1;
         pr.done++;

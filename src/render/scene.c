@@ -6,6 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "io/paths.h"
 #include "lesson/lesson.h"
 #include "render/gl.h"
 #include "render/text.h"
@@ -1804,22 +1805,24 @@ static void draw_energy(struct kick_canvas *c, struct kick_scene *sc, size_t run
  * against this table by tests/render/test_render.c). */
 static const struct kick_picture_kind kinds[KICK_VIEW_COUNT] = {
     [KICK_VIEW_WALKER] = {.view = KICK_VIEW_WALKER, .name = "walker", .bit = KICK_PIC_WALKER,
-                          .folder = "walker", .layer = 3, .walker_inset = 28,
+                          .folder = KICK_DIR_WALKER, .layer = 3, .walker_inset = 28,
                           .layout = layout_walker, .draw = draw_walker},
     [KICK_VIEW_PHASE] = {.view = KICK_VIEW_PHASE, .name = "phase", .bit = KICK_PIC_PHASE,
-                         .folder = "phase", .layer = 0, .layout = layout_phase,
+                         .folder = KICK_DIR_PHASE, .layer = 0, .layout = layout_phase,
                          .draw = draw_phase},
     [KICK_VIEW_ANGLES] = {.view = KICK_VIEW_ANGLES, .name = "angles", .bit = KICK_PIC_ANGLES,
-                          .folder = "angles", .layer = 1, .layout = layout_angles,
+                          .folder = KICK_DIR_ANGLES, .layer = 1, .layout = layout_angles,
                           .draw = draw_angles},
     [KICK_VIEW_SLIDE] = {.view = KICK_VIEW_SLIDE, .name = "slide", .bit = KICK_PIC_SLIDE,
-                         .folder = "slide", .layer = 2, .all_runs = 1, .legend_in_title = 1,
+                         .folder = KICK_DIR_SLIDE, .layer = 2, .all_runs = 1, .legend_in_title = 1,
                          .layout = layout_slide, .draw = draw_slide},
     [KICK_VIEW_POSTER] = {.view = KICK_VIEW_POSTER, .name = "poster", .bit = KICK_PIC_POSTER,
-                          .folder = NULL, .layer = -1, .still = 1, .layout = layout_poster,
+                          .folder = NULL, .file = KICK_FILE_POSTER, .layer = -1, .still = 1,
+                          .layout = layout_poster,
                           .draw = draw_poster},
     [KICK_VIEW_ENERGY] = {.view = KICK_VIEW_ENERGY, .name = "energy", .bit = KICK_PIC_ENERGY,
-                          .folder = NULL, .layer = -1, .still = 1, .layout = layout_energy,
+                          .folder = NULL, .file = KICK_FILE_ENERGY, .layer = -1, .still = 1,
+                          .layout = layout_energy,
                           .draw = draw_energy},
 };
 

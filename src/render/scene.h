@@ -87,8 +87,8 @@ struct kick_layout;
  * is the scene's w x h. */
 struct kick_picture_kind {
     const char *name;    /* its word in render.pictures */
-    const char *folder;  /* frames go to <run dir>/<folder>/frame_%05d.png; NULL: a still,
-                            <run dir>/<name>.png */
+    const char *folder;  /* frames go to <run dir>/<folder>/frame_%05d.png; NULL: a still */
+    const char *file;    /* a still's file in <run dir> (io/paths.h's name); NULL for frames */
     enum kick_view view; /* its index in the table */
     unsigned bit;        /* its enum kick_picture bit in kick_render.pictures */
     int layer;           /* index in kick_scene.base of the picture kept between frames;

@@ -135,8 +135,8 @@ static void grid_matches_cells(void **state)
         for (int ix = 0; ix < nx; ix++) {
             char xs[64], ys[64], err[256];
             struct kick_params p = *base;
-            assert_int_equal(kick_sweep_axis_format(&sw->axis[0], ix, xs, sizeof xs), 0);
-            assert_int_equal(kick_sweep_axis_format(&sw->axis[1], iy, ys, sizeof ys), 0);
+            assert_int_equal(kick_lesson_sweep_axis_format(&sw->axis[0], ix, xs, sizeof xs), 0);
+            assert_int_equal(kick_lesson_sweep_axis_format(&sw->axis[1], iy, ys, sizeof ys), 0);
             assert_int_equal(kick_params_set(&p, "model", "slope", xs, err, sizeof err), 0);
             assert_int_equal(kick_params_set(&p, "run", "dphi1", ys, err, sizeof err), 0);
 

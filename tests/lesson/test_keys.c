@@ -476,20 +476,20 @@ static void axis_values_run_from_from_to_to(void **state)
     struct kick_sweep_axis a = { .key = "actuation.delay", .numeric = 1, .from = 0, .to = 0.5,
                                  .count = 11 };
     char buf[64];
-    assert_int_equal(kick_sweep_axis_format(&a, 0, buf, sizeof buf), 0);
+    assert_int_equal(kick_lesson_sweep_axis_format(&a, 0, buf, sizeof buf), 0);
     assert_string_equal(buf, "0");
-    assert_int_equal(kick_sweep_axis_format(&a, 3, buf, sizeof buf), 0);
+    assert_int_equal(kick_lesson_sweep_axis_format(&a, 3, buf, sizeof buf), 0);
     assert_float_equal(strtod(buf, NULL), 0.15, 1e-15);
-    assert_int_equal(kick_sweep_axis_format(&a, 10, buf, sizeof buf), 0);
+    assert_int_equal(kick_lesson_sweep_axis_format(&a, 10, buf, sizeof buf), 0);
     assert_string_equal(buf, "0.5");
-    assert_int_equal(kick_sweep_axis_format(&a, 11, buf, sizeof buf), -1);
+    assert_int_equal(kick_lesson_sweep_axis_format(&a, 11, buf, sizeof buf), -1);
     struct kick_sweep_axis steps = { .key = "run.steps", .numeric = 1, .from = 1, .to = 10,
                                      .count = 4 };
-    assert_int_equal(kick_sweep_axis_format(&steps, 2, buf, sizeof buf), 0);
+    assert_int_equal(kick_lesson_sweep_axis_format(&steps, 2, buf, sizeof buf), 0);
     assert_string_equal(buf, "7");
     char *choices[] = { "both", "stance" };
     struct kick_sweep_axis legs = { .key = "actuation.legs", .count = 2, .choices = choices };
-    assert_int_equal(kick_sweep_axis_format(&legs, 1, buf, sizeof buf), 0);
+    assert_int_equal(kick_lesson_sweep_axis_format(&legs, 1, buf, sizeof buf), 0);
     assert_string_equal(buf, "stance");
 }
 

@@ -1537,6 +1537,12 @@ static void test_picture_kinds_match_the_lesson_words(void **state)
             pos += *c == '|';
         assert_int_equal(k->bit, 1u << pos);
         assert_int_equal(k->folder == NULL, k->still);
+        assert_int_equal(k->file != NULL, k->still); /* a still's one file, named in io/paths.h */
+        if (k->still) {
+            char want[64];
+            snprintf(want, sizeof want, "%s.png", k->name); /* the word of render.pictures */
+            assert_string_equal(k->file, want);
+        }
         assert_int_equal(k->layer < 0, k->still);
     }
     assert_int_equal(all, KICK_PIC_ALL);
