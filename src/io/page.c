@@ -557,6 +557,18 @@ static void write_link(FILE *f, const char *dir, const char *file, const char *w
     fputs("</li>\n", f);
 }
 
+/* A still of run RUN on its card, linked to itself: alt "WHAT RUN: DESCRIPTION"
+ * (WHAT and DESCRIPTION are this file's constants, with nothing to escape in
+ * an attribute; RUN is a safe folder name). */
+static void write_picture(FILE *f, const char *run, const char *file, const char *what,
+                          const char *description)
+{
+    fprintf(f, "<a href=\"%s/%s\"><img src=\"%s/%s\" loading=\"lazy\" alt=\"%s %s: ", run, file,
+            run, file, what, run);
+    fputs(description, f);
+    fputs("\"></a>\n", f);
+}
+
 static void write_run(FILE *f, const struct page_run *r)
 {
     fprintf(f, "<article class=\"card run\" id=\"run-%s\">\n<h3>Run %s", r->name, r->name);
@@ -580,17 +592,14 @@ static void write_run(FILE *f, const struct page_run *r)
         fputs("\"></a>\n", f);
     }
     if (r->has[RF_ENERGY])
-        fprintf(f, "<a href=\"%s/" KICK_FILE_ENERGY "\"><img src=\"%s/" KICK_FILE_ENERGY
-                   "\" loading=\"lazy\" alt=\"Energy of run %s: kinetic, potential and total "
-                   "energy over time, what each step lost at its heel strike, and each "
-                   "mass's kinetic energy at the first strike\"></a>\n",
-                r->name, r->name, r->name);
+        write_picture(f, r->name, KICK_FILE_ENERGY, "Energy of run",
+                      "kinetic, potential and total energy over time, what each step lost at "
+                      "its heel strike, and each mass's kinetic energy at the first strike");
     if (r->has[RF_FIXPOINT_PNG])
-        fprintf(f, "<a href=\"%s/" KICK_FILE_FIXPOINT_PNG "\"><img src=\"%s/" KICK_FILE_FIXPOINT_PNG
-                   "\" loading=\"lazy\" alt=\"The periodic gait of run %s (kick fixpoint): the "
-                   "eigenvalues of its step-to-step map against the unit circle, the return map "
-                   "from a nudged start, and the gait's step in the phase plane\"></a>\n",
-                r->name, r->name, r->name);
+        write_picture(f, r->name, KICK_FILE_FIXPOINT_PNG, "The periodic gait of run",
+                      "the eigenvalues of its step-to-step map against the unit circle (kick "
+                      "fixpoint), the return map from a nudged start, and the gait's step in "
+                      "the phase plane");
     if (r->n_kv)
         write_table(f, KICK_FILE_SUMMARY, summary_rows, sizeof summary_rows / sizeof summary_rows[0],
                     r->kv, r->n_kv, "summary", r->p && kick_params_scaled_units(r->p));

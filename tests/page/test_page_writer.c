@@ -175,60 +175,48 @@ static void settings_of_the_runs_just_made_set_the_frame_clock(void **state)
     kick_lesson_free(&L);
 }
 
-/* energy.png (render.pictures energy) is shown and linked on the run's card
+/* A still FILE of run `a` (energy.png from render.pictures energy,
+ * fixpoint.png from kick fixpoint) is shown and linked on the run's card
  * when the run's folder holds one, and not mentioned when it does not. */
-static void energy_picture_is_linked_when_the_run_wrote_one(void **state)
+static void still_is_linked_when_present(const char *file)
 {
-    (void)state;
     struct kick_lesson L;
     load(&L);
-    char err[512] = "";
+    char err[512] = "", rel[300], want[700];
     assert_int_equal(kick_page_write_lesson(out, &L, NULL, NULL, 0, err, sizeof err), 0);
     char *page = slurp("lesson/index.html");
-    assert_null(strstr(page, "energy.png"));
+    assert_null(strstr(page, file));
     free(page);
 
-    put("lesson/a/energy.png", "png");
+    snprintf(rel, sizeof rel, "lesson/a/%s", file);
+    put(rel, "png");
     assert_int_equal(kick_page_write_lesson(out, &L, NULL, NULL, 0, err, sizeof err), 0);
     page = slurp("lesson/index.html");
     const char *card = strstr(page, "id=\"run-a\"");
     assert_non_null(card);
-    assert_non_null(strstr(card, "<a href=\"a/energy.png\"><img src=\"a/energy.png\""));
-    assert_non_null(strstr(card, "<li><a href=\"a/energy.png\">energy.png</a> "));
+    snprintf(want, sizeof want, "<a href=\"a/%s\"><img src=\"a/%s\"", file, file);
+    assert_non_null(strstr(card, want));
+    snprintf(want, sizeof want, "<li><a href=\"a/%s\">%s</a> ", file, file);
+    assert_non_null(strstr(card, want));
     /* the link is relative to the page and names the file the run wrote */
     char path[600];
-    snprintf(path, sizeof path, "%s/lesson/a/energy.png", out);
+    snprintf(path, sizeof path, "%s/%s", out, rel);
     assert_int_equal(access(path, R_OK), 0);
     free(page);
     assert_int_equal(unlink(path), 0);
     kick_lesson_free(&L);
 }
 
-/* fixpoint.png (kick fixpoint) likewise, beside the gait's table. */
+static void energy_picture_is_linked_when_the_run_wrote_one(void **state)
+{
+    (void)state;
+    still_is_linked_when_present("energy.png");
+}
+
 static void fixpoint_picture_is_linked_when_the_search_drew_one(void **state)
 {
     (void)state;
-    struct kick_lesson L;
-    load(&L);
-    char err[512] = "";
-    assert_int_equal(kick_page_write_lesson(out, &L, NULL, NULL, 0, err, sizeof err), 0);
-    char *page = slurp("lesson/index.html");
-    assert_null(strstr(page, "fixpoint.png"));
-    free(page);
-
-    put("lesson/a/fixpoint.png", "png");
-    assert_int_equal(kick_page_write_lesson(out, &L, NULL, NULL, 0, err, sizeof err), 0);
-    page = slurp("lesson/index.html");
-    const char *card = strstr(page, "id=\"run-a\"");
-    assert_non_null(card);
-    assert_non_null(strstr(card, "<a href=\"a/fixpoint.png\"><img src=\"a/fixpoint.png\""));
-    assert_non_null(strstr(card, "<li><a href=\"a/fixpoint.png\">fixpoint.png</a> "));
-    char path[600];
-    snprintf(path, sizeof path, "%s/lesson/a/fixpoint.png", out);
-    assert_int_equal(access(path, R_OK), 0);
-    free(page);
-    assert_int_equal(unlink(path), 0);
-    kick_lesson_free(&L);
+    still_is_linked_when_present("fixpoint.png");
 }
 
 static void no_pictures_no_page(void **state)
