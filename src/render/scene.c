@@ -356,10 +356,11 @@ static void layout_slide(const struct kick_scene *sc, size_t run, struct kick_la
     }
 }
 
-/* The title bar, the summary line, the chronophotograph over the plots. */
-static void layout_poster(const struct kick_scene *sc, size_t run, struct kick_layout *L)
+/* A still's page: the title bar, the summary line, a band across the page
+ * (FRAC of the height left) over two panels side by side. */
+static void still_layout(const struct kick_scene *sc, struct kick_layout *L, double frac,
+                         struct kick_rect *band, struct kick_rect *left, struct kick_rect *right)
 {
-    (void)run;
     struct page g = page_of(sc);
     double W = g.W, H = g.H, m = g.m, gap = g.gap;
     L->title = rect(m, m * 0.5, W - 2 * m, g.title_h);
@@ -367,11 +368,18 @@ static void layout_poster(const struct kick_scene *sc, size_t run, struct kick_l
     L->header = rect(m, y, W - 2 * m, g.head_h * 0.8);
     y += g.head_h * 0.8 + 0.3 * m;
     double avail = H - y - m * 0.6;
-    double ch = avail * 0.46;
-    L->walker = rect(m, y, W - 2 * m, ch);
-    double py = y + ch + gap, ph = H - py - m * 0.6, pw = (W - 2 * m - gap) * 0.5;
-    L->phase = rect(m, py, pw, ph);
-    L->angles = rect(m + pw + gap, py, pw, ph);
+    double bh = avail * frac;
+    *band = rect(m, y, W - 2 * m, bh);
+    double py = y + bh + gap, ph = H - py - m * 0.6, pw = (W - 2 * m - gap) * 0.5;
+    *left = rect(m, py, pw, ph);
+    *right = rect(m + pw + gap, py, pw, ph);
+}
+
+/* The title bar, the summary line, the chronophotograph over the plots. */
+static void layout_poster(const struct kick_scene *sc, size_t run, struct kick_layout *L)
+{
+    (void)run;
+    still_layout(sc, L, 0.46, &L->walker, &L->phase, &L->angles);
 }
 
 /* The title bar, the summary line, energies against time over the ledger
@@ -379,18 +387,7 @@ static void layout_poster(const struct kick_scene *sc, size_t run, struct kick_l
 static void layout_energy(const struct kick_scene *sc, size_t run, struct kick_layout *L)
 {
     (void)run;
-    struct page g = page_of(sc);
-    double W = g.W, H = g.H, m = g.m, gap = g.gap;
-    L->title = rect(m, m * 0.5, W - 2 * m, g.title_h);
-    double y = L->title.y + g.title_h;
-    L->header = rect(m, y, W - 2 * m, g.head_h * 0.8);
-    y += g.head_h * 0.8 + 0.3 * m;
-    double avail = H - y - m * 0.6;
-    double eh = avail * 0.5;
-    L->energy = rect(m, y, W - 2 * m, eh);
-    double py = y + eh + gap, ph = H - py - m * 0.6, pw = (W - 2 * m - gap) * 0.5;
-    L->ledger = rect(m, py, pw, ph);
-    L->masses = rect(m + pw + gap, py, pw, ph);
+    still_layout(sc, L, 0.5, &L->energy, &L->ledger, &L->masses);
 }
 
 void kick_scene_layout(const struct kick_scene *sc, enum kick_view v, size_t run,

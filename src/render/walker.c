@@ -31,6 +31,11 @@ void kick_walker_ground(struct kick_canvas *c, const struct kick_walker_view *v,
     kick_canvas_unclip(c);
 }
 
+void kick_walker_floor_label(char *buf, size_t n, long whole, const char *unit)
+{
+    snprintf(buf, n, "%s%ld %s", whole < 0 ? "\u2212" : "", labs(whole), unit ? unit : "m");
+}
+
 void kick_walker_floor(struct kick_canvas *c, const struct kick_walker_view *v,
                        const struct kick_theme *th, double s, const struct kick_trajectory *tr,
                        double t, int labels)
@@ -62,8 +67,7 @@ void kick_walker_floor(struct kick_canvas *c, const struct kick_walker_view *v,
                          th->color.floor_tick);
         if (labels && metre) {
             char buf[32];
-            snprintf(buf, sizeof buf, "%s%ld %s", k < 0 ? "\u2212" : "", labs(k / 10),
-                     v->length_unit ? v->length_unit : "m");
+            kick_walker_floor_label(buf, sizeof buf, k / 10, v->length_unit);
             double hw = 0.5 * kick_text_width(KICK_FACE_REGULAR, tick_fs, buf) + 2;
             double lxp = px + nx * (major + 0.4 * tick_fs);
             if (lxp - hw < r->x || lxp + hw > r->x + r->w)

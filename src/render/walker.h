@@ -35,6 +35,10 @@ void kick_walker_ground(struct kick_canvas *c, const struct kick_walker_view *v,
 /* The floor as a line over the ground, tick marks every 0.1 m
  * (labelled every metre when LABELS), footprints of the heel strikes up to
  * time T (and of the first stance foot). */
+/* The floor's label at WHOLE units of length from the start ("\u22122 m",
+ * "3 l"; UNIT NULL: metres). */
+void kick_walker_floor_label(char *buf, size_t n, long whole, const char *unit);
+
 void kick_walker_floor(struct kick_canvas *c, const struct kick_walker_view *v,
                        const struct kick_theme *th, double s, const struct kick_trajectory *tr,
                        double t, int labels);

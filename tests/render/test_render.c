@@ -1442,6 +1442,9 @@ static void test_scaled_units_label_time_and_energy(void **state)
         struct kick_walker_view wv;
         kick_scene_walker_view(&sc, KICK_VIEW_WALKER, 0, 0, &wv);
         assert_string_equal(wv.length_unit, k ? "l" : "m");
+        char floor_label[32];
+        kick_walker_floor_label(floor_label, sizeof floor_label, -2, wv.length_unit);
+        assert_string_equal(floor_label, k ? "\u22122 l" : "\u22122 m");
         struct picture pic;
         render(&sc, KICK_VIEW_ANGLES, 0, 0, &pic);
         struct kick_plot ap;
