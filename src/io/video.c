@@ -22,10 +22,15 @@
 
 /* Constant-quality settings, chosen on the slides (flat colours, thin
  * anti-aliased lines and text): at these a 1080p frame's mean error is
- * about one level in 255, and the file is a few hundred kB a minute. */
-#define X264_PRESET "veryfast" /* the speed of this preset, the size of slower ones on flat pictures */
+ * about one level in 255, and the file is about 10 MB a minute.
+ * x264's ultrafast at crf 30 matches veryfast at crf 23 in quality (lesson
+ * 4's side-by-side: PSNR 45.8 against 45.7 dB) in 40 % of the encoder's
+ * time (1.9 against 4.7 s of CPU for its 381 frames), for files 1.9 times
+ * the size (2.4 against 1.2 MB); the encoder was the largest part of a
+ * lesson's rendering. */
+#define X264_PRESET "ultrafast"
 #define X264_TUNE "animation"  /* flat areas and sharp edges, as in cartoons */
-#define X264_CRF "23"
+#define X264_CRF "30"
 #define VP9_CRF 32
 #define VP9_CPU_USED 8         /* libvpx's fastest: realtime speed */
 #define KEYFRAME_SECONDS 2     /* a seek or a frame step decodes at most this much */
