@@ -23,6 +23,24 @@ const char kick_fixpoint_header[] =
 #define FD_FLOOR 0.01     /* h_j = delta * max(|x_j|, FD_FLOOR) */
 #define STABILITY_TOL 1e-12 /* integrator tolerance for the stability Jacobian */
 #define STABILITY_DELTA 1e-4
+/* A search that cannot find a gait spends most of its steps in two ways,
+ * measured on lesson 5's delay/amplitude sweep (229 of its 336 cells have
+ * no gait): its line search bisects the edge between states that take a
+ * step and states that fall (down to KINSOL's step tolerance, 1e-13: some
+ * 35 falls of nearly three seconds each), and Newton crawls along that edge
+ * for 40 iterations with the residual stuck. The search stops there:
+ * EDGE_DELTA: a fall this close (relative, as FD_FLOOR scales it) to the
+ *   last state that stepped: ten times below the Jacobian's differences
+ *   (cbrt(tol), 1e-3 at tol = 1e-9), far above the integrator's noise;
+ * STALL_ITERATIONS: this many iterations' worth of steps (2n + 1 each)
+ *   without halving the best residual; the gaits of lesson 5 stall at most
+ *   131 steps (n = 5), against 275 here (at 10 one of them is lost).
+ * Neither moves a found gait: the search that finds one never meets them
+ * (every sweep.csv of lesson 5 byte-identical), and the sweep of delay and
+ * amplitude takes 4.7 s instead of 7.8 s. */
+#define EDGE_DELTA 1e-4
+#define STALL_ITERATIONS 25
+enum give_up { GO_ON, AT_EDGE, STALLED };
 
 struct solve_ctx {
     const struct kick_stride_map *m;
@@ -32,6 +50,12 @@ struct solve_ctx {
     double best_x[KICK_STRIDE_MAX_DIM];
     char last_reason[256];
     char kin_msg[200];
+    /* for giving up (EDGE_DELTA, STALL_ITERATIONS) */
+    double stepped_x[KICK_STRIDE_MAX_DIM]; /* the last point of KINSOL's that took a step */
+    int have_stepped;
+    double mark_res; /* the best residual when it last halved, and the evals then */
+    long mark_evals;
+    enum give_up gave_up;
     /* The last step simulated, handed back when the same point is asked
      * for again with the same map: KINSOL evaluates P at an iterate and
      * then its Jacobian there, which starts from P at that same iterate, and
@@ -94,6 +118,17 @@ static int eval_map(struct solve_ctx *c, const double *x, struct kick_stride *s)
     return rc;
 }
 
+/* A fall within EDGE_DELTA of the last point that stepped. */
+static int at_edge(const struct solve_ctx *c, const double *x)
+{
+    if (!c->have_stepped)
+        return 0;
+    for (int i = 0; i < c->m->n; i++)
+        if (fabs(x[i] - c->stepped_x[i]) > EDGE_DELTA * fmax(fabs(x[i]), FD_FLOOR))
+            return 0;
+    return 1;
+}
+
 static int kin_func(N_Vector u, N_Vector f, void *user)
 {
     struct solve_ctx *c = user;
@@ -102,15 +137,28 @@ static int kin_func(N_Vector u, N_Vector f, void *user)
     double *g = N_VGetArrayPointer(f);
     struct kick_stride s;
     if (eval_map(c, x, &s) != 0) {
+        if (at_edge(c, x)) {
+            c->gave_up = AT_EDGE;
+            return -1; /* KINSOL stops with KIN_SYSFUNC_FAIL */
+        }
         for (int i = 0; i < n; i++)
             g[i] = PENALTY;
         return 0;
     }
+    memcpy(c->stepped_x, x, (size_t)n * sizeof *x);
+    c->have_stepped = 1;
     kick_stride_residual(c->m, x, s.x_next, g);
     const double r = max_norm(n, g);
     if (r < c->best_res) {
         c->best_res = r;
         memcpy(c->best_x, x, (size_t)n * sizeof *x);
+    }
+    if (c->best_res <= 0.5 * c->mark_res) {
+        c->mark_res = c->best_res;
+        c->mark_evals = c->evals;
+    } else if (c->evals - c->mark_evals > (long)STALL_ITERATIONS * (2 * n + 1)) {
+        c->gave_up = STALLED;
+        return -1;
     }
     return 0;
 }
@@ -317,6 +365,8 @@ int kick_fixpoint_solve(const struct kick_stride_map *m, const double *x0,
         kick_stride_residual(m, x0, s.x_next, r);
         c.best_res = max_norm(n, r);
         memcpy(c.best_x, x0, (size_t)n * sizeof *x0);
+        c.mark_res = c.best_res;
+        c.mark_evals = c.evals;
     }
 
     if (SUNContext_Create(NULL, &ctx) != 0) {
@@ -375,11 +425,21 @@ int kick_fixpoint_solve(const struct kick_stride_map *m, const double *x0,
     out->found = res <= out->ftol;
 
     if (!out->found) {
-        snprintf(out->message, sizeof out->message,
-                 "no gait found: Newton (KINSOL) stopped with %s after %ld iterations; the "
-                 "residual |P(x) - x| reached %.3g (tolerance %.3g)%s%.150s",
-                 kin_flag_name(flag), nni, out->residual, out->ftol,
-                 c.kin_msg[0] ? "; KINSOL: " : "", c.kin_msg);
+        if (c.gave_up == GO_ON)
+            snprintf(out->message, sizeof out->message,
+                     "no gait found: Newton (KINSOL) stopped with %s after %ld iterations; "
+                     "the residual |P(x) - x| reached %.3g (tolerance %.3g)%s%.150s",
+                     kin_flag_name(flag), nni, out->residual, out->ftol,
+                     c.kin_msg[0] ? "; KINSOL: " : "", c.kin_msg);
+        else
+            snprintf(out->message, sizeof out->message,
+                     "no gait found: Newton stopped after %ld iterations, %s; the residual "
+                     "|P(x) - x| reached %.3g (tolerance %.3g)",
+                     nni, c.gave_up == AT_EDGE
+                         ? "its line search on the edge between states that take a step and "
+                           "states that fall"
+                         : "the residual no longer shrinking",
+                     out->residual, out->ftol);
         describe(m, &s, out);
         rc = 1;
         goto done;
