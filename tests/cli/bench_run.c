@@ -14,32 +14,10 @@
 #include <time.h>
 #include <unistd.h>
 
+#include "timing.h"
+
 #define STRIKES 2000
 #define REPEATS 5
-
-static double now(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
-/* Seconds of wall time of KICK with ARGV (stdout to /dev/null), or -1. */
-static double timed(const char *kick, char *const argv[])
-{
-    const double t0 = now();
-    pid_t pid = fork();
-    if (pid == 0) {
-        if (!freopen("/dev/null", "w", stdout))
-            _exit(127);
-        execv(kick, argv);
-        _exit(127);
-    }
-    int status;
-    if (pid < 0 || waitpid(pid, &status, 0) < 0 || !WIFEXITED(status) || WEXITSTATUS(status))
-        return -1.0;
-    return now() - t0;
-}
 
 /* The best of REPEATS runs: on a shared machine the least disturbed. */
 static double best_of(const char *kick, char *const argv[])

@@ -8,6 +8,10 @@ benchmark('memory', bench_memory, env : test_env, suite : 'cli', timeout : 600, 
 bench_run = executable('bench_run', 'bench_run.c', dependencies : [m_dep])
 benchmark('whole_run', bench_run, env : test_env, suite : 'cli', timeout : 600, depends : kick)
 
+bench_lessons = executable('bench_lessons', 'bench_lessons.c')
+benchmark('lessons', bench_lessons, env : test_env, suite : 'cli', timeout : 900,
+  depends : kick)
+
 test_lessons = executable('test_lessons', 'test_lessons.c',
   dependencies : [cmocka_dep, m_dep], include_directories : [config_inc, inc,
     include_directories('../core')])

@@ -1,0 +1,37 @@
+/* timing.h - wall-clock timing of kick runs for the CLI benchmarks
+ * (bench_run.c, bench_lessons.c). Included by one benchmark file each. */
+#ifndef KICK_TESTS_CLI_TIMING_H
+#define KICK_TESTS_CLI_TIMING_H
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <sys/wait.h>
+#include <time.h>
+#include <unistd.h>
+
+static inline double now(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+/* Seconds of wall time of KICK with ARGV (stdout to /dev/null), or -1. */
+static inline double timed(const char *kick, char *const argv[])
+{
+    fflush(NULL); /* or the child's freopen writes the parent's buffered lines again */
+    const double t0 = now();
+    pid_t pid = fork();
+    if (pid == 0) {
+        if (!freopen("/dev/null", "w", stdout))
+            _exit(127);
+        execv(kick, argv);
+        _exit(127);
+    }
+    int status;
+    if (pid < 0 || waitpid(pid, &status, 0) < 0 || !WIFEXITED(status) || WEXITSTATUS(status))
+        return -1.0;
+    return now() - t0;
+}
+
+#endif
