@@ -52,9 +52,11 @@ kickcore_dep = declare_dependency(link_with : kickcore,
 render_src = []
 render_deps = []
 have_video = false
+have_isal = false
 subdir('src/render')
 conf.set10('KICK_HAVE_RENDER', render_src.length() > 0)
 conf.set10('KICK_HAVE_VIDEO', have_video)
+conf.set10('KICK_HAVE_ISAL', have_isal)
 configure_file(output : 'kick_config.h', configuration : conf)
 
 kick_render_dep = []

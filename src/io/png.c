@@ -8,6 +8,11 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "kick_config.h"
+#if KICK_HAVE_ISAL
+#include <isa-l/igzip_lib.h>
+#endif
+
 struct png_ctx {
     char *err;
     size_t errlen;
@@ -66,6 +71,130 @@ static int encode(png_structp png, png_infop info, FILE *f, const struct write_a
     return 0;
 }
 
+#if KICK_HAVE_ISAL
+/* ISA-L's igzip in place of zlib (png.h says when): the rows are filtered
+ * here (NONE or UP, the alpha byte dropped), compressed as one zlib stream
+ * in blocks of rows, and handed to libpng as IDAT chunks, so libpng still
+ * writes the signature, the header and every chunk's CRC. */
+#define FAST_ROWS 64          /* rows filtered and compressed at a time */
+#define FAST_OUT (256u << 10) /* bytes of an IDAT chunk */
+
+typedef uint8_t bytes16 __attribute__((vector_size(16)));
+
+/* Row Y of A as PNG filters it into OUT: the filter byte, then 3 w bytes. */
+static void filter_row(const struct write_args *a, int y, uint8_t *rgb, uint8_t *prev,
+                       uint8_t *out)
+{
+    const size_t n = (size_t)a->w * 3;
+    const uint8_t *src = a->rgb + (size_t)y * a->stride;
+    if (a->channels == 4)
+        for (int x = 0; x < a->w; x++) {
+            rgb[3 * x] = src[4 * x];
+            rgb[3 * x + 1] = src[4 * x + 1];
+            rgb[3 * x + 2] = src[4 * x + 2];
+        }
+    else
+        memcpy(rgb, src, n);
+    const int up = a->filter == KICK_PNG_FILTER_UP;
+    out[0] = up ? 2 : 0; /* PNG's filter types: 0 none, 2 up */
+    if (!up || y == 0) {
+        memcpy(out + 1, rgb, n); /* up from the zero row above the first is none */
+    } else {
+        size_t i = 0;
+        for (; i + 16 <= n; i += 16) {
+            bytes16 c, b;
+            memcpy(&c, rgb + i, 16);
+            memcpy(&b, prev + i, 16);
+            c -= b; /* bytewise, modulo 256, as PNG's filters are */
+            memcpy(out + 1 + i, &c, 16);
+        }
+        for (; i < n; i++)
+            out[1 + i] = (uint8_t)(rgb[i] - prev[i]);
+    }
+    memcpy(prev, rgb, n);
+}
+
+struct fast_buffers {
+    struct isal_zstream z;
+    uint8_t *level_buf, *rows, *rgb, *prev, *out;
+};
+
+static int encode_fast(png_structp png, png_infop info, FILE *f, const struct write_args *a,
+                       struct fast_buffers *b)
+{
+    if (setjmp(png_jmpbuf(png)))
+        return -1;
+    png_init_io(png, f);
+    png_set_IHDR(png, info, (png_uint_32)a->w, (png_uint_32)a->h, 8, PNG_COLOR_TYPE_RGB,
+                 PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_BASE, PNG_FILTER_TYPE_BASE);
+    png_write_info(png, info);
+    struct isal_zstream *z = &b->z;
+    isal_deflate_init(z);
+    z->level = a->level == 1 ? 1 : 2;
+    z->level_buf = b->level_buf;
+    z->level_buf_size = ISAL_DEF_LVL2_DEFAULT;
+    z->gzip_flag = IGZIP_ZLIB;
+    z->flush = NO_FLUSH;
+    z->next_out = b->out;
+    z->avail_out = FAST_OUT;
+    const size_t row = 1 + (size_t)a->w * 3;
+    for (int y0 = 0; y0 < a->h; y0 += FAST_ROWS) {
+        const int y1 = y0 + FAST_ROWS < a->h ? y0 + FAST_ROWS : a->h;
+        for (int y = y0; y < y1; y++)
+            filter_row(a, y, b->rgb, b->prev, b->rows + (size_t)(y - y0) * row);
+        z->next_in = b->rows;
+        z->avail_in = (uint32_t)((size_t)(y1 - y0) * row);
+        z->end_of_stream = y1 == a->h;
+        for (;;) {
+            if (isal_deflate(z) != COMP_OK)
+                png_error(png, "ISA-L could not compress the rows");
+            const int done = z->end_of_stream ? z->internal_state.state == ZSTATE_END
+                                              : z->avail_in == 0;
+            if (z->avail_out == 0 || (done && z->end_of_stream)) {
+                png_write_chunk(png, (png_const_bytep) "IDAT", b->out, FAST_OUT - z->avail_out);
+                z->next_out = b->out;
+                z->avail_out = FAST_OUT;
+            }
+            if (done)
+                break;
+        }
+    }
+    png_write_chunk(png, (png_const_bytep) "IEND", NULL, 0);
+    return 0;
+}
+
+/* 0 when A was written by encode_fast; 1 when it is not for it (another
+ * filter or level) or its buffers could not be had: libpng's way then. */
+static int try_fast(png_structp png, png_infop info, FILE *f, const struct write_args *a,
+                    int *rc)
+{
+    if (a->level < 1 || a->level > 3
+        || (a->filter != KICK_PNG_FILTER_UP && a->filter != KICK_PNG_FILTER_NONE))
+        return 1;
+    const size_t n = (size_t)a->w * 3;
+    struct fast_buffers *b = calloc(1, sizeof *b);
+    if (b) {
+        b->level_buf = malloc(ISAL_DEF_LVL2_DEFAULT);
+        b->rows = malloc((n + 1) * FAST_ROWS);
+        b->rgb = malloc(n);
+        b->prev = malloc(n);
+        b->out = malloc(FAST_OUT);
+    }
+    const int ok = b && b->level_buf && b->rows && b->rgb && b->prev && b->out;
+    if (ok)
+        *rc = encode_fast(png, info, f, a, b);
+    if (b) {
+        free(b->level_buf);
+        free(b->rows);
+        free(b->rgb);
+        free(b->prev);
+        free(b->out);
+        free(b);
+    }
+    return ok ? 0 : 1;
+}
+#endif
+
 int kick_png_write(const char *path, const uint8_t *rgb, int w, int h, int channels,
                    size_t stride, int level, enum kick_png_filter filter, char *err,
                    size_t errlen)
@@ -97,7 +226,11 @@ int kick_png_write(const char *path, const uint8_t *rgb, int w, int h, int chann
         free(iobuf);
         return -1;
     }
-    int rc = encode(png, info, f, &a);
+    int rc = 0;
+#if KICK_HAVE_ISAL
+    if (try_fast(png, info, f, &a, &rc))
+#endif
+        rc = encode(png, info, f, &a);
     png_destroy_write_struct(&png, &info);
     if (rc) {
         fclose(f);

@@ -33,13 +33,20 @@ enum kick_png_filter {
  *   all    200 kB 39.5    190 kB 39.1    169 kB 47.8    163 kB 52.7
  * (Z_FILTERED is no better, Z_RLE 10-120 % bigger.) UP wins at every level:
  * rows of a slide repeat the row above (white, the floor, vertical lines).
- * Level 3 is the default (render.compression): 12 % smaller than NONE at
- * level 1 for 10 % more time; level 4 and up double the time, and the
- * encoder threads already bound the frame rate. An indexed PNG would be
- * lossy: the anti-aliased frames have 2,000-6,000 colours. */
+ * An indexed PNG would be lossy: the anti-aliased frames have 2,000-6,000
+ * colours.
+ * zlib's deflate itself is most of that time (12.7 ms of lesson 4's slide
+ * frame at level 1, UP; libdeflate, tried, is no faster here). ISA-L's
+ * igzip compresses the same rows in 2.4 ms, 6 % bigger than zlib's level 3
+ * (290 against 274 kB): in a build with it (KICK_HAVE_ISAL) levels 1-3 with
+ * NONE or UP go through it (level 1: igzip's level 1, 2 and 3: its level 2,
+ * no smaller at its level 3 and five times slower), and a frame takes 5.6
+ * ms instead of 16. Level 3 is the default (render.compression); 4-9 are
+ * zlib's, smaller and three to ten times slower. */
 #define KICK_PNG_DEFAULT_FILTER KICK_PNG_FILTER_UP
 
-/* Writes PATH (created or truncated). LEVEL is zlib's 0..9 (clamped).
+/* Writes PATH (created or truncated). LEVEL 0..9 (clamped): 0 stored, 1-3
+ * fast (ISA-L where built with it, above), 4-9 zlib's.
  * 0 on success, -1 with a message in ERR. Thread-safe. */
 int kick_png_write(const char *path, const uint8_t *pixels, int w, int h, int channels,
                    size_t stride, int level, enum kick_png_filter filter, char *err,

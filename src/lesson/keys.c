@@ -149,7 +149,8 @@
       "(VP9) and slide.gif; all: every PNG picture; mp4, webm and gif need kick built with "    \
       "video; none: no picture, and the run is left off the lesson's side-by-side slide")       \
     P("render", "compression", INTEGER, render.compression, IN, 0, 9, "", "3", "",              \
-      "PNG zlib level: 0 fastest, 9 smallest")                                                  \
+      "PNG compression: 0 none; 1-3 fast (ISA-L's igzip in a build with it); 4-9 zlib's "       \
+      "levels, smaller and slower")                                                             \
     P("render", "gif_width", INTEGER, render.gif_width, IN, 0, 8192, "", "0", "px",             \
       "width of slide.gif, at most render.width; 0: half of render.width")                      \
     P("render", "gif_fps", NUMBER, render.gif_fps, IN, 1, 50, "", "15", "frames/s",             \

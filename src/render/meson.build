@@ -25,6 +25,12 @@ if osmesa_dep.found() and png_dep.found() and freetype_dep.found() and fontconfi
     'walker.c',
   )
   render_deps += [osmesa_dep, png_dep, freetype_dep, fontconfig_dep, inih_dep, thread_dep, m_dep]
+  # ISA-L's igzip compresses the PNG frames five times faster than zlib (io/png.h)
+  isal_dep = dependency('libisal', required : get_option('isal'))
+  if isal_dep.found()
+    have_isal = true
+    render_deps += isal_dep
+  endif
 endif
 
 # Video (FFmpeg's libraries) rides on the renderer: its frames are the input.

@@ -9,7 +9,7 @@
  *   - kick_render_run with every picture (walker, phase, angles, slide,
  *     poster) for the same ten seconds;
  *   - a table of zlib levels and PNG filters on one frame (time, size),
- *     which is what the default (level from the lesson, filter NONE) rests on.
+ *     which is what the default (level from the lesson, filter UP) rests on.
  * The machine is shared: each figure is the best of a few tries.
  * The aim it compares with: >= 60 slide frames/s on 2 cores, end to end
  * within 1.5x of the encode floor.
@@ -25,6 +25,7 @@
 #include <unistd.h>
 
 #include "io/png.h"
+#include "kick_config.h"
 #include "render/render.h"
 #include "render/scene.h"
 #include "synth.h"
@@ -195,8 +196,8 @@ int main(void)
     double t_floor1 = encode_floor(keep, KEEP, KEEP, 1, W, H, 1, KICK_PNG_DEFAULT_FILTER, dir) / KEEP;
 
     printf("slide %dx%d, %zu frames (%zu encoded, the rest of the hold copied), %d CPUs, "
-           "%d encoder threads, zlib level 1, filter NONE; best of 3\n",
-           W, H, n, distinct, threads, threads);
+           "%d encoder threads, level 1 (%s), filter UP; best of 3\n",
+           W, H, n, distinct, threads, threads, KICK_HAVE_ISAL ? "ISA-L's igzip" : "zlib");
     printf("  end to end (render + encode + write): %6.1f frames/s  %.2f s, CPU %.1f ms/frame  (aim >= 60 frames/s)\n",
            n / w_e2e, w_e2e, 1000 * c_e2e / n);
     printf("  render only (draw + read back):       %6.1f frames/s  %.2f s, CPU %.1f ms/frame\n",
@@ -236,7 +237,9 @@ int main(void)
                    {"UP", KICK_PNG_FILTER_UP}, {"PAETH", KICK_PNG_FILTER_PAETH},
                    {"ALL", KICK_PNG_FILTER_ALL}};
     static const int levels[] = {0, 1, 3, 6, 9};
-    printf("  one frame, one thread: zlib level x filter -> ms, bytes\n");
+    printf("  one frame, one thread: level x filter -> ms, bytes (%s)\n",
+           KICK_HAVE_ISAL ? "levels 1-3 with NONE or UP through ISA-L's igzip, the rest zlib"
+                          : "zlib");
     uint8_t *mid = keep[KEEP / 2];
     for (size_t li = 0; li < sizeof levels / sizeof levels[0]; li++) {
         printf("    level %d:", levels[li]);

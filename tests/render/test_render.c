@@ -22,6 +22,7 @@
 #include <unistd.h>
 
 #include "io/png.h"
+#include "kick_config.h"
 #include "lesson/lesson.h"
 #include "render/canvas.h"
 #include "render/plot.h"
@@ -583,6 +584,82 @@ static void test_png_round_trip(void **state)
     free(pic.px);
     kick_scene_free(&sc);
     synth_free(&tr);
+}
+
+/* The length of the first IDAT chunk of the PNG at PATH, or -1. */
+static long first_idat(const char *path)
+{
+    FILE *f = fopen(path, "rb");
+    if (!f)
+        return -1;
+    uint8_t head[8];
+    long len = -1;
+    if (fread(head, 1, 8, f) == 8)
+        while (fread(head, 1, 8, f) == 8) {
+            const long n = (long)head[0] << 24 | head[1] << 16 | head[2] << 8 | head[3];
+            if (!memcmp(head + 4, "IDAT", 4)) {
+                len = n;
+                break;
+            }
+            if (fseek(f, n + 4, SEEK_CUR))
+                break;
+        }
+    fclose(f);
+    return len;
+}
+
+/* The frame writer's own path (levels 1-3, filters UP and NONE: ISA-L's
+ * igzip where kick is built with it): every pixel back, for RGB and RGBA,
+ * widths that are not a multiple of the 16-byte filter loop, heights not a
+ * multiple of its 64-row blocks, and pictures that need several IDAT chunks
+ * (noise: 1.7 MB compressed). Its chunks are 256 kB, libpng's 8 kB: the
+ * file says which path wrote it. */
+static void test_png_fast_path_round_trip(void **state)
+{
+    (void)state;
+    static const struct {
+        int w, h, channels, level;
+        enum kick_png_filter filter;
+    } cases[] = {
+        {1, 1, 3, 1, KICK_PNG_FILTER_UP},     {17, 3, 4, 2, KICK_PNG_FILTER_UP},
+        {333, 129, 4, 3, KICK_PNG_FILTER_UP}, {333, 129, 3, 3, KICK_PNG_FILTER_NONE},
+        {1000, 700, 4, 3, KICK_PNG_FILTER_UP},
+    };
+    char *dir = make_tmp(), err[512], path[1024];
+    snprintf(path, sizeof path, "%s/fast.png", dir);
+    uint32_t seed = 12345;
+    for (size_t k = 0; k < sizeof cases / sizeof cases[0]; k++) {
+        const int w = cases[k].w, h = cases[k].h, ch = cases[k].channels;
+        const size_t stride = (size_t)w * ch + 5; /* rows need not be packed */
+        uint8_t *px = malloc(stride * (size_t)h);
+        assert_non_null(px);
+        for (size_t i = 0; i < stride * (size_t)h; i++) {
+            seed = seed * 1664525u + 1013904223u;
+            /* flat runs and noise, as a slide has both */
+            px[i] = (i / 97) % 3 == 0 ? (uint8_t)(seed >> 24) : (uint8_t)((i / 1000) * 7);
+        }
+        assert_int_equal(kick_png_write(path, px, w, h, ch, stride, cases[k].level,
+                                        cases[k].filter, err, sizeof err),
+                         0);
+        uint8_t *rgb;
+        int rw, rh;
+        assert_int_equal(kick_png_read(path, &rgb, &rw, &rh, err, sizeof err), 0);
+        assert_int_equal(rw, w);
+        assert_int_equal(rh, h);
+        for (int y = 0; y < h; y++)
+            for (int x = 0; x < w; x++)
+                if (memcmp(rgb + 3 * ((size_t)y * w + x), px + (size_t)y * stride + (size_t)x * ch,
+                           3))
+                    fail_msg("case %zu: pixel (%d, %d) differs after the round trip", k, x, y);
+        free(rgb);
+        free(px);
+    }
+    /* the last case is big enough for several chunks */
+    const long idat = first_idat(path);
+    print_message("first IDAT chunk: %ld bytes\n", idat);
+    assert_int_equal(idat, KICK_HAVE_ISAL ? 256 * 1024 : 8192);
+    remove_tree(dir);
+    free(dir);
 }
 
 static void test_run_files_match_memory(void **state)
@@ -1565,6 +1642,7 @@ int main(void)
         cmocka_unit_test(test_short_panel_keeps_two_ticks_apart),
         cmocka_unit_test(test_text_inside_its_box),
         cmocka_unit_test(test_png_round_trip),
+        cmocka_unit_test(test_png_fast_path_round_trip),
         cmocka_unit_test(test_run_files_match_memory),
         cmocka_unit_test(test_same_input_same_bytes),
         cmocka_unit_test(test_stop_flag),
