@@ -129,10 +129,9 @@
       "hard cap on a run's simulated time")                                                     \
     P("solver", "max_steps", INTEGER, solver.max_steps, IN, 10, 100000000, "", "500000", "",    \
       "CVODE steps allowed between two outputs before it gives up (its mxstep)")                \
-    P("solver", "method", CHOICE, solver.method, CHOICE, 0, 0, "adams | dopri | verner | fehlberg", \
-      "adams", "",                                                                              \
-      "adams: CVODE's Adams-Moulton; dopri, verner, fehlberg: ARKODE's explicit "               \
-      "Runge-Kutta pairs of order 5, 6, 8")                                                     \
+    P("solver", "method", CHOICE, solver.method, CHOICE, 0, 0, "adams | dopri", "adams", "",    \
+      "adams: CVODE's Adams-Moulton; dopri: ARKODE's explicit Dormand-Prince 5(4), about "      \
+      "twice as fast on a step, the last digits of the results differ")                        \
     P("render", "width", INTEGER, render.width, IN, 16, 8192, "", "1920", "px",                 \
       "width of every picture")                                                                 \
     P("render", "height", INTEGER, render.height, IN, 16, 8192, "", "1080", "px",               \

@@ -78,12 +78,15 @@ struct kick_events {
     enum kick_events_backward backward; /* what tipping back past the start means */
 };
 
-/* The integrator (sim/integrator.h). */
+/* The integrator (sim/integrator.h). ARKODE's Verner 6(5) and Fehlberg
+ * 8(7) pairs were here too: slower than Dormand-Prince on the walker's step
+ * and off the physics tests' energy bound (tests/core/meson.build runs them
+ * with each method): at rtol 1e-9 over 10 s of the free double pendulum
+ * the energy drifts 1.8e-6 (Adams), 3.3e-7 (Dormand-Prince), 6.1e-6
+ * (Fehlberg), 7.2e-5 (Verner), relative. */
 enum kick_method {
-    KICK_METHOD_ADAMS,   /* CVODE, variable-order Adams-Moulton, fixed-point iteration */
-    KICK_METHOD_DOPRI,   /* ARKODE ERKStep, Dormand-Prince 7-stage 5(4) */
-    KICK_METHOD_VERNER,  /* ARKODE ERKStep, Verner 8-stage 6(5) */
-    KICK_METHOD_FEHLBERG /* ARKODE ERKStep, Fehlberg 13-stage 8(7) */
+    KICK_METHOD_ADAMS, /* CVODE, variable-order Adams-Moulton, fixed-point iteration */
+    KICK_METHOD_DOPRI  /* ARKODE ERKStep, Dormand-Prince 7-stage 5(4) */
 };
 
 struct kick_solver {

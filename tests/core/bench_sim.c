@@ -49,11 +49,11 @@ static double bench(const char *name, const struct kick_params *p, int repeats)
  * python3-scipy) in the same run, with the strike times they find. */
 static void compare_methods(void)
 {
-    static const char *const names[] = {"adams", "dopri", "verner", "fehlberg"};
+    static const char *const names[] = {"adams", "dopri"};
     struct kick_params p;
     double best = 0.0, t_adams = 0.0;
     printf("\nthe paper's biped's Figure 3 step (one strike) at rtol = atol = 1e-9, by method:\n");
-    for (int k = 0; k < 4; k++) {
+    for (int k = 0; k < 2; k++) {
         paper_biped(&p);
         p.run.steps = 1;
         p.solver.method = (enum kick_method)k;

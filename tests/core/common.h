@@ -4,6 +4,7 @@
 #define KICK_TEST_COMMON_H
 
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "lesson/params.h"
@@ -17,6 +18,15 @@
             fail_msg("%s = %.12g, expected %s = %.12g within %.3g", #a, a_, #b, b_, \
                      t_);                                                           \
     } while (0)
+
+/* The integrator the tests use: CVODE's Adams (the default), or the one
+ * KICK_TEST_METHOD names (dopri), so that meson runs the physics once more
+ * with ARKODE's Dormand-Prince at the same tolerances (tests/core/meson.build). */
+static inline enum kick_method test_method(void)
+{
+    const char *m = getenv("KICK_TEST_METHOD");
+    return m && !strcmp(m, "dopri") ? KICK_METHOD_DOPRI : KICK_METHOD_ADAMS;
+}
 
 /* The paper's biped: M = 0.1 kg, m = 1 kg, l = 1 m, g = 9.8, eta = 0.5,
  * level floor, constant legs, from the paper's Figure 3 start. */
@@ -35,7 +45,7 @@ static inline void paper_biped(struct kick_params *p)
         .feedback = {.setting = KICK_FEEDBACK_NONE, .target = {.fixpoint = 1}, .min = 0.0,
                      .max = 1000.0},
         .solver = {.rtol = 1e-9, .atol = 1e-9, .max_time = 600.0, .max_steps = 500000,
-                   .method = KICK_METHOD_ADAMS},
+                   .method = test_method()},
         .render = {.width = 1920, .height = 1080, .fps = 30.0, .slowdown = 1.0,
                    .pictures = KICK_PIC_ALL, .compression = 1, .gif_width = 0,
                    .gif_fps = 15.0},

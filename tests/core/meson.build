@@ -1,6 +1,9 @@
 test_physics = executable('test_physics', 'test_physics.c',
   dependencies : [kickcore_dep, cmocka_dep])
 test('physics', test_physics, env : test_env, suite : 'core', timeout : 120)
+# The same physics with solver.method = dopri (tests/core/common.h).
+test('physics-dopri', test_physics, env : ['KICK_TEST_METHOD=dopri'], suite : 'core',
+  timeout : 120)
 
 bench_sim = executable('bench_sim', 'bench_sim.c', dependencies : [kickcore_dep],
   include_directories : config_inc)

@@ -43,6 +43,7 @@ static void energy_is_conserved_with_constant_legs(void **state)
     double worst = 0.0, e0 = tr.samples[0].energy;
     for (size_t i = 0; i < tr.n_samples; i++)
         worst = fmax(worst, fabs(tr.samples[i].energy - e0) / fabs(e0));
+    print_message("largest relative energy change %.3g over %zu samples\n", worst, tr.n_samples);
     assert_true(worst < 1e-9);
     /* and the motion is not trivial: the swing leg went all the way round */
     double maxphi2 = 0.0;

@@ -53,7 +53,7 @@ static const struct {
     { "feedback", "target", "0.2 -1.1 -0.3", "0.2 -1.1", "neither `fixpoint` nor three numbers" },
     { "feedback", "min", "-1", "low", "is not a number" },
     { "feedback", "max", "2", "inf", "is not a finite number" },
-    { "solver", "method", "dopri", "rk4", "write one of adams, dopri, verner, fehlberg" },
+    { "solver", "method", "dopri", "rk4", "write one of adams, dopri" },
     { "solver", "rtol", "1e-14", "1e-15", "it must be between 1e-14 and 0.01" },
     { "solver", "atol", "1e-16", "0.1", "it must be between 1e-16 and 0.01" },
     { "solver", "max_time", "100000", "100001", "it must be > 0 s and <= 100000 s" },
