@@ -20,8 +20,9 @@
     } while (0)
 
 /* The integrator the tests use: CVODE's Adams (the default), or the one
- * KICK_TEST_METHOD names (dopri), so that meson runs the physics once more
- * with ARKODE's Dormand-Prince at the same tolerances (tests/core/meson.build). */
+ * KICK_TEST_METHOD names (dopri), so that meson runs the physics and the
+ * drives once more with ARKODE's Dormand-Prince at the same tolerances
+ * (tests/core/meson.build). */
 static inline enum kick_method test_method(void)
 {
     const char *m = getenv("KICK_TEST_METHOD");

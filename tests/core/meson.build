@@ -14,3 +14,5 @@ benchmark('simulator', bench_sim, suite : 'core', timeout : 300)
 test_drives = executable('test_drives', 'test_drives.c',
   dependencies : [kickcore_dep, cmocka_dep])
 test('drives', test_drives, env : test_env, suite : 'drives', timeout : 300)
+test('drives-dopri', test_drives, env : ['KICK_TEST_METHOD=dopri'], suite : 'drives',
+  timeout : 300)
