@@ -81,6 +81,27 @@ void kick_canvas_free(struct kick_canvas *c)
     memset(c, 0, sizeof *c);
 }
 
+int kick_canvas_paint(int w, int h, struct kick_color bg, kick_canvas_draw_fn draw,
+                      const void *ctx, uint8_t *rgba, char *err, size_t errlen)
+{
+    struct kick_canvas c;
+    memset(&c, 0, sizeof c);
+    int rc = 0;
+    if (kick_canvas_begin(&c, w, h, bg)) {
+        snprintf(err, errlen, "%s", c.err);
+        rc = -1;
+    } else {
+        rc = draw(&c, ctx, err, errlen);
+        kick_canvas_end(&c, rgba);
+        if (rc == 0 && c.err[0]) {
+            snprintf(err, errlen, "%s", c.err);
+            rc = -1;
+        }
+    }
+    kick_canvas_free(&c);
+    return rc;
+}
+
 void kick_canvas_clip(struct kick_canvas *c, double x, double y, double w, double h)
 {
     kick_canvas_flush(c);

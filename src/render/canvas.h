@@ -39,6 +39,14 @@ void kick_canvas_end(struct kick_canvas *c, uint8_t *rgba);
 void kick_canvas_flush(struct kick_canvas *c);
 void kick_canvas_free(struct kick_canvas *c);
 
+/* A whole still: begins a W x H canvas on BG, lets DRAW paint it (0, or -1
+ * with a message in ERR), reads it back into RGBA (4*w*h bytes) and frees
+ * the canvas. 0, or -1 with DRAW's or the canvas's message in ERR. */
+typedef int (*kick_canvas_draw_fn)(struct kick_canvas *c, const void *ctx, char *err,
+                                   size_t errlen);
+int kick_canvas_paint(int w, int h, struct kick_color bg, kick_canvas_draw_fn draw,
+                      const void *ctx, uint8_t *rgba, char *err, size_t errlen);
+
 void kick_canvas_clip(struct kick_canvas *c, double x, double y, double w, double h);
 void kick_canvas_unclip(struct kick_canvas *c);
 

@@ -349,6 +349,15 @@ static void draw(struct kick_canvas *c, const struct fig *f)
     draw_orbit(c, f);
 }
 
+/* draw as a kick_canvas_draw_fn */
+static int paint(struct kick_canvas *c, const void *f, char *err, size_t errlen)
+{
+    (void)err;
+    (void)errlen;
+    draw(c, f);
+    return 0;
+}
+
 int kick_fixpoint_plot_render(const struct kick_gait_figure *d, uint8_t *rgba, char *err,
                               size_t errlen)
 {
@@ -365,21 +374,8 @@ int kick_fixpoint_plot_render(const struct kick_gait_figure *d, uint8_t *rgba, c
         free(f);
         return -1;
     }
-    struct kick_canvas c;
-    memset(&c, 0, sizeof c);
-    int rc = 0;
-    if (kick_canvas_begin(&c, f->L.w, f->L.h, f->th->color.background)) {
-        snprintf(err, errlen, "%s", c.err);
-        rc = -1;
-    } else {
-        draw(&c, f);
-        kick_canvas_end(&c, rgba);
-        if (c.err[0]) {
-            snprintf(err, errlen, "%s", c.err);
-            rc = -1;
-        }
-    }
-    kick_canvas_free(&c);
+    const int rc = kick_canvas_paint(f->L.w, f->L.h, f->th->color.background, paint, f, rgba,
+                                     err, errlen);
     free(f);
     return rc;
 }

@@ -1709,6 +1709,25 @@ static void draw(struct kick_canvas *c, struct fig *f)
     }
 }
 
+/* The page and its panels, one after the other (each panel lays the figure
+ * out anew), as a kick_canvas_draw_fn. */
+struct page {
+    struct fig *f;
+    const struct kick_figure *d;
+};
+
+static int paint(struct kick_canvas *c, const void *ctx, char *err, size_t errlen)
+{
+    const struct page *pg = ctx;
+    draw_page(c, pg->f);
+    for (size_t k = 0; k < pg->d->n_panels; k++) {
+        if (k > 0 && fig_init(pg->f, pg->d, k, err, errlen))
+            return -1;
+        draw(c, pg->f);
+    }
+    return 0;
+}
+
 int kick_sweep_plot_render(const struct kick_figure *d, uint8_t *rgba, char *err, size_t errlen)
 {
     if (!kick_gl_ready()) {
@@ -1724,28 +1743,9 @@ int kick_sweep_plot_render(const struct kick_figure *d, uint8_t *rgba, char *err
         free(f);
         return -1;
     }
-    struct kick_canvas c;
-    memset(&c, 0, sizeof c);
-    int rc = 0;
-    if (kick_canvas_begin(&c, f->L.w, f->L.h, f->th->color.background)) {
-        snprintf(err, errlen, "%s", c.err);
-        rc = -1;
-    } else {
-        draw_page(&c, f);
-        for (size_t k = 0; k < d->n_panels && rc == 0; k++) {
-            if (k > 0 && fig_init(f, d, k, err, errlen)) {
-                rc = -1;
-                break;
-            }
-            draw(&c, f);
-        }
-        kick_canvas_end(&c, rgba);
-        if (c.err[0]) {
-            snprintf(err, errlen, "%s", c.err);
-            rc = -1;
-        }
-    }
-    kick_canvas_free(&c);
+    const struct page pg = {f, d};
+    const int rc = kick_canvas_paint(f->L.w, f->L.h, f->th->color.background, paint, &pg, rgba,
+                                     err, errlen);
     free(f);
     return rc;
 }
