@@ -32,41 +32,7 @@
 #include "render/render.h"
 #include "render/theme.h"
 
-struct picture {
-    int w, h;
-    uint8_t *rgb;
-};
-
-static const uint8_t *at(const struct picture *p, double x, double y)
-{
-    int i = (int)floor(x), j = (int)floor(y);
-    i = i < 0 ? 0 : (i >= p->w ? p->w - 1 : i);
-    j = j < 0 ? 0 : (j >= p->h ? p->h - 1 : j);
-    return p->rgb + ((size_t)j * p->w + i) * 3;
-}
-
-static int near_color(const uint8_t *px, struct kick_color c, int tol)
-{
-    return abs(px[0] - c.r) <= tol && abs(px[1] - c.g) <= tol && abs(px[2] - c.b) <= tol;
-}
-
-/* The pixel within one pixel of (X, Y) nearest in colour to C: edges of
- * thin anti-aliased lines fall between pixels. */
-static const uint8_t *closest(const struct picture *p, double x, double y, struct kick_color c)
-{
-    const uint8_t *best = at(p, x, y);
-    int bd = 1 << 30;
-    for (int dy = -1; dy <= 1; dy++)
-        for (int dx = -1; dx <= 1; dx++) {
-            const uint8_t *q = at(p, x + dx, y + dy);
-            const int d = abs(q[0] - c.r) + abs(q[1] - c.g) + abs(q[2] - c.b);
-            if (d < bd) {
-                bd = d;
-                best = q;
-            }
-        }
-    return best;
-}
+#include "picture.h"
 
 #define assert_color(pic, x, y, col, tol)                                                      \
     do {                                                                                       \
@@ -76,46 +42,14 @@ static const uint8_t *closest(const struct picture *p, double x, double y, struc
                      px_[0], px_[1], px_[2], (col).r, (col).g, (col).b);                       \
     } while (0)
 
-static int rm_entry(const char *path, const struct stat *st, int flag, struct FTW *f)
-{
-    (void)st;
-    (void)flag;
-    (void)f;
-    return remove(path);
-}
-
 /* Draws F into a fresh folder and reads fixpoint.png back. */
 static void draw(const struct kick_gait_figure *F, struct picture *pic)
 {
-    char dir[] = "/tmp/kick-test-fixpoint-plot-XXXXXX", err[512], path[128];
+    char dir[] = "/tmp/kick-test-fixpoint-plot-XXXXXX", err[512];
     assert_non_null(mkdtemp(dir));
     if (kick_fixpoint_plot_png(F, dir, err, sizeof err))
         fail_msg("kick_fixpoint_plot_png: %s", err);
-    snprintf(path, sizeof path, "%s/fixpoint.png", dir);
-    if (kick_png_read(path, &pic->rgb, &pic->w, &pic->h, err, sizeof err))
-        fail_msg("kick_png_read: %s", err);
-    if (!getenv("KICK_TEST_KEEP"))
-        nftw(dir, rm_entry, 8, FTW_DEPTH | FTW_PHYS);
-    else
-        fprintf(stderr, "kept %s\n", path);
-}
-
-static int group_setup(void **state)
-{
-    (void)state;
-    char err[512];
-    if (kick_render_init(err, sizeof err)) {
-        fprintf(stderr, "kick_render_init: %s\n", err);
-        return -1;
-    }
-    return 0;
-}
-
-static int group_teardown(void **state)
-{
-    (void)state;
-    kick_render_shutdown();
-    return 0;
+    read_back(dir, "fixpoint.png", pic);
 }
 
 /* An orbit: the stance leg from (0.2, -0.2) to (-0.2, -0.2) under an arc,

@@ -35,27 +35,9 @@
 #include "render/sweep_plot.h"
 #include "render/theme.h"
 
+#include "picture.h"
+
 /* ---- helpers ------------------------------------------------------- */
-
-struct picture {
-    int w, h;
-    uint8_t *rgb;
-};
-
-static const uint8_t *at(const struct picture *p, double x, double y)
-{
-    int i = (int)floor(x), j = (int)floor(y);
-    if (i < 0) i = 0;
-    if (j < 0) j = 0;
-    if (i >= p->w) i = p->w - 1;
-    if (j >= p->h) j = p->h - 1;
-    return p->rgb + ((size_t)j * p->w + i) * 3;
-}
-
-static int near_color(const uint8_t *px, struct kick_color c, int tol)
-{
-    return abs(px[0] - c.r) <= tol && abs(px[1] - c.g) <= tol && abs(px[2] - c.b) <= tol;
-}
 
 #define assert_color(pic, x, y, col, tol)                                                      \
     do {                                                                                       \
@@ -64,14 +46,6 @@ static int near_color(const uint8_t *px, struct kick_color c, int tol)
             fail_msg("pixel (%.1f, %.1f) is #%02x%02x%02x, expected #%02x%02x%02x", (x), (y), \
                      px_[0], px_[1], px_[2], (col).r, (col).g, (col).b);                       \
     } while (0)
-
-static int rm_entry(const char *path, const struct stat *st, int flag, struct FTW *f)
-{
-    (void)st;
-    (void)flag;
-    (void)f;
-    return remove(path);
-}
 
 /* R's picture described as `kick sweep` describes it (free with
  * kick_sweep_figure_free). */
@@ -89,17 +63,11 @@ static struct kick_sweep_figure *describe(const struct kick_sweep_result *r,
 /* Draws F into a fresh folder and reads sweep.png back. */
 static void draw(const struct kick_figure *F, struct picture *pic)
 {
-    char dir[] = "/tmp/kick-test-sweep-plot-XXXXXX", err[512], path[128];
+    char dir[] = "/tmp/kick-test-sweep-plot-XXXXXX", err[512];
     assert_non_null(mkdtemp(dir));
     if (kick_sweep_plot_png(F, dir, err, sizeof err))
         fail_msg("kick_sweep_plot_png: %s", err);
-    snprintf(path, sizeof path, "%s/sweep.png", dir);
-    if (kick_png_read(path, &pic->rgb, &pic->w, &pic->h, err, sizeof err))
-        fail_msg("kick_png_read: %s", err);
-    if (!getenv("KICK_TEST_KEEP"))
-        nftw(dir, rm_entry, 8, FTW_DEPTH | FTW_PHYS);
-    else
-        fprintf(stderr, "kept %s\n", path);
+    read_back(dir, "sweep.png", pic);
 }
 
 /* Undefined cell I of panel K in its reason's colour: most of its pixels
@@ -208,24 +176,6 @@ static void inside_cell(const struct kick_sweep_plot_layout *L, const struct kic
     struct kick_rect c = kick_sweep_plot_cell(L, F, i);
     *x = c.x + 0.22 * c.w;
     *y = c.y + 0.22 * c.h;
-}
-
-static int group_setup(void **state)
-{
-    (void)state;
-    char err[512];
-    if (kick_render_init(err, sizeof err)) {
-        fprintf(stderr, "kick_render_init: %s\n", err);
-        return -1;
-    }
-    return 0;
-}
-
-static int group_teardown(void **state)
-{
-    (void)state;
-    kick_render_shutdown();
-    return 0;
 }
 
 /* ---- heatmaps ------------------------------------------------------ */
