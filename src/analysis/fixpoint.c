@@ -51,8 +51,7 @@ struct solve_ctx {
     char last_reason[256];
     char kin_msg[200];
     /* for giving up (EDGE_DELTA, STALL_ITERATIONS) */
-    double stepped_x[KICK_STRIDE_MAX_DIM]; /* the last point of KINSOL's that took a step */
-    int have_stepped;
+    double stepped_x[KICK_STRIDE_MAX_DIM]; /* the last point that took a step (x0 first) */
     double mark_res; /* the best residual when it last halved, and the evals then */
     long mark_evals;
     enum give_up gave_up;
@@ -121,8 +120,6 @@ static int eval_map(struct solve_ctx *c, const double *x, struct kick_stride *s)
 /* A fall within EDGE_DELTA of the last point that stepped. */
 static int at_edge(const struct solve_ctx *c, const double *x)
 {
-    if (!c->have_stepped)
-        return 0;
     for (int i = 0; i < c->m->n; i++)
         if (fabs(x[i] - c->stepped_x[i]) > EDGE_DELTA * fmax(fabs(x[i]), FD_FLOOR))
             return 0;
@@ -146,7 +143,6 @@ static int kin_func(N_Vector u, N_Vector f, void *user)
         return 0;
     }
     memcpy(c->stepped_x, x, (size_t)n * sizeof *x);
-    c->have_stepped = 1;
     kick_stride_residual(c->m, x, s.x_next, g);
     const double r = max_norm(n, g);
     if (r < c->best_res) {
@@ -367,6 +363,7 @@ int kick_fixpoint_solve(const struct kick_stride_map *m, const double *x0,
         memcpy(c.best_x, x0, (size_t)n * sizeof *x0);
         c.mark_res = c.best_res;
         c.mark_evals = c.evals;
+        memcpy(c.stepped_x, x0, (size_t)n * sizeof *x0);
     }
 
     if (SUNContext_Create(NULL, &ctx) != 0) {

@@ -81,42 +81,48 @@ static int encode(png_structp png, png_infop info, FILE *f, const struct write_a
 
 typedef uint8_t bytes16 __attribute__((vector_size(16)));
 
-/* Row Y of A as PNG filters it into OUT: the filter byte, then 3 w bytes. */
-static void filter_row(const struct write_args *a, int y, uint8_t *rgb, uint8_t *prev,
-                       uint8_t *out)
+/* Row Y of A as RGB: the source row itself, or (RGBA) its first three bytes
+ * of each pixel copied into BUF. */
+static const uint8_t *rgb_row(const struct write_args *a, int y, uint8_t *buf)
 {
-    const size_t n = (size_t)a->w * 3;
     const uint8_t *src = a->rgb + (size_t)y * a->stride;
-    if (a->channels == 4)
-        for (int x = 0; x < a->w; x++) {
-            rgb[3 * x] = src[4 * x];
-            rgb[3 * x + 1] = src[4 * x + 1];
-            rgb[3 * x + 2] = src[4 * x + 2];
-        }
-    else
-        memcpy(rgb, src, n);
-    const int up = a->filter == KICK_PNG_FILTER_UP;
-    out[0] = up ? 2 : 0; /* PNG's filter types: 0 none, 2 up */
-    if (!up || y == 0) {
-        memcpy(out + 1, rgb, n); /* up from the zero row above the first is none */
-    } else {
-        size_t i = 0;
-        for (; i + 16 <= n; i += 16) {
-            bytes16 c, b;
-            memcpy(&c, rgb + i, 16);
-            memcpy(&b, prev + i, 16);
-            c -= b; /* bytewise, modulo 256, as PNG's filters are */
-            memcpy(out + 1 + i, &c, 16);
-        }
-        for (; i < n; i++)
-            out[1 + i] = (uint8_t)(rgb[i] - prev[i]);
+    if (a->channels == 3)
+        return src;
+    for (int x = 0; x < a->w; x++) {
+        buf[3 * x] = src[4 * x];
+        buf[3 * x + 1] = src[4 * x + 1];
+        buf[3 * x + 2] = src[4 * x + 2];
     }
-    memcpy(prev, rgb, n);
+    return buf;
+}
+
+/* The row CUR (N bytes of RGB) as PNG filters it into OUT: the filter byte,
+ * then N bytes; ABOVE is the row before it (NULL for the first). */
+static void filter_row(enum kick_png_filter filter, const uint8_t *cur, const uint8_t *above,
+                       size_t n, uint8_t *out)
+{
+    const int up = filter == KICK_PNG_FILTER_UP;
+    out[0] = up ? 2 : 0; /* PNG's filter types: 0 none, 2 up */
+    if (!up || !above) {
+        memcpy(out + 1, cur, n); /* up from the zero row above the first is none */
+        return;
+    }
+    size_t i = 0;
+    for (; i + 16 <= n; i += 16) {
+        bytes16 c, b;
+        memcpy(&c, cur + i, 16);
+        memcpy(&b, above + i, 16);
+        c -= b; /* bytewise, modulo 256, as PNG's filters are */
+        memcpy(out + 1 + i, &c, 16);
+    }
+    for (; i < n; i++)
+        out[1 + i] = (uint8_t)(cur[i] - above[i]);
 }
 
 struct fast_buffers {
     struct isal_zstream z;
-    uint8_t *level_buf, *rows, *rgb, *prev, *out;
+    uint8_t *level_buf, *rows, *out;
+    uint8_t *rgb[2]; /* RGBA sources: this row and the one before, as RGB */
 };
 
 static int encode_fast(png_structp png, png_infop info, FILE *f, const struct write_args *a,
@@ -137,11 +143,15 @@ static int encode_fast(png_structp png, png_infop info, FILE *f, const struct wr
     z->flush = NO_FLUSH;
     z->next_out = b->out;
     z->avail_out = FAST_OUT;
-    const size_t row = 1 + (size_t)a->w * 3;
+    const size_t n = (size_t)a->w * 3, row = 1 + n;
+    const uint8_t *above = NULL;
     for (int y0 = 0; y0 < a->h; y0 += FAST_ROWS) {
         const int y1 = y0 + FAST_ROWS < a->h ? y0 + FAST_ROWS : a->h;
-        for (int y = y0; y < y1; y++)
-            filter_row(a, y, b->rgb, b->prev, b->rows + (size_t)(y - y0) * row);
+        for (int y = y0; y < y1; y++) {
+            const uint8_t *cur = rgb_row(a, y, b->rgb[y & 1]);
+            filter_row(a->filter, cur, above, n, b->rows + (size_t)(y - y0) * row);
+            above = cur;
+        }
         z->next_in = b->rows;
         z->avail_in = (uint32_t)((size_t)(y1 - y0) * row);
         z->end_of_stream = y1 == a->h;
@@ -176,18 +186,18 @@ static int try_fast(png_structp png, png_infop info, FILE *f, const struct write
     if (b) {
         b->level_buf = malloc(ISAL_DEF_LVL2_DEFAULT);
         b->rows = malloc((n + 1) * FAST_ROWS);
-        b->rgb = malloc(n);
-        b->prev = malloc(n);
+        b->rgb[0] = malloc(n);
+        b->rgb[1] = malloc(n);
         b->out = malloc(FAST_OUT);
     }
-    const int ok = b && b->level_buf && b->rows && b->rgb && b->prev && b->out;
+    const int ok = b && b->level_buf && b->rows && b->rgb[0] && b->rgb[1] && b->out;
     if (ok)
         *rc = encode_fast(png, info, f, a, b);
     if (b) {
         free(b->level_buf);
         free(b->rows);
-        free(b->rgb);
-        free(b->prev);
+        free(b->rgb[0]);
+        free(b->rgb[1]);
         free(b->out);
         free(b);
     }

@@ -8,7 +8,6 @@
 #include <cvode/cvode.h>
 #include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
 
-
 int kick_integrator_create(struct kick_integrator *it, enum kick_method method, SUNContext ctx,
                            N_Vector y, const struct kick_integrator_problem *pb)
 {
@@ -41,7 +40,8 @@ int kick_integrator_create(struct kick_integrator *it, enum kick_method method, 
     }
     /* fused vector operations: a Runge-Kutta step's sums in one call each
      * (10,300 -> 13,900 strikes/s on the Figure 3 step, bench_sim) */
-    N_VEnableFusedOps_Serial(y, SUNTRUE);
+    if (N_VEnableFusedOps_Serial(y, SUNTRUE) != 0)
+        return -1;
     void *mem = ERKStepCreate(pb->f, 0.0, y, ctx);
     it->mem = mem;
     if (!mem)

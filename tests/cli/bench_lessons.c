@@ -97,19 +97,11 @@ int main(void)
     snprintf(lesson, sizeof lesson, "%s/05-when-and-where.lesson", dir);
     snprintf(sub, sizeof sub, "%s/sweep", out);
     char *argv[] = {(char *)kick, "sweep", lesson, "--out", sub, NULL};
-    double t = -1.0;
-    for (int k = 0; k < 3; k++) {
-        const double tk = timed(kick, argv);
-        if (tk < 0) {
-            t = -1.0;
-            break;
-        }
-        t = k == 0 || tk < t ? tk : t;
-    }
+    const double t = best_of(3, kick, argv);
     if (t < 0)
         printf("lesson 5's sweeps: failed\n");
     else
-        printf("lesson 5's sweeps (kick sweep, 5 grids, 1205 cells): %.2f s, against %.1f s when "
+        printf("lesson 5's sweeps (kick sweep, every grid): %.2f s, against %.1f s when "
                "issue 14 was filed: %.1fx faster (aim %.0fx)\n",
                t, SWEEP_BEFORE, SWEEP_BEFORE / t, SWEEP_AIM);
 

@@ -19,19 +19,6 @@
 #define STRIKES 2000
 #define REPEATS 5
 
-/* The best of REPEATS runs: on a shared machine the least disturbed. */
-static double best_of(const char *kick, char *const argv[])
-{
-    double best = INFINITY;
-    for (int i = 0; i < REPEATS; i++) {
-        const double t = timed(kick, argv);
-        if (t < 0)
-            return -1.0;
-        best = fmin(best, t);
-    }
-    return best;
-}
-
 int main(void)
 {
     const char *kick = getenv("KICK_BIN"), *root = getenv("KICK_SOURCE_ROOT");
@@ -47,7 +34,7 @@ int main(void)
                          "--set", steps, "--set", "run.duration=9000", "--set",
                          "solver.max_time=9000", NULL};
     char *const version[] = {(char *)kick, "--version", NULL};
-    const double t_run = best_of(kick, run), t_start = best_of(kick, version);
+    const double t_run = best_of(REPEATS, kick, run), t_start = best_of(REPEATS, kick, version);
     if (t_run < 0 || t_start < 0) {
         printf("kick run failed\n");
         return 1;

@@ -34,4 +34,19 @@ static inline double timed(const char *kick, char *const argv[])
     return now() - t0;
 }
 
+/* The best of REPEATS runs: on a shared machine the least disturbed; -1
+ * when one of them fails. */
+static inline double best_of(int repeats, const char *kick, char *const argv[])
+{
+    double best = -1.0;
+    for (int i = 0; i < repeats; i++) {
+        const double t = timed(kick, argv);
+        if (t < 0)
+            return -1.0;
+        if (best < 0 || t < best)
+            best = t;
+    }
+    return best;
+}
+
 #endif

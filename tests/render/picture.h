@@ -1,6 +1,7 @@
 /* picture.h - what the figure tests (test_fixpoint_plot.c, test_sweep_plot.c)
  * share: a PNG read back as RGB, its pixels by position and colour, and the
- * renderer started once for the group. Included by one test file each. */
+ * renderer started once for the group (gl_group.h). Included by one test
+ * file each. */
 #ifndef KICK_TESTS_RENDER_PICTURE_H
 #define KICK_TESTS_RENDER_PICTURE_H
 
@@ -14,6 +15,8 @@
 #include "io/png.h"
 #include "render/render.h"
 #include "render/theme.h"
+
+#include "gl_group.h"
 
 struct picture {
     int w, h;
@@ -73,24 +76,6 @@ static inline void read_back(const char *dir, const char *file, struct picture *
         nftw(dir, rm_entry, 8, FTW_DEPTH | FTW_PHYS);
     else
         fprintf(stderr, "kept %s\n", path);
-}
-
-static inline int group_setup(void **state)
-{
-    (void)state;
-    char err[512];
-    if (kick_render_init(err, sizeof err)) {
-        fprintf(stderr, "kick_render_init: %s\n", err);
-        return -1;
-    }
-    return 0;
-}
-
-static inline int group_teardown(void **state)
-{
-    (void)state;
-    kick_render_shutdown();
-    return 0;
 }
 
 #endif

@@ -23,6 +23,8 @@
 
 #include "io/png.h"
 #include "kick_config.h"
+
+#include "gl_group.h"
 #include "lesson/lesson.h"
 #include "render/canvas.h"
 #include "render/plot.h"
@@ -112,24 +114,6 @@ static long file_bytes(const char *path, uint8_t **data)
         n = -1;
     fclose(f);
     return n;
-}
-
-static int group_setup(void **state)
-{
-    (void)state;
-    char err[512];
-    if (kick_render_init(err, sizeof err)) {
-        fprintf(stderr, "kick_render_init: %s\n", err);
-        return -1;
-    }
-    return 0;
-}
-
-static int group_teardown(void **state)
-{
-    (void)state;
-    kick_render_shutdown();
-    return 0;
 }
 
 /* ---- the walker ---------------------------------------------------- */
@@ -1242,6 +1226,20 @@ static void energy_walk(struct kick_trajectory *tr, const struct kick_params *p)
     }
 }
 
+/* Run NAME's energy picture (a scene titled TITLE) drawn into PIC, with the
+ * plots it draws: energies PE, ledger per step PL, per mass PM. */
+static void energy_picture(const char *name, const char *title, const struct kick_params *p,
+                           const struct kick_trajectory *tr, struct kick_scene *sc,
+                           struct picture *pic, struct kick_plot *pe, struct kick_plot *pl,
+                           struct kick_plot *pm)
+{
+    const struct kick_render_run_input in = {name, p, tr, NULL};
+    char err[512];
+    assert_int_equal(kick_scene_init(sc, title, &in, 1, err, sizeof err), 0);
+    render(sc, KICK_VIEW_ENERGY, 0, 0, pic);
+    kick_scene_energy_plots(sc, 0, pe, pl, pm);
+}
+
 static void test_energy_picture_curves_steps_and_bars(void **state)
 {
     (void)state;
@@ -1250,14 +1248,10 @@ static void test_energy_picture_curves_steps_and_bars(void **state)
     synth_params(&p, 1280, 720, 30, 1);
     struct kick_trajectory tr;
     energy_walk(&tr, &p);
-    struct kick_render_run_input in = {"energy", &p, &tr, NULL};
     struct kick_scene sc;
-    char err[512];
-    assert_int_equal(kick_scene_init(&sc, "Energy", &in, 1, err, sizeof err), 0);
     struct picture pic;
-    render(&sc, KICK_VIEW_ENERGY, 0, 0, &pic);
     struct kick_plot pe, pl, pm;
-    kick_scene_energy_plots(&sc, 0, &pe, &pl, &pm);
+    energy_picture("energy", "Energy", &p, &tr, &sc, &pic, &pe, &pl, &pm);
     double px, py, px1, py1;
     /* The total (text colour) and the kinetic energy where their data go. */
     const struct kick_sample *s = &tr.samples[5];
@@ -1296,14 +1290,10 @@ static void test_energy_per_mass_bars(void **state)
     synth_params(&p, 1280, 720, 30, 1);
     struct kick_trajectory tr;
     energy_walk(&tr, &p);
-    struct kick_render_run_input in = {"masses", &p, &tr, NULL};
     struct kick_scene sc;
-    char err[512];
-    assert_int_equal(kick_scene_init(&sc, "Masses", &in, 1, err, sizeof err), 0);
     struct picture pic;
-    render(&sc, KICK_VIEW_ENERGY, 0, 0, &pic);
     struct kick_plot pe, pl, pm;
-    kick_scene_energy_plots(&sc, 0, &pe, &pl, &pm);
+    energy_picture("masses", "Masses", &p, &tr, &sc, &pic, &pe, &pl, &pm);
     /* The striking foot (group 2): before (muted) 2.0 J high, after the
      * impulse 0.3 J, after the pin 0.05 J: bar tops where the data are. */
     const struct kick_color cols[3] = {
@@ -1351,14 +1341,10 @@ static void test_energy_push_and_strike_drawn_apart(void **state)
             if (tr.samples[i].t == st->t && tr.samples[i - 1].t == st->t)
                 tr.samples[i].energy = st->energy_post;
     }
-    struct kick_render_run_input in = {"push", &p, &tr, NULL};
     struct kick_scene sc;
-    char err[512];
-    assert_int_equal(kick_scene_init(&sc, "Push", &in, 1, err, sizeof err), 0);
     struct picture pic;
-    render(&sc, KICK_VIEW_ENERGY, 0, 0, &pic);
     struct kick_plot pe, pl, pm;
-    kick_scene_energy_plots(&sc, 0, &pe, &pl, &pm);
+    energy_picture("push", "Push", &p, &tr, &sc, &pic, &pe, &pl, &pm);
     const struct kick_strike *st = &tr.strikes[0];
     const double lw = 2.2 * th->line.curve * kick_scene_scale(&sc);
     double px, py0, py1;
