@@ -15,6 +15,12 @@ int kick_integrator_create(struct kick_integrator *it, enum kick_method method, 
     it->mem = NULL;
     it->nls = NULL;
     it->f = pb->f;
+    /* fused vector operations: a Runge-Kutta step's sums in one call each
+     * (dopri: 10,300 -> 13,900 strikes/s on the Figure 3 step, bench_sim);
+     * CVODE's Adams updates its history with them too, bit for bit the same
+     * sums (every lesson's CSVs byte-identical) in fewer calls */
+    if (N_VEnableFusedOps_Serial(y, SUNTRUE) != 0)
+        return -1;
     if (method == KICK_METHOD_ADAMS) {
         void *mem = CVodeCreate(CV_ADAMS, ctx);
         it->mem = mem;
@@ -38,10 +44,6 @@ int kick_integrator_create(struct kick_integrator *it, enum kick_method method, 
             return -1;
         return 0;
     }
-    /* fused vector operations: a Runge-Kutta step's sums in one call each
-     * (10,300 -> 13,900 strikes/s on the Figure 3 step, bench_sim) */
-    if (N_VEnableFusedOps_Serial(y, SUNTRUE) != 0)
-        return -1;
     void *mem = ERKStepCreate(pb->f, 0.0, y, ctx);
     it->mem = mem;
     if (!mem)
