@@ -30,7 +30,8 @@ static const char usage_run[] =
     "--no-frames, the pictures render.pictures asks for: the PNG sequences walker/\n"
     "phase/ angles/ slide/, poster.png, and slide.mp4, slide.webm, slide.gif.\n"
     "A lesson with several runs also gets OUT/<lesson>/slide/ and slide.mp4 ...,\n"
-    "the runs side by side.\n"
+    "the runs side by side; a run that replaces one of them without drawing them\n"
+    "again (--run NAME, --no-frames) removes them, and says so.\n"
     "A failed or interrupted run leaves the previous output as it was, and says so.\n"
     "\n"
     "  --run NAME   only the run called NAME\n"
@@ -174,6 +175,57 @@ static int write_lesson_slide(const struct kick_lesson *L, struct kick_trajector
 }
 #endif
 
+/* The lesson's side-by-side at OUT/<lesson>/: its frames and each video. */
+static const struct {
+    unsigned picture;
+    const char *name;
+} lesson_slide_outputs[] = {
+    {KICK_PIC_SLIDE, KICK_DIR_SLIDE},
+    {KICK_PIC_MP4, KICK_FILE_SLIDE_MP4},
+    {KICK_PIC_WEBM, KICK_FILE_SLIDE_WEBM},
+    {KICK_PIC_GIF, KICK_FILE_SLIDE_GIF},
+};
+
+/* The side-by-side shows the lesson's runs as they were when it was drawn.
+ * Once one of them is replaced, its earlier outputs that this command did
+ * not write again (all but KEPT, the pictures it wrote) are removed, so that
+ * neither the page nor a student takes them for the runs just made; says
+ * which on stdout. */
+static int drop_lesson_slide(const struct kick_lesson *L, unsigned kept, const struct run_opts *o)
+{
+    char err[512], removed[128] = "";
+    size_t len = 0;
+    for (size_t k = 0; k < sizeof lesson_slide_outputs / sizeof lesson_slide_outputs[0]; k++) {
+        if (kept & lesson_slide_outputs[k].picture)
+            continue;
+        const char *dirs[2] = {L->stem, lesson_slide_outputs[k].name};
+        const int rc = kick_outdir_remove(o->out, dirs, 2, err, sizeof err);
+        if (rc < 0) {
+            fprintf(stderr, "kick: %s\n", err);
+            return KICK_EXIT_FAILED;
+        }
+        if (rc > 0)
+            len += (size_t)snprintf(removed + len, sizeof removed - len, "%s%s%s",
+                                    len ? ", " : "", dirs[1], k == 0 ? "/" : "");
+    }
+    if (len)
+        printf("%s: removed %s, the runs side by side as they were before; `kick run %s` "
+               "draws them again\n",
+               L->stem, removed, L->path);
+    return KICK_EXIT_OK;
+}
+
+/* 1 when --set gives render.pictures (to every run). */
+static int sets_pictures(const struct kick_cli_sets *s)
+{
+    static const char key[] = "render.pictures";
+    for (size_t i = 0; i < s->n; i++)
+        if (!strncmp(s->set[i], key, sizeof key - 1)
+            && (s->set[i][sizeof key - 1] == '=' || s->set[i][sizeof key - 1] == ' '))
+            return 1;
+    return 0;
+}
+
 static void print_outcome(const struct kick_lesson *L, const struct kick_run *r,
                           const struct kick_trajectory *tr, const struct run_opts *o)
 {
@@ -260,20 +312,29 @@ static int run_lesson(const char *path, const struct run_opts *o)
         if (status == KICK_EXIT_OK)
             print_outcome(&L, runs[i], &trs[i], o);
     }
-#if KICK_HAVE_RENDER
     /* The lesson's slide shows the runs that draw pictures (render.c leaves
-     * out those with render.pictures = none). */
-    int drawn = 0;
-    for (size_t i = 0; i < n; i++)
+     * out those with render.pictures = none); a run replaced now that was
+     * on it (one that draws pictures, or any when --no-frames or --set
+     * render.pictures changed what it draws) makes the earlier one stale. */
+    int drawn = 0, replaced = 0;
+    for (size_t i = 0; i < n; i++) {
         drawn += runs[i]->params.render.pictures != 0;
-    if (status == KICK_EXIT_OK && o->frames && n > 1 && drawn > 0
-        && (params[0].render.pictures & (KICK_PIC_SLIDE | KICK_PIC_VIDEOS)))
+        replaced |= runs[i]->params.render.pictures != 0 || !o->frames || sets_pictures(&o->sets);
+    }
+    const unsigned slide_pictures = params[0].render.pictures & (KICK_PIC_SLIDE | KICK_PIC_VIDEOS);
+    const int slide = o->frames && n > 1 && drawn > 0 && slide_pictures;
+#if KICK_HAVE_RENDER
+    if (status == KICK_EXIT_OK && slide)
         status = write_lesson_slide(&L, trs, runs, params, n, o);
 #endif
-    /* the lesson's page and the index of pages, from what OUT now holds */
+    if (status == KICK_EXIT_OK && (slide || replaced))
+        status = drop_lesson_slide(&L, slide ? slide_pictures : 0u, o);
+    /* the lesson's page and the index of pages, from what OUT now holds
+     * (with --no-frames, only a page that is already there) */
     char perr[512];
-    if (status == KICK_EXIT_OK && o->frames
-        && kick_page_update(o->out, &L, runs, params, n, perr, sizeof perr)) {
+    if (status == KICK_EXIT_OK
+        && (o->frames ? kick_page_update(o->out, &L, runs, params, n, perr, sizeof perr)
+                      : kick_page_refresh(o->out, &L, perr, sizeof perr))) {
         fprintf(stderr, "kick: %s\n", perr);
         status = KICK_EXIT_FAILED;
     }

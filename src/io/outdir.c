@@ -130,11 +130,10 @@ static void remove_made(const struct kick_outdir *od)
     }
 }
 
-int kick_outdir_begin(const char *out_root, const char *const *dirs, size_t n,
-                      struct kick_outdir *od, char *err, size_t errlen)
+/* The names below OUT must be plain, and OUT may not climb. */
+static int check_names(const char *out_root, const char *const *dirs, size_t n, char *err,
+                       size_t errlen)
 {
-    memset(od, 0, sizeof *od);
-    od->parent_fd = -1;
     if (n == 0) {
         snprintf(err, errlen, "internal error: no output folder named");
         return -1;
@@ -152,6 +151,16 @@ int kick_outdir_begin(const char *out_root, const char *const *dirs, size_t n,
                  "directly (an absolute path is fine)", out_root);
         return -1;
     }
+    return 0;
+}
+
+int kick_outdir_begin(const char *out_root, const char *const *dirs, size_t n,
+                      struct kick_outdir *od, char *err, size_t errlen)
+{
+    memset(od, 0, sizeof *od);
+    od->parent_fd = -1;
+    if (check_names(out_root, dirs, n, err, errlen))
+        return -1;
     size_t made_root;
     if (make_root(out_root, &made_root, err, errlen))
         return -1;
@@ -320,4 +329,43 @@ void kick_outdir_abort(struct kick_outdir *od)
     close(od->parent_fd);
     od->parent_fd = -1;
     remove_made(od);
+}
+
+int kick_outdir_remove(const char *out_root, const char *const *dirs, size_t n, char *err,
+                       size_t errlen)
+{
+    if (check_names(out_root, dirs, n, err, errlen))
+        return -1;
+    int fd = open(out_root, O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    if (fd < 0)
+        return errno == ENOENT ? 0 : -1;
+    for (size_t i = 0; i + 1 < n; i++) {
+        int sub = openat(fd, dirs[i], O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
+        close(fd);
+        if (sub < 0)
+            return 0; /* not there, or not a real folder: nothing of ours below */
+        fd = sub;
+    }
+    const char *name = dirs[n - 1];
+    char shown[KICK_PATH_MAX];
+    size_t len = (size_t)snprintf(shown, sizeof shown, "%s", out_root);
+    for (size_t i = 0; i < n && len < sizeof shown; i++)
+        len += (size_t)snprintf(shown + len, sizeof shown - len, "/%s", dirs[i]);
+    struct stat st;
+    int rc = 0;
+    if (fstatat(fd, name, &st, AT_SYMLINK_NOFOLLOW) != 0) {
+        rc = errno == ENOENT ? 0 : -1;
+    } else if (S_ISDIR(st.st_mode)) {
+        char aside[128];
+        snprintf(aside, sizeof aside, ".kick-removed-%ld-%s", (long)getpid(), name);
+        rc = renameat(fd, name, fd, aside) == 0 ? 1 : -1;
+        if (rc == 1)
+            remove_tree_at(fd, aside);
+    } else {
+        rc = unlinkat(fd, name, 0) == 0 ? 1 : -1;
+    }
+    if (rc < 0)
+        snprintf(err, errlen, "%s: cannot remove it: %s", shown, strerror(errno));
+    close(fd);
+    return rc;
 }

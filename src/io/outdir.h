@@ -56,6 +56,17 @@ int kick_outdir_keep_all_but(const struct kick_outdir *od, const char *skip);
  * (the temporary folder is then removed and the old output stays). */
 int kick_outdir_commit(struct kick_outdir *od, char *err, size_t errlen);
 
+/* Removes OUT/dirs[0]/.../dirs[n-1], a file or a folder with all it holds,
+ * when it is there: an earlier output that no longer matches the outputs
+ * beside it (the lesson's side-by-side, once one of its runs is replaced).
+ * The rules of kick_outdir_begin hold: OUT may not climb through "..", the
+ * names must be plain, and no symbolic link below OUT is followed (a link
+ * in the last place is itself removed). A folder is first renamed out of
+ * the way, so it is gone at once even while its files are removed. Returns
+ * 1 when something was removed, 0 when nothing was there, -1 with a message. */
+int kick_outdir_remove(const char *out_root, const char *const *dirs, size_t n, char *err,
+                       size_t errlen);
+
 /* Throws the temporary folder away, and the folders above it that
  * kick_outdir_begin made if they are empty; the old output stays. */
 void kick_outdir_abort(struct kick_outdir *od);

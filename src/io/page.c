@@ -833,7 +833,7 @@ int kick_page_update(const char *out_root, const struct kick_lesson *L,
     for (size_t i = 0; i < n; i++)
         pictures |= params[i].render.pictures != 0;
     if (!pictures)
-        return 0;
+        return kick_page_refresh(out_root, L, err, errlen); /* only a page already there */
     if (kick_page_write_lesson(out_root, L, runs, params, n, err, errlen))
         return -1;
     return kick_page_write_index(out_root, err, errlen);

@@ -41,12 +41,14 @@ int kick_page_write_index(const char *out_root, char *err, size_t errlen);
 
 /* What `kick run` calls after it wrote a lesson's pictures: both pages,
  * when any of the N runs it made asked for pictures (render.pictures not
- * empty); nothing otherwise. Returns 0, or -1 with a message. */
+ * empty); otherwise only a page that is already there, as kick_page_refresh
+ * (the runs' pictures it showed are gone). Returns 0, or -1 with a message. */
 int kick_page_update(const char *out_root, const struct kick_lesson *L,
                      const struct kick_run *const *runs, const struct kick_params *params,
                      size_t n, char *err, size_t errlen);
 
-/* What `kick fixpoint` and `kick sweep` call after they wrote into OUT:
+/* What `kick fixpoint`, `kick sweep` and `kick run --no-frames` call after
+ * they wrote into OUT:
  * when OUT/<lesson>/index.html exists, both pages again (with the lesson's
  * settings for the frame clock), so the page shows the new fixpoint.csv or
  * sweep picture; nothing when the lesson has no page yet (only a run that

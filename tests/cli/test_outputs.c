@@ -304,6 +304,99 @@ static void no_subcommand_writes_into_another_s_folder(void **state)
     free(again);
 }
 
+/* The lesson's side-by-side shows its runs as they were when it was drawn:
+ * a run replaced without drawing it again (--run NAME, --no-frames) takes
+ * it away, with a line that says so, and the page no longer shows it; a run
+ * that draws no pictures (and so is not on it) leaves it; and a symbolic
+ * link in its place is removed, not followed. */
+static void stale_side_by_side_is_removed(void **state)
+{
+    (void)state;
+#if KICK_HAVE_RENDER
+    char lesson[600], out[600], page[700], outside[600];
+    lesson_file(lesson, sizeof lesson, "stale",
+                "[render]\nwidth = 64\nheight = 64\nfps = 10\n"
+#if KICK_HAVE_VIDEO
+                "pictures = slide poster mp4\n"
+#else
+                "pictures = slide poster\n"
+#endif
+                "[model]\nhip_mass = 1.0\nfoot_mass = 1e-7\ngravity = 1.0\nslope = 0.009\n"
+                "[impact]\nrestitution = 0\n[events]\nmax_step_time = 10\n"
+                "[run a]\nsteps = 2\nduration = 8\nphi1 = 0.2\ndphi1 = -0.2\nphi2 = 0.2\n"
+                "dphi2 = 0.18\n"
+                "[run b]\nsteps = 2\nduration = 8\nphi1 = 0.2\ndphi1 = -0.2\nphi2 = 0.2\n"
+                "dphi2 = 0.18\n"
+                "[run quiet]\nsteps = 2\nduration = 8\nphi1 = 0.2\ndphi1 = -0.2\nphi2 = 0.2\n"
+                "dphi2 = 0.18\nrender.pictures = none\n");
+    snprintf(out, sizeof out, "%s/stale-out", tmp_root);
+    snprintf(page, sizeof page, "%s/stale/index.html", out);
+    const char *removed = KICK_HAVE_VIDEO ? "stale: removed slide/, slide.mp4, the runs side by side"
+                                          : "stale: removed slide/, the runs side by side";
+    char *o = NULL, *text = NULL, *t = NULL;
+
+    assert_int_equal(kick(NULL, NULL, "run '%s' --out '%s'", lesson, out), 0);
+    t = tree(out);
+    assert_non_null(strstr(t, "./stale/slide/frame_00001.png "));
+    assert_true(!KICK_HAVE_VIDEO || strstr(t, "./stale/slide.mp4 "));
+    free(t);
+    text = slurp(page);
+    assert_non_null(strstr(text, "All runs side by side"));
+    free(text);
+
+    /* a run that is not on the side-by-side: it stays, file for file */
+    char *before = tree(out);
+    assert_int_equal(kick(&o, NULL, "run '%s' --run quiet --out '%s'", lesson, out), 0);
+    assert_null(strstr(o, "removed"));
+    free(o);
+    char *after = tree(out);
+    same_under(before, after, "./stale/slide");
+    free(before);
+    free(after);
+
+    /* one of its runs alone: the side-by-side goes, and the page says no more of it */
+    assert_int_equal(kick(&o, NULL, "run '%s' --run a --out '%s'", lesson, out), 0);
+    if (!strstr(o, removed))
+        fail_msg("no `%s` in:\n%s", removed, o);
+    assert_non_null(strstr(o, "draws them again"));
+    free(o);
+    t = tree(out);
+    assert_null(strstr(t, "./stale/slide/"));
+    assert_null(strstr(t, "./stale/slide.mp4 "));
+    assert_non_null(strstr(t, "./stale/b/poster.png ")); /* the other run's pictures stay */
+    free(t);
+    text = slurp(page);
+    assert_null(strstr(text, "All runs side by side"));
+    free(text);
+
+    /* --no-frames: the runs lose their pictures, and so do the side-by-side and the page */
+    assert_int_equal(kick(NULL, NULL, "run '%s' --out '%s'", lesson, out), 0);
+    assert_int_equal(kick(&o, NULL, "run '%s' --no-frames --out '%s'", lesson, out), 0);
+    assert_non_null(strstr(o, removed));
+    free(o);
+    t = tree(out);
+    assert_null(strstr(t, "./stale/slide/"));
+    assert_null(strstr(t, "./stale/a/poster.png "));
+    free(t);
+    text = slurp(page);
+    assert_null(strstr(text, "All runs side by side"));
+    assert_null(strstr(text, "a/poster.png"));
+    free(text);
+
+    /* a link planted where the side-by-side was: removed, what it points to untouched */
+    snprintf(outside, sizeof outside, "%s/stale-outside", tmp_root);
+    assert_int_equal(sh(NULL, NULL, "mkdir -p '%s' && echo keep > '%s/frame_00001.png' && "
+                                    "ln -s '%s' '%s/stale/slide'",
+                        outside, outside, outside, out), 0);
+    assert_int_equal(kick(NULL, NULL, "run '%s' --run a --out '%s'", lesson, out), 0);
+    assert_int_equal(sh(NULL, NULL, "test ! -e '%s/stale/slide' && test ! -L '%s/stale/slide' "
+                                    "&& grep -q keep '%s/frame_00001.png'",
+                        out, out, outside), 0);
+#else
+    skip();
+#endif
+}
+
 /* ---- failed writes ---------------------------------------------------------- */
 
 /* Asserts what a failed write leaves: exit 1, no success line on stdout, the
@@ -567,6 +660,7 @@ int main(void)
         cmocka_unit_test(frame_limit_applies_only_when_pictures_are_drawn),
         cmocka_unit_test(reserved_run_names_are_refused_at_their_line),
         cmocka_unit_test(no_subcommand_writes_into_another_s_folder),
+        cmocka_unit_test(stale_side_by_side_is_removed),
         cmocka_unit_test(out_naming_a_file_fails_without_a_success_line),
         cmocka_unit_test(full_disk_fails_cleanly_and_keeps_the_previous_output),
         cmocka_unit_test(read_only_folder_fails_cleanly),

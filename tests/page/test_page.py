@@ -575,6 +575,11 @@ def test_running_one_run_keeps_the_others_on_the_page(c):
     b.open(c.page_url())
     runs = b.js("[...document.querySelectorAll('article.run')].map(a => a.id)")
     check(runs == ["run-walks", "run-falls"], "runs on the page: %r" % runs)
+    # the side-by-side showed walks as it was: gone, and the player offers the runs' own
+    check(not os.path.exists(os.path.join(c.out, "page", "slide")), "OUT/page/slide/ is still there")
+    labels = b.js("JSON.parse(document.getElementById('kick-data').textContent)"
+                  ".sources.map(s => s.label)")
+    check(labels and "All runs side by side" not in labels, "the player's sources: %r" % labels)
 
 
 def test_fixpoint_afterwards_puts_its_gait_on_the_page(c):
@@ -668,11 +673,15 @@ def test_the_video_plays_with_the_same_controls_when_kick_made_one(c):
 
 
 def test_a_video_that_does_not_play_falls_back_to_the_frames(c):
+    # real videos first (the page offers what OUT holds), then spoiled in place
+    rc, _, err = c.run_kick(c.lesson, "--set", "render.pictures=slide poster mp4 webm")
+    if rc == 2 and "video" in err:
+        print("note: this kick was built without video; the fallback was not tried")
+        return
+    check(rc == 0, "kick run with mp4 and webm: %d %s" % (rc, err))
     for name in ("slide.mp4", "slide.webm"):
         with open(os.path.join(c.out, "page", name), "wb") as f:
             f.write(b"not a video")
-    rc, _, err = c.run_kick(c.lesson, "--run", "falls")
-    check(rc == 0, "kick run --run falls: %d %s" % (rc, err))
     b = c.browser
     b.open(c.page_url())
     srcs = b.js("[...document.querySelectorAll('#player video source')].map(s => s.getAttribute('src'))")
