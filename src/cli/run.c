@@ -321,14 +321,15 @@ static int run_lesson(const char *path, const struct run_opts *o)
         drawn += runs[i]->params.render.pictures != 0;
         replaced |= runs[i]->params.render.pictures != 0 || !o->frames || sets_pictures(&o->sets);
     }
-    const unsigned slide_pictures = params[0].render.pictures & (KICK_PIC_SLIDE | KICK_PIC_VIDEOS);
-    const int slide = o->frames && n > 1 && drawn > 0 && slide_pictures;
+    const unsigned slide_pictures = KICK_PIC_SLIDE | KICK_PIC_VIDEOS;
+    const int slide = status == KICK_EXIT_OK && o->frames && n > 1 && drawn > 0
+                   && (params[0].render.pictures & slide_pictures);
 #if KICK_HAVE_RENDER
     if (status == KICK_EXIT_OK && slide)
         status = write_lesson_slide(&L, trs, runs, params, n, o);
 #endif
     if (status == KICK_EXIT_OK && (slide || replaced))
-        status = drop_lesson_slide(&L, slide ? slide_pictures : 0u, o);
+        status = drop_lesson_slide(&L, slide ? params[0].render.pictures & slide_pictures : 0u, o);
     /* the lesson's page and the index of pages, from what OUT now holds
      * (with --no-frames, only a page that is already there) */
     char perr[512];
