@@ -8,6 +8,8 @@
 #include <cvode/cvode.h>
 #include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
 
+#include "sim/small_vector.h"
+
 int kick_integrator_create(struct kick_integrator *it, enum kick_method method, SUNContext ctx,
                            N_Vector y, const struct kick_integrator_problem *pb)
 {
@@ -19,7 +21,7 @@ int kick_integrator_create(struct kick_integrator *it, enum kick_method method, 
      * (dopri: 10,300 -> 13,900 strikes/s on the Figure 3 step, bench_sim);
      * CVODE's Adams updates its history with them too, bit for bit the same
      * sums (every lesson's CSVs byte-identical) in fewer calls */
-    if (N_VEnableFusedOps_Serial(y, SUNTRUE) != 0)
+    if (N_VEnableFusedOps_Serial(y, SUNTRUE) != 0 || kick_small_vector_ops(y) != 0)
         return -1;
     if (method == KICK_METHOD_ADAMS) {
         void *mem = CVodeCreate(CV_ADAMS, ctx);

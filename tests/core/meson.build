@@ -16,3 +16,8 @@ test_drives = executable('test_drives', 'test_drives.c',
 test('drives', test_drives, env : test_env, suite : 'drives', timeout : 300)
 test('drives-dopri', test_drives, env : ['KICK_TEST_METHOD=dopri'], suite : 'drives',
   timeout : 300)
+
+# The simulator's own vector operations against SUNDIALS' serial ones, bit for bit.
+test_small_vector = executable('test_small_vector', 'test_small_vector.c',
+  dependencies : [kickcore_dep, cmocka_dep])
+test('small_vector', test_small_vector, env : test_env, suite : 'core', timeout : 60)

@@ -1,0 +1,136 @@
+/* small_vector.c - the busiest N_Vector operations for the simulator's
+ * state of four or five numbers; see small_vector.h.
+ *
+ * Each computes what SUNDIALS' serial vector computes, case for case and
+ * in the same order, so the results are the same to the last bit (every
+ * lesson's CSVs byte-identical, checked when this was written). What they
+ * leave out is the cost of being general: the serial operations are built
+ * for vectors of any length, and on five numbers their loop set-up
+ * (alignment and overlap checks for the vectorised body, then the scalar
+ * rest) costs several times the arithmetic: 134 instructions a call for
+ * N_VLinearSum on lesson 5's sweep, measured with callgrind. */
+#include "sim/small_vector.h"
+
+#include <math.h>
+
+#define DATA(v) NV_DATA_S(v)
+#define LENGTH(v) NV_LENGTH_S(v)
+
+/* z = a x + b y, with the serial vector's special cases: each of them
+ * rounds differently from the general formula (c (x + y) is not c x + c y),
+ * so each is kept. */
+static void linear_sum(sunrealtype a, N_Vector x, sunrealtype b, N_Vector y, N_Vector z)
+{
+    const sunindextype n = LENGTH(x);
+    const sunrealtype *xd = DATA(x), *yd = DATA(y);
+    sunrealtype *zd = DATA(z);
+
+    if (b == 1.0 && z == y) { /* y += a x */
+        if (a == 1.0)
+            for (sunindextype i = 0; i < n; i++)
+                zd[i] += xd[i];
+        else if (a == -1.0)
+            for (sunindextype i = 0; i < n; i++)
+                zd[i] -= xd[i];
+        else
+            for (sunindextype i = 0; i < n; i++)
+                zd[i] += a * xd[i];
+        return;
+    }
+    if (a == 1.0 && z == x) { /* x += b y */
+        if (b == 1.0)
+            for (sunindextype i = 0; i < n; i++)
+                zd[i] += yd[i];
+        else if (b == -1.0)
+            for (sunindextype i = 0; i < n; i++)
+                zd[i] -= yd[i];
+        else
+            for (sunindextype i = 0; i < n; i++)
+                zd[i] += b * yd[i];
+        return;
+    }
+    if (a == 1.0 && b == 1.0) {
+        for (sunindextype i = 0; i < n; i++)
+            zd[i] = xd[i] + yd[i];
+        return;
+    }
+    if ((a == 1.0 && b == -1.0) || (a == -1.0 && b == 1.0)) {
+        const sunrealtype *plus = a == 1.0 ? xd : yd, *minus = a == 1.0 ? yd : xd;
+        for (sunindextype i = 0; i < n; i++)
+            zd[i] = plus[i] - minus[i];
+        return;
+    }
+    if (a == 1.0 || b == 1.0) { /* c v1 + v2, v2 the one with coefficient 1 */
+        const sunrealtype c = a == 1.0 ? b : a;
+        const sunrealtype *v1 = a == 1.0 ? yd : xd, *v2 = a == 1.0 ? xd : yd;
+        for (sunindextype i = 0; i < n; i++)
+            zd[i] = (c * v1[i]) + v2[i];
+        return;
+    }
+    if (a == -1.0 || b == -1.0) { /* c v1 - v2, v2 the one with coefficient -1 */
+        const sunrealtype c = a == -1.0 ? b : a;
+        const sunrealtype *v1 = a == -1.0 ? yd : xd, *v2 = a == -1.0 ? xd : yd;
+        for (sunindextype i = 0; i < n; i++)
+            zd[i] = (c * v1[i]) - v2[i];
+        return;
+    }
+    if (a == b) {
+        for (sunindextype i = 0; i < n; i++)
+            zd[i] = a * (xd[i] + yd[i]);
+        return;
+    }
+    if (a == -b) {
+        for (sunindextype i = 0; i < n; i++)
+            zd[i] = a * (xd[i] - yd[i]);
+        return;
+    }
+    for (sunindextype i = 0; i < n; i++)
+        zd[i] = (a * xd[i]) + (b * yd[i]);
+}
+
+/* sqrt(sum (x_i w_i)^2 / n), summed in order */
+static sunrealtype wrms_norm(N_Vector x, N_Vector w)
+{
+    const sunindextype n = LENGTH(x);
+    const sunrealtype *xd = DATA(x), *wd = DATA(w);
+    sunrealtype sum = 0.0;
+    for (sunindextype i = 0; i < n; i++) {
+        const sunrealtype p = xd[i] * wd[i];
+        sum += p * p;
+    }
+    sum /= (sunrealtype)n;
+    return sum <= 0.0 ? 0.0 : sqrt(sum);
+}
+
+/* Z[k] = a[k] x + Y[k] (in place when Y is Z) */
+static int scale_add_multi(int nvec, sunrealtype *a, N_Vector x, N_Vector *Y, N_Vector *Z)
+{
+    if (nvec == 1) {
+        linear_sum(a[0], x, 1.0, Y[0], Z[0]);
+        return 0;
+    }
+    const sunindextype n = LENGTH(x);
+    const sunrealtype *xd = DATA(x);
+    for (int k = 0; k < nvec; k++) {
+        const sunrealtype *yd = DATA(Y[k]);
+        sunrealtype *zd = DATA(Z[k]);
+        if (Y == Z)
+            for (sunindextype i = 0; i < n; i++)
+                zd[i] += a[k] * xd[i];
+        else
+            for (sunindextype i = 0; i < n; i++)
+                zd[i] = a[k] * xd[i] + yd[i];
+    }
+    return 0;
+}
+
+int kick_small_vector_ops(N_Vector v)
+{
+    if (!v || !v->ops || N_VGetVectorID(v) != SUNDIALS_NVEC_SERIAL)
+        return -1;
+    v->ops->nvlinearsum = linear_sum;
+    v->ops->nvwrmsnorm = wrms_norm;
+    if (v->ops->nvscaleaddmulti) /* only where fused operations are on */
+        v->ops->nvscaleaddmulti = scale_add_multi;
+    return 0;
+}

@@ -1,0 +1,16 @@
+/* small_vector.h - the simulator's state vector with the busiest
+ * operations (linear sum, WRMS norm, scale-add-multi) written for vectors
+ * of a few numbers, the same arithmetic as SUNDIALS' serial vector bit for
+ * bit but without its set-up for long vectors (small_vector.c says how
+ * much that is). Vectors cloned from it (CVODE's and ARKODE's own) carry
+ * the operations too. */
+#ifndef KICK_SMALL_VECTOR_H
+#define KICK_SMALL_VECTOR_H
+
+#include <nvector/nvector_serial.h>
+
+/* Puts the operations on V, a serial vector, after any N_VEnableFusedOps.
+ * 0, or -1 when V is not a serial vector. */
+int kick_small_vector_ops(N_Vector v);
+
+#endif

@@ -1,0 +1,177 @@
+/* test_small_vector.c - the simulator's own vector operations
+ * (sim/small_vector.h) give SUNDIALS' serial results to the last bit: every
+ * special case of the linear sum (each rounds differently from a x + b y),
+ * with the result in place of either operand or apart, the WRMS norm and
+ * the scale-add-multi, on lengths 1 to 7 and values whose products round. */
+#include <math.h>
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <cmocka.h>
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_context.h>
+
+#include "sim/small_vector.h"
+
+static SUNContext ctx;
+static uint64_t seed = 88172645463325252ull;
+
+/* xorshift: values of every magnitude from 1e-3 to 1e3, both signs */
+static double random_value(void)
+{
+    seed ^= seed << 13;
+    seed ^= seed >> 7;
+    seed ^= seed << 17;
+    const double u = (double)(seed >> 11) / 9007199254740992.0; /* [0, 1) */
+    const double v = exp((u * 2.0 - 1.0) * log(1e3)) * (1.0 + u / 7.0);
+    return (seed & 1) ? v : -v;
+}
+
+static void fill(N_Vector v)
+{
+    for (sunindextype i = 0; i < NV_LENGTH_S(v); i++)
+        NV_DATA_S(v)[i] = random_value();
+}
+
+static void copy(N_Vector to, N_Vector from)
+{
+    memcpy(NV_DATA_S(to), NV_DATA_S(from), (size_t)NV_LENGTH_S(from) * sizeof(sunrealtype));
+}
+
+static void assert_same_bits(N_Vector a, N_Vector b, const char *what, double ca, double cb)
+{
+    if (memcmp(NV_DATA_S(a), NV_DATA_S(b), (size_t)NV_LENGTH_S(a) * sizeof(sunrealtype)))
+        fail_msg("%s differs from SUNDIALS' at a = %g, b = %g, length %ld", what, ca, cb,
+                 (long)NV_LENGTH_S(a));
+}
+
+/* Each (a, b) that picks a branch of N_VLinearSum_Serial, and where the
+ * result goes: apart (z), onto x, onto y, and x and y the same vector. */
+static void linear_sum_matches_every_case(void **state)
+{
+    (void)state;
+    static const double coef[] = {1.0, -1.0, 0.0, 2.5, -2.5, 0.1, -0.37, 3.0};
+    const size_t nc = sizeof coef / sizeof coef[0];
+    int compared = 0;
+    for (sunindextype n = 1; n <= 7; n++) {
+        N_Vector x = N_VNew_Serial(n, ctx), y = N_VNew_Serial(n, ctx), z = N_VNew_Serial(n, ctx);
+        N_Vector x2 = N_VNew_Serial(n, ctx), y2 = N_VNew_Serial(n, ctx), z2 = N_VNew_Serial(n, ctx);
+        assert_int_equal(kick_small_vector_ops(x2), 0);
+        void (*ours)(sunrealtype, N_Vector, sunrealtype, N_Vector, N_Vector) = x2->ops->nvlinearsum;
+        assert_ptr_not_equal(ours, N_VLinearSum_Serial);
+        for (size_t i = 0; i < nc; i++)
+            for (size_t j = 0; j < nc; j++)
+                for (int where = 0; where < 4; where++)
+                    for (int rep = 0; rep < 4; rep++) {
+                        const double a = coef[i], b = coef[j];
+                        fill(x);
+                        fill(y);
+                        fill(z);
+                        copy(x2, x);
+                        copy(y2, y);
+                        copy(z2, z);
+                        N_Vector out = where == 1 ? x : where == 2 ? y : z;
+                        N_Vector out2 = where == 1 ? x2 : where == 2 ? y2 : z2;
+                        N_Vector second = where == 3 ? x : y, second2 = where == 3 ? x2 : y2;
+                        N_VLinearSum_Serial(a, x, b, second, out);
+                        ours(a, x2, b, second2, out2);
+                        assert_same_bits(out, out2, "the linear sum", a, b);
+                        compared++;
+                    }
+        N_VDestroy(x);
+        N_VDestroy(y);
+        N_VDestroy(z);
+        N_VDestroy(x2);
+        N_VDestroy(y2);
+        N_VDestroy(z2);
+    }
+    assert_int_equal(compared, 7 * 8 * 8 * 4 * 4);
+}
+
+static void wrms_norm_matches(void **state)
+{
+    (void)state;
+    for (sunindextype n = 1; n <= 7; n++) {
+        N_Vector x = N_VNew_Serial(n, ctx), w = N_VNew_Serial(n, ctx);
+        assert_int_equal(kick_small_vector_ops(x), 0);
+        for (int rep = 0; rep < 200; rep++) {
+            fill(x);
+            fill(w);
+            const double theirs = N_VWrmsNorm_Serial(x, w), ours = x->ops->nvwrmsnorm(x, w);
+            if (memcmp(&theirs, &ours, sizeof ours))
+                fail_msg("WRMS norm %.17g against SUNDIALS' %.17g (length %ld)", ours, theirs,
+                         (long)n);
+        }
+        N_VConst(0.0, x); /* the zero vector: sqrt is not asked for a zero */
+        assert_true(x->ops->nvwrmsnorm(x, w) == 0.0);
+        N_VDestroy(x);
+        N_VDestroy(w);
+    }
+}
+
+/* Z[k] = a[k] x + Y[k], into separate vectors and in place, for one vector
+ * (a linear sum) and for three. */
+static void scale_add_multi_matches(void **state)
+{
+    (void)state;
+    const sunindextype n = 5;
+    N_Vector x = N_VNew_Serial(n, ctx);
+    assert_int_equal(N_VEnableFusedOps_Serial(x, SUNTRUE), 0);
+    assert_int_equal(kick_small_vector_ops(x), 0);
+    assert_ptr_not_equal(x->ops->nvscaleaddmulti, N_VScaleAddMulti_Serial);
+    N_Vector Y[3], Z[3], Y2[3], Z2[3];
+    for (int k = 0; k < 3; k++) {
+        Y[k] = N_VNew_Serial(n, ctx);
+        Z[k] = N_VNew_Serial(n, ctx);
+        Y2[k] = N_VNew_Serial(n, ctx);
+        Z2[k] = N_VNew_Serial(n, ctx);
+    }
+    for (int nvec = 1; nvec <= 3; nvec += 2)
+        for (int in_place = 0; in_place < 2; in_place++)
+            for (int rep = 0; rep < 50; rep++) {
+                sunrealtype a[3] = {random_value(), rep % 2 ? 1.0 : random_value(), -1.0};
+                fill(x);
+                for (int k = 0; k < 3; k++) {
+                    fill(Y[k]);
+                    copy(Y2[k], Y[k]);
+                }
+                assert_int_equal(N_VScaleAddMulti_Serial(nvec, a, x, Y, in_place ? Y : Z), 0);
+                assert_int_equal(x->ops->nvscaleaddmulti(nvec, a, x, Y2, in_place ? Y2 : Z2), 0);
+                for (int k = 0; k < nvec; k++)
+                    assert_same_bits(in_place ? Y[k] : Z[k], in_place ? Y2[k] : Z2[k],
+                                     "the scale-add-multi", a[k], (double)nvec);
+            }
+    for (int k = 0; k < 3; k++) {
+        N_VDestroy(Y[k]);
+        N_VDestroy(Z[k]);
+        N_VDestroy(Y2[k]);
+        N_VDestroy(Z2[k]);
+    }
+    N_VDestroy(x);
+}
+
+static int setup(void **state)
+{
+    (void)state;
+    return SUNContext_Create(NULL, &ctx);
+}
+
+static int teardown(void **state)
+{
+    (void)state;
+    return SUNContext_Free(&ctx);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(linear_sum_matches_every_case),
+        cmocka_unit_test(wrms_norm_matches),
+        cmocka_unit_test(scale_add_multi_matches),
+    };
+    return cmocka_run_group_tests(tests, setup, teardown);
+}
