@@ -316,11 +316,10 @@ static int run_lesson(const char *path, const struct run_opts *o)
      * out those with render.pictures = none); a run replaced now that was
      * on it (one that draws pictures, or any when --no-frames or --set
      * render.pictures changed what it draws) makes the earlier one stale. */
-    int drawn = 0, replaced = 0;
-    for (size_t i = 0; i < n; i++) {
+    int drawn = 0;
+    for (size_t i = 0; i < n; i++)
         drawn += runs[i]->params.render.pictures != 0;
-        replaced |= runs[i]->params.render.pictures != 0 || !o->frames || sets_pictures(&o->sets);
-    }
+    const int replaced = drawn > 0 || !o->frames || sets_pictures(&o->sets);
     const unsigned slide_pictures = KICK_PIC_SLIDE | KICK_PIC_VIDEOS;
     const int slide = status == KICK_EXIT_OK && o->frames && n > 1 && drawn > 0
                    && (params[0].render.pictures & slide_pictures);

@@ -337,8 +337,12 @@ int kick_outdir_remove(const char *out_root, const char *const *dirs, size_t n, 
     if (check_names(out_root, dirs, n, err, errlen))
         return -1;
     int fd = open(out_root, O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-    if (fd < 0)
-        return errno == ENOENT ? 0 : -1;
+    if (fd < 0) {
+        if (errno == ENOENT)
+            return 0;
+        snprintf(err, errlen, "%s: cannot open the output folder: %s", out_root, strerror(errno));
+        return -1;
+    }
     for (size_t i = 0; i + 1 < n; i++) {
         int sub = openat(fd, dirs[i], O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
         close(fd);

@@ -16,6 +16,20 @@
 #define DATA(v) NV_DATA_S(v)
 #define LENGTH(v) NV_LENGTH_S(v)
 
+/* dst += a src, as SUNDIALS' axpy: adding or subtracting when a is 1 or -1 */
+static void axpy(sunindextype n, sunrealtype a, const sunrealtype *src, sunrealtype *dst)
+{
+    if (a == 1.0)
+        for (sunindextype i = 0; i < n; i++)
+            dst[i] += src[i];
+    else if (a == -1.0)
+        for (sunindextype i = 0; i < n; i++)
+            dst[i] -= src[i];
+    else
+        for (sunindextype i = 0; i < n; i++)
+            dst[i] += a * src[i];
+}
+
 /* z = a x + b y, with the serial vector's special cases: each of them
  * rounds differently from the general formula (c (x + y) is not c x + c y),
  * so each is kept. */
@@ -26,27 +40,11 @@ static void linear_sum(sunrealtype a, N_Vector x, sunrealtype b, N_Vector y, N_V
     sunrealtype *zd = DATA(z);
 
     if (b == 1.0 && z == y) { /* y += a x */
-        if (a == 1.0)
-            for (sunindextype i = 0; i < n; i++)
-                zd[i] += xd[i];
-        else if (a == -1.0)
-            for (sunindextype i = 0; i < n; i++)
-                zd[i] -= xd[i];
-        else
-            for (sunindextype i = 0; i < n; i++)
-                zd[i] += a * xd[i];
+        axpy(n, a, xd, zd);
         return;
     }
     if (a == 1.0 && z == x) { /* x += b y */
-        if (b == 1.0)
-            for (sunindextype i = 0; i < n; i++)
-                zd[i] += yd[i];
-        else if (b == -1.0)
-            for (sunindextype i = 0; i < n; i++)
-                zd[i] -= yd[i];
-        else
-            for (sunindextype i = 0; i < n; i++)
-                zd[i] += b * yd[i];
+        axpy(n, b, yd, zd);
         return;
     }
     if (a == 1.0 && b == 1.0) {

@@ -38,6 +38,15 @@ static void lesson_file(char *path, size_t n, const char *name, const char *text
     write_file(path, text);
 }
 
+/* The walker of the small test lessons below (Garcia's, scaled units) and a
+ * run NAME of it that takes two steps. */
+#define QUICK_WALKER                                                                     \
+    "[model]\nhip_mass = 1.0\nfoot_mass = 1e-7\ngravity = 1.0\nslope = 0.009\n"            \
+    "[impact]\nrestitution = 0\n[events]\nmax_step_time = 10\n"
+#define QUICK_RUN(name)                                                                  \
+    "[run " name "]\nsteps = 2\nduration = 8\nphi1 = 0.2\ndphi1 = -0.2\nphi2 = 0.2\n"      \
+    "dphi2 = 0.18\n"
+
 /* ---- --set ---------------------------------------------------------------- */
 
 /* phi1 and phi2 raised together are a valid start in either order: the
@@ -247,12 +256,9 @@ static void no_subcommand_writes_into_another_s_folder(void **state)
     char lesson[600], out[600];
     lesson_file(lesson, sizeof lesson, "folders",
                 "[render]\nwidth = 64\nheight = 64\npictures = slide poster\nfps = 10\n"
-                "[model]\nhip_mass = 1.0\nfoot_mass = 1e-7\ngravity = 1.0\nslope = 0.009\n"
-                "[impact]\nrestitution = 0\n[events]\nmax_step_time = 10\n"
-                "[run a]\nsteps = 2\nduration = 8\nphi1 = 0.2\ndphi1 = -0.2\nphi2 = 0.2\n"
-                "dphi2 = 0.18\n"
-                "[run b]\nsteps = 2\nduration = 8\nphi1 = 0.2\ndphi1 = -0.2\nphi2 = 0.2\n"
-                "dphi2 = 0.18\n"
+                QUICK_WALKER
+                QUICK_RUN("a")
+                QUICK_RUN("b")
                 "[sweep]\nx = run.dphi1 -0.22 -0.2 2\nrun = a\nmeasure = steps\n"
                 "[sweep two]\nx = run.dphi1 -0.22 -0.2 3\nrun = b\nmeasure = steps\n");
     snprintf(out, sizeof out, "%s/folders-out", tmp_root);
@@ -321,14 +327,10 @@ static void stale_side_by_side_is_removed(void **state)
 #else
                 "pictures = slide poster\n"
 #endif
-                "[model]\nhip_mass = 1.0\nfoot_mass = 1e-7\ngravity = 1.0\nslope = 0.009\n"
-                "[impact]\nrestitution = 0\n[events]\nmax_step_time = 10\n"
-                "[run a]\nsteps = 2\nduration = 8\nphi1 = 0.2\ndphi1 = -0.2\nphi2 = 0.2\n"
-                "dphi2 = 0.18\n"
-                "[run b]\nsteps = 2\nduration = 8\nphi1 = 0.2\ndphi1 = -0.2\nphi2 = 0.2\n"
-                "dphi2 = 0.18\n"
-                "[run quiet]\nsteps = 2\nduration = 8\nphi1 = 0.2\ndphi1 = -0.2\nphi2 = 0.2\n"
-                "dphi2 = 0.18\nrender.pictures = none\n");
+                QUICK_WALKER
+                QUICK_RUN("a")
+                QUICK_RUN("b")
+                QUICK_RUN("quiet") "render.pictures = none\n");
     snprintf(out, sizeof out, "%s/stale-out", tmp_root);
     snprintf(page, sizeof page, "%s/stale/index.html", out);
     const char *removed = KICK_HAVE_VIDEO ? "stale: removed slide/, slide.mp4, the runs side by side"
