@@ -21,6 +21,17 @@ const char kick_fixpoint_header[] =
  * against any residual of a walking state, so the line search backs off. */
 #define PENALTY 1e3
 #define FD_FLOOR 0.01     /* h_j = delta * max(|x_j|, FD_FLOOR) */
+/* Newton's Jacobian: one-sided differences, delta = NEWTON_DELTA sqrt(tol).
+ * One step a column instead of central differences' two. Measured at lesson
+ * 5's gait (tol = 1e-9) against a central Jacobian at tol = 1e-12: the
+ * error is 6 delta in the largest entry down to delta = 1e-7 (the
+ * step's noise is far below tol there: the same x a little moved takes the
+ * same integrator steps), so this delta, 3.2e-6, errs by 1.8e-3, three
+ * times less than the central differences at cbrt(tol) that Newton used
+ * before (5.8e-3); a jump of tol in the step (a different integrator step
+ * sequence) costs at most tol / delta = 3e-4 more. Newton needs no more,
+ * and a shorter difference crosses less often into states that fall. */
+#define NEWTON_DELTA 0.1
 #define STABILITY_TOL 1e-12 /* integrator tolerance for the stability Jacobian */
 #define STABILITY_DELTA 1e-4
 /* A search that cannot find a gait spends most of its steps in two ways,
@@ -30,14 +41,16 @@ const char kick_fixpoint_header[] =
  * 35 falls of nearly three seconds each), and Newton crawls along that edge
  * for 40 iterations with the residual stuck. The search stops there:
  * EDGE_DELTA: a fall this close (relative, as FD_FLOOR scales it) to the
- *   last state that stepped: ten times below the Jacobian's differences
- *   (cbrt(tol), 1e-3 at tol = 1e-9), far above the integrator's noise;
- * STALL_ITERATIONS: this many iterations' worth of steps (2n + 1 each)
- *   without halving the best residual; the gaits of lesson 5 stall at most
- *   131 steps (n = 5), against 275 here (at 10 one of them is lost).
+ *   last state that stepped: ten times below the central differences that
+ *   Newton used when this was measured (cbrt(tol), 1e-3 at tol = 1e-9),
+ *   far above the integrator's noise;
+ * STALL_ITERATIONS: 25 (2n + 1) steps, as many as 25 iterations took with
+ *   central differences, without halving the best residual; with today's
+ *   one-sided differences the gaits of lesson 5's sweeps stall at most 90
+ *   steps (n = 5, delay 0.95 s, A = 0.03 m), against 275 here.
  * Neither moves a found gait: the search that finds one never meets them
  * (every sweep.csv of lesson 5 byte-identical), and the sweep of delay and
- * amplitude takes 4.7 s instead of 7.8 s. */
+ * amplitude took 4.7 s instead of 7.8 s. */
 #define EDGE_DELTA 1e-4
 #define STALL_ITERATIONS 25
 enum give_up { GO_ON, AT_EDGE, STALLED };
@@ -159,10 +172,11 @@ static int kin_func(N_Vector u, N_Vector f, void *user)
     return 0;
 }
 
-/* Central differences of P (the map of c, or m when given), step delta
- * relative, one-sided where a neighbour is undefined. */
+/* Differences of P (the map of c, or m when given), step delta relative:
+ * CENTRAL, or forward only; one-sided the other way where a neighbour is
+ * undefined. */
 static int jacobian_of(struct solve_ctx *c, const struct kick_stride_map *m, double delta,
-                       const double *x, double *jac, double *px)
+                       int central, const double *x, double *jac, double *px)
 {
     const struct kick_stride_map *saved = c->m;
     c->m = m;
@@ -183,7 +197,7 @@ static int jacobian_of(struct solve_ctx *c, const struct kick_stride_map *m, dou
         xp[j] += h;
         xm[j] -= h;
         const int okp = eval_map(c, xp, &sp) == 0;
-        const int okm = eval_map(c, xm, &sm) == 0;
+        const int okm = (central || !okp) && eval_map(c, xm, &sm) == 0;
         const double *hi = okp ? sp.x_next : s0.x_next, *lo = okm ? sm.x_next : s0.x_next;
         const double span = (okp ? h : 0.0) + (okm ? h : 0.0);
         if (span == 0.0)
@@ -201,10 +215,10 @@ out:
     return rc;
 }
 
-/* For Newton: the lesson's tolerance, delta = cbrt(tol). */
+/* For Newton: the lesson's tolerance, forward, delta = NEWTON_DELTA sqrt(tol). */
 static int jacobian(struct solve_ctx *c, const double *x, double *jac, double *px)
 {
-    return jacobian_of(c, c->m, cbrt(tolerance_of(&c->m->p)), x, jac, px);
+    return jacobian_of(c, c->m, NEWTON_DELTA * sqrt(tolerance_of(&c->m->p)), 0, x, jac, px);
 }
 
 /* For the eigenvalues: the same map integrated to STABILITY_TOL. */
@@ -213,7 +227,7 @@ static int stability_jacobian(struct solve_ctx *c, const double *x, double *jac)
     struct kick_stride_map tight = *c->m;
     tight.p.solver.rtol = fmin(tight.p.solver.rtol, STABILITY_TOL);
     tight.p.solver.atol = fmin(tight.p.solver.atol, STABILITY_TOL);
-    const int rc = jacobian_of(c, &tight, STABILITY_DELTA, x, jac, NULL);
+    const int rc = jacobian_of(c, &tight, STABILITY_DELTA, 1, x, jac, NULL);
     if (c->memo_map == &tight)
         c->memo_map = NULL; /* the memo may not outlive the map it names */
     return rc;

@@ -4,20 +4,24 @@
  * equal modulo 2 pi), P the stride map of stride.h. It is found by Newton's
  * method with a line search (KINSOL, KIN_LINESEARCH) on G(x) = P(x) - x,
  * from the run's initial state as the guess, with the Jacobian of P by
- * central finite differences: coordinate j is stepped by
+ * finite differences: coordinate j is stepped by
  *
- *     h_j = delta * max(|x_j|, 0.01),
+ *     h_j = delta * max(|x_j|, 0.01).
  *
- * each column costing two one-step simulations; where one side of a pair
- * falls, the other side alone is used (a one-sided difference). For the
- * Newton steps delta = cbrt(tol), tol = max(solver.rtol, solver.atol): the
- * step that balances truncation (~h^2) against the integrator's error in
- * each evaluation (~tol / h), 1e-3 for the default 1e-9. The eigenvalues
- * need more: the maps of small, slow gaits are strongly curved (with
- * alpha = 0.04 rad a relative step of 1e-3 moves the leading eigenvalue by
- * 0.01), so at the fixed point the Jacobian is formed again with the map
- * integrated to rtol = atol = 1e-12 and delta = 1e-4, which holds the
- * eigenvalues to about 1e-4 (checked against smaller steps and tighter
+ * For the Newton steps the differences are forward, one one-step
+ * simulation a column, with delta = 0.1 sqrt(tol), tol = max(solver.rtol,
+ * solver.atol), 3.2e-6 for the default 1e-9: the step's error varies far
+ * more smoothly with x than tol (nearby states take the same integrator
+ * steps), so truncation (~h) dominates down to far smaller steps, and this
+ * delta is three times more accurate than the central differences at
+ * cbrt(tol) used before (fixpoint.c gives the figures); where the forward
+ * neighbour falls, the backward one is used. The eigenvalues need more: the
+ * maps of small, slow gaits are strongly curved (with alpha = 0.04 rad a
+ * relative step of 1e-3 moves the leading eigenvalue by 0.01), so at the
+ * fixed point the Jacobian is formed again by central differences (two
+ * simulations a column; where one side falls, the other side alone) with
+ * the map integrated to rtol = atol = 1e-12 and delta = 1e-4, which holds
+ * the eigenvalues to about 1e-4 (checked against smaller steps and tighter
  * tolerances in the tests). A step of the walker that falls inside the
  * search is a large residual for the line search to back away from, not
  * an error.

@@ -349,8 +349,8 @@ static void start_on_the_gait(void **state)
 /* Lesson 5's walker where no gait is (cells of its delay/amplitude sweep):
  * the search stops on the edge between stepping and falling, or when its
  * residual stops shrinking, instead of spending KINSOL's line search and
- * 40 iterations there (the steps simulated before are in `before`; the
- * limits sit between). Where a gait is, after a long stall, it is still
+ * 40 iterations there (the steps it simulates without those rules are in
+ * `before`; the limits sit between). Where a gait is, after a long stall, it is still
  * found. */
 static void hopeless_searches_stop_early(void **state)
 {
@@ -362,9 +362,9 @@ static void hopeless_searches_stop_early(void **state)
         const char *why;
         long most, before;
     } none[] = {
-        {0.05, 0.02, "on the edge between states that take a step and states that fall", 60, 92},
-        {0.0, 0.04, "on the edge between states that take a step and states that fall", 250, 575},
-        {1.0, 0.10, "the residual no longer shrinking", 450, 572},
+        {0.05, 0.02, "on the edge between states that take a step and states that fall", 60, 78},
+        {0.0, 0.04, "on the edge between states that take a step and states that fall", 60, 83},
+        {1.0, 0.11, "the residual no longer shrinking", 330, 365},
     };
     for (size_t k = 0; k < sizeof none / sizeof none[0]; k++) {
         hip_heavy_kicked(&p);
@@ -377,18 +377,19 @@ static void hopeless_searches_stop_early(void **state)
         assert_non_null(strstr(fp.message, none[k].why));
         assert_true(fp.map_evals <= none[k].most);
     }
-    /* delay 0.9 s, A = 0.04 m: 131 steps without the residual halving, then
-     * found (five unknowns: the state and the two strikes before it) */
+    /* delay 0.95 s, A = 0.03 m: 90 steps without the residual halving (the
+     * longest stall of a gait that lesson 5's sweeps find), then found (five
+     * unknowns: the state and the two strikes before it) */
     hip_heavy_kicked(&p);
-    p.actuation.delay = 0.9;
-    p.actuation.amplitude = 0.04;
+    p.actuation.delay = 0.95;
+    p.actuation.amplitude = 0.03;
     assert_int_equal(kick_fixpoint_find(&p, NULL, &fp), 0);
-    print_message("delay 0.9, A 0.04: %ld steps: %s\n", fp.map_evals, fp.message);
+    print_message("delay 0.95, A 0.03: %ld steps: %s\n", fp.map_evals, fp.message);
     assert_true(fp.found);
     assert_int_equal(fp.n, 5);
     assert_true(fp.stable);
-    assert_near(fp.lambda_max, 0.844485, 1e-5);
-    assert_true(fp.map_evals > 150);
+    assert_near(fp.lambda_max, 0.837054, 1e-5);
+    assert_true(fp.map_evals > 100);
 }
 
 int main(void)
