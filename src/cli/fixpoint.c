@@ -10,6 +10,7 @@
 #include "analysis/stride.h"
 #include "cli/commands.h"
 #include "cli/common.h"
+#include "cli/render_gate.h"
 #include "cli/fixpoint_figure.h"
 #include "io/outdir.h"
 #include "io/paths.h"
@@ -162,6 +163,7 @@ int kick_cmd_fixpoint(int argc, char **argv)
         kick_cli_list_runs(stderr, &L);
         status = KICK_EXIT_USAGE;
     }
+    kick_cli_render_release();
     status = kick_cli_refresh_page(out, &L, status);
     kick_lesson_free(&L);
     return status;

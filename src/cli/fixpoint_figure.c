@@ -228,6 +228,7 @@ int kick_fixpoint_figure_png(const struct kick_stride_map *m, const struct kick_
     const struct kick_render_module *R = kick_cli_renderer(err, errlen);
     if (!R)
         return -1;
+    kick_cli_render_hold(R);
     struct kick_fixpoint_figure *f = kick_fixpoint_figure_new(m, fp, title, run, err, errlen);
     if (!f)
         return -1;

@@ -48,7 +48,7 @@ const struct kick_render_module *kick_cli_renderer(char *err, size_t errlen)
     return loaded;
 }
 
-#else
+#elif KICK_HAVE_RENDER
 
 const struct kick_render_module *kick_cli_renderer(char *err, size_t errlen)
 {
@@ -57,4 +57,22 @@ const struct kick_render_module *kick_cli_renderer(char *err, size_t errlen)
     return &kick_render_module_table;
 }
 
-#endif
+#endif /* without a renderer, no command asks for it */
+
+/* the module whose context is held, or NULL */
+static const struct kick_render_module *holding;
+
+int kick_cli_render_hold(const struct kick_render_module *R)
+{
+    char err[512];
+    if (!holding && R && R->init(err, sizeof err) == 0)
+        holding = R;
+    return holding != NULL;
+}
+
+void kick_cli_render_release(void)
+{
+    if (holding)
+        holding->shutdown();
+    holding = NULL;
+}

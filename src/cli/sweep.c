@@ -10,6 +10,7 @@
 #include "analysis/sweep.h"
 #include "cli/commands.h"
 #include "cli/common.h"
+#include "cli/render_gate.h"
 #include "cli/sweep_figure.h"
 #include "io/outdir.h"
 #include "io/paths.h"
@@ -208,6 +209,7 @@ int kick_cmd_sweep(int argc, char **argv)
         fprintf(stderr, "\n");
         status = KICK_EXIT_USAGE;
     }
+    kick_cli_render_release();
     status = kick_cli_refresh_page(out, &L, status);
     kick_lesson_free(&L);
     return status;

@@ -450,6 +450,7 @@ int kick_sweep_figure_png(const struct kick_sweep_result *r, const struct kick_p
     const struct kick_render_module *R = kick_cli_renderer(err, errlen);
     if (!R)
         return -1;
+    kick_cli_render_hold(R);
     struct kick_sweep_figure *f = kick_sweep_figure_new(r, base, title, err, errlen);
     if (!f)
         return -1;
