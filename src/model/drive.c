@@ -106,6 +106,7 @@ void kick_drives_restart(struct kick_drives *d, double t)
     for (int i = 0; i < d->n_on; i++)
         if (d->on[i]->segment)
             d->on[i]->segment(d, t, t1);
+    d->generation++;
 }
 
 int kick_drives_strike(struct kick_drives *d, double t, int stance_leg,
@@ -115,6 +116,7 @@ int kick_drives_strike(struct kick_drives *d, double t, int stance_leg,
     for (int i = 0; i < d->n_on; i++)
         if (d->on[i]->strike)
             rc |= d->on[i]->strike(d, t, stance_leg, post);
+    d->generation++;
     return rc;
 }
 

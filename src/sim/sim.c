@@ -53,7 +53,31 @@ struct sim {
     double phi1_start;
     int no_events;   /* integrate only: no root functions, no step time limit */
     char cvode_msg[200];
+    /* The leg lengths last asked for by the integrator, at len_t with that
+     * stance leg and drives' generation: CVODE asks for the derivatives two
+     * or three times at one t (its corrector's iterations, then the root
+     * functions at the step's end), and the lengths are the same each time
+     * (bit for bit: the same function of the same numbers). */
+    int len_ok;
+    double len_t;
+    int len_stance;
+    unsigned long len_generation;
+    struct kick_leg_lengths len;
 };
+
+/* The leg lengths at t, for the integrator's calls. */
+static void lengths_at(struct sim *s, double t, struct kick_leg_lengths *L)
+{
+    if (!s->len_ok || memcmp(&t, &s->len_t, sizeof t) != 0 || s->len_stance != s->stance_leg
+        || s->len_generation != s->drv.generation) {
+        kick_drives_lengths(&s->drv, t, s->stance_leg, &s->len);
+        s->len_ok = 1;
+        s->len_t = t;
+        s->len_stance = s->stance_leg;
+        s->len_generation = s->drv.generation;
+    }
+    *L = s->len;
+}
 
 static int rhs(sunrealtype t, N_Vector yv, N_Vector ydotv, void *user)
 {
@@ -64,7 +88,7 @@ static int rhs(sunrealtype t, N_Vector yv, N_Vector ydotv, void *user)
     struct kick_leg_lengths L;
     double acc[2];
 
-    kick_drives_lengths(&s->drv, t, s->stance_leg, &L);
+    lengths_at(s, t, &L);
     double Q[2] = {0.0, 0.0};
     if (s->drv.has_force) {
         kick_drives_force(&s->drv, t, &st, Q);
@@ -90,7 +114,7 @@ static int roots(sunrealtype t, N_Vector yv, sunrealtype *g, void *user)
     const struct kick_state st = {y[0], y[1], y[2], y[3]};
     struct kick_leg_lengths L;
 
-    kick_drives_lengths(&s->drv, t, s->stance_leg, &L);
+    lengths_at(s, t, &L);
     g[0] = kick_swing_foot_height(&st, &L);
     g[1] = L.l1 * cos(st.phi1);
     if (s->p->events.backward == KICK_BACKWARD_FALL) /* the third root only then */
