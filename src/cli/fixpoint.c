@@ -39,7 +39,7 @@ static const char usage_fixpoint[] =
     "Exit status: 0 every gait was found, 1 one was not (the residual reached is\n"
     "printed), 2 bad usage or lesson.\n"
     "\n"
-    "example: kick fixpoint lessons/05-periodic-gait.lesson --run downhill --out /tmp/kick\n";
+    "example: kick fixpoint lessons/06-downhill.lesson --run gait --out /tmp/kick\n";
 
 static int fixpoint_one(const struct kick_lesson *L, const struct kick_run *r,
                         const char *out, int verbose)

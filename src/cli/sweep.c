@@ -38,7 +38,7 @@ static const char usage_sweep[] =
     "  --out DIR    output folder (default out)\n"
     "  --set SECTION.KEY=VALUE  override a setting in every run (see kick run --help)\n"
     "\n"
-    "examples: kick sweep lessons/05-when-and-where.lesson --sweep delay --jobs 2\n"
+    "examples: kick sweep lessons/05-when-and-where.lesson --sweep width --jobs 2\n"
     "          for k in 1 2 3 4; do kick sweep L.lesson --shard $k/4; done; "
     "kick sweep L.lesson --merge\n";
 

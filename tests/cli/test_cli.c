@@ -124,6 +124,62 @@ static void usage_errors_exit_2_and_help_has_an_example(void **state)
     free(out);
 }
 
+/* Each `NAME` after OPTION in the example line LINE (`--run gait`) is a
+ * section `[KIND NAME]` of LESSON's text. */
+static void example_names_exist(const char *line, const char *lesson, const char *text,
+                                const char *option, const char *kind)
+{
+    for (const char *o = strstr(line, option); o; o = strstr(o + 1, option)) {
+        char name[64], section[128];
+        if (sscanf(o + strlen(option), " %63[A-Za-z0-9_]", name) != 1)
+            continue;
+        snprintf(section, sizeof section, "[%s %s]", kind, name);
+        if (!strstr(text, section))
+            fail_msg("the example `%s` names %s %s, which %s does not have", line, kind, name,
+                     lesson);
+    }
+}
+
+/* A teacher copies the help's examples: every lesson they name exists, with
+ * the runs and sweeps they name. */
+static void help_examples_name_what_exists(void **state)
+{
+    (void)state;
+    const char *cmds[] = {"--help", "run --help", "check --help", "keys --help",
+                          "fixpoint --help", "sweep --help"};
+    int lessons = 0;
+    for (size_t i = 0; i < sizeof cmds / sizeof *cmds; i++) {
+        char *out = NULL;
+        assert_int_equal(kick(&out, NULL, "%s", cmds[i]), 0);
+        char *ex = strstr(out, "example");
+        assert_non_null(ex);
+        for (char *l = ex; l && *l;) {
+            char *nl = strchr(l, '\n');
+            if (nl)
+                *nl = '\0';
+            for (char *p = strstr(l, "lessons/"); p; p = strstr(p + 1, "lessons/")) {
+                char lesson[256];
+                if (sscanf(p, "%255[A-Za-z0-9_./-]", lesson) != 1 || !strstr(lesson, ".lesson")
+                    || strchr(lesson, '*'))
+                    continue;
+                char path[512];
+                snprintf(path, sizeof path, "%s/%s", src_root, lesson);
+                char *text = slurp(path);
+                if (!text)
+                    fail_msg("`kick %s`: the example `%s` names %s, which does not exist",
+                             cmds[i], l, lesson);
+                example_names_exist(l, lesson, text, "--run", "run");
+                example_names_exist(l, lesson, text, "--sweep", "sweep");
+                free(text);
+                lessons++;
+            }
+            l = nl ? nl + 1 : NULL;
+        }
+        free(out);
+    }
+    assert_true(lessons >= 4);
+}
+
 /* ---- the output contract ---------------------------------------------- */
 
 static void run_writes_the_stable_output_files(void **state)
@@ -370,6 +426,7 @@ int main(void)
         cmocka_unit_test(bad_lessons_exit_2_with_their_messages_and_write_nothing),
         cmocka_unit_test(missing_file_and_directory_are_refused),
         cmocka_unit_test(usage_errors_exit_2_and_help_has_an_example),
+        cmocka_unit_test(help_examples_name_what_exists),
         cmocka_unit_test(run_writes_the_stable_output_files),
         cmocka_unit_test(renderer_is_loaded_only_to_draw),
         cmocka_unit_test(failed_run_keeps_the_previous_output),
