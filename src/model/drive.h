@@ -127,7 +127,7 @@ struct kick_drives {
     int has_lengths; /* some active drive moves the legs */
     int has_force;   /* some active drive has a generalised force */
     int has_pushoff; /* some active drive pushes at strikes */
-    /* Counts the changes of the drives' state (init, restarts, strikes):
+    /* Counts the changes of the drives' state (restarts, strikes; 0 after init):
      * the lengths at t are the same while it is, so a caller may keep them
      * (sim.c does, for the integrator's calls at one t). */
     unsigned long generation;
