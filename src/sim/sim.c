@@ -68,7 +68,8 @@ struct sim {
 /* The leg lengths at t, for the integrator's calls. */
 static void lengths_at(struct sim *s, double t, struct kick_leg_lengths *L)
 {
-    if (!s->len_ok || memcmp(&t, &s->len_t, sizeof t) != 0 || s->len_stance != s->stance_leg
+    if (!s->len_ok || t != s->len_t || signbit(t) != signbit(s->len_t)
+        || s->len_stance != s->stance_leg
         || s->len_generation != s->drv.generation) {
         kick_drives_lengths(&s->drv, t, s->stance_leg, &s->len);
         s->len_ok = 1;
