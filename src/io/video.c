@@ -4,6 +4,7 @@
 #include <errno.h>
 #include <fcntl.h>
 #include <math.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -14,6 +15,8 @@
 #include <libavutil/imgutils.h>
 #include <libavutil/opt.h>
 #include <libswscale/swscale.h>
+
+#include "io/clones.h"
 
 #define VIDEO_PATH_MAX 4096
 #define N_FORMATS 3
@@ -66,8 +69,7 @@ struct kick_video {
     struct kick_video_spec spec; /* as opened */
     struct out out[N_FORMATS];   /* the files, n_out of them */
     int n_out;
-    struct SwsContext *yuv_sws;  /* source -> yuv420p, BT.709 limited range */
-    int sws_channels;            /* the source layout yuv_sws and gif.sws were made for */
+    int sws_channels;            /* the source layout gif.sws was made for */
     AVFrame *yuv;                /* the converted frame, sent to mp4 and webm */
     struct gif_state *gif;       /* NULL: no GIF */
     size_t frames;               /* frames added, repeats included */
@@ -432,7 +434,6 @@ static void video_free(struct kick_video *v, int remove_tmp)
         if (remove_tmp)
             unlink(v->out[i].tmp);
     }
-    sws_freeContext(v->yuv_sws);
     av_frame_free(&v->yuv);
     if (v->gif) {
         sws_freeContext(v->gif->sws);
@@ -514,41 +515,77 @@ oom:
     return NULL;
 }
 
-/* (Re)makes the scalers for a source of CHANNELS bytes a pixel. */
-static int make_scalers(struct kick_video *v, int channels, char *err, size_t errlen)
+/* (Re)makes the GIF's scaler for a source of CHANNELS bytes a pixel. */
+static int make_gif_scaler(struct kick_video *v, int channels, char *err, size_t errlen)
 {
-    if (v->sws_channels == channels)
+    if (v->sws_channels == channels || !v->gif)
         return 0;
     enum AVPixelFormat src = channels == 4 ? AV_PIX_FMT_RGBA : AV_PIX_FMT_RGB24;
     const struct kick_video_spec *s = &v->spec;
-    if (v->yuv) {
-        sws_freeContext(v->yuv_sws);
-        /* full-chroma input: the chroma of a 2x2 block is their average,
-         * not one pixel's, so thin coloured lines keep their colour. */
-        v->yuv_sws = sws_getContext(s->width, s->height, src, s->width, s->height,
-                                    AV_PIX_FMT_YUV420P,
-                                    SWS_BILINEAR | SWS_ACCURATE_RND | SWS_FULL_CHR_H_INP, NULL,
-                                    NULL, NULL);
-        if (!v->yuv_sws)
-            goto fail;
-        /* RGB (full range) to BT.709 limited range, as the files say they are. */
-        const int *bt709 = sws_getCoefficients(SWS_CS_ITU709);
-        sws_setColorspaceDetails(v->yuv_sws, bt709, 1, bt709, 0, 0, 1 << 16, 1 << 16);
-    }
-    if (v->gif) {
-        sws_freeContext(v->gif->sws);
-        /* area averaging: a line half a GIF pixel wide becomes a blend, not a gap */
-        v->gif->sws = sws_getContext(s->width, s->height, src, v->gif->w, v->gif->h,
-                                     AV_PIX_FMT_RGB24, SWS_AREA | SWS_ACCURATE_RND, NULL, NULL,
-                                     NULL);
-        if (!v->gif->sws)
-            goto fail;
+    sws_freeContext(v->gif->sws);
+    /* area averaging: a line half a GIF pixel wide becomes a blend, not a gap */
+    v->gif->sws = sws_getContext(s->width, s->height, src, v->gif->w, v->gif->h,
+                                 AV_PIX_FMT_RGB24, SWS_AREA | SWS_ACCURATE_RND, NULL, NULL, NULL);
+    if (!v->gif->sws) {
+        snprintf(err, errlen, "cannot convert %dx%d px pictures for video", s->width, s->height);
+        return -1;
     }
     v->sws_channels = channels;
     return 0;
-fail:
-    snprintf(err, errlen, "cannot convert %dx%d px pictures for video", s->width, s->height);
-    return -1;
+}
+
+/* Full-range RGB to BT.709 limited range (Y' 16..235, Cb and Cr 16..240),
+ * in 16-bit fixed point: Y' = 16 + 219/255 (0.2126 R + 0.7152 G + 0.0722 B),
+ * Cb = 128 + 224/255 (B - Y)/1.8556, Cr = 128 + 224/255 (R - Y)/1.5748, with
+ * Y the unscaled luma. */
+#define YUV_FIX(c, range) ((int32_t)((c) * (range) / 255.0 * 65536.0 + ((c) < 0 ? -0.5 : 0.5)))
+#define YR YUV_FIX(0.2126, 219)
+#define YG YUV_FIX(0.7152, 219)
+#define YB YUV_FIX(0.0722, 219)
+#define UR YUV_FIX(-0.2126 / 1.8556, 224)
+#define UG YUV_FIX(-0.7152 / 1.8556, 224)
+#define UB YUV_FIX(0.5, 224)
+#define VR YUV_FIX(0.5, 224)
+#define VG YUV_FIX(-0.7152 / 1.5748, 224)
+#define VB YUV_FIX(-0.0722 / 1.5748, 224)
+
+/* Two rows P0, P1 of W (even) pixels of CH bytes: their Y' into Y0, Y1 and
+ * the chroma of each 2x2 block, of the block's mean colour, into U, V.
+ * Plain loops that the compiler vectorises once CH is a constant. */
+static inline __attribute__((always_inline)) void yuv420_rows(
+    const uint8_t *restrict p0, const uint8_t *restrict p1, const int ch, int w,
+    uint8_t *restrict y0, uint8_t *restrict y1, uint8_t *restrict u, uint8_t *restrict v)
+{
+    for (int x = 0; x < w; x++)
+        y0[x] = (uint8_t)((YR * p0[ch * x] + YG * p0[ch * x + 1] + YB * p0[ch * x + 2]
+                           + (16 << 16) + (1 << 15)) >> 16);
+    for (int x = 0; x < w; x++)
+        y1[x] = (uint8_t)((YR * p1[ch * x] + YG * p1[ch * x + 1] + YB * p1[ch * x + 2]
+                           + (16 << 16) + (1 << 15)) >> 16);
+    for (int x = 0; x < w / 2; x++) {
+        const uint8_t *a = p0 + 2 * ch * x, *b = p1 + 2 * ch * x;
+        const int32_t r = a[0] + a[ch] + b[0] + b[ch];
+        const int32_t g = a[1] + a[ch + 1] + b[1] + b[ch + 1];
+        const int32_t bl = a[2] + a[ch + 2] + b[2] + b[ch + 2];
+        /* four pixels summed: two more bits to shift off */
+        u[x] = (uint8_t)((UR * r + UG * g + UB * bl + (128 << 18) + (1 << 17)) >> 18);
+        v[x] = (uint8_t)((VR * r + VG * g + VB * bl + (128 << 18) + (1 << 17)) >> 18);
+    }
+}
+
+KICK_CLONES void kick_video_yuv420(const uint8_t *pixels, int channels, size_t stride, int w,
+                                   int h, uint8_t *const planes[3], const int linesize[3])
+{
+    for (int y = 0; y + 1 < h; y += 2) {
+        const uint8_t *p0 = pixels + (size_t)y * stride, *p1 = p0 + stride;
+        uint8_t *y0 = planes[0] + (size_t)y * linesize[0], *y1 = y0 + linesize[0];
+        uint8_t *u = planes[1] + (size_t)(y / 2) * linesize[1];
+        uint8_t *v = planes[2] + (size_t)(y / 2) * linesize[2];
+        if (channels == 4)
+            yuv420_rows(p0, p1, 4, w, y0, y1, u, v);
+        else
+            yuv420_rows(p0, p1, 3, w, y0, y1, u, v);
+    }
 }
 
 static struct out *find_out(struct kick_video *v, enum kick_video_format f)
@@ -592,7 +629,7 @@ int kick_video_add(struct kick_video *v, const uint8_t *pixels, int channels, si
         snprintf(err, errlen, "bad video frame (%d channels, %zu repeats)", channels, repeat);
         return -1;
     }
-    if (make_scalers(v, channels, err, errlen))
+    if (make_gif_scaler(v, channels, err, errlen))
         return -1;
     const uint8_t *src[4] = {pixels, NULL, NULL, NULL};
     const int src_stride[4] = {(int)stride, 0, 0, 0};
@@ -602,8 +639,8 @@ int kick_video_add(struct kick_video *v, const uint8_t *pixels, int channels, si
             av_message(err, errlen, "out of memory", "video", rc);
             return -1;
         }
-        sws_scale(v->yuv_sws, src, src_stride, 0, v->spec.height, v->yuv->data,
-                  v->yuv->linesize);
+        kick_video_yuv420(pixels, channels, stride, v->spec.width, v->spec.height,
+                          v->yuv->data, v->yuv->linesize);
     }
     struct gif_state *g = v->gif;
     if (g) {

@@ -75,6 +75,16 @@ int kick_video_finish(struct kick_video *v, char *err, size_t errlen);
 /* Throws the temporary files away (the old files stay); frees V. */
 void kick_video_abort(struct kick_video *v);
 
+/* The frame for MP4 and WebM: W x H (even) pixels of CHANNELS bytes (4:
+ * RGBA, 3: RGB), rows STRIDE apart, as BT.709 limited-range yuv420p into
+ * PLANES (Y', Cb, Cr; rows LINESIZE apart): Y' of each pixel, the chroma of
+ * each 2x2 block's mean colour, all rounded to nearest. By hand, not by
+ * libswscale: at the accuracy the slides need (full-chroma input, accurate
+ * rounding) sws_scale takes 2.8 ms for a 1080p RGBA frame here, this 1.4
+ * ms (bench_video, part C). */
+void kick_video_yuv420(const uint8_t *pixels, int channels, size_t stride, int w, int h,
+                       uint8_t *const planes[3], const int linesize[3]);
+
 /* The extension of one format ("mp4", "webm", "gif"). */
 const char *kick_video_ext(enum kick_video_format f);
 

@@ -10,7 +10,11 @@
  *      recipes: libx264 yuv420p +faststart; fps, scale, palettegen and
  *      paletteuse for the GIF);
  * both times and B / A (aim >= 1.5). Also A with one video at a time and
- * the sizes of the files. B needs Debian's `ffmpeg` package; without it the
+ * the sizes of the files; and
+ *   C. one of B's frames turned into the videos' yuv420p (BT.709 limited
+ *      range) by kick_video_yuv420 against libswscale's sws_scale with the
+ *      flags kick used before (bilinear, accurate rounding, full-chroma
+ *      input), from RGBA and from RGB: ms a frame, best of 5 rounds of 20. B needs Debian's `ffmpeg` package; without it the
  * comparison is skipped and says so. The machine is shared: each figure is
  * the best of two tries.
  */
@@ -23,6 +27,11 @@
 #include <time.h>
 #include <unistd.h>
 
+#include <libavutil/imgutils.h>
+#include <libswscale/swscale.h>
+
+#include "io/png.h"
+#include "io/video.h"
 #include "render/render.h"
 #include "synth.h"
 
@@ -57,6 +66,42 @@ static void clear_dir(const char *dir)
         }
     }
     closedir(d);
+}
+
+/* Part C: ms a frame to yuv420p of PIXELS (W x H, CH bytes a pixel), by
+ * kick (*MINE) and by sws_scale (*SWS); -1 if it could not be set up. */
+static int convert_times(const uint8_t *pixels, int w, int h, int ch, double *mine, double *sws)
+{
+    uint8_t *planes[4];
+    int linesize[4];
+    if (av_image_alloc(planes, linesize, w, h, AV_PIX_FMT_YUV420P, 32) < 0)
+        return -1;
+    struct SwsContext *c =
+        sws_getContext(w, h, ch == 4 ? AV_PIX_FMT_RGBA : AV_PIX_FMT_RGB24, w, h,
+                       AV_PIX_FMT_YUV420P, SWS_BILINEAR | SWS_ACCURATE_RND | SWS_FULL_CHR_H_INP,
+                       NULL, NULL, NULL);
+    if (!c) {
+        av_freep(&planes[0]);
+        return -1;
+    }
+    const int *bt709 = sws_getCoefficients(SWS_CS_ITU709);
+    sws_setColorspaceDetails(c, bt709, 1, bt709, 0, 0, 1 << 16, 1 << 16);
+    const uint8_t *src[4] = {pixels, NULL, NULL, NULL};
+    const int stride[4] = {w * ch, 0, 0, 0};
+    *mine = *sws = INFINITY;
+    for (int round = 0; round < 5; round++) {
+        double t0 = now();
+        for (int i = 0; i < 20; i++)
+            kick_video_yuv420(pixels, ch, (size_t)w * ch, w, h, planes, linesize);
+        *mine = fmin(*mine, (now() - t0) / 20 * 1e3);
+        t0 = now();
+        for (int i = 0; i < 20; i++)
+            sws_scale(c, src, stride, 0, h, planes, linesize);
+        *sws = fmin(*sws, (now() - t0) / 20 * 1e3);
+    }
+    sws_freeContext(c);
+    av_freep(&planes[0]);
+    return 0;
 }
 
 static int have_ffmpeg(void)
@@ -159,6 +204,27 @@ int main(void)
         snprintf(cmd, sizeof cmd, "%s/cli.gif", dir);
         b_gif_bytes = file_size(cmd);
     }
+    /* C: a frame of the slide B wrote, to yuv420p */
+    double c_mine[2] = {-1, -1}, c_sws[2] = {-1, -1};
+    uint8_t *rgb = NULL;
+    int fw = 0, fh = 0;
+    snprintf(cmd, sizeof cmd, "%s/slide/frame_00100.png", dir);
+    if (kick_png_read(cmd, &rgb, &fw, &fh, err, sizeof err) == 0) {
+        uint8_t *rgba = malloc((size_t)4 * fw * fh);
+        if (rgba) {
+            for (size_t i = 0; i < (size_t)fw * fh; i++) {
+                memcpy(rgba + 4 * i, rgb + 3 * i, 3);
+                rgba[4 * i + 3] = 255;
+            }
+            if (convert_times(rgba, fw, fh, 4, &c_mine[0], &c_sws[0])
+                || convert_times(rgb, fw, fh, 3, &c_mine[1], &c_sws[1]))
+                c_mine[0] = -1;
+        }
+        free(rgba);
+        free(rgb);
+    } else {
+        fprintf(stderr, "bench_video: %s\n", err);
+    }
     long ncpu = sysconf(_SC_NPROCESSORS_ONLN);
     printf("slide 1920x1080 at 30 frames/s, %.2f s of walking, %ld CPUs; best of 2\n", tr.t_end,
            ncpu);
@@ -175,6 +241,13 @@ int main(void)
         printf("\n  no `ffmpeg` on PATH (Debian's ffmpeg package): the comparison with the "
                "command line is skipped\n");
     }
+    if (c_mine[0] >= 0)
+        printf("  C. a frame to yuv420p: kick_video_yuv420 %.2f ms (RGBA), %.2f ms (RGB); "
+               "sws_scale %.2f ms, %.2f ms: %.1fx, %.1fx\n",
+               c_mine[0], c_mine[1], c_sws[0], c_sws[1], c_sws[0] / c_mine[0],
+               c_sws[1] / c_mine[1]);
+    else
+        printf("  C. skipped: no frame to convert\n");
     clear_dir(dir);
     rmdir(dir);
     synth_free(&tr);

@@ -451,9 +451,56 @@ static void bad_video_settings_are_refused_with_the_fix(void **state)
     free(dir);
 }
 
+/* The MP4 and WebM frame: BT.709 limited range as the files are tagged,
+ * each pixel's Y', each 2x2 block's chroma from its mean colour. The
+ * expected values are the textbook BT.709 8-bit codes of white, black and
+ * the primaries (BT.601's would give red Y' 81, Cb 90); the last block is
+ * red above blue, whose mean (127.5, 0, 127.5) has Cb 171.17, Cr 178.86.
+ * RGB and RGBA give the same planes, and a wide frame takes the vectorised
+ * loop over whole rows. */
+static void video_frames_are_bt709_limited_range_with_2x2_chroma(void **state)
+{
+    (void)state;
+    enum { BW = 64, BH = 4 };
+    static const uint8_t colour[6][3] = {{255, 255, 255}, {0, 0, 0},   {255, 0, 0},
+                                         {0, 255, 0},     {0, 0, 255}, {0, 0, 0}};
+    static const uint8_t want[6][3] = {{235, 128, 128}, {16, 128, 128}, {63, 102, 240},
+                                       {173, 42, 26},   {32, 240, 118}, {0, 171, 179}};
+    for (int ch = 3; ch <= 4; ch++) {
+        uint8_t px[BH][BW][4];
+        memset(px, 0x55, sizeof px); /* the alpha byte (and filler) must not matter */
+        for (int y = 0; y < BH; y++)
+            for (int x = 0; x < BW; x++) {
+                int block = (x / 2) % 6;
+                const uint8_t *c = colour[block];
+                if (block == 5) /* red above blue */
+                    c = y % 2 ? colour[4] : colour[2];
+                memcpy(&px[0][0][0] + (size_t)y * BW * ch + (size_t)x * ch, c, 3);
+            }
+        uint8_t yp[BH][BW], up[BH / 2][BW / 2], vp[BH / 2][BW / 2];
+        uint8_t *planes[3] = {&yp[0][0], &up[0][0], &vp[0][0]};
+        const int linesize[3] = {BW, BW / 2, BW / 2};
+        kick_video_yuv420(&px[0][0][0], ch, (size_t)BW * ch, BW, BH, planes, linesize);
+        for (int by = 0; by < BH / 2; by++)
+            for (int bx = 0; bx < BW / 2; bx++) {
+                const int block = bx % 6;
+                if (block == 5) {
+                    assert_int_equal(yp[2 * by][2 * bx], 63);     /* red */
+                    assert_int_equal(yp[2 * by + 1][2 * bx], 32); /* blue */
+                } else {
+                    for (int k = 0; k < 4; k++)
+                        assert_int_equal(yp[2 * by + k / 2][2 * bx + k % 2], want[block][0]);
+                }
+                assert_int_equal(up[by][bx], want[block][1]);
+                assert_int_equal(vp[by][bx], want[block][2]);
+            }
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
+        cmocka_unit_test(video_frames_are_bt709_limited_range_with_2x2_chroma),
         cmocka_unit_test(mp4_is_h264_yuv420p_with_every_frame_and_the_pixels),
         cmocka_unit_test(webm_is_vp9_yuv420p_with_every_frame_and_the_pixels),
         cmocka_unit_test(mp4_has_its_index_before_its_data),
