@@ -11,6 +11,8 @@
 #include "kick_config.h"
 #if KICK_HAVE_ISAL
 #include <isa-l/igzip_lib.h>
+
+#include "io/clones.h"
 #endif
 
 struct png_ctx {
@@ -79,52 +81,44 @@ static int encode(png_structp png, png_infop info, FILE *f, const struct write_a
 #define FAST_ROWS 64          /* rows filtered and compressed at a time */
 #define FAST_OUT (256u << 10) /* bytes of an IDAT chunk */
 
-typedef uint8_t bytes16 __attribute__((vector_size(16)));
-
-/* Row Y of A as RGB: the source row itself, or (RGBA) its first three bytes
- * of each pixel copied into BUF. */
-static const uint8_t *rgb_row(const struct write_args *a, int y, uint8_t *buf)
+/* One row of W pixels of CH bytes as RGB into OUT, less ABOVE's bytes
+ * (NULL: none). Plain loops, vectorised once CH is a constant. */
+static inline __attribute__((always_inline)) void pack_row(const uint8_t *restrict cur,
+                                                           const uint8_t *restrict above,
+                                                           const int ch, int w,
+                                                           uint8_t *restrict out)
 {
-    const uint8_t *src = a->rgb + (size_t)y * a->stride;
-    if (a->channels == 3)
-        return src;
-    /* four bytes copied a pixel, the fourth overwritten by the next pixel's
-     * (a third of the time of three byte copies a pixel) */
-    int x = 0;
-    for (; x + 1 < a->w; x++)
-        memcpy(buf + 3 * x, src + 4 * x, 4);
-    for (; x < a->w; x++)
-        memcpy(buf + 3 * x, src + 4 * x, 3);
-    return buf;
+    if (ch == 3 && !above) {
+        memcpy(out, cur, (size_t)3 * w);
+    } else if (above) {
+        for (int x = 0; x < w; x++)
+            for (int k = 0; k < 3; k++)
+                out[3 * x + k] = (uint8_t)(cur[ch * x + k] - above[ch * x + k]);
+    } else {
+        for (int x = 0; x < w; x++)
+            for (int k = 0; k < 3; k++)
+                out[3 * x + k] = cur[ch * x + k];
+    }
 }
 
-/* The row CUR (N bytes of RGB) as PNG filters it into OUT: the filter byte,
- * then N bytes; ABOVE is the row before it (NULL for the first). */
-static void filter_row(enum kick_png_filter filter, const uint8_t *cur, const uint8_t *above,
-                       size_t n, uint8_t *out)
+/* Row Y of A as PNG filters it into OUT: the filter byte, then the row's
+ * 3 w bytes of RGB (an RGBA source's fourth byte dropped), for UP each less
+ * the byte above it (modulo 256; the first row has zeros above it). */
+KICK_CLONES static void filter_row(const struct write_args *a, int y, uint8_t *out)
 {
-    const int up = filter == KICK_PNG_FILTER_UP;
+    const int up = a->filter == KICK_PNG_FILTER_UP;
     out[0] = up ? 2 : 0; /* PNG's filter types: 0 none, 2 up */
-    if (!up || !above) {
-        memcpy(out + 1, cur, n); /* up from the zero row above the first is none */
-        return;
-    }
-    size_t i = 0;
-    for (; i + 16 <= n; i += 16) {
-        bytes16 c, b;
-        memcpy(&c, cur + i, 16);
-        memcpy(&b, above + i, 16);
-        c -= b; /* bytewise, modulo 256, as PNG's filters are */
-        memcpy(out + 1 + i, &c, 16);
-    }
-    for (; i < n; i++)
-        out[1 + i] = (uint8_t)(cur[i] - above[i]);
+    const uint8_t *cur = a->rgb + (size_t)y * a->stride;
+    const uint8_t *above = up && y > 0 ? cur - a->stride : NULL;
+    if (a->channels == 4)
+        pack_row(cur, above, 4, a->w, out + 1);
+    else
+        pack_row(cur, above, 3, a->w, out + 1);
 }
 
 struct fast_buffers {
     struct isal_zstream z;
     uint8_t *level_buf, *rows, *out;
-    uint8_t *rgb[2]; /* RGBA sources: this row and the one before, as RGB */
 };
 
 static int encode_fast(png_structp png, png_infop info, FILE *f, const struct write_args *a,
@@ -145,15 +139,11 @@ static int encode_fast(png_structp png, png_infop info, FILE *f, const struct wr
     z->flush = NO_FLUSH;
     z->next_out = b->out;
     z->avail_out = FAST_OUT;
-    const size_t n = (size_t)a->w * 3, row = 1 + n;
-    const uint8_t *above = NULL;
+    const size_t row = 1 + (size_t)a->w * 3;
     for (int y0 = 0; y0 < a->h; y0 += FAST_ROWS) {
         const int y1 = y0 + FAST_ROWS < a->h ? y0 + FAST_ROWS : a->h;
-        for (int y = y0; y < y1; y++) {
-            const uint8_t *cur = rgb_row(a, y, b->rgb[y & 1]);
-            filter_row(a->filter, cur, above, n, b->rows + (size_t)(y - y0) * row);
-            above = cur;
-        }
+        for (int y = y0; y < y1; y++)
+            filter_row(a, y, b->rows + (size_t)(y - y0) * row);
         z->next_in = b->rows;
         z->avail_in = (uint32_t)((size_t)(y1 - y0) * row);
         z->end_of_stream = y1 == a->h;
@@ -188,18 +178,14 @@ static int try_fast(png_structp png, png_infop info, FILE *f, const struct write
     if (b) {
         b->level_buf = malloc(ISAL_DEF_LVL2_DEFAULT);
         b->rows = malloc((n + 1) * FAST_ROWS);
-        b->rgb[0] = malloc(n);
-        b->rgb[1] = malloc(n);
         b->out = malloc(FAST_OUT);
     }
-    const int ok = b && b->level_buf && b->rows && b->rgb[0] && b->rgb[1] && b->out;
+    const int ok = b && b->level_buf && b->rows && b->out;
     if (ok)
         *rc = encode_fast(png, info, f, a, b);
     if (b) {
         free(b->level_buf);
         free(b->rows);
-        free(b->rgb[0]);
-        free(b->rgb[1]);
         free(b->out);
         free(b);
     }

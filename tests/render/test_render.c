@@ -607,6 +607,7 @@ static void test_png_fast_path_round_trip(void **state)
     } cases[] = {
         {1, 1, 3, 1, KICK_PNG_FILTER_UP},     {17, 3, 4, 2, KICK_PNG_FILTER_UP},
         {333, 129, 4, 3, KICK_PNG_FILTER_UP}, {333, 129, 3, 3, KICK_PNG_FILTER_NONE},
+        {333, 129, 3, 2, KICK_PNG_FILTER_UP}, {17, 3, 4, 1, KICK_PNG_FILTER_NONE},
         {1000, 700, 4, 3, KICK_PNG_FILTER_UP},
     };
     char *dir = make_tmp(), err[512], path[1024];
