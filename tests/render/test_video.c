@@ -219,7 +219,7 @@ static void check_yuv_video(const char *name, enum AVCodecID codec)
     assert_non_null(png);
     assert_int_equal(pw, W);
     /* Whole frame: lossy, but on flat pictures a mean of about a level in
-     * 255 (measured 1.0 for H.264 at ultrafast, crf 30, and 0.9 for VP9 at crf 32); twice
+     * 255 (measured 1.1 for H.264 at ultrafast, crf 30, and 0.9 for VP9 at crf 32); twice
      * that allows for encoder versions. BT.601 colours read as BT.709 or a
      * frame from another instant is well above it. */
     double whole = mean_abs(png, d.rgb, W, 0, 0, W, H);
@@ -229,7 +229,7 @@ static void check_yuv_video(const char *name, enum AVCodecID codec)
     print_message("%s: mean |error| %.2f levels over the frame, %.2f on the title\n", name,
                   whole, title);
     assert_true(whole < 2.0);
-    assert_true(title < 1.5); /* measured 0.72 and 0.12 */
+    assert_true(title < 1.5); /* measured 0.40 and 0.12 */
     /* The same check against another instant must fail: the test can tell. */
     uint8_t *other = png_frame(2, &pw, &ph);
     assert_non_null(other);
