@@ -62,12 +62,11 @@ const struct kick_render_module *kick_cli_renderer(char *err, size_t errlen)
 /* the module whose context is held, or NULL */
 static const struct kick_render_module *holding;
 
-int kick_cli_render_hold(const struct kick_render_module *R)
+void kick_cli_render_hold(const struct kick_render_module *R)
 {
     char err[512];
     if (!holding && R && R->init(err, sizeof err) == 0)
         holding = R;
-    return holding != NULL;
 }
 
 void kick_cli_render_release(void)

@@ -19,10 +19,10 @@ const struct kick_render_module *kick_cli_renderer(char *err, size_t errlen);
  * first figure makes the renderer's GL context (R->init) and keeps it, so
  * the next ones do not make it again, have llvmpipe compile its shaders
  * again, and destroy it (5 x 0.03-0.08 s of lesson 5's sweeps); the
- * command releases it when it is done. kick_cli_render_hold returns 1 when
- * the context is held, 0 when it cannot be made (the figure then makes its
- * own attempt and says why, as it always did). */
-int kick_cli_render_hold(const struct kick_render_module *R);
+ * command releases it when it is done. When the context cannot be made,
+ * nothing is held: the figure then makes its own attempt and says why, as
+ * it always did. */
+void kick_cli_render_hold(const struct kick_render_module *R);
 void kick_cli_render_release(void);
 
 #endif

@@ -324,7 +324,7 @@ static int run_lesson(const char *path, const struct run_opts *o)
     const int slide = status == KICK_EXIT_OK && o->frames && n > 1 && drawn > 0
                    && (params[0].render.pictures & slide_pictures);
 #if KICK_HAVE_RENDER
-    if (status == KICK_EXIT_OK && slide)
+    if (slide)
         status = write_lesson_slide(&L, trs, runs, params, n, o);
 #endif
     if (status == KICK_EXIT_OK && (slide || replaced))

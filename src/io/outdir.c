@@ -351,10 +351,6 @@ int kick_outdir_remove(const char *out_root, const char *const *dirs, size_t n, 
         fd = sub;
     }
     const char *name = dirs[n - 1];
-    char shown[KICK_PATH_MAX];
-    size_t len = (size_t)snprintf(shown, sizeof shown, "%s", out_root);
-    for (size_t i = 0; i < n && len < sizeof shown; i++)
-        len += (size_t)snprintf(shown + len, sizeof shown - len, "/%s", dirs[i]);
     struct stat st;
     int rc = 0;
     if (fstatat(fd, name, &st, AT_SYMLINK_NOFOLLOW) != 0) {
@@ -368,8 +364,14 @@ int kick_outdir_remove(const char *out_root, const char *const *dirs, size_t n, 
     } else {
         rc = unlinkat(fd, name, 0) == 0 ? 1 : -1;
     }
-    if (rc < 0)
-        snprintf(err, errlen, "%s: cannot remove it: %s", shown, strerror(errno));
+    if (rc < 0) {
+        const int e = errno;
+        char shown[KICK_PATH_MAX];
+        size_t len = (size_t)snprintf(shown, sizeof shown, "%s", out_root);
+        for (size_t i = 0; i < n && len < sizeof shown; i++)
+            len += (size_t)snprintf(shown + len, sizeof shown - len, "/%s", dirs[i]);
+        snprintf(err, errlen, "%s: cannot remove it: %s", shown, strerror(e));
+    }
     close(fd);
     return rc;
 }

@@ -55,6 +55,7 @@ struct out {
 struct gif_state {
     int w, h;                     /* px of the GIF */
     struct SwsContext *sws;       /* source RGBA/RGB -> RGB24 at w x h */
+    int sws_channels;             /* the source layout sws was made for, 0: none yet */
     uint8_t *rgb;                 /* the scaled frame, 3*w*h bytes */
     AVFrame *pal8;                /* indices and palette handed to the encoder */
     uint32_t palette[256];        /* 0xAARRGGBB, alpha 255 */
@@ -69,7 +70,6 @@ struct kick_video {
     struct kick_video_spec spec; /* as opened */
     struct out out[N_FORMATS];   /* the files, n_out of them */
     int n_out;
-    int sws_channels;            /* the source layout gif.sws was made for */
     AVFrame *yuv;                /* the converted frame, sent to mp4 and webm */
     struct gif_state *gif;       /* NULL: no GIF */
     size_t frames;               /* frames added, repeats included */
@@ -518,7 +518,7 @@ oom:
 /* (Re)makes the GIF's scaler for a source of CHANNELS bytes a pixel. */
 static int make_gif_scaler(struct kick_video *v, int channels, char *err, size_t errlen)
 {
-    if (v->sws_channels == channels || !v->gif)
+    if (!v->gif || v->gif->sws_channels == channels)
         return 0;
     enum AVPixelFormat src = channels == 4 ? AV_PIX_FMT_RGBA : AV_PIX_FMT_RGB24;
     const struct kick_video_spec *s = &v->spec;
@@ -530,7 +530,7 @@ static int make_gif_scaler(struct kick_video *v, int channels, char *err, size_t
         snprintf(err, errlen, "cannot convert %dx%d px pictures for video", s->width, s->height);
         return -1;
     }
-    v->sws_channels = channels;
+    v->gif->sws_channels = channels;
     return 0;
 }
 
@@ -549,6 +549,16 @@ static int make_gif_scaler(struct kick_video *v, int channels, char *err, size_t
 #define VG YUV_FIX(-0.7152 / 1.5748, 224)
 #define VB YUV_FIX(-0.0722 / 1.5748, 224)
 
+/* Y' of a row P of W pixels of CH bytes into Y. */
+static inline __attribute__((always_inline)) void luma_row(const uint8_t *restrict p,
+                                                           const int ch, int w,
+                                                           uint8_t *restrict y)
+{
+    for (int x = 0; x < w; x++)
+        y[x] = (uint8_t)((YR * p[ch * x] + YG * p[ch * x + 1] + YB * p[ch * x + 2] + (16 << 16)
+                          + (1 << 15)) >> 16);
+}
+
 /* Two rows P0, P1 of W (even) pixels of CH bytes: their Y' into Y0, Y1 and
  * the chroma of each 2x2 block, of the block's mean colour, into U, V.
  * Plain loops that the compiler vectorises once CH is a constant. */
@@ -556,12 +566,8 @@ static inline __attribute__((always_inline)) void yuv420_rows(
     const uint8_t *restrict p0, const uint8_t *restrict p1, const int ch, int w,
     uint8_t *restrict y0, uint8_t *restrict y1, uint8_t *restrict u, uint8_t *restrict v)
 {
-    for (int x = 0; x < w; x++)
-        y0[x] = (uint8_t)((YR * p0[ch * x] + YG * p0[ch * x + 1] + YB * p0[ch * x + 2]
-                           + (16 << 16) + (1 << 15)) >> 16);
-    for (int x = 0; x < w; x++)
-        y1[x] = (uint8_t)((YR * p1[ch * x] + YG * p1[ch * x + 1] + YB * p1[ch * x + 2]
-                           + (16 << 16) + (1 << 15)) >> 16);
+    luma_row(p0, ch, w, y0);
+    luma_row(p1, ch, w, y1);
     for (int x = 0; x < w / 2; x++) {
         const uint8_t *a = p0 + 2 * ch * x, *b = p1 + 2 * ch * x;
         const int32_t r = a[0] + a[ch] + b[0] + b[ch];
@@ -631,8 +637,6 @@ int kick_video_add(struct kick_video *v, const uint8_t *pixels, int channels, si
     }
     if (make_gif_scaler(v, channels, err, errlen))
         return -1;
-    const uint8_t *src[4] = {pixels, NULL, NULL, NULL};
-    const int src_stride[4] = {(int)stride, 0, 0, 0};
     if (v->yuv) {
         int rc = av_frame_make_writable(v->yuv); /* an encoder may still hold the last one */
         if (rc < 0) {
@@ -644,6 +648,8 @@ int kick_video_add(struct kick_video *v, const uint8_t *pixels, int channels, si
     }
     struct gif_state *g = v->gif;
     if (g) {
+        const uint8_t *src[4] = {pixels, NULL, NULL, NULL};
+        const int src_stride[4] = {(int)stride, 0, 0, 0};
         uint8_t *dst[4] = {g->rgb, NULL, NULL, NULL};
         int dst_stride[4] = {3 * g->w, 0, 0, 0};
         sws_scale(g->sws, src, src_stride, 0, v->spec.height, dst, dst_stride);

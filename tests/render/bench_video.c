@@ -14,8 +14,9 @@
  *   C. one of B's frames turned into the videos' yuv420p (BT.709 limited
  *      range) by kick_video_yuv420 against libswscale's sws_scale with the
  *      flags kick used before (bilinear, accurate rounding, full-chroma
- *      input), from RGBA and from RGB: ms a frame, best of 5 rounds of 20. B needs Debian's `ffmpeg` package; without it the
- * comparison is skipped and says so. The machine is shared: each figure is
+ *      input), from RGBA and from RGB: ms a frame, best of 5 rounds of 20.
+ * B needs Debian's `ffmpeg` package; without it the comparison is skipped
+ * and says so. The machine is shared: each figure is
  * the best of two tries.
  */
 #include <dirent.h>

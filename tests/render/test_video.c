@@ -455,41 +455,42 @@ static void bad_video_settings_are_refused_with_the_fix(void **state)
  * each pixel's Y', each 2x2 block's chroma from its mean colour. The
  * expected values are the textbook BT.709 8-bit codes of white, black and
  * the primaries (BT.601's would give red Y' 81, Cb 90); the last block is
- * red above blue, whose mean (127.5, 0, 127.5) has Cb 171.17, Cr 178.86.
- * RGB and RGBA give the same planes, and a wide frame takes the vectorised
- * loop over whole rows. */
+ * red, blue above red, red, whose mean (191.25, 0, 63.75) has Cb 136.75, Cr
+ * 209.43: a chroma from one row, one column or one pixel of the block
+ * would be another. Rows are apart by more than their pixels, in the source
+ * and in each plane; RGB and RGBA give the same planes, and a wide frame
+ * takes the vectorised loop over whole rows. */
 static void video_frames_are_bt709_limited_range_with_2x2_chroma(void **state)
 {
     (void)state;
-    enum { BW = 64, BH = 4 };
+    enum { BW = 64, BH = 4, PAD = 8 };
     static const uint8_t colour[6][3] = {{255, 255, 255}, {0, 0, 0},   {255, 0, 0},
                                          {0, 255, 0},     {0, 0, 255}, {0, 0, 0}};
     static const uint8_t want[6][3] = {{235, 128, 128}, {16, 128, 128}, {63, 102, 240},
-                                       {173, 42, 26},   {32, 240, 118}, {0, 171, 179}};
+                                       {173, 42, 26},   {32, 240, 118}, {0, 137, 209}};
     for (int ch = 3; ch <= 4; ch++) {
-        uint8_t px[BH][BW][4];
-        memset(px, 0x55, sizeof px); /* the alpha byte (and filler) must not matter */
+        const size_t stride = (size_t)BW * ch + PAD;
+        uint8_t px[BH * (BW * 4 + PAD)];
+        memset(px, 0x55, sizeof px); /* the alpha byte and the padding must not matter */
         for (int y = 0; y < BH; y++)
             for (int x = 0; x < BW; x++) {
                 int block = (x / 2) % 6;
                 const uint8_t *c = colour[block];
-                if (block == 5) /* red above blue */
-                    c = y % 2 ? colour[4] : colour[2];
-                memcpy(&px[0][0][0] + (size_t)y * BW * ch + (size_t)x * ch, c, 3);
+                if (block == 5) /* red, blue above red, red */
+                    c = y % 2 == 0 && x % 2 == 1 ? colour[4] : colour[2];
+                memcpy(px + (size_t)y * stride + (size_t)x * ch, c, 3);
             }
-        uint8_t yp[BH][BW], up[BH / 2][BW / 2], vp[BH / 2][BW / 2];
+        uint8_t yp[BH][BW + PAD], up[BH / 2][BW / 2 + PAD], vp[BH / 2][BW / 2 + PAD];
         uint8_t *planes[3] = {&yp[0][0], &up[0][0], &vp[0][0]};
-        const int linesize[3] = {BW, BW / 2, BW / 2};
-        kick_video_yuv420(&px[0][0][0], ch, (size_t)BW * ch, BW, BH, planes, linesize);
+        const int linesize[3] = {BW + PAD, BW / 2 + PAD, BW / 2 + PAD};
+        kick_video_yuv420(px, ch, stride, BW, BH, planes, linesize);
         for (int by = 0; by < BH / 2; by++)
             for (int bx = 0; bx < BW / 2; bx++) {
                 const int block = bx % 6;
-                if (block == 5) {
-                    assert_int_equal(yp[2 * by][2 * bx], 63);     /* red */
-                    assert_int_equal(yp[2 * by + 1][2 * bx], 32); /* blue */
-                } else {
-                    for (int k = 0; k < 4; k++)
-                        assert_int_equal(yp[2 * by + k / 2][2 * bx + k % 2], want[block][0]);
+                for (int k = 0; k < 4; k++) {
+                    const int red_or_blue = k == 1 ? 32 : 63; /* the top right one is blue */
+                    assert_int_equal(yp[2 * by + k / 2][2 * bx + k % 2],
+                                     block == 5 ? red_or_blue : want[block][0]);
                 }
                 assert_int_equal(up[by][bx], want[block][1]);
                 assert_int_equal(vp[by][bx], want[block][2]);
