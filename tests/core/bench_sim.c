@@ -21,67 +21,117 @@ static double now(void)
     return ts.tv_sec + 1e-9 * ts.tv_nsec;
 }
 
-static double bench(const char *name, const struct kick_params *p, int repeats)
+/* What a benchmark measures: strikes per second, and the solver's work. */
+struct rate {
+    double per_s, sim_time;
+    long strikes, steps, rhs, roots;
+};
+
+static struct rate measure(const struct kick_params *p, int repeats)
 {
-    long strikes = 0, steps = 0, rhs = 0, roots = 0;
-    double sim_time = 0.0;
+    struct rate r = {0};
     const double t0 = now();
     for (int i = 0; i < repeats; i++) {
         struct kick_trajectory tr;
         kick_simulate(p, NULL, &tr);
-        strikes += (long)tr.n_strikes;
-        steps += tr.cvode_steps;
-        rhs += tr.rhs_evals;
-        roots += tr.root_evals;
-        sim_time += tr.t_end;
+        r.strikes += (long)tr.n_strikes;
+        r.steps += tr.cvode_steps;
+        r.rhs += tr.rhs_evals;
+        r.roots += tr.root_evals;
+        r.sim_time += tr.t_end;
         kick_trajectory_free(&tr);
     }
-    const double wall = now() - t0;
+    r.per_s = r.strikes / (now() - t0);
+    return r;
+}
+
+static void print_rate(const char *name, const struct rate *r)
+{
     printf("%-34s %9.0f heel strikes/s  (%ld strikes in %.3f s wall, %.0f s simulated)\n",
-           name, strikes / wall, strikes, wall, sim_time);
+           name, r->per_s, r->strikes, r->strikes / r->per_s, r->sim_time);
     printf("%-34s %9.1f steps, %.1f RHS and %.1f root evaluations per strike\n", "",
-           (double)steps / strikes, (double)rhs / strikes, (double)roots / strikes);
-    return strikes / wall;
+           (double)r->steps / r->strikes, (double)r->rhs / r->strikes,
+           (double)r->roots / r->strikes);
+}
+
+static double bench(const char *name, const struct kick_params *p, int repeats)
+{
+    const struct rate r = measure(p, repeats);
+    print_rate(name, &r);
+    return r.per_s;
+}
+
+/* Rounds of the method comparison: kick's methods and scipy take turns, and
+ * each keeps its best round, so a machine whose speed drifts with its
+ * neighbours' load (this one's does, by a third within minutes) slows both
+ * sides alike instead of whichever ran in the slow minute. */
+#define ROUNDS 3
+
+/* scipy's strikes per second on the step (and its strike time), 0 when
+ * Debian's python3-scipy is not installed. */
+static double scipy_rate(double *t_strike)
+{
+    FILE *py = popen("/usr/bin/python3 " KICK_SOURCE_ROOT "/tests/core/bench_scipy.py 300 2>/dev/null",
+                     "r");
+    double rate = 0.0;
+    if (!py || fscanf(py, "scipy %lf %lf", &rate, t_strike) != 2 || !(rate > 0.0))
+        rate = 0.0;
+    if (py)
+        pclose(py);
+    return rate;
 }
 
 /* The Figure 3 step alone (one strike) with each integration method, and
  * scipy's DOP853 on the same step (tests/core/bench_scipy.py, Debian's
- * python3-scipy) in the same run, with the strike times they find. */
+ * python3-scipy) in the same run, with the strike times they find: the
+ * best of ROUNDS turns each. */
 static void compare_methods(void)
 {
     static const char *const names[] = {"adams", "dopri"};
-    struct kick_params p;
-    double best = 0.0, t_adams = 0.0;
-    printf("\nthe paper's biped's Figure 3 step (one strike) at rtol = atol = 1e-9, by method:\n");
+    struct kick_params p[2];
+    struct rate best[2] = {{0}};
+    double scipy = 0.0, t_scipy = NAN;
     for (int k = 0; k < 2; k++) {
-        paper_biped(&p);
-        p.run.steps = 1;
-        p.solver.method = (enum kick_method)k;
+        paper_biped(&p[k]);
+        p[k].run.steps = 1;
+        p[k].solver.method = (enum kick_method)k;
+    }
+    for (int round = 0; round < ROUNDS; round++) {
+        for (int k = 0; k < 2; k++) {
+            const struct rate r = measure(&p[k], 5000);
+            if (r.per_s > best[k].per_s)
+                best[k] = r;
+        }
+        double t = NAN;
+        const double rate = scipy_rate(&t);
+        if (rate > scipy) {
+            scipy = rate;
+            t_scipy = t;
+        }
+    }
+    printf("\nthe paper's biped's Figure 3 step (one strike) at rtol = atol = 1e-9, by method"
+           " (best of %d rounds, taken in turn with scipy's):\n", ROUNDS);
+    double t_adams = 0.0, fastest = 0.0;
+    for (int k = 0; k < 2; k++) {
         char label[64];
         snprintf(label, sizeof label, "  solver.method = %s", names[k]);
-        const double rate = bench(label, &p, 5000);
+        print_rate(label, &best[k]);
         struct kick_trajectory tr;
-        kick_simulate(&p, NULL, &tr);
+        kick_simulate(&p[k], NULL, &tr);
         const double ts = tr.n_strikes ? tr.strikes[0].t : NAN;
         kick_trajectory_free(&tr);
         if (k == 0)
             t_adams = ts;
         printf("%-34s strike at t = %.10f s (%+.1e s from adams)\n", "", ts, ts - t_adams);
-        if (k == 0 || rate > best)
-            best = rate;
+        fastest = fmax(fastest, best[k].per_s);
     }
-    FILE *py = popen("/usr/bin/python3 " KICK_SOURCE_ROOT "/tests/core/bench_scipy.py 300 2>/dev/null",
-                     "r");
-    double scipy = 0.0, t_scipy = NAN;
-    if (py && fscanf(py, "scipy %lf %lf", &scipy, &t_scipy) == 2 && scipy > 0.0) {
+    if (scipy > 0.0) {
         printf("  scipy solve_ivp DOP853, same step    %9.1f heel strikes/s, strike at t = "
                "%.10f s (%+.1e s from adams)\n", scipy, t_scipy, t_scipy - t_adams);
-        printf("  kick's fastest method is %.0fx scipy (aim: >= 30x)\n", best / scipy);
+        printf("  kick's fastest method is %.0fx scipy (aim: >= 30x)\n", fastest / scipy);
     } else {
         printf("  scipy: not measured (Debian's python3-scipy is not installed)\n");
     }
-    if (py)
-        pclose(py);
 }
 
 int main(void)
