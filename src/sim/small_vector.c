@@ -122,6 +122,51 @@ static int scale_add_multi(int nvec, sunrealtype *a, N_Vector x, N_Vector *Y, N_
     return 0;
 }
 
+/* Combinations of at most this many vectors are summed here; more (no
+ * method of kick's has that many stages) go to SUNDIALS' own. */
+#define COMBINATION_MAX 16
+
+/* z = sum c[i] X[i], as SUNDIALS' serial vector: a scaling for one vector,
+ * the linear sum for two, else X[0] scaled (or z itself when X[0] is z)
+ * then each c[i] X[i] added in turn. Each element is summed in a register
+ * in that order, so the roundings are the serial vector's; when z is one
+ * of X[1..] that one must be read back half summed, as the serial vector
+ * does, so that case is left to it. ARKODE forms every stage and the
+ * solution with this: a quarter of an explicit step's time in SUNDIALS'
+ * general loops. */
+static int linear_combination(int nvec, sunrealtype *c, N_Vector *X, N_Vector z)
+{
+    if (nvec < 1)
+        return -1;
+    if (nvec == 1) {
+        N_VScale_Serial(c[0], X[0], z);
+        return 0;
+    }
+    if (nvec == 2) {
+        linear_sum(c[0], X[0], c[1], X[1], z);
+        return 0;
+    }
+    if (nvec > COMBINATION_MAX)
+        return N_VLinearCombination_Serial(nvec, c, X, z);
+    const sunrealtype *xd[COMBINATION_MAX];
+    for (int i = 1; i < nvec; i++) {
+        if (X[i] == z)
+            return N_VLinearCombination_Serial(nvec, c, X, z);
+        xd[i] = DATA(X[i]);
+    }
+    const sunindextype n = LENGTH(z);
+    sunrealtype *zd = DATA(z);
+    const sunrealtype *x0 = DATA(X[0]), c0 = c[0];
+    const int onto_z = X[0] == z, keep_z = onto_z && c0 == 1.0;
+    for (sunindextype j = 0; j < n; j++) {
+        sunrealtype sum = keep_z ? zd[j] : onto_z ? zd[j] * c0 : c0 * x0[j];
+        for (int i = 1; i < nvec; i++)
+            sum += c[i] * xd[i][j];
+        zd[j] = sum;
+    }
+    return 0;
+}
+
 int kick_small_vector_ops(N_Vector v)
 {
     if (!v || !v->ops || N_VGetVectorID(v) != SUNDIALS_NVEC_SERIAL)
@@ -130,5 +175,7 @@ int kick_small_vector_ops(N_Vector v)
     v->ops->nvwrmsnorm = wrms_norm;
     if (v->ops->nvscaleaddmulti) /* only where fused operations are on */
         v->ops->nvscaleaddmulti = scale_add_multi;
+    if (v->ops->nvlinearcombination)
+        v->ops->nvlinearcombination = linear_combination;
     return 0;
 }

@@ -1,9 +1,9 @@
 /* small_vector.h - the simulator's state vector with the busiest
- * operations (linear sum, WRMS norm, scale-add-multi) written for vectors
- * of a few numbers, the same arithmetic as SUNDIALS' serial vector bit for
- * bit but without its set-up for long vectors (small_vector.c says how
- * much that is). Vectors cloned from it (CVODE's and ARKODE's own) carry
- * the operations too. */
+ * operations (linear sum, WRMS norm, scale-add-multi, linear combination)
+ * written for vectors of a few numbers, the same arithmetic as SUNDIALS'
+ * serial vector bit for bit but without its set-up for long vectors
+ * (small_vector.c says how much that is). Vectors cloned from it (CVODE's
+ * and ARKODE's own) carry the operations too. */
 #ifndef KICK_SMALL_VECTOR_H
 #define KICK_SMALL_VECTOR_H
 

@@ -2,7 +2,8 @@
  * (sim/small_vector.h) give SUNDIALS' serial results to the last bit: every
  * special case of the linear sum (each rounds differently from a x + b y),
  * with the result in place of either operand or apart, the WRMS norm and
- * the scale-add-multi, on lengths 1 to 7 and values whose products round. */
+ * the scale-add-multi and the linear combination, on lengths 1 to 7 and
+ * values whose products round. */
 #include <math.h>
 #include <setjmp.h>
 #include <stdarg.h>
@@ -154,6 +155,60 @@ static void scale_add_multi_matches(void **state)
     N_VDestroy(x);
 }
 
+/* z = sum c[k] X[k] for 1 to 9 vectors: into z apart, onto X[0] (with c[0]
+ * one, which adds to it, and not, which scales it first), and onto X[2]
+ * (read back half summed); coefficients one, minus one, zero or any. */
+static void linear_combination_matches(void **state)
+{
+    (void)state;
+    enum { MAXV = 9 };
+    int compared = 0;
+    for (sunindextype n = 1; n <= 7; n++) {
+        N_Vector X[MAXV + 1], X2[MAXV + 1];
+        for (int k = 0; k <= MAXV; k++) {
+            X[k] = N_VNew_Serial(n, ctx);
+            X2[k] = N_VNew_Serial(n, ctx);
+        }
+        assert_int_equal(N_VEnableFusedOps_Serial(X2[0], SUNTRUE), 0);
+        assert_int_equal(kick_small_vector_ops(X2[0]), 0);
+        int (*ours)(int, sunrealtype *, N_Vector *, N_Vector) = X2[0]->ops->nvlinearcombination;
+        assert_ptr_not_equal(ours, N_VLinearCombination_Serial);
+        for (int nvec = 1; nvec <= MAXV; nvec++)
+            for (int where = 0; where < 4; where++)
+                for (int rep = 0; rep < 12; rep++) {
+                    if (where == 3 && nvec < 3)
+                        continue;
+                    sunrealtype c[MAXV];
+                    for (int k = 0; k < nvec; k++) {
+                        const int pick = (rep + 3 * k) % 6;
+                        c[k] = pick == 0 ? 1.0 : pick == 1 ? -1.0 : pick == 2 ? 0.0
+                                                                           : random_value();
+                    }
+                    if (where == 1)
+                        c[0] = 1.0;
+                    if (where == 2 && c[0] == 1.0)
+                        c[0] = 0.75;
+                    for (int k = 0; k <= MAXV; k++) {
+                        fill(X[k]);
+                        copy(X2[k], X[k]);
+                    }
+                    /* the result: a vector apart, X[0] or X[2] */
+                    const int out = where == 0 ? MAXV : where == 3 ? 2 : 0;
+                    assert_int_equal(N_VLinearCombination_Serial(nvec, c, X, X[out]), 0);
+                    assert_int_equal(ours(nvec, c, X2, X2[out]), 0);
+                    assert_same_bits(X[out], X2[out], "the linear combination", c[0],
+                                     (double)nvec);
+                    compared++;
+                }
+        assert_int_equal(ours(0, NULL, X2, X2[0]), -1);
+        for (int k = 0; k <= MAXV; k++) {
+            N_VDestroy(X[k]);
+            N_VDestroy(X2[k]);
+        }
+    }
+    assert_int_equal(compared, 7 * (MAXV * 3 + (MAXV - 2)) * 12);
+}
+
 static int setup(void **state)
 {
     (void)state;
@@ -172,6 +227,7 @@ int main(void)
         cmocka_unit_test(linear_sum_matches_every_case),
         cmocka_unit_test(wrms_norm_matches),
         cmocka_unit_test(scale_add_multi_matches),
+        cmocka_unit_test(linear_combination_matches),
     };
     return cmocka_run_group_tests(tests, setup, teardown);
 }
