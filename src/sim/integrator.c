@@ -30,7 +30,8 @@ int kick_integrator_create(struct kick_integrator *it, enum kick_method method, 
             return -1;
         if (CVodeSetErrHandlerFn(mem, pb->error, pb->user) != CV_SUCCESS
             || CVodeInit(mem, pb->f, 0.0, y) != CV_SUCCESS
-            || CVodeSStolerances(mem, pb->rtol, pb->atol) != CV_SUCCESS
+            || (pb->weights ? CVodeWFtolerances(mem, pb->weights)
+                            : CVodeSStolerances(mem, pb->rtol, pb->atol)) != CV_SUCCESS
             || CVodeSetUserData(mem, pb->user) != CV_SUCCESS
             || CVodeSetMaxNumSteps(mem, pb->max_steps) != CV_SUCCESS
             /* a fixed first step, so that the steps CVODE takes (and so the
@@ -52,7 +53,8 @@ int kick_integrator_create(struct kick_integrator *it, enum kick_method method, 
         return -1;
     if (ERKStepSetErrHandlerFn(mem, pb->error, pb->user) != ARK_SUCCESS
         || ERKStepSetTableNum(mem, ARKODE_DORMAND_PRINCE_7_4_5) != ARK_SUCCESS
-        || ERKStepSStolerances(mem, pb->rtol, pb->atol) != ARK_SUCCESS
+        || (pb->weights ? ERKStepWFtolerances(mem, pb->weights)
+                        : ERKStepSStolerances(mem, pb->rtol, pb->atol)) != ARK_SUCCESS
         || ERKStepSetUserData(mem, pb->user) != ARK_SUCCESS
         || ERKStepSetMaxNumSteps(mem, pb->max_steps) != ARK_SUCCESS
         || ERKStepSetInitStep(mem, pb->first_step) != ARK_SUCCESS)

@@ -48,6 +48,9 @@ struct kick_integrator_problem {
     double first_step;        /* s, the first step after every (re)start */
     void *user;
     void (*error)(int code, const char *module, const char *function, char *msg, void *user);
+    /* the error weights from rtol and atol, with the same user data; NULL:
+     * the integrator's own (the same numbers, in more calls) */
+    int (*weights)(N_Vector y, N_Vector w, void *user);
 };
 
 /* Creates the integrator at t = 0 with y. Returns 0, or -1 (free it anyway). */

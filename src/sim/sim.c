@@ -38,6 +38,7 @@
 #include "model/biped.h"
 #include "model/impact.h"
 #include "sim/integrator.h"
+#include "sim/small_vector.h"
 
 #define TIP_MARGIN 1e-6 /* rad past the starting stance angle that is a tip-back */
 #define KICK_FIRST_STEP 1e-6 /* s, CVODE's first step after every (re)start */
@@ -255,6 +256,13 @@ static void add_stats(struct kick_integrator *mem, struct kick_trajectory *tr)
     tr->root_evals += roots_evals;
 }
 
+/* The integrator's error weights from the run's tolerances, in one pass. */
+static int error_weights(N_Vector y, N_Vector w, void *user)
+{
+    const struct sim *s = user;
+    return kick_small_vector_weights(y, w, s->p->solver.rtol, s->p->solver.atol);
+}
+
 /* Sets up the integrator for the first segment; the caller frees it. */
 static int integrator_setup(struct sim *s, SUNContext ctx, N_Vector y, struct kick_integrator *it)
 {
@@ -270,6 +278,7 @@ static int integrator_setup(struct sim *s, SUNContext ctx, N_Vector y, struct ki
         .first_step = KICK_FIRST_STEP,
         .user = s,
         .error = cvode_error,
+        .weights = error_weights,
     };
     return kick_integrator_create(it, s->p->solver.method, ctx, y, &pb);
 }

@@ -167,6 +167,26 @@ static int linear_combination(int nvec, sunrealtype *c, N_Vector *X, N_Vector z)
     return 0;
 }
 
+int kick_small_vector_weights(N_Vector y, N_Vector w, double rtol, double atol)
+{
+    const sunindextype n = LENGTH(y);
+    const sunrealtype *yd = DATA(y);
+    sunrealtype *wd = DATA(w);
+    if (atol == 0.0) { /* only then can a denominator be zero: they look, as here */
+        sunrealtype min = fabs(yd[0]) * rtol + atol;
+        for (sunindextype i = 1; i < n; i++) {
+            const sunrealtype d = fabs(yd[i]) * rtol + atol;
+            if (d < min)
+                min = d;
+        }
+        if (min <= 0.0)
+            return -1;
+    }
+    for (sunindextype i = 0; i < n; i++)
+        wd[i] = 1.0 / (fabs(yd[i]) * rtol + atol);
+    return 0;
+}
+
 int kick_small_vector_ops(N_Vector v)
 {
     if (!v || !v->ops || N_VGetVectorID(v) != SUNDIALS_NVEC_SERIAL)

@@ -13,4 +13,10 @@
  * 0, or -1 when V is not a serial vector. */
 int kick_small_vector_ops(N_Vector v);
 
+/* The error weights W = 1 / (rtol |Y| + atol) in one pass, the numbers
+ * CVODE's and ARKODE's scalar tolerances give (they take |Y|, scale it by
+ * rtol, add atol and invert, four vector operations a step). 0, or -1 when
+ * atol is 0 and some rtol |y| is too (as theirs). */
+int kick_small_vector_weights(N_Vector y, N_Vector w, double rtol, double atol);
+
 #endif

@@ -2,8 +2,8 @@
  * (sim/small_vector.h) give SUNDIALS' serial results to the last bit: every
  * special case of the linear sum (each rounds differently from a x + b y),
  * with the result in place of either operand or apart, the WRMS norm and
- * the scale-add-multi and the linear combination, on lengths 1 to 7 and
- * values whose products round. */
+ * the scale-add-multi, the linear combination and the error weights, on
+ * lengths 1 to 7 and values whose products round. */
 #include <math.h>
 #include <setjmp.h>
 #include <stdarg.h>
@@ -209,6 +209,37 @@ static void linear_combination_matches(void **state)
     assert_int_equal(compared, 7 * (MAXV * 3 + (MAXV - 2)) * 12);
 }
 
+/* The error weights against CVODE's and ARKODE's way to them: |y|, scaled
+ * by rtol, plus atol, inverted; and a zero denominator refused. */
+static void weights_match(void **state)
+{
+    (void)state;
+    static const double tol[][2] = {{1e-9, 1e-9}, {1e-10, 1e-10}, {1e-6, 1e-8}, {3e-4, 0.0}};
+    for (sunindextype n = 1; n <= 7; n++) {
+        N_Vector y = N_VNew_Serial(n, ctx), w = N_VNew_Serial(n, ctx);
+        N_Vector t = N_VNew_Serial(n, ctx), w2 = N_VNew_Serial(n, ctx);
+        for (size_t k = 0; k < sizeof tol / sizeof tol[0]; k++)
+            for (int rep = 0; rep < 50; rep++) {
+                const double rtol = tol[k][0], atol = tol[k][1];
+                fill(y);
+                N_VAbs_Serial(y, t);
+                N_VScale_Serial(rtol, t, t);
+                N_VAddConst_Serial(t, atol, t);
+                N_VInv_Serial(t, w);
+                assert_int_equal(kick_small_vector_weights(y, w2, rtol, atol), 0);
+                assert_same_bits(w, w2, "the error weights", rtol, atol);
+            }
+        N_VConst(0.0, y);
+        assert_int_equal(kick_small_vector_weights(y, w2, 1e-9, 0.0), -1);
+        assert_int_equal(kick_small_vector_weights(y, w2, 1e-9, 1e-9), 0);
+        assert_true(NV_DATA_S(w2)[n - 1] == 1.0 / 1e-9);
+        N_VDestroy(y);
+        N_VDestroy(w);
+        N_VDestroy(t);
+        N_VDestroy(w2);
+    }
+}
+
 static int setup(void **state)
 {
     (void)state;
@@ -228,6 +259,7 @@ int main(void)
         cmocka_unit_test(wrms_norm_matches),
         cmocka_unit_test(scale_add_multi_matches),
         cmocka_unit_test(linear_combination_matches),
+        cmocka_unit_test(weights_match),
     };
     return cmocka_run_group_tests(tests, setup, teardown);
 }
