@@ -1,10 +1,12 @@
 /* bench_lessons.c - the lessons as a teacher runs them (issue 14): every
  * lesson's default pictures (`kick run LESSON`, what the lesson asks for),
- * against the aim of 5 s each on 2 cores, with the PNG frames written and
- * the frame rate that makes; and lesson 5's sweeps (`kick sweep`), against
- * the 8.8 s they took when the issue was filed (aim: 3 times faster,
- * 2.9 s). Renders each lesson once (it takes seconds, so one run's noise
- * is small) and takes the best of three sweeps. Prints; asserts nothing. */
+ * against the aim of 5 s each on 2 cores, with the PNG frames written, the
+ * frame rate that makes and the CPU time used (near twice the wall time on
+ * 2 cores: the pictures are bound by the work, not by waiting); and lesson
+ * 5's sweeps (`kick sweep`), against the 8.8 s they took when the issue was
+ * filed (aim: 3 times faster, 2.9 s). Renders each lesson once (it takes
+ * seconds, so one run's noise is small) and takes the best of three
+ * sweeps. Prints; asserts nothing. */
 #include <dirent.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -80,7 +82,8 @@ int main(void)
         snprintf(lesson, sizeof lesson, "%s/%s", dir, names[i]);
         snprintf(sub, sizeof sub, "%s/%d", out, i);
         char *argv[] = {(char *)kick, "run", lesson, "--out", sub, NULL};
-        const double t = timed(kick, argv);
+        double cpu = 0.0;
+        const double t = timed_cpu(kick, argv, &cpu);
         const long frames = count_png(sub);
         if (t < 0) {
             printf("  %-28s failed\n", names[i]);
@@ -88,8 +91,9 @@ int main(void)
         }
         total += t;
         met += t <= RENDER_AIM;
-        printf("  %-28s %6.1f s  %5ld PNG files, %5.0f a second  %s\n", names[i], t, frames,
-               (double)frames / t, t <= RENDER_AIM ? "met" : "over");
+        printf("  %-28s %6.1f s  %5ld PNG files, %5.0f a second, CPU %5.1f s (%.1f cores busy)  "
+               "%s\n", names[i], t, frames, (double)frames / t, cpu, cpu / t,
+               t <= RENDER_AIM ? "met" : "over");
     }
     printf("  %d of %d lessons within %.0f s; all of them %.1f s\n", met, n, RENDER_AIM, total);
 

@@ -5,6 +5,7 @@
 
 #include <stdio.h>
 #include <stdlib.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <time.h>
 #include <unistd.h>
@@ -16,8 +17,10 @@ static inline double now(void)
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
-/* Seconds of wall time of KICK with ARGV (stdout to /dev/null), or -1. */
-static inline double timed(const char *kick, char *const argv[])
+/* Seconds of wall time of KICK with ARGV (stdout to /dev/null), or -1; and,
+ * when CPU is not NULL, the seconds of CPU (user and system, all its
+ * threads) it used. */
+static inline double timed_cpu(const char *kick, char *const argv[], double *cpu)
 {
     fflush(NULL); /* or the child's freopen writes the parent's buffered lines again */
     const double t0 = now();
@@ -29,9 +32,18 @@ static inline double timed(const char *kick, char *const argv[])
         _exit(127);
     }
     int status;
-    if (pid < 0 || waitpid(pid, &status, 0) < 0 || !WIFEXITED(status) || WEXITSTATUS(status))
+    struct rusage ru;
+    if (pid < 0 || wait4(pid, &status, 0, &ru) < 0 || !WIFEXITED(status) || WEXITSTATUS(status))
         return -1.0;
+    if (cpu)
+        *cpu = (double)ru.ru_utime.tv_sec + 1e-6 * (double)ru.ru_utime.tv_usec
+             + (double)ru.ru_stime.tv_sec + 1e-6 * (double)ru.ru_stime.tv_usec;
     return now() - t0;
+}
+
+static inline double timed(const char *kick, char *const argv[])
+{
+    return timed_cpu(kick, argv, NULL);
 }
 
 /* The best of REPEATS runs: on a shared machine the least disturbed; -1
