@@ -81,7 +81,7 @@ void kick_video_abort(struct kick_video *v);
  * each 2x2 block's mean colour, all rounded to nearest. By hand, not by
  * libswscale: at the accuracy the slides need (full-chroma input, accurate
  * rounding) sws_scale takes 2.8 ms for a 1080p RGBA frame here, this 1.4
- * ms (bench_video, part C). */
+ * ms with AVX2 and 0.8 ms with AVX-512 (bench_video, part C). */
 void kick_video_yuv420(const uint8_t *pixels, int channels, size_t stride, int w, int h,
                        uint8_t *const planes[3], const int linesize[3]);
 

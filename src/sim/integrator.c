@@ -17,6 +17,7 @@ int kick_integrator_create(struct kick_integrator *it, enum kick_method method, 
     it->mem = NULL;
     it->nls = NULL;
     it->f = pb->f;
+    it->n_roots = pb->n_roots;
     /* fused vector operations: a Runge-Kutta step's sums in one call each
      * (dopri: 10,300 -> 13,900 strikes/s on the Figure 3 step, bench_sim);
      * CVODE's Adams updates its history with them too, bit for bit the same
@@ -113,7 +114,7 @@ void kick_integrator_stats(struct kick_integrator *it, long *steps, long *rhs, l
             *steps = n;
         if (CVodeGetNumRhsEvals(it->mem, &n) == CV_SUCCESS)
             *rhs = n;
-        if (CVodeGetNumGEvals(it->mem, &n) == CV_SUCCESS)
+        if (it->n_roots > 0 && CVodeGetNumGEvals(it->mem, &n) == CV_SUCCESS)
             *roots = n;
         return;
     }
@@ -122,7 +123,7 @@ void kick_integrator_stats(struct kick_integrator *it, long *steps, long *rhs, l
         *steps = n;
     if (ERKStepGetNumRhsEvals(it->mem, &fe) == ARK_SUCCESS)
         *rhs = fe;
-    if (ERKStepGetNumGEvals(it->mem, &n) == ARK_SUCCESS)
+    if (it->n_roots > 0 && ERKStepGetNumGEvals(it->mem, &n) == ARK_SUCCESS)
         *roots = n;
 }
 

@@ -33,6 +33,7 @@ struct kick_integrator {
     void *mem;                /* CVODE or ARKODE memory */
     SUNNonlinearSolver nls;   /* CVODE's fixed-point solver (adams), else NULL */
     int (*f)(sunrealtype t, N_Vector y, N_Vector ydot, void *user); /* ERKStepReInit needs it */
+    int n_roots;              /* root functions given (none: no root counts to ask for) */
 };
 
 /* The problem: y' = f(t, y) with user data, n_roots root functions g and

@@ -1,12 +1,12 @@
 /* bench_lessons.c - the lessons as a teacher runs them (issue 14): every
  * lesson's default pictures (`kick run LESSON`, what the lesson asks for),
  * against the aim of 5 s each on 2 cores, with the PNG frames written, the
- * frame rate that makes and the CPU time used (near twice the wall time on
- * 2 cores: the pictures are bound by the work, not by waiting); and lesson
- * 5's sweeps (`kick sweep`), against the 8.8 s they took when the issue was
- * filed (aim: 3 times faster, 2.9 s). Renders each lesson once (it takes
- * seconds, so one run's noise is small) and takes the best of three
- * sweeps. Prints; asserts nothing. */
+ * frame rate that makes and the CPU time used (1.7 to 1.9 times the wall
+ * time for the big lessons on 2 cores: they are bound by the work, not by
+ * waiting); and lesson 5's sweeps (`kick sweep`), against the 8.8 s they
+ * took when the issue was filed (aim: 3 times faster, 2.9 s). Renders each
+ * lesson once (it takes seconds, so one run's noise is small) and takes
+ * the best of three sweeps. Prints; asserts nothing. */
 #include <dirent.h>
 #include <stdio.h>
 #include <stdlib.h>

@@ -16,6 +16,7 @@
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
 
+#include "sim/integrator.h"
 #include "sim/small_vector.h"
 
 static SUNContext ctx;
@@ -240,6 +241,80 @@ static void weights_match(void **state)
     }
 }
 
+/* A small nonlinear system of five numbers (two coupled pendulums and an
+ * accumulated power, like the walker's state), for the integrators. */
+struct toy {
+    double rtol, atol;
+};
+
+static int toy_rhs(sunrealtype t, N_Vector yv, N_Vector dv, void *user)
+{
+    (void)t;
+    (void)user;
+    const sunrealtype *y = NV_DATA_S(yv);
+    sunrealtype *d = NV_DATA_S(dv);
+    d[0] = y[2];
+    d[1] = y[3];
+    d[2] = -sin(y[0]) + 0.3 * sin(y[1] - y[0]);
+    d[3] = -2.0 * sin(y[1]) - 0.3 * sin(y[1] - y[0]);
+    d[4] = y[2] * y[2] + 0.5 * y[3] * y[3];
+    return 0;
+}
+
+static int toy_weights(N_Vector y, N_Vector w, void *user)
+{
+    const struct toy *tp = user;
+    return kick_small_vector_weights(y, w, tp->rtol, tp->atol);
+}
+
+/* Integrates the toy system to t = 20 with METHOD, with kick's weight
+ * function or (WEIGHTS 0) the integrator's scalar tolerances; the state at
+ * the end into Y_END and the steps taken. */
+static long toy_run(enum kick_method method, int weights, sunrealtype y_end[5])
+{
+    struct toy tp = {1e-9, 1e-10};
+    N_Vector y = N_VNew_Serial(5, ctx);
+    static const sunrealtype y0[5] = {0.9, -0.4, 0.0, 1.1, 0.0};
+    memcpy(NV_DATA_S(y), y0, sizeof y0);
+    const struct kick_integrator_problem pb = {
+        .f = toy_rhs,
+        .rtol = tp.rtol,
+        .atol = tp.atol,
+        .max_steps = 100000,
+        .first_step = 1e-6,
+        .user = &tp,
+        .weights = weights ? toy_weights : NULL,
+    };
+    struct kick_integrator it;
+    assert_int_equal(kick_integrator_create(&it, method, ctx, y, &pb), 0);
+    double t = 0.0;
+    assert_int_equal(kick_integrator_step(&it, 20.0, y, &t), KICK_INTEGRATE_REACHED);
+    long steps, rhs, roots;
+    kick_integrator_stats(&it, &steps, &rhs, &roots);
+    memcpy(y_end, NV_DATA_S(y), 5 * sizeof *y_end);
+    kick_integrator_free(&it);
+    N_VDestroy(y);
+    return steps;
+}
+
+/* The integrators with kick's weight function take the steps their own
+ * scalar tolerances take, to the last bit of the state, with both methods
+ * (a weight of other tolerances, or of |y| unscaled, takes other steps). */
+static void integrators_step_alike_with_kick_weights(void **state)
+{
+    (void)state;
+    for (int m = 0; m < 2; m++) {
+        sunrealtype a[5], b[5];
+        const long sa = toy_run((enum kick_method)m, 0, a);
+        const long sb = toy_run((enum kick_method)m, 1, b);
+        print_message("method %d: %ld steps either way\n", m, sa);
+        assert_true(sa > 100);
+        assert_int_equal(sa, sb);
+        if (memcmp(a, b, sizeof a))
+            fail_msg("method %d: the state after t = 20 differs with kick's weights", m);
+    }
+}
+
 static int setup(void **state)
 {
     (void)state;
@@ -260,6 +335,7 @@ int main(void)
         cmocka_unit_test(scale_add_multi_matches),
         cmocka_unit_test(linear_combination_matches),
         cmocka_unit_test(weights_match),
+        cmocka_unit_test(integrators_step_alike_with_kick_weights),
     };
     return cmocka_run_group_tests(tests, setup, teardown);
 }
