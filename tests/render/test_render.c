@@ -5,7 +5,7 @@
  * legs, the floor line for a given slope, phase-portrait curves through
  * the pixels their data maps to, glyphs inside their box. PNG files are
  * read back and compared with the frames rendered in memory, and the same
- * input must give the same bytes twice.
+ * input must give the same pictures twice (the same bytes with zlib).
  */
 #include <stdarg.h>
 #include <stddef.h>
@@ -697,31 +697,56 @@ static void test_run_files_match_memory(void **state)
     synth_free(&tr);
 }
 
-/* Every file of A is in B with the same bytes (and as many files). */
+/* PA and PB hold the same picture: the same pixels always, and the same bytes
+ * where the deflate is zlib's. ISA-L's (the default build) gives a rare frame
+ * other bytes from one run to the next, one match at an equivalent distance
+ * and the same pixels (measured in kick: about one 1080p frame in a thousand;
+ * the README says so), so there only the pixels are held to. SAY: print
+ * what differs. */
+static int same_picture(const char *pa, const char *pb, int say)
+{
+    char err[512];
+    uint8_t *ra = NULL, *rb = NULL;
+    int wa, ha, wb, hb;
+    if (kick_png_read(pa, &ra, &wa, &ha, err, sizeof err)
+        || kick_png_read(pb, &rb, &wb, &hb, err, sizeof err)) {
+        fprintf(stderr, "%s\n", err);
+        free(ra);
+        return 0;
+    }
+    int same = wa == wb && ha == hb && memcmp(ra, rb, (size_t)wa * ha * 3) == 0;
+    free(ra);
+    free(rb);
+    if (!same && say)
+        fprintf(stderr, "%s has other pixels than %s\n", pa, pb);
+    if (same && !KICK_HAVE_ISAL) {
+        uint8_t *da = NULL, *db = NULL;
+        long na = file_bytes(pa, &da), nb = file_bytes(pb, &db);
+        same = na > 0 && na == nb && memcmp(da, db, (size_t)na) == 0;
+        free(da);
+        free(db);
+        if (!same && say)
+            fprintf(stderr, "%s has other bytes than %s\n", pa, pb);
+    }
+    return same;
+}
+
+/* Every frame of A is in B, the same picture (and as many files). */
 static int same_trees(const char *a, const char *b, const char *sub, int *files)
 {
     char pa[1200], pb[1200];
     for (int k = 1;; k++) {
         snprintf(pa, sizeof pa, "%s/%s%sframe_%05d.png", a, sub, *sub ? "/" : "", k);
         snprintf(pb, sizeof pb, "%s/%s%sframe_%05d.png", b, sub, *sub ? "/" : "", k);
-        uint8_t *da = NULL, *db = NULL;
-        long na = file_bytes(pa, &da);
-        if (na < 0)
+        if (access(pa, F_OK) != 0)
             return access(pb, F_OK) != 0;
-        long nb = file_bytes(pb, &db);
-        int same = na == nb && memcmp(da, db, (size_t)na) == 0;
-        free(da);
-        if (nb >= 0)
-            free(db);
-        if (!same) {
-            fprintf(stderr, "%s differs from %s\n", pa, pb);
+        if (!same_picture(pa, pb, 1))
             return 0;
-        }
         (*files)++;
     }
 }
 
-static void test_same_input_same_bytes(void **state)
+static void test_same_input_same_pictures(void **state)
 {
     (void)state;
     struct kick_params p;
@@ -739,14 +764,14 @@ static void test_same_input_same_bytes(void **state)
     for (int v = 0; v < 4; v++)
         assert_true(same_trees(d1, d2, dirs[v], &files));
     assert_true(files > 4 * 30);
+    char f1[1200], f2[1200]; /* and tells two frames of a walk apart */
+    snprintf(f1, sizeof f1, "%s/slide/frame_00001.png", d1);
+    snprintf(f2, sizeof f2, "%s/slide/frame_00010.png", d2);
+    assert_false(same_picture(f1, f2, 0));
     char pa[1200], pb[1200];
-    uint8_t *da = NULL, *db = NULL;
     snprintf(pa, sizeof pa, "%s/poster.png", d1);
     snprintf(pb, sizeof pb, "%s/poster.png", d2);
-    long na = file_bytes(pa, &da), nb = file_bytes(pb, &db);
-    assert_true(na > 0 && na == nb && memcmp(da, db, (size_t)na) == 0);
-    free(da);
-    free(db);
+    assert_true(same_picture(pa, pb, 1));
     remove_tree(d1);
     remove_tree(d2);
     mkdir(d1, 0700);
@@ -1631,7 +1656,7 @@ int main(void)
         cmocka_unit_test(test_png_round_trip),
         cmocka_unit_test(test_png_fast_path_round_trip),
         cmocka_unit_test(test_run_files_match_memory),
-        cmocka_unit_test(test_same_input_same_bytes),
+        cmocka_unit_test(test_same_input_same_pictures),
         cmocka_unit_test(test_stop_flag),
         cmocka_unit_test(test_bad_input),
         cmocka_unit_test(test_frame_clock),
