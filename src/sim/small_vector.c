@@ -127,13 +127,14 @@ static int scale_add_multi(int nvec, sunrealtype *a, N_Vector x, N_Vector *Y, N_
 #define COMBINATION_MAX 16
 
 /* z = sum c[i] X[i], as SUNDIALS' serial vector: a scaling for one vector,
- * the linear sum for two, else X[0] scaled (or z itself when X[0] is z)
- * then each c[i] X[i] added in turn. Each element is summed in a register
- * in that order, so the roundings are the serial vector's; when z is one
- * of X[1..] that one must be read back half summed, as the serial vector
- * does, so that case is left to it. ARKODE forms every stage and the
- * solution with this: a quarter of an explicit step's time in SUNDIALS'
- * general loops. */
+ * the linear sum for two, else c[0] X[0] then each c[i] X[i] added in turn.
+ * Each element is summed in a register in that order, so the roundings are
+ * the serial vector's. (It skips the scaling when X[0] is z and c[0] is 1,
+ * and scales z in place when X[0] is z: the same numbers as c[0] X[0],
+ * since 1 x = x and x c = c x exactly.) When z is one of X[1..] that one
+ * must be read back half summed, as the serial vector does, so that case
+ * is left to it. ARKODE forms every stage and the solution with this: a
+ * quarter of an explicit step's time in SUNDIALS' general loops. */
 static int linear_combination(int nvec, sunrealtype *c, N_Vector *X, N_Vector z)
 {
     if (nvec < 1)
@@ -157,9 +158,8 @@ static int linear_combination(int nvec, sunrealtype *c, N_Vector *X, N_Vector z)
     const sunindextype n = LENGTH(z);
     sunrealtype *zd = DATA(z);
     const sunrealtype *x0 = DATA(X[0]), c0 = c[0];
-    const int onto_z = X[0] == z, keep_z = onto_z && c0 == 1.0;
     for (sunindextype j = 0; j < n; j++) {
-        sunrealtype sum = keep_z ? zd[j] : onto_z ? zd[j] * c0 : c0 * x0[j];
+        sunrealtype sum = c0 * x0[j];
         for (int i = 1; i < nvec; i++)
             sum += c[i] * xd[i][j];
         zd[j] = sum;
@@ -172,18 +172,12 @@ int kick_small_vector_weights(N_Vector y, N_Vector w, double rtol, double atol)
     const sunindextype n = LENGTH(y);
     const sunrealtype *yd = DATA(y);
     sunrealtype *wd = DATA(w);
-    if (atol == 0.0) { /* only then can a denominator be zero: they look, as here */
-        sunrealtype min = fabs(yd[0]) * rtol + atol;
-        for (sunindextype i = 1; i < n; i++) {
-            const sunrealtype d = fabs(yd[i]) * rtol + atol;
-            if (d < min)
-                min = d;
-        }
-        if (min <= 0.0)
+    for (sunindextype i = 0; i < n; i++) {
+        const sunrealtype d = fabs(yd[i]) * rtol + atol;
+        if (d <= 0.0) /* refused, as theirs (W is not used then) */
             return -1;
+        wd[i] = 1.0 / d;
     }
-    for (sunindextype i = 0; i < n; i++)
-        wd[i] = 1.0 / (fabs(yd[i]) * rtol + atol);
     return 0;
 }
 
