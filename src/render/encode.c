@@ -6,6 +6,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/mman.h>
 #include <unistd.h>
 
 #include "kick_config.h"
@@ -48,6 +49,24 @@ struct kick_encoder {
     int stopping, failed;              /* finish() has begun; a write failed */
     char err[512];                     /* the first failure */
 };
+
+/* A frame buffer in 2 MiB pages where the kernel gives them (transparent huge
+ * pages, asked for with madvise, which is all a kernel set to `madvise` gives):
+ * a 1080p RGBA frame is 8 MB, which in 4 KiB pages costs 2,025 page faults when
+ * it is first written and a TLB miss every 4 KiB of each pass over it (the
+ * read-back, the PNG filter, yuv420p). Lesson 4: 31,000 page faults instead of
+ * 56,000, about 5 % less CPU. */
+static uint8_t *frame_alloc(size_t bytes)
+{
+    const size_t huge = (size_t)2 << 20;
+    if (bytes < huge)
+        return malloc(bytes);
+    const size_t size = (bytes + huge - 1) / huge * huge;
+    uint8_t *p = aligned_alloc(huge, size);
+    if (p)
+        (void)madvise(p, size, MADV_HUGEPAGE); /* a hint: without it, small pages */
+    return p;
+}
 
 /* Drops one hold on BUF; the last one puts it back in the pool. Locked. */
 static void unref_buf(struct kick_encoder *e, uint8_t *buf)
@@ -181,7 +200,7 @@ struct kick_encoder *kick_encoder_new(int threads, int buffers, size_t frame_byt
     if (!e->threads || !e->bufs || !e->free_bufs || !e->refs || !e->queue || !e->vqueue)
         goto oom;
     for (int i = 0; i < buffers; i++) {
-        e->bufs[i] = malloc(frame_bytes);
+        e->bufs[i] = frame_alloc(frame_bytes);
         if (!e->bufs[i])
             goto oom;
         e->free_bufs[e->nfree++] = e->bufs[i];
