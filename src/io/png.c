@@ -11,6 +11,9 @@
 #include "kick_config.h"
 #if KICK_HAVE_ISAL
 #include <isa-l/igzip_lib.h>
+#include <pthread.h>
+#include <stdint.h>
+#include <sys/mman.h>
 
 #include "io/clones.h"
 #endif
@@ -117,9 +120,56 @@ KICK_CLONES static void filter_row(const struct write_args *a, int y, uint8_t *o
 }
 
 struct fast_buffers {
-    struct isal_zstream z;
+    struct isal_zstream *z;
     uint8_t *level_buf, *rows, *out;
 };
+
+/* ISA-L 2.30 does not give the same bytes wherever its stream state lies:
+ * what its match finder keeps after the first rows changes with the address
+ * of the isal_zstream in steps of 64 KiB, and now and then (4 of lesson 9's
+ * 2,735 frames with the state one step further on) so does the stream, into
+ * another one as valid. At one address it gives the same bytes in every
+ * process. The heap, which ASLR moves from run to run, would give a frame
+ * other bytes in another run; so the states are two mappings at fixed
+ * addresses, and a file's name says which compresses it, so that a frame
+ * always gets the same one and two frames can still be compressed at once.
+ * Where such an address is taken (another mapping, or a tool like valgrind
+ * that lays memory out its own way) that state comes from the heap, and
+ * only then can a PNG's bytes, never its pixels, change from run to run. */
+#define FAST_STATES 2
+#define FAST_STATE_AT(i) ((uintptr_t)0x7a5000000000u + (uintptr_t)(i) * (16u << 20))
+static struct fast_state {
+    pthread_mutex_t mu;       /* one PNG at a time in this state */
+    struct isal_zstream *z;   /* NULL until first used */
+} fast_states[FAST_STATES] = {{PTHREAD_MUTEX_INITIALIZER, NULL}, {PTHREAD_MUTEX_INITIALIZER, NULL}};
+
+/* The state for the file PATH, locked; NULL when none can be had. */
+static struct fast_state *lock_state(const char *path)
+{
+    const char *base = strrchr(path, '/');
+    unsigned sum = 0;
+    for (const char *c = base ? base + 1 : path; *c; c++)
+        sum += (unsigned char)*c; /* frame_00001.png, frame_00002.png: one, then the other */
+    struct fast_state *st = &fast_states[sum % FAST_STATES];
+    pthread_mutex_lock(&st->mu);
+    if (!st->z) {
+        const size_t size = (sizeof *st->z + 4095) / 4096 * 4096;
+        void *want = (void *)FAST_STATE_AT(st - fast_states); // NOLINT(performance-no-int-to-ptr): the fixed address is the point
+        void *p = mmap(want, size, PROT_READ | PROT_WRITE,
+                       MAP_PRIVATE | MAP_ANONYMOUS | MAP_FIXED_NOREPLACE, -1, 0);
+        if (p != MAP_FAILED && p != want) { /* a kernel that does not know the flag */
+            munmap(p, size);
+            p = MAP_FAILED;
+        }
+        st->z = p != MAP_FAILED ? p : malloc(sizeof *st->z);
+        if (!st->z) {
+            pthread_mutex_unlock(&st->mu);
+            return NULL;
+        }
+    }
+    memset(st->z, 0, sizeof *st->z);
+    return st;
+}
 
 static int encode_fast(png_structp png, png_infop info, FILE *f, const struct write_args *a,
                        struct fast_buffers *b)
@@ -130,7 +180,7 @@ static int encode_fast(png_structp png, png_infop info, FILE *f, const struct wr
     png_set_IHDR(png, info, (png_uint_32)a->w, (png_uint_32)a->h, 8, PNG_COLOR_TYPE_RGB,
                  PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_BASE, PNG_FILTER_TYPE_BASE);
     png_write_info(png, info);
-    struct isal_zstream *z = &b->z;
+    struct isal_zstream *z = b->z;
     isal_deflate_init(z);
     z->level = a->level == 1 ? 1 : 2;
     z->level_buf = b->level_buf;
@@ -168,7 +218,7 @@ static int encode_fast(png_structp png, png_infop info, FILE *f, const struct wr
 /* 0 when A was written by encode_fast; 1 when it is not for it (another
  * filter or level) or its buffers could not be had: libpng's way then. */
 static int try_fast(png_structp png, png_infop info, FILE *f, const struct write_args *a,
-                    int *rc)
+                    const char *path, int *rc)
 {
     if (a->level < 1 || a->level > 3
         || (a->filter != KICK_PNG_FILTER_UP && a->filter != KICK_PNG_FILTER_NONE))
@@ -180,9 +230,13 @@ static int try_fast(png_structp png, png_infop info, FILE *f, const struct write
         b->rows = malloc((n + 1) * FAST_ROWS);
         b->out = malloc(FAST_OUT);
     }
-    const int ok = b && b->level_buf && b->rows && b->out;
-    if (ok)
+    struct fast_state *st = b && b->level_buf && b->rows && b->out ? lock_state(path) : NULL;
+    const int ok = st != NULL;
+    if (ok) {
+        b->z = st->z;
         *rc = encode_fast(png, info, f, a, b);
+        pthread_mutex_unlock(&st->mu);
+    }
     if (b) {
         free(b->level_buf);
         free(b->rows);
@@ -226,7 +280,7 @@ int kick_png_write(const char *path, const uint8_t *rgb, int w, int h, int chann
     }
     int rc = 0;
 #if KICK_HAVE_ISAL
-    if (try_fast(png, info, f, &a, &rc))
+    if (try_fast(png, info, f, &a, path, &rc))
 #endif
         rc = encode(png, info, f, &a);
     png_destroy_write_struct(&png, &info);

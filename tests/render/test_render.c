@@ -5,7 +5,7 @@
  * legs, the floor line for a given slope, phase-portrait curves through
  * the pixels their data maps to, glyphs inside their box. PNG files are
  * read back and compared with the frames rendered in memory, and the same
- * input must give the same pictures twice (the same bytes with zlib).
+ * input must give the same pictures twice, pixels and bytes.
  */
 #include <stdarg.h>
 #include <stddef.h>
@@ -697,12 +697,11 @@ static void test_run_files_match_memory(void **state)
     synth_free(&tr);
 }
 
-/* PA and PB hold the same picture: the same pixels always, and the same bytes
- * where the deflate is zlib's. ISA-L's (the default build) gives a rare frame
- * other bytes from one run to the next, one match at an equivalent distance
- * and the same pixels (measured in kick: about one 1080p frame in a thousand;
- * the README says so), so there only the pixels are held to. SAY: print
- * what differs. */
+/* PA and PB hold the same picture: the same pixels, and the same bytes. With
+ * ISA-L that holds because its compression states keep their addresses for
+ * the whole process (src/io/png.c: its output depends on where its state
+ * lies); the pixels are compared first, so that a failure says which of the
+ * two differs. SAY: print what differs. */
 static int same_picture(const char *pa, const char *pb, int say)
 {
     char err[512];
@@ -719,7 +718,7 @@ static int same_picture(const char *pa, const char *pb, int say)
     free(rb);
     if (!same && say)
         fprintf(stderr, "%s has other pixels than %s\n", pa, pb);
-    if (same && !KICK_HAVE_ISAL) {
+    if (same) {
         uint8_t *da = NULL, *db = NULL;
         long na = file_bytes(pa, &da), nb = file_bytes(pb, &db);
         same = na > 0 && na == nb && memcmp(da, db, (size_t)na) == 0;
