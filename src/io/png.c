@@ -133,9 +133,9 @@ struct fast_buffers {
  * other bytes in another run; so the states are two mappings at fixed
  * addresses, and a file's name says which compresses it, so that a frame
  * always gets the same one and two frames can still be compressed at once.
- * Where such an address is taken (another mapping, or a tool like valgrind
- * that lays memory out its own way) that state comes from the heap, and
- * only then can a PNG's bytes, never its pixels, change from run to run. */
+ * Where such an address is taken (another mapping there) that state comes
+ * from the heap, and only then can a PNG's bytes, never its pixels, change
+ * from run to run. */
 #define FAST_STATES 2
 #define FAST_STATE_AT(i) ((uintptr_t)0x7a5000000000u + (uintptr_t)(i) * (16u << 20))
 static struct fast_state {
