@@ -129,9 +129,9 @@ static int scale_add_multi(int nvec, sunrealtype *a, N_Vector x, N_Vector *Y, N_
 /* z = sum c[i] X[i], as SUNDIALS' serial vector: a scaling for one vector,
  * the linear sum for two, else c[0] X[0] then each c[i] X[i] added in turn.
  * Each element is summed in a register in that order, so the roundings are
- * the serial vector's. (It skips the scaling when X[0] is z and c[0] is 1,
- * and scales z in place when X[0] is z: the same numbers as c[0] X[0],
- * since 1 x = x and x c = c x exactly.) When z is one of X[1..] that one
+ * the serial vector's. (The serial vector skips the scaling when X[0] is z
+ * and c[0] is 1, and scales z in place when X[0] is z: the same numbers as
+ * c[0] X[0], since 1 x = x and x c = c x exactly.) When z is one of X[1..] that one
  * must be read back half summed, as the serial vector does, so that case
  * is left to it. ARKODE forms every stage and the solution with this: a
  * quarter of an explicit step's time in SUNDIALS' general loops. */

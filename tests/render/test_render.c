@@ -766,6 +766,8 @@ static void test_same_input_same_pictures(void **state)
     char f1[1200], f2[1200]; /* and tells two frames of a walk apart */
     snprintf(f1, sizeof f1, "%s/slide/frame_00001.png", d1);
     snprintf(f2, sizeof f2, "%s/slide/frame_00010.png", d2);
+    assert_int_equal(access(f1, R_OK), 0); /* both there: only their pixels may tell them apart */
+    assert_int_equal(access(f2, R_OK), 0);
     assert_false(same_picture(f1, f2, 0));
     char pa[1200], pb[1200];
     snprintf(pa, sizeof pa, "%s/poster.png", d1);
