@@ -259,9 +259,12 @@ static double layout(int face, int px, const char *s, emit_fn emit, void *user)
                 double cx = prev_x + prev->left + prev->w * 0.5;
                 double top = prev->top + 0.08 * px; /* gap above the glyph's ink */
                 double gx = floor(cx - d->w * 0.5 + 0.5);
-                /* emit expects the pen: undo the glyph's own offsets. */
+                /* emit expects the pen: undo the glyph's own offsets. The dot's
+                 * top lands on a whole pixel, like every other glyph's, so its
+                 * quad covers the atlas texel for texel (gl.c samples it
+                 * nearest) and the dot is drawn as FreeType rasterised it. */
                 if (emit)
-                    emit(user, d, gx - d->left, -(top + d->h) + d->top);
+                    emit(user, d, gx - d->left, floor(-(top + d->h) + 0.5) + d->top);
             }
             continue;
         }

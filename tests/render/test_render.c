@@ -524,6 +524,22 @@ static void test_text_inside_its_box(void **state)
     assert_true(dotted.y0 < phi.y0 - 2);
     assert_true(dotted.x0 >= phi.x0 - 1 && dotted.x1 <= phi.x1 + 1);
     assert_true(fabs(dotted.advance - phi.advance) < 1e-9);
+    /* Every glyph quad, the dot's too, lies on whole pixels wherever the
+     * text is put: gl.c samples the glyph atlas nearest, which is exact
+     * only then. */
+    const enum kick_halign align[3] = {KICK_LEFT, KICK_CENTER, KICK_RIGHT};
+    for (int i = 0; i < 12; i++) {
+        const double px = 13 + 3.7 * i, x = 300.37 + 0.29 * i, y = 100.61 - 0.23 * i;
+        memset(&c, 0, sizeof c);
+        assert_int_equal(kick_canvas_begin(&c, W, H, white), 0);
+        kick_text_draw(&c, KICK_FACE_REGULAR, px, x, y, align[i % 3], KICK_MIDDLE, ink,
+                       "\u03c6\u0307", &dotted);
+        kick_canvas_free(&c);
+        if (dotted.x0 != floor(dotted.x0) || dotted.y0 != floor(dotted.y0) ||
+            dotted.x1 != floor(dotted.x1) || dotted.y1 != floor(dotted.y1))
+            fail_msg("%.1f px at (%.2f, %.2f): box %g,%g-%g,%g is not on whole pixels", px, x,
+                     y, dotted.x0, dotted.y0, dotted.x1, dotted.y1);
+    }
 }
 
 /* ---- files --------------------------------------------------------- */
