@@ -203,8 +203,14 @@ int kick_gl_init(char *err, size_t errlen)
     }
     glTexImage2D(GL_TEXTURE_2D, 0, GL_R8, ATLAS_SIZE, ATLAS_SIZE, 0, GL_RED, GL_UNSIGNED_BYTE, zero);
     free(zero);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    /* Nearest, not linear: every glyph quad lies on whole pixels (text.c
+     * rounds each pen and offset), so a fragment's centre is a texel's
+     * centre and both filters read the same value (all nine lessons'
+     * outputs are byte-identical either way). llvmpipe samples the atlas
+     * for every fragment, shapes too, and its bilinear filter cost about
+     * 0.3-0.8 ms of CPU on a 1080p frame. */
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
 
