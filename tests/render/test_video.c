@@ -496,6 +496,29 @@ static void video_frames_are_bt709_limited_range_with_2x2_chroma(void **state)
                 assert_int_equal(vp[by][bx], want[block][2]);
             }
     }
+    /* Random colours, random alpha: RGBA (read as whole words) gives the
+     * same planes as RGB (read byte by byte), to the last code. */
+    enum { RW = 256, RH = 6 };
+    static uint8_t rgb[RH][RW * 3], rgba[RH][RW * 4];
+    static uint8_t planes3[3][RH * RW], planes4[3][RH * RW];
+    uint32_t seed = 12345;
+    for (int y = 0; y < RH; y++)
+        for (int x = 0; x < RW; x++)
+            for (int c = 0; c < 4; c++) {
+                seed = seed * 1664525u + 1013904223u;
+                const uint8_t byte = (uint8_t)(seed >> 24);
+                rgba[y][4 * x + c] = byte;
+                if (c < 3)
+                    rgb[y][3 * x + c] = byte;
+            }
+    const int ls[3] = {RW, RW / 2, RW / 2};
+    uint8_t *p3[3] = {planes3[0], planes3[1], planes3[2]};
+    uint8_t *p4[3] = {planes4[0], planes4[1], planes4[2]};
+    kick_video_yuv420(&rgb[0][0], 3, RW * 3, RW, RH, p3, ls);
+    kick_video_yuv420(&rgba[0][0], 4, RW * 4, RW, RH, p4, ls);
+    assert_memory_equal(planes3[0], planes4[0], RW * RH);
+    assert_memory_equal(planes3[1], planes4[1], RW / 2 * RH / 2);
+    assert_memory_equal(planes3[2], planes4[2], RW / 2 * RH / 2);
 }
 
 int main(void)
