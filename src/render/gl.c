@@ -203,8 +203,8 @@ int kick_gl_init(char *err, size_t errlen)
     }
     glTexImage2D(GL_TEXTURE_2D, 0, GL_R8, ATLAS_SIZE, ATLAS_SIZE, 0, GL_RED, GL_UNSIGNED_BYTE, zero);
     free(zero);
-    /* Nearest, not linear: every glyph quad lies on whole pixels (text.c
-     * rounds each pen and offset), so a fragment's centre is a texel's
+    /* Nearest, not linear: every glyph quad lies on whole pixels (text.c's
+     * emit_glyph puts it there), so a fragment's centre is a texel's
      * centre and both filters read the same value (all nine lessons'
      * outputs are byte-identical either way). llvmpipe samples the atlas
      * for every fragment, shapes too, and its bilinear filter cost about

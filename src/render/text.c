@@ -259,12 +259,9 @@ static double layout(int face, int px, const char *s, emit_fn emit, void *user)
                 double cx = prev_x + prev->left + prev->w * 0.5;
                 double top = prev->top + 0.08 * px; /* gap above the glyph's ink */
                 double gx = floor(cx - d->w * 0.5 + 0.5);
-                /* emit expects the pen: undo the glyph's own offsets. The dot's
-                 * top lands on a whole pixel, like every other glyph's, so its
-                 * quad covers the atlas texel for texel (gl.c samples it
-                 * nearest) and the dot is drawn as FreeType rasterised it. */
+                /* emit expects the pen: undo the glyph's own offsets. */
                 if (emit)
-                    emit(user, d, gx - d->left, floor(-(top + d->h) + 0.5) + d->top);
+                    emit(user, d, gx - d->left, -(top + d->h) + d->top);
             }
             continue;
         }
@@ -300,12 +297,16 @@ struct draw_ctx {
     struct kick_text_box *box;
 };
 
+/* Every glyph's quad lands on whole pixels (the pens are rounded already; the
+ * dot above a letter is not): its quad then covers the atlas texel for texel,
+ * which gl.c's nearest sampling needs, and the glyph is drawn as FreeType
+ * rasterised it. */
 static void emit_glyph(void *user, const struct glyph *g, double x, double y)
 {
     struct draw_ctx *d = user;
     if (g->w <= 0 || g->h <= 0)
         return;
-    double x0 = d->ox + x + g->left, y0 = d->oy + y - g->top;
+    double x0 = d->ox + floor(x + 0.5) + g->left, y0 = d->oy + floor(y + 0.5) - g->top;
     double x1 = x0 + g->w, y1 = y0 + g->h;
     double inv = 1.0 / t.atlas;
     if (d->c)
