@@ -119,11 +119,6 @@ KICK_CLONES static void filter_row(const struct write_args *a, int y, uint8_t *o
         pack_row(cur, above, 3, a->w, out + 1);
 }
 
-struct fast_buffers {
-    struct isal_zstream *z;
-    uint8_t *level_buf, *rows, *out;
-};
-
 /* ISA-L 2.30 does not give the same bytes wherever its stream state lies:
  * what its match finder keeps after the first rows changes with the address
  * of the isal_zstream in steps of 64 KiB, and now and then (4 of lesson 9's
@@ -141,10 +136,14 @@ struct fast_buffers {
 static struct fast_state {
     pthread_mutex_t mu;       /* one PNG at a time in this state */
     struct isal_zstream *z;   /* NULL until first used */
-} fast_states[FAST_STATES] = {{PTHREAD_MUTEX_INITIALIZER, NULL}, {PTHREAD_MUTEX_INITIALIZER, NULL}};
+    uint8_t *level_buf, *out; /* its buffers, kept for the process's life */
+    uint8_t *rows;            /* FAST_ROWS filtered rows, rows_size bytes */
+    size_t rows_size;
+} fast_states[FAST_STATES] = {{.mu = PTHREAD_MUTEX_INITIALIZER}, {.mu = PTHREAD_MUTEX_INITIALIZER}};
 
-/* The state for the file PATH, locked; NULL when none can be had. */
-static struct fast_state *lock_state(const char *path)
+/* The state (with its buffers) for the file PATH, whose FAST_ROWS filtered
+ * rows take ROWS_SIZE bytes, locked; NULL when none can be had. */
+static struct fast_state *lock_state(const char *path, size_t rows_size)
 {
     const char *base = strrchr(path, '/');
     unsigned sum = 0;
@@ -162,17 +161,26 @@ static struct fast_state *lock_state(const char *path)
             p = MAP_FAILED;
         }
         st->z = p != MAP_FAILED ? p : malloc(sizeof *st->z);
-        if (!st->z) {
-            pthread_mutex_unlock(&st->mu);
-            return NULL;
-        }
+    }
+    if (!st->level_buf)
+        st->level_buf = malloc(ISAL_DEF_LVL2_DEFAULT);
+    if (!st->out)
+        st->out = malloc(FAST_OUT);
+    if (st->rows_size < rows_size) {
+        free(st->rows);
+        st->rows = malloc(rows_size);
+        st->rows_size = st->rows ? rows_size : 0;
+    }
+    if (!st->z || !st->level_buf || !st->out || !st->rows) {
+        pthread_mutex_unlock(&st->mu);
+        return NULL;
     }
     memset(st->z, 0, sizeof *st->z);
     return st;
 }
 
 static int encode_fast(png_structp png, png_infop info, FILE *f, const struct write_args *a,
-                       struct fast_buffers *b)
+                       struct fast_state *st)
 {
     if (setjmp(png_jmpbuf(png)))
         return -1;
@@ -180,21 +188,21 @@ static int encode_fast(png_structp png, png_infop info, FILE *f, const struct wr
     png_set_IHDR(png, info, (png_uint_32)a->w, (png_uint_32)a->h, 8, PNG_COLOR_TYPE_RGB,
                  PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_BASE, PNG_FILTER_TYPE_BASE);
     png_write_info(png, info);
-    struct isal_zstream *z = b->z;
+    struct isal_zstream *z = st->z;
     isal_deflate_init(z);
     z->level = a->level == 1 ? 1 : 2;
-    z->level_buf = b->level_buf;
+    z->level_buf = st->level_buf;
     z->level_buf_size = ISAL_DEF_LVL2_DEFAULT;
     z->gzip_flag = IGZIP_ZLIB;
     z->flush = NO_FLUSH;
-    z->next_out = b->out;
+    z->next_out = st->out;
     z->avail_out = FAST_OUT;
     const size_t row = 1 + (size_t)a->w * 3;
     for (int y0 = 0; y0 < a->h; y0 += FAST_ROWS) {
         const int y1 = y0 + FAST_ROWS < a->h ? y0 + FAST_ROWS : a->h;
         for (int y = y0; y < y1; y++)
-            filter_row(a, y, b->rows + (size_t)(y - y0) * row);
-        z->next_in = b->rows;
+            filter_row(a, y, st->rows + (size_t)(y - y0) * row);
+        z->next_in = st->rows;
         z->avail_in = (uint32_t)((size_t)(y1 - y0) * row);
         z->end_of_stream = y1 == a->h;
         for (;;) {
@@ -203,8 +211,8 @@ static int encode_fast(png_structp png, png_infop info, FILE *f, const struct wr
             const int done = z->end_of_stream ? z->internal_state.state == ZSTATE_END
                                               : z->avail_in == 0;
             if (z->avail_out == 0 || (done && z->end_of_stream)) {
-                png_write_chunk(png, (png_const_bytep) "IDAT", b->out, FAST_OUT - z->avail_out);
-                z->next_out = b->out;
+                png_write_chunk(png, (png_const_bytep) "IDAT", st->out, FAST_OUT - z->avail_out);
+                z->next_out = st->out;
                 z->avail_out = FAST_OUT;
             }
             if (done)
@@ -223,27 +231,12 @@ static int try_fast(png_structp png, png_infop info, FILE *f, const struct write
     if (a->level < 1 || a->level > 3
         || (a->filter != KICK_PNG_FILTER_UP && a->filter != KICK_PNG_FILTER_NONE))
         return 1;
-    const size_t n = (size_t)a->w * 3;
-    struct fast_buffers *b = calloc(1, sizeof *b);
-    if (b) {
-        b->level_buf = malloc(ISAL_DEF_LVL2_DEFAULT);
-        b->rows = malloc((n + 1) * FAST_ROWS);
-        b->out = malloc(FAST_OUT);
-    }
-    struct fast_state *st = b && b->level_buf && b->rows && b->out ? lock_state(path) : NULL;
-    const int ok = st != NULL;
-    if (ok) {
-        b->z = st->z;
-        *rc = encode_fast(png, info, f, a, b);
-        pthread_mutex_unlock(&st->mu);
-    }
-    if (b) {
-        free(b->level_buf);
-        free(b->rows);
-        free(b->out);
-        free(b);
-    }
-    return ok ? 0 : 1;
+    struct fast_state *st = lock_state(path, (1 + (size_t)a->w * 3) * FAST_ROWS);
+    if (!st)
+        return 1;
+    *rc = encode_fast(png, info, f, a, st);
+    pthread_mutex_unlock(&st->mu);
+    return 0;
 }
 #endif
 
