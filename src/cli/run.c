@@ -121,7 +121,48 @@ static int write_run(const struct kick_lesson *L, const struct kick_run *r,
     return KICK_EXIT_OK;
 }
 
+/* The lesson's side-by-side at OUT/<lesson>/: its frames and each video. */
+static const struct {
+    unsigned picture;
+    const char *name;
+} lesson_slide_outputs[] = {
+    {KICK_PIC_SLIDE, KICK_DIR_SLIDE},
+    {KICK_PIC_MP4, KICK_FILE_SLIDE_MP4},
+    {KICK_PIC_WEBM, KICK_FILE_SLIDE_WEBM},
+    {KICK_PIC_GIF, KICK_FILE_SLIDE_GIF},
+};
+
 #if KICK_HAVE_RENDER
+/* With one run drawn (render.c leaves the runs with render.pictures = none
+ * off it), the side-by-side is that run's slide again, frame for frame and
+ * pixel for pixel (test_render holds the two equal). The run has just
+ * written its slide/ and videos, so they are hard-linked into the
+ * side-by-side's places instead of being drawn and encoded a second time.
+ * FRAMES: the side-by-side's PNG frames go into OD. 0 when done; -1 when a
+ * file could not be linked (or the run wrote no slide/ frames), and OD
+ * may then hold some of them. */
+static int link_lesson_slide(const struct kick_lesson *L, const struct kick_run *run,
+                             const struct kick_params *p, const struct kick_outdir *od,
+                             int frames, int videos, const struct run_opts *o)
+{
+    if (frames) {
+        const char *from[2] = {run->name, KICK_DIR_SLIDE};
+        if (!(p->render.pictures & KICK_PIC_SLIDE) || kick_outdir_link_from(od, from, 2))
+            return -1;
+    }
+    for (size_t k = 1; videos && k < sizeof lesson_slide_outputs / sizeof lesson_slide_outputs[0];
+         k++) {
+        if (!(p->render.pictures & lesson_slide_outputs[k].picture))
+            continue;
+        char err[512];
+        const char *to[2] = {L->stem, lesson_slide_outputs[k].name};
+        const char *from[2] = {run->name, lesson_slide_outputs[k].name};
+        if (kick_outdir_link_file(o->out, to, 2, from, 2, err, sizeof err))
+            return -1;
+    }
+    return 0;
+}
+
 /* The lesson's side-by-side: PNG frames in OUT/<lesson>/slide/ (swapped in
  * whole) when the first run asks for slide, and OUT/<lesson>/slide.mp4,
  * .webm, .gif (each replaced once complete) for the videos it asks for. */
@@ -151,12 +192,30 @@ static int write_lesson_slide(const struct kick_lesson *L, struct kick_trajector
         kick_cli_say_kept(o->out, &folder);
         return KICK_EXIT_FAILED;
     }
-    const struct kick_render_status st = {&kick_stop_signal, isatty(STDERR_FILENO)};
-    const struct kick_render_module *R = kick_cli_renderer(err, sizeof err);
-    int rc = !R ? -1 : R->lesson(L->title ? L->title : L->stem, in, n,
-                                frames ? od.tmp_path : NULL,
-                                params[0].render.pictures & KICK_PIC_VIDEOS ? video_dir : NULL,
-                                &st, err, sizeof err);
+    const int videos = (params[0].render.pictures & KICK_PIC_VIDEOS) != 0;
+    size_t drawn = 0, one = 0;
+    for (size_t i = 0; i < n; i++)
+        if (params[i].render.pictures) {
+            drawn++;
+            one = i;
+        }
+    int rc = drawn == 1 ? link_lesson_slide(L, runs[one], &params[one], &od, frames, videos, o)
+                        : -1;
+    if (rc != 0) {
+        if (drawn == 1 && frames) { /* drawn after all, into a clean folder */
+            kick_outdir_abort(&od);
+            if (kick_outdir_begin(o->out, folder.part, folder.n, &od, err, sizeof err)) {
+                fprintf(stderr, "kick: %s\n", err);
+                kick_cli_say_kept(o->out, &folder);
+                return KICK_EXIT_FAILED;
+            }
+        }
+        const struct kick_render_status st = {&kick_stop_signal, isatty(STDERR_FILENO)};
+        const struct kick_render_module *R = kick_cli_renderer(err, sizeof err);
+        rc = !R ? -1 : R->lesson(L->title ? L->title : L->stem, in, n,
+                                 frames ? od.tmp_path : NULL, videos ? video_dir : NULL, &st, err,
+                                 sizeof err);
+    }
     if (rc != 0 || kick_stop_signal) {
         if (frames)
             kick_outdir_abort(&od);
@@ -174,17 +233,6 @@ static int write_lesson_slide(const struct kick_lesson *L, struct kick_trajector
     return KICK_EXIT_OK;
 }
 #endif
-
-/* The lesson's side-by-side at OUT/<lesson>/: its frames and each video. */
-static const struct {
-    unsigned picture;
-    const char *name;
-} lesson_slide_outputs[] = {
-    {KICK_PIC_SLIDE, KICK_DIR_SLIDE},
-    {KICK_PIC_MP4, KICK_FILE_SLIDE_MP4},
-    {KICK_PIC_WEBM, KICK_FILE_SLIDE_WEBM},
-    {KICK_PIC_GIF, KICK_FILE_SLIDE_GIF},
-};
 
 /* The side-by-side shows the lesson's runs as they were when it was drawn.
  * Once one of them is replaced, its earlier outputs that this command did

@@ -289,6 +289,85 @@ int kick_outdir_keep_all_but(const struct kick_outdir *od, const char *skip)
     return keep_old(od, NULL, skip);
 }
 
+/* Opens the real folder names[0]/.../names[n-1] below folder FD (FD itself,
+ * duplicated, when n is 0), following no symbolic link. -1 with errno set. */
+static int open_below(int fd, const char *const *names, size_t n)
+{
+    int cur = dup(fd);
+    for (size_t i = 0; i < n && cur >= 0; i++) {
+        int sub = openat(cur, names[i], O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
+        const int e = errno;
+        close(cur);
+        errno = e;
+        cur = sub;
+    }
+    return cur;
+}
+
+int kick_outdir_link_from(const struct kick_outdir *od, const char *const *from, size_t n)
+{
+    int src = open_below(od->parent_fd, from, n);
+    if (src < 0)
+        return -1;
+    int to = openat(od->parent_fd, od->tmp_name, O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
+    int rc = to < 0 ? -1 : keep_tree(src, to, NULL);
+    const int e = errno;
+    if (to >= 0)
+        close(to);
+    close(src);
+    errno = e;
+    return rc;
+}
+
+/* The path OUT/dirs[0]/.../dirs[n-1] for messages. */
+static void shown_path(char *shown, size_t len, const char *out_root, const char *const *dirs,
+                       size_t n)
+{
+    size_t at = (size_t)snprintf(shown, len, "%s", out_root);
+    for (size_t i = 0; i < n && at < len; i++)
+        at += (size_t)snprintf(shown + at, len - at, "/%s", dirs[i]);
+}
+
+int kick_outdir_link_file(const char *out_root, const char *const *dirs, size_t n,
+                          const char *const *from, size_t nfrom, char *err, size_t errlen)
+{
+    if (check_names(out_root, dirs, n, err, errlen)
+        || check_names(out_root, from, nfrom, err, errlen))
+        return -1;
+    int root = open(out_root, O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    int fd = root < 0 ? -1 : open_below(root, dirs, n - 1);
+    int src = fd < 0 ? -1 : open_below(fd, from, nfrom - 1);
+    const char *name = from[nfrom - 1];
+    char tmp[128];
+    snprintf(tmp, sizeof tmp, ".%s.link-%ld", dirs[n - 1], (long)getpid());
+    struct stat st;
+    int rc = -1;
+    if (src >= 0 && fstatat(src, name, &st, AT_SYMLINK_NOFOLLOW) == 0 && !S_ISREG(st.st_mode)) {
+        errno = EINVAL; /* only a file is linked, never a link or a folder */
+    } else if (src >= 0) {
+        unlinkat(fd, tmp, 0); /* one left by an earlier process of this number */
+        rc = linkat(src, name, fd, tmp, 0);
+        if (rc == 0 && (rc = renameat(fd, tmp, fd, dirs[n - 1])) != 0) {
+            const int e = errno;
+            unlinkat(fd, tmp, 0);
+            errno = e;
+        }
+    }
+    if (rc != 0) {
+        const int e = errno;
+        char shown[KICK_PATH_MAX];
+        shown_path(shown, sizeof shown, out_root, dirs, n);
+        snprintf(err, errlen, "%s: cannot make it a link to %s: %s", shown, name, strerror(e));
+    }
+    if (src >= 0)
+        close(src);
+    if (fd >= 0)
+        close(fd);
+    if (root >= 0)
+        close(root);
+    return rc;
+}
+
 int kick_outdir_commit(struct kick_outdir *od, char *err, size_t errlen)
 {
     int rc = renameat2(od->parent_fd, od->tmp_name, od->parent_fd, od->name, RENAME_EXCHANGE);
@@ -343,13 +422,11 @@ int kick_outdir_remove(const char *out_root, const char *const *dirs, size_t n, 
         snprintf(err, errlen, "%s: cannot open the output folder: %s", out_root, strerror(errno));
         return -1;
     }
-    for (size_t i = 0; i + 1 < n; i++) {
-        int sub = openat(fd, dirs[i], O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
-        close(fd);
-        if (sub < 0)
-            return 0; /* not there, or not a real folder: nothing of ours below */
-        fd = sub;
-    }
+    int sub = open_below(fd, dirs, n - 1);
+    close(fd);
+    if (sub < 0)
+        return 0; /* not there, or not a real folder: nothing of ours below */
+    fd = sub;
     const char *name = dirs[n - 1];
     struct stat st;
     int rc = 0;
@@ -367,9 +444,7 @@ int kick_outdir_remove(const char *out_root, const char *const *dirs, size_t n, 
     if (rc < 0) {
         const int e = errno;
         char shown[KICK_PATH_MAX];
-        size_t len = (size_t)snprintf(shown, sizeof shown, "%s", out_root);
-        for (size_t i = 0; i < n && len < sizeof shown; i++)
-            len += (size_t)snprintf(shown + len, sizeof shown - len, "/%s", dirs[i]);
+        shown_path(shown, sizeof shown, out_root, dirs, n);
         snprintf(err, errlen, "%s: cannot remove it: %s", shown, strerror(e));
     }
     close(fd);

@@ -52,6 +52,22 @@ int kick_outdir_keep_file(const struct kick_outdir *od, const char *file);
  * output, -1 otherwise. */
 int kick_outdir_keep_all_but(const struct kick_outdir *od, const char *skip);
 
+/* Fills the temporary folder with hard links to every file of FROM, a real
+ * folder given by its names below the folder that will hold the result
+ * (from[0]/.../from[n-1]; folders inside it are recreated, symbolic links
+ * neither followed nor kept): for an output that is another one's files
+ * again, as a lesson's side-by-side of one run is that run's slide/. 0, or
+ * -1 with errno set, when the temporary folder may hold some of the links. */
+int kick_outdir_link_from(const struct kick_outdir *od, const char *const *from, size_t n);
+
+/* Makes the file OUT/dirs[0]/.../dirs[n-1] a hard link to the file
+ * OUT/dirs[0]/.../dirs[n-2]/from[0]/.../from[nfrom-1] (the side-by-side's
+ * slide.mp4 of one run is that run's), replacing what was there in one
+ * step: linked under a temporary name, then renamed over it. The rules of
+ * kick_outdir_begin hold. 0, or -1 with a message (nothing was replaced). */
+int kick_outdir_link_file(const char *out_root, const char *const *dirs, size_t n,
+                          const char *const *from, size_t nfrom, char *err, size_t errlen);
+
 /* Swaps the temporary folder into place. Returns 0, or -1 with a message
  * (the temporary folder is then removed and the old output stays). */
 int kick_outdir_commit(struct kick_outdir *od, char *err, size_t errlen);

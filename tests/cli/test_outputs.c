@@ -399,6 +399,61 @@ static void stale_side_by_side_is_removed(void **state)
 #endif
 }
 
+/* The inode of OUT/FILE, or 0 when there is none. */
+static ino_t inode_of(const char *out, const char *file)
+{
+    char path[1200];
+    snprintf(path, sizeof path, "%s/%s", out, file);
+    struct stat st;
+    return stat(path, &st) == 0 ? st.st_ino : 0;
+}
+
+/* With one run drawn (the other draws no pictures) the side-by-side is that
+ * run's slide: its frames and video are the run's files, hard-linked, not
+ * drawn and encoded again; a second `kick run` links the new ones. */
+static void one_run_side_by_side_links_the_run_s_files(void **state)
+{
+    (void)state;
+#if KICK_HAVE_RENDER
+    char lesson[600], out[600];
+    lesson_file(lesson, sizeof lesson, "single",
+                "[render]\nwidth = 64\nheight = 64\nfps = 10\n"
+#if KICK_HAVE_VIDEO
+                "pictures = slide poster mp4\n"
+#else
+                "pictures = slide poster\n"
+#endif
+                QUICK_WALKER
+                QUICK_RUN("a")
+                QUICK_RUN("quiet") "render.pictures = none\n");
+    snprintf(out, sizeof out, "%s/single-out", tmp_root);
+    for (int round = 0; round < 2; round++) {
+        assert_int_equal(kick(NULL, NULL, "run '%s' --out '%s'", lesson, out), 0);
+        int frames = 0;
+        for (int k = 1;; k++, frames++) {
+            char own[100], side[100];
+            snprintf(own, sizeof own, "single/a/slide/frame_%05d.png", k);
+            snprintf(side, sizeof side, "single/slide/frame_%05d.png", k);
+            const ino_t a = inode_of(out, own), b = inode_of(out, side);
+            if (!a && !b)
+                break;
+            if (a != b)
+                fail_msg("round %d: %s is inode %lu, %s is %lu", round, side,
+                         (unsigned long)b, own, (unsigned long)a);
+        }
+        assert_true(frames > 10);
+        const ino_t a = inode_of(out, "single/a/slide.mp4");
+        assert_true(a == inode_of(out, "single/slide.mp4"));
+        assert_true(!KICK_HAVE_VIDEO || a != 0);
+        char *t = tree(out);
+        assert_null(strstr(t, "/.")); /* no temporary name left */
+        free(t);
+    }
+#else
+    skip();
+#endif
+}
+
 /* ---- failed writes ---------------------------------------------------------- */
 
 /* Asserts what a failed write leaves: exit 1, no success line on stdout, the
@@ -663,6 +718,7 @@ int main(void)
         cmocka_unit_test(reserved_run_names_are_refused_at_their_line),
         cmocka_unit_test(no_subcommand_writes_into_another_s_folder),
         cmocka_unit_test(stale_side_by_side_is_removed),
+        cmocka_unit_test(one_run_side_by_side_links_the_run_s_files),
         cmocka_unit_test(out_naming_a_file_fails_without_a_success_line),
         cmocka_unit_test(full_disk_fails_cleanly_and_keeps_the_previous_output),
         cmocka_unit_test(read_only_folder_fails_cleanly),

@@ -1504,6 +1504,39 @@ static void test_a_run_without_pictures_is_left_off_the_slide(void **state)
     synth_free(&c);
 }
 
+/* A side-by-side of one run (the other draws no pictures) is that run's own
+ * slide, frame for frame and pixel for pixel: `kick run` hard-links the
+ * run's slide/ and videos into the side-by-side's places on that ground
+ * (cli/run.c), so a slide that drew the two apart must fail here. */
+static void test_a_one_run_side_by_side_is_the_run_s_slide(void **state)
+{
+    (void)state;
+    struct kick_params p, none;
+    synth_params(&p, 480, 270, 10, 1);
+    none = p;
+    none.render.pictures = 0;
+    struct kick_trajectory a, b;
+    assert_int_equal(synth_walk(&a, &p, &(struct synth_opts){3, 0.36, 0.05, 0}), 0);
+    assert_int_equal(synth_walk(&b, &p, &(struct synth_opts){6, 0.4, 0, 1}), 0);
+    const struct kick_render_run_input in[2] = {{"a", &p, &a, "a (a label)"},
+                                                {"hidden", &none, &b, NULL}};
+    char *d1 = make_tmp(), *d2 = make_tmp(), err[512], side[1200];
+    struct kick_render_status st = {NULL, 0};
+    assert_int_equal(kick_render_run("One", &in[0], d1, &st, err, sizeof err), 0);
+    snprintf(side, sizeof side, "%s/slide", d2);
+    assert_int_equal(mkdir(side, 0700), 0);
+    assert_int_equal(kick_render_lesson_slide("One", in, 2, side, &st, err, sizeof err), 0);
+    int files = 0;
+    assert_true(same_trees(d1, d2, "slide", &files));
+    assert_true(files > 20);
+    remove_tree(d1);
+    remove_tree(d2);
+    free(d1);
+    free(d2);
+    synth_free(&a);
+    synth_free(&b);
+}
+
 /* Left and right ink columns of rows Y0..Y1 (not background). */
 static void ink_span(const struct picture *p, int x0, int x1, int y0, int y1, int *l, int *r)
 {
@@ -1691,6 +1724,7 @@ int main(void)
         cmocka_unit_test(test_energy_push_and_strike_drawn_apart),
         cmocka_unit_test(test_own_or_shared_axes),
         cmocka_unit_test(test_a_run_without_pictures_is_left_off_the_slide),
+        cmocka_unit_test(test_a_one_run_side_by_side_is_the_run_s_slide),
         cmocka_unit_test(test_scaled_units_label_time_and_energy),
     };
     return cmocka_run_group_tests_name("render", tests, group_setup, group_teardown);
