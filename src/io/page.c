@@ -369,13 +369,21 @@ static const struct page_run *poster_run(const struct page_lesson *pl)
     return NULL;
 }
 
+/* 1 when run R is on the lesson's side-by-side: it is in OUT and draws
+ * pictures (render.c leaves a run with render.pictures = none off it, as
+ * lesson 6's run for its sweep only). */
+static int on_slide(const struct page_run *r)
+{
+    return r->present && r->p->render.pictures != 0;
+}
+
 static void write_run_names(FILE *f, const struct page_lesson *pl, int json)
 {
     size_t n = 0, k = 0;
     for (size_t i = 0; i < pl->n_runs; i++)
-        n += pl->runs[i].present;
+        n += on_slide(&pl->runs[i]);
     for (size_t i = 0; i < pl->n_runs; i++) {
-        if (!pl->runs[i].present)
+        if (!on_slide(&pl->runs[i]))
             continue;
         k++;
         fputs(k == 1 ? "" : k == n ? " and " : ", ", f);
@@ -398,14 +406,20 @@ static int write_data(FILE *f, const struct page_lesson *pl)
     if (pl->slide_frames > 0 || lesson_video) {
         const struct kick_params *clock = pl->n_runs ? pl->runs[0].p : NULL;
         double t_end = 0.0;
+        size_t shown = 0;
         for (size_t i = 0; i < pl->n_runs; i++)
-            if (pl->runs[i].present && pl->runs[i].t_end > t_end)
-                t_end = pl->runs[i].t_end;
+            if (on_slide(&pl->runs[i])) {
+                shown++;
+                if (pl->runs[i].t_end > t_end)
+                    t_end = pl->runs[i].t_end;
+            }
         fputs("{\"label\":\"All runs side by side\",\"dir\":\"" KICK_DIR_SLIDE "/\",\"alt\":\"", f);
-        fputs("The runs ", f);
+        fputs(shown == 1 ? "The run " : "The runs ", f);
         write_run_names(f, pl, 1);
-        fputs(" side by side on one time base: each walker, its phase portrait and its leg "
-              "angles over time\"", f);
+        fputs(shown == 1 ? ": the walker, its phase portrait and its leg angles over time\""
+                         : " side by side on one time base: each walker, its phase portrait and "
+                           "its leg angles over time\"",
+              f);
         fprintf(f, ",\"frames\":%ld", pl->slide_frames);
         if (clock)
             json_clock(f, clock);
@@ -417,7 +431,7 @@ static int write_data(FILE *f, const struct page_lesson *pl)
         fputs(",\"marks\":[", f);
         int first = 1;
         for (size_t i = 0; i < pl->n_runs; i++)
-            if (pl->runs[i].present)
+            if (on_slide(&pl->runs[i]))
                 json_marks(f, &pl->runs[i], &first);
         fputs("]}", f);
         n_sources++;

@@ -219,6 +219,57 @@ static void fixpoint_picture_is_linked_when_the_search_drew_one(void **state)
     still_is_linked_when_present("fixpoint.png");
 }
 
+/* A run that draws no pictures is not on the side-by-side (render.c leaves
+ * it off), so the side-by-side's timeline has none of its strikes or its
+ * fall, its time does not lengthen the side-by-side's, and its text does
+ * not name it; its own card stays. */
+static void a_run_without_pictures_is_not_on_the_side_by_side_s_timeline(void **state)
+{
+    (void)state;
+    static const char text[] =
+        "[render]\nfps = 25\n"
+        "[run a]\nphi1 = 0.2\ndphi1 = -2.165\nphi2 = 0.2\ndphi2 = 0\nsteps = 3\nduration = 2\n"
+        "[run quiet]\nphi1 = 0.2\ndphi1 = -2.165\nphi2 = 0.2\ndphi2 = 0\nsteps = 3\n"
+        "duration = 2\nrender.pictures = none\n";
+    struct kick_lesson L;
+    struct kick_diags d = {0};
+    assert_int_equal(kick_lesson_load_text("hide.lesson", text, strlen(text), &L, &d), 0);
+    kick_diags_free(&d);
+    dir("hide");
+    dir("hide/a");
+    dir("hide/quiet");
+    dir("hide/slide");
+    put("hide/a/summary.txt", "run = a\nsteps = 2\noutcome = walking\nt_end = 0.5\n");
+    put("hide/a/steps.csv", "step,t,phi1_pre\n1,0.25,0.1\n2,0.4,0.1\n");
+    put("hide/quiet/summary.txt", "run = quiet\nsteps = 1\noutcome = fell\nreason = fell: quiet\n"
+                                  "t_end = 3.5\n");
+    put("hide/quiet/steps.csv", "step,t,phi1_pre\n1,1.75,0.1\n");
+    for (int k = 1; k <= 3; k++) {
+        char rel[64];
+        snprintf(rel, sizeof rel, "hide/slide/frame_%05d.png", k);
+        put(rel, "png");
+    }
+    char err[512] = "";
+    assert_int_equal(kick_page_write_lesson(out, &L, NULL, NULL, 0, err, sizeof err), 0);
+    char *page = slurp("hide/index.html");
+    assert_non_null(page);
+    assert_non_null(strstr(page, "id=\"run-quiet\"")); /* its card and results */
+    const char *data = strstr(page, "id=\"kick-data\">");
+    assert_non_null(data);
+    assert_non_null(strstr(data, "{\"label\":\"All runs side by side\",\"dir\":\"slide/\","
+                                 "\"alt\":\"The run a: the walker, its phase portrait"));
+    assert_non_null(strstr(data, "\"t_end\":0.5"));
+    assert_null(strstr(data, "3.5"));
+    assert_int_equal(count(data, "\"kind\":\"strike\""), 2);
+    assert_null(strstr(data, "\"run\":\"quiet\""));
+    assert_null(strstr(data, "fell: quiet"));
+    free(page);
+    kick_lesson_free(&L);
+    char cmd[400]; /* the other tests' OUT holds one lesson */
+    snprintf(cmd, sizeof cmd, "rm -rf '%s/hide'", out);
+    assert_int_equal(system(cmd), 0);
+}
+
 static void no_pictures_no_page(void **state)
 {
     (void)state;
@@ -305,6 +356,7 @@ int main(void)
         cmocka_unit_test(lesson_page_escapes_the_lesson_and_shows_the_runs_in_out),
         cmocka_unit_test(settings_of_the_runs_just_made_set_the_frame_clock),
         cmocka_unit_test(no_pictures_no_page),
+        cmocka_unit_test(a_run_without_pictures_is_not_on_the_side_by_side_s_timeline),
         cmocka_unit_test(energy_picture_is_linked_when_the_run_wrote_one),
         cmocka_unit_test(fixpoint_picture_is_linked_when_the_search_drew_one),
         cmocka_unit_test(index_lists_kick_pages_in_name_order_and_checks_posters),
