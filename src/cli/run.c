@@ -133,8 +133,8 @@ static const struct {
 };
 
 #if KICK_HAVE_RENDER
-/* With one run drawn (render.c leaves the runs with render.pictures = none
- * off it), the side-by-side is that run's slide again, frame for frame and
+/* With one run drawn (kick_params_on_slide: render.c leaves the runs with
+ * render.pictures = none off it), the side-by-side is that run's slide again, frame for frame and
  * pixel for pixel (test_render holds the two equal). The run has just
  * written its slide/ and videos, so they are hard-linked into the
  * side-by-side's places instead of being drawn and encoded a second time.
@@ -195,7 +195,7 @@ static int write_lesson_slide(const struct kick_lesson *L, struct kick_trajector
     const int videos = (params[0].render.pictures & KICK_PIC_VIDEOS) != 0;
     size_t drawn = 0, one = 0;
     for (size_t i = 0; i < n; i++)
-        if (params[i].render.pictures) {
+        if (kick_params_on_slide(&params[i])) {
             drawn++;
             one = i;
         }
@@ -366,7 +366,7 @@ static int run_lesson(const char *path, const struct run_opts *o)
      * render.pictures changed what it draws) makes the earlier one stale. */
     int drawn = 0;
     for (size_t i = 0; i < n; i++)
-        drawn += runs[i]->params.render.pictures != 0;
+        drawn += kick_params_on_slide(&runs[i]->params);
     const int replaced = drawn > 0 || !o->frames || sets_pictures(&o->sets);
     const unsigned slide_pictures = KICK_PIC_SLIDE | KICK_PIC_VIDEOS;
     const int slide = status == KICK_EXIT_OK && o->frames && n > 1 && drawn > 0

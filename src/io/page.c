@@ -370,11 +370,10 @@ static const struct page_run *poster_run(const struct page_lesson *pl)
 }
 
 /* 1 when run R is on the lesson's side-by-side: it is in OUT and draws
- * pictures (render.c leaves a run with render.pictures = none off it, as
- * lesson 6's run for its sweep only). */
+ * pictures (kick_params_on_slide). */
 static int on_slide(const struct page_run *r)
 {
-    return r->present && r->p->render.pictures != 0;
+    return r->present && kick_params_on_slide(r->p);
 }
 
 static void write_run_names(FILE *f, const struct page_lesson *pl, int json)

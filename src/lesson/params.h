@@ -142,6 +142,16 @@ static inline struct kick_drive_settings kick_params_drives(const struct kick_pa
     };
 }
 
+/* 1 when a run with settings P is on its lesson's side-by-side slide: it
+ * draws pictures (render.pictures = none leaves a run off it, as lesson 6's
+ * run for its sweep only). The renderer draws by it, `kick run` links the
+ * side-by-side of one such run to that run's files by it, and the page
+ * marks the side-by-side's timeline by it. */
+static inline int kick_params_on_slide(const struct kick_params *p)
+{
+    return p->render.pictures != 0;
+}
+
 /* The defaults every lesson starts from (the paper's biped, level floor). */
 void kick_params_default(struct kick_params *p);
 
