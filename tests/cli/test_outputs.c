@@ -47,6 +47,14 @@ static void lesson_file(char *path, size_t n, const char *name, const char *text
     "[run " name "]\nsteps = 2\nduration = 8\nphi1 = 0.2\ndphi1 = -0.2\nphi2 = 0.2\n"      \
     "dphi2 = 0.18\n"
 
+/* Small pictures for the side-by-side tests: the slide's frames, the
+ * poster and, in a build with video, slide.mp4. */
+#if KICK_HAVE_VIDEO
+#define QUICK_SLIDES "[render]\nwidth = 64\nheight = 64\nfps = 10\npictures = slide poster mp4\n"
+#else
+#define QUICK_SLIDES "[render]\nwidth = 64\nheight = 64\nfps = 10\npictures = slide poster\n"
+#endif
+
 /* ---- --set ---------------------------------------------------------------- */
 
 /* phi1 and phi2 raised together are a valid start in either order: the
@@ -321,13 +329,7 @@ static void stale_side_by_side_is_removed(void **state)
 #if KICK_HAVE_RENDER
     char lesson[600], out[600], page[700], outside[600];
     lesson_file(lesson, sizeof lesson, "stale",
-                "[render]\nwidth = 64\nheight = 64\nfps = 10\n"
-#if KICK_HAVE_VIDEO
-                "pictures = slide poster mp4\n"
-#else
-                "pictures = slide poster\n"
-#endif
-                QUICK_WALKER
+                QUICK_SLIDES QUICK_WALKER
                 QUICK_RUN("a")
                 QUICK_RUN("b")
                 QUICK_RUN("quiet") "render.pictures = none\n");
@@ -417,13 +419,7 @@ static void one_run_side_by_side_links_the_run_s_files(void **state)
 #if KICK_HAVE_RENDER
     char lesson[600], out[600];
     lesson_file(lesson, sizeof lesson, "single",
-                "[render]\nwidth = 64\nheight = 64\nfps = 10\n"
-#if KICK_HAVE_VIDEO
-                "pictures = slide poster mp4\n"
-#else
-                "pictures = slide poster\n"
-#endif
-                QUICK_WALKER
+                QUICK_SLIDES QUICK_WALKER
                 QUICK_RUN("a")
                 QUICK_RUN("quiet") "render.pictures = none\n");
     snprintf(out, sizeof out, "%s/single-out", tmp_root);
