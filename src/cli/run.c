@@ -134,13 +134,14 @@ static const struct {
 
 #if KICK_HAVE_RENDER
 /* With one run drawn (kick_params_on_slide: render.c leaves the runs with
- * render.pictures = none off it), the side-by-side is that run's slide again, frame for frame and
- * pixel for pixel (test_render holds the two equal). The run has just
- * written its slide/ and videos, so they are hard-linked into the
- * side-by-side's places instead of being drawn and encoded a second time.
- * FRAMES: the side-by-side's PNG frames go into OD. 0 when done; -1 when a
- * file could not be linked (or the run wrote no slide/ frames), and OD
- * may then hold some of them. */
+ * render.pictures = none off it), the side-by-side is that run's slide
+ * again, frame for frame and pixel for pixel (test_render holds the two
+ * equal). The run has just written its slide/ and videos, so they are
+ * hard-linked into the side-by-side's places instead of being drawn and
+ * encoded a second time. FRAMES: the side-by-side's PNG frames go into OD.
+ * 0 when done; -1 when a file could not be linked (a file system without
+ * hard links, or a run that wrote no slide/ frames), and OD may then hold
+ * some of them: the caller draws the side-by-side after all. */
 static int link_lesson_slide(const struct kick_lesson *L, const struct kick_run *run,
                              const struct kick_params *p, const struct kick_outdir *od,
                              int frames, int videos, const struct run_opts *o)
@@ -150,6 +151,7 @@ static int link_lesson_slide(const struct kick_lesson *L, const struct kick_run 
         if (!(p->render.pictures & KICK_PIC_SLIDE) || kick_outdir_link_from(od, from, 2))
             return -1;
     }
+    /* the videos: the table's entries after the frames' */
     for (size_t k = 1; videos && k < sizeof lesson_slide_outputs / sizeof lesson_slide_outputs[0];
          k++) {
         if (!(p->render.pictures & lesson_slide_outputs[k].picture))
