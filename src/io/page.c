@@ -360,13 +360,25 @@ static void json_videos(FILE *f, const char *dir, int mp4, int webm)
     fputc(']', f);
 }
 
-/* The first run with a poster, or NULL. */
+/* The poster that stands for the lesson (the page's still, the index's
+ * card): the first run with a poster that kept walking, else the first run
+ * with a poster, else NULL. A lesson that sets a run that falls beside one
+ * that walks (lesson 4: the paper's proposal, then the push-off) is about
+ * the one that walks. */
 static const struct page_run *poster_run(const struct page_lesson *pl)
 {
-    for (size_t i = 0; i < pl->n_runs; i++)
-        if (pl->runs[i].has[RF_POSTER])
-            return &pl->runs[i];
-    return NULL;
+    const struct page_run *first = NULL;
+    for (size_t i = 0; i < pl->n_runs; i++) {
+        const struct page_run *r = &pl->runs[i];
+        if (!r->has[RF_POSTER])
+            continue;
+        const char *outcome = kv_get(r->kv, r->n_kv, "outcome");
+        if (outcome && !strcmp(outcome, "walking"))
+            return r;
+        if (!first)
+            first = r;
+    }
+    return first;
 }
 
 /* 1 when run R is on the lesson's side-by-side: it is in OUT and draws

@@ -270,6 +270,56 @@ static void a_run_without_pictures_is_not_on_the_side_by_side_s_timeline(void **
     assert_int_equal(system(cmd), 0);
 }
 
+/* The page's still and the poster the index shows (its kick-poster line)
+ * are of the first run that kept walking: a lesson that sets a fall beside a
+ * walk (lesson 4) is about the walk. With no run walking, the first run's. */
+static void the_lesson_s_poster_is_of_the_first_run_that_walked(void **state)
+{
+    (void)state;
+    static const char text[] =
+        "[run down]\nphi1 = 0.2\ndphi1 = -2.165\nphi2 = 0.2\ndphi2 = 0\nsteps = 3\n"
+        "[run up]\nphi1 = 0.2\ndphi1 = -2.165\nphi2 = 0.2\ndphi2 = 0\nsteps = 3\n"
+        "[run also]\nphi1 = 0.2\ndphi1 = -2.165\nphi2 = 0.2\ndphi2 = 0\nsteps = 3\n";
+    struct kick_lesson L;
+    struct kick_diags d = {0};
+    assert_int_equal(kick_lesson_load_text("walk.lesson", text, strlen(text), &L, &d), 0);
+    kick_diags_free(&d);
+    dir("walk");
+    const char *names[] = {"down", "up", "also"};
+    for (int i = 0; i < 3; i++) {
+        char rel[64], sum[128];
+        snprintf(rel, sizeof rel, "walk/%s", names[i]);
+        dir(rel);
+        snprintf(rel, sizeof rel, "walk/%s/poster.png", names[i]);
+        put(rel, "png");
+        snprintf(rel, sizeof rel, "walk/%s/summary.txt", names[i]);
+        snprintf(sum, sizeof sum, "run = %s\nsteps = 1\noutcome = %s\nt_end = 0.5\n", names[i],
+                 i == 0 ? "fell" : "walking");
+        put(rel, sum);
+    }
+    char err[512] = "";
+    assert_int_equal(kick_page_write_lesson(out, &L, NULL, NULL, 0, err, sizeof err), 0);
+    char *page = slurp("walk/index.html");
+    assert_non_null(page);
+    assert_non_null(strstr(page, "<meta name=\"kick-poster\" content=\"up/poster.png\">"));
+    assert_non_null(strstr(page, "<img class=\"still\" src=\"up/poster.png\""));
+    assert_null(strstr(page, "content=\"down/poster.png\""));
+    free(page);
+    /* no run walked: the first one's */
+    put("walk/up/summary.txt", "run = up\nsteps = 1\noutcome = fell\nt_end = 0.5\n");
+    put("walk/also/summary.txt", "run = also\nsteps = 1\noutcome = fell\nt_end = 0.5\n");
+    assert_int_equal(kick_page_write_lesson(out, &L, NULL, NULL, 0, err, sizeof err), 0);
+    page = slurp("walk/index.html");
+    assert_non_null(page);
+    assert_non_null(strstr(page, "<meta name=\"kick-poster\" content=\"down/poster.png\">"));
+    assert_non_null(strstr(page, "<img class=\"still\" src=\"down/poster.png\""));
+    free(page);
+    kick_lesson_free(&L);
+    char cmd[400]; /* the other tests' OUT holds one lesson */
+    snprintf(cmd, sizeof cmd, "rm -rf '%s/walk'", out);
+    assert_int_equal(system(cmd), 0);
+}
+
 static void no_pictures_no_page(void **state)
 {
     (void)state;
@@ -357,6 +407,7 @@ int main(void)
         cmocka_unit_test(settings_of_the_runs_just_made_set_the_frame_clock),
         cmocka_unit_test(no_pictures_no_page),
         cmocka_unit_test(a_run_without_pictures_is_not_on_the_side_by_side_s_timeline),
+        cmocka_unit_test(the_lesson_s_poster_is_of_the_first_run_that_walked),
         cmocka_unit_test(energy_picture_is_linked_when_the_run_wrote_one),
         cmocka_unit_test(fixpoint_picture_is_linked_when_the_search_drew_one),
         cmocka_unit_test(index_lists_kick_pages_in_name_order_and_checks_posters),
