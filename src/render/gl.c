@@ -139,6 +139,15 @@ int kick_gl_init(char *err, size_t errlen)
 {
     if (g.ctx)
         return 0;
+    /* llvmpipe rasterizes in this thread, not in threads of its own (one per
+     * core by default), unless the user's environment says otherwise. While
+     * frames are drawn, the encoder threads keep every core busy, so
+     * llvmpipe's threads only added hand-overs (a barrier each frame) and
+     * contention. Lesson 4, 4 alternating rounds: 5.81 s against 6.04 s,
+     * CPU 10.4 s against 10.9 s; with PNG frames only 3.25 s against 3.75 s.
+     * The pixels do not depend on it. Set here, before any thread of kick's
+     * is started: getenv is not safe against a setenv in another thread. */
+    (void)setenv("LP_NUM_THREADS", "0", 0);
     const int attribs[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 0,
                            OSMESA_STENCIL_BITS, 0, OSMESA_PROFILE, OSMESA_COMPAT_PROFILE,
                            OSMESA_CONTEXT_MAJOR_VERSION, 2, OSMESA_CONTEXT_MINOR_VERSION, 1, 0};
