@@ -112,14 +112,31 @@ static int teardown(void **state)
     return system(cmd) == 0 ? 0 : -1;
 }
 
-static void load(struct kick_lesson *L)
+/* A lesson from TEXT, as NAME. */
+static void load_text(const char *name, const char *text, struct kick_lesson *L)
 {
     struct kick_diags d = {0};
-    int rc = kick_lesson_load_text("lesson.lesson", lesson_text, strlen(lesson_text), L, &d);
+    int rc = kick_lesson_load_text(name, text, strlen(text), L, &d);
     if (rc)
         kick_diags_print(&d, stderr);
     kick_diags_free(&d);
     assert_int_equal(rc, 0);
+}
+
+/* The lesson OUT holds (setup). */
+static void load(struct kick_lesson *L)
+{
+    load_text("lesson.lesson", lesson_text, L);
+}
+
+/* The other tests' OUT holds one lesson: a test that makes another removes
+ * it, whether it passed or not (so that a failure stays its own). */
+static int remove_other_lessons(void **state)
+{
+    (void)state;
+    char cmd[700];
+    snprintf(cmd, sizeof cmd, "rm -rf '%s/hide' '%s/walk'", out, out);
+    return system(cmd) == 0 ? 0 : -1;
 }
 
 static void lesson_page_escapes_the_lesson_and_shows_the_runs_in_out(void **state)
@@ -232,9 +249,7 @@ static void a_run_without_pictures_is_not_on_the_side_by_side_s_timeline(void **
         "[run quiet]\nphi1 = 0.2\ndphi1 = -2.165\nphi2 = 0.2\ndphi2 = 0\nsteps = 3\n"
         "duration = 2\nrender.pictures = none\n";
     struct kick_lesson L;
-    struct kick_diags d = {0};
-    assert_int_equal(kick_lesson_load_text("hide.lesson", text, strlen(text), &L, &d), 0);
-    kick_diags_free(&d);
+    load_text("hide.lesson", text, &L);
     dir("hide");
     dir("hide/a");
     dir("hide/quiet");
@@ -265,9 +280,6 @@ static void a_run_without_pictures_is_not_on_the_side_by_side_s_timeline(void **
     assert_null(strstr(data, "fell: quiet"));
     free(page);
     kick_lesson_free(&L);
-    char cmd[400]; /* the other tests' OUT holds one lesson */
-    snprintf(cmd, sizeof cmd, "rm -rf '%s/hide'", out);
-    assert_int_equal(system(cmd), 0);
 }
 
 /* The page's still and the poster the index shows (its kick-poster line)
@@ -281,9 +293,7 @@ static void the_lesson_s_poster_is_of_the_first_run_that_walked(void **state)
         "[run up]\nphi1 = 0.2\ndphi1 = -2.165\nphi2 = 0.2\ndphi2 = 0\nsteps = 3\n"
         "[run also]\nphi1 = 0.2\ndphi1 = -2.165\nphi2 = 0.2\ndphi2 = 0\nsteps = 3\n";
     struct kick_lesson L;
-    struct kick_diags d = {0};
-    assert_int_equal(kick_lesson_load_text("walk.lesson", text, strlen(text), &L, &d), 0);
-    kick_diags_free(&d);
+    load_text("walk.lesson", text, &L);
     dir("walk");
     const char *names[] = {"down", "up", "also"};
     for (int i = 0; i < 3; i++) {
@@ -315,9 +325,6 @@ static void the_lesson_s_poster_is_of_the_first_run_that_walked(void **state)
     assert_non_null(strstr(page, "<img class=\"still\" src=\"down/poster.png\""));
     free(page);
     kick_lesson_free(&L);
-    char cmd[400]; /* the other tests' OUT holds one lesson */
-    snprintf(cmd, sizeof cmd, "rm -rf '%s/walk'", out);
-    assert_int_equal(system(cmd), 0);
 }
 
 static void no_pictures_no_page(void **state)
@@ -406,8 +413,10 @@ int main(void)
         cmocka_unit_test(lesson_page_escapes_the_lesson_and_shows_the_runs_in_out),
         cmocka_unit_test(settings_of_the_runs_just_made_set_the_frame_clock),
         cmocka_unit_test(no_pictures_no_page),
-        cmocka_unit_test(a_run_without_pictures_is_not_on_the_side_by_side_s_timeline),
-        cmocka_unit_test(the_lesson_s_poster_is_of_the_first_run_that_walked),
+        cmocka_unit_test_teardown(a_run_without_pictures_is_not_on_the_side_by_side_s_timeline,
+                                  remove_other_lessons),
+        cmocka_unit_test_teardown(the_lesson_s_poster_is_of_the_first_run_that_walked,
+                                  remove_other_lessons),
         cmocka_unit_test(energy_picture_is_linked_when_the_run_wrote_one),
         cmocka_unit_test(fixpoint_picture_is_linked_when_the_search_drew_one),
         cmocka_unit_test(index_lists_kick_pages_in_name_order_and_checks_posters),
