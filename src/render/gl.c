@@ -143,10 +143,12 @@ int kick_gl_init(char *err, size_t errlen)
      * core by default), unless the user's environment says otherwise. While
      * frames are drawn, the encoder threads keep every core busy, so
      * llvmpipe's threads only added hand-overs (a barrier each frame) and
-     * contention. Lesson 4, 4 alternating rounds: 5.81 s against 6.04 s,
-     * CPU 10.4 s against 10.9 s; with PNG frames only 3.25 s against 3.75 s.
-     * The pixels do not depend on it. Set here, before any thread of kick's
-     * is started: getenv is not safe against a setenv in another thread. */
+     * contention. PNG frames without video, 4 alternating rounds: lesson 4
+     * 3.41 s against 3.75 s, lesson 9 9.74 s against 10.32 s; drawing and
+     * reading back alone (bench slide) 528 frames/s against 434; the default
+     * pictures, with MP4, within the noise. The pixels do not depend on it.
+     * The commands call this before they start threads of their own: getenv
+     * elsewhere is not safe against a setenv. */
     (void)setenv("LP_NUM_THREADS", "0", 0);
     const int attribs[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 0,
                            OSMESA_STENCIL_BITS, 0, OSMESA_PROFILE, OSMESA_COMPAT_PROFILE,
