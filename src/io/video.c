@@ -380,15 +380,7 @@ static int out_open(struct kick_video *v, struct out *o, const char *dir, const 
         cc->gop_size = (int)lround(KEYFRAME_SECONDS * s->fps);
         if (cc->gop_size < 1)
             cc->gop_size = 1;
-        /* On two cores or fewer, x264 on one thread: its own choice there is
-         * three frame threads and a lookahead, which contend with the PNG
-         * encoders and the drawing for the same two cores and wait for each
-         * other's rows. One thread takes 7-8 % less CPU (lessons 4, 5, 8, 9,
-         * alternating rounds) and lesson 4 0.3-0.65 s less time; the video is
-         * as good (lesson 4's pushed_off: PSNR 46.8408 against 46.8410 dB,
-         * 80 bytes smaller). On more cores, x264's own choice. */
-        const long cores = sysconf(_SC_NPROCESSORS_ONLN);
-        cc->thread_count = cores > 0 && cores <= 2 ? 1 : 0;
+        cc->thread_count = 0; /* as many as the encoder finds useful */
     }
     if (fmt == KICK_VIDEO_MP4) {
         av_opt_set(cc->priv_data, "preset", X264_PRESET, 0);
