@@ -139,15 +139,24 @@ static int remove_other_lessons(void **state)
     return system(cmd) == 0 ? 0 : -1;
 }
 
+/* Writes lesson L's page from what OUT/STEM holds (no runs just made) and
+ * returns its text, to be freed. */
+static char *written_page(const struct kick_lesson *L, const char *stem)
+{
+    char err[512] = "", rel[128];
+    assert_int_equal(kick_page_write_lesson(out, L, NULL, NULL, 0, err, sizeof err), 0);
+    snprintf(rel, sizeof rel, "%s/index.html", stem);
+    char *page = slurp(rel);
+    assert_non_null(page);
+    return page;
+}
+
 static void lesson_page_escapes_the_lesson_and_shows_the_runs_in_out(void **state)
 {
     (void)state;
     struct kick_lesson L;
     load(&L);
-    char err[512] = "";
-    assert_int_equal(kick_page_write_lesson(out, &L, NULL, NULL, 0, err, sizeof err), 0);
-    char *page = slurp("lesson/index.html");
-    assert_non_null(page);
+    char *page = written_page(&L, "lesson");
     assert_non_null(strstr(page, "<h1>&lt;b&gt;T&lt;/b&gt; &amp; &quot;more&quot;</h1>"));
     assert_non_null(strstr(page, "<title>&lt;b&gt;T&lt;/b&gt; &amp; &quot;more&quot;</title>"));
     assert_null(strstr(page, "<b>T"));
@@ -199,16 +208,14 @@ static void still_is_linked_when_present(const char *file)
 {
     struct kick_lesson L;
     load(&L);
-    char err[512] = "", rel[300], want[700];
-    assert_int_equal(kick_page_write_lesson(out, &L, NULL, NULL, 0, err, sizeof err), 0);
-    char *page = slurp("lesson/index.html");
+    char rel[300], want[700];
+    char *page = written_page(&L, "lesson");
     assert_null(strstr(page, file));
     free(page);
 
     snprintf(rel, sizeof rel, "lesson/a/%s", file);
     put(rel, "png");
-    assert_int_equal(kick_page_write_lesson(out, &L, NULL, NULL, 0, err, sizeof err), 0);
-    page = slurp("lesson/index.html");
+    page = written_page(&L, "lesson");
     const char *card = strstr(page, "id=\"run-a\"");
     assert_non_null(card);
     snprintf(want, sizeof want, "<a href=\"a/%s\"><img src=\"a/%s\"", file, file);
@@ -264,10 +271,7 @@ static void a_run_without_pictures_is_not_on_the_side_by_side_s_timeline(void **
         snprintf(rel, sizeof rel, "hide/slide/frame_%05d.png", k);
         put(rel, "png");
     }
-    char err[512] = "";
-    assert_int_equal(kick_page_write_lesson(out, &L, NULL, NULL, 0, err, sizeof err), 0);
-    char *page = slurp("hide/index.html");
-    assert_non_null(page);
+    char *page = written_page(&L, "hide");
     assert_non_null(strstr(page, "id=\"run-quiet\"")); /* its card and results */
     const char *data = strstr(page, "id=\"kick-data\">");
     assert_non_null(data);
@@ -307,10 +311,7 @@ static void the_lesson_s_poster_is_of_the_first_run_that_walked(void **state)
                  i == 0 ? "fell" : "walking");
         put(rel, sum);
     }
-    char err[512] = "";
-    assert_int_equal(kick_page_write_lesson(out, &L, NULL, NULL, 0, err, sizeof err), 0);
-    char *page = slurp("walk/index.html");
-    assert_non_null(page);
+    char *page = written_page(&L, "walk");
     assert_non_null(strstr(page, "<meta name=\"kick-poster\" content=\"up/poster.png\">"));
     assert_non_null(strstr(page, "<img class=\"still\" src=\"up/poster.png\""));
     assert_null(strstr(page, "content=\"down/poster.png\""));
@@ -318,9 +319,7 @@ static void the_lesson_s_poster_is_of_the_first_run_that_walked(void **state)
     /* no run walked: the first one's */
     put("walk/up/summary.txt", "run = up\nsteps = 1\noutcome = fell\nt_end = 0.5\n");
     put("walk/also/summary.txt", "run = also\nsteps = 1\noutcome = fell\nt_end = 0.5\n");
-    assert_int_equal(kick_page_write_lesson(out, &L, NULL, NULL, 0, err, sizeof err), 0);
-    page = slurp("walk/index.html");
-    assert_non_null(page);
+    page = written_page(&L, "walk");
     assert_non_null(strstr(page, "<meta name=\"kick-poster\" content=\"down/poster.png\">"));
     assert_non_null(strstr(page, "<img class=\"still\" src=\"down/poster.png\""));
     free(page);
