@@ -6,15 +6,6 @@
 
 #include "lesson/lesson.h"
 
-static char *copy_string(const char *s)
-{
-    size_t n = strlen(s) + 1;
-    char *c = malloc(n);
-    if (c)
-        memcpy(c, s, n);
-    return c;
-}
-
 void kick_diags_add(struct kick_diags *d, const char *file, int line,
                     const char *fmt, ...)
 {
@@ -35,7 +26,7 @@ void kick_diags_add(struct kick_diags *d, const char *file, int line,
     if (n < 0)
         return;
     char *message = malloc((size_t)n + 1);
-    char *name = copy_string(file ? file : "kick");
+    char *name = strdup(file ? file : "kick");
     if (!message || !name) {
         free(message);
         free(name);

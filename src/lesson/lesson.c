@@ -112,15 +112,6 @@ __attribute__((format(printf, 3, 4))) static void report(struct parser *ps, int 
     ps->errors++;
 }
 
-static char *copy_string(const char *s)
-{
-    size_t n = strlen(s) + 1;
-    char *c = malloc(n);
-    if (c)
-        memcpy(c, s, n);
-    return c;
-}
-
 /* s without the spaces around it, written into s. */
 static char *trim_in_place(char *s)
 {
@@ -243,7 +234,7 @@ static void add_entry(struct parser *ps, int scope, const char *section, const c
     *e = (struct entry){ .scope = scope, .line = line, .type = type };
     snprintf(e->section, sizeof e->section, "%s", section);
     snprintf(e->key, sizeof e->key, "%s", key);
-    e->value = copy_string(value);
+    e->value = strdup(value);
     if (!e->value) {
         ps->out_of_memory = 1;
         return;
@@ -623,7 +614,7 @@ static void set_text(struct parser *ps, struct kick_lesson *l, const struct entr
     if (!field || !e->value[0])
         return;
     free(*field);
-    *field = copy_string(e->value);
+    *field = strdup(e->value);
     if (!*field)
         ps->out_of_memory = 1;
 }
@@ -876,7 +867,7 @@ static long read_file(struct parser *ps, char **buf)
 /* Parses TEXT (n bytes, NUL-terminated at n) as the lesson at ps->path. */
 static void load_text(struct parser *ps, struct kick_lesson *l, char *text, long n)
 {
-    l->path = copy_string(ps->path);
+    l->path = strdup(ps->path);
     l->stem = file_stem(ps->path);
     if (!l->path || !l->stem) {
         ps->out_of_memory = 1;
