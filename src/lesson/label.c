@@ -6,6 +6,7 @@
  * the symbols are the paper's and the lessons' (η for the restitution, A for
  * the kick's amplitude, P for the push-off), the units the key table's.
  */
+#include <math.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -78,6 +79,22 @@ int kick_params_scaled_units(const struct kick_params *p)
     const enum kick_render_units u = p->render.units;
     return u == KICK_UNITS_SCALED ||
            (u == KICK_UNITS_AUTO && p->model.gravity == 1 && p->model.leg_length == 1);
+}
+
+double kick_params_unit_size(const struct kick_params *p, enum kick_dimension d)
+{
+    if (!kick_params_scaled_units(p))
+        return 1;
+    const struct kick_model *m = &p->model;
+    double u = 1;
+    switch (d) {
+    case KICK_DIM_TIME: u = sqrt(m->leg_length / m->gravity); break;
+    case KICK_DIM_LENGTH: u = m->leg_length; break;
+    case KICK_DIM_SPEED: u = sqrt(m->gravity * m->leg_length); break;
+    case KICK_DIM_RATE: u = sqrt(m->gravity / m->leg_length); break;
+    case KICK_DIM_ENERGY: u = m->hip_mass * m->gravity * m->leg_length; break;
+    }
+    return u > 0 && isfinite(u) ? u : 1;
 }
 
 void kick_run_label(const struct kick_run *r, char *buf, size_t n)

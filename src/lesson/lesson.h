@@ -66,6 +66,16 @@ void kick_run_label(const struct kick_run *r, char *buf, size_t n);
  * lesson page (io/page.c) both ask here. */
 int kick_params_scaled_units(const struct kick_params *p);
 
+/* The kinds of number P's labels give a unit to. */
+enum kick_dimension { KICK_DIM_TIME, KICK_DIM_LENGTH, KICK_DIM_SPEED, KICK_DIM_RATE, KICK_DIM_ENERGY };
+
+/* How much one unit of P's labels for a number of kind D is, in SI units
+ * (s, m, m/s, rad/s, J): 1 in SI; in scaled units sqrt(l0/g), l0,
+ * sqrt(g l0), sqrt(g/l0) and M g l0, so that the number shown is the SI
+ * number divided by it (exactly the SI number in a lesson written with
+ * g = l0 = 1, M = 1). 1 where P's model gives no finite positive size. */
+double kick_params_unit_size(const struct kick_params *p, enum kick_dimension d);
+
 /* One axis of a [sweep]: `x = SECTION.KEY FROM TO COUNT` or a list of values. */
 struct kick_sweep_axis {
     char key[64];     /* "section.key", always a settable key */

@@ -55,6 +55,7 @@ void kick_axis_nice(struct kick_axis *a, double lo, double hi, double margin, in
         ticks = 2;
     a->lo = lo;
     a->hi = hi;
+    a->unit = 1;
     a->step = nice_step((hi - lo) / ticks);
     /* At least two ticks inside. */
     while (floor(hi / a->step) - ceil(lo / a->step) < 1 && a->step > 1e-12)
@@ -62,6 +63,24 @@ void kick_axis_nice(struct kick_axis *a, double lo, double hi, double margin, in
     /* No more than about TICKS + 2 ticks. */
     while ((hi - lo) / a->step > ticks + 2)
         a->step = next_step(a->step);
+}
+
+/* How much data one unit of A's labels is. */
+static double unit_of(const struct kick_axis *a)
+{
+    return a->unit > 0 ? a->unit : 1;
+}
+
+void kick_axis_nice_in(struct kick_axis *a, double lo, double hi, double margin, int ticks,
+                       double u)
+{
+    if (!(u > 0) || !isfinite(u))
+        u = 1;
+    kick_axis_nice(a, lo / u, hi / u, margin, ticks);
+    a->lo *= u;
+    a->hi *= u;
+    a->step *= u;
+    a->unit = u;
 }
 
 void kick_axis_label(char *buf, size_t n, double v, double step)
@@ -195,6 +214,10 @@ int kick_axis_ticks(const struct kick_axis *a, double *v, int max)
 
 void kick_axis_tick_label(char *buf, size_t n, double v, const struct kick_axis *a)
 {
+    const double u = unit_of(a);
+    const struct kick_axis shown = {a->lo / u, a->hi / u, a->step / u, 1};
+    v /= u;
+    a = &shown;
     const double big = fmax(fabs(a->lo), fabs(a->hi));
     if ((big < 1e-3 || big >= 1e5) && fabs(v) <= 1e-9 * a->step)
         snprintf(buf, n, "0");
@@ -259,7 +282,7 @@ void kick_axis_coarsen(struct kick_axis *a, double len_px, double min_px)
         double n = (a->hi - a->lo) / a->step;
         if (n <= 1 || len_px / n >= min_px)
             return;
-        double next = next_step(a->step);
+        double next = next_step(a->step / unit_of(a)) * unit_of(a);
         if (ticks_in(a, next) < 2) {
             /* The next 1-2-5 step leaves one tick: every other tick of this
              * one still gives two, further apart (0.96 and 1.00, not 0.96,
@@ -274,8 +297,8 @@ void kick_axis_coarsen(struct kick_axis *a, double len_px, double min_px)
 
 void kick_axis_fit(struct kick_axis *a, double len_px, double min_px, double label_fs, int whole)
 {
-    const double lo = a->lo, hi = a->hi;
-    kick_axis_nice(a, lo, hi, 0, 10);
+    const double lo = a->lo, hi = a->hi, u = unit_of(a);
+    kick_axis_nice_in(a, lo, hi, 0, 10, u);
     a->lo = lo;
     a->hi = hi;
     if (whole && a->step < 1 && hi - lo >= 1)
@@ -287,7 +310,7 @@ void kick_axis_fit(struct kick_axis *a, double len_px, double min_px, double lab
         const double n = (hi - lo) / a->step;
         if (n <= 1 || len_px / n >= need)
             return;
-        const double next = next_step(a->step);
+        const double next = next_step(a->step / u) * u;
         if (ticks_in(a, next) < 2)
             return; /* two ticks, even if close, say more than one */
         a->step = next;
@@ -382,14 +405,12 @@ void kick_legend_draw(struct kick_canvas *c, const struct kick_legend_item *item
     }
 }
 
-void kick_ticks_of_axis(struct kick_ticks *t, const struct kick_axis *a, double unit, double fs)
+void kick_ticks_of_axis(struct kick_ticks *t, const struct kick_axis *a, double fs)
 {
-    const double u = unit > 0 ? unit : 1;
-    const struct kick_axis shown = {a->lo / u, a->hi / u, a->step / u};
     memset(t, 0, sizeof *t);
     t->n = kick_axis_ticks(a, t->at, KICK_AXIS_MAX_TICKS);
     for (int k = 0; k < t->n; k++) {
-        kick_axis_tick_label(t->text[k], sizeof t->text[k], t->at[k] / u, &shown);
+        kick_axis_tick_label(t->text[k], sizeof t->text[k], t->at[k], a);
         t->label[k] = t->text[k];
     }
     t->fs = fs;
@@ -509,8 +530,8 @@ void kick_plot_frame(struct kick_canvas *c, const struct kick_plot *p)
 {
     const double tick_fs = p->th->font.tick * p->s;
     struct kick_ticks t[2];
-    kick_ticks_of_axis(&t[0], &p->x, p->x_unit, tick_fs);
-    kick_ticks_of_axis(&t[1], &p->y, 1, tick_fs);
+    kick_ticks_of_axis(&t[0], &p->x, tick_fs);
+    kick_ticks_of_axis(&t[1], &p->y, tick_fs);
     /* grid with the zero lines a little darker, axes, ticks, labels, legend */
     kick_plot_grid(c, p, &t[0], &t[1]);
     kick_plot_axes(c, p, 1);

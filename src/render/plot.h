@@ -15,15 +15,23 @@ struct kick_rect {
     double x, y, w, h;
 };
 
-/* A data range and its tick step; ticks are the multiples of step in it. */
+/* A data range and its tick step; ticks are the multiples of step in it.
+ * UNIT: how much data one unit of the tick labels is (0 or 1: the data's
+ * own), so that an axis of seconds can read in sqrt(l/g); its step is then
+ * a 1-2-5 step of the labels' units, and every function below works in them. */
 struct kick_axis {
     double lo, hi, step;
+    double unit;
 };
 
 /* LO..HI widened by MARGIN (a fraction of the span) on both sides, with a
- * 1-2-5 tick step giving at most about TICKS ticks. A zero or non-finite
- * span is widened to something drawable. */
+ * 1-2-5 tick step giving at most about TICKS ticks, labelled in the data's
+ * own units. A zero or non-finite span is widened to something drawable. */
 void kick_axis_nice(struct kick_axis *a, double lo, double hi, double margin, int ticks);
+/* The same for a range of data labelled in units of U data each: LO..HI
+ * made nice as LO/U..HI/U, with its ticks labelled in those units. */
+void kick_axis_nice_in(struct kick_axis *a, double lo, double hi, double margin, int ticks,
+                       double u);
 /* Tick label of V for STEP: just enough decimals, a real minus sign (U+2212). */
 void kick_axis_label(char *buf, size_t n, double v, double step);
 
@@ -86,7 +94,6 @@ struct kick_plot {
     const struct kick_legend_item *legend;
     size_t nlegend;
     int legend_rows; /* 1: legend beside the y label, 2: on a row of its own */
-    double x_unit;   /* data x per unit of the x tick labels (0 or 1: the data's own) */
 };
 
 /* Fits axes, labels and the legend into OUTER; sets p->area. */
@@ -109,9 +116,9 @@ struct kick_ticks {
     double fs;                                 /* px, the labels' font size */
     double max_w;                              /* px a label may take (fitted), 0: its own */
 };
-/* A's multiples of its step, labelled by kick_axis_tick_label in units of
- * UNIT (data per label unit; 0 or 1: the data's own), at font size FS. */
-void kick_ticks_of_axis(struct kick_ticks *t, const struct kick_axis *a, double unit, double fs);
+/* A's multiples of its step, labelled by kick_axis_tick_label (in A's
+ * units), at font size FS. */
+void kick_ticks_of_axis(struct kick_ticks *t, const struct kick_axis *a, double fs);
 /* Grid lines at the ticks X (vertical) and Y (horizontal), zero a little
  * darker; NULL: none along that axis. */
 void kick_plot_grid(struct kick_canvas *c, const struct kick_plot *p, const struct kick_ticks *x,

@@ -67,12 +67,11 @@ static void set_axes(struct kick_track *tk, double pmin, double pmax, double dmi
                      double lmin, double lmax, double t_last, double dt)
 {
     kick_axis_nice(&tk->phi, pmin, pmax, 0.06, 6);
-    kick_axis_nice(&tk->dphi, dmin, dmax, 0.06, 6);
+    kick_axis_nice_in(&tk->dphi, dmin, dmax, 0.06, 6, tk->r_unit);
     kick_axis_nice(&tk->angle, pmin, pmax, 0.08, 5);
-    kick_axis_nice(&tk->length, lmin, lmax, 0.12, 3);
+    kick_axis_nice_in(&tk->length, lmin, lmax, 0.12, 3, tk->l_unit);
     double T = t_last > 0 ? t_last : dt;
-    kick_axis_nice(&tk->time, 0, T / tk->t_unit, 0, 8);
-    tk->time.step *= tk->t_unit;
+    kick_axis_nice_in(&tk->time, 0, T, 0, 8, tk->t_unit);
     tk->time.lo = 0;
     tk->time.hi = T;
 }
@@ -128,12 +127,10 @@ static int build_track(struct kick_track *tk, const struct kick_render_run_input
     /* Labels in SI or scaled units. */
     const struct kick_model *m = &in->params->model;
     tk->scaled = kick_params_scaled_units(in->params);
-    tk->t_unit = tk->scaled ? sqrt(m->leg_length / m->gravity) : 1;
-    tk->e_unit = tk->scaled ? m->hip_mass * m->gravity * m->leg_length : 1;
-    if (!(tk->t_unit > 0) || !isfinite(tk->t_unit))
-        tk->t_unit = 1;
-    if (!(tk->e_unit > 0) || !isfinite(tk->e_unit))
-        tk->e_unit = 1;
+    tk->t_unit = kick_params_unit_size(in->params, KICK_DIM_TIME);
+    tk->e_unit = kick_params_unit_size(in->params, KICK_DIM_ENERGY);
+    tk->r_unit = kick_params_unit_size(in->params, KICK_DIM_RATE);
+    tk->l_unit = kick_params_unit_size(in->params, KICK_DIM_LENGTH);
     /* Its own plot ranges (kick_scene_init shares them when asked). */
     double pmin = INFINITY, pmax = -INFINITY, dmin = INFINITY, dmax = -INFINITY;
     double lmin = INFINITY, lmax = -INFINITY;
@@ -455,6 +452,7 @@ void kick_scene_walker_view(const struct kick_scene *sc, enum kick_view v, size_
     wv->r = L.walker;
     wv->slope = tk->in.params->model.slope;
     wv->length_unit = kick_scene_unit(sc, run, KICK_Q_LENGTH);
+    wv->length_size = sc->tracks[run].l_unit;
     const struct kick_rect *r = &wv->r;
     if (kick_picture_kind(v)->still || tk->in.params->render.view == KICK_RENDER_FIXED) {
         /* Fit the whole path: floor, feet and the walker's height (the
@@ -647,7 +645,6 @@ static int angle_plots(const struct kick_scene *sc, enum kick_view v, size_t run
     double s = kick_scene_scale(sc);
     kick_plot_layout(ap, a, tk->time, tk->angle, split ? NULL : tl, "\u03c6 (rad)", leg, n, sc->th,
                      s);
-    ap->x_unit = tk->t_unit;
     memset(lp, 0, sizeof *lp);
     if (!split)
         return 0;
@@ -655,7 +652,6 @@ static int angle_plots(const struct kick_scene *sc, enum kick_view v, size_t run
     size_t nl = 0;
     const struct kick_legend_item *lleg = lengths_legend(sc->th, (int)v, &nl);
     kick_plot_layout(lp, l, tk->time, tk->length, tl, yl, lleg, nl, sc->th, s);
-    lp->x_unit = tk->t_unit;
     double x0 = fmax(ap->area.x, lp->area.x);
     double x1 = fmin(ap->area.x + ap->area.w, lp->area.x + lp->area.w);
     ap->area.x = lp->area.x = x0;
@@ -1479,7 +1475,7 @@ static int run_has_work(const struct kick_trajectory *tr)
 /* A category axis: no ticks between LO and HI (its labels are drawn apart). */
 static struct kick_axis category_axis(double lo, double hi)
 {
-    struct kick_axis a = {lo, hi, 1e6};
+    struct kick_axis a = {lo, hi, 1e6, 1};
     return a;
 }
 
@@ -1489,7 +1485,7 @@ static struct kick_axis step_axis(size_t n)
     double step = 1;
     while (n / step > 10)
         step = step < 1.5 ? 2 : step < 3 ? 5 : step * 2;
-    struct kick_axis a = {0.4, (double)n + 0.6, step};
+    struct kick_axis a = {0.4, (double)n + 0.6, step, 1};
     return a;
 }
 
@@ -1547,7 +1543,6 @@ void kick_scene_energy_plots(const struct kick_scene *sc, size_t run, struct kic
     const struct kick_legend_item *leg =
         energy_legend(th, work, tk->in.params->hip.stiffness > 0, has_push(tr), &nl);
     kick_plot_layout(energy, L.energy, tk->time, ey, tl, el, leg, nl, th, s);
-    energy->x_unit = tk->t_unit;
     /* The ledger: each step's loss at its strike and the drives' work over it. */
     static struct kick_legend_item lleg[2];
     lleg[0] = (struct kick_legend_item){"lost at its strike", th->color.impulse, 0};

@@ -41,6 +41,8 @@ struct kick_track {
     int scaled;           /* 1: labels in scaled units (render.units) */
     double t_unit;        /* s per unit of its time labels: 1, or sqrt(l0/g) scaled */
     double e_unit;        /* J per unit of its energy labels: 1, or M g l0 scaled */
+    double r_unit;        /* rad/s per unit of its rate labels: 1, or sqrt(g/l0) scaled */
+    double l_unit;        /* m per unit of its length labels: 1, or l0 scaled */
 };
 
 /* Curves a run keeps in a layer: phase phi2, phi1; angles phi2, phi1; lengths A, B. */

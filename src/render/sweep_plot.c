@@ -497,7 +497,7 @@ static void layout_page(struct fig *f)
 static double fit_step(double lo, double hi, double len, double min_px, double label_fs,
                        int whole)
 {
-    struct kick_axis a = {lo, hi, 1};
+    struct kick_axis a = {lo, hi, 1, 1};
     kick_axis_fit(&a, len, min_px, label_fs, whole);
     return a.step;
 }
@@ -516,7 +516,7 @@ static int ax_ticks(const struct ax *x, double *v, char lab[][48])
         }
         return n;
     }
-    const struct kick_axis a = {x->lo, x->hi, x->step};
+    const struct kick_axis a = {x->lo, x->hi, x->step, 1};
     n = kick_axis_ticks(&a, v, MAX_TICKS);
     for (int i = 0; i < n; i++)
         kick_axis_tick_label(lab[i], 48, v[i], &a);
@@ -600,10 +600,10 @@ static void own_frame_layout(struct fig *f, struct kick_rect F)
             x->name_every = 1;
     }
     f->L.plot.outer = F;
-    f->L.plot.x = (struct kick_axis){x->lo, x->hi, x->kind == AX_NUMERIC ? x->step : 1};
+    f->L.plot.x = (struct kick_axis){x->lo, x->hi, x->kind == AX_NUMERIC ? x->step : 1, 1};
     f->L.plot.y = (struct kick_axis){y->kind == AX_NONE ? -0.5 : y->lo,
                                      y->kind == AX_NONE ? 0.5 : y->hi,
-                                     y->kind == AX_NUMERIC ? y->step : 1};
+                                     y->kind == AX_NUMERIC ? y->step : 1, 1};
     f->L.plot.s = s;
     f->L.plot.th = th;
     f->L.plot.xlabel = x->label[0] ? x->label : NULL;
@@ -1473,7 +1473,7 @@ static void draw_panel(struct kick_canvas *c, struct fig *f, int draw)
     /* Ticks. */
     double tv[MAX_TICKS];
     int nt = 0;
-    struct kick_axis ba = {f->L.lo, f->L.hi, 1};
+    struct kick_axis ba = {f->L.lo, f->L.hi, 1, 1};
     if (f->L.log_scale) {
         nt = kick_axis_log_ticks(f->L.lo, f->L.hi, tv, MAX_TICKS);
     } else {

@@ -49,16 +49,17 @@ void kick_walker_floor(struct kick_canvas *c, const struct kick_walker_view *v,
     double fw = th->line.floor * s;
     /* Ticks, into the ground. */
     double span_m = big / v->scale;
-    long k0 = (long)floor((v->cam_u - span_m) / 0.1), k1 = (long)ceil((v->cam_u + span_m) / 0.1);
+    const double tenth = 0.1 * (v->length_size > 0 ? v->length_size : 1); /* m between ticks */
+    long k0 = (long)floor((v->cam_u - span_m) / tenth), k1 = (long)ceil((v->cam_u + span_m) / tenth);
     double minor = th->line.tick_length * s * 0.9, major = minor * 2.0;
     double tick_fs = th->font.tick * s * 0.9;
-    int sparse = 0.1 * v->scale < 6.0; /* too dense to read: metres only */
+    int sparse = tenth * v->scale < 6.0; /* too dense to read: whole units only */
     for (long k = k0; k <= k1; k++) {
         int metre = k % 10 == 0;
         if (sparse && !metre)
             continue;
         double px, py;
-        kick_walker_project(v, -(k * 0.1), 0, &px, &py);
+        kick_walker_project(v, -(k * tenth), 0, &px, &py);
         if (px < r->x - 50 || px > r->x + r->w + 50)
             continue;
         double len = metre ? major : minor;

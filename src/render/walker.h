@@ -21,6 +21,7 @@ struct kick_walker_view {
     double cam_u;       /* m: forward floor coordinate (u = -x) drawn at the anchor */
     double ax, ay;      /* px: the anchor, where floor point cam_u appears */
     const char *length_unit; /* the floor labels' unit: "m", or "l" in scaled units */
+    double length_size;      /* m in one of it (0: 1) */
 };
 
 /* World (x, y) in the floor frame to pixel coordinates. */
@@ -32,8 +33,8 @@ void kick_walker_project(const struct kick_walker_view *v, double x, double y, d
 void kick_walker_ground(struct kick_canvas *c, const struct kick_walker_view *v,
                         const struct kick_theme *th);
 
-/* The floor as a line over the ground, tick marks every 0.1 m
- * (labelled every metre when LABELS), footprints of the heel strikes up to
+/* The floor as a line over the ground, tick marks every 0.1 of the
+ * length unit (labelled at every whole one when LABELS), footprints of the heel strikes up to
  * time T (and of the first stance foot). */
 /* The floor's label at WHOLE units of length from the start ("\u22122 m",
  * "3 l"; UNIT NULL: metres). */

@@ -3,6 +3,7 @@
  * binary, empty) are reported as `FILE: message`. */
 #include <dirent.h>
 #include <errno.h>
+#include <math.h>
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -157,6 +158,40 @@ static void a_run_label_says_what_its_overrides_change(void **state)
     char small[20];
     kick_run_label(&l.runs[1], small, sizeof small);
     assert_string_equal(small, "profile = pulse");
+    kick_lesson_free(&l);
+}
+
+/* The size of a label unit: 1 in SI and in a lesson written with
+ * g = l0 = M = 1 (auto: scaled); in a lesson written in SI but labelled in
+ * scaled units, sqrt(l0/g), l0, sqrt(g l0), sqrt(g/l0) and M g l0. */
+static void scaled_units_have_the_sizes_of_the_lesson_s_walker(void **state)
+{
+    struct scratch *s = *state;
+    struct kick_lesson l;
+    load_good(write_file(s, "units.lesson",
+                         "[model]\nhip_mass = 2\nleg_length = 0.8\ngravity = 9.8\n"
+                         "[run si]\nphi1 = 0.2\n"
+                         "[run scaled]\nrender.units = scaled\n"
+                         "[run one]\nmodel.gravity = 1\nmodel.leg_length = 1\nmodel.hip_mass = 1\n"),
+              &l);
+    const double g = 9.8, l0 = 0.8, M = 2;
+    const struct {
+        enum kick_dimension d;
+        double scaled;
+    } want[] = {
+        {KICK_DIM_TIME, sqrt(l0 / g)},  {KICK_DIM_LENGTH, l0}, {KICK_DIM_SPEED, sqrt(g * l0)},
+        {KICK_DIM_RATE, sqrt(g / l0)},  {KICK_DIM_ENERGY, M * g * l0},
+    };
+    assert_false(kick_params_scaled_units(&l.runs[0].params));
+    assert_true(kick_params_scaled_units(&l.runs[1].params));
+    assert_true(kick_params_scaled_units(&l.runs[2].params));
+    for (size_t i = 0; i < sizeof want / sizeof want[0]; i++) {
+        assert_true(kick_params_unit_size(&l.runs[0].params, want[i].d) == 1);
+        const double got = kick_params_unit_size(&l.runs[1].params, want[i].d);
+        if (!(fabs(got - want[i].scaled) <= 1e-12 * want[i].scaled))
+            fail_msg("dimension %d: %.17g, expected %.17g", (int)want[i].d, got, want[i].scaled);
+        assert_true(kick_params_unit_size(&l.runs[2].params, want[i].d) == 1);
+    }
     kick_lesson_free(&l);
 }
 
@@ -494,6 +529,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(a_lone_run_gets_every_default),
         cmocka_unit_test(a_run_label_says_what_its_overrides_change),
+        cmocka_unit_test(scaled_units_have_the_sizes_of_the_lesson_s_walker),
         cmocka_unit_test(runs_copy_the_base_whatever_the_order_and_override_it),
         cmocka_unit_test(text_keys_join_their_continuation_lines),
         cmocka_unit_test(a_list_may_continue_on_indented_lines),

@@ -1604,6 +1604,81 @@ static void test_scaled_units_label_time_and_energy(void **state)
     synth_free(&tr);
 }
 
+/* The numbers of tick labels T (U+2212 read as a minus sign) into V. */
+static void tick_values(const struct kick_ticks *t, double *v)
+{
+    for (int k = 0; k < t->n; k++) {
+        char buf[64];
+        const char *minus = "\u2212";
+        if (!strncmp(t->label[k], minus, strlen(minus)))
+            snprintf(buf, sizeof buf, "-%s", t->label[k] + strlen(minus));
+        else
+            snprintf(buf, sizeof buf, "%s", t->label[k]);
+        v[k] = strtod(buf, NULL);
+    }
+}
+
+/* Ticks T of an axis labelled in units of U: each label reads its tick's
+ * place divided by U, and the labels step by 1, 2 or 5 times a power of
+ * ten of those units. */
+static void assert_ticks_read_in(const struct kick_ticks *t, double u, const char *what)
+{
+    double v[KICK_AXIS_MAX_TICKS] = {0};
+    assert_true(t->n >= 2);
+    tick_values(t, v);
+    const double step = v[1] - v[0];
+    for (int k = 0; k < t->n; k++)
+        if (fabs(v[k] * u - t->at[k]) > 1e-6 * step * u)
+            fail_msg("%s: tick at %g reads \"%s\", expected %g", what, t->at[k], t->label[k],
+                     t->at[k] / u);
+    const double m = step / pow(10, floor(log10(step)));
+    if (fabs(m - 1) > 1e-6 && fabs(m - 2) > 1e-6 && fabs(m - 5) > 1e-6)
+        fail_msg("%s: the labels step by %g", what, step);
+}
+
+/* A lesson written in SI (g = 9.8, l0 = 0.8 m) and labelled in scaled
+ * units: the rates read in sqrt(g/l0), the leg lengths and the floor in
+ * l0, the time in sqrt(l0/g), every axis with ticks at round numbers of
+ * those units; in SI the same axes read the data's own numbers. */
+static void test_scaled_units_divide_rates_lengths_and_time(void **state)
+{
+    (void)state;
+    const double g = 9.8, l0 = 0.8;
+    for (int scaled = 0; scaled <= 1; scaled++) {
+        struct kick_params p;
+        synth_params(&p, 1280, 720, 30, 1);
+        p.model.gravity = g;
+        p.model.leg_length = l0;
+        p.render.units = scaled ? KICK_UNITS_SCALED : KICK_UNITS_SI;
+        struct kick_trajectory tr;
+        assert_int_equal(synth_walk(&tr, &p, &(struct synth_opts){3, 0.7, 0.03, 0}), 0);
+        struct kick_render_run_input in = {"units", &p, &tr, NULL};
+        struct kick_scene sc;
+        char err[512];
+        assert_int_equal(kick_scene_init(&sc, "Units", &in, 1, err, sizeof err), 0);
+        const double ru = scaled ? sqrt(g / l0) : 1, lu = scaled ? l0 : 1;
+        const double tu = scaled ? sqrt(l0 / g) : 1;
+        struct kick_plot ph, ap, lp;
+        kick_scene_phase_plot(&sc, KICK_VIEW_SLIDE, 0, &ph);
+        struct kick_ticks t;
+        kick_ticks_of_axis(&t, &ph.y, 12);
+        assert_ticks_read_in(&t, ru, "rate");
+        kick_scene_angles_plot(&sc, KICK_VIEW_ANGLES, 0, &ap);
+        kick_ticks_of_axis(&t, &ap.x, 12);
+        assert_ticks_read_in(&t, tu, "time");
+        assert_int_equal(kick_scene_lengths_plot(&sc, KICK_VIEW_ANGLES, 0, &lp), 1);
+        kick_ticks_of_axis(&t, &lp.y, 12);
+        assert_ticks_read_in(&t, lu, "leg length");
+        /* The floor: a tick every 0.1 of its unit, labelled at each whole one. */
+        struct kick_walker_view wv;
+        kick_scene_walker_view(&sc, KICK_VIEW_WALKER, 0, 0, &wv);
+        assert_true(fabs(wv.length_size - lu) < 1e-12);
+        assert_string_equal(wv.length_unit, scaled ? "l" : "m");
+        kick_scene_free(&sc);
+        synth_free(&tr);
+    }
+}
+
 /* ---- the theme ----------------------------------------------------- */
 
 static void test_theme_file(void **state)
@@ -1726,6 +1801,7 @@ int main(void)
         cmocka_unit_test(test_a_run_without_pictures_is_left_off_the_slide),
         cmocka_unit_test(test_a_one_run_side_by_side_is_the_run_s_slide),
         cmocka_unit_test(test_scaled_units_label_time_and_energy),
+        cmocka_unit_test(test_scaled_units_divide_rates_lengths_and_time),
     };
     return cmocka_run_group_tests_name("render", tests, group_setup, group_teardown);
 }
