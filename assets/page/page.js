@@ -53,6 +53,8 @@
   function frameAt(t) { return clampFrame(Math.ceil(t / frameDt(st.src) - 1e-9)); }
 
   function fmt(x) { return (Math.round(x * 1000) / 1000).toFixed(3); }
+  /* simulated time T (s) in the units of s.t_unit: t_size seconds each */
+  function fmtT(s, t) { return fmt(t / (s.t_size || 1)); }
 
   function update() {
     var s = st.src, t = st.frame * frameDt(s);
@@ -60,9 +62,9 @@
     playBtn.setAttribute('aria-pressed', st.playing ? 'true' : 'false');
     scrubber.max = String(st.n - 1);
     scrubber.value = String(st.frame);
-    var unit = ' ' + (s.t_unit || 's'); /* sqrt(l/g) in a lesson written in scaled units */
-    scrubber.setAttribute('aria-valuetext', 'frame ' + (st.frame + 1) + ' of ' + st.n + ', t = ' + fmt(t) + unit);
-    readout.textContent = 't = ' + fmt(Math.min(t, s.t_end)) + unit + (t > s.t_end + 1e-9 ? ' (end)' : '')
+    var unit = ' ' + (s.t_unit || 's'); /* sqrt(l/g) in a lesson labelled in scaled units */
+    scrubber.setAttribute('aria-valuetext', 'frame ' + (st.frame + 1) + ' of ' + st.n + ', t = ' + fmtT(s, t) + unit);
+    readout.textContent = 't = ' + fmtT(s, Math.min(t, s.t_end)) + unit + (t > s.t_end + 1e-9 ? ' (end)' : '')
       + ' · frame ' + (st.frame + 1) + '/' + st.n + ' · ' + st.rate + '×';
     root.dataset.frame = String(st.frame);
     root.dataset.frames = String(st.n);
@@ -201,7 +203,7 @@
       b.dataset.t = String(m.t);
       b.dataset.run = m.run;
       var what = m.kind === 'fall' ? 'fell' : 'heel strike ' + m.step;
-      b.title = m.run + ': ' + what + ' at t = ' + fmt(m.t) + ' ' + (s.t_unit || 's') + (m.text ? ' (' + m.text + ')' : '');
+      b.title = m.run + ': ' + what + ' at t = ' + fmtT(s, m.t) + ' ' + (s.t_unit || 's') + (m.text ? ' (' + m.text + ')' : '');
       b.setAttribute('aria-label', b.title);
       b.tabIndex = -1; /* the keys [ and ] reach them */
       b.addEventListener('click', function () { go(frameAt(m.t)); });

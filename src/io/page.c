@@ -291,17 +291,28 @@ static void free_lesson(struct page_lesson *pl)
 
 /* ---- the lesson page ---------------------------------------------------- */
 
-/* A table's SI unit as a scaled lesson labels it (kick_params_scaled_units). */
-static const char *unit_of(const char *si, int scaled)
+/* How P labels a number of SI unit SI ("s", "m", "m/s", "J", "rad/s"):
+ * the unit's name, and how much SI one of it is, so that the number shown
+ * is the SI number divided by it (kick_params_unit_size). */
+struct shown_unit {
+    const char *label;
+    double size;
+};
+
+static struct shown_unit unit_of(const char *si, const struct kick_params *p)
 {
-    static const char *const map[][2] = {
-        {"s", "\u221a(l/g)"}, {"m", "l"}, {"m/s", "\u221a(g l)"}, {"J", "M g l"},
-        {"rad/s", "rad/\u221a(l/g)"},
+    static const struct {
+        const char *si, *scaled;
+        enum kick_dimension d;
+    } map[] = {
+        {"s", "\u221a(l/g)", KICK_DIM_TIME},     {"m", "l", KICK_DIM_LENGTH},
+        {"m/s", "\u221a(g l)", KICK_DIM_SPEED},  {"J", "M g l", KICK_DIM_ENERGY},
+        {"rad/s", "rad/\u221a(l/g)", KICK_DIM_RATE},
     };
-    for (size_t i = 0; scaled && i < sizeof map / sizeof map[0]; i++)
-        if (!strcmp(si, map[i][0]))
-            return map[i][1];
-    return si;
+    for (size_t i = 0; p && kick_params_scaled_units(p) && i < sizeof map / sizeof map[0]; i++)
+        if (!strcmp(si, map[i].si))
+            return (struct shown_unit){map[i].scaled, kick_params_unit_size(p, map[i].d)};
+    return (struct shown_unit){si, 1};
 }
 
 static void json_number(FILE *f, double x)
@@ -316,8 +327,13 @@ static void json_clock(FILE *f, const struct kick_params *p)
     json_number(f, p->render.fps > 0 ? p->render.fps : 30.0);
     fputs(",\"slowdown\":", f);
     json_number(f, p->render.slowdown > 0 ? p->render.slowdown : 1.0);
+    const struct shown_unit t = unit_of("s", p);
     fputs(",\"t_unit\":", f);
-    kick_json_string(f, unit_of("s", kick_params_scaled_units(p)));
+    kick_json_string(f, t.label);
+    if (t.size != 1) { /* seconds per unit shown: only where it is not 1 */
+        fputs(",\"t_size\":", f);
+        json_number(f, t.size);
+    }
 }
 
 static void json_marks(FILE *f, const struct page_run *r, int *first)
@@ -489,13 +505,19 @@ static int write_data(FILE *f, const struct page_lesson *pl)
 
 /* A summary value: numbers to four significant digits with their unit, the
  * exact text in the cell's title; other text as it is. */
-static void write_value(FILE *f, const char *value, const char *unit)
+/* A table's cell: VALUE (a file's text) in UNIT, a number shown to four
+ * digits with the file's own in its title; divided by UNIT's size where
+ * that is not 1 (scaled units), the title then the quotient's nine. */
+static void write_value(FILE *f, const char *value, struct shown_unit unit)
 {
     char *end;
-    const double x = strtod(value, &end);
+    double x = strtod(value, &end);
     const int number = end != value && *end == '\0' && isfinite(x);
     const int whole = number && strspn(value, "-0123456789") == strlen(value);
-    if (number && !whole) {
+    if (number && unit.size != 1) {
+        x /= unit.size;
+        fprintf(f, "<td title=\"%.9g\">%.4g", x, x);
+    } else if (number && !whole) {
         fputs("<td title=\"", f);
         kick_html_text(f, value);
         fprintf(f, "\">%.4g", x);
@@ -503,8 +525,8 @@ static void write_value(FILE *f, const char *value, const char *unit)
         fputs("<td>", f);
         kick_html_text(f, value);
     }
-    if (unit[0] && number)
-        fprintf(f, " %s", unit);
+    if (unit.label[0] && number)
+        fprintf(f, " %s", unit.label);
     fputs("</td>", f);
 }
 
@@ -552,7 +574,8 @@ static const struct row fixpoint_rows[] = {
 };
 
 static void write_table(FILE *f, const char *caption, const struct row *rows, size_t n_rows,
-                        const struct kv *kv, size_t n_kv, const char *cls, int scaled)
+                        const struct kv *kv, size_t n_kv, const char *cls,
+                        const struct kick_params *p)
 {
     fprintf(f, "<table class=\"%s\"><caption class=\"muted\">", cls);
     kick_html_text(f, caption);
@@ -568,7 +591,7 @@ static void write_table(FILE *f, const char *caption, const struct row *rows, si
             kick_html_text(f, v);
             fputs("</td>", f);
         } else {
-            write_value(f, v, unit_of(rows[i].unit, scaled));
+            write_value(f, v, unit_of(rows[i].unit, p));
         }
         fputs("</tr>\n", f);
     }
@@ -627,11 +650,11 @@ static void write_run(FILE *f, const struct page_run *r)
                       "the phase plane");
     if (r->n_kv)
         write_table(f, KICK_FILE_SUMMARY, summary_rows, sizeof summary_rows / sizeof summary_rows[0],
-                    r->kv, r->n_kv, "summary", r->p && kick_params_scaled_units(r->p));
+                    r->kv, r->n_kv, "summary", r->p);
     if (r->n_fix)
         write_table(f, "The periodic gait (" KICK_FILE_FIXPOINT ")", fixpoint_rows,
                     sizeof fixpoint_rows / sizeof fixpoint_rows[0], r->fix, r->n_fix,
-                    "fixpoint", r->p && kick_params_scaled_units(r->p));
+                    "fixpoint", r->p);
     fputs("<ul class=\"files\">\n", f);
     static const char *const what[RF_COUNT] = {
         [RF_STEPS] = "one row per heel strike",

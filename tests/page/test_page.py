@@ -367,6 +367,31 @@ def test_the_player_reads_time_in_the_lessons_units(c):
     check(text.startswith("t = 0.000 \u221a(l/g)"), "the player's readout %r is not in sqrt(l/g)" % text)
 
 
+def test_scaled_units_of_a_walker_in_si_divide_the_page_s_numbers(c):
+    # g = 4 m/s^2 and l = 1 m, labelled in scaled units: one sqrt(l/g) is 0.5 s,
+    # so frame 4 (3 frames of 1/7.5 s at 30 fps, slowdown 0.25: 0.4 s) reads 0.8
+    out = os.path.join(c.tmp, "out-scaled")
+    r = subprocess.run([c.kick, "run", c.lesson, "--run", "walks", "--set", "model.gravity=4",
+                        "--set", "render.units=scaled", "--out", out],
+                       cwd=c.tmp, capture_output=True, text=True, timeout=300)
+    check(r.returncode == 0, "kick run: exit %d: %s" % (r.returncode, r.stderr))
+    b = c.browser
+    b.open("file://" + os.path.join(out, "page", "index.html"))
+    for _ in range(3):
+        b.key("ArrowRight")
+    text = b.js("document.querySelector('#player .readout').textContent")
+    check(text.startswith("t = 0.800 \u221a(l/g)"), "the player's readout %r, not t = 0.800 sqrt(l/g)" % text)
+    kv = {}
+    with open(os.path.join(out, "page", "walks", "summary.txt")) as f:
+        for line in f:
+            if " = " in line:
+                k, v = line.rstrip("\n").split(" = ", 1)
+                kv[k] = v
+    got = b.js("document.querySelector('#run-walks table.summary tr[data-key=\"t_end\"] td').textContent")
+    want = "%.4g \u221a(l/g)" % (float(kv["t_end"]) / 0.5)
+    check(got == want, "t_end %r, not %r (summary.txt: %s s)" % (got, want, kv["t_end"]))
+
+
 def test_every_link_is_relative_and_resolves(c):
     b = c.browser
     for rel in ("page/index.html", "index.html"):

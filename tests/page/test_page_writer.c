@@ -201,6 +201,40 @@ static void settings_of_the_runs_just_made_set_the_frame_clock(void **state)
     kick_lesson_free(&L);
 }
 
+/* A run labelled in scaled units (render.units = scaled) in a lesson
+ * written in SI: the summary's numbers are divided by the units' sizes,
+ * not only renamed (t_end 0.5 s is 0.5 / sqrt(0.8 / 9.8) = 1.75 sqrt(l/g),
+ * 0.3965671 m is 0.4957 l with l0 = 0.8 m), and the player's clock is told
+ * how long its unit is. In SI the file's own numbers, and no size. */
+static void scaled_units_divide_the_numbers_on_the_page(void **state)
+{
+    (void)state;
+    struct kick_lesson L;
+    load(&L);
+    struct kick_params p = L.runs[0].params;
+    p.render.units = KICK_UNITS_SCALED; /* as --set render.units=scaled would */
+    p.model.gravity = 9.8;
+    p.model.leg_length = 0.8;
+    const struct kick_run *runs[1] = {&L.runs[0]};
+    char err[512] = "";
+    assert_int_equal(kick_page_write_lesson(out, &L, runs, &p, 1, err, sizeof err), 0);
+    char *page = slurp("lesson/index.html");
+    assert_non_null(page);
+    assert_non_null(strstr(page, "<td title=\"1.75\">1.75 \u221a(l/g)</td>"));
+    assert_non_null(strstr(page, "<td title=\"0.495708875\">0.4957 l</td>"));
+    assert_non_null(strstr(page, "\"t_unit\":\"\u221a(l/g)\",\"t_size\":0.285714286"));
+    free(page);
+    p.render.units = KICK_UNITS_SI;
+    assert_int_equal(kick_page_write_lesson(out, &L, runs, &p, 1, err, sizeof err), 0);
+    page = slurp("lesson/index.html");
+    assert_non_null(page);
+    assert_non_null(strstr(page, "<td title=\"0.5\">0.5 s</td>"));
+    assert_non_null(strstr(page, "<td title=\"0.3965671\">0.3966 m</td>"));
+    assert_null(strstr(page, "\"t_size\":"));
+    free(page);
+    kick_lesson_free(&L);
+}
+
 /* A still FILE of run `a` (energy.png from render.pictures energy,
  * fixpoint.png from kick fixpoint) is shown and linked on the run's card
  * when the run's folder holds one, and not mentioned when it does not. */
@@ -411,6 +445,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(lesson_page_escapes_the_lesson_and_shows_the_runs_in_out),
         cmocka_unit_test(settings_of_the_runs_just_made_set_the_frame_clock),
+        cmocka_unit_test(scaled_units_divide_the_numbers_on_the_page),
         cmocka_unit_test(no_pictures_no_page),
         cmocka_unit_test_teardown(a_run_without_pictures_is_not_on_the_side_by_side_s_timeline,
                                   remove_other_lessons),
