@@ -252,9 +252,9 @@ class Ctx:
             next(f)
             return [float(line.split(",")[1]) for line in f if line.strip()]
 
-    def summary(self, run):
+    def summary(self, run, out=None):
         kv = {}
-        with open(os.path.join(self.out, "page", run, "summary.txt")) as f:
+        with open(os.path.join(out or self.out, "page", run, "summary.txt")) as f:
             for line in f:
                 if " = " in line:
                     k, v = line.rstrip("\n").split(" = ", 1)
@@ -381,12 +381,7 @@ def test_scaled_units_of_a_walker_in_si_divide_the_page_s_numbers(c):
         b.key("ArrowRight")
     text = b.js("document.querySelector('#player .readout').textContent")
     check(text.startswith("t = 0.800 \u221a(l/g)"), "the player's readout %r, not t = 0.800 sqrt(l/g)" % text)
-    kv = {}
-    with open(os.path.join(out, "page", "walks", "summary.txt")) as f:
-        for line in f:
-            if " = " in line:
-                k, v = line.rstrip("\n").split(" = ", 1)
-                kv[k] = v
+    kv = c.summary("walks", out)
     got = b.js("document.querySelector('#run-walks table.summary tr[data-key=\"t_end\"] td').textContent")
     want = "%.4g \u221a(l/g)" % (float(kv["t_end"]) / 0.5)
     check(got == want, "t_end %r, not %r (summary.txt: %s s)" % (got, want, kv["t_end"]))
