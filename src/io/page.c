@@ -503,11 +503,10 @@ static int write_data(FILE *f, const struct page_lesson *pl)
     return n_sources;
 }
 
-/* A summary value: numbers to four significant digits with their unit, the
- * exact text in the cell's title; other text as it is. */
-/* A table's cell: VALUE (a file's text) in UNIT, a number shown to four
- * digits with the file's own in its title; divided by UNIT's size where
- * that is not 1 (scaled units), the title then the quotient's nine. */
+/* A table's cell: VALUE (a file's text) in UNIT, a number to four
+ * significant digits with the file's own text in the cell's title, divided
+ * by UNIT's size where that is not 1 (scaled units: the title then gives
+ * the quotient to nine); other text as it is. */
 static void write_value(FILE *f, const char *value, struct shown_unit unit)
 {
     char *end;

@@ -301,8 +301,8 @@ void kick_axis_fit(struct kick_axis *a, double len_px, double min_px, double lab
     kick_axis_nice_in(a, lo, hi, 0, 10, u);
     a->lo = lo;
     a->hi = hi;
-    if (whole && a->step < 1 && hi - lo >= 1)
-        a->step = 1;
+    if (whole && a->step < u && hi - lo >= u)
+        a->step = u; /* one of the labels' units */
     for (int i = 0; i < 20; i++) {
         double need = min_px;
         if (label_fs > 0)

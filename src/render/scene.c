@@ -1337,7 +1337,7 @@ static void poster_summary(const struct kick_scene *sc, size_t run, char *buf, s
     const struct kick_trajectory *tr = tk->in.tr;
     double t_end = tr->samples[tr->n_samples - 1].t;
     /* Scaled: distances in l0, time in sqrt(l0/g), speeds in sqrt(g l0). */
-    double l0 = tk->scaled ? tk->in.params->model.leg_length : 1;
+    double l0 = tk->l_unit;
     double v_unit = tk->scaled ? l0 / tk->t_unit : 1;
     char d[32], v[32], te[32];
     fmt(d, sizeof d, tr->distance / l0, 2);
