@@ -13,6 +13,7 @@
 #include <string.h>
 
 #include "cli/render_gate.h"
+#include "lesson/lesson.h"
 #include "render/fixpoint_plot.h"
 #include "sim/sim.h"
 
@@ -24,6 +25,7 @@ struct kick_fixpoint_figure {
     char eig_note[300];             /* what the largest |lambda| says, and the eigenvalues */
     char return_note[300];          /* the perturbation and how many strides */
     char orbit_note[300];           /* the step's period, length, speed */
+    char orbit_ylabel[80];          /* "its rate (rad/s)" in the lesson's units */
 };
 
 /* A run of the map's settings from section state X for STEPS steps, with
@@ -80,14 +82,24 @@ static int describe(struct kick_fixpoint_figure *f, const struct kick_stride_map
         return -1;
     }
     const struct kick_params *p = &m->p;
+    /* Its numbers in the lesson's units (render.units), like the slides'. */
+    const double tu = kick_params_unit_size(p, KICK_DIM_TIME);
+    const double lu = kick_params_unit_size(p, KICK_DIM_LENGTH);
+    const double vu = kick_params_unit_size(p, KICK_DIM_SPEED);
+    const double ru = kick_params_unit_size(p, KICK_DIM_RATE);
+    const char *tn = kick_params_unit_name(p, KICK_DIM_TIME);
+    const char *ln = kick_params_unit_name(p, KICK_DIM_LENGTH);
+    const char *vn = kick_params_unit_name(p, KICK_DIM_SPEED);
+    const char *rn = kick_params_unit_name(p, KICK_DIM_RATE);
     g->w = p->render.width;
     g->h = p->render.height;
     g->compression = p->render.compression;
     g->title = title;
     snprintf(f->subtitle, sizeof f->subtitle,
              "Periodic gait of run %s \u00b7 stance angle \u03b1 = %.5g rad, after the strike "
-             "\u03c6\u03071 = %.5g and \u03c6\u03072 = %.5g rad/s \u00b7 %s",
-             run ? run : "?", fp->alpha, fp->dphi1, fp->dphi2, fp->stable ? "stable" : "unstable");
+             "\u03c6\u03071 = %.5g and \u03c6\u03072 = %.5g %s \u00b7 %s",
+             run ? run : "?", fp->alpha, fp->dphi1 / ru, fp->dphi2 / ru, rn,
+             fp->stable ? "stable" : "unstable");
     g->subtitle = f->subtitle;
 
     /* The eigenvalues. */
@@ -152,10 +164,10 @@ static int describe(struct kick_fixpoint_figure *f, const struct kick_stride_map
             snprintf(end, sizeof end, ", then it %s",
                      best_outcome == KICK_OUTCOME_FELL ? "fell" : kick_outcome_name(best_outcome));
         snprintf(f->return_note, sizeof f->return_note,
-                 "start: the gait with \u03c6\u03071 changed by %.2g %% (%+.3g rad/s); %zu "
+                 "start: the gait with \u03c6\u03071 changed by %.2g %% (%+.3g %s); %zu "
                  "strides%s",
-                 100 * best_nudge / (fabs(fp->x[1]) > 1e-6 ? fp->x[1] : 1.0), best_nudge,
-                 n - 1, end);
+                 100 * best_nudge / (fabs(fp->x[1]) > 1e-6 ? fp->x[1] : 1.0), best_nudge / ru,
+                 rn, n - 1, end);
     }
     size_t len = strlen(f->return_note);
     snprintf(f->return_note + len, sizeof f->return_note - len, "\n%s",
@@ -166,7 +178,8 @@ static int describe(struct kick_fixpoint_figure *f, const struct kick_stride_map
     g->n_returns = n > 0 ? n : 1;
     g->fixed = fp->dphi1;
     g->return_label = "\u03c6\u03071";
-    g->return_unit = "rad/s";
+    g->return_unit = rn;
+    g->return_size = ru;
     g->return_note = f->return_note;
 
     /* One step on the gait. */
@@ -176,11 +189,13 @@ static int describe(struct kick_fixpoint_figure *f, const struct kick_stride_map
     g->orbit = f->orbit.samples;
     g->n_orbit = f->orbit.n_samples;
     g->orbit_xlabel = "leg angle \u03c6\u2081, \u03c6\u2082 (rad)";
-    g->orbit_ylabel = "its rate (rad/s)";
+    snprintf(f->orbit_ylabel, sizeof f->orbit_ylabel, "its rate (%s)", rn);
+    g->orbit_ylabel = f->orbit_ylabel;
+    g->orbit_rate_size = ru;
     snprintf(f->orbit_note, sizeof f->orbit_note,
-             "one step: %.3g s, %.3g m at %.3g m/s\nfrom \u03c6\u2081 = \u03b1 = %.4g rad "
+             "one step: %.3g %s, %.3g %s at %.3g %s\nfrom \u03c6\u2081 = \u03b1 = %.4g rad "
              "(dots) to the heel strike at \u03c6\u2081 = \u03c6\u2082",
-             fp->period, fp->step_length, fp->speed, fp->alpha);
+             fp->period / tu, tn, fp->step_length / lu, ln, fp->speed / vu, vn, fp->alpha);
     g->orbit_note = f->orbit_note;
     return 0;
 }

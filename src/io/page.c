@@ -301,17 +301,12 @@ struct shown_unit {
 
 static struct shown_unit unit_of(const char *si, const struct kick_params *p)
 {
-    static const struct {
-        const char *si, *scaled;
-        enum kick_dimension d;
-    } map[] = {
-        {"s", "\u221a(l/g)", KICK_DIM_TIME},     {"m", "l", KICK_DIM_LENGTH},
-        {"m/s", "\u221a(g l)", KICK_DIM_SPEED},  {"J", "M g l", KICK_DIM_ENERGY},
-        {"rad/s", "rad/\u221a(l/g)", KICK_DIM_RATE},
-    };
-    for (size_t i = 0; p && kick_params_scaled_units(p) && i < sizeof map / sizeof map[0]; i++)
-        if (!strcmp(si, map[i].si))
-            return (struct shown_unit){map[i].scaled, kick_params_unit_size(p, map[i].d)};
+    static const enum kick_dimension dims[] = {KICK_DIM_TIME, KICK_DIM_LENGTH, KICK_DIM_SPEED,
+                                               KICK_DIM_RATE, KICK_DIM_ENERGY};
+    for (size_t i = 0; p && kick_params_scaled_units(p) && i < sizeof dims / sizeof dims[0]; i++)
+        if (!strcmp(si, kick_params_unit_name(NULL, dims[i])))
+            return (struct shown_unit){kick_params_unit_name(p, dims[i]),
+                                       kick_params_unit_size(p, dims[i])};
     return (struct shown_unit){si, 1};
 }
 

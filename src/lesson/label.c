@@ -83,7 +83,7 @@ int kick_params_scaled_units(const struct kick_params *p)
 
 double kick_params_unit_size(const struct kick_params *p, enum kick_dimension d)
 {
-    if (!kick_params_scaled_units(p))
+    if (!p || !kick_params_scaled_units(p))
         return 1;
     const struct kick_model *m = &p->model;
     double u = 1;
@@ -95,6 +95,15 @@ double kick_params_unit_size(const struct kick_params *p, enum kick_dimension d)
     case KICK_DIM_ENERGY: u = m->hip_mass * m->gravity * m->leg_length; break;
     }
     return u > 0 && isfinite(u) ? u : 1;
+}
+
+const char *kick_params_unit_name(const struct kick_params *p, enum kick_dimension d)
+{
+    static const char *const si[] = {"s", "m", "m/s", "rad/s", "J"};
+    static const char *const scaled[] = {"\u221a(l/g)", "l", "\u221a(g l)", "rad/\u221a(l/g)",
+                                         "M g l"};
+    const unsigned i = (unsigned)d < sizeof si / sizeof si[0] ? (unsigned)d : 0;
+    return p && kick_params_scaled_units(p) ? scaled[i] : si[i];
 }
 
 void kick_run_label(const struct kick_run *r, char *buf, size_t n)

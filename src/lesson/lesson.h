@@ -73,8 +73,12 @@ enum kick_dimension { KICK_DIM_TIME, KICK_DIM_LENGTH, KICK_DIM_SPEED, KICK_DIM_R
  * (s, m, m/s, rad/s, J): 1 in SI; in scaled units sqrt(l0/g), l0,
  * sqrt(g l0), sqrt(g/l0) and M g l0, so that the number shown is the SI
  * number divided by it (exactly the SI number in a lesson written with
- * g = l0 = 1, M = 1). 1 where P's model gives no finite positive size. */
+ * g = l0 = 1, M = 1). 1 where P's model gives no finite positive size, and
+ * for P NULL (SI). */
 double kick_params_unit_size(const struct kick_params *p, enum kick_dimension d);
+/* That unit's name: "s", "m", "m/s", "rad/s", "J" (SI, and P NULL), or in
+ * scaled units "\u221a(l/g)", "l", "\u221a(g l)", "rad/\u221a(l/g)", "M g l". */
+const char *kick_params_unit_name(const struct kick_params *p, enum kick_dimension d);
 
 /* One axis of a [sweep]: `x = SECTION.KEY FROM TO COUNT` or a list of values. */
 struct kick_sweep_axis {

@@ -154,7 +154,7 @@ static int fig_init(struct fig *f, const struct kick_gait_figure *d, char *err, 
     double lo, hi;
     ret_range(d, &lo, &hi);
     struct kick_axis ra;
-    kick_axis_nice(&ra, lo, hi, 0.08, 6);
+    kick_axis_nice_in(&ra, lo, hi, 0.08, 6, d->return_size);
     f->ret_legend[0] = (struct kick_legend_item){"strike k \u2192 k + 1",
                                                  kick_fixpoint_plot_point_color(), 2};
     f->ret_legend[1] = (struct kick_legend_item){"no change", th->color.muted, 1};
@@ -183,7 +183,7 @@ static int fig_init(struct fig *f, const struct kick_gait_figure *d, char *err, 
     }
     struct kick_axis ox, oy;
     kick_axis_nice(&ox, xl, xh, 0.06, 6);
-    kick_axis_nice(&oy, yl, yh, 0.08, 6);
+    kick_axis_nice_in(&oy, yl, yh, 0.08, 6, d->orbit_rate_size);
     f->orbit_legend[0] = (struct kick_legend_item){"stance leg",
                                                    th->color.stance, 0};
     f->orbit_legend[1] = (struct kick_legend_item){"swing leg",

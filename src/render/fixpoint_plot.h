@@ -50,11 +50,13 @@ struct kick_gait_figure {
     const char *return_label;   /* the value's name ("φ̇1"); the axes say "φ̇1 after strike
                                    k (rad/s)" and "... after strike k + 1 (rad/s)" */
     const char *return_unit;    /* its unit ("rad/s"; NULL or "": none) */
+    double return_size;         /* how much of the values one unit of the labels is (0: 1) */
     const char *return_note;    /* under the panel ("from the gait with φ̇1 + 5 %: 12 strides") */
 
     const struct kick_sample *orbit; /* one step on the gait, the strike's two samples last */
     size_t n_orbit;
     const char *orbit_xlabel, *orbit_ylabel; /* "angle (rad)", "rate (rad/s)" */
+    double orbit_rate_size;     /* rad/s per unit of the rate labels (0: 1) */
     const char *orbit_note;     /* under the panel ("one step: 0.71 s, 0.28 m") */
 };
 

@@ -232,6 +232,73 @@ static void kick_fixpoint_describes_the_simplest_walker(void **state)
     kick_lesson_free(&les);
 }
 
+/* The figure of one lesson's gait in M = l = 1 units (g = 1: scaled on
+ * its own) and of the same walker at g = 4 (its rates twice, its times
+ * half as long) labelled in scaled units: the same numbers, since sqrt(l/g)
+ * is then 0.5 s; and at g = 4 in SI its own seconds and rad/s. */
+static struct kick_fixpoint_figure *simplest_figure(double g, enum kick_render_units u,
+                                                    struct kick_fixpoint *fp)
+{
+    struct kick_lesson les;
+    struct kick_diags d = {0};
+    char path[1024], err[512];
+    const char *root = getenv("KICK_SOURCE_ROOT");
+    snprintf(path, sizeof path, "%s/tests/analysis/fixpoint-simplest.lesson", root ? root : ".");
+    assert_int_equal(kick_lesson_load(path, &les, &d), 0);
+    kick_diags_free(&d);
+    struct kick_params *p = &les.runs[0].params;
+    p->model.gravity = g;
+    p->run.dphi1 *= sqrt(g);
+    p->run.dphi2 *= sqrt(g);
+    p->render.units = u;
+    struct kick_stride_map m;
+    double x0[KICK_STRIDE_MAX_DIM];
+    assert_int_equal(kick_stride_init(&m, p, err, sizeof err), 0);
+    kick_stride_guess(&m, x0);
+    assert_int_equal(kick_fixpoint_solve(&m, x0, NULL, fp), 0);
+    struct kick_fixpoint_figure *f = kick_fixpoint_figure_new(&m, fp, "t", "gait", err, sizeof err);
+    if (!f)
+        fail_msg("kick_fixpoint_figure_new: %s", err);
+    kick_lesson_free(&les);
+    return f;
+}
+
+static void the_figure_reads_in_the_lesson_s_units(void **state)
+{
+    (void)state;
+    struct kick_fixpoint fp1, fp4, fs4;
+    struct kick_fixpoint_figure *f1 = simplest_figure(1, KICK_UNITS_AUTO, &fp1);
+    struct kick_fixpoint_figure *f4 = simplest_figure(4, KICK_UNITS_SCALED, &fp4);
+    struct kick_fixpoint_figure *s4 = simplest_figure(4, KICK_UNITS_SI, &fs4);
+    const struct kick_gait_figure *g1 = kick_fixpoint_figure_get(f1);
+    const struct kick_gait_figure *g4 = kick_fixpoint_figure_get(f4);
+    const struct kick_gait_figure *gs = kick_fixpoint_figure_get(s4);
+    /* the same gait, in seconds half as long */
+    assert_true(fabs(fp4.period - 0.5 * fp1.period) < 1e-6 * fp1.period);
+    assert_string_equal(g1->return_unit, "rad/\u221a(l/g)");
+    assert_string_equal(g4->return_unit, "rad/\u221a(l/g)");
+    assert_string_equal(gs->return_unit, "rad/s");
+    assert_true(g1->return_size == 1 && g1->orbit_rate_size == 1);
+    assert_true(fabs(g4->return_size - 2) < 1e-15 && fabs(g4->orbit_rate_size - 2) < 1e-15);
+    assert_true(gs->return_size == 1 && gs->orbit_rate_size == 1);
+    assert_string_equal(g4->orbit_note, g1->orbit_note);
+    assert_string_equal(g4->orbit_ylabel, "its rate (rad/\u221a(l/g))");
+    char want[64];
+    snprintf(want, sizeof want, "one step: %.3g s, ", fs4.period);
+    assert_non_null(strstr(gs->orbit_note, want));
+    /* the return map's ticks read the rates halved */
+    struct kick_fixpoint_plot_layout L;
+    char err[256];
+    assert_int_equal(kick_fixpoint_plot_layout(g4, &L, err, sizeof err), 0);
+    assert_true(fabs(L.ret.x.unit - 2) < 1e-15 && fabs(L.orbit.y.unit - 2) < 1e-15);
+    char tick[64];
+    kick_axis_tick_label(tick, sizeof tick, -0.4, &L.ret.x);
+    assert_true(!strncmp(tick, "\u2212", 3) && fabs(strtod(tick + 3, NULL) - 0.2) < 1e-9);
+    kick_fixpoint_figure_free(f1);
+    kick_fixpoint_figure_free(f4);
+    kick_fixpoint_figure_free(s4);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -239,6 +306,7 @@ int main(void)
         cmocka_unit_test(return_map_is_a_cobweb_onto_the_gait),
         cmocka_unit_test(orbit_draws_both_legs_in_their_colours),
         cmocka_unit_test(kick_fixpoint_describes_the_simplest_walker),
+        cmocka_unit_test(the_figure_reads_in_the_lesson_s_units),
     };
     return cmocka_run_group_tests(tests, group_setup, group_teardown);
 }
