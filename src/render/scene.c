@@ -539,11 +539,16 @@ static const struct kick_legend_item *lengths_legend(const struct kick_theme *th
 
 const char *kick_scene_unit(const struct kick_scene *sc, size_t run, enum kick_quantity q)
 {
-    static const char *const si[] = {"s", "J", "s\u207b\u00b9", "m", "m/s"};
-    static const char *const scaled[] = {"\u221a(l/g)", "M g l", "\u221a(g/l)", "l",
-                                         "\u221a(g l)"};
-    unsigned i = (unsigned)q < 5 ? (unsigned)q : 0;
-    return run < sc->n && sc->tracks[run].scaled ? scaled[i] : si[i];
+    const struct kick_params *p = run < sc->n ? sc->tracks[run].in.params : NULL;
+    switch (q) {
+    case KICK_Q_TIME: return kick_params_unit_name(p, KICK_DIM_TIME);
+    case KICK_Q_ENERGY: return kick_params_unit_name(p, KICK_DIM_ENERGY);
+    case KICK_Q_RATE: /* the plots' rates per unit of time, the radian left out */
+        return run < sc->n && sc->tracks[run].scaled ? "\u221a(g/l)" : "s\u207b\u00b9";
+    case KICK_Q_LENGTH: return kick_params_unit_name(p, KICK_DIM_LENGTH);
+    case KICK_Q_SPEED: return kick_params_unit_name(p, KICK_DIM_SPEED);
+    }
+    return kick_params_unit_name(p, KICK_DIM_TIME);
 }
 
 /* The rate of physical leg LEG's length at sample S (m/s). */
