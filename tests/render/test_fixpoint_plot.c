@@ -190,52 +190,10 @@ static void orbit_draws_both_legs_in_their_colours(void **state)
     free(pic.rgb);
 }
 
-/* kick fixpoint's description of Garcia's simplest walker: the return
- * map starts at the gait's rate + 5 %, and after 20 strides the distance
- * is below 0.589^12 of that (|lambda| = 0.589; a margin of 8 strides for
- * the transient, which first grows: a nudge of dphi1 alone is not along an
- * eigenvector); the orbit is one step from the gait's state to a strike. */
-static void kick_fixpoint_describes_the_simplest_walker(void **state)
-{
-    (void)state;
-    struct kick_lesson les;
-    struct kick_diags d = {0};
-    char path[1024], err[512];
-    const char *root = getenv("KICK_SOURCE_ROOT");
-    snprintf(path, sizeof path, "%s/tests/analysis/fixpoint-simplest.lesson", root ? root : ".");
-    assert_int_equal(kick_lesson_load(path, &les, &d), 0);
-    kick_diags_free(&d);
-    struct kick_stride_map m;
-    struct kick_fixpoint fp;
-    double x0[KICK_STRIDE_MAX_DIM];
-    assert_int_equal(kick_stride_init(&m, &les.runs[0].params, err, sizeof err), 0);
-    kick_stride_guess(&m, x0);
-    assert_int_equal(kick_fixpoint_solve(&m, x0, NULL, &fp), 0);
-    struct kick_fixpoint_figure *f = kick_fixpoint_figure_new(&m, &fp, "t", "gait", err,
-                                                              sizeof err);
-    if (!f)
-        fail_msg("kick_fixpoint_figure_new: %s", err);
-    size_t n = 0;
-    const double *v = kick_fixpoint_figure_returns(f, &n);
-    assert_int_equal(n, KICK_FIXPOINT_FIGURE_STRIDES + 1);
-    const double d0 = fabs(v[0] - fp.dphi1);
-    assert_true(fabs(d0 - KICK_FIXPOINT_FIGURE_NUDGE * fabs(fp.dphi1)) < 1e-12);
-    assert_true(fabs(v[n - 1] - fp.dphi1) < pow(0.589, 12) * d0);
-    const struct kick_gait_figure *g = kick_fixpoint_figure_get(f);
-    assert_int_equal(g->n_eig, (size_t)fp.n);
-    assert_true(g->n_orbit > 100);
-    assert_true(fabs(g->orbit[0].phi1 - fp.alpha) < 1e-12);
-    assert_true(fabs(g->orbit[0].dphi1 - fp.dphi1) < 1e-12);
-    assert_int_equal(g->orbit[g->n_orbit - 1].step, 1);
-    assert_non_null(strstr(g->eig_note, "0.589 < 1"));
-    kick_fixpoint_figure_free(f);
-    kick_lesson_free(&les);
-}
-
-/* The figure of one lesson's gait in M = l = 1 units (g = 1: scaled on
- * its own) and of the same walker at g = 4 (its rates twice, its times
- * half as long) labelled in scaled units: the same numbers, since sqrt(l/g)
- * is then 0.5 s; and at g = 4 in SI its own seconds and rad/s. */
+/* kick fixpoint's figure of the simplest walker (tests/analysis/
+ * fixpoint-simplest.lesson) at gravity G, its starting rates scaled by
+ * sqrt(G) so that the search starts near the same gait, labelled in units
+ * U; its gait into FP. */
 static struct kick_fixpoint_figure *simplest_figure(double g, enum kick_render_units u,
                                                     struct kick_fixpoint *fp)
 {
@@ -263,6 +221,36 @@ static struct kick_fixpoint_figure *simplest_figure(double g, enum kick_render_u
     return f;
 }
 
+/* kick fixpoint's description of Garcia's simplest walker: the return
+ * map starts at the gait's rate + 5 %, and after 20 strides the distance
+ * is below 0.589^12 of that (|lambda| = 0.589; a margin of 8 strides for
+ * the transient, which first grows: a nudge of dphi1 alone is not along an
+ * eigenvector); the orbit is one step from the gait's state to a strike. */
+static void kick_fixpoint_describes_the_simplest_walker(void **state)
+{
+    (void)state;
+    struct kick_fixpoint fp;
+    struct kick_fixpoint_figure *f = simplest_figure(1, KICK_UNITS_AUTO, &fp);
+    size_t n = 0;
+    const double *v = kick_fixpoint_figure_returns(f, &n);
+    assert_int_equal(n, KICK_FIXPOINT_FIGURE_STRIDES + 1);
+    const double d0 = fabs(v[0] - fp.dphi1);
+    assert_true(fabs(d0 - KICK_FIXPOINT_FIGURE_NUDGE * fabs(fp.dphi1)) < 1e-12);
+    assert_true(fabs(v[n - 1] - fp.dphi1) < pow(0.589, 12) * d0);
+    const struct kick_gait_figure *g = kick_fixpoint_figure_get(f);
+    assert_int_equal(g->n_eig, (size_t)fp.n);
+    assert_true(g->n_orbit > 100);
+    assert_true(fabs(g->orbit[0].phi1 - fp.alpha) < 1e-12);
+    assert_true(fabs(g->orbit[0].dphi1 - fp.dphi1) < 1e-12);
+    assert_int_equal(g->orbit[g->n_orbit - 1].step, 1);
+    assert_non_null(strstr(g->eig_note, "0.589 < 1"));
+    kick_fixpoint_figure_free(f);
+}
+
+/* The figure of one lesson's gait in M = l = 1 units (g = 1: scaled on
+ * its own) and of the same walker at g = 4 (its rates twice, its times
+ * half as long) labelled in scaled units: the same numbers, since sqrt(l/g)
+ * is then 0.5 s; and at g = 4 in SI its own seconds and rad/s. */
 static void the_figure_reads_in_the_lesson_s_units(void **state)
 {
     (void)state;
