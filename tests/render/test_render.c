@@ -1669,11 +1669,33 @@ static void test_scaled_units_divide_rates_lengths_and_time(void **state)
         assert_int_equal(kick_scene_lengths_plot(&sc, KICK_VIEW_ANGLES, 0, &lp), 1);
         kick_ticks_of_axis(&t, &lp.y, 12);
         assert_ticks_read_in(&t, lu, "leg length");
-        /* The floor: a tick every 0.1 of its unit, labelled at each whole one. */
+        /* The floor: a tick every 0.1 of its unit, labelled at each whole one.
+         * Into the ground under the floor line, the tick's grey at one unit
+         * (1 l = 0.8 m) and at 1.1 units, the ground between them at 1.05. */
         struct kick_walker_view wv;
         kick_scene_walker_view(&sc, KICK_VIEW_WALKER, 0, 0, &wv);
         assert_true(fabs(wv.length_size - lu) < 1e-12);
         assert_string_equal(wv.length_unit, scaled ? "l" : "m");
+        const struct kick_theme *th = kick_render_theme();
+        const double sc_s = kick_scene_scale(&sc);
+        const double into = th->line.floor * sc_s * 0.5 + th->line.tick_length * sc_s * 0.9 * 0.6;
+        struct picture pic;
+        render(&sc, KICK_VIEW_WALKER, 0, 0, &pic);
+        const double at_units[3] = {1.0, 1.05, 1.1};
+        for (int k = 0; k < 3; k++) {
+            double px, py;
+            kick_walker_project(&wv, -at_units[k] * lu, 0, &px, &py);
+            px -= sin(wv.slope) * into;
+            py += cos(wv.slope) * into;
+            int tick = 0;
+            for (int dx = -1; dx <= 1; dx++)
+                tick |= near_color(at(&pic, (int)floor(px) + dx, (int)floor(py)),
+                                   th->color.floor_tick, 40);
+            if (tick != (k != 1))
+                fail_msg("%s: at %.2f of the floor's unit, %s tick", scaled ? "scaled" : "SI",
+                         at_units[k], tick ? "a" : "no");
+        }
+        free(pic.px);
         kick_scene_free(&sc);
         synth_free(&tr);
     }
