@@ -1288,6 +1288,46 @@ static void draw_title(struct kick_canvas *c, const struct kick_scene *sc, const
                          KICK_CAP_BUTT, th->color.rule);
 }
 
+/* The chronophotograph's poses of run RUN on WV: their count into *N and
+ * the time between them (s), a 1-2-5 step of the labels' time unit, about
+ * one every 0.3 leg lengths of progress. */
+static double chrono_interval(const struct kick_scene *sc, size_t run,
+                              const struct kick_walker_view *wv, int *n_out)
+{
+    const double s = kick_scene_scale(sc);
+    const struct kick_track *tk = &sc->tracks[run];
+    const struct kick_trajectory *tr = tk->in.tr;
+    const size_t last = tr->n_samples - 1;
+    const double t_end = tr->samples[last].t / tk->t_unit; /* in the labels' units */
+    double dist_px = fabs(-tr->samples[last].hip_x + tr->samples[0].hip_x) * wv->scale;
+    double spacing = fmax(0.3 * sc->l_max * wv->scale, 36 * s);
+    int n = (int)lround(dist_px / spacing) + 1;
+    if (n < 4) n = 4;
+    if (n > 40) n = 40;
+    double interval = t_end / (n - 1);
+    /* A round interval reads better. */
+    if (interval > 0) {
+        double e = pow(10, floor(log10(interval))), f = interval / e;
+        interval = (f < 1.5 ? 1 : f < 3.5 ? 2 : f < 7.5 ? 5 : 10) * e;
+        n = (int)floor(t_end / interval + 1e-9) + 1;
+        if (n > 60) n = 60;
+    }
+    *n_out = n;
+    return interval * tk->t_unit;
+}
+
+void kick_scene_poster_caption(const struct kick_scene *sc, size_t run, char *buf, size_t len)
+{
+    struct kick_walker_view wv;
+    kick_scene_walker_view(sc, KICK_VIEW_POSTER, run, 0, &wv);
+    int n;
+    const double shown = chrono_interval(sc, run, &wv, &n) / sc->tracks[run].t_unit;
+    char iv[32];
+    fmt(iv, sizeof iv, shown, shown < 0.1 ? 3 : 2);
+    snprintf(buf, len, "a pose every %s %s, earlier ones fainter; footprints mark heel strikes",
+             iv, kick_scene_unit(sc, run, KICK_Q_TIME));
+}
+
 static void draw_poster_chrono(struct kick_canvas *c, const struct kick_scene *sc, size_t run)
 {
     const struct kick_theme *th = sc->th;
@@ -1301,21 +1341,9 @@ static void draw_poster_chrono(struct kick_canvas *c, const struct kick_scene *s
     kick_walker_ground(c, &wv, th);
     kick_walker_floor(c, &wv, th, s, tr, INFINITY, 1);
     kick_walker_trail(c, &wv, th, s, tr->samples, 0, last, 0);
-    /* Poses at equal time intervals, about one every 0.3 leg lengths of
-     * progress, earlier ones fainter. */
-    double dist_px = fabs(-tr->samples[last].hip_x + tr->samples[0].hip_x) * wv.scale;
-    double spacing = fmax(0.3 * sc->l_max * wv.scale, 36 * s);
-    int n = (int)lround(dist_px / spacing) + 1;
-    if (n < 4) n = 4;
-    if (n > 40) n = 40;
-    double interval = t_end / (n - 1);
-    /* A round interval reads better: 1-2-5 steps of the frame time. */
-    if (interval > 0) {
-        double e = pow(10, floor(log10(interval))), f = interval / e;
-        interval = (f < 1.5 ? 1 : f < 3.5 ? 2 : f < 7.5 ? 5 : 10) * e;
-        n = (int)floor(t_end / interval + 1e-9) + 1;
-        if (n > 60) n = 60;
-    }
+    /* Poses at equal time intervals, earlier ones fainter. */
+    int n;
+    const double interval = chrono_interval(sc, run, &wv, &n);
     struct kick_pose_style ps;
     kick_scene_pose_style(sc, &ps);
     ps.mark_actuated = 0;
@@ -1329,9 +1357,8 @@ static void draw_poster_chrono(struct kick_canvas *c, const struct kick_scene *s
         ps.faint = 0;
         kick_walker_pose(c, &wv, th, s, &tk->in.params->model, &tr->samples[last], &ps);
     }
-    char iv[32], caption[160];
-    fmt(iv, sizeof iv, interval, interval < 0.1 ? 3 : 2);
-    snprintf(caption, sizeof caption, "a pose every %s s, earlier ones fainter; footprints mark heel strikes", iv);
+    char caption[160];
+    kick_scene_poster_caption(sc, run, caption, sizeof caption);
     kick_text_draw(c, KICK_FACE_REGULAR, th->font.legend * s, wv.r.x + 10 * s,
                    wv.r.y + wv.r.h - 10 * s, KICK_LEFT, KICK_BOTTOM, th->color.muted, caption, NULL);
 }

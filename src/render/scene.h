@@ -152,6 +152,9 @@ int kick_scene_leg_kicks(const struct kick_scene *sc, size_t run, int leg, doubl
  * speed ("s", "J", ... or the scaled ones). */
 enum kick_quantity { KICK_Q_TIME, KICK_Q_ENERGY, KICK_Q_RATE, KICK_Q_LENGTH, KICK_Q_SPEED };
 const char *kick_scene_unit(const struct kick_scene *sc, size_t run, enum kick_quantity q);
+/* The poster's caption under its poses ("a pose every 0.2 s, ..."), the
+ * time between them in the labels' units. */
+void kick_scene_poster_caption(const struct kick_scene *sc, size_t run, char *buf, size_t len);
 /* Strikes of run RUN whose impulses are drawn at FRAME (held a few frames
  * after they act): the first index in *first, the count returned. */
 size_t kick_scene_held_strikes(const struct kick_scene *sc, size_t run, size_t frame,

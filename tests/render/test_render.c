@@ -1696,6 +1696,15 @@ static void test_scaled_units_divide_rates_lengths_and_time(void **state)
                          at_units[k], tick ? "a" : "no");
         }
         free(pic.px);
+        /* The poster's poses a round number of its time unit apart. */
+        char caption[160], unit[32];
+        double every = 0;
+        kick_scene_poster_caption(&sc, 0, caption, sizeof caption);
+        assert_int_equal(sscanf(caption, "a pose every %lf %31[^,]", &every, unit), 2);
+        assert_string_equal(unit, scaled ? "\u221a(l/g)" : "s");
+        const double m = every / pow(10, floor(log10(every)));
+        if (fabs(m - 1) > 1e-9 && fabs(m - 2) > 1e-9 && fabs(m - 5) > 1e-9)
+            fail_msg("%s", caption);
         kick_scene_free(&sc);
         synth_free(&tr);
     }
