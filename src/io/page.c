@@ -350,8 +350,10 @@ static void json_marks(FILE *f, const struct page_run *r, int *first)
         kick_json_string(f, r->name);
         fputs(",\"t\":", f);
         json_number(f, r->t_end);
+        char said[512];
+        kick_params_say(r->p, reason ? reason : "", r->t_end, said, sizeof said);
         fputs(",\"text\":", f);
-        kick_json_string(f, reason ? reason : "");
+        kick_json_string(f, said);
         fputc('}', f);
     }
 }
@@ -584,6 +586,11 @@ static void write_table(FILE *f, const char *caption, const struct row *rows, si
             fprintf(f, "<td class=\"outcome-%s\">", !strcmp(v, "fell") ? "fell" : "walking");
             kick_html_text(f, v);
             fputs("</td>", f);
+        } else if (!strcmp(rows[i].key, "reason")) { /* a sentence with its own units */
+            char said[512];
+            const char *t_end = kv_get(kv, n_kv, "t_end");
+            kick_params_say(p, v, t_end ? strtod(t_end, NULL) : NAN, said, sizeof said);
+            write_value(f, said, unit_of("", p));
         } else {
             write_value(f, v, unit_of(rows[i].unit, p));
         }

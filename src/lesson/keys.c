@@ -163,9 +163,10 @@
     P("render", "units", CHOICE, render.units, CHOICE, 0, 0, "auto | SI | scaled", "auto", "",  \
       "the numbers on the slides, posters, energy pictures, fixpoint.png and the lesson page "  \
       "in SI or in scaled units (time in sqrt(l/g), lengths in l, rates in sqrt(g/l), speeds "  \
-      "in sqrt(g l), energy in M g l: each number divided by its unit); auto: scaled when "     \
-      "model.gravity = model.leg_length = 1. The CSV files, summary.txt, sweep.png and what "   \
-      "kick prints stay in SI")                                                                 \
+      "in sqrt(g l), energy in M g l, impulses in M sqrt(g l): each number divided by its "     \
+      "unit, in the sentence that says why a run ended too); auto: scaled when model.gravity "  \
+      "= model.leg_length = 1. The CSV files, summary.txt, sweep.png and what kick prints "     \
+      "stay in SI")                                                                             \
     P("run", "phi1", NUMBER, run.phi1, IN, -1.5, 1.5, "", "0.2", "rad",                         \
       "initial stance-leg angle (the paper's phi1)")                                            \
     P("run", "dphi1", NUMBER, run.dphi1, IN, -1000, 1000, "", "-2.165", "rad/s",                \

@@ -8,6 +8,7 @@
  */
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "lesson/lesson.h"
@@ -93,17 +94,110 @@ double kick_params_unit_size(const struct kick_params *p, enum kick_dimension d)
     case KICK_DIM_SPEED: u = sqrt(m->gravity * m->leg_length); break;
     case KICK_DIM_RATE: u = sqrt(m->gravity / m->leg_length); break;
     case KICK_DIM_ENERGY: u = m->hip_mass * m->gravity * m->leg_length; break;
+    case KICK_DIM_IMPULSE: u = m->hip_mass * sqrt(m->gravity * m->leg_length); break;
     }
     return u > 0 && isfinite(u) ? u : 1;
 }
 
 const char *kick_params_unit_name(const struct kick_params *p, enum kick_dimension d)
 {
-    static const char *const si[] = {"s", "m", "m/s", "rad/s", "J"};
-    static const char *const scaled[] = {"\u221a(l/g)", "l", "\u221a(g l)", "rad/\u221a(l/g)",
-                                         "M g l"};
+    static const char *const si[] = {"s", "m", "m/s", "rad/s", "J", "N s"};
+    static const char *const scaled[] = {"\u221a(l/g)", "l",     "\u221a(g l)", "rad/\u221a(l/g)",
+                                         "M g l",        "M \u221a(g l)"};
     const unsigned i = (unsigned)d < sizeof si / sizeof si[0] ? (unsigned)d : 0;
     return p && kick_params_scaled_units(p) ? scaled[i] : si[i];
+}
+
+/* The units the simulator's sentences give numbers in, each written right
+ * after its number and one space (sim/sim.c); a longer name before its
+ * prefix. */
+static const struct {
+    const char *si;
+    enum kick_dimension d;
+} said_units[] = {
+    {"N s", KICK_DIM_IMPULSE},
+    {"m/s", KICK_DIM_SPEED},
+    {"s", KICK_DIM_TIME},
+    {"m", KICK_DIM_LENGTH},
+};
+
+static int word_char(char c)
+{
+    return (c >= '0' && c <= '9') || (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_' ||
+           c == '.';
+}
+
+/* The number at T in P's units (its unit's size SIZE), written as T wrote it:
+ * fixed with as many decimals, else to as many significant digits (at
+ * least 3); T's own text where the size is 1. A fixed number that is EXACT
+ * rounded is EXACT converted, not its rounding. */
+static int say_number(char *out, size_t n, const char *t, size_t len, double size, double exact)
+{
+    if (size == 1)
+        return snprintf(out, n, "%.*s", (int)len, t);
+    double v = strtod(t, NULL);
+    const char *dot = memchr(t, '.', len);
+    if (dot && !memchr(t, 'e', len) && !memchr(t, 'E', len)) {
+        const int decimals = (int)(len - (size_t)(dot - t) - 1);
+        if (fabs(exact - v) <= 0.5000001 * pow(10, -decimals))
+            v = exact; /* T rounded EXACT: its digits are EXACT's */
+        return snprintf(out, n, "%.*f", decimals, v / size);
+    }
+    v /= size;
+    int sig = 0;
+    for (size_t i = 0; i < len && t[i] != 'e' && t[i] != 'E'; i++)
+        sig += t[i] >= '0' && t[i] <= '9' && (sig || t[i] != '0');
+    return snprintf(out, n, "%.*g", sig > 3 ? sig : 3, v);
+}
+
+/* USED bytes of N after snprintf wrote W more (truncated at N - 1). */
+static size_t advance(size_t used, size_t n, int w)
+{
+    if (w < 0)
+        return used;
+    return used + (size_t)w < n ? used + (size_t)w : n - 1;
+}
+
+void kick_params_say(const struct kick_params *p, const char *text, double t_exact, char *buf,
+                     size_t n)
+{
+    if (!n)
+        return;
+    if (!p || !kick_params_scaled_units(p)) {
+        snprintf(buf, n, "%s", text);
+        return;
+    }
+    size_t used = 0;
+    for (const char *c = text; *c && used + 1 < n;) {
+        const int starts = (*c >= '0' && *c <= '9') ||
+                           ((*c == '-' || *c == '+') && c[1] >= '0' && c[1] <= '9');
+        if (starts && (c == text || !word_char(c[-1]))) {
+            char *end;
+            (void)strtod(c, &end);
+            size_t k = 0;
+            for (; end[0] == ' ' && k < sizeof said_units / sizeof said_units[0]; k++) {
+                const size_t ul = strlen(said_units[k].si);
+                if (!strncmp(end + 1, said_units[k].si, ul) && !word_char(end[1 + ul]) &&
+                    end[1 + ul] != '/')
+                    break;
+            }
+            if (end[0] == ' ' && k < sizeof said_units / sizeof said_units[0]) {
+                const enum kick_dimension d = said_units[k].d;
+                used = advance(used, n, say_number(buf + used, n - used, c, (size_t)(end - c),
+                                                   kick_params_unit_size(p, d),
+                                                   d == KICK_DIM_TIME ? t_exact : NAN));
+                used = advance(used, n,
+                               snprintf(buf + used, n - used, " %s", kick_params_unit_name(p, d)));
+                c = end + 1 + strlen(said_units[k].si);
+                continue;
+            }
+            for (; c < end && used + 1 < n; c++) /* a number without a unit */
+                buf[used++] = *c;
+            continue;
+        }
+        buf[used++] = *c++;
+    }
+    buf[used] = '\0';
 }
 
 void kick_run_label(const struct kick_run *r, char *buf, size_t n)

@@ -67,18 +67,34 @@ void kick_run_label(const struct kick_run *r, char *buf, size_t n);
 int kick_params_scaled_units(const struct kick_params *p);
 
 /* The kinds of number P's labels give a unit to. */
-enum kick_dimension { KICK_DIM_TIME, KICK_DIM_LENGTH, KICK_DIM_SPEED, KICK_DIM_RATE, KICK_DIM_ENERGY };
+enum kick_dimension {
+    KICK_DIM_TIME,
+    KICK_DIM_LENGTH,
+    KICK_DIM_SPEED,
+    KICK_DIM_RATE,
+    KICK_DIM_ENERGY,
+    KICK_DIM_IMPULSE
+};
 
 /* How much one unit of P's labels for a number of kind D is, in SI units
- * (s, m, m/s, rad/s, J): 1 in SI; in scaled units sqrt(l0/g), l0,
- * sqrt(g l0), sqrt(g/l0) and M g l0, so that the number shown is the SI
+ * (s, m, m/s, rad/s, J, N s): 1 in SI; in scaled units sqrt(l0/g), l0,
+ * sqrt(g l0), sqrt(g/l0), M g l0 and M sqrt(g l0), so that the number shown is the SI
  * number divided by it (exactly the SI number in a lesson written with
  * g = l0 = 1, M = 1). 1 where P's model gives no finite positive size, and
  * for P NULL (SI). */
 double kick_params_unit_size(const struct kick_params *p, enum kick_dimension d);
-/* That unit's name: "s", "m", "m/s", "rad/s", "J" (SI, and P NULL), or in
- * scaled units "\u221a(l/g)", "l", "\u221a(g l)", "rad/\u221a(l/g)", "M g l". */
+/* That unit's name: "s", "m", "m/s", "rad/s", "J", "N s" (SI, and P NULL),
+ * or in scaled units "\u221a(l/g)", "l", "\u221a(g l)", "rad/\u221a(l/g)",
+ * "M g l", "M \u221a(g l)". */
 const char *kick_params_unit_name(const struct kick_params *p, enum kick_dimension d);
+/* TEXT, a sentence of the simulator's (a run's reason: "fell: tipped
+ * backwards at t = 0.441 s ..."), with each number it gives in s, m, m/s or
+ * N s said in P's units, as kick_params_unit_size divides it, to as many
+ * decimals as TEXT gave; TEXT as it is in SI. A time in TEXT that is
+ * T_EXACT (s) rounded is said from T_EXACT, so that it agrees with T_EXACT
+ * shown elsewhere (NAN: none). Into BUF of N bytes. */
+void kick_params_say(const struct kick_params *p, const char *text, double t_exact, char *buf,
+                     size_t n);
 
 /* One axis of a [sweep]: `x = SECTION.KEY FROM TO COUNT` or a list of values. */
 struct kick_sweep_axis {

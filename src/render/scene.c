@@ -725,12 +725,13 @@ static int actuated(const struct kick_params *p)
     return p->actuation.profile != KICK_PROFILE_NONE && p->actuation.amplitude != 0;
 }
 
-/* Text that must fit in MAXW: shrinks a pixel size at a time down to 60 %,
- * then cuts with an ellipsis. */
-/* The run's reason, first letter up (the simulator writes whole sentences). */
-static void reason_text(const struct kick_trajectory *tr, char *buf, size_t n)
+/* Run RUN's reason in its labels' units, first letter up (the simulator
+ * writes whole sentences). */
+static void reason_text(const struct kick_scene *sc, size_t run, char *buf, size_t n)
 {
-    snprintf(buf, n, "%s", tr->reason[0] ? tr->reason : "The run ended.");
+    const struct kick_trajectory *tr = sc->tracks[run].in.tr;
+    kick_params_say(sc->tracks[run].in.params, tr->reason[0] ? tr->reason : "The run ended.",
+                    tr->t_end, buf, n);
     if (buf[0] >= 'a' && buf[0] <= 'z')
         buf[0] = (char)(buf[0] - 'a' + 'A');
 }
@@ -853,6 +854,16 @@ static void arrow_label(struct kick_canvas *c, double x0, double y0, double x1, 
                    upright ? KICK_MIDDLE : dy < 0 ? KICK_BOTTOM : KICK_TOP, col, txt, NULL);
 }
 
+void kick_scene_impulse_label(const struct kick_scene *sc, size_t run, double j, int push,
+                              char *buf, size_t n)
+{
+    const struct kick_params *p = run < sc->n ? sc->tracks[run].in.params : NULL;
+    char val[32];
+    fmt(val, sizeof val, j / kick_params_unit_size(p, KICK_DIM_IMPULSE), 2);
+    snprintf(buf, n, "%s%s %s", push ? "push " : "", val,
+             kick_params_unit_name(p, KICK_DIM_IMPULSE));
+}
+
 /* The impulses of the strikes held at FRAME: the floor's on the striking
  * foot, the push-off along the trailing leg at the hip; arrows drawn where
  * they acted, their length following the impulse (0.3 leg lengths at the
@@ -873,7 +884,7 @@ static void draw_impulses(struct kick_canvas *c, const struct kick_scene *sc, si
     for (size_t k = first; k < first + n; k++) {
         const struct kick_strike *st = &tr->strikes[k];
         double fade = 0.7 * fmin(fmax((t - st->t) / hold, 0), 1);
-        char val[32], txt[64];
+        char txt[64];
         /* The floor's impulse on the foot that lands, from its contact point. */
         double J = hypot(st->impulse_normal, st->impulse_tangential);
         if (J > 0 && isfinite(J)) {
@@ -883,8 +894,7 @@ static void draw_impulses(struct kick_canvas *c, const struct kick_scene *sc, si
                                 st->impulse_normal * m_per_ns, &x1, &y1);
             struct kick_color col = kick_color_mix(th->color.impulse, th->color.background, fade);
             kick_walker_arrow(c, x0, y0, x1, y1, aw, col);
-            fmt(val, sizeof val, J, 2);
-            snprintf(txt, sizeof txt, "%s N s", val);
+            kick_scene_impulse_label(sc, run, J, 0, txt, sizeof txt);
             arrow_label(c, x0, y0, x1, y1, lfs, col, txt);
         }
         /* The push along the trailing leg, from its foot toward the hip. */
@@ -903,8 +913,7 @@ static void draw_impulses(struct kick_canvas *c, const struct kick_scene *sc, si
             kick_walker_project(wv, pre->hip_x + ux * L, pre->hip_y + uy * L, &x1, &y1);
             struct kick_color col = kick_color_mix(th->color.push, th->color.background, fade);
             kick_walker_arrow(c, x0, y0, x1, y1, aw, col);
-            fmt(val, sizeof val, st->push_impulse, 2);
-            snprintf(txt, sizeof txt, "push %s N s", val);
+            kick_scene_impulse_label(sc, run, st->push_impulse, 1, txt, sizeof txt);
             arrow_label(c, x0, y0, x1, y1, lfs, col, txt);
         }
     }
@@ -1032,7 +1041,7 @@ static void draw_walker_panel(struct kick_canvas *c, const struct kick_scene *sc
     /* Why the run ended, over the legend, once it has. */
     if (kick_scene_ended(sc, run, frame)) {
         char why[300];
-        reason_text(tr, why, sizeof why);
+        reason_text(sc, run, why, sizeof why);
         draw_note(c, sc, tr->outcome != KICK_OUTCOME_WALKING, why, r->x + inset * 0.5,
                   r->y + r->h, r->w - inset);
     }
@@ -1363,7 +1372,7 @@ static void draw_poster_chrono(struct kick_canvas *c, const struct kick_scene *s
                    wv.r.y + wv.r.h - 10 * s, KICK_LEFT, KICK_BOTTOM, th->color.muted, caption, NULL);
 }
 
-static void poster_summary(const struct kick_scene *sc, size_t run, char *buf, size_t n)
+void kick_scene_poster_summary(const struct kick_scene *sc, size_t run, char *buf, size_t n)
 {
     const struct kick_track *tk = &sc->tracks[run];
     const struct kick_trajectory *tr = tk->in.tr;
@@ -1376,7 +1385,7 @@ static void poster_summary(const struct kick_scene *sc, size_t run, char *buf, s
     fmt(te, sizeof te, t_end / tk->t_unit, 2);
     fmt(v, sizeof v, t_end > 0 ? tr->distance / t_end / v_unit : 0, 2);
     char why[300];
-    reason_text(tr, why, sizeof why);
+    reason_text(sc, run, why, sizeof why);
     snprintf(buf, n, "%s  \u00b7  %zu heel strike%s, %s %s in %s %s (%s %s)", why, tr->n_strikes,
              tr->n_strikes == 1 ? "" : "s", d, kick_scene_unit(sc, run, KICK_Q_LENGTH), te,
              kick_scene_unit(sc, run, KICK_Q_TIME), v, kick_scene_unit(sc, run, KICK_Q_SPEED));
@@ -1450,7 +1459,7 @@ static void draw_poster(struct kick_canvas *c, struct kick_scene *sc, size_t run
     kick_scene_layout(sc, KICK_VIEW_POSTER, run, &L);
     draw_title(c, sc, &L.title, run_name(sc, run), 0);
     char sum[600];
-    poster_summary(sc, run, sum, sizeof sum);
+    kick_scene_poster_summary(sc, run, sum, sizeof sum);
     double s = kick_scene_scale(sc);
     kick_text_fit(c, KICK_FACE_REGULAR, sc->th->font.label * s, L.header.x,
                   L.header.y + L.header.h * 0.5, KICK_LEFT, KICK_MIDDLE,

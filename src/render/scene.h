@@ -155,6 +155,13 @@ const char *kick_scene_unit(const struct kick_scene *sc, size_t run, enum kick_q
 /* The poster's caption under its poses ("a pose every 0.2 s, ..."), the
  * time between them in the labels' units. */
 void kick_scene_poster_caption(const struct kick_scene *sc, size_t run, char *buf, size_t len);
+/* The line under a poster's title: why run RUN ended, its strikes, how far
+ * it went in how long and how fast, in its labels' units. */
+void kick_scene_poster_summary(const struct kick_scene *sc, size_t run, char *buf, size_t n);
+/* An impulse arrow's label: J (N s) in run RUN's labels' units, "push "
+ * before it for a push-off (PUSH 1). */
+void kick_scene_impulse_label(const struct kick_scene *sc, size_t run, double j, int push,
+                              char *buf, size_t n);
 /* Strikes of run RUN whose impulses are drawn at FRAME (held a few frames
  * after they act): the first index in *first, the count returned. */
 size_t kick_scene_held_strikes(const struct kick_scene *sc, size_t run, size_t frame,

@@ -181,6 +181,7 @@ static void scaled_units_have_the_sizes_of_the_lesson_s_walker(void **state)
     } want[] = {
         {KICK_DIM_TIME, sqrt(l0 / g)},  {KICK_DIM_LENGTH, l0}, {KICK_DIM_SPEED, sqrt(g * l0)},
         {KICK_DIM_RATE, sqrt(g / l0)},  {KICK_DIM_ENERGY, M * g * l0},
+        {KICK_DIM_IMPULSE, M * sqrt(g * l0)},
     };
     assert_false(kick_params_scaled_units(&l.runs[0].params));
     assert_true(kick_params_scaled_units(&l.runs[1].params));
@@ -192,6 +193,81 @@ static void scaled_units_have_the_sizes_of_the_lesson_s_walker(void **state)
             fail_msg("dimension %d: %.17g, expected %.17g", (int)want[i].d, got, want[i].scaled);
         assert_true(kick_params_unit_size(&l.runs[2].params, want[i].d) == 1);
     }
+    kick_lesson_free(&l);
+}
+
+/* The simulator's sentences say their numbers in SI; a run labelled in
+ * scaled units says them divided by its units (sqrt(l0/g) = 2/7 s,
+ * sqrt(g l0) = 2.8 m/s, M sqrt(g l0) = 5.6 N s here), a run in SI as they
+ * are, and numbers without a unit never change. */
+static void a_reason_is_said_in_the_run_s_units(void **state)
+{
+    struct scratch *s = *state;
+    struct kick_lesson l;
+    load_good(write_file(s, "say.lesson",
+                         "[model]\nhip_mass = 2\nleg_length = 0.8\ngravity = 9.8\n"
+                         "[run si]\nphi1 = 0.2\n"
+                         "[run scaled]\nrender.units = scaled\n"
+                         "[run one]\nmodel.gravity = 1\nmodel.leg_length = 1\nmodel.hip_mass = 1\n"),
+              &l);
+    const struct kick_params *si = &l.runs[0].params, *scaled = &l.runs[1].params,
+                             *one = &l.runs[2].params;
+    const struct {
+        const char *text, *scaled, *one;
+        double t_exact;
+    } cases[] = {
+        {"fell: tipped backwards at t = 0.400 s (the stance leg rotated back past its "
+         "starting angle 0.097 rad)",
+         "fell: tipped backwards at t = 1.400 \u221a(l/g) (the stance leg rotated back past "
+         "its starting angle 0.097 rad)",
+         "fell: tipped backwards at t = 0.400 \u221a(l/g) (the stance leg rotated back past "
+         "its starting angle 0.097 rad)",
+         NAN},
+        /* the end time's own digits, not its rounding's (0.4004 s: 1.4014, not 1.400) */
+        {"fell: the hip hit the floor at t = 0.400 s", "fell: the hip hit the floor at t = 1.401 \u221a(l/g)",
+         "fell: the hip hit the floor at t = 0.400 \u221a(l/g)", 0.4004},
+        {"walking: reached the run's duration of 10 s after 3 steps",
+         "walking: reached the run's duration of 35 \u221a(l/g) after 3 steps",
+         "walking: reached the run's duration of 10 \u221a(l/g) after 3 steps", NAN},
+        {"fell: the heel strike at t = 0.280 s would need the floor to pull the foot down "
+         "(normal impulse -0.0123 N s): the foot was not landing",
+         "fell: the heel strike at t = 0.980 \u221a(l/g) would need the floor to pull the foot "
+         "down (normal impulse -0.0022 M \u221a(g l)): the foot was not landing",
+         "fell: the heel strike at t = 0.280 \u221a(l/g) would need the floor to pull the foot "
+         "down (normal impulse -0.0123 M \u221a(g l)): the foot was not landing",
+         NAN},
+        {"double support needed at t = 1.000 s: the strike would push the trailing foot into "
+         "the floor (0.056 m/s downward)",
+         "double support needed at t = 3.500 \u221a(l/g): the strike would push the trailing "
+         "foot into the floor (0.020 \u221a(g l) downward)",
+         "double support needed at t = 1.000 \u221a(l/g): the strike would push the trailing "
+         "foot into the floor (0.056 \u221a(g l) downward)",
+         NAN},
+        {"fell: the swing foot scuffed the floor at t = 0.700 s (phi1 = 0.150 rad, not a step "
+         "ahead; events.scuffing = fall)",
+         "fell: the swing foot scuffed the floor at t = 2.450 \u221a(l/g) (phi1 = 0.150 rad, not "
+         "a step ahead; events.scuffing = fall)",
+         "fell: the swing foot scuffed the floor at t = 0.700 \u221a(l/g) (phi1 = 0.150 rad, not "
+         "a step ahead; events.scuffing = fall)",
+         NAN},
+        {"walking: took its 30 steps", "walking: took its 30 steps", "walking: took its 30 steps",
+         NAN},
+    };
+    for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+        char got[512];
+        kick_params_say(si, cases[i].text, cases[i].t_exact, got, sizeof got);
+        assert_string_equal(got, cases[i].text);
+        kick_params_say(scaled, cases[i].text, cases[i].t_exact, got, sizeof got);
+        assert_string_equal(got, cases[i].scaled);
+        kick_params_say(one, cases[i].text, cases[i].t_exact, got, sizeof got);
+        assert_string_equal(got, cases[i].one);
+    }
+    /* a short buffer gets as much as fits, terminated */
+    char small[24];
+    kick_params_say(scaled, cases[0].text, NAN, small, sizeof small);
+    assert_string_equal(small, "fell: tipped backwards ");
+    kick_params_say(scaled, "at t = 0.400 s", NAN, small, 12);
+    assert_string_equal(small, "at t = 1.40");
     kick_lesson_free(&l);
 }
 
@@ -530,6 +606,7 @@ int main(void)
         cmocka_unit_test(a_lone_run_gets_every_default),
         cmocka_unit_test(a_run_label_says_what_its_overrides_change),
         cmocka_unit_test(scaled_units_have_the_sizes_of_the_lesson_s_walker),
+        cmocka_unit_test(a_reason_is_said_in_the_run_s_units),
         cmocka_unit_test(runs_copy_the_base_whatever_the_order_and_override_it),
         cmocka_unit_test(text_keys_join_their_continuation_lines),
         cmocka_unit_test(a_list_may_continue_on_indented_lines),

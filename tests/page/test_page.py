@@ -16,6 +16,7 @@ import base64
 import json
 import math
 import os
+import re
 import select
 import shutil
 import struct
@@ -349,8 +350,10 @@ def test_each_run_has_its_summary_as_a_table(c):
                    ".map(r => [r.dataset.key, r.querySelector('td').textContent]))" % run)
         check(got.get("steps") == kv["steps"], "%s: steps %r, summary.txt %r" % (run, got.get("steps"), kv["steps"]))
         check(got.get("outcome") == kv["outcome"], "%s: outcome %r" % (run, got.get("outcome")))
-        check(got.get("reason") == kv["reason"], "%s: reason %r" % (run, got.get("reason")))
-        # the lesson is written with g = l = 1: lengths in leg lengths, time in sqrt(l/g)
+        # the lesson is written with g = l = 1: lengths in leg lengths, time in sqrt(l/g),
+        # in the reason's sentence too (its numbers are the same)
+        want = re.sub(r"(\d) s\b", "\\1 \u221a(l/g)", kv["reason"])
+        check(got.get("reason") == want, "%s: reason %r, not %r" % (run, got.get("reason"), want))
         want = "%.4g l" % float(kv["distance"])
         check(got.get("distance") == want, "%s: distance %r, not %r" % (run, got.get("distance"), want))
         want = "%.4g \u221a(l/g)" % float(kv["t_end"])

@@ -203,7 +203,7 @@ static void settings_of_the_runs_just_made_set_the_frame_clock(void **state)
 
 /* A run labelled in scaled units (render.units = scaled) in a lesson
  * written in SI: the summary's numbers are divided by the units' sizes,
- * not only renamed (t_end 0.5 s is 0.5 / sqrt(0.8 / 9.8) = 1.75 sqrt(l/g),
+ * not only renamed (t_end 0.5004 s is 0.5004 / sqrt(0.8 / 9.8) = 1.751 sqrt(l/g),
  * 0.3965671 m is 0.4957 l with l0 = 0.8 m), and the player's clock is told
  * how long its unit is. In SI the file's own numbers, and no size. */
 static void scaled_units_divide_the_numbers_on_the_page(void **state)
@@ -215,23 +215,35 @@ static void scaled_units_divide_the_numbers_on_the_page(void **state)
     p.render.units = KICK_UNITS_SCALED; /* as --set render.units=scaled would */
     p.model.gravity = 9.8;
     p.model.leg_length = 0.8;
+    /* the reason's time too, from t_end's own digits (0.5004 s: 1.751) */
+    static const char summary[] = "lesson = x.lesson\nrun = a\nsteps = 2\noutcome = fell\n"
+                                  "reason = fell: the hip hit the floor at t = 0.500 s\n"
+                                  "t_end = 0.5004\ndistance = 0.3965671\n";
+    put("lesson/a/summary.txt", summary);
     const struct kick_run *runs[1] = {&L.runs[0]};
     char err[512] = "";
     assert_int_equal(kick_page_write_lesson(out, &L, runs, &p, 1, err, sizeof err), 0);
     char *page = slurp("lesson/index.html");
     assert_non_null(page);
-    assert_non_null(strstr(page, "<td title=\"1.75\">1.75 \u221a(l/g)</td>"));
+    assert_non_null(strstr(page, "<td title=\"1.7514\">1.751 \u221a(l/g)</td>"));
     assert_non_null(strstr(page, "<td title=\"0.495708875\">0.4957 l</td>"));
     assert_non_null(strstr(page, "\"t_unit\":\"\u221a(l/g)\",\"t_size\":0.285714286"));
+    const char *said = "fell: the hip hit the floor at t = 1.751 \u221a(l/g)";
+    /* the summary's table and the player's mark; "All of summary.txt" is the file's SI */
+    assert_int_equal(count(page, said), 2);
+    assert_int_equal(count(page, "fell: the hip hit the floor at t = 0.500 s"), 1);
     free(page);
     p.render.units = KICK_UNITS_SI;
     assert_int_equal(kick_page_write_lesson(out, &L, runs, &p, 1, err, sizeof err), 0);
     page = slurp("lesson/index.html");
     assert_non_null(page);
-    assert_non_null(strstr(page, "<td title=\"0.5\">0.5 s</td>"));
+    assert_non_null(strstr(page, "<td title=\"0.5004\">0.5004 s</td>"));
     assert_non_null(strstr(page, "<td title=\"0.3965671\">0.3966 m</td>"));
     assert_null(strstr(page, "\"t_size\":"));
+    assert_int_equal(count(page, "fell: the hip hit the floor at t = 0.500 s"), 3);
     free(page);
+    put("lesson/a/summary.txt", "lesson = x.lesson\nrun = a\nsteps = 2\noutcome = fell\n"
+                                "reason = fell: <hip> & down\nt_end = 0.5\ndistance = 0.3965671\n");
     kick_lesson_free(&L);
 }
 

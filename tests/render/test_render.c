@@ -1639,7 +1639,8 @@ static void assert_ticks_read_in(const struct kick_ticks *t, double u, const cha
 /* A lesson written in SI (g = 9.8, l0 = 0.8 m) and labelled in scaled
  * units: the rates read in sqrt(g/l0), the leg lengths and the floor in
  * l0, the time in sqrt(l0/g), every axis with ticks at round numbers of
- * those units; in SI the same axes read the data's own numbers. */
+ * those units, and the poster's words and the impulses' labels say their
+ * numbers in them too; in SI the same axes read the data's own numbers. */
 static void test_scaled_units_divide_rates_lengths_and_time(void **state)
 {
     (void)state;
@@ -1705,6 +1706,25 @@ static void test_scaled_units_divide_rates_lengths_and_time(void **state)
         const double m = every / pow(10, floor(log10(every)));
         if (fabs(m - 1) > 1e-9 && fabs(m - 2) > 1e-9 && fabs(m - 5) > 1e-9)
             fail_msg("%s", caption);
+        /* Why the run ended, in the same units as the numbers after it: the
+         * simulator's SI sentence said again, its time from t_end's digits. */
+        tr.outcome = KICK_OUTCOME_FELL;
+        snprintf(tr.reason, sizeof tr.reason, "fell: the hip hit the floor at t = %.3f s",
+                 tr.t_end);
+        char line[512], want[128];
+        kick_scene_poster_summary(&sc, 0, line, sizeof line);
+        snprintf(want, sizeof want, "Fell: the hip hit the floor at t = %.3f %s  \u00b7  ",
+                 tr.t_end / tu, unit);
+        if (strncmp(line, want, strlen(want)))
+            fail_msg("\"%s\", expected it to start \"%s\"", line, want);
+        /* An impulse's label: N s, or M sqrt(g l0) (0.7 N s is 0.7 / (M 2.8 m/s)). */
+        const double ju = scaled ? p.model.hip_mass * sqrt(g * l0) : 1;
+        kick_scene_impulse_label(&sc, 0, 0.7, 1, line, sizeof line);
+        double j = 0;
+        assert_int_equal(sscanf(line, "push %lf %31[^\n]", &j, unit), 2);
+        assert_string_equal(unit, scaled ? "M \u221a(g l)" : "N s");
+        if (fabs(j - 0.7 / ju) > 0.005 + 1e-12)
+            fail_msg("\"%s\", expected %.2f", line, 0.7 / ju);
         kick_scene_free(&sc);
         synth_free(&tr);
     }
