@@ -846,10 +846,13 @@ static void arrow_label(struct kick_canvas *c, double x0, double y0, double x1, 
     double dx = x1 - x0, dy = y1 - y0, len = hypot(dx, dy);
     if (!(len > 0))
         return;
-    /* Mostly up or down: beside the tip; else past it. */
+    /* Mostly up or down: beside the tip, and clear of where the arrow starts
+     * (a short arrow's label would sit on the floor line); else past it. */
     int upright = fabs(dy) > 1.5 * fabs(dx);
     double x = x1 + (upright ? (dx < 0 ? -0.6 : 0.6) * fs : dx / len * 0.5 * fs);
     double y = upright ? y1 + 0.3 * fs * (dy < 0 ? 1 : -1) : y1 + dy / len * 0.5 * fs;
+    if (upright)
+        y = dy < 0 ? fmin(y, y0 - 0.75 * fs) : fmax(y, y0 + 0.75 * fs);
     kick_text_draw(c, KICK_FACE_BOLD, fs, x, y, dx < 0 ? KICK_RIGHT : KICK_LEFT,
                    upright ? KICK_MIDDLE : dy < 0 ? KICK_BOTTOM : KICK_TOP, col, txt, NULL);
 }

@@ -1161,6 +1161,53 @@ static void test_kick_shading_where_a_leg_kicks(void **state)
     synth_free(&tr);
 }
 
+/* A strike whose impulse is small beside the scene's largest has a short
+ * arrow; its label still stands clear of the floor: above the floor line
+ * beside the arrow, none of it on the line or in the ground below (a label
+ * placed only by the tip's height sat across the line). */
+static void test_a_short_impulse_arrow_s_label_stays_off_the_floor(void **state)
+{
+    (void)state;
+    const struct kick_theme *th = kick_render_theme();
+    struct kick_params p;
+    synth_params(&p, 1280, 720, 30, 1);
+    struct kick_trajectory tr;
+    assert_int_equal(synth_walk(&tr, &p, &(struct synth_opts){3, 0.36, 0, 0}), 0);
+    for (size_t k = 0; k < tr.n_strikes; k++) { /* straight up; the first the largest */
+        tr.strikes[k].impulse_normal = k == 0 ? 1.0 : 0.02;
+        tr.strikes[k].impulse_tangential = 0;
+        tr.strikes[k].push_impulse = 0;
+    }
+    struct kick_render_run_input in = {"short", &p, &tr, NULL};
+    struct kick_scene sc;
+    char err[512];
+    assert_int_equal(kick_scene_init(&sc, "Short", &in, 1, err, sizeof err), 0);
+    const struct kick_strike *st = &tr.strikes[1];
+    size_t frame = (size_t)ceil(st->t / sc.dt - 1e-9);
+    size_t first;
+    assert_int_equal(kick_scene_held_strikes(&sc, 0, frame, &first), 1);
+    assert_int_equal(first, 1);
+    struct kick_walker_view wv;
+    kick_scene_walker_view(&sc, KICK_VIEW_WALKER, 0, frame, &wv);
+    double x0, y0, x1, y1;
+    kick_walker_project(&wv, st->stance_x, 0, &x0, &y0);
+    kick_walker_project(&wv, st->stance_x, st->impulse_normal * 0.3 * sc.tracks[0].l_max, &x1,
+                        &y1);
+    const double fs = th->font.legend * kick_scene_scale(&sc);
+    assert_true(y0 - y1 < 0.5 * fs); /* the arrow is shorter than its label is tall */
+    struct picture pic;
+    render(&sc, KICK_VIEW_WALKER, 0, frame, &pic);
+    /* The label is to the right of an upright arrow (the arrow's own column left out). */
+    const double lx0 = x0 + 0.4 * fs, lx1 = x0 + 8 * fs;
+    long above = count_in(&pic, lx0, y0 - 2 * fs, lx1, y0 - 2, th->color.impulse, 40);
+    long on_floor = count_in(&pic, lx0, y0 - 1, lx1, y0 + fs, th->color.impulse, 60);
+    if (!(above > 50 && on_floor == 0))
+        fail_msg("the label: %ld px above the floor line, %ld on it or below", above, on_floor);
+    free(pic.px);
+    kick_scene_free(&sc);
+    synth_free(&tr);
+}
+
 static void test_impulse_arrows_at_a_push_off_and_torque_arc(void **state)
 {
     (void)state;
@@ -1845,6 +1892,7 @@ int main(void)
         cmocka_unit_test(test_legs_at_a_small_angle_stay_two_lines),
         cmocka_unit_test(test_kick_shading_where_a_leg_kicks),
         cmocka_unit_test(test_impulse_arrows_at_a_push_off_and_torque_arc),
+        cmocka_unit_test(test_a_short_impulse_arrow_s_label_stays_off_the_floor),
         cmocka_unit_test(test_energy_picture_curves_steps_and_bars),
         cmocka_unit_test(test_energy_per_mass_bars),
         cmocka_unit_test(test_energy_push_and_strike_drawn_apart),
