@@ -134,8 +134,17 @@ static int build_track(struct kick_track *tk, const struct kick_render_run_input
     /* Its own plot ranges (kick_scene_init shares them when asked). */
     double pmin = INFINITY, pmax = -INFINITY, dmin = INFINITY, dmax = -INFINITY;
     double lmin = INFINITY, lmax = -INFINITY;
-    for (size_t i = 0; i < tr->n_samples; i++)
+    double e_max = 0;
+    int negative = 0;
+    tk->widest_step = 0;
+    for (size_t i = 0; i < tr->n_samples; i++) {
         track_ranges(&s[i], &pmin, &pmax, &dmin, &dmax, &lmin, &lmax);
+        e_max = fmax(e_max, fabs(s[i].energy));
+        negative |= s[i].energy < 0;
+        tk->widest_step = s[i].step > tk->widest_step ? s[i].step : tk->widest_step;
+    }
+    tk->widest_e = negative ? -e_max : e_max;
+    tk->widest_t = t_last;
     set_axes(tk, pmin, pmax, dmin, dmax, lmin, lmax, t_last, dt);
     tk->lengths_vary = lmax - lmin > 1e-6 * m->leg_length;
     return 0;
@@ -923,6 +932,70 @@ static void draw_impulses(struct kick_canvas *c, const struct kick_scene *sc, si
     kick_canvas_unclip(c);
 }
 
+/* Run RUN's readout at time T (s), STEP and ENERGY (J), in its units. */
+static void readout_line(const struct kick_scene *sc, size_t run, double t, int step,
+                         double energy, char *buf, size_t n)
+{
+    const struct kick_track *tk = &sc->tracks[run];
+    char t_s[32], e_s[32];
+    fmt(t_s, sizeof t_s, t / tk->t_unit, 2);
+    fmt(e_s, sizeof e_s, energy / tk->e_unit, 3);
+    snprintf(buf, n, "t = %s %s    step %d    E = %s %s", t_s,
+             kick_scene_unit(sc, run, KICK_Q_TIME), step, e_s,
+             kick_scene_unit(sc, run, KICK_Q_ENERGY));
+}
+
+/* The longest readout run RUN shows: its last time and step, its energy
+ * of the most digits (the font's digits are all one width). */
+static void widest_readout(const struct kick_scene *sc, size_t run, char *buf, size_t n)
+{
+    const struct kick_track *tk = &sc->tracks[run];
+    readout_line(sc, run, tk->widest_t, tk->widest_step, tk->widest_e, buf, n);
+}
+
+/* Where run RUN's readout starts in its walker panel R: after its name and
+ * the label of what it changes (WITH_NAME), whose width goes in *LABEL_W
+ * (0: none). */
+static double readout_x(const struct kick_scene *sc, size_t run, const struct kick_rect *r,
+                        double inset, int with_name, double *label_w)
+{
+    const struct kick_track *tk = &sc->tracks[run];
+    const double fs = sc->th->font.readout * kick_scene_scale(sc);
+    double x = r->x + inset;
+    *label_w = 0;
+    if (!with_name)
+        return x;
+    x += kick_text_width(KICK_FACE_BOLD, fs, tk->in.name ? tk->in.name : "run") + fs;
+    if (sc->n > 1 && tk->in.label && tk->in.label[0]) {
+        const double room = r->x + r->w - inset - x;
+        *label_w = fmin(kick_text_width(KICK_FACE_BOLD, fs, tk->in.label), 0.55 * room);
+        x += *label_w + fs;
+    }
+    return x;
+}
+
+/* The readouts' size in view V: the theme's, or as much smaller (to 60 %)
+ * as the widest readout of every run drawn side by side needs to fit. */
+static double readout_size(const struct kick_scene *sc, enum kick_view v, size_t frame,
+                           int with_name)
+{
+    const struct kick_theme *th = sc->th;
+    const double s = kick_scene_scale(sc), fs = th->font.readout * s;
+    const double inset = kick_picture_kind(v)->walker_inset * s;
+    double size = round(fs);
+    for (size_t run = 0; run < sc->n; run++) {
+        struct kick_walker_view wv;
+        kick_scene_walker_view(sc, v, run, frame, &wv);
+        double label_w;
+        const double x = readout_x(sc, run, &wv.r, inset, with_name, &label_w);
+        char widest[256];
+        widest_readout(sc, run, widest, sizeof widest);
+        size = fmin(size,
+                    kick_text_fit_size(KICK_FACE_REGULAR, fs, widest, wv.r.x + wv.r.w - x - inset));
+    }
+    return size;
+}
+
 /* A walker panel in two parts: what stays (the ground, the legend) for
  * the kept layer, and the rest for each frame. */
 static void draw_walker_panel(struct kick_canvas *c, const struct kick_scene *sc,
@@ -1003,31 +1076,26 @@ static void draw_walker_panel(struct kick_canvas *c, const struct kick_scene *sc
     draw_hip_torque(c, sc, run, &wv, smp);
     draw_impulses(c, sc, run, frame, &wv);
 
-    /* Readout, top left. */
-    char t_s[32], e_s[32], line[256];
-    fmt(t_s, sizeof t_s, smp->t / tk->t_unit, 2);
-    fmt(e_s, sizeof e_s, smp->energy / tk->e_unit, 3);
-    snprintf(line, sizeof line, "t = %s %s    step %d    E = %s %s", t_s,
-             kick_scene_unit(sc, run, KICK_Q_TIME), smp->step, e_s,
-             kick_scene_unit(sc, run, KICK_Q_ENERGY));
-    double x = r->x + inset, y = r->y + pad;
-    struct kick_text_box b = {0, 0, 0, 0, 0};
+    /* Readout, top left, at one size for the whole run (and for all runs
+     * side by side), so that it does not shrink as its numbers grow. */
+    char line[256];
+    readout_line(sc, run, smp->t, smp->step, smp->energy, line, sizeof line);
+    double y = r->y + pad, label_w;
+    double x = readout_x(sc, run, r, inset, with_name, &label_w);
     if (with_name) {
         const char *name = tk->in.name ? tk->in.name : "run";
-        kick_text_draw(c, KICK_FACE_BOLD, fs, x, y, KICK_LEFT, KICK_TOP, th->color.text, name, &b);
-        x += b.advance + fs;
-        if (sc->n > 1 && tk->in.label && tk->in.label[0]) {
-            /* What the run changes, so side-by-side runs say how they differ. */
-            double room = r->x + r->w - inset - x;
-            double lw = fmin(kick_text_width(KICK_FACE_BOLD, fs, tk->in.label), 0.55 * room);
-            kick_text_fit(c, KICK_FACE_BOLD, fs, x, y, KICK_LEFT, KICK_TOP, th->color.hip,
-                          tk->in.label, lw);
-            x += lw + fs;
-        }
+        kick_text_draw(c, KICK_FACE_BOLD, fs, r->x + inset, y, KICK_LEFT, KICK_TOP,
+                       th->color.text, name, NULL);
+        if (label_w > 0) /* what the run changes, so side-by-side runs say how they differ */
+            kick_text_fit(c, KICK_FACE_BOLD, fs, x - label_w - fs, y, KICK_LEFT, KICK_TOP,
+                          th->color.hip, tk->in.label, label_w);
     }
-    kick_text_fit(c, KICK_FACE_REGULAR, fs, x, y, KICK_LEFT, KICK_TOP, th->color.text, line,
-             r->x + r->w - x - inset);
-    double lw_line = kick_text_width(KICK_FACE_REGULAR, fs, line);
+    const double rfs = readout_size(sc, v, frame, with_name);
+    kick_text_fit(c, KICK_FACE_REGULAR, rfs, x, y, KICK_LEFT, KICK_TOP, th->color.text, line,
+                  r->x + r->w - x - inset);
+    char widest[256];
+    widest_readout(sc, run, widest, sizeof widest);
+    double lw_line = kick_text_width(KICK_FACE_REGULAR, rfs, widest);
     const struct kick_render *rp = &tk->in.params->render;
     if (rp->slowdown != 1) {
         char slow[64];

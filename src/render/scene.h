@@ -43,6 +43,8 @@ struct kick_track {
     double e_unit;        /* J per unit of its energy labels: 1, or M g l0 scaled */
     double r_unit;        /* rad/s per unit of its rate labels: 1, or sqrt(g/l0) scaled */
     double l_unit;        /* m per unit of its length labels: 1, or l0 scaled */
+    double widest_t, widest_e; /* s, J: the numbers of its longest readout (its last time, */
+    int widest_step;           /* its last step, the energy of the most digits) */
 };
 
 /* Curves a run keeps in a layer: phase phi2, phi1; angles phi2, phi1; lengths A, B. */

@@ -1584,6 +1584,70 @@ static void test_a_one_run_side_by_side_is_the_run_s_slide(void **state)
     synth_free(&b);
 }
 
+/* The first and last rows of R with a pixel near colour C (*top > *bottom: none). */
+static void rows_of(const struct picture *p, struct kick_rect r, struct kick_color c, int tol,
+                    int *top, int *bottom)
+{
+    *top = (int)(r.y + r.h);
+    *bottom = (int)r.y - 1;
+    for (int y = (int)r.y; y < (int)(r.y + r.h); y++)
+        for (int x = (int)r.x; x < (int)(r.x + r.w); x++)
+            if (near_color(at(p, x, y), c, tol)) {
+                if (y < *top) *top = y;
+                if (y > *bottom) *bottom = y;
+                break;
+            }
+}
+
+/* The readout ("t = ... step ... E = ...") keeps one size: through a run
+ * as its numbers grow longer, and in both panels of a side-by-side, also
+ * where one run's label leaves its readout less room. It once shrank a
+ * pixel at a time to fit each frame's own text, so its size jumped as t
+ * passed 10 s and differed between the panels. Measured as the height of
+ * the text's ink in each panel's readout row, right of the run's name. */
+static void test_the_readout_keeps_one_size(void **state)
+{
+    (void)state;
+    const struct kick_theme *th = kick_render_theme();
+    struct kick_params p;
+    synth_params(&p, 1280, 720, 10, 1);
+    struct kick_trajectory a, b;
+    assert_int_equal(synth_walk(&a, &p, &(struct synth_opts){30, 0.36, 0, 0}), 0);
+    assert_int_equal(synth_walk(&b, &p, &(struct synth_opts){30, 0.36, 0, 0}), 0);
+    const struct kick_render_run_input in[2] = {
+        {"a", &p, &a, "what this run changes, at some length"}, {"b", &p, &b, NULL}};
+    struct kick_scene sc;
+    char err[512];
+    assert_int_equal(kick_scene_init(&sc, "Readout", in, 2, err, sizeof err), 0);
+    assert_true(a.samples[a.n_samples - 1].t >= 10); /* "t = 10.00 s" is longer than "t = 0.00 s" */
+    const double fs = th->font.readout * kick_scene_scale(&sc);
+    const size_t frames[2] = {0, sc.tracks[0].n_clock - 1};
+    int h[2][2];
+    for (int k = 0; k < 2; k++) {
+        struct picture pic;
+        render(&sc, KICK_VIEW_SLIDE, 0, frames[k], &pic);
+        for (size_t run = 0; run < 2; run++) {
+            struct kick_walker_view wv;
+            kick_scene_walker_view(&sc, KICK_VIEW_SLIDE, run, frames[k], &wv);
+            const struct kick_rect row = {wv.r.x + 0.15 * wv.r.w, wv.r.y, 0.85 * wv.r.w, 2.5 * fs};
+            int top, bottom;
+            rows_of(&pic, row, th->color.text, 60, &top, &bottom);
+            if (bottom < top)
+                fail_msg("frame %zu, run %zu: no readout in its row", frames[k], run);
+            h[k][run] = bottom - top + 1;
+        }
+        free(pic.px);
+    }
+    for (int k = 0; k < 2; k++)
+        for (int run = 0; run < 2; run++)
+            if (abs(h[k][run] - h[0][0]) > 1)
+                fail_msg("readout heights: frame 0 %d and %d px, the last frame %d and %d px",
+                         h[0][0], h[0][1], h[1][0], h[1][1]);
+    kick_scene_free(&sc);
+    synth_free(&a);
+    synth_free(&b);
+}
+
 /* Left and right ink columns of rows Y0..Y1 (not background). */
 static void ink_span(const struct picture *p, int x0, int x1, int y0, int y1, int *l, int *r)
 {
@@ -1893,6 +1957,7 @@ int main(void)
         cmocka_unit_test(test_kick_shading_where_a_leg_kicks),
         cmocka_unit_test(test_impulse_arrows_at_a_push_off_and_torque_arc),
         cmocka_unit_test(test_a_short_impulse_arrow_s_label_stays_off_the_floor),
+        cmocka_unit_test(test_the_readout_keeps_one_size),
         cmocka_unit_test(test_energy_picture_curves_steps_and_bars),
         cmocka_unit_test(test_energy_per_mass_bars),
         cmocka_unit_test(test_energy_push_and_strike_drawn_apart),
