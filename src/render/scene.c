@@ -975,23 +975,23 @@ static double readout_x(const struct kick_scene *sc, size_t run, const struct ki
 }
 
 /* The readouts' size in view V: the theme's, or as much smaller (to 60 %)
- * as the widest readout of every run drawn side by side needs to fit. */
-static double readout_size(const struct kick_scene *sc, enum kick_view v, size_t frame,
-                           int with_name)
+ * as the widest readout of every run drawn side by side needs to fit in
+ * its walker panel (the same in every frame). */
+static double readout_size(const struct kick_scene *sc, enum kick_view v, int with_name)
 {
     const struct kick_theme *th = sc->th;
     const double s = kick_scene_scale(sc), fs = th->font.readout * s;
     const double inset = kick_picture_kind(v)->walker_inset * s;
     double size = round(fs);
     for (size_t run = 0; run < sc->n; run++) {
-        struct kick_walker_view wv;
-        kick_scene_walker_view(sc, v, run, frame, &wv);
+        struct kick_layout L;
+        kick_scene_layout(sc, v, run, &L);
         double label_w;
-        const double x = readout_x(sc, run, &wv.r, inset, with_name, &label_w);
+        const double x = readout_x(sc, run, &L.walker, inset, with_name, &label_w);
         char widest[256];
         widest_readout(sc, run, widest, sizeof widest);
-        size = fmin(size,
-                    kick_text_fit_size(KICK_FACE_REGULAR, fs, widest, wv.r.x + wv.r.w - x - inset));
+        size = fmin(size, kick_text_fit_size(KICK_FACE_REGULAR, fs, widest,
+                                             L.walker.x + L.walker.w - x - inset));
     }
     return size;
 }
@@ -1090,7 +1090,7 @@ static void draw_walker_panel(struct kick_canvas *c, const struct kick_scene *sc
             kick_text_fit(c, KICK_FACE_BOLD, fs, x - label_w - fs, y, KICK_LEFT, KICK_TOP,
                           th->color.hip, tk->in.label, label_w);
     }
-    const double rfs = readout_size(sc, v, frame, with_name);
+    const double rfs = readout_size(sc, v, with_name);
     kick_text_fit(c, KICK_FACE_REGULAR, rfs, x, y, KICK_LEFT, KICK_TOP, th->color.text, line,
                   r->x + r->w - x - inset);
     char widest[256];
