@@ -14,6 +14,8 @@
 /* ------------------------------------------------------------------ */
 /* Building the scene                                                  */
 
+static double readout_size(const struct kick_scene *sc, enum kick_view v, int with_name);
+
 static double hip_u(const struct kick_sample *s) { return -s->hip_x; }
 
 /* Camera: a local linear fit of the hip's forward position over a Gaussian
@@ -237,6 +239,10 @@ int kick_scene_init(struct kick_scene *sc, const char *title,
     }
     size_t hold = (size_t)lround(sc->th->anim.hold * sc->fps);
     sc->n_frames = longest + hold;
+    /* The pictures with walker panels: the walker alone, and the slide with
+     * each run's name. */
+    sc->readout_fs[KICK_VIEW_WALKER] = readout_size(sc, KICK_VIEW_WALKER, 0);
+    sc->readout_fs[KICK_VIEW_SLIDE] = readout_size(sc, KICK_VIEW_SLIDE, 1);
     return 0;
 }
 
@@ -976,7 +982,7 @@ static double readout_x(const struct kick_scene *sc, size_t run, const struct ki
 
 /* The readouts' size in view V: the theme's, or as much smaller (to 60 %)
  * as the widest readout of every run drawn side by side needs to fit in
- * its walker panel (the same in every frame). */
+ * its walker panel (the same in every frame: kick_scene_init keeps it). */
 static double readout_size(const struct kick_scene *sc, enum kick_view v, int with_name)
 {
     const struct kick_theme *th = sc->th;
@@ -1090,7 +1096,7 @@ static void draw_walker_panel(struct kick_canvas *c, const struct kick_scene *sc
             kick_text_fit(c, KICK_FACE_BOLD, fs, x - label_w - fs, y, KICK_LEFT, KICK_TOP,
                           th->color.hip, tk->in.label, label_w);
     }
-    const double rfs = readout_size(sc, v, with_name);
+    const double rfs = sc->readout_fs[v];
     kick_text_fit(c, KICK_FACE_REGULAR, rfs, x, y, KICK_LEFT, KICK_TOP, th->color.text, line,
                   r->x + r->w - x - inset);
     char widest[256];

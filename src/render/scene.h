@@ -74,6 +74,8 @@ struct kick_scene {
     struct kick_canvas canvas;
     struct kick_base base[4];        /* phase, angles, slide, walker pictures */
     int shared_axes;                 /* 1: render.axes = shared (the tracks' axes are the scene's) */
+    double readout_fs[KICK_VIEW_COUNT]; /* px of the walker panels' readouts in the walker
+                                         * picture and the slide, one size for every frame */
 };
 
 /* The plots are drawn in passes: what never changes (KICK_PASS_STATIC) and
