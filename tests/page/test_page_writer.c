@@ -71,6 +71,11 @@ static int count(const char *hay, const char *needle)
     return n;
 }
 
+/* Run a's summary.txt as setup writes it; a test that changes it puts
+ * this back in its teardown, so the later tests see it whatever failed. */
+static const char A_SUMMARY[] = "lesson = x.lesson\nrun = a\nsteps = 2\noutcome = fell\n"
+                                "reason = fell: <hip> & down\nt_end = 0.5\ndistance = 0.3965671\n";
+
 /* OUT/lesson/: run a with results, a poster and three slide frames, two
  * strikes and a fall; run b not made; run c a symbolic link to a; the
  * lesson's slide with a gap in its frames. */
@@ -84,8 +89,7 @@ static int setup(void **state)
     dir("lesson");
     dir("lesson/a");
     dir("lesson/a/slide");
-    put("lesson/a/summary.txt", "lesson = x.lesson\nrun = a\nsteps = 2\noutcome = fell\n"
-                                "reason = fell: <hip> & down\nt_end = 0.5\ndistance = 0.3965671\n");
+    put("lesson/a/summary.txt", A_SUMMARY);
     put("lesson/a/steps.csv", "step,t,phi1_pre\n1,0.25,0.1\n2,0.4,0.1\n");
     put("lesson/a/trajectory.csv", "t\n");
     put("lesson/a/poster.png", "png");
@@ -137,6 +141,20 @@ static int remove_other_lessons(void **state)
     char cmd[700];
     snprintf(cmd, sizeof cmd, "rm -rf '%s/hide' '%s/walk'", out, out);
     return system(cmd) == 0 ? 0 : -1;
+}
+
+/* Puts run a's summary back as setup wrote it, after a test that changed
+ * it, whether that test passed or not. */
+static int restore_a_summary(void **state)
+{
+    (void)state;
+    char path[600];
+    snprintf(path, sizeof path, "%s/lesson/a/summary.txt", out);
+    FILE *f = fopen(path, "w");
+    if (!f)
+        return -1;
+    const int ok = fputs(A_SUMMARY, f) >= 0;
+    return fclose(f) == 0 && ok ? 0 : -1;
 }
 
 /* Writes lesson L's page from what OUT/STEM holds (no runs just made) and
@@ -242,8 +260,6 @@ static void scaled_units_divide_the_numbers_on_the_page(void **state)
     assert_null(strstr(page, "\"t_size\":"));
     assert_int_equal(count(page, "fell: the hip hit the floor at t = 0.500 s"), 3);
     free(page);
-    put("lesson/a/summary.txt", "lesson = x.lesson\nrun = a\nsteps = 2\noutcome = fell\n"
-                                "reason = fell: <hip> & down\nt_end = 0.5\ndistance = 0.3965671\n");
     kick_lesson_free(&L);
 }
 
@@ -457,7 +473,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(lesson_page_escapes_the_lesson_and_shows_the_runs_in_out),
         cmocka_unit_test(settings_of_the_runs_just_made_set_the_frame_clock),
-        cmocka_unit_test(scaled_units_divide_the_numbers_on_the_page),
+        cmocka_unit_test_teardown(scaled_units_divide_the_numbers_on_the_page, restore_a_summary),
         cmocka_unit_test(no_pictures_no_page),
         cmocka_unit_test_teardown(a_run_without_pictures_is_not_on_the_side_by_side_s_timeline,
                                   remove_other_lessons),
