@@ -127,6 +127,16 @@ static int word_char(char c)
            c == '.';
 }
 
+/* Whether a unit's name ends at AFTER, the character after it: at a space,
+ * a bracket, the end, or a full stop that ends the sentence ("0.5 s."),
+ * not inside a longer word ("s.t", "m/s" for "m"). */
+static int unit_ends(const char *after)
+{
+    if (*after == '.')
+        return !word_char(after[1]);
+    return !word_char(*after) && *after != '/';
+}
+
 /* The number at T in P's units (its unit's size SIZE), written as T wrote it:
  * fixed with as many decimals, else to as many significant digits (at
  * least 3); T's own text where the size is 1. A fixed number that is EXACT
@@ -177,8 +187,7 @@ void kick_params_say(const struct kick_params *p, const char *text, double t_exa
             size_t k = 0;
             for (; end[0] == ' ' && k < sizeof said_units / sizeof said_units[0]; k++) {
                 const size_t ul = strlen(said_units[k].si);
-                if (!strncmp(end + 1, said_units[k].si, ul) && !word_char(end[1 + ul]) &&
-                    end[1 + ul] != '/')
+                if (!strncmp(end + 1, said_units[k].si, ul) && unit_ends(end + 1 + ul))
                     break;
             }
             if (end[0] == ' ' && k < sizeof said_units / sizeof said_units[0]) {

@@ -252,6 +252,9 @@ static void a_reason_is_said_in_the_run_s_units(void **state)
          NAN},
         {"walking: took its 30 steps", "walking: took its 30 steps", "walking: took its 30 steps",
          NAN},
+        /* a unit that ends the sentence, its full stop kept; "s.t" stays a word */
+        {"fell at t = 0.400 s. Then 2 s.t", "fell at t = 1.400 \u221a(l/g). Then 2 s.t",
+         "fell at t = 0.400 \u221a(l/g). Then 2 s.t", NAN},
     };
     for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
         char got[512];
