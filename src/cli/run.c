@@ -136,25 +136,26 @@ static const struct {
 /* With one run drawn (kick_params_on_slide: render.c leaves the runs with
  * render.pictures = none off it), the side-by-side is that run's slide
  * again, frame for frame and pixel for pixel (test_render holds the two
- * equal). The run has just written its slide/ and videos, so they are
- * hard-linked into the side-by-side's places instead of being drawn and
- * encoded a second time. FRAMES: the side-by-side's PNG frames go into OD.
- * 0 when done; -1 when a file could not be linked (a file system without
- * hard links, or a run that wrote no slide/ frames), and OD may then hold
+ * equal). When the run has just written the slide/ frames and videos the
+ * side-by-side asks for (WANT), they are hard-linked into the side-by-side's
+ * places instead of being drawn and encoded a second time; its frames go into
+ * OD. 0 when done; -1 when a file could not be linked (a file system without
+ * hard links, or a run that did not write one of them), and OD may then hold
  * some of them: the caller draws the side-by-side after all. */
 static int link_lesson_slide(const struct kick_lesson *L, const struct kick_run *run,
                              const struct kick_params *p, const struct kick_outdir *od,
-                             int frames, int videos, const struct run_opts *o)
+                             unsigned want, const struct run_opts *o)
 {
-    if (frames) {
+    if ((want & ~p->render.pictures) != 0)
+        return -1;
+    if (want & KICK_PIC_SLIDE) {
         const char *from[2] = {run->name, KICK_DIR_SLIDE};
-        if (!(p->render.pictures & KICK_PIC_SLIDE) || kick_outdir_link_from(od, from, 2))
+        if (kick_outdir_link_from(od, from, 2))
             return -1;
     }
     /* the videos: the table's entries after the frames' */
-    for (size_t k = 1; videos && k < sizeof lesson_slide_outputs / sizeof lesson_slide_outputs[0];
-         k++) {
-        if (!(p->render.pictures & lesson_slide_outputs[k].picture))
+    for (size_t k = 1; k < sizeof lesson_slide_outputs / sizeof lesson_slide_outputs[0]; k++) {
+        if (!(want & lesson_slide_outputs[k].picture))
             continue;
         char err[512];
         const char *to[2] = {L->stem, lesson_slide_outputs[k].name};
@@ -165,19 +166,22 @@ static int link_lesson_slide(const struct kick_lesson *L, const struct kick_run 
     return 0;
 }
 
-/* The lesson's side-by-side: PNG frames in OUT/<lesson>/slide/ (swapped in
- * whole) when the first run asks for slide, and OUT/<lesson>/slide.mp4,
- * .webm, .gif (each replaced once complete) for the videos it asks for. */
+/* The lesson's side-by-side, the pictures of WANT (the lesson's [render]
+ * pictures, whatever its runs override for their own): PNG frames in
+ * OUT/<lesson>/slide/ (swapped in whole) and OUT/<lesson>/slide.mp4, .webm,
+ * .gif (each replaced once complete). */
 static int write_lesson_slide(const struct kick_lesson *L, struct kick_trajectory *trs,
                               const struct kick_run **runs, const struct kick_params *params,
-                              size_t n, const struct run_opts *o)
+                              size_t n, unsigned want, const struct run_opts *o)
 {
     char err[512];
     struct kick_outdir od;
     struct kick_folder folder;
     kick_folder_lesson_slide(&folder, L->stem);
     struct kick_render_run_input in[KICK_MAX_RUNS];
-    const int frames = (params[0].render.pictures & KICK_PIC_SLIDE) != 0;
+    /* each run as drawn on the side-by-side: with its pictures, not its own */
+    struct kick_params shown[KICK_MAX_RUNS];
+    const int frames = (want & KICK_PIC_SLIDE) != 0;
     char video_dir[KICK_PATH_MAX];
     snprintf(video_dir, sizeof video_dir, "%s/%s", o->out, L->stem); /* the runs made it */
     char labels[KICK_MAX_RUNS][256];
@@ -185,7 +189,10 @@ static int write_lesson_slide(const struct kick_lesson *L, struct kick_trajector
     for (size_t i = 0; i < n; i++) {
         kick_run_label(runs[i], labels[i], sizeof labels[i]);
         in[i].name = runs[i]->name;
-        in[i].params = &params[i];
+        shown[i] = params[i];
+        if (kick_params_on_slide(&params[i]))
+            shown[i].render.pictures = want;
+        in[i].params = &shown[i];
         in[i].tr = &trs[i];
         in[i].label = labels[i];
     }
@@ -194,14 +201,14 @@ static int write_lesson_slide(const struct kick_lesson *L, struct kick_trajector
         kick_cli_say_kept(o->out, &folder);
         return KICK_EXIT_FAILED;
     }
-    const int videos = (params[0].render.pictures & KICK_PIC_VIDEOS) != 0;
+    const int videos = (want & KICK_PIC_VIDEOS) != 0;
     size_t drawn = 0, one = 0;
     for (size_t i = 0; i < n; i++)
         if (kick_params_on_slide(&params[i])) {
             drawn++;
             one = i;
         }
-    int rc = drawn == 1 ? link_lesson_slide(L, runs[one], &params[one], &od, frames, videos, o)
+    int rc = drawn == 1 ? link_lesson_slide(L, runs[one], &params[one], &od, want, o)
                         : -1;
     if (rc != 0) {
         if (drawn == 1 && frames) { /* drawn after all, into a clean folder */
@@ -363,22 +370,23 @@ static int run_lesson(const char *path, const struct run_opts *o)
             print_outcome(&L, runs[i], &trs[i], o);
     }
     /* The lesson's slide shows the runs that draw pictures (render.c leaves
-     * out those with render.pictures = none); a run replaced now that was
-     * on it (one that draws pictures, or any when --no-frames or --set
-     * render.pictures changed what it draws) makes the earlier one stale. */
+     * out those with render.pictures = none), in the slide and videos that
+     * the lesson's [render] pictures lists, even where a run asks only for its
+     * poster; a run replaced now that was on it (one that draws pictures, or
+     * any when --no-frames or --set render.pictures changed what it draws)
+     * makes the earlier one stale. */
     int drawn = 0;
     for (size_t i = 0; i < n; i++)
         drawn += kick_params_on_slide(&runs[i]->params);
     const int replaced = drawn > 0 || !o->frames || sets_pictures(&o->sets);
-    const unsigned slide_pictures = KICK_PIC_SLIDE | KICK_PIC_VIDEOS;
-    const int slide = status == KICK_EXIT_OK && o->frames && n > 1 && drawn > 0
-                   && (params[0].render.pictures & slide_pictures);
+    const unsigned want = L.base.render.pictures & (KICK_PIC_SLIDE | KICK_PIC_VIDEOS);
+    const int slide = status == KICK_EXIT_OK && o->frames && n > 1 && drawn > 0 && want;
 #if KICK_HAVE_RENDER
     if (slide)
-        status = write_lesson_slide(&L, trs, runs, params, n, o);
+        status = write_lesson_slide(&L, trs, runs, params, n, want, o);
 #endif
     if (status == KICK_EXIT_OK && (slide || replaced))
-        status = drop_lesson_slide(&L, slide ? params[0].render.pictures & slide_pictures : 0u, o);
+        status = drop_lesson_slide(&L, slide ? want : 0u, o);
     /* the lesson's page and the index of pages, from what OUT now holds
      * (with --no-frames, only a page that is already there) */
     char perr[512];

@@ -146,7 +146,8 @@
       "the pictures each run writes, separated by spaces: PNG frames in walker/ phase/ "        \
       "angles/ slide/, poster.png, energy.png, and the slide as slide.mp4 (H.264), slide.webm " \
       "(VP9) and slide.gif; all: every PNG picture; mp4, webm and gif need kick built with "    \
-      "video; none: no picture, and the run is left off the lesson's side-by-side slide")       \
+      "video; none: no picture, and the run is left off the lesson's side-by-side slide. The "  \
+      "side-by-side draws the slide and videos of [render] pictures, whatever a run's own say") \
     P("render", "compression", INTEGER, render.compression, IN, 0, 9, "", "3", "",              \
       "PNG compression: 0 none; 1-3 fast (ISA-L's igzip in a build with it); 4-9 zlib's "       \
       "levels, smaller and slower")                                                             \

@@ -784,6 +784,23 @@ static void build(struct parser *ps, struct kick_lesson *l)
         if (!failed && !base_failed && !sets_failed) {
             struct run_report rr = { ps, r->name, r->line, ps->opts->n_sets > 0 };
             kick_params_check(&r->params, report_run_problem, &rr);
+            /* The lesson's side-by-side is drawn at its runs' size in the
+             * videos [render] pictures lists, even those a run does not
+             * make itself (kick_params_check has the run's own). */
+            const struct kick_render *re = &r->params.render;
+            const unsigned videos = l->base.render.pictures & ~re->pictures
+                                  & (KICK_PIC_MP4 | KICK_PIC_WEBM);
+            if (ps->n_runs > 1 && re->pictures && videos && (re->width % 2 || re->height % 2)) {
+                char m[256];
+                snprintf(m, sizeof m,
+                         "render.width x render.height = %d x %d px: the lesson's side-by-side "
+                         "%s ([render] pictures) needs an even width and height (yuv420p keeps "
+                         "colour for 2 x 2 pixels); use %d x %d",
+                         re->width, re->height,
+                         videos & KICK_PIC_MP4 ? "slide.mp4" : "slide.webm",
+                         re->width + re->width % 2, re->height + re->height % 2);
+                report_run_problem(&rr, m);
+            }
         }
     }
     l->n_runs = ps->n_runs;

@@ -450,6 +450,65 @@ static void one_run_side_by_side_links_the_run_s_files(void **state)
 #endif
 }
 
+/* The side-by-side draws the pictures of the lesson's [render] pictures,
+ * whatever its runs ask for their own: runs that write only their poster
+ * are still on it, frame for frame the same as where the runs draw their own
+ * slides too, and it is drawn, not linked, where the one run on it has no
+ * slide of its own. */
+static void runs_with_only_a_poster_are_side_by_side(void **state)
+{
+    (void)state;
+#if KICK_HAVE_RENDER
+    char full[600], posters[600], single[600], out[600];
+    lesson_file(full, sizeof full, "full",
+                "[lesson]\ntitle = Same\n" QUICK_SLIDES QUICK_WALKER QUICK_RUN("a") QUICK_RUN("b"));
+    lesson_file(posters, sizeof posters, "posters",
+                "[lesson]\ntitle = Same\n" QUICK_SLIDES QUICK_WALKER
+                QUICK_RUN("a") "render.pictures = poster\n"
+                QUICK_RUN("b") "render.pictures = poster\n");
+    lesson_file(single, sizeof single, "one-poster",
+                QUICK_SLIDES QUICK_WALKER QUICK_RUN("a") "render.pictures = poster\n"
+                QUICK_RUN("quiet") "render.pictures = none\n");
+    snprintf(out, sizeof out, "%s/posters-out", tmp_root);
+    assert_int_equal(kick(NULL, NULL, "run '%s' '%s' '%s' --out '%s'", full, posters, single,
+                          out), 0);
+    char *t = tree(out);
+    assert_non_null(strstr(t, "./full/a/slide/frame_00001.png "));
+    assert_non_null(strstr(t, "./posters/a/poster.png "));
+    assert_non_null(strstr(t, "./posters/b/poster.png "));
+    assert_null(strstr(t, "./posters/a/slide"));
+    assert_null(strstr(t, "./posters/b/slide"));
+    assert_non_null(strstr(t, "./posters/slide/frame_00001.png "));
+    assert_true(!KICK_HAVE_VIDEO || strstr(t, "./posters/slide.mp4 "));
+    assert_null(strstr(t, "./one-poster/a/slide"));
+    assert_non_null(strstr(t, "./one-poster/slide/frame_00001.png "));
+    assert_true(!KICK_HAVE_VIDEO || strstr(t, "./one-poster/slide.mp4 "));
+    free(t);
+    int frames = 0;
+    for (int k = 1;; k++, frames++) {
+        char a[1200], b[1200];
+        snprintf(a, sizeof a, "%s/full/slide/frame_%05d.png", out, k);
+        snprintf(b, sizeof b, "%s/posters/slide/frame_%05d.png", out, k);
+        const int ea = access(a, F_OK) == 0, eb = access(b, F_OK) == 0;
+        if (ea != eb)
+            fail_msg("frame %d is in only one of full/slide/ and posters/slide/", k);
+        if (!ea)
+            break;
+        if (sh(NULL, NULL, "cmp -s '%s' '%s'", a, b) != 0)
+            fail_msg("%s and %s differ", a, b);
+    }
+    assert_true(frames > 10);
+    char page[700];
+    snprintf(page, sizeof page, "%s/posters/index.html", out);
+    char *text = slurp(page);
+    assert_non_null(strstr(text, "All runs side by side"));
+    assert_null(strstr(text, "Run a: slide"));
+    free(text);
+#else
+    skip();
+#endif
+}
+
 /* ---- failed writes ---------------------------------------------------------- */
 
 /* Asserts what a failed write leaves: exit 1, no success line on stdout, the
@@ -715,6 +774,7 @@ int main(void)
         cmocka_unit_test(no_subcommand_writes_into_another_s_folder),
         cmocka_unit_test(stale_side_by_side_is_removed),
         cmocka_unit_test(one_run_side_by_side_links_the_run_s_files),
+        cmocka_unit_test(runs_with_only_a_poster_are_side_by_side),
         cmocka_unit_test(out_naming_a_file_fails_without_a_success_line),
         cmocka_unit_test(full_disk_fails_cleanly_and_keeps_the_previous_output),
         cmocka_unit_test(read_only_folder_fails_cleanly),

@@ -447,6 +447,31 @@ static void bad_video_settings_are_refused_with_the_fix(void **state)
     free(text);
     kick_diags_free(&dg);
     kick_lesson_free(&L);
+
+    /* a run whose own pictures are PNG only, at an odd size, where the
+     * lesson's side-by-side (drawn at its runs' size) is an MP4 */
+    f = fopen(path, "w");
+    assert_non_null(f);
+    fputs("[render]\npictures = slide mp4\n[run a]\nrender.width = 1001\n"
+          "render.pictures = slide\n[run b]\nrender.width = 1001\n", f);
+    fclose(f);
+    memset(&dg, 0, sizeof dg);
+    assert_int_not_equal(kick_lesson_load(path, &L, &dg), 0);
+    m = open_memstream(&text, &len);
+    kick_diags_print(&dg, m);
+    fclose(m);
+    print_message("%s", text);
+    snprintf(want, sizeof want, "%s:3: run `a`: render.width x render.height = 1001 x 1080 px: "
+                                "the lesson's side-by-side slide.mp4", path);
+    assert_non_null(strstr(text, want));
+    assert_non_null(strstr(text, "use 1002 x 1080"));
+    snprintf(want, sizeof want, "%s:6: run `b`: render.width x render.height = 1001 x 1080 px: "
+                                "mp4 and webm need an even width", path);
+    assert_non_null(strstr(text, want)); /* b makes the MP4 itself: the run's own check */
+    assert_null(strstr(text, ":6: run `b`: render.width x render.height = 1001 x 1080 px: the"));
+    free(text);
+    kick_diags_free(&dg);
+    kick_lesson_free(&L);
     nftw(dir, rm_entry, 16, FTW_DEPTH | FTW_PHYS);
     free(dir);
 }
