@@ -624,13 +624,15 @@ struct run_report {
     const char *name;
     int line;
     int with_sets; /* the run's settings include --set overrides */
+    int side_by_side; /* the problem is the run's on the lesson's side-by-side */
 };
 
 static void report_run_problem(void *ctx, const char *message)
 {
     struct run_report *r = ctx;
-    report(r->ps, r->line, "run `%s`%s: %s", r->name,
-           r->with_sets ? " (with the --set overrides)" : "", message);
+    report(r->ps, r->line, "run `%s`%s%s: %s", r->name,
+           r->with_sets ? " (with the --set overrides)" : "",
+           r->side_by_side ? " on the lesson's side-by-side ([render] pictures)" : "", message);
 }
 
 /* Applies the entries of SCOPE to p; returns how many failed. */
@@ -782,24 +784,18 @@ static void build(struct parser *ps, struct kick_lesson *l)
         /* Cross-checks only on settings that were all read as written: a
          * value left at its default by an error would only confuse. */
         if (!failed && !base_failed && !sets_failed) {
-            struct run_report rr = { ps, r->name, r->line, ps->opts->n_sets > 0 };
-            kick_params_check(&r->params, report_run_problem, &rr);
-            /* The lesson's side-by-side is drawn at its runs' size in the
-             * videos [render] pictures lists, even those a run does not
-             * make itself (kick_params_check has the run's own). */
-            const struct kick_render *re = &r->params.render;
-            const unsigned videos = l->base.render.pictures & ~re->pictures
-                                  & (KICK_PIC_MP4 | KICK_PIC_WEBM);
-            if (ps->n_runs > 1 && re->pictures && videos && (re->width % 2 || re->height % 2)) {
-                char m[256];
-                snprintf(m, sizeof m,
-                         "render.width x render.height = %d x %d px: the lesson's side-by-side "
-                         "%s ([render] pictures) needs an even width and height (yuv420p keeps "
-                         "colour for 2 x 2 pixels); use %d x %d",
-                         re->width, re->height,
-                         videos & KICK_PIC_MP4 ? "slide.mp4" : "slide.webm",
-                         re->width + re->width % 2, re->height + re->height % 2);
-                report_run_problem(&rr, m);
+            struct run_report rr = { ps, r->name, r->line, ps->opts->n_sets > 0, 0 };
+            /* The lesson's side-by-side draws each run on it at the run's
+             * settings in the pictures of [render] pictures, even those the
+             * run does not make itself (an MP4 at an odd size): checked once
+             * the run's own settings are good, so what it finds is theirs. */
+            struct kick_params shown = r->params;
+            shown.render.pictures = l->base.render.pictures & (KICK_PIC_SLIDE | KICK_PIC_VIDEOS);
+            if (!kick_params_check(&r->params, report_run_problem, &rr) && ps->n_runs > 1
+                && r->params.render.pictures
+                && (shown.render.pictures & ~r->params.render.pictures)) {
+                rr.side_by_side = 1;
+                kick_params_check(&shown, report_run_problem, &rr);
             }
         }
     }

@@ -440,7 +440,7 @@ static void bad_video_settings_are_refused_with_the_fix(void **state)
     kick_diags_print(&dg, m);
     fclose(m);
     print_message("%s", text);
-    char want[1300];
+    char want[1600];
     snprintf(want, sizeof want, "%s:4:", path);
     assert_non_null(strstr(text, want));
     assert_non_null(strstr(text, "render.gif_width = 2000 px"));
@@ -461,14 +461,15 @@ static void bad_video_settings_are_refused_with_the_fix(void **state)
     kick_diags_print(&dg, m);
     fclose(m);
     print_message("%s", text);
-    snprintf(want, sizeof want, "%s:3: run `a`: render.width x render.height = 1001 x 1080 px: "
-                                "the lesson's side-by-side slide.mp4", path);
+    snprintf(want, sizeof want, "%s:3: run `a` on the lesson's side-by-side ([render] pictures): "
+                                "render.width x render.height = 1001 x 1080 px: mp4 and webm need "
+                                "an even width", path);
     assert_non_null(strstr(text, want));
     assert_non_null(strstr(text, "use 1002 x 1080"));
     snprintf(want, sizeof want, "%s:6: run `b`: render.width x render.height = 1001 x 1080 px: "
                                 "mp4 and webm need an even width", path);
     assert_non_null(strstr(text, want)); /* b makes the MP4 itself: the run's own check */
-    assert_null(strstr(text, ":6: run `b`: render.width x render.height = 1001 x 1080 px: the"));
+    assert_null(strstr(text, ":6: run `b` on the lesson's side-by-side"));
     free(text);
     kick_diags_free(&dg);
     kick_lesson_free(&L);
