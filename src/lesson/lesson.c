@@ -624,7 +624,7 @@ struct run_report {
     const char *name;
     int line;
     int with_sets; /* the run's settings include --set overrides */
-    int side_by_side; /* the problem is the run's on the lesson's side-by-side */
+    int side_by_side; /* the problem is the side-by-side's, drawn at the run's settings */
 };
 
 static void report_run_problem(void *ctx, const char *message)
@@ -632,7 +632,10 @@ static void report_run_problem(void *ctx, const char *message)
     struct run_report *r = ctx;
     report(r->ps, r->line, "run `%s`%s%s: %s", r->name,
            r->with_sets ? " (with the --set overrides)" : "",
-           r->side_by_side ? " on the lesson's side-by-side ([render] pictures)" : "", message);
+           r->side_by_side ? " (the lesson's side-by-side, drawn at its settings in [render] "
+                             "pictures)"
+                           : "",
+           message);
 }
 
 /* Applies the entries of SCOPE to p; returns how many failed. */
@@ -769,6 +772,7 @@ static void build(struct parser *ps, struct kick_lesson *l)
             return;
         }
     }
+    int slide_seen = 0; /* a run before this one is on the lesson's side-by-side */
     for (size_t k = 0; k < ps->n_runs; k++) {
         struct kick_run *r = &l->runs[k];
         snprintf(r->name, sizeof r->name, "%s", ps->runs[k].name);
@@ -781,19 +785,22 @@ static void build(struct parser *ps, struct kick_lesson *l)
             apply_sets(ps, &r->params, 0);
         if (ps->opts->no_pictures)
             r->params.render.pictures = 0;
+        /* The lesson's side-by-side takes its size and frame clock from
+         * the first run on it (render.c). */
+        const int sets_slide = r->params.render.pictures && !slide_seen;
+        slide_seen |= r->params.render.pictures != 0;
         /* Cross-checks only on settings that were all read as written: a
          * value left at its default by an error would only confuse. */
         if (!failed && !base_failed && !sets_failed) {
             struct run_report rr = { ps, r->name, r->line, ps->opts->n_sets > 0, 0 };
-            /* The lesson's side-by-side draws each run on it at the run's
-             * settings in the pictures of [render] pictures, even those the
-             * run does not make itself (an MP4 at an odd size): checked once
-             * the run's own settings are good, so what it finds is theirs. */
+            /* That run's settings drawn in the pictures of [render] pictures,
+             * even those it does not make itself (an MP4 at an odd size):
+             * checked once its own settings are good, so what this finds is
+             * the side-by-side's. */
             struct kick_params shown = r->params;
             shown.render.pictures = l->base.render.pictures & (KICK_PIC_SLIDE | KICK_PIC_VIDEOS);
             if (!kick_params_check(&r->params, report_run_problem, &rr) && ps->n_runs > 1
-                && r->params.render.pictures
-                && (shown.render.pictures & ~r->params.render.pictures)) {
+                && sets_slide && (shown.render.pictures & ~r->params.render.pictures)) {
                 rr.side_by_side = 1;
                 kick_params_check(&shown, report_run_problem, &rr);
             }

@@ -448,12 +448,14 @@ static void bad_video_settings_are_refused_with_the_fix(void **state)
     kick_diags_free(&dg);
     kick_lesson_free(&L);
 
-    /* a run whose own pictures are PNG only, at an odd size, where the
-     * lesson's side-by-side (drawn at its runs' size) is an MP4 */
+    /* the first run, whose own pictures are PNG only, at an odd size, where
+     * the lesson's side-by-side (drawn at that run's size) is an MP4; a
+     * later run at that size draws only PNG frames and sets nothing of it */
     f = fopen(path, "w");
     assert_non_null(f);
     fputs("[render]\npictures = slide mp4\n[run a]\nrender.width = 1001\n"
-          "render.pictures = slide\n[run b]\nrender.width = 1001\n", f);
+          "render.pictures = slide\n[run b]\nrender.width = 1001\n[run c]\n"
+          "render.width = 1001\nrender.pictures = slide\n", f);
     fclose(f);
     memset(&dg, 0, sizeof dg);
     assert_int_not_equal(kick_lesson_load(path, &L, &dg), 0);
@@ -461,15 +463,16 @@ static void bad_video_settings_are_refused_with_the_fix(void **state)
     kick_diags_print(&dg, m);
     fclose(m);
     print_message("%s", text);
-    snprintf(want, sizeof want, "%s:3: run `a` on the lesson's side-by-side ([render] pictures): "
-                                "render.width x render.height = 1001 x 1080 px: mp4 and webm need "
-                                "an even width", path);
+    snprintf(want, sizeof want, "%s:3: run `a` (the lesson's side-by-side, drawn at its settings "
+                                "in [render] pictures): render.width x render.height = 1001 x 1080 "
+                                "px: mp4 and webm need an even width", path);
     assert_non_null(strstr(text, want));
     assert_non_null(strstr(text, "use 1002 x 1080"));
     snprintf(want, sizeof want, "%s:6: run `b`: render.width x render.height = 1001 x 1080 px: "
                                 "mp4 and webm need an even width", path);
     assert_non_null(strstr(text, want)); /* b makes the MP4 itself: the run's own check */
-    assert_null(strstr(text, ":6: run `b` on the lesson's side-by-side"));
+    assert_null(strstr(text, ":6: run `b` (the lesson's side-by-side"));
+    assert_null(strstr(text, "run `c`"));
     free(text);
     kick_diags_free(&dg);
     kick_lesson_free(&L);
