@@ -15,6 +15,7 @@
 /* Building the scene                                                  */
 
 static double readout_size(const struct kick_scene *sc, enum kick_view v, int with_name);
+static void widest_readout(const struct kick_scene *sc, size_t run, char *buf, size_t n);
 
 static double hip_u(const struct kick_sample *s) { return -s->hip_x; }
 
@@ -243,6 +244,13 @@ int kick_scene_init(struct kick_scene *sc, const char *title,
      * each run's name. */
     sc->readout_fs[KICK_VIEW_WALKER] = readout_size(sc, KICK_VIEW_WALKER, 0);
     sc->readout_fs[KICK_VIEW_SLIDE] = readout_size(sc, KICK_VIEW_SLIDE, 1);
+    for (size_t i = 0; i < n; i++) {
+        char widest[256];
+        widest_readout(sc, i, widest, sizeof widest);
+        for (int v = 0; v < KICK_VIEW_COUNT; v++)
+            sc->tracks[i].widest_w[v] = sc->readout_fs[v] > 0
+                ? kick_text_width(KICK_FACE_REGULAR, sc->readout_fs[v], widest) : 0;
+    }
     return 0;
 }
 
@@ -1099,9 +1107,7 @@ static void draw_walker_panel(struct kick_canvas *c, const struct kick_scene *sc
     const double rfs = sc->readout_fs[v];
     kick_text_fit(c, KICK_FACE_REGULAR, rfs, x, y, KICK_LEFT, KICK_TOP, th->color.text, line,
                   r->x + r->w - x - inset);
-    char widest[256];
-    widest_readout(sc, run, widest, sizeof widest);
-    double lw_line = kick_text_width(KICK_FACE_REGULAR, rfs, widest);
+    const double lw_line = tk->widest_w[v];
     const struct kick_render *rp = &tk->in.params->render;
     if (rp->slowdown != 1) {
         char slow[64];

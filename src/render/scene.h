@@ -45,6 +45,7 @@ struct kick_track {
     double l_unit;        /* m per unit of its length labels: 1, or l0 scaled */
     double widest_t, widest_e; /* s, J: the numbers of its longest readout (its last time, */
     int widest_step;           /* its last step, the energy of the most digits) */
+    double widest_w[KICK_VIEW_COUNT]; /* px: that readout's width at the scene's readout_fs */
 };
 
 /* Curves a run keeps in a layer: phase phi2, phi1; angles phi2, phi1; lengths A, B. */
