@@ -38,7 +38,7 @@
 #include <stdio.h>
 
 #include "analysis/stride.h"
-#include "lesson/params.h"
+#include "sim/params.h"
 
 struct kick_fixpoint_options {
     double ftol;  /* found when max_i |P(x) - x|_i <= ftol;

@@ -32,7 +32,7 @@
 #ifndef KICK_STRIDE_H
 #define KICK_STRIDE_H
 
-#include "lesson/params.h"
+#include "sim/params.h"
 #include "model/drive.h" /* enum kick_carry: what the drives carry */
 #include "sim/trajectory.h"
 

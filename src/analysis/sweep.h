@@ -45,7 +45,7 @@
 
 #include "analysis/measures.h"
 #include "lesson/lesson.h"
-#include "lesson/params.h"
+#include "sim/params.h"
 #include "sim/trajectory.h"
 
 enum kick_cell_status {

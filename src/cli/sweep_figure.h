@@ -23,7 +23,7 @@
 #include <stddef.h>
 
 #include "analysis/sweep.h"
-#include "lesson/params.h"
+#include "sim/params.h"
 
 /* Draws DIR/sweep.png from a finished sweep (BASE: the settings every cell
  * starts from, for the picture's size and the paper's point; may be NULL:

@@ -12,7 +12,7 @@
 #include <stddef.h>
 
 #include "analysis/fixpoint.h"
-#include "lesson/params.h"
+#include "sim/params.h"
 #include "sim/trajectory.h"
 
 /* The header lines, exactly as design.md fixes them. */

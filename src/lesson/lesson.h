@@ -12,11 +12,29 @@
 #include <stddef.h>
 #include <stdio.h>
 
-#include "lesson/params.h"
+#include "sim/params.h"
 
 #define KICK_NAME_MAX 64       /* bytes of a run name, with the NUL */
 #define KICK_MAX_RUNS 16       /* runs per lesson */
 #define KICK_LESSON_MAX_BYTES (1L << 20) /* a lesson file is at most 1 MiB */
+
+/* The defaults every lesson starts from (the paper's biped, level floor),
+ * the key table's (keys.c). */
+void kick_params_default(struct kick_params *p);
+
+/* The frame clock of a run with settings P: s of simulated time between
+ * rendered frames, 1 / (render.fps * render.slowdown). trajectory.csv is
+ * sampled on it too, pictures or not. The simulator never reads P's
+ * [render]: its caller hands this in (kick_sim_options.sample_dt). */
+double kick_sample_dt(const struct kick_params *p);
+
+/* Samples per frame for pictures: curves need a state every KICK_PLOT_DT of
+ * the walker's time or closer, whatever the frame rate, within
+ * KICK_MAX_SAMPLES for the run. Sampling at kick_sample_dt(p) / this puts
+ * every frame's instant among the samples (tick = frame * this). */
+#define KICK_PLOT_DT 0.004
+#define KICK_MAX_SAMPLES 2000000.0
+int kick_samples_per_frame(const struct kick_params *p);
 
 /* One problem with a lesson file. line is 0 for problems of the whole file. */
 struct kick_diag {

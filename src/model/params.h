@@ -2,7 +2,7 @@
  *
  * The walker (masses, leg length, gravity, slope, which equations), the
  * heel-strike law, and the drives' settings (leg-length actuation,
- * push-off, hip torques, feedback). The parser fills them (lesson/params.h
+ * push-off, hip torques, feedback). The parser fills them (sim/params.h
  * composes them with the run's events, solver, picture and start settings
  * into struct kick_params), but they are the model's: model/ includes
  * nothing of lesson/, so the physics builds and reads without the parser.
@@ -102,7 +102,7 @@ struct kick_feedback {
 
 /* What the drives read of one run's settings (model/drive.h): the sections
  * that configure actuators, as pointers into the settings that hold them
- * (lesson/params.h's kick_params_drives gives them for a struct kick_params). */
+ * (sim/params.h's kick_params_drives gives them for a struct kick_params). */
 struct kick_drive_settings {
     const struct kick_actuation *actuation; /* [actuation]: sine or pulse leg lengths */
     const struct kick_pushoff *pushoff;     /* [pushoff] */

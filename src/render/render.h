@@ -6,7 +6,7 @@
  * kinds and their layouts (scene.c's table), the frame loops and encoder
  * threads (render.c, encode.c), and the sweep picture drawn from a plain
  * description (sweep_plot.c).
- * What it may include: lesson/params.h (a run's settings), sim/trajectory.h
+ * What it may include: sim/params.h (a run's settings), sim/trajectory.h
  * (what a run produced), io/png.h (the writer), and itself. Nothing from
  * analysis/ or cli/: a caller above turns its results into a description
  * (cli/sweep_figure.c for sweeps). tests/layers checks it.
@@ -27,7 +27,7 @@
 #include <signal.h>
 #include <stddef.h>
 
-#include "lesson/params.h"
+#include "sim/params.h"
 #include "sim/trajectory.h"
 
 /* Creates the context, loads the theme (KICK_ASSETS/theme.ini, default

@@ -8,7 +8,7 @@
 #ifndef KICK_RENDER_WALKER_H
 #define KICK_RENDER_WALKER_H
 
-#include "lesson/params.h"
+#include "sim/params.h"
 #include "render/canvas.h"
 #include "render/plot.h"
 #include "render/theme.h"

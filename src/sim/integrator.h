@@ -20,7 +20,7 @@
 #include <sundials/sundials_context.h>
 #include <sundials/sundials_nonlinearsolver.h>
 
-#include "lesson/params.h"
+#include "sim/params.h"
 
 enum kick_integrate_status {
     KICK_INTEGRATE_FAILED = -1, /* the integrator gave up; its message was reported */

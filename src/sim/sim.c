@@ -151,20 +151,6 @@ void kick_trajectory_free(struct kick_trajectory *tr)
     memset(tr, 0, sizeof *tr);
 }
 
-double kick_sample_dt(const struct kick_params *p)
-{
-    return 1.0 / (p->render.fps * p->render.slowdown);
-}
-
-int kick_samples_per_frame(const struct kick_params *p)
-{
-    const double frame_dt = kick_sample_dt(p);
-    const double frames = fmax(1.0, fmin(p->run.duration, p->solver.max_time) / frame_dt);
-    double k = ceil(frame_dt / KICK_PLOT_DT - 1e-9);
-    k = fmin(k, fmax(1.0, floor(KICK_MAX_SAMPLES / frames)));
-    return k < 1.0 ? 1 : (int)k;
-}
-
 static int grow(void **v, size_t *cap, size_t need, size_t size)
 {
     if (need <= *cap)

@@ -8,11 +8,12 @@
 
 #include <signal.h>
 
-#include "lesson/params.h"
+#include "sim/params.h"
 #include "sim/trajectory.h"
 
 struct kick_sim_options {
-    double sample_dt;   /* s between samples on the frame clock; 0: only events */
+    double sample_dt;   /* s between samples on the frame clock (lesson.h: kick_sample_dt,
+                           over kick_samples_per_frame for pictures); 0: only events */
     int record_samples; /* 0: keep strikes and outcome only (sweeps, benchmarks) */
     volatile sig_atomic_t *stop; /* when non-NULL and set, end as interrupted */
     int no_events;      /* 1: the equations of motion only, no strikes or falls
@@ -25,17 +26,6 @@ struct kick_sim_options {
     const double *prior_strikes;
     int n_prior_strikes;
 };
-
-/* The frame clock of a run: s between rendered frames. */
-double kick_sample_dt(const struct kick_params *p);
-
-/* Samples per frame for pictures: curves need a state every KICK_PLOT_DT of
- * the walker's time or closer, whatever the frame rate, within
- * KICK_MAX_SAMPLES for the run. Sampling at kick_sample_dt(p) / this puts
- * every frame's instant among the samples (tick = frame * this). */
-#define KICK_PLOT_DT 0.004
-#define KICK_MAX_SAMPLES 2000000.0
-int kick_samples_per_frame(const struct kick_params *p);
 
 /* Simulates the run described by p from p->run. Always fills *out (free it
  * with kick_trajectory_free); returns 0 when the run could be simulated

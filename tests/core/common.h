@@ -7,7 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "lesson/params.h"
+#include "sim/params.h"
 
 /* cmocka 1.1.5 (Debian 12) has no assert_double_equal: |a - b| <= tol, with
  * both values in the message when it fails. */

@@ -14,6 +14,7 @@
 
 #include "analysis/fixpoint.h"
 #include "common.h"
+#include "lesson/lesson.h"
 #include "model/biped.h"
 #include "model/drive.h"
 #include "model/impact.h"

@@ -5,11 +5,14 @@
 # written; each src/FOLDER/meson.build says in its first comment what the
 # folder owns and may include.
 #
-#   model < lesson < sim < analysis < render < io < cli
+#   model < sim < lesson < analysis < render < io < cli
 #
 # model/ is the lowest: the physics and its own parameter types
-# (model/params.h), which the parser (lesson/) fills; model/ includes nothing
-# of the parser, so the equations read and build without it.
+# (model/params.h); sim/ integrates it, taking every setting of a run as
+# struct kick_params (sim/params.h), which the parser (lesson/) fills; so
+# neither includes anything of the parser, and the equations and the
+# integrator read and build without it. sim/ carries the [render] settings
+# but reads none of them (the frame clock is the caller's: lesson.h).
 # Exceptions: render draws from plain descriptions, so it may not include
 # analysis/ (src/render/render.h says why), but it may include the writers it
 # encodes frames with, io/png.h and io/video.h (built into the render
@@ -17,7 +20,7 @@
 # Any layer may include the generated kick_config.h (what the build has).
 # Prints every include that breaks the rule and exits 1 if there was one.
 root=${1:-.}
-order="model lesson sim analysis render io cli"
+order="model sim lesson analysis render io cli"
 status=0
 # rank NAME: sets r to NAME's place in the order (0 lowest), -1 when not a layer
 rank() { r=-1; i=0; for l in $order; do [ "$l" = "$1" ] && r=$i; i=$((i + 1)); done; }
@@ -57,4 +60,11 @@ $hits
 EOF_HITS
   done
 done
+# The simulator reads no picture setting: no code of src/sim/*.c says
+# render.X (sim/params.h defines them, for the layers above).
+hits=$(grep -n 'render\.[a-z_]' "$root"/src/sim/*.c | grep -v '^[^:]*:[0-9]*:[[:space:]]*\(/\*\|\*\)')
+if [ -n "$hits" ]; then
+  echo "$hits" | sed "s#^$root/##; s#\$#: sim/ reads a [render] setting: the caller hands the frame clock in (kick_sim_options)#"
+  status=1
+fi
 exit $status

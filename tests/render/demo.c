@@ -12,6 +12,7 @@
 #include <sys/stat.h>
 
 #include "io/png.h"
+#include "lesson/lesson.h"
 #include "render/render.h"
 #include "render/scene.h"
 #include "sim/sim.h"

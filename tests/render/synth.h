@@ -10,7 +10,7 @@
 #ifndef KICK_TEST_SYNTH_H
 #define KICK_TEST_SYNTH_H
 
-#include "lesson/params.h"
+#include "sim/params.h"
 #include "sim/trajectory.h"
 
 struct synth_opts {
