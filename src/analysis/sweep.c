@@ -16,6 +16,10 @@
 #include "analysis/stride.h"
 #include "sim/sim.h"
 
+/* a lesson may list every measure, and the result holds them all */
+_Static_assert(KICK_MEASURE_COUNT <= KICK_SWEEP_MAX_MEASURES,
+               "KICK_SWEEP_MAX_MEASURES (lesson.h) below the number of measures");
+
 static double now_seconds(void)
 {
     struct timespec ts;
@@ -375,6 +379,16 @@ int kick_sweep_shard_of(const struct kick_sweep_result *r, size_t i, int shards)
     return (int)(unit % (size_t)shards);
 }
 
+size_t kick_sweep_shard_cells(const struct kick_sweep_result *r, int shard, int shards)
+{
+    if (shards <= 1)
+        return r->n_cells;
+    size_t n = 0;
+    for (size_t i = 0; i < r->n_cells; i++)
+        n += kick_sweep_shard_of(r, i, shards) == shard - 1;
+    return n;
+}
+
 /* ---- in parallel --------------------------------------------------------- */
 
 struct pool {
@@ -601,24 +615,29 @@ static void axes_row(FILE *f, const struct kick_sweep_result *r, size_t i, int l
 }
 
 /* Shard files carry every measure, in the table's order, so the merge
- * loses nothing. */
-static const enum kick_measure all_measures[KICK_MEASURE_COUNT] = {
-    KICK_MEASURE_STEPS, KICK_MEASURE_OUTCOME, KICK_MEASURE_LAMBDA_MAX, KICK_MEASURE_SPEED,
-    KICK_MEASURE_STEP_LENGTH, KICK_MEASURE_ENERGY_PER_STEP, KICK_MEASURE_COST_OF_TRANSPORT,
-    KICK_MEASURE_ALPHA,
-};
+ * loses nothing: the list is the table's (measures.c), not written again
+ * here, so a measure added there is in the shards too. */
+static void all_measures(enum kick_measure ms[KICK_MEASURE_COUNT])
+{
+    for (int m = 0; m < KICK_MEASURE_COUNT; m++)
+        ms[m] = (enum kick_measure)m;
+}
 
 static void shard_header(FILE *f, const struct kick_sweep_result *r)
 {
+    enum kick_measure all[KICK_MEASURE_COUNT];
+    all_measures(all);
     fputs("cell,n_alpha", f);
     axes_header(f, r, 1);
-    header_measures(f, all_measures, KICK_MEASURE_COUNT);
+    header_measures(f, all, KICK_MEASURE_COUNT);
     fputc('\n', f);
 }
 
 void kick_sweep_write_rows(FILE *f, const struct kick_sweep_result *r, int shard, int shards)
 {
     if (shards > 1) {
+        enum kick_measure all[KICK_MEASURE_COUNT];
+        all_measures(all);
         fprintf(f, "# kick sweep shard %d of %d, cells %zu, settings %016llx\n", shard, shards,
                 r->n_cells, (unsigned long long)r->fingerprint);
         shard_header(f, r);
@@ -627,7 +646,7 @@ void kick_sweep_write_rows(FILE *f, const struct kick_sweep_result *r, int shard
                 continue;
             fprintf(f, "%zu,%d", i, r->cells[i].n_alpha);
             axes_row(f, r, i, 1);
-            row_measures(f, &r->cells[i], all_measures, KICK_MEASURE_COUNT);
+            row_measures(f, &r->cells[i], all, KICK_MEASURE_COUNT);
             fputc('\n', f);
         }
     } else {
@@ -714,7 +733,7 @@ int kick_sweep_read_shard(FILE *f, const char *shown, int k, int n, struct kick_
         const int nf = split_fields(line, fl, MAX_FIELDS);
         int want_fields = 2 + r->n_axes;
         for (int m = 0; m < KICK_MEASURE_COUNT; m++)
-            want_fields += kick_measure_info(all_measures[m])->columns;
+            want_fields += kick_measure_info((enum kick_measure)m)->columns;
         char *end;
         const unsigned long long i = strtoull(fl[0], &end, 10);
         if (nf != want_fields || *end || i >= r->n_cells
@@ -740,7 +759,7 @@ int kick_sweep_read_shard(FILE *f, const char *shown, int k, int n, struct kick_
         int ok = 1;
         c.n_alpha = atoi(fl[1]);
         for (int m = 0; m < KICK_MEASURE_COUNT; m++) {
-            const struct kick_measure_info *mi = kick_measure_info(all_measures[m]);
+            const struct kick_measure_info *mi = kick_measure_info((enum kick_measure)m);
             ok &= mi->read(v, &c) == 0;
             v += mi->columns;
         }

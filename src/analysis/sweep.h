@@ -124,6 +124,11 @@ int kick_sweep_cell_params(const struct kick_sweep_result *r, const struct kick_
  * start = continue its row's iy % shards. */
 int kick_sweep_shard_of(const struct kick_sweep_result *r, size_t i, int shards);
 
+/* How many cells shard K of N computes (all of them when N <= 1): with
+ * start = continue whole rows, so it is a multiple of the row's length and
+ * may be 0 when there are fewer rows than shards. */
+size_t kick_sweep_shard_cells(const struct kick_sweep_result *r, int shard, int shards);
+
 /* Computes one cell (used by the threads and by tests); with start =
  * continue as the first of its row, from the run's state. Returns the
  * number of heel strikes simulated. */

@@ -250,9 +250,12 @@ static int run_sweep(const char *lesson, const struct kick_lesson *L, const stru
     } else {
         const struct kick_sweep_options o = {jobs, shard, shards, isatty(STDERR_FILENO),
                                              &kick_stop_signal};
-        size_t n = shards > 1 ? (r.n_cells + (size_t)shards - (size_t)shard) / (size_t)shards
-                              : r.n_cells;
-        if (shards > 1)
+        const size_t n = kick_sweep_shard_cells(&r, shard, shards);
+        if (shards > 1 && r.start == KICK_SWEEP_START_CONTINUE)
+            printf("%s/%s: shard %d of %d (%zu of %zu cells: %zu of the %d rows, as start = "
+                   "continue takes whole rows) of run %s\n", L->stem, result_dir, shard, shards,
+                   n, r.n_cells, n / (size_t)r.axis[0].count, r.axis[1].count, run->name);
+        else if (shards > 1)
             printf("%s/%s: shard %d of %d (%zu of %zu cells) of run %s\n", L->stem,
                    result_dir, shard, shards, n, r.n_cells, run->name);
         else

@@ -133,7 +133,7 @@ enum kick_sweep_start {
                                   branch followed as the setting changes (continuation) */
 };
 
-#define KICK_SWEEP_MAX_MEASURES 8
+#define KICK_SWEEP_MAX_MEASURES 16
 #define KICK_MAX_SWEEPS 8 /* [sweep NAME] sections per lesson */
 struct kick_sweep {
     int present;                     /* the lesson has this sweep section */

@@ -359,6 +359,91 @@ static void shards_merge_to_the_whole(void **state)
     remove_tree(parts);
 }
 
+/* The test lesson with its [sweep] measuring every measure of the table
+ * (analysis/measures.c) and starting as START, at DIR/every.lesson. */
+static const char *every_measure_lesson(const char *dir, const char *start)
+{
+    static char path[4096];
+    char *text = read_file(source_path("tests/analysis/sweep-small.lesson"));
+    assert_non_null(text);
+    char *sweep = strstr(text, "\n[sweep]");
+    assert_non_null(sweep);
+    sweep[1] = '\0';
+    /* long enough for the walking cells to settle */
+    char *steps = strstr(text, "steps = 12\n");
+    assert_non_null(steps);
+    memcpy(steps, "steps = 40\n", 11);
+    snprintf(path, sizeof path, "%s/every.lesson", dir);
+    FILE *f = fopen(path, "w");
+    assert_non_null(f);
+    fprintf(f, "%s[sweep]\nx = model.slope 0.006 0.016 4\ny = run.dphi1 -0.23 -0.17 3\n"
+               "run = gait\nstart = %s\nmeasure =", text, start);
+    for (int m = 0; m < KICK_MEASURE_COUNT; m++)
+        fprintf(f, " %s", kick_measure_name((enum kick_measure)m));
+    fputc('\n', f);
+    fclose(f);
+    free(text);
+    return path;
+}
+
+static int every_cmd(const char *lesson, const char *out, const char *a1, const char *a2)
+{
+    char *argv[] = {(char *)lesson, (char *)"--out", (char *)out, (char *)a1, (char *)a2, NULL};
+    return kick_cmd_sweep(a1 ? (a2 ? 5 : 4) : 3, argv);
+}
+
+/* Four shards merged are the unsplit sweep byte for byte, in every column
+ * of every measure the table lists (so a measure added later cannot fall
+ * out of the shard files) and in every start mode; with start = continue
+ * a shard takes whole rows, so the fourth of the three rows is empty. */
+static void every_measure_merges_as_computed_in_every_start_mode(void **state)
+{
+    (void)state;
+    const char *starts[] = {"initial", "fixpoint", "continue"};
+    for (size_t s = 0; s < sizeof starts / sizeof starts[0]; s++) {
+        const char *dir = temp_dir(), *whole = temp_dir(), *parts = temp_dir();
+        const char *lesson = every_measure_lesson(dir, starts[s]);
+        assert_int_equal(every_cmd(lesson, whole, "--jobs", "2"), 0);
+        for (int k = 1; k <= 4; k++) {
+            char shard[16];
+            snprintf(shard, sizeof shard, "%d/4", k);
+            assert_int_equal(every_cmd(lesson, parts, "--shard", shard), 0);
+        }
+        assert_int_equal(every_cmd(lesson, parts, "--merge", NULL), 0);
+        char pa[4200], pb[4200];
+        snprintf(pa, sizeof pa, "%s/every/sweep/sweep.csv", whole);
+        snprintf(pb, sizeof pb, "%s/every/sweep/sweep.csv", parts);
+        char *a = read_file(pa), *b = read_file(pb);
+        assert_non_null(a);
+        assert_non_null(b);
+        /* every measure is a column; some cells settled, some did not */
+        if (!strstr(a, ",1\n") || !strstr(a, ",0\n"))
+            fail_msg("start = %s: settled is one value in every cell:\n%s", starts[s], a);
+        for (int m = 0; m < KICK_MEASURE_COUNT; m++) {
+            const struct kick_measure_info *mi = kick_measure_info((enum kick_measure)m);
+            char col[64];
+            snprintf(col, sizeof col, mi->columns == 1 ? ",%s" : ",%s_1", mi->name);
+            if (!strstr(a, col))
+                fail_msg("start = %s: sweep.csv has no column %s", starts[s], col + 1);
+        }
+        if (strcmp(a, b) != 0) {
+            size_t at = 0, line = 0;
+            for (; a[at] && a[at] == b[at]; at++)
+                line += a[at] == '\n';
+            while (at > 0 && a[at - 1] != '\n')
+                at--;
+            fail_msg("start = %s: the merged sweep.csv differs from the unsplit one at row "
+                     "%zu:\n  merged  %.*s\n  unsplit %.*s", starts[s], line,
+                     (int)strcspn(b + at, "\n"), b + at, (int)strcspn(a + at, "\n"), a + at);
+        }
+        free(a);
+        free(b);
+        remove_tree(dir);
+        remove_tree(whole);
+        remove_tree(parts);
+    }
+}
+
 /* kick fixpoint writes design.md's fixpoint.csv for the simplest walker,
  * keeps what else the run's folder holds, and fails plainly where there is
  * no gait. */
@@ -477,6 +562,7 @@ int main(void)
         cmocka_unit_test(jobs_do_not_matter),
         cmocka_unit_test(continue_starts_each_cell_where_the_one_before_ended),
         cmocka_unit_test(shards_merge_to_the_whole),
+        cmocka_unit_test(every_measure_merges_as_computed_in_every_start_mode),
         cmocka_unit_test(fixpoint_command),
         cmocka_unit_test(measure_words_are_the_lessons),
     };

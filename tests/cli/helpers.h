@@ -1,6 +1,7 @@
 /* helpers.h - running kick from the CLI tests: the binary and source root
  * from the environment (KICK_BIN, KICK_SOURCE_ROOT), a scratch folder per
- * test program, and small file helpers. Included by one test file each. */
+ * test program, small file helpers, a shell runner and the small lessons
+ * the output tests share. Included by one test file each. */
 #ifndef KICK_TESTS_CLI_HELPERS_H
 #define KICK_TESTS_CLI_HELPERS_H
 
@@ -15,6 +16,8 @@
 #include <unistd.h>
 
 #include <cmocka.h>
+
+#include "kick_config.h"
 
 static const char *kick_bin, *src_root;
 static char tmp_root[256];
@@ -87,6 +90,50 @@ static inline int count_entries(const char *dir)
     closedir(d);
     return n;
 }
+
+/* Runs the shell command FMT in the source root; returns its exit status
+ * (output to OUT_FILE/ERR_FILE in tmp_root, read back like kick()'s). */
+static inline int sh(char **out, char **err, const char *fmt, ...)
+{
+    char body[10000], cmd[11000], fo[300], fe[300];
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(body, sizeof body, fmt, ap);
+    va_end(ap);
+    snprintf(fo, sizeof fo, "%s/stdout", tmp_root);
+    snprintf(fe, sizeof fe, "%s/stderr", tmp_root);
+    snprintf(cmd, sizeof cmd, "cd '%s' && (%s) >'%s' 2>'%s' </dev/null", src_root, body, fo, fe);
+    int st = system(cmd);
+    if (out)
+        *out = slurp(fo);
+    if (err)
+        *err = slurp(fe);
+    return WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
+}
+
+/* A lesson at tmp_root/NAME.lesson with TEXT; its path into path. */
+static inline void lesson_file(char *path, size_t n, const char *name, const char *text)
+{
+    snprintf(path, n, "%s/%s.lesson", tmp_root, name);
+    write_file(path, text);
+}
+
+/* The walker of the small test lessons below (Garcia's, scaled units) and a
+ * run NAME of it that takes two steps. */
+#define QUICK_WALKER                                                                     \
+    "[model]\nhip_mass = 1.0\nfoot_mass = 1e-7\ngravity = 1.0\nslope = 0.009\n"            \
+    "[impact]\nrestitution = 0\n[events]\nmax_step_time = 10\n"
+#define QUICK_RUN(name)                                                                  \
+    "[run " name "]\nsteps = 2\nduration = 8\nphi1 = 0.2\ndphi1 = -0.2\nphi2 = 0.2\n"      \
+    "dphi2 = 0.18\n"
+
+/* Small pictures for the side-by-side tests: the slide's frames, the
+ * poster and, in a build with video, slide.mp4. */
+#if KICK_HAVE_VIDEO
+#define QUICK_SLIDES "[render]\nwidth = 64\nheight = 64\nfps = 10\npictures = slide poster mp4\n"
+#else
+#define QUICK_SLIDES "[render]\nwidth = 64\nheight = 64\nfps = 10\npictures = slide poster\n"
+#endif
 
 static inline int setup(void **state)
 {

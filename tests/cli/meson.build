@@ -21,3 +21,8 @@ test('lessons', test_lessons, env : test_env, suite : 'cli', timeout : 600, depe
 test_outputs = executable('test_outputs', 'test_outputs.c', dependencies : [cmocka_dep],
   include_directories : config_inc)
 test('outputs', test_outputs, env : test_env, suite : 'cli', timeout : 300, depends : kick)
+
+# issue 35: nothing lost, nothing half-done
+test_integrity = executable('test_integrity', 'test_integrity.c', dependencies : [cmocka_dep],
+  include_directories : config_inc)
+test('integrity', test_integrity, env : test_env, suite : 'cli', timeout : 300, depends : kick)

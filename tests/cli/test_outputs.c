@@ -7,53 +7,7 @@
 #include <sys/mount.h>
 #include <sys/stat.h>
 
-#include "kick_config.h"
-
 #include "helpers.h"
-
-/* Runs the shell command FMT in the source root; returns its exit status
- * (output to OUT_FILE/ERR_FILE in tmp_root, read back like kick()'s). */
-static int sh(char **out, char **err, const char *fmt, ...)
-{
-    char body[10000], cmd[11000], fo[300], fe[300];
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(body, sizeof body, fmt, ap);
-    va_end(ap);
-    snprintf(fo, sizeof fo, "%s/stdout", tmp_root);
-    snprintf(fe, sizeof fe, "%s/stderr", tmp_root);
-    snprintf(cmd, sizeof cmd, "cd '%s' && (%s) >'%s' 2>'%s' </dev/null", src_root, body, fo, fe);
-    int st = system(cmd);
-    if (out)
-        *out = slurp(fo);
-    if (err)
-        *err = slurp(fe);
-    return WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
-}
-
-/* A lesson at tmp_root/NAME.lesson with TEXT; its path into path. */
-static void lesson_file(char *path, size_t n, const char *name, const char *text)
-{
-    snprintf(path, n, "%s/%s.lesson", tmp_root, name);
-    write_file(path, text);
-}
-
-/* The walker of the small test lessons below (Garcia's, scaled units) and a
- * run NAME of it that takes two steps. */
-#define QUICK_WALKER                                                                     \
-    "[model]\nhip_mass = 1.0\nfoot_mass = 1e-7\ngravity = 1.0\nslope = 0.009\n"            \
-    "[impact]\nrestitution = 0\n[events]\nmax_step_time = 10\n"
-#define QUICK_RUN(name)                                                                  \
-    "[run " name "]\nsteps = 2\nduration = 8\nphi1 = 0.2\ndphi1 = -0.2\nphi2 = 0.2\n"      \
-    "dphi2 = 0.18\n"
-
-/* Small pictures for the side-by-side tests: the slide's frames, the
- * poster and, in a build with video, slide.mp4. */
-#if KICK_HAVE_VIDEO
-#define QUICK_SLIDES "[render]\nwidth = 64\nheight = 64\nfps = 10\npictures = slide poster mp4\n"
-#else
-#define QUICK_SLIDES "[render]\nwidth = 64\nheight = 64\nfps = 10\npictures = slide poster\n"
-#endif
 
 /* ---- --set ---------------------------------------------------------------- */
 
