@@ -67,10 +67,18 @@ if render_src.length() > 0
     include_directories : inc, dependencies : render_deps)]
 endif
 
+# The figure layer is built whether or not the renderer is: it reaches it
+# only through the table a command hands in (src/figure/meson.build).
+subdir('src/figure')
+kickfigure = static_library('kickfigure', figure_src,
+  include_directories : [inc, config_inc], dependencies : [kickcore_dep])
+kickfigure_dep = declare_dependency(link_with : kickfigure, dependencies : [kickcore_dep])
+
 kickcli = static_library('kickcli', cli_src,
-  include_directories : [inc, config_inc], dependencies : [kickcore_dep] + kick_render_dep)
+  include_directories : [inc, config_inc],
+  dependencies : [kickfigure_dep, kickcore_dep] + kick_render_dep)
 kickcli_dep = declare_dependency(link_with : kickcli, include_directories : inc,
-  dependencies : [kickcore_dep] + kick_render_dep)
+  dependencies : [kickfigure_dep, kickcore_dep] + kick_render_dep)
 
 # The program itself does not link the renderer: it loads kick-render.so,
 # built beside it, when a command first draws (src/cli/render_gate.h), so
@@ -82,7 +90,8 @@ if render_src.length() > 0
   kick_render_module = shared_module('kick-render', link_whole : kickrender,
     link_with : kickcore, dependencies : render_deps, name_prefix : '')
   kick = executable('kick', cli_main + cli_src,
-    include_directories : [inc, config_inc], dependencies : [kickcore_dep, cc.find_library('dl')],
+    include_directories : [inc, config_inc],
+    dependencies : [kickfigure_dep, kickcore_dep, cc.find_library('dl')],
     c_args : ['-DKICK_RENDER_DLOPEN=1'], link_depends : kick_render_module)
 else
   kick = executable('kick', cli_main,

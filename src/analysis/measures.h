@@ -4,7 +4,7 @@
  * and the CSV column), what it means, its unit, which cell is best, how its
  * values are read from a cell and written to and read from a CSV row. The
  * sweep (sweep.c) computes and writes through it; the command line's
- * figure (cli/sweep_figure.c) takes its labels from it. The lesson's key
+ * figure (figure/sweep_figure.c) takes its labels from it. The lesson's key
  * table (lesson/keys.c) lists the words again as sweep.measure's choices,
  * because the lesson lies below analysis; tests/analysis/test_sweep.c
  * checks that both lists agree.

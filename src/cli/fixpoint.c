@@ -1,6 +1,6 @@
 /* fixpoint.c - `kick fixpoint`: the period-one gait of each run and its
  * stability, written as OUT/<lesson>/<run>/fixpoint.csv and fixpoint.png
- * (cli/fixpoint_figure.h) beside what `kick run` wrote there. */
+ * (figure/fixpoint_figure.h) beside what `kick run` wrote there. */
 #include <errno.h>
 #include <stdio.h>
 #include <string.h>
@@ -11,7 +11,7 @@
 #include "cli/commands.h"
 #include "cli/common.h"
 #include "cli/render_gate.h"
-#include "cli/fixpoint_figure.h"
+#include "figure/fixpoint_figure.h"
 #include "io/outdir.h"
 #include "io/paths.h"
 #include "io/results.h"
@@ -90,8 +90,11 @@ static int fixpoint_one(const struct kick_lesson *L, const struct kick_run *r,
         kick_cli_say_kept(out, &folder);
         return KICK_EXIT_FAILED;
     }
-    const int drawn = kick_fixpoint_figure_png(&m, &fp, L->title ? L->title : L->stem, r->name,
-                                               od.tmp_path, err, sizeof err);
+    const struct kick_render_module *R;
+    const int drawn = kick_cli_figure_renderer(&R, err, sizeof err)
+                          ? -1
+                          : kick_fixpoint_figure_png(R, &m, &fp, L->title ? L->title : L->stem,
+                                                     r->name, od.tmp_path, err, sizeof err);
     if (drawn < 0) {
         fprintf(stderr, "kick: %s: drawing " KICK_FILE_FIXPOINT_PNG " failed: %s\n",
                 od.final_path, err);

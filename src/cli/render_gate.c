@@ -75,3 +75,18 @@ void kick_cli_render_release(void)
         holding->shutdown();
     holding = NULL;
 }
+
+int kick_cli_figure_renderer(const struct kick_render_module **R, char *err, size_t errlen)
+{
+    *R = NULL;
+#if KICK_HAVE_RENDER
+    *R = kick_cli_renderer(err, errlen);
+    if (!*R)
+        return -1;
+    kick_cli_render_hold(*R);
+#else
+    (void)err;
+    (void)errlen;
+#endif
+    return 0;
+}

@@ -25,4 +25,10 @@ const struct kick_render_module *kick_cli_renderer(char *err, size_t errlen);
 void kick_cli_render_hold(const struct kick_render_module *R);
 void kick_cli_render_release(void);
 
+/* The renderer for a command's figures (figure/): 0 with *R, held as
+ * above, or with *R NULL in a build without the renderer (the figure then
+ * draws nothing and says so); -1 with the reason in ERR when it cannot be
+ * loaded. */
+int kick_cli_figure_renderer(const struct kick_render_module **R, char *err, size_t errlen);
+
 #endif

@@ -11,7 +11,7 @@
 #include "cli/commands.h"
 #include "cli/common.h"
 #include "cli/render_gate.h"
-#include "cli/sweep_figure.h"
+#include "figure/sweep_figure.h"
 #include "io/outdir.h"
 #include "io/paths.h"
 #include "io/sweep_files.h"
@@ -101,8 +101,11 @@ static int write_sweep_folder(const struct kick_lesson *L, const struct kick_swe
         return KICK_EXIT_FAILED;
     }
     if (shards <= 1) {
-        const int drawn = kick_sweep_figure_png(r, base, L->title ? L->title : L->stem,
-                                                od.tmp_path, err, sizeof err);
+        const struct kick_render_module *R;
+        const int drawn = kick_cli_figure_renderer(&R, err, sizeof err)
+                              ? -1
+                              : kick_sweep_figure_png(R, r, base, L->title ? L->title : L->stem,
+                                                      od.tmp_path, err, sizeof err);
         if (drawn < 0) {
             fprintf(stderr, "kick: %s: drawing sweep.png failed: %s\n", od.final_path, err);
             kick_outdir_abort(&od);

@@ -1,6 +1,6 @@
 /* fixpoint_plot.h - the picture of a periodic gait (fixpoint.png), drawn
  * from a plain description (struct kick_gait_figure). Nothing here
- * knows how the gait was found: the caller (cli/fixpoint_figure.c for
+ * knows how the gait was found: the caller (figure/fixpoint_figure.c for
  * `kick fixpoint`) simulates and labels; this draws three panels side by
  * side under a title bar:
  *

@@ -9,7 +9,7 @@
  * What it may include: sim/params.h (a run's settings), sim/trajectory.h
  * (what a run produced), io/png.h (the writer), and itself. Nothing from
  * analysis/ or cli/: a caller above turns its results into a description
- * (cli/sweep_figure.c for sweeps). tests/layers checks it.
+ * (figure/sweep_figure.c for sweeps). tests/layers checks it.
  *
  * Off-screen through one OSMesa context per process; PNG encoding runs on
  * encoder threads while the next frame renders, with a fixed number of

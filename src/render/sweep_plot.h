@@ -1,7 +1,7 @@
 /* sweep_plot.h - the picture of a parameter sweep, drawn from a plain
  * description (struct kick_figure): a grid of one or two axes, one value
  * per cell, and marks. Nothing here knows what the values measure: the
- * caller (cli/sweep_figure.c for `kick sweep`) writes every label, chooses
+ * caller (figure/sweep_figure.c for `kick sweep`) writes every label, chooses
  * the kind of picture and which points to mark.
  *
  *   heatmap      one colour per grid cell, from the colour map (viridis,

@@ -5,7 +5,7 @@
 # written; each src/FOLDER/meson.build says in its first comment what the
 # folder owns and may include.
 #
-#   model < sim < lesson < analysis < render < io < cli
+#   model < sim < lesson < analysis < render < figure < io < cli
 #
 # model/ is the lowest: the physics and its own parameter types
 # (model/params.h); sim/ integrates it, taking every setting of a run as
@@ -13,6 +13,8 @@
 # neither includes anything of the parser, and the equations and the
 # integrator read and build without it. sim/ carries the [render] settings
 # but reads none of them (the frame clock is the caller's: lesson.h).
+# figure/ turns analysis results into render's plain descriptions (the
+# pictures that combine the two), so that neither cli/ nor render/ does.
 # Exceptions: render draws from plain descriptions, so it may not include
 # analysis/ (src/render/render.h says why), but it may include the writers it
 # encodes frames with, io/png.h and io/video.h (built into the render
@@ -20,7 +22,7 @@
 # Any layer may include the generated kick_config.h (what the build has).
 # Prints every include that breaks the rule and exits 1 if there was one.
 root=${1:-.}
-order="model sim lesson analysis render io cli"
+order="model sim lesson analysis render figure io cli"
 status=0
 # rank NAME: sets r to NAME's place in the order (0 lowest), -1 when not a layer
 rank() { r=-1; i=0; for l in $order; do [ "$l" = "$1" ] && r=$i; i=$((i + 1)); done; }

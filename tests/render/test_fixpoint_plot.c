@@ -25,7 +25,7 @@
 
 #include "analysis/fixpoint.h"
 #include "analysis/stride.h"
-#include "cli/fixpoint_figure.h"
+#include "figure/fixpoint_figure.h"
 #include "io/png.h"
 #include "lesson/lesson.h"
 #include "render/fixpoint_plot.h"

@@ -2,7 +2,7 @@
 /* test_sweep_plot.c - sweep.png from hand-made sweep results (headless).
  *
  * Each test builds a small kick_sweep_result by hand, describes it the way
- * `kick sweep` does (cli/sweep_figure.c), draws sweep.png from that
+ * `kick sweep` does (figure/sweep_figure.c), draws sweep.png from that
  * description into a temporary folder, reads the file back and checks
  * pixels where the layout puts things: the heatmap cells of the largest and smallest values in the
  * colour map's end colours, undefined cells grey, the best cell's outline,
@@ -27,9 +27,10 @@
 #include "../core/common.h"
 #include "analysis/fixpoint.h"
 #include "analysis/sweep.h"
-#include "cli/sweep_figure.h"
+#include "figure/sweep_figure.h"
 #include "io/png.h"
 #include "render/plot.h"
+#include "render/module.h"
 #include "render/render.h"
 #include "render/scene.h"
 #include "render/sweep_plot.h"
@@ -53,8 +54,8 @@ static struct kick_sweep_figure *describe(const struct kick_sweep_result *r,
                                           const struct kick_params *base)
 {
     char err[512];
-    struct kick_sweep_figure *f = kick_sweep_figure_new(r, base, "A sweep for the test", err,
-                                                        sizeof err);
+    struct kick_sweep_figure *f = kick_sweep_figure_new(&kick_render_module_table, r, base,
+                                                        "A sweep for the test", err, sizeof err);
     if (!f)
         fail_msg("kick_sweep_figure_new: %s", err);
     return f;
@@ -721,7 +722,7 @@ static void test_refuses_empty(void **state)
     struct kick_sweep_result r;
     memset(&r, 0, sizeof r);
     char err[256] = "";
-    assert_null(kick_sweep_figure_new(&r, NULL, "t", err, sizeof err));
+    assert_null(kick_sweep_figure_new(&kick_render_module_table, &r, NULL, "t", err, sizeof err));
     assert_true(strlen(err) > 0);
     /* ... and a description without cells by the renderer. */
     struct kick_figure F = {.w = 640, .h = 360};

@@ -15,12 +15,14 @@
  * says about a perturbation, the perturbation, the step's period, length
  * and speed.
  *
- * The description's type stays render's: this header only names it. The
- * renderer is linked when the build has it (KICK_HAVE_RENDER); without it
- * kick_fixpoint_figure_png draws nothing and says so.
+ * The description's type stays render's: this header only names it. It is
+ * drawn through the renderer's table (render/module.h) the caller hands in,
+ * loaded or linked in as the command has it (cli/render_gate.h), so this
+ * layer calls nothing of render directly and builds without it; without a
+ * renderer (R NULL) kick_fixpoint_figure_png draws nothing and says so.
  */
-#ifndef KICK_CLI_FIXPOINT_FIGURE_H
-#define KICK_CLI_FIXPOINT_FIGURE_H
+#ifndef KICK_FIGURE_FIXPOINT_FIGURE_H
+#define KICK_FIGURE_FIXPOINT_FIGURE_H
 
 #include <stddef.h>
 
@@ -30,19 +32,22 @@
 #define KICK_FIXPOINT_FIGURE_STRIDES 20  /* strides of the return map's run */
 #define KICK_FIXPOINT_FIGURE_NUDGE 0.05  /* its start: dphi1 of the gait times 1 + this, at most */
 
-/* Draws DIR/fixpoint.png of the gait FP (found) of the map M (TITLE: the
- * lesson's title or stem; RUN: the run's name). Returns 0, 1 when this
- * build has no renderer (nothing written), or -1 with a message. */
-int kick_fixpoint_figure_png(const struct kick_stride_map *m, const struct kick_fixpoint *fp,
-                             const char *title, const char *run, const char *dir, char *err,
-                             size_t errlen);
-
+struct kick_render_module;   /* render/module.h */
 struct kick_gait_figure;     /* render/fixpoint_plot.h */
+
+/* Draws DIR/fixpoint.png of the gait FP (found) of the map M with the
+ * renderer R (TITLE: the lesson's title or stem; RUN: the run's name).
+ * Returns 0, 1 when R is NULL (the build has no renderer: nothing
+ * written), or -1 with a message. */
+int kick_fixpoint_figure_png(const struct kick_render_module *R, const struct kick_stride_map *m,
+                             const struct kick_fixpoint *fp, const char *title, const char *run,
+                             const char *dir, char *err, size_t errlen);
+
 struct kick_fixpoint_figure; /* a description and the storage its pointers point into */
 
 /* Describes FP's picture (M and FP must outlive it; free with
  * kick_fixpoint_figure_free). NULL with a message when the gait cannot be
- * drawn or the build has no renderer. */
+ * drawn. */
 struct kick_fixpoint_figure *kick_fixpoint_figure_new(const struct kick_stride_map *m,
                                                       const struct kick_fixpoint *fp,
                                                       const char *title, const char *run,

@@ -1,21 +1,16 @@
 /* sweep_figure.c - a sweep's result described for render (see
  * sweep_figure.h). */
-#include "cli/sweep_figure.h"
-
-#include <stdio.h>
-
-#include "kick_config.h"
-
-#if KICK_HAVE_RENDER
+#include "figure/sweep_figure.h"
 
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "analysis/fixpoint.h"
 #include "analysis/measures.h"
 #include "lesson/lesson.h"
-#include "cli/render_gate.h"
+#include "render/module.h"
 #include "render/sweep_plot.h"
 
 /* What one panel's pointers point into. */
@@ -368,12 +363,10 @@ static int describe_panel(struct kick_sweep_figure *f, size_t k, const struct ki
     return 0;
 }
 
-static int describe(struct kick_sweep_figure *f, const struct kick_sweep_result *r,
-                    const struct kick_params *base, const char *title, char *err, size_t errlen)
+static int describe(struct kick_sweep_figure *f, const struct kick_render_module *R,
+                    const struct kick_sweep_result *r, const struct kick_params *base,
+                    const char *title, char *err, size_t errlen)
 {
-    const struct kick_render_module *R = kick_cli_renderer(err, errlen); /* its palette */
-    if (!R)
-        return -1;
     struct kick_figure *fig = &f->fig;
     if (!r || r->n_cells == 0 || !r->cells || r->n_axes < 1 || r->n_axes > 2
         || r->n_measures < 1 || !kick_measure_info(r->measure[0])) {
@@ -411,16 +404,21 @@ static int describe(struct kick_sweep_figure *f, const struct kick_sweep_result 
     return 0;
 }
 
-struct kick_sweep_figure *kick_sweep_figure_new(const struct kick_sweep_result *r,
+struct kick_sweep_figure *kick_sweep_figure_new(const struct kick_render_module *R,
+                                                const struct kick_sweep_result *r,
                                                 const struct kick_params *base,
                                                 const char *title, char *err, size_t errlen)
 {
+    if (!R) {
+        snprintf(err, errlen, "this build has no renderer");
+        return NULL;
+    }
     struct kick_sweep_figure *f = calloc(1, sizeof *f);
     if (!f) {
         snprintf(err, errlen, "out of memory");
         return NULL;
     }
-    if (describe(f, r, base, title, err, errlen)) {
+    if (describe(f, R, r, base, title, err, errlen)) {
         kick_sweep_figure_free(f);
         return NULL;
     }
@@ -444,51 +442,18 @@ void kick_sweep_figure_free(struct kick_sweep_figure *f)
     free(f);
 }
 
-int kick_sweep_figure_png(const struct kick_sweep_result *r, const struct kick_params *base,
-                          const char *title, const char *dir, char *err, size_t errlen)
+int kick_sweep_figure_png(const struct kick_render_module *R, const struct kick_sweep_result *r,
+                          const struct kick_params *base, const char *title, const char *dir,
+                          char *err, size_t errlen)
 {
-    const struct kick_render_module *R = kick_cli_renderer(err, errlen);
-    if (!R)
-        return -1;
-    kick_cli_render_hold(R);
-    struct kick_sweep_figure *f = kick_sweep_figure_new(r, base, title, err, errlen);
+    if (!R) {
+        snprintf(err, errlen, "this build has no renderer");
+        return 1;
+    }
+    struct kick_sweep_figure *f = kick_sweep_figure_new(R, r, base, title, err, errlen);
     if (!f)
         return -1;
     int rc = R->sweep_png(&f->fig, dir, err, errlen);
     kick_sweep_figure_free(f);
     return rc ? -1 : 0;
 }
-
-#else /* no renderer in this build */
-
-struct kick_sweep_figure *kick_sweep_figure_new(const struct kick_sweep_result *r,
-                                                const struct kick_params *base,
-                                                const char *title, char *err, size_t errlen)
-{
-    (void)r;
-    (void)base;
-    (void)title;
-    snprintf(err, errlen, "this build has no renderer");
-    return NULL;
-}
-
-const struct kick_figure *kick_sweep_figure_get(const struct kick_sweep_figure *f)
-{
-    (void)f;
-    return NULL;
-}
-
-void kick_sweep_figure_free(struct kick_sweep_figure *f) { (void)f; }
-
-int kick_sweep_figure_png(const struct kick_sweep_result *r, const struct kick_params *base,
-                          const char *title, const char *dir, char *err, size_t errlen)
-{
-    (void)r;
-    (void)base;
-    (void)title;
-    (void)dir;
-    snprintf(err, errlen, "this build has no renderer");
-    return 1;
-}
-
-#endif

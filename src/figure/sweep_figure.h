@@ -14,31 +14,39 @@
  *
  * The description's type stays render's: this header only names it, so
  * the sweep command needs nothing of render to call kick_sweep_figure_png.
- * The renderer is linked when the build has it (KICK_HAVE_RENDER); without
- * it kick_sweep_figure_png draws nothing and says so.
+ * It is drawn, and its outcome colours taken, through the renderer's table
+ * (render/module.h) the caller hands in, loaded or linked in as the command
+ * has it (cli/render_gate.h), so this layer calls nothing of render directly
+ * and builds without it; without a renderer (R NULL) kick_sweep_figure_png
+ * draws nothing and says so.
  */
-#ifndef KICK_CLI_SWEEP_FIGURE_H
-#define KICK_CLI_SWEEP_FIGURE_H
+#ifndef KICK_FIGURE_SWEEP_FIGURE_H
+#define KICK_FIGURE_SWEEP_FIGURE_H
 
 #include <stddef.h>
 
 #include "analysis/sweep.h"
 #include "sim/params.h"
 
-/* Draws DIR/sweep.png from a finished sweep (BASE: the settings every cell
- * starts from, for the picture's size and the paper's point; may be NULL:
- * 1920 x 1080. TITLE: the lesson's title or stem). Returns 0, 1 when this
- * build has no renderer (nothing written), or -1 with a message. */
-int kick_sweep_figure_png(const struct kick_sweep_result *r, const struct kick_params *base,
-                          const char *title, const char *dir, char *err, size_t errlen);
-
+struct kick_render_module; /* render/module.h */
 struct kick_figure;        /* render/sweep_plot.h */
+
+/* Draws DIR/sweep.png from a finished sweep r with the renderer R (BASE: the
+ * settings every cell starts from, for the picture's size and the paper's
+ * point; may be NULL: 1920 x 1080. TITLE: the lesson's title or stem).
+ * Returns 0, 1 when R is NULL (the build has no renderer: nothing
+ * written), or -1 with a message. */
+int kick_sweep_figure_png(const struct kick_render_module *R, const struct kick_sweep_result *r,
+                          const struct kick_params *base, const char *title, const char *dir,
+                          char *err, size_t errlen);
+
 struct kick_sweep_figure;  /* a description and the storage its pointers point into */
 
-/* Describes R's picture (R must outlive it; free with
- * kick_sweep_figure_free). NULL with a message when R cannot be drawn or
- * the build has no renderer. */
-struct kick_sweep_figure *kick_sweep_figure_new(const struct kick_sweep_result *r,
+/* Describes the picture of the sweep r in the colours of the renderer R (r
+ * must outlive it; free with kick_sweep_figure_free). NULL with a message
+ * when r cannot be drawn or R is NULL (no renderer). */
+struct kick_sweep_figure *kick_sweep_figure_new(const struct kick_render_module *R,
+                                                const struct kick_sweep_result *r,
                                                 const struct kick_params *base,
                                                 const char *title, char *err, size_t errlen);
 const struct kick_figure *kick_sweep_figure_get(const struct kick_sweep_figure *f);

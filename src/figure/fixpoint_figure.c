@@ -1,20 +1,15 @@
 /* fixpoint_figure.c - a periodic gait described for render (see
  * fixpoint_figure.h). */
-#include "cli/fixpoint_figure.h"
-
-#include <stdio.h>
-
-#include "kick_config.h"
-
-#if KICK_HAVE_RENDER
+#include "figure/fixpoint_figure.h"
 
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include "cli/render_gate.h"
 #include "lesson/lesson.h"
 #include "render/fixpoint_plot.h"
+#include "render/module.h"
 #include "sim/sim.h"
 
 struct kick_fixpoint_figure {
@@ -236,14 +231,14 @@ void kick_fixpoint_figure_free(struct kick_fixpoint_figure *f)
     free(f);
 }
 
-int kick_fixpoint_figure_png(const struct kick_stride_map *m, const struct kick_fixpoint *fp,
-                             const char *title, const char *run, const char *dir, char *err,
-                             size_t errlen)
+int kick_fixpoint_figure_png(const struct kick_render_module *R, const struct kick_stride_map *m,
+                             const struct kick_fixpoint *fp, const char *title, const char *run,
+                             const char *dir, char *err, size_t errlen)
 {
-    const struct kick_render_module *R = kick_cli_renderer(err, errlen);
-    if (!R)
-        return -1;
-    kick_cli_render_hold(R);
+    if (!R) {
+        snprintf(err, errlen, "this build has no renderer");
+        return 1;
+    }
     struct kick_fixpoint_figure *f = kick_fixpoint_figure_new(m, fp, title, run, err, errlen);
     if (!f)
         return -1;
@@ -251,48 +246,3 @@ int kick_fixpoint_figure_png(const struct kick_stride_map *m, const struct kick_
     kick_fixpoint_figure_free(f);
     return rc ? -1 : 0;
 }
-
-#else /* no renderer in this build */
-
-struct kick_fixpoint_figure *kick_fixpoint_figure_new(const struct kick_stride_map *m,
-                                                      const struct kick_fixpoint *fp,
-                                                      const char *title, const char *run,
-                                                      char *err, size_t errlen)
-{
-    (void)m;
-    (void)fp;
-    (void)title;
-    (void)run;
-    snprintf(err, errlen, "this build has no renderer");
-    return NULL;
-}
-
-const struct kick_gait_figure *kick_fixpoint_figure_get(const struct kick_fixpoint_figure *f)
-{
-    (void)f;
-    return NULL;
-}
-
-const double *kick_fixpoint_figure_returns(const struct kick_fixpoint_figure *f, size_t *n)
-{
-    (void)f;
-    *n = 0;
-    return NULL;
-}
-
-void kick_fixpoint_figure_free(struct kick_fixpoint_figure *f) { (void)f; }
-
-int kick_fixpoint_figure_png(const struct kick_stride_map *m, const struct kick_fixpoint *fp,
-                             const char *title, const char *run, const char *dir, char *err,
-                             size_t errlen)
-{
-    (void)m;
-    (void)fp;
-    (void)title;
-    (void)run;
-    (void)dir;
-    snprintf(err, errlen, "this build has no renderer");
-    return 1;
-}
-
-#endif
