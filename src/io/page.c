@@ -80,6 +80,9 @@ struct strike {
 struct page_run {
     const char *name;             /* the run's name (a safe folder name) */
     const struct kick_params *p;  /* its settings: as just made, or the lesson's */
+    struct kick_params shown;     /* those with the pictures the run draws (kick_run's
+                                     pictures for a run not made now: a command that reads
+                                     the lesson without pictures has none in p) */
     int present;                  /* OUT/<lesson>/<run>/ is a folder */
     int has[RF_COUNT];            /* which of run_file_name it holds */
     long frames[VIEW_COUNT];      /* frame_00001.png ... in each picture folder, 0: none */
@@ -259,9 +262,13 @@ static void read_lesson(int lesson_fd, const struct kick_lesson *L,
         struct page_run *r = &pl->runs[pl->n_runs++];
         r->name = L->runs[i].name;
         r->p = &L->runs[i].params;
+        r->shown = L->runs[i].params;
+        r->shown.render.pictures = L->runs[i].pictures;
         for (size_t k = 0; k < n; k++)
-            if (!strcmp(runs[k]->name, r->name))
+            if (!strcmp(runs[k]->name, r->name)) {
                 r->p = &params[k];
+                r->shown = params[k];
+            }
         if (kick_safe_name(r->name))
             read_run(lesson_fd, r);
     }
@@ -395,10 +402,11 @@ static const struct page_run *poster_run(const struct page_lesson *pl)
 }
 
 /* 1 when run R is on the lesson's side-by-side: it is in OUT and draws
- * pictures (kick_params_on_slide). */
+ * pictures (kick_params_on_slide), as the lesson asks even when this
+ * command read it without pictures (kick fixpoint, kick sweep). */
 static int on_slide(const struct page_run *r)
 {
-    return r->present && kick_params_on_slide(r->p);
+    return r->present && kick_params_on_slide(&r->shown);
 }
 
 static void write_run_names(FILE *f, const struct page_lesson *pl, int json)

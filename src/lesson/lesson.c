@@ -762,6 +762,7 @@ static void build(struct parser *ps, struct kick_lesson *l)
     int base_failed = apply_entries(ps, -1, &l->base);
     /* the overrides, checked once on the base; each run gets them below */
     int sets_failed = apply_sets(ps, &l->base, 1);
+    const unsigned pictures = l->base.render.pictures; /* for kick_run's pictures */
     if (ps->opts->no_pictures)
         l->base.render.pictures = 0;
 
@@ -778,11 +779,13 @@ static void build(struct parser *ps, struct kick_lesson *l)
         snprintf(r->name, sizeof r->name, "%s", ps->runs[k].name);
         r->line = ps->runs[k].line;
         r->params = l->base;
+        r->params.render.pictures = pictures;
         keep_overrides(ps, (int)k, r);
         int failed = apply_entries(ps, (int)k, &r->params);
         /* the overrides last, as if the run section ended with them */
         if (!sets_failed)
             apply_sets(ps, &r->params, 0);
+        r->pictures = r->params.render.pictures;
         if (ps->opts->no_pictures)
             r->params.render.pictures = 0;
         /* The lesson's side-by-side takes its size and frame clock from

@@ -66,6 +66,10 @@ struct kick_run {
     char name[KICK_NAME_MAX]; /* [run NAME]: letters, digits, - _ . only */
     int line;                 /* where its section starts */
     struct kick_params params;
+    unsigned pictures;        /* render.pictures as the file and --set give it, also when
+                                 the lesson was read with no_pictures (params' is then none):
+                                 what the lesson page takes for the pictures an earlier
+                                 `kick run` drew */
     struct kick_override overrides[KICK_MAX_OVERRIDES]; /* its override lines, in file order
                                                            (the first KICK_MAX_OVERRIDES) */
     size_t n_overrides;

@@ -26,3 +26,9 @@ test('outputs', test_outputs, env : test_env, suite : 'cli', timeout : 300, depe
 test_integrity = executable('test_integrity', 'test_integrity.c', dependencies : [cmocka_dep],
   include_directories : config_inc)
 test('integrity', test_integrity, env : test_env, suite : 'cli', timeout : 300, depends : kick)
+
+# issue 31's analysis side: pages kept, gait searches that say what they found,
+# eigenvalues never made up, --set for one run
+test_honest = executable('test_honest', 'test_honest.c', dependencies : [cmocka_dep, m_dep],
+  include_directories : config_inc)
+test('honest', test_honest, env : test_env, suite : 'cli', timeout : 300, depends : kick)

@@ -1,0 +1,86 @@
+/* test_honest.c - issue 31's analysis side, as a user meets it: what kick
+ * says is what happened. A command that refreshes one run keeps what the
+ * lesson page knows of the others; a failed gait search starts the run
+ * from the lesson's state and says so; a sweep tells "no gait found from N
+ * starts" from "converged to a gait"; an eigenvalue that was not computed
+ * is never printed; a --set may name one run. */
+#include <math.h>
+
+#include "kick_config.h"
+
+#include "helpers.h"
+
+/* A lesson at tmp_root/NAME.lesson with TEXT; its path into path. */
+static void lesson_file(char *path, size_t n, const char *name, const char *text)
+{
+    snprintf(path, n, "%s/%s.lesson", tmp_root, name);
+    write_file(path, text);
+}
+
+/* Garcia's walker (scaled units) and a run NAME of it that takes two steps
+ * from near its gait. */
+#define QUICK_WALKER                                                                     \
+    "[model]\nhip_mass = 1.0\nfoot_mass = 1e-7\ngravity = 1.0\nslope = 0.009\n"            \
+    "[impact]\nrestitution = 0\n[events]\nmax_step_time = 10\n"
+#define QUICK_RUN(name)                                                                  \
+    "[run " name "]\nsteps = 2\nduration = 8\nphi1 = 0.2\ndphi1 = -0.2\nphi2 = 0.2\n"      \
+    "dphi2 = 0.18\n"
+#define QUICK_SLIDES "[render]\nwidth = 64\nheight = 64\nfps = 10\npictures = slide poster\n"
+
+/* The player's source for the lesson's side-by-side in OUT/<stem>/index.html
+ * (malloc'd), or NULL when the page has none. */
+static char *side_by_side_source(const char *out, const char *stem)
+{
+    char path[700];
+    snprintf(path, sizeof path, "%s/%s/index.html", out, stem);
+    char *page = slurp(path);
+    assert_non_null(page);
+    const char *from = strstr(page, "{\"label\":\"All runs side by side\"");
+    char *source = NULL;
+    if (from) {
+        const char *to = strstr(from, "]}");
+        assert_non_null(to);
+        source = strndup(from, (size_t)(to - from) + 2);
+    }
+    free(page);
+    return source;
+}
+
+/* Item 9: `kick fixpoint --run NAME` and `kick sweep` read the lesson
+ * without pictures; the page they refresh still has both runs on the
+ * side-by-side, its end time and its strikes. */
+static void refreshing_one_run_keeps_the_page_s_other_runs(void **state)
+{
+    (void)state;
+    char path[400], out[400], *err = NULL;
+    lesson_file(path, sizeof path, "page2",
+                QUICK_WALKER QUICK_SLIDES QUICK_RUN("a") QUICK_RUN("b")
+                "[sweep]\nx = run.phi1 0.19 0.2 2\nrun = b\n");
+    snprintf(out, sizeof out, "%s/page", tmp_root);
+    assert_int_equal(kick(NULL, &err, "run '%s' --out '%s'", path, out), 0);
+    free(err);
+    char *before = side_by_side_source(out, "page2");
+    assert_non_null(before);
+    assert_non_null(strstr(before, "The runs a and b side by side"));
+    assert_null(strstr(before, "\"t_end\":0,"));
+    assert_non_null(strstr(before, "{\"kind\":\"strike\",\"run\":\"b\",\"step\":2,"));
+    const char *cmds[] = {"fixpoint '%s' --run a --out '%s'", "sweep '%s' --out '%s'"};
+    for (size_t i = 0; i < sizeof cmds / sizeof cmds[0]; i++) {
+        assert_int_equal(kick(NULL, &err, cmds[i], path, out), 0);
+        free(err);
+        char *after = side_by_side_source(out, "page2");
+        if (!after || strcmp(before, after))
+            fail_msg("after kick %s the side-by-side's source is\n%s\nnot\n%s", cmds[i],
+                     after ? after : "(none)", before);
+        free(after);
+    }
+    free(before);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(refreshing_one_run_keeps_the_page_s_other_runs),
+    };
+    return cmocka_run_group_tests(tests, setup, teardown);
+}
