@@ -10,23 +10,6 @@
 
 #include "helpers.h"
 
-/* A lesson at tmp_root/NAME.lesson with TEXT; its path into path. */
-static void lesson_file(char *path, size_t n, const char *name, const char *text)
-{
-    snprintf(path, n, "%s/%s.lesson", tmp_root, name);
-    write_file(path, text);
-}
-
-/* Garcia's walker (scaled units) and a run NAME of it that takes two steps
- * from near its gait. */
-#define QUICK_WALKER                                                                     \
-    "[model]\nhip_mass = 1.0\nfoot_mass = 1e-7\ngravity = 1.0\nslope = 0.009\n"            \
-    "[impact]\nrestitution = 0\n[events]\nmax_step_time = 10\n"
-#define QUICK_RUN(name)                                                                  \
-    "[run " name "]\nsteps = 2\nduration = 8\nphi1 = 0.2\ndphi1 = -0.2\nphi2 = 0.2\n"      \
-    "dphi2 = 0.18\n"
-#define QUICK_SLIDES "[render]\nwidth = 64\nheight = 64\nfps = 10\npictures = slide poster\n"
-
 /* The player's source for the lesson's side-by-side in OUT/<stem>/index.html
  * (malloc'd), or NULL when the page has none. */
 static char *side_by_side_source(const char *out, const char *stem)
