@@ -292,8 +292,11 @@ static void print_outcome(const struct kick_lesson *L, const struct kick_run *r,
            o->out, L->stem, r->name);
 }
 
-static int run_lesson(const char *path, const struct run_opts *o)
+/* Runs one lesson; when it leaves OUT/<lesson>/index.html, the lesson's
+ * page, in place, its stem goes to page_stem (else page_stem is empty). */
+static int run_lesson(const char *path, const struct run_opts *o, char *page_stem, size_t len)
 {
+    page_stem[0] = '\0';
     struct kick_lesson L;
     int status = KICK_EXIT_OK;
 
@@ -397,10 +400,24 @@ static int run_lesson(const char *path, const struct run_opts *o)
         fprintf(stderr, "kick: %s\n", perr);
         status = KICK_EXIT_FAILED;
     }
+    char page[KICK_PATH_MAX];
+    snprintf(page, sizeof page, "%s/%s/" KICK_FILE_INDEX, o->out, L.stem);
+    if (status == KICK_EXIT_OK && access(page, F_OK) == 0)
+        snprintf(page_stem, len, "%s", L.stem);
     for (size_t i = 0; i < n; i++)
         kick_trajectory_free(&trs[i]);
     kick_lesson_free(&L);
     return status;
+}
+
+/* The last line of a run that drew pictures: where to look at them, the
+ * index of every lesson's page and, when one lesson ran, its own page. */
+static void say_where_to_look(const char *out, const char *page_stem, int pages)
+{
+    printf("open %s/" KICK_FILE_INDEX " in a browser: every lesson's page", out);
+    if (pages == 1)
+        printf(" (this one: %s/%s/" KICK_FILE_INDEX ")", out, page_stem);
+    printf("\n");
 }
 
 int kick_cmd_run(int argc, char **argv)
@@ -458,11 +475,16 @@ int kick_cmd_run(int argc, char **argv)
                         "writing numbers only\n");
     o.frames = 0;
 #endif
-    int status = KICK_EXIT_OK;
+    int status = KICK_EXIT_OK, pages = 0;
+    char page_stem[KICK_PATH_MAX], stem[KICK_PATH_MAX];
     for (int i = 0; i < n && !kick_stop_signal; i++) {
-        int rc = run_lesson(lessons[i], &o);
+        int rc = run_lesson(lessons[i], &o, stem, sizeof stem);
         if (rc > status)
             status = rc;
+        if (stem[0]) {
+            pages++;
+            snprintf(page_stem, sizeof page_stem, "%s", stem);
+        }
     }
 #if KICK_HAVE_RENDER
     if (o.frames)
@@ -472,6 +494,8 @@ int kick_cmd_run(int argc, char **argv)
         fprintf(stderr, "kick: interrupted; the previous output was left as it was\n");
         return kick_cli_interrupted_status();
     }
+    if (status == KICK_EXIT_OK && o.frames && pages > 0)
+        say_where_to_look(o.out, page_stem, pages);
     return status;
 }
 

@@ -463,6 +463,52 @@ static void runs_with_only_a_poster_are_side_by_side(void **state)
 #endif
 }
 
+/* A run that draws ends by saying where to look: OUT/index.html, and the
+ * lesson's own page when one lesson ran, both of which are there; a run
+ * that leaves no page (--no-frames, or no run draws) says nothing of one. */
+static void a_run_that_draws_says_where_to_look(void **state)
+{
+    (void)state;
+#if KICK_HAVE_RENDER
+    char lesson[600], other[600], quiet[600], out[600], want[2000], path[700];
+    lesson_file(lesson, sizeof lesson, "look", QUICK_SLIDES QUICK_WALKER QUICK_RUN("a"));
+    lesson_file(other, sizeof other, "look-too", QUICK_SLIDES QUICK_WALKER QUICK_RUN("a"));
+    lesson_file(quiet, sizeof quiet, "quiet-look",
+                QUICK_WALKER QUICK_RUN("a") "render.pictures = none\n");
+    snprintf(out, sizeof out, "%s/look-out", tmp_root);
+    char *o = NULL;
+
+    assert_int_equal(kick(&o, NULL, "run '%s' --out '%s'", lesson, out), 0);
+    snprintf(want, sizeof want, "\nopen %s/index.html in a browser: every lesson's page "
+                                "(this one: %s/look/index.html)\n", out, out);
+    const size_t lw = strlen(want), lo = strlen(o);
+    if (lo < lw || strcmp(o + lo - lw, want))
+        fail_msg("stdout does not end with `%s`:\n%s", want + 1, o);
+    free(o);
+    snprintf(path, sizeof path, "%s/index.html", out);
+    assert_int_equal(access(path, F_OK), 0);
+    snprintf(path, sizeof path, "%s/look/index.html", out);
+    assert_int_equal(access(path, F_OK), 0);
+
+    /* two lessons: the index alone (it lists both) */
+    assert_int_equal(kick(&o, NULL, "run '%s' '%s' --out '%s'", lesson, other, out), 0);
+    snprintf(want, sizeof want, "\nopen %s/index.html in a browser: every lesson's page\n", out);
+    if (!strstr(o, want))
+        fail_msg("no `%s` in:\n%s", want + 1, o);
+    free(o);
+
+    assert_int_equal(kick(&o, NULL, "run '%s' --no-frames --out '%s'", lesson, out), 0);
+    assert_null(strstr(o, "in a browser"));
+    free(o);
+    snprintf(out, sizeof out, "%s/quiet-look-out", tmp_root);
+    assert_int_equal(kick(&o, NULL, "run '%s' --out '%s'", quiet, out), 0);
+    assert_null(strstr(o, "in a browser"));
+    free(o);
+#else
+    skip();
+#endif
+}
+
 /* ---- failed writes ---------------------------------------------------------- */
 
 /* Asserts what a failed write leaves: exit 1, no success line on stdout, the
@@ -729,6 +775,7 @@ int main(void)
         cmocka_unit_test(stale_side_by_side_is_removed),
         cmocka_unit_test(one_run_side_by_side_links_the_run_s_files),
         cmocka_unit_test(runs_with_only_a_poster_are_side_by_side),
+        cmocka_unit_test(a_run_that_draws_says_where_to_look),
         cmocka_unit_test(out_naming_a_file_fails_without_a_success_line),
         cmocka_unit_test(full_disk_fails_cleanly_and_keeps_the_previous_output),
         cmocka_unit_test(read_only_folder_fails_cleanly),
