@@ -10,7 +10,7 @@ static const char usage_keys[] =
     "usage: kick keys [--markdown]\n"
     "\n"
     "Lists every lesson-file key with its unit, range, default and meaning,\n"
-    "from the table the parser itself uses. --markdown prints a table for README.md.\n"
+    "from the table the parser itself uses. --markdown prints a table for docs/lessons.md.\n"
     "\n"
     "example: kick keys --markdown > keys.md\n";
 

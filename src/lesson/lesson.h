@@ -214,7 +214,7 @@ int kick_params_set(struct kick_params *p, const char *section,
  * floor, ...). Returns 0, or -1 with a message in err. */
 int kick_params_validate(const struct kick_params *p, char *err, size_t errlen);
 
-/* The table of keys, for documentation (README's lesson file reference). */
+/* The table of keys, for documentation (docs/lessons.md's key reference). */
 struct kick_key_doc {
     const char *section, *key;
     const char *unit;     /* "kg", "rad", "" for choices and text */

@@ -11,7 +11,7 @@
  * Options weighed (issue 14): per strike of the paper's biped at rtol 1e-9,
  * CVODE takes about twice as many steps as Dormand-Prince 7(4)5 but half
  * the RHS evaluations; which is faster is measured by bench_sim, not
- * assumed (see its output and the README).
+ * assumed (see its output and docs/performance.md).
  */
 #ifndef KICK_INTEGRATOR_H
 #define KICK_INTEGRATOR_H

@@ -396,16 +396,16 @@ static void sigterm_while_rendering_leaves_no_partial_output(void **state)
     interrupt_while_rendering(SIGTERM);
 }
 
-/* README.md's lesson-file reference is what the parser's table says (of
+/* docs/lessons.md's key reference is what the parser's table says (of
  * the build the README sets up: with video, whose default pictures differ). */
-static void readme_key_reference_matches_the_parser(void **state)
+static void key_reference_in_the_docs_matches_the_parser(void **state)
 {
     (void)state;
     if (!KICK_HAVE_VIDEO)
         skip();
     char *out = NULL, path[600];
     assert_int_equal(kick(&out, NULL, "keys --markdown"), 0);
-    snprintf(path, sizeof path, "%s/README.md", src_root);
+    snprintf(path, sizeof path, "%s/docs/lessons.md", src_root);
     char *readme = slurp(path);
     assert_non_null(readme);
     char *a = strstr(readme, "<!-- keys:begin -->\n"), *b = strstr(readme, "<!-- keys:end -->");
@@ -414,7 +414,7 @@ static void readme_key_reference_matches_the_parser(void **state)
     a += strlen("<!-- keys:begin -->\n");
     *b = '\0';
     if (strcmp(a, out))
-        fail_msg("README.md's key reference is stale: run .ci/update-readme build/kick");
+        fail_msg("docs/lessons.md's key reference is stale: run .ci/update-keys build/kick");
     assert_non_null(strstr(out, "| `[model]` | `hip_mass` | kg |"));
     free(out);
     free(readme);
@@ -432,7 +432,7 @@ int main(void)
         cmocka_unit_test(failed_run_keeps_the_previous_output),
         cmocka_unit_test(symlink_inside_out_is_not_followed),
         cmocka_unit_test(out_through_dotdot_is_refused),
-        cmocka_unit_test(readme_key_reference_matches_the_parser),
+        cmocka_unit_test(key_reference_in_the_docs_matches_the_parser),
         cmocka_unit_test(sigint_while_rendering_leaves_no_partial_output),
         cmocka_unit_test(sigterm_while_rendering_leaves_no_partial_output),
     };
