@@ -52,7 +52,7 @@ struct kick_fixpoint {
     int found;               /* 1: converged to ftol */
     int n;                   /* dimension of the map */
     double x[KICK_STRIDE_MAX_DIM]; /* the fixed point (or the best point reached) */
-    /* the gait, per design.md's fixpoint.csv (valid when found) */
+    /* the gait, per docs/design.md's fixpoint.csv (valid when found) */
     double alpha;            /* rad, phi1 just after the strike */
     double phi2;             /* rad, the swing angle there (alpha with equal legs) */
     double dphi1, dphi2;     /* rad/s, post-impact rates */
@@ -120,7 +120,7 @@ int kick_fixpoint_start(struct kick_params *p, char *err, size_t errlen);
 int kick_fixpoint_start_prior(struct kick_params *p, double *prior, int *n_prior,
                               struct kick_fixpoint *fp, char *err, size_t errlen);
 
-/* Writes fixpoint.csv's text (design.md: header
+/* Writes fixpoint.csv's text (docs/design.md, "Output (stable)": header
  * alpha,dphi1,dphi2,period,step_length,speed,lambda_max,stable and one row)
  * to F; io/results.c names, opens and checks the file. */
 void kick_fixpoint_write_rows(FILE *f, const struct kick_fixpoint *fp);

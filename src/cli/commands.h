@@ -1,5 +1,5 @@
-/* commands.h - the kick subcommands, one file each in cli/ (design.md,
- * "Command line": stable). main.c dispatches to them.
+/* commands.h - the kick subcommands, one file each in cli/
+ * (docs/design.md, "Command line (stable)"). main.c dispatches to them.
  *
  * Each takes the arguments after its command name (argv[0] is the first
  * argument, not the command) and returns the exit status: 0 success, 1 a

@@ -1,5 +1,5 @@
 /* main.c - the kick command line's entry: dispatch to the commands of
- * cli/ (design.md, "Command line": stable).
+ * cli/ (docs/design.md, "Command line (stable)").
  *
  *   kick                         runs the default lesson into out/
  *   kick run LESSON... [--run NAME] [--out DIR] [--no-frames] [--set S.K=V]...

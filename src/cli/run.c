@@ -1,5 +1,5 @@
 /* run.c - `kick run`: simulate each run of a lesson and write its numbers
- * and pictures into OUT/<lesson>/<run>/ (design.md, "Output"). */
+ * and pictures into OUT/<lesson>/<run>/ (docs/design.md, "Output (stable)"). */
 #include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>

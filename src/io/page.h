@@ -1,5 +1,5 @@
 /* page.h - the lesson's web page, OUT/<lesson>/index.html, and the index
- * of every lesson's, OUT/index.html (design.md, Output).
+ * of every lesson's, OUT/index.html (docs/design.md, "Output (stable)").
  *
  * Both pages are built from what is in OUT when they are written, not from
  * what this one command made: a lesson page shows every run folder of the

@@ -1,5 +1,5 @@
-/* paths.h - the name of every file and folder kick writes (design.md,
- * "Output": stable).
+/* paths.h - the name of every file and folder kick writes
+ * (docs/design.md, "Output (stable)").
  *
  *   OUT/index.html                          every lesson's page
  *   OUT/<stem>/                             one lesson (stem: the file name

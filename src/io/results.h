@@ -1,4 +1,4 @@
-/* results.h - a run's numbers as files (design.md, Output: stable formats).
+/* results.h - a run's numbers as files (docs/design.md, "Output (stable)").
  *
  *   steps.csv       one row per heel strike
  *   trajectory.csv  the samples (frame clock plus every event instant)
@@ -15,7 +15,7 @@
 #include "sim/params.h"
 #include "sim/trajectory.h"
 
-/* The header lines, exactly as design.md fixes them. */
+/* The header lines, exactly as docs/design.md fixes them. */
 extern const char kick_steps_header[];
 extern const char kick_trajectory_header[];
 

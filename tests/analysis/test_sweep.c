@@ -444,7 +444,7 @@ static void every_measure_merges_as_computed_in_every_start_mode(void **state)
     }
 }
 
-/* kick fixpoint writes design.md's fixpoint.csv for the simplest walker,
+/* kick fixpoint writes docs/design.md's fixpoint.csv for the simplest walker,
  * keeps what else the run's folder holds, and fails plainly where there is
  * no gait. */
 static void fixpoint_command(void **state)

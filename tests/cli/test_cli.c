@@ -1,5 +1,5 @@
 /* test_cli.c - the kick command as a user meets it: exit statuses, messages,
- * the output contract of design.md, and that nothing good is ever lost. */
+ * the output contract of docs/design.md, and that nothing good is ever lost. */
 #include <dirent.h>
 #include <setjmp.h>
 #include <stdarg.h>

@@ -1,7 +1,7 @@
 #!/bin/sh
 # check_includes.sh SOURCE_ROOT - every file under src/ includes only kick
 # headers of its own folder or of the folders below it in the pipeline
-# (design.md, "The way data flows"). This is the one place the rule is
+# (docs/design.md, "The layers"). This is the one place the rule is
 # written; each src/FOLDER/meson.build says in its first comment what the
 # folder owns and may include.
 #
