@@ -11,6 +11,12 @@
 #include "render/render.h"
 #include "render/text.h"
 
+struct kick_rect kick_rect_at(double x, double y, double w, double h)
+{
+    struct kick_rect r = {x, y, w > 1 ? w : 1, h > 1 ? h : 1};
+    return r;
+}
+
 /* The 1-2-5 number nearest to RAW (in ratio). */
 static double nice_step(double raw)
 {

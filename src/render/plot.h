@@ -14,6 +14,8 @@
 struct kick_rect {
     double x, y, w, h;
 };
+/* A rectangle at X, Y at least 1 px wide and high (a layout's parts never vanish). */
+struct kick_rect kick_rect_at(double x, double y, double w, double h);
 
 /* A data range and its tick step; ticks are the multiples of step in it.
  * UNIT: how much data one unit of the tick labels is (0 or 1: the data's

@@ -2,10 +2,11 @@
  *
  * What render/ owns: the OSMesa context (gl.c), primitives (canvas.c),
  * text (text.c), the theme (theme.c), the plotting toolkit of axes, ticks,
- * legends and curves (plot.c), the stick figure (walker.c), the picture
- * kinds and their layouts (scene.c's table), the frame loops and encoder
- * threads (render.c, encode.c), and the sweep picture drawn from a plain
- * description (sweep_plot.c).
+ * legends and curves (plot.c), the stick figure (walker.c), the scene of
+ * one or more runs and the pictures it keeps between frames (scene.c), the
+ * picture kinds, one file each (picture_*.c, listed in scene.c's table;
+ * picture.h), the frame loops and encoder threads (render.c, encode.c), and
+ * the figures drawn from a plain description (sweep_plot.c, fixpoint_plot.c).
  * What it may include: sim/params.h (a run's settings), sim/trajectory.h
  * (what a run produced), io/png.h (the writer), and itself. Nothing from
  * analysis/ or cli/: a caller above turns its results into a description

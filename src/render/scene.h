@@ -5,7 +5,8 @@
  * the first run's render.axes is shared, one set computed from every run's. It renders any
  * of its views at any frame into memory; render.c streams those to PNG.
  * The layout and projection functions are public so tests can find the
- * pixel a world point or a data point lands on.
+ * pixel a world point or a data point lands on; each kind's are in its own
+ * file (render/picture.h lists them).
  */
 #ifndef KICK_RENDER_SCENE_H
 #define KICK_RENDER_SCENE_H
@@ -51,7 +52,7 @@ struct kick_track {
 /* Curves a run keeps in a layer: phase phi2, phi1; angles phi2, phi1; lengths A, B. */
 #define KICK_CURVES_PER_RUN 6
 
-/* A picture kept between frames (see scene.c: passes). */
+/* A picture kept between frames (see enum kick_pass below). */
 struct kick_base {
     int layer;                       /* gl layer id, 0: none yet */
     int valid;                       /* holds the static part */
@@ -89,16 +90,16 @@ enum kick_pass { KICK_PASS_STATIC, KICK_PASS_COMMIT, KICK_PASS_DYNAMIC, KICK_PAS
 
 struct kick_layout;
 
-/* One kind of picture, listed once (scene.c's table): the lesson's word and
- * bit for it, where its files go, how it is laid out and drawn. Every kind
- * is the scene's w x h. */
+/* One kind of picture, listed once (scene.c's table; each kind is one file,
+ * render/picture.h): the lesson's word and bit for it, where its files go,
+ * how it is laid out and drawn. Every kind is the scene's w x h. */
 struct kick_picture_kind {
     const char *name;    /* its word in render.pictures */
     const char *folder;  /* frames go to <run dir>/<folder>/frame_%05d.png; NULL: a still */
     const char *file;    /* a still's file in <run dir> (io/paths.h's name); NULL for frames */
     enum kick_view view; /* its index in the table */
     unsigned bit;        /* its enum kick_picture bit in kick_render.pictures */
-    int layer;           /* index in kick_scene.base of the picture kept between frames;
+    int base;            /* index in kick_scene.base of the picture kept between frames;
                             -1: drawn whole each time (a still) */
     int still;           /* 1: one picture of the whole run (camera fitted to its path) */
     int all_runs;        /* 1: shows every run of the scene side by side; 0: run 0 only */

@@ -1922,7 +1922,7 @@ static void test_picture_kinds_match_the_lesson_words(void **state)
             snprintf(want, sizeof want, "%s.png", k->name); /* the word of render.pictures */
             assert_string_equal(k->file, want);
         }
-        assert_int_equal(k->layer < 0, k->still);
+        assert_int_equal(k->base < 0, k->still);
     }
     assert_int_equal(all, KICK_PIC_ALL);
 }
