@@ -5,7 +5,8 @@
 - Every relative link in README.md, docs/*.md and lessons/README.md reaches a file
   that exists, and a link's #anchor a heading of that file (GitHub's slugs).
 - Every repository path a document names in backticks (`src/model/drive.h`,
-  `tests/analysis/`, `src/model/drive_*.c`) exists, so a file that moves takes its
+  `tests/analysis/`, `src/model/drive_*.c`, `model/drive.h` from src/, or a source
+  file by its name, `drive_hip.c`) exists, so a file that moves takes its
   documentation with it.
 - Every comment in src/ and tests/ that cites a document by section
   (docs/design.md, "Output (stable)") names a heading that document has, and none
@@ -84,15 +85,29 @@ for page in pages:
         if anchor and full.endswith(".md") and anchor not in anchors(full):
             fail("%s: link to %s: %s has no heading with the anchor #%s" % (page, target, full, anchor))
 
-# repository paths named in backticks
+# repository paths named in backticks: from the root (`src/model/drive.h`), from
+# src/ (`model/drive.h`), or a source file by its name alone (`drive_hip.c`)
 PATH = re.compile(r"`((?:src|tests|lessons|assets|docs|\.ci)/[^`\s]*)`")
+SRC_PATH = re.compile(r"`([a-z_]+/[\w*]+\.[ch])`")
+SRC_NAME = re.compile(r"`([\w*]+\.[ch])`")
+sources = {os.path.basename(f) for f in glob.glob("src/**/*.[ch]", recursive=True)
+           + glob.glob("tests/**/*.[ch]", recursive=True)}
 for page in pages:
-    for m in PATH.finditer(read(page)):
+    text = read(page)
+    for m in PATH.finditer(text):
         p = m.group(1).rstrip(".,;:")
         if re.search(r"[<>{}]|NAME|\.\.\.", p):
             continue  # a pattern such as tests/lesson/bad/<name>.lesson
         if not glob.glob(p):
             fail("%s: names `%s`, which does not exist" % (page, p))
+    for m in SRC_PATH.finditer(text):
+        p = m.group(1)
+        if not glob.glob("src/" + p) and not glob.glob(p):
+            fail("%s: names `%s`, which is not in src/" % (page, p))
+    for m in SRC_NAME.finditer(text):
+        name = m.group(1)
+        if not any(re.fullmatch(name.replace(".", r"\.").replace("*", r"\w*"), s) for s in sources):
+            fail("%s: names `%s`, which is no file of src/ or tests/" % (page, name))
 
 # section citations in comments
 CITE = re.compile(r"((?:docs/)?[\w-]+\.md)[,:]?\s*\(?\s*\"([^\"]+)\"")
