@@ -14,7 +14,8 @@ static const char usage_check[] =
     "same --set and --no-frames would; prints every problem as FILE:LINE: message\n"
     "and exits 2 if there was any, 0 otherwise.\n"
     "\n"
-    "  --set SECTION.KEY=VALUE  override a setting in every run (see kick run --help)\n"
+    "  --set SECTION.KEY=VALUE  override a setting in every run, RUN.SECTION.KEY=VALUE\n"
+    "               in the run called RUN only (see kick run --help)\n"
     "  --no-frames  check as for a run that draws no pictures (no frame-count limit)\n"
     "\n"
     "example: kick check lessons/*.lesson\n";

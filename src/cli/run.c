@@ -41,6 +41,8 @@ static const char usage_run[] =
     "  --set SECTION.KEY=VALUE  override a setting in every run, as a last line\n"
     "               `section.key = value` of each run section would (e.g. --set\n"
     "               render.width=640); all are applied before the settings are checked\n"
+    "  --set RUN.SECTION.KEY=VALUE  the same for the run called RUN only (e.g. --set\n"
+    "               figure3.run.dphi1=-2.1)\n"
     "  --jobs N     accepted for symmetry with sweep; runs are simulated in turn\n"
     "\n"
     "example: kick run lessons/03-heel-strike.lesson --run plastic --out /tmp/kick\n";

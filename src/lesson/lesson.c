@@ -724,27 +724,85 @@ static void read_sweep(struct parser *ps, struct kick_lesson *l, size_t k)
                KICK_SWEEP_MAX_CELLS, y_line ? " or y" : "");
 }
 
-/* Applies the --set overrides to p. With report set, says what is wrong
- * with each bad one (at line 0: they are not lines of the file). Returns
- * how many failed. */
-static int apply_sets(struct parser *ps, struct kick_params *p, int report_them)
+/* One override `[RUN.]SECTION.KEY=VALUE`: the run is everything before
+ * the last two dots of the name (run names may hold dots; sections and keys
+ * do not), none for every run. Returns 0, or -1 with how to write it in err. */
+struct set_parts {
+    char run[KICK_NAME_MAX]; /* "" for every run */
+    char section[64], key[64];
+    const char *value;
+};
+
+static int split_set(const char *set, struct set_parts *sp, char *err, size_t errlen)
+{
+    const char *eq = strchr(set, '=');
+    const char *last = NULL, *before = NULL;
+    for (const char *c = set; eq && c < eq; c++)
+        if (*c == '.') {
+            before = last;
+            last = c;
+        }
+    const char *section = before ? before + 1 : set;
+    const long run_len = before ? before - set : 0;
+    if (!eq || !last || last == section || eq == last + 1 || (before && run_len == 0)
+        || run_len >= KICK_NAME_MAX || last - section >= (long)sizeof sp->section
+        || eq - last - 1 >= (long)sizeof sp->key) {
+        snprintf(err, errlen, "write it as SECTION.KEY=VALUE for every run, or "
+                              "RUN.SECTION.KEY=VALUE for the run called RUN, for example "
+                              "render.width=640");
+        return -1;
+    }
+    snprintf(sp->run, sizeof sp->run, "%.*s", (int)run_len, set);
+    snprintf(sp->section, sizeof sp->section, "%.*s", (int)(last - section), section);
+    snprintf(sp->key, sizeof sp->key, "%.*s", (int)(eq - last - 1), last + 1);
+    sp->value = eq + 1;
+    return 0;
+}
+
+/* Says which runs there are when an override names another: "no run
+ * `x` (did you mean `y`?): the runs are a, b". */
+static void no_such_run(struct parser *ps, const char *run, char *err, size_t errlen)
+{
+    const char *names[KICK_MAX_RUNS];
+    size_t len = 0;
+    for (size_t i = 0; i < ps->n_runs; i++)
+        names[i] = ps->runs[i].name;
+    const char *close = kick_closest_word(run, names, ps->n_runs);
+    len += (size_t)snprintf(err, errlen, "the lesson has no run `%s`", run);
+    if (close && len < errlen)
+        len += (size_t)snprintf(err + len, errlen - len, " (did you mean `%s`?)", close);
+    for (size_t i = 0; i < ps->n_runs && len < errlen; i++)
+        len += (size_t)snprintf(err + len, errlen - len, "%s`%s`", i ? ", " : ": its runs are ",
+                                names[i]);
+    if (len < errlen)
+        snprintf(err + len, errlen - len, "; without a run name the override changes every run");
+}
+
+/* Applies the --set overrides to p: those for every run, and when RUN is
+ * not NULL those that name it. With RUN NULL, every override is checked
+ * (its form, its run, its key and value, on p) and each bad one reported,
+ * at line 0: they are not lines of the file. Returns how many failed. */
+static int apply_sets(struct parser *ps, struct kick_params *p, const char *run,
+                      int report_them)
 {
     char err[ERR_LEN];
     int failed = 0;
     for (size_t i = 0; i < ps->opts->n_sets; i++) {
         const char *set = ps->opts->sets[i];
-        char section[64], key[64];
-        const char *eq = strchr(set, '='), *dot = strchr(set, '.');
-        int bad_form = !eq || !dot || dot > eq || dot - set >= (long)sizeof section
-                       || eq - dot - 1 >= (long)sizeof key;
-        if (!bad_form) {
-            snprintf(section, sizeof section, "%.*s", (int)(dot - set), set);
-            snprintf(key, sizeof key, "%.*s", (int)(eq - dot - 1), dot + 1);
+        struct set_parts sp;
+        int bad = split_set(set, &sp, err, sizeof err);
+        if (!bad && sp.run[0] && !run) {
+            size_t k = 0;
+            while (k < ps->n_runs && strcmp(ps->runs[k].name, sp.run))
+                k++;
+            if (k == ps->n_runs) {
+                no_such_run(ps, sp.run, err, sizeof err);
+                bad = 1;
+            }
         }
-        if (bad_form)
-            snprintf(err, sizeof err, "write it as SECTION.KEY=VALUE, for example "
-                                      "--set render.width=640");
-        if (bad_form || kick_params_set(p, section, key, eq + 1, err, sizeof err)) {
+        if (!bad && run && sp.run[0] && strcmp(sp.run, run))
+            continue; /* another run's */
+        if (bad || kick_params_set(p, sp.section, sp.key, sp.value, err, sizeof err)) {
             if (report_them)
                 report(ps, 0, "--set %s: %s", set, err);
             failed++;
@@ -760,8 +818,11 @@ static void build(struct parser *ps, struct kick_lesson *l)
         if (ps->entries[i].scope == -1 && !strcmp(ps->entries[i].section, "lesson"))
             set_text(ps, l, &ps->entries[i]);
     int base_failed = apply_entries(ps, -1, &l->base);
-    /* the overrides, checked once on the base; each run gets them below */
-    int sets_failed = apply_sets(ps, &l->base, 1);
+    /* the overrides, checked once (on a copy of the base: an override for
+     * one run is not the lesson's); each run gets its own below */
+    struct kick_params scratch = l->base;
+    int sets_failed = apply_sets(ps, &scratch, NULL, 1);
+    apply_sets(ps, &l->base, "", 0);
     const unsigned pictures = l->base.render.pictures; /* for kick_run's pictures */
     if (ps->opts->no_pictures)
         l->base.render.pictures = 0;
@@ -784,7 +845,7 @@ static void build(struct parser *ps, struct kick_lesson *l)
         int failed = apply_entries(ps, (int)k, &r->params);
         /* the overrides last, as if the run section ended with them */
         if (!sets_failed)
-            apply_sets(ps, &r->params, 0);
+            apply_sets(ps, &r->params, r->name, 0);
         r->pictures = r->params.render.pictures;
         if (ps->opts->no_pictures)
             r->params.render.pictures = 0;

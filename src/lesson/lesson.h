@@ -175,7 +175,8 @@ typedef int (*kick_name_rule_fn)(const char *name, char *why, size_t n);
 /* How a command reads a lesson. NULL options: no overrides, pictures
  * drawn, no rule on names beyond their being safe folder names. */
 struct kick_load_options {
-    const char *const *sets;  /* `SECTION.KEY=VALUE` overrides (--set) for every run */
+    const char *const *sets;  /* overrides (--set): `SECTION.KEY=VALUE` for every run,
+                                 `RUN.SECTION.KEY=VALUE` for the run called RUN */
     size_t n_sets;            /* how many */
     int no_pictures;          /* 1: no picture will be drawn: every run's render.pictures
                                  becomes none, so the limits only pictures need (the frame
@@ -185,10 +186,10 @@ struct kick_load_options {
 };
 
 /* kick_lesson_load with options. The overrides are applied to each run
- * after its own lines and before the settings are checked together, so
- * their order does not matter, exactly as if each run section ended with
- * them; an override that names no setting or has a bad value is reported
- * once, as `FILE: --set S.K=V: message`. */
+ * they are for after its own lines and before the settings are checked
+ * together, exactly as if each run section ended with them, in the order
+ * given; an override that names no setting, no run of the lesson or has a
+ * bad value is reported once, as `FILE: --set S.K=V: message`. */
 int kick_lesson_load_with(const char *path, const struct kick_load_options *o,
                           struct kick_lesson *out, struct kick_diags *diags);
 void kick_lesson_free(struct kick_lesson *l);

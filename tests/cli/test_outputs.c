@@ -104,6 +104,60 @@ static void set_works_on_every_subcommand(void **state)
     free(out);
 }
 
+/* --set RUN.SECTION.KEY=VALUE changes the run called RUN only (issue 31's
+ * lesson 5 example: legs = stance is good for its pulse run `gait` and bad
+ * for its sine run); a run name may hold dots (the run is what comes before
+ * the last two); a name that is no run of the lesson is refused, with the
+ * runs it has. */
+static void set_can_name_one_run(void **state)
+{
+    (void)state;
+    char *err = NULL, path[600];
+    assert_int_equal(kick(NULL, &err, "run lessons/03-heel-strike.lesson --no-frames --out "
+                                      "'%s/one' --set plastic.impact.restitution=0.25", tmp_root),
+                     0);
+    free(err);
+    static const char *const runs[] = {"plastic", "figure4", "elastic"};
+    static const char *const eta[] = {"0.25", "0.5", "1"};
+    for (int k = 0; k < 3; k++) {
+        snprintf(path, sizeof path, "%s/one/03-heel-strike/%s/summary.txt", tmp_root, runs[k]);
+        char *sum = slurp(path), want[64];
+        assert_non_null(sum);
+        snprintf(want, sizeof want, "\nimpact.restitution = %s\n", eta[k]);
+        if (!strstr(sum, want))
+            fail_msg("%s: no `%s`", path, want + 1);
+        free(sum);
+    }
+    const char *l5 = "lessons/05-when-and-where.lesson";
+    assert_int_equal(kick(NULL, &err, "check %s --set gait.actuation.legs=stance", l5), 0);
+    free(err);
+    assert_int_equal(kick(NULL, &err, "check %s --set actuation.legs=stance", l5), 2);
+    assert_non_null(strstr(err, "run `sine` (with the --set overrides)"));
+    free(err);
+    assert_int_equal(kick(NULL, &err, "check %s --set gaits.actuation.legs=stance", l5), 2);
+    assert_non_null(strstr(err, "--set gaits.actuation.legs=stance: the lesson has no run "
+                                "`gaits` (did you mean `gait`?): its runs are `gait`, `sine`"));
+    free(err);
+    assert_int_equal(kick(NULL, &err, "check %s --set .actuation.legs=stance", l5), 2);
+    assert_non_null(strstr(err, "RUN.SECTION.KEY=VALUE for the run called RUN"));
+    free(err);
+    char lesson[600];
+    lesson_file(lesson, sizeof lesson, "dotted", QUICK_WALKER QUICK_RUN("a.b") QUICK_RUN("c"));
+    assert_int_equal(kick(NULL, &err, "run '%s' --no-frames --out '%s/dots' --set "
+                                      "a.b.model.slope=0.0095", lesson, tmp_root), 0);
+    free(err);
+    snprintf(path, sizeof path, "%s/dots/dotted/a.b/summary.txt", tmp_root);
+    char *sum = slurp(path);
+    assert_non_null(sum);
+    assert_non_null(strstr(sum, "\nmodel.slope = 0.0095\n"));
+    free(sum);
+    snprintf(path, sizeof path, "%s/dots/dotted/c/summary.txt", tmp_root);
+    sum = slurp(path);
+    assert_non_null(sum);
+    assert_non_null(strstr(sum, "\nmodel.slope = 0.009\n"));
+    free(sum);
+}
+
 /* --no-frames and render.pictures = none (also through --set) lift the
  * frame-count limit, which only pictures need; check sees it as run would. */
 static void frame_limit_applies_only_when_pictures_are_drawn(void **state)
@@ -769,6 +823,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(set_overrides_are_checked_together_in_any_order),
         cmocka_unit_test(set_works_on_every_subcommand),
+        cmocka_unit_test(set_can_name_one_run),
         cmocka_unit_test(frame_limit_applies_only_when_pictures_are_drawn),
         cmocka_unit_test(reserved_run_names_are_refused_at_their_line),
         cmocka_unit_test(no_subcommand_writes_into_another_s_folder),
