@@ -63,6 +63,7 @@ struct solve_ctx {
     double best_x[KICK_STRIDE_MAX_DIM];
     char last_reason[256];
     char kin_msg[200];
+    int jac_failed; /* the coordinate whose neighbours both fell (jacobian_of), or -1 */
     /* for giving up (EDGE_DELTA, STALL_ITERATIONS) */
     double stepped_x[KICK_STRIDE_MAX_DIM]; /* the last point that took a step (x0 first) */
     double mark_res; /* the best residual when it last halved, and the evals then */
@@ -80,6 +81,12 @@ struct solve_ctx {
     struct kick_stride memo;                /* the step from it */
     int memo_rc;                            /* and kick_stride_apply's return */
 };
+
+/* "s" after a count other than one. */
+static const char *plural(long n)
+{
+    return n == 1 ? "" : "s";
+}
 
 static double max_norm(int n, const double *r)
 {
@@ -185,6 +192,7 @@ static int jacobian_of(struct solve_ctx *c, const struct kick_stride_map *m, dou
     struct kick_stride s0, sp, sm;
     int rc = 1;
 
+    c->jac_failed = -1;
     if (eval_map(c, x, &s0) != 0)
         goto out;
     if (px)
@@ -200,8 +208,10 @@ static int jacobian_of(struct solve_ctx *c, const struct kick_stride_map *m, dou
         const int okm = (central || !okp) && eval_map(c, xm, &sm) == 0;
         const double *hi = okp ? sp.x_next : s0.x_next, *lo = okm ? sm.x_next : s0.x_next;
         const double span = (okp ? h : 0.0) + (okm ? h : 0.0);
-        if (span == 0.0)
+        if (span == 0.0) {
+            c->jac_failed = j;
             goto out;
+        }
         for (int i = 0; i < n; i++) {
             double d = hi[i] - lo[i];
             if (kick_stride_is_phase(m, i))
@@ -438,15 +448,15 @@ int kick_fixpoint_solve(const struct kick_stride_map *m, const double *x0,
     if (!out->found) {
         if (c.gave_up == GO_ON)
             snprintf(out->message, sizeof out->message,
-                     "no gait found: Newton (KINSOL) stopped with %s after %ld iterations; "
+                     "no gait found: Newton (KINSOL) stopped with %s after %ld iteration%s; "
                      "the residual |P(x) - x| reached %.3g (tolerance %.3g)%s%.150s",
-                     kin_flag_name(flag), nni, out->residual, out->ftol,
+                     kin_flag_name(flag), nni, plural(nni), out->residual, out->ftol,
                      c.kin_msg[0] ? "; KINSOL: " : "", c.kin_msg);
         else
             snprintf(out->message, sizeof out->message,
-                     "no gait found: Newton stopped after %ld iterations, %s; the residual "
+                     "no gait found: Newton stopped after %ld iteration%s, %s; the residual "
                      "|P(x) - x| reached %.3g (tolerance %.3g)",
-                     nni, c.gave_up == AT_EDGE
+                     nni, plural(nni), c.gave_up == AT_EDGE
                          ? "its line search on the edge between states that take a step and "
                            "states that fall"
                          : "the residual no longer shrinking",
@@ -457,24 +467,39 @@ int kick_fixpoint_solve(const struct kick_stride_map *m, const double *x0,
     }
     describe(m, &s, out);
     if (stability_jacobian(&c, out->x, out->jac) != 0) {
-        snprintf(out->message, sizeof out->message,
-                 "gait found (residual %.3g) but its neighbours fall, so its stability "
-                 "is unknown (%.200s)", out->residual, c.last_reason);
+        /* Nothing of the Jacobian is kept: its columns before the one that
+         * failed are not the map's derivative at a gait whose stability is
+         * known, and no eigenvalue is made of them. */
+        memset(out->jac, 0, sizeof out->jac);
+        if (c.jac_failed >= 0)
+            snprintf(out->message, sizeof out->message,
+                     "gait found (residual %.3g), but its stability could not be computed: "
+                     "the Jacobian of the stride map needs a step from the gait with %s "
+                     "changed by %.0e (relative) up or down, and both fall (%.200s)",
+                     out->residual, kick_stride_coord_name(m, c.jac_failed), STABILITY_DELTA,
+                     c.last_reason);
+        else
+            snprintf(out->message, sizeof out->message,
+                     "gait found (residual %.3g), but its stability could not be computed: "
+                     "the step from the gait itself, integrated to %.0e, falls (%.200s)",
+                     out->residual, STABILITY_TOL, c.last_reason);
         out->lambda_max = NAN;
+        out->stable = 0;
         rc = 0;
         goto done;
     }
     if (kick_fixpoint_stability(out) != 0) {
         snprintf(out->message, sizeof out->message,
-                 "gait found (residual %.3g) but the eigenvalues of its Jacobian could not "
-                 "be computed", out->residual);
+                 "gait found (residual %.3g), but its stability could not be computed: "
+                 "the eigenvalue solver (%s) did not converge on its Jacobian",
+                 out->residual, kick_eigen_uses_lapacke() ? "LAPACK dgeev" : "QR iteration");
         rc = 0;
         goto done;
     }
     snprintf(out->message, sizeof out->message,
-             "%s gait found: residual %.3g after %ld Newton iterations; largest eigenvalue "
+             "%s gait found: residual %.3g after %ld Newton iteration%s; largest eigenvalue "
              "modulus %.6g", out->stable ? "stable" : "unstable", out->residual, nni,
-             out->lambda_max);
+             plural(nni), out->lambda_max);
     rc = 0;
 done:
     out->map_evals = c.evals;
@@ -614,10 +639,11 @@ void kick_fixpoint_print(FILE *to, const struct kick_stride_map *m,
         }
         return;
     }
-    fprintf(to, "period-one gait (%s), residual %.2g after %ld Newton iterations, "
-                "%ld one-step simulations\n",
+    fprintf(to, "period-one gait (%s), residual %.2g after %ld Newton iteration%s, "
+                "%ld one-step simulation%s\n",
             isnan(fp->lambda_max) ? "stability unknown" : fp->stable ? "STABLE" : "UNSTABLE",
-            fp->residual, fp->iterations, fp->map_evals);
+            fp->residual, fp->iterations, plural(fp->iterations), fp->map_evals,
+            plural(fp->map_evals));
     fprintf(to, "  alpha (stance angle after the strike)  %12.6f rad\n", fp->alpha);
     if (fp->phi2 != fp->alpha)
         fprintf(to, "  phi2 (swing angle after the strike)    %12.6f rad\n", fp->phi2);
@@ -631,6 +657,11 @@ void kick_fixpoint_print(FILE *to, const struct kick_stride_map *m,
     fprintf(to, "  energy lost per strike                 %12.6g J\n", fp->impact_loss);
     fprintf(to, "  actuator work per step                 %12.6g J\n", fp->actuator_work);
     fprintf(to, "  cost of transport                      %12.6g\n", fp->cost_of_transport);
+    if (isnan(fp->lambda_max)) {
+        /* no eigenvalue was computed: none is printed */
+        fprintf(to, "  %s\n", fp->message);
+        return;
+    }
     fprintf(to, "  eigenvalues of the stride map's Jacobian (%s):\n",
             kick_eigen_uses_lapacke() ? "LAPACK dgeev" : "QR iteration");
     for (int i = 0; i < fp->n; i++) {

@@ -2,6 +2,7 @@
  * stability, written as OUT/<lesson>/<run>/fixpoint.csv and fixpoint.png
  * (figure/fixpoint_figure.h) beside what `kick run` wrote there. */
 #include <errno.h>
+#include <math.h>
 #include <stdio.h>
 #include <string.h>
 #include <unistd.h>
@@ -38,7 +39,8 @@ static const char usage_fixpoint[] =
     "  --verbose    print every step simulated by the search\n"
     "\n"
     "Exit status: 0 every gait was found, 1 one was not (the residual reached is\n"
-    "printed), 2 bad usage or lesson.\n"
+    "printed) or its stability could not be computed (what failed is printed, and\n"
+    "no fixpoint.csv is written), 2 bad usage or lesson.\n"
     "\n"
     "example: kick fixpoint lessons/06-downhill.lesson --run gait --out /tmp/kick\n";
 
@@ -68,6 +70,14 @@ static int fixpoint_one(const struct kick_lesson *L, const struct kick_run *r,
     struct kick_outdir od;
     struct kick_folder folder;
     kick_folder_run(&folder, L->stem, r->name);
+    if (isnan(fp.lambda_max)) {
+        /* fixpoint.csv and its picture say whether the gait is stable: a
+         * gait whose stability was not computed gets neither */
+        fprintf(stderr, "kick: %s/%s: no " KICK_FILE_FIXPOINT " written: the gait's stability "
+                        "could not be computed (see above)\n", L->stem, r->name);
+        kick_cli_say_kept(out, &folder);
+        return KICK_EXIT_FAILED;
+    }
     if (kick_outdir_begin(out, folder.part, folder.n, &od, err, sizeof err)) {
         fprintf(stderr, "kick: %s\n", err);
         kick_cli_say_kept(out, &folder);

@@ -70,6 +70,36 @@ static void simplest_walker_gait(void **state)
     assert_near(fp.impact_loss, 1.0 * 1.0 * sin(0.009) * fp.step_length, 1e-7);
 }
 
+/* A count of one is singular, in the search's message and in its print
+ * (issue 31: "Newton stopped after 1 iterations"). */
+static void one_iteration_is_one_iteration(void **state)
+{
+    (void)state;
+    struct kick_params p;
+    struct kick_fixpoint fp;
+    simplest_walker(&p);
+    /* its start is seven Newton steps from the gait */
+    const struct kick_fixpoint_options one = {.max_iter = 1};
+    assert_int_equal(kick_fixpoint_find(&p, &one, &fp), 1);
+    print_message("%s\n", fp.message);
+    assert_non_null(strstr(fp.message, " after 1 iteration"));
+    assert_null(strstr(fp.message, " 1 iterations"));
+    /* found: the print's counts */
+    simplest_walker(&p);
+    assert_int_equal(kick_fixpoint_find(&p, NULL, &fp), 0);
+    fp.iterations = 1;
+    fp.map_evals = 1;
+    char buf[4096] = "";
+    struct kick_stride_map m;
+    char err[256];
+    assert_int_equal(kick_stride_init(&m, &p, err, sizeof err), 0);
+    FILE *f = fmemopen(buf, sizeof buf - 1, "w");
+    assert_non_null(f);
+    kick_fixpoint_print(f, &m, &fp);
+    fclose(f);
+    assert_non_null(strstr(buf, " after 1 Newton iteration, 1 one-step simulation\n"));
+}
+
 /* Raising the slope, the period-one gait loses stability near 0.015 with a
  * real eigenvalue leaving the unit circle through -1 (period doubling).
  * Continuation: each gait is the guess for the next slope. */
@@ -396,6 +426,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(simplest_walker_gait),
+        cmocka_unit_test(one_iteration_is_one_iteration),
         cmocka_unit_test(hopeless_searches_stop_early),
         cmocka_unit_test(period_doubling_near_0015),
         cmocka_unit_test(eigenvalues_fallback),

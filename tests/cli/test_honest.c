@@ -60,10 +60,48 @@ static void refreshing_one_run_keeps_the_page_s_other_runs(void **state)
     free(before);
 }
 
+/* Lesson 5's kicked hip-heavy walker on its gait (run gait), as the lesson
+ * gives it. */
+#define LESSON5_GAIT                                                                     \
+    "[model]\nhip_mass = 1.0\nfoot_mass = 0.1\nleg_length = 1.0\n[impact]\nrestitution = 0.5\n" \
+    "[actuation]\nprofile = pulse\namplitude = 0.09\nwidth = 0.25\ndelay = 0.6\nlegs = both\n"  \
+    "[run gait]\nphi1 = 0.0385\ndphi1 = -0.141\nphi2 = 0.0385\ndphi2 = 0.141\n"             \
+    "start = fixpoint\nsteps = 30\nduration = 40\n"
+
+/* Item 10: a gait whose stability Jacobian cannot be formed (with the kick
+ * on the stance leg at 0.7 s and scuffs that end the run, the step from the
+ * gait integrated to 1e-12 scuffs) is not called unstable, and no
+ * eigenvalue is printed: kick fixpoint says what failed, exits 1 and writes
+ * no fixpoint.csv. */
+static void an_eigenvalue_not_computed_is_never_printed(void **state)
+{
+    (void)state;
+    char path[400], *out = NULL, *err = NULL;
+    lesson_file(path, sizeof path, "stance07", LESSON5_GAIT);
+    int st = kick(&out, &err, "fixpoint '%s' --out '%s/eig' --set events.scuffing=fall "
+                  "--set actuation.legs=stance --set actuation.delay=0.7", path, tmp_root);
+    if (st != 1 || !strstr(out, "its stability could not be computed: the step from the gait "
+                                "itself, integrated to 1e-12, falls (fell: the swing foot "
+                                "scuffed the floor")
+        || strstr(out, "|lambda|") || strstr(out, "nan") || strstr(out, "unstable")
+        || strstr(out, "largest modulus") || !strstr(err, "no fixpoint.csv written"))
+        fail_msg("kick fixpoint exited %d with\n%s\n%s", st, out, err);
+    /* the gait itself was computed and is printed */
+    assert_non_null(strstr(out, "period-one gait (stability unknown)"));
+    assert_non_null(strstr(out, "alpha (stance angle after the strike)"));
+    assert_non_null(strstr(out, " 0.0651"));
+    char csv[600];
+    snprintf(csv, sizeof csv, "%s/eig/stance07/gait/fixpoint.csv", tmp_root);
+    assert_int_equal(access(csv, F_OK), -1);
+    free(out);
+    free(err);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(refreshing_one_run_keeps_the_page_s_other_runs),
+        cmocka_unit_test(an_eigenvalue_not_computed_is_never_printed),
     };
     return cmocka_run_group_tests(tests, setup, teardown);
 }
