@@ -78,6 +78,36 @@ static void print_sweep_summary(const struct kick_sweep_result *r, size_t comput
     }
 }
 
+/* A [sweep] for a lesson that has none, over what drives its first run
+ * (the run a sweep takes by default): the sine's amplitude and frequency,
+ * the bump's amplitude and delay, the push-off's impulse and the hip
+ * spring; for a passive lesson the start's stance rate, around the run's
+ * own, and the heel strike's restitution. Each is a sweep the lesson's
+ * settings accept (tests/cli/test_honest.c adds it to every lesson without
+ * a [sweep] and checks it). */
+static void suggest_sweep(FILE *to, const struct kick_lesson *L)
+{
+    if (L->n_runs == 0)
+        return;
+    const struct kick_params *p = &L->runs[0].params;
+    fputs("  [sweep]\n", to);
+    if (p->actuation.profile == KICK_PROFILE_SINE)
+        fputs("  x = actuation.amplitude 0 0.2 21\n  y = actuation.omega 2 20 10\n"
+              "  measure = steps speed\n", to);
+    else if (p->actuation.profile == KICK_PROFILE_PULSE)
+        fputs("  x = actuation.amplitude 0 0.2 21\n  y = actuation.delay 0 0.5 11\n"
+              "  measure = steps speed\n", to);
+    else if (p->pushoff.impulse > 0)
+        fputs("  x = pushoff.impulse 0 1 11\n  y = hip.stiffness 0 60 7\n"
+              "  measure = steps speed\n", to);
+    else if (p->run.dphi1 != 0)
+        fprintf(to, "  x = run.dphi1 %.3g %.3g 11\n  y = impact.restitution 0 1 5\n"
+                    "  measure = steps step_length\n", 1.5 * p->run.dphi1, 0.5 * p->run.dphi1);
+    else
+        fputs("  x = run.phi1 0.05 0.3 11\n  y = impact.restitution 0 1 5\n"
+              "  measure = steps step_length\n", to);
+}
+
 static int write_sweep_folder(const struct kick_lesson *L, const struct kick_sweep *sw,
                               const struct kick_params *base,
                               const struct kick_sweep_result *r, const char *out, int shard,
@@ -189,9 +219,8 @@ int kick_cmd_sweep(int argc, char **argv)
     if (kick_cli_load_lesson(lesson, &sets, 1, &L))
         return KICK_EXIT_USAGE;
     if (L.n_sweeps == 0) {
-        fprintf(stderr, "%s: the lesson has no [sweep] section: add one, e.g.\n"
-                        "  [sweep]\n  x = actuation.amplitude 0 0.2 21\n"
-                        "  y = actuation.delay 0 0.5 11\n  measure = steps speed\n", lesson);
+        fprintf(stderr, "%s: the lesson has no [sweep] section: add one, e.g.\n", lesson);
+        suggest_sweep(stderr, &L);
         kick_lesson_free(&L);
         return KICK_EXIT_USAGE;
     }

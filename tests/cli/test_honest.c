@@ -97,11 +97,62 @@ static void an_eigenvalue_not_computed_is_never_printed(void **state)
     free(err);
 }
 
+/* Item 12: `kick sweep` on a lesson without a [sweep] suggests one over
+ * what drives the lesson's first run, or for a passive lesson over its
+ * start and its heel strike, and the lesson accepts what it suggests. */
+static void a_missing_sweep_is_suggested_to_fit_the_lesson(void **state)
+{
+    (void)state;
+    static const struct {
+        const char *stem;
+        int driven;
+    } lessons[] = {{"01-double-pendulum", 0}, {"03-heel-strike", 0}, {"04-actuated-gait", 1},
+                   {"07-reading-critically", 0}};
+    for (size_t i = 0; i < sizeof lessons / sizeof lessons[0]; i++) {
+        char *err = NULL, *text = NULL, src[600], path[400];
+        assert_int_equal(kick(NULL, &err, "sweep lessons/%s.lesson --out '%s/none'",
+                              lessons[i].stem, tmp_root), 2);
+        const char *eg = strstr(err, "add one, e.g.\n");
+        assert_non_null(eg);
+        eg += strlen("add one, e.g.\n");
+        snprintf(src, sizeof src, "%s/lessons/%s.lesson", src_root, lessons[i].stem);
+        text = slurp(src);
+        assert_non_null(text);
+        /* the lesson with the suggestion at its end, unindented */
+        size_t n = strlen(text);
+        char *with = calloc(1, n + strlen(eg) + 2);
+        assert_non_null(with);
+        memcpy(with, text, n);
+        with[n++] = '\n';
+        for (const char *c = eg; *c; c++) {
+            if (c == eg || c[-1] == '\n')
+                c += strspn(c, " ");
+            if (!*c)
+                break;
+            with[n++] = *c;
+        }
+        lesson_file(path, sizeof path, lessons[i].stem, with);
+        char *cerr = NULL;
+        const int st = kick(NULL, &cerr, "check '%s'", path);
+        if (st != 0)
+            fail_msg("%s with the suggested sweep:\n%s\nkick check: %s", lessons[i].stem, eg,
+                     cerr);
+        if ((strstr(eg, "actuation.") || strstr(eg, "pushoff.")) != (lessons[i].driven != 0))
+            fail_msg("%s (%s): suggested\n%s", lessons[i].stem,
+                     lessons[i].driven ? "driven" : "passive", eg);
+        free(cerr);
+        free(with);
+        free(text);
+        free(err);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(refreshing_one_run_keeps_the_page_s_other_runs),
         cmocka_unit_test(an_eigenvalue_not_computed_is_never_printed),
+        cmocka_unit_test(a_missing_sweep_is_suggested_to_fit_the_lesson),
     };
     return cmocka_run_group_tests(tests, setup, teardown);
 }
