@@ -253,7 +253,9 @@ void kick_scene_impulse_label(const struct kick_scene *sc, size_t run, double j,
     const struct kick_params *p = run < sc->n ? sc->tracks[run].in.params : NULL;
     char val[32];
     kick_picture_number(val, sizeof val, j / kick_params_unit_size(p, KICK_DIM_IMPULSE), 2);
-    snprintf(buf, n, "%s%s %s", push ? "push " : "", val,
+    /* the strike's arrow is the floor's whole impulse, normal and friction
+     * together (steps.csv's impulse_normal is its normal part): "total" */
+    snprintf(buf, n, "%s%s %s", push ? "push " : "total ", val,
              kick_params_unit_name(p, KICK_DIM_IMPULSE));
 }
 

@@ -165,7 +165,9 @@ void kick_scene_poster_caption(const struct kick_scene *sc, size_t run, char *bu
  * it went in how long and how fast, in its labels' units. */
 void kick_scene_poster_summary(const struct kick_scene *sc, size_t run, char *buf, size_t n);
 /* An impulse arrow's label: J (N s) in run RUN's labels' units, "push "
- * before it for a push-off (PUSH 1). */
+ * before it for a push-off (PUSH 1), else "total " (the floor's impulse at a
+ * strike, normal and friction together: more than steps.csv's
+ * impulse_normal). */
 void kick_scene_impulse_label(const struct kick_scene *sc, size_t run, double j, int push,
                               char *buf, size_t n);
 /* Strikes of run RUN whose impulses are drawn at FRAME (held a few frames

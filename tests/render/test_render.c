@@ -1836,6 +1836,12 @@ static void test_scaled_units_divide_rates_lengths_and_time(void **state)
         assert_string_equal(unit, scaled ? "M \u221a(g l)" : "N s");
         if (fabs(j - 0.7 / ju) > 0.005 + 1e-12)
             fail_msg("\"%s\", expected %.2f", line, 0.7 / ju);
+        /* the floor's at a strike says it is the total (steps.csv has its
+         * normal part): issue 31 */
+        kick_scene_impulse_label(&sc, 0, 0.7, 0, line, sizeof line);
+        j = 0;
+        if (sscanf(line, "total %lf %31[^\n]", &j, unit) != 2 || fabs(j - 0.7 / ju) > 0.005 + 1e-12)
+            fail_msg("\"%s\", expected \"total %.2f ...\"", line, 0.7 / ju);
         kick_scene_free(&sc);
         synth_free(&tr);
     }
