@@ -20,7 +20,6 @@ sundials_dep = dependency('SUNDIALS', method : 'cmake', version : ['>= 6.0', '< 
   modules : ['SUNDIALS::cvode', 'SUNDIALS::arkode', 'SUNDIALS::kinsol', 'SUNDIALS::nvecserial',
              'SUNDIALS::sunnonlinsolfixedpoint', 'SUNDIALS::sunlinsoldense',
              'SUNDIALS::sunmatrixdense'])
-inih_dep = dependency('inih')
 nettle_dep = dependency('nettle') # SHA-256 of the lesson in summary.txt
 lapacke_dep = dependency('lapacke', required : get_option('lapacke'))
 
@@ -42,7 +41,7 @@ subdir('src/io')
 subdir('src/analysis')
 subdir('src/cli')
 
-core_deps = [m_dep, thread_dep, sundials_dep, inih_dep, nettle_dep, lapacke_dep]
+core_deps = [m_dep, thread_dep, sundials_dep, nettle_dep, lapacke_dep]
 kickcore = static_library('kickcore', core_src,
   include_directories : [inc, config_inc], dependencies : core_deps)
 kickcore_dep = declare_dependency(link_with : kickcore,

@@ -1,15 +1,16 @@
-/* lesson.c - reading a lesson file: libinih for the lines, this file for
- * sections, runs and the diagnostics.
+/* lesson.c - reading a lesson file: kick's INI reader (ini.c) for the
+ * lines, this file for sections, runs and the diagnostics.
  *
- * libinih splits lines into `key = value` pairs but tells little about the
- * lines it rejects (only the first bad line's number) and cuts long lines
- * at its buffer. So inih reads through our own line reader, which keeps a
- * copy of each line and its number: a line for which inih did not call the
- * handler is then classified here (blank, comment, section header, or an
- * error), and a line longer than inih's buffer is reported and handed to
- * inih as a blank line, so inih never sees half a line. Section headers are
- * read from that copy too (inih truncates section names at 50 bytes, and
- * run names may be longer).
+ * The INI reader splits lines into `key = value` pairs but tells nothing
+ * about the lines it rejects (only the first bad line's number) and hands
+ * over a line of at most KICK_INI_LINE - 1 bytes. So it reads through our
+ * own line reader, which keeps a copy of each line and its number: a line
+ * for which the reader did not call the handler is then classified here
+ * (blank, comment, section header, or an error), and a line longer than
+ * the reader's buffer is reported and handed over as a blank line, so the
+ * reader never sees half a line. Section headers are read from that copy
+ * too. (The reader keeps libinih's dialect and limits, which lesson files
+ * were read with before: ini.h says why kick has its own.)
  *
  * Reading happens in two passes, so the order of sections in the file does
  * not matter: the first collects every key (checking only that it exists
@@ -19,13 +20,13 @@
  */
 #include <ctype.h>
 #include <errno.h>
-#include <ini.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
 
+#include "lesson/ini.h"
 #include "lesson/lesson.h"
 
 #define ERR_LEN 1024
@@ -73,12 +74,12 @@ struct parser {
     struct kick_diags *diags;
     int errors;
 
-    /* the line inih is working on */
+    /* the line the INI reader is working on */
     int lineno;
     char *raw;        /* a copy of it, as read */
     size_t raw_cap;
-    int handled;      /* inih called the handler for it */
-    int too_long;     /* reported, and handed to inih as a blank line */
+    int handled;      /* the reader called the handler for it */
+    int too_long;     /* reported, and handed over as a blank line */
     int finished;     /* finish_line has looked at it */
     int content;      /* lines that are neither blank nor comments */
 
@@ -86,7 +87,7 @@ struct parser {
     enum section_kind kind;
     const char *section; /* SEC_BASE: one of base_sections */
     int run;             /* SEC_RUN: index into runs */
-    int have_prev;       /* inih has a previous key, so indented lines continue it */
+    int have_prev;       /* the reader has a previous key, so indented lines continue it */
     int last_entry;      /* the entry continuation lines extend, -1: none */
     int last_line;       /* the line of the key they continue */
 
@@ -243,7 +244,7 @@ static void add_entry(struct parser *ps, int scope, const char *section, const c
     ps->last_line = line;
 }
 
-/* An indented line after a key: inih hands it over as more of that key. */
+/* An indented line after a key: the reader hands it over as more of that key. */
 static void continue_entry(struct parser *ps, const char *value)
 {
     if (ps->last_entry < 0)
@@ -342,7 +343,7 @@ static int on_key(void *user, const char *section, const char *name, const char 
     ps->handled = 1;
     if (ps->too_long)
         return 1;
-    /* inih's rule: an indented line after a key continues that key. */
+    /* the reader's rule: an indented line after a key continues that key. */
     int continuation = ps->have_prev && isspace((unsigned char)ps->raw[0]);
     if (continuation) {
         continue_entry(ps, value);
@@ -491,9 +492,9 @@ static void section_header(struct parser *ps, char *name)
         report(ps, line, "unknown section [%s]; Allowed: " SECTIONS_ALLOWED, name);
 }
 
-/* The current line, copied from raw, after inih is done with it: a line
- * inih did not hand to the handler is blank, a comment, a section header
- * or an error. */
+/* The current line, copied from raw, after the reader is done with it: a
+ * line it did not hand to the handler is blank, a comment, a section
+ * header or an error. */
 static void finish_line(struct parser *ps)
 {
     if (ps->finished || !ps->lineno)
@@ -508,7 +509,7 @@ static void finish_line(struct parser *ps)
     if (!*s || *s == ';' || *s == '#')
         return;
     if (*s == '[') {
-        /* inih's rule: the header ends at the first `]`, unless a comment
+        /* the reader's rule: the header ends at the first `]`, unless a comment
          * (` ;`) comes first. */
         char *end = s + 1;
         while (*end && *end != ']' && !(*end == ';' && isspace((unsigned char)end[-1])))
@@ -549,9 +550,9 @@ static int blank_or_comment(const char *s, int first_line)
     return !*s || *s == ';' || *s == '#';
 }
 
-/* inih's line reader: one physical line per call, so inih's line numbers
- * are ours. A line longer than inih's buffer allows is reported here and
- * handed over as a blank line. */
+/* The INI reader's line reader: one physical line per call, so its line
+ * numbers are ours. A line longer than its buffer allows is reported here
+ * and handed over as a blank line. */
 static char *read_line(char *str, int num, void *stream)
 {
     struct parser *ps = stream;
@@ -575,7 +576,7 @@ static char *read_line(char *str, int num, void *stream)
         }
     }
     size_t content = total - (last == '\n' ? 1u + (before == '\r') : 0u);
-    size_t limit = (size_t)num - 3; /* inih needs room for "\r\n" and the NUL */
+    size_t limit = (size_t)num - 3; /* room for "\r\n" and the NUL */
     if (content > limit) {
         ps->too_long = 1;
         ps->content++;
@@ -975,12 +976,10 @@ static void load_text(struct parser *ps, struct kick_lesson *l, char *text, long
             report(ps, 0, "cannot read the file: %s", strerror(errno));
             return;
         }
-        int rc = ini_parse_stream(read_line, ps, on_key, ps);
+        kick_ini_parse(read_line, ps, on_key, ps);
         finish_line(ps);
         fclose(ps->f);
         ps->f = NULL;
-        if (rc < 0)
-            ps->out_of_memory = 1;
     }
 
     if (ps->content == 0) {

@@ -1,8 +1,9 @@
 /* lesson.h - a lesson file, parsed, validated and expanded into runs.
  *
- * A lesson is an INI file (libinih). Its sections fill a struct kick_params
- * (see params.h); each [run NAME] section copies those settings, sets its
- * initial state and may override any setting as `section.key = value`.
+ * A lesson is an INI file (read by kick's own reader, ini.h). Its sections
+ * fill a struct kick_params (see params.h); each [run NAME] section copies
+ * those settings, sets its initial state and may override any setting as
+ * `section.key = value`.
  * Every problem found is collected as a diagnostic `FILE:LINE: message`
  * with a hint how to fix it, so `kick check` can print them all at once.
  */

@@ -31,7 +31,7 @@ if osmesa_dep.found() and png_dep.found() and freetype_dep.found() and fontconfi
     'theme.c',
     'walker.c',
   )
-  render_deps += [osmesa_dep, png_dep, freetype_dep, fontconfig_dep, inih_dep, thread_dep, m_dep]
+  render_deps += [osmesa_dep, png_dep, freetype_dep, fontconfig_dep, thread_dep, m_dep]
   # ISA-L's igzip compresses the PNG frames five times faster than zlib (io/png.h)
   isal_dep = dependency('libisal', required : get_option('isal'))
   if isal_dep.found()

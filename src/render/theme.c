@@ -1,12 +1,13 @@
 /* theme.c - built-in theme and the INI reader (see theme.h). */
 #include "render/theme.h"
 
-#include <ini.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <strings.h>
+
+#include "lesson/ini.h"
 
 static struct kick_color rgb(unsigned v)
 {
@@ -214,6 +215,11 @@ static int on_key(void *user, const char *section, const char *name, const char 
     return 1;
 }
 
+static char *read_line(char *line, int size, void *f)
+{
+    return fgets(line, size, f);
+}
+
 int kick_theme_load(struct kick_theme *t, const char *path, char *warn, size_t warnlen)
 {
     kick_theme_default(t);
@@ -221,7 +227,10 @@ int kick_theme_load(struct kick_theme *t, const char *path, char *warn, size_t w
         warn[0] = 0;
     struct kick_theme tmp = *t;
     struct loader ld = {&tmp, 0, path, warn, warnlen};
-    int rc = ini_parse(path, on_key, &ld);
+    FILE *f = fopen(path, "r");
+    int rc = f ? kick_ini_parse(read_line, f, on_key, &ld) : -1;
+    if (f)
+        fclose(f);
     if (rc < 0) {
         if (warn && warnlen)
             snprintf(warn, warnlen, "%s: cannot read the theme; using the built-in one", path);

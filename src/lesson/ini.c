@@ -1,0 +1,81 @@
+/* ini.c - kick's INI reader (the dialect is described in ini.h). */
+#include "lesson/ini.h"
+
+#include <ctype.h>
+#include <string.h>
+
+/* s without its trailing white space, cut in place. */
+static char *cut_trailing_space(char *s)
+{
+    size_t n = strlen(s);
+    while (n && isspace((unsigned char)s[n - 1]))
+        s[--n] = '\0';
+    return s;
+}
+
+static char *skip_space(char *s)
+{
+    while (*s && isspace((unsigned char)*s))
+        s++;
+    return s;
+}
+
+/* The first of STOPS in s (any, when STOPS is NULL: none), or where a
+ * comment (`;` after white space) starts, or the end of s. */
+static char *find_stop(char *s, const char *stops)
+{
+    int after_space = 0;
+    while (*s && !(stops && strchr(stops, *s)) && !(after_space && *s == ';')) {
+        after_space = isspace((unsigned char)*s);
+        s++;
+    }
+    return s;
+}
+
+int kick_ini_parse(kick_ini_reader reader, void *stream, kick_ini_handler handler,
+                   void *user)
+{
+    char line[KICK_INI_LINE];
+    char section[KICK_INI_LINE] = "";
+    char prev_name[KICK_INI_LINE] = ""; /* the key indented lines continue, "" none */
+    int lineno = 0, first_error = 0;
+
+    while (reader(line, (int)sizeof line, stream)) {
+        lineno++;
+        char *start = line;
+        if (lineno == 1 && !strncmp(start, "\xEF\xBB\xBF", 3))
+            start += 3;
+        start = skip_space(cut_trailing_space(start));
+        int ok = 1;
+        if (!*start || *start == ';' || *start == '#') {
+            /* blank or a comment */
+        } else if (prev_name[0] && start > line) {
+            ok = handler(user, section, prev_name, start);
+        } else if (*start == '[') {
+            char *end = find_stop(start + 1, "]");
+            if (*end == ']') {
+                *end = '\0';
+                memmove(section, start + 1, strlen(start + 1) + 1);
+                prev_name[0] = '\0';
+            } else {
+                ok = 0;
+            }
+        } else {
+            char *end = find_stop(start, "=:");
+            if (*end == '=' || *end == ':') {
+                *end = '\0';
+                char *name = cut_trailing_space(start);
+                char *value = end + 1;
+                *find_stop(value, NULL) = '\0';
+                value = cut_trailing_space(skip_space(value));
+                memmove(prev_name, name, strlen(name) + 1);
+                ok = handler(user, section, name, value);
+            } else {
+                ok = 0;
+            }
+        }
+        if (!ok && !first_error)
+            first_error = lineno;
+    }
+    return first_error;
+}
