@@ -52,6 +52,8 @@ struct entry {
     char key[32];
     char *value;      /* continuation lines joined with "\n" */
     int line;
+    int *lines;       /* the line of each of value's lines (n_lines of them) */
+    size_t n_lines;
     int type;         /* enum kick_key_type */
 };
 
@@ -236,10 +238,13 @@ static void add_entry(struct parser *ps, int scope, const char *section, const c
     snprintf(e->section, sizeof e->section, "%s", section);
     snprintf(e->key, sizeof e->key, "%s", key);
     e->value = strdup(value);
-    if (!e->value) {
+    e->lines = malloc(sizeof *e->lines);
+    if (!e->value || !e->lines) {
         ps->out_of_memory = 1;
         return;
     }
+    e->lines[0] = line;
+    e->n_lines = 1;
     ps->last_entry = (int)ps->n_entries++;
     ps->last_line = line;
 }
@@ -264,10 +269,22 @@ static void continue_entry(struct parser *ps, const char *value)
         ps->out_of_memory = 1;
         return;
     }
+    const int first = old == 0; /* the key's own line was empty: this is value's first */
     if (old)
         v[old++] = '\n';
     memcpy(v + old, value, add + 1);
     e->value = v;
+    if (first) {
+        e->lines[0] = ps->lineno;
+        return;
+    }
+    int *lines = realloc(e->lines, (e->n_lines + 1) * sizeof *lines);
+    if (!lines) {
+        ps->out_of_memory = 1;
+        return;
+    }
+    e->lines = lines;
+    e->lines[e->n_lines++] = ps->lineno;
 }
 
 /* The section a key belongs to, for a key written before any header. */
@@ -624,7 +641,7 @@ struct run_report {
     struct parser *ps;
     const char *name;
     int line;
-    int with_sets; /* the run's settings include --set overrides */
+    int with_sets; /* the run's settings include --set overrides: 1; a suggested edit: 2 */
     int side_by_side; /* the problem is the side-by-side's, drawn at the run's settings */
 };
 
@@ -632,7 +649,9 @@ static void report_run_problem(void *ctx, const char *message)
 {
     struct run_report *r = ctx;
     report(r->ps, r->line, "run `%s`%s%s: %s", r->name,
-           r->with_sets ? " (with the --set overrides)" : "",
+           r->with_sets == 2 ? " (with the suggested edit)"
+           : r->with_sets ? " (with the --set overrides)"
+                          : "",
            r->side_by_side ? " (the lesson's side-by-side, drawn at its settings in [render] "
                              "pictures)"
                            : "",
@@ -779,17 +798,19 @@ static void no_such_run(struct parser *ps, const char *run, char *err, size_t er
         snprintf(err + len, errlen - len, "; without a run name the override changes every run");
 }
 
-/* Applies the --set overrides to p: those for every run, and when RUN is
- * not NULL those that name it. With RUN NULL, every override is checked
- * (its form, its run, its key and value, on p) and each bad one reported,
- * at line 0: they are not lines of the file. Returns how many failed. */
+/* Applies the suggested edits and then the --set overrides to p: those
+ * for every run, and when RUN is not NULL those that name it. With RUN
+ * NULL, every one is checked (its form, its run, its key and value, on p)
+ * and each bad one reported, at line 0: they are not lines of the file.
+ * Returns how many failed. */
 static int apply_sets(struct parser *ps, struct kick_params *p, const char *run,
                       int report_them)
 {
     char err[ERR_LEN];
     int failed = 0;
-    for (size_t i = 0; i < ps->opts->n_sets; i++) {
-        const char *set = ps->opts->sets[i];
+    const size_t n_edits = ps->opts->n_edits;
+    for (size_t i = 0; i < n_edits + ps->opts->n_sets; i++) {
+        const char *set = i < n_edits ? ps->opts->edits[i] : ps->opts->sets[i - n_edits];
         struct set_parts sp;
         int bad = split_set(set, &sp, err, sizeof err);
         if (!bad && sp.run[0] && !run) {
@@ -804,7 +825,9 @@ static int apply_sets(struct parser *ps, struct kick_params *p, const char *run,
         if (!bad && run && sp.run[0] && strcmp(sp.run, run))
             continue; /* another run's */
         if (bad || kick_params_set(p, sp.section, sp.key, sp.value, err, sizeof err)) {
-            if (report_them)
+            if (report_them && i < n_edits) /* check_tries says which edit */
+                report(ps, 0, "%s", err);
+            else if (report_them)
                 report(ps, 0, "--set %s: %s", set, err);
             failed++;
         }
@@ -812,12 +835,107 @@ static int apply_sets(struct parser *ps, struct kick_params *p, const char *run,
     return failed;
 }
 
+/* ---- [lesson] try: the suggested edits ---- */
+
+/* S[0..n) without the blanks around it. */
+static const char *span_trim(const char *s, size_t *n)
+{
+    while (*n && isspace((unsigned char)*s)) {
+        s++;
+        (*n)--;
+    }
+    while (*n && isspace((unsigned char)s[*n - 1]))
+        (*n)--;
+    return s;
+}
+
+/* One override `NAME = VALUE` of a try, s[0..n), into t's next edit.
+ * Returns 0, or -1 after reporting at LINE why not. */
+static int read_edit(struct parser *ps, struct kick_try *t, const char *s, size_t n, int line)
+{
+    s = span_trim(s, &n);
+    const char *eq = memchr(s, '=', n);
+    size_t nl = eq ? (size_t)(eq - s) : 0, vl = eq ? n - nl - 1 : 0;
+    const char *name = eq ? span_trim(s, &nl) : s, *value = eq ? span_trim(eq + 1, &vl) : s;
+    int spaced = 0;
+    for (size_t i = 0; i < nl; i++)
+        spaced |= isspace((unsigned char)name[i]);
+    if (!eq || !nl || !vl || spaced || !memchr(name, '.', nl)) {
+        report(ps, line, "try: `%.*s` is not an edit: write `SECTION.KEY = VALUE` (every run) or "
+                         "`RUN.SECTION.KEY = VALUE` (the run called RUN), several in one try "
+                         "separated by `,`, tries separated by `|` or on lines of their own, "
+                         "for example `try = figure3.run.dphi1 = -2.1 | model.slope = 0.01`",
+               (int)(n < QUOTE_MAX ? n : QUOTE_MAX), s);
+        return -1;
+    }
+    if (t->n_edits == KICK_TRY_MAX_EDITS || nl + vl + 2 > KICK_EDIT_MAX) {
+        report(ps, line, "try: `%.*s` is too long: a try makes at most %d edits of at most %d "
+                         "characters each; split it",
+               (int)(n < QUOTE_MAX ? n : QUOTE_MAX), s, KICK_TRY_MAX_EDITS, KICK_EDIT_MAX - 2);
+        return -1;
+    }
+    snprintf(t->edit[t->n_edits], KICK_EDIT_MAX, "%.*s=%.*s", (int)nl, name, (int)vl, value);
+    size_t len = strlen(t->text);
+    snprintf(t->text + len, sizeof t->text - len, "%s%.*s = %.*s", t->n_edits ? ", " : "",
+             (int)nl, name, (int)vl, value);
+    t->n_edits++;
+    return 0;
+}
+
+/* The tries of E (`try = A | B`, one or more per line, each one or more
+ * edits separated by `,`) into l->tries. */
+static void read_tries(struct parser *ps, struct kick_lesson *l, const struct entry *e)
+{
+    free(l->tries);
+    l->tries = calloc(KICK_MAX_TRIES, sizeof *l->tries);
+    l->n_tries = 0;
+    if (!l->tries) {
+        ps->out_of_memory = 1;
+        return;
+    }
+    const char *line = e->value;
+    for (size_t k = 0; k < e->n_lines && line; k++) {
+        const char *end = strchr(line, '\n');
+        const size_t len = end ? (size_t)(end - line) : strlen(line);
+        for (const char *a = line; a <= line + len;) {
+            const char *bar = memchr(a, '|', (size_t)(line + len - a));
+            const char *b = bar ? bar : line + len;
+            size_t n = (size_t)(b - a);
+            span_trim(a, &n);
+            if (n) {
+                if (l->n_tries == KICK_MAX_TRIES) {
+                    report(ps, e->lines[k], "try: at most %d suggested edits per lesson; move "
+                                            "the others into another lesson", KICK_MAX_TRIES);
+                    return;
+                }
+                struct kick_try *t = &l->tries[l->n_tries];
+                *t = (struct kick_try){.line = e->lines[k]};
+                int bad = 0;
+                for (const char *c = a; c < b && !bad;) {
+                    const char *comma = memchr(c, ',', (size_t)(b - c));
+                    const char *d = comma ? comma : b;
+                    bad = read_edit(ps, t, c, (size_t)(d - c), t->line) != 0;
+                    c = d + 1;
+                }
+                if (!bad)
+                    l->n_tries++;
+            }
+            a = b + 1;
+        }
+        line = end ? end + 1 : NULL;
+    }
+}
+
 static void build(struct parser *ps, struct kick_lesson *l)
 {
     kick_params_default(&l->base);
     for (size_t i = 0; i < ps->n_entries; i++)
-        if (ps->entries[i].scope == -1 && !strcmp(ps->entries[i].section, "lesson"))
-            set_text(ps, l, &ps->entries[i]);
+        if (ps->entries[i].scope == -1 && !strcmp(ps->entries[i].section, "lesson")) {
+            if (!strcmp(ps->entries[i].key, "try"))
+                read_tries(ps, l, &ps->entries[i]);
+            else
+                set_text(ps, l, &ps->entries[i]);
+        }
     int base_failed = apply_entries(ps, -1, &l->base);
     /* the overrides, checked once (on a copy of the base: an override for
      * one run is not the lesson's); each run gets its own below */
@@ -857,7 +975,8 @@ static void build(struct parser *ps, struct kick_lesson *l)
         /* Cross-checks only on settings that were all read as written: a
          * value left at its default by an error would only confuse. */
         if (!failed && !base_failed && !sets_failed) {
-            struct run_report rr = { ps, r->name, r->line, ps->opts->n_sets > 0, 0 };
+            struct run_report rr = { ps, r->name, r->line,
+                                      ps->opts->n_edits ? 2 : ps->opts->n_sets > 0, 0 };
             /* That run's settings drawn in the pictures of [render] pictures,
              * even those it does not make itself (an MP4 at an odd size):
              * checked once its own settings are good, so what this finds is
@@ -1062,6 +1181,50 @@ static void sort_diags(struct kick_diags *d, size_t from)
 
 static int load_lesson(const char *path, const char *text, size_t n,
                        const struct kick_load_options *o, struct kick_lesson *out,
+                       struct kick_diags *diags);
+
+/* Checks each suggested edit of L (a good lesson, read from PATH or TEXT
+ * with options O) by reading the lesson again with it; what that finds is
+ * reported at the edit's line. Returns how many problems were reported. */
+static int check_tries(const char *path, const char *text, size_t n,
+                       const struct kick_load_options *o, const struct kick_lesson *L,
+                       struct kick_diags *diags)
+{
+    int failed = 0;
+    for (size_t k = 0; k < L->n_tries; k++) {
+        const struct kick_try *t = &L->tries[k];
+        const char *edits[KICK_TRY_MAX_EDITS];
+        for (size_t i = 0; i < t->n_edits; i++)
+            edits[i] = t->edit[i];
+        struct kick_load_options with = *o;
+        with.edits = edits;
+        with.n_edits = t->n_edits;
+        struct kick_diags found = {0};
+        struct kick_lesson tried;
+        if (load_lesson(path, text, n, &with, &tried, &found)) {
+            for (size_t i = 0; i < found.count; i++) {
+                const struct kick_diag *d = &found.items[i];
+                char at[32] = "";
+                if (d->line && d->line != t->line)
+                    snprintf(at, sizeof at, " at line %d", d->line);
+                if (d->line)
+                    kick_diags_add(diags, path, t->line,
+                                   "the suggested edit `%s` would make the lesson invalid%s: %s",
+                                   t->text, at, d->message);
+                else /* the edit itself: its form, its run, its key or its value */
+                    kick_diags_add(diags, path, t->line, "the suggested edit `%s`: %s", t->text,
+                                   d->message);
+            }
+            failed += (int)found.count;
+        }
+        kick_lesson_free(&tried);
+        kick_diags_free(&found);
+    }
+    return failed;
+}
+
+static int load_lesson(const char *path, const char *text, size_t n,
+                       const struct kick_load_options *o, struct kick_lesson *out,
                        struct kick_diags *diags)
 {
     static const struct kick_load_options plain = { .n_sets = 0 };
@@ -1075,10 +1238,16 @@ static int load_lesson(const char *path, const char *text, size_t n,
     if (ps.out_of_memory)
         report(&ps, 0, "out of memory while reading the lesson");
 
-    for (size_t i = 0; i < ps.n_entries; i++)
+    for (size_t i = 0; i < ps.n_entries; i++) {
         free(ps.entries[i].value);
+        free(ps.entries[i].lines);
+    }
     free(ps.entries);
     free(ps.raw);
+
+    /* a good lesson's suggested edits, each read as the file edited so */
+    if (!ps.errors && !ps.opts->n_edits && out->n_tries)
+        ps.errors += check_tries(path, text, n, ps.opts, out, ps.diags);
 
     sort_diags(ps.diags, from);
     kick_diags_free(&local);
@@ -1114,6 +1283,7 @@ void kick_lesson_free(struct kick_lesson *l)
     free(l->goal);
     free(l->questions);
     free(l->notes);
+    free(l->tries);
     free(l->runs);
     for (size_t k = 0; k < KICK_MAX_SWEEPS; k++)
         kick_lesson_sweep_free(&l->sweeps[k]);

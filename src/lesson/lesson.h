@@ -152,10 +152,25 @@ struct kick_sweep {
     char measures[KICK_SWEEP_MAX_MEASURES][32]; /* the first one is drawn */
 };
 
+/* A suggested edit of the lesson (a line of [lesson] try): one or more
+ * overrides made together, each as --set takes it. */
+#define KICK_MAX_TRIES 16     /* suggested edits per lesson */
+#define KICK_TRY_MAX_EDITS 8  /* overrides in one of them */
+#define KICK_EDIT_MAX 160     /* bytes of one override, with the NUL */
+struct kick_try {
+    int line;                                    /* where it stands in the file */
+    size_t n_edits;
+    char edit[KICK_TRY_MAX_EDITS][KICK_EDIT_MAX]; /* `[RUN.]SECTION.KEY=VALUE` */
+    char text[KICK_TRY_MAX_EDITS * KICK_EDIT_MAX]; /* as a student reads it:
+                                                      `RUN.SECTION.KEY = VALUE, ...` */
+};
+
 struct kick_lesson {
     char *path;  /* as given */
     char *stem;  /* file name without folder and extension: the output folder */
     char *title, *goal, *questions, *notes; /* [lesson], may be NULL */
+    struct kick_try *tries; /* [lesson] try, in file order (n_tries of them) */
+    size_t n_tries;
     struct kick_params base;  /* settings before any run override */
     struct kick_run *runs;
     size_t n_runs;
@@ -176,6 +191,9 @@ typedef int (*kick_name_rule_fn)(const char *name, char *why, size_t n);
 /* How a command reads a lesson. NULL options: no overrides, pictures
  * drawn, no rule on names beyond their being safe folder names. */
 struct kick_load_options {
+    const char *const *edits; /* suggested edits (one kick_try's), `[RUN.]SECTION.KEY=VALUE`:
+                                 applied as if the file said so, before the --set ones */
+    size_t n_edits;
     const char *const *sets;  /* overrides (--set): `SECTION.KEY=VALUE` for every run,
                                  `RUN.SECTION.KEY=VALUE` for the run called RUN */
     size_t n_sets;            /* how many */
@@ -186,11 +204,15 @@ struct kick_load_options {
     kick_name_rule_fn lesson_stem_rule; /* stems a lesson file may not have */
 };
 
-/* kick_lesson_load with options. The overrides are applied to each run
- * they are for after its own lines and before the settings are checked
- * together, exactly as if each run section ended with them, in the order
- * given; an override that names no setting, no run of the lesson or has a
- * bad value is reported once, as `FILE: --set S.K=V: message`. */
+/* kick_lesson_load with options. The edits, then the overrides, are
+ * applied to each run they are for after its own lines and before the
+ * settings are checked together, exactly as if each run section ended with
+ * them, in the order given; one that names no setting, no run of the
+ * lesson or has a bad value is reported once, as `FILE: --set S.K=V:
+ * message` (`FILE: the suggested edit S.K=V: message` for an edit).
+ * A good lesson's suggested edits ([lesson] try) are each checked too, as
+ * though the file were edited so (with the same options): one that names
+ * no setting or run, or makes any run invalid, is an error at its line. */
 int kick_lesson_load_with(const char *path, const struct kick_load_options *o,
                           struct kick_lesson *out, struct kick_diags *diags);
 void kick_lesson_free(struct kick_lesson *l);

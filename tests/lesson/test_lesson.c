@@ -347,6 +347,41 @@ static void text_keys_join_their_continuation_lines(void **state)
     kick_lesson_free(&l);
 }
 
+/* [lesson] try: tries separated by `|` or on lines of their own (comments
+ * and blank lines between them skipped), each one or more edits separated
+ * by `,`, kept as --set takes them and as a student reads them, each with
+ * its own line. */
+static void suggested_edits_are_read_with_their_lines(void **state)
+{
+    struct scratch *s = *state;
+    struct kick_lesson l;
+    load_good(write_file(s, "tries.lesson",
+                         "[lesson]\n"
+                         "try =\n"
+                         "  walk.run.dphi1 = -2.1 | run.steps=2 ,  a.b.model.slope = 0.01\n"
+                         "\n"
+                         "  ; a comment\n"
+                         "  | render.pictures = slide poster |\n"
+                         "[run walk]\n"
+                         "[run a.b]\n"),
+              &l);
+    assert_int_equal(l.n_tries, 3);
+    assert_int_equal(l.tries[0].line, 3);
+    assert_int_equal(l.tries[0].n_edits, 1);
+    assert_string_equal(l.tries[0].edit[0], "walk.run.dphi1=-2.1");
+    assert_string_equal(l.tries[0].text, "walk.run.dphi1 = -2.1");
+    assert_int_equal(l.tries[1].line, 3);
+    assert_int_equal(l.tries[1].n_edits, 2);
+    assert_string_equal(l.tries[1].edit[0], "run.steps=2");
+    assert_string_equal(l.tries[1].edit[1], "a.b.model.slope=0.01");
+    assert_string_equal(l.tries[1].text, "run.steps = 2, a.b.model.slope = 0.01");
+    assert_int_equal(l.tries[2].line, 6);
+    assert_string_equal(l.tries[2].edit[0], "render.pictures=slide poster");
+    /* the edits change nothing of the lesson itself */
+    assert_int_equal(l.runs[0].params.run.steps, 10);
+    kick_lesson_free(&l);
+}
+
 static void a_list_may_continue_on_indented_lines(void **state)
 {
     struct scratch *s = *state;
@@ -612,6 +647,7 @@ int main(void)
         cmocka_unit_test(a_reason_is_said_in_the_run_s_units),
         cmocka_unit_test(runs_copy_the_base_whatever_the_order_and_override_it),
         cmocka_unit_test(text_keys_join_their_continuation_lines),
+        cmocka_unit_test(suggested_edits_are_read_with_their_lines),
         cmocka_unit_test(a_list_may_continue_on_indented_lines),
         cmocka_unit_test(a_sweep_has_numeric_and_choice_axes),
         cmocka_unit_test(a_sweep_defaults_to_the_first_run_and_steps),
