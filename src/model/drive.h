@@ -28,8 +28,10 @@
  *              these and knows nothing of the other drives' state
  *
  * Several drives act at once: lengths add, forces add, impulses of the
- * same timing add. The one switch over drives is the table in drive.c;
- * a new actuator is one new file, a row there and its keys in keys.c.
+ * same timing add. The one switch over drives is the table in drive.c.
+ * A new actuator is one new file and its row there, and its settings,
+ * keys, section and state in the places docs/design.md, "Adding a drive"
+ * lists (about a dozen).
  *
  * Options weighed: a union of per-drive states behind an enum (Box2D's
  * joints) against opaque per-drive allocations (REBOUND). The union wins:
