@@ -562,62 +562,6 @@ int kick_fixpoint_find(const struct kick_params *p_in, const struct kick_fixpoin
     return kick_fixpoint_solve(&m, x0, o, out);
 }
 
-int kick_fixpoint_start_prior(struct kick_params *p, double *prior, int *n_prior,
-                              struct kick_fixpoint *fp_out, char *err, size_t errlen)
-{
-    struct kick_stride_map m;
-    struct kick_fixpoint fp;
-    double x0[KICK_STRIDE_MAX_DIM];
-    struct kick_params q;
-
-    *n_prior = 0;
-    if (kick_feedback_resolve(p, err, errlen) || kick_stride_init(&m, p, err, errlen))
-        return -1;
-    kick_stride_guess(&m, x0);
-    const int rc = kick_fixpoint_solve(&m, x0, NULL, &fp);
-    if (fp_out)
-        *fp_out = fp;
-    if (rc != 0) {
-        snprintf(err, errlen, "%s", fp.message);
-        return -1;
-    }
-    if (kick_stride_start(&m, fp.x, &q, prior, n_prior, err, errlen))
-        return -1;
-    p->run.phi1 = q.run.phi1;
-    p->run.phi2 = q.run.phi2;
-    p->run.dphi1 = q.run.dphi1;
-    p->run.dphi2 = q.run.dphi2;
-    p->actuation.phase = q.actuation.phase;
-    p->run.start = KICK_START_INITIAL;
-    return 0;
-}
-
-int kick_fixpoint_start(struct kick_params *p, char *err, size_t errlen)
-{
-    double prior[KICK_STRIDE_MAX_CARRY];
-    int n_prior = 0;
-    struct kick_params q = *p;
-    if (kick_fixpoint_start_prior(&q, prior, &n_prior, NULL, err, errlen))
-        return -1;
-    if (n_prior > 0) {
-        /* A run can only start on this gait with the earlier kicks pending,
-         * which the plain settings cannot say. */
-        int still = 0;
-        const double span = p->actuation.delay + p->actuation.width;
-        for (int i = 0; i < n_prior; i++)
-            if (prior[i] + span > 0.0)
-                still = 1;
-        if (still) {
-            snprintf(err, errlen,
-                     "the gait's kicks run through the heel strikes, so a run starts on it "
-                     "only with the earlier kicks pending (kick_fixpoint_start_prior)");
-            return -1;
-        }
-    }
-    *p = q;
-    return 0;
-}
-
 void kick_fixpoint_write_rows(FILE *f, const struct kick_fixpoint *fp)
 {
     fprintf(f, "%s\n", kick_fixpoint_header);

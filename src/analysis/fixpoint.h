@@ -106,20 +106,6 @@ int kick_fixpoint_stability(struct kick_fixpoint *fp);
  * Returns 0, or -1 with a message. */
 int kick_feedback_resolve(struct kick_params *p, char *err, size_t errlen);
 
-/* For `start = fixpoint`: finds the gait of the run p and puts p->run on it
- * (phi1, phi2, dphi1, dphi2; for the sine actuation.phase; run.start
- * becomes initial). Returns 0, or -1 with a message (not found, with the
- * residual reached; or a gait whose kicks run through the strikes, which
- * kick_fixpoint_start_prior can start). */
-int kick_fixpoint_start(struct kick_params *p, char *err, size_t errlen);
-
-/* The same, and the earlier strikes (times < 0, most recent first, at most
- * KICK_STRIDE_MAX_CARRY) whose kicks are still pending at t = 0: pass them
- * to the simulator (kick_sim_options.prior_strikes) to start on the gait
- * when the kicks run through heel strikes. fp, when not NULL, gets the gait. */
-int kick_fixpoint_start_prior(struct kick_params *p, double *prior, int *n_prior,
-                              struct kick_fixpoint *fp, char *err, size_t errlen);
-
 /* Writes fixpoint.csv's text (docs/design.md, "Output (stable)": header
  * alpha,dphi1,dphi2,period,step_length,speed,lambda_max,stable and one row)
  * to F; io/results.c names, opens and checks the file. */

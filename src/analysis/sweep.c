@@ -13,6 +13,7 @@
 
 #include "analysis/fixpoint.h"
 #include "analysis/settle.h"
+#include "analysis/start.h"
 #include "analysis/stride.h"
 #include "sim/sim.h"
 
@@ -237,29 +238,9 @@ static void undefined_cell(struct kick_sweep_cell *c)
 /* Where a cell of a continued row starts: the last post-strike state of
  * the cell before it. */
 struct handoff {
-    int valid;                           /* 0: start from the run's own state */
-    struct kick_state post;              /* just after the strike */
-    double phase;                        /* rad, the sine's phase there */
-    double prior[KICK_STRIDE_MAX_CARRY]; /* earlier strikes, s before it, most recent first */
-    int n_prior;
+    int valid;                   /* 0: start from the run's own state */
+    struct kick_handoff at;  /* just after that strike */
 };
-
-/* Puts Q on the state FROM hands on. */
-static void start_from(struct kick_params *q, const struct handoff *from, double *prior,
-                       int *n_prior)
-{
-    q->run.phi1 = from->post.phi1;
-    q->run.phi2 = from->post.phi2;
-    q->run.dphi1 = from->post.dphi1;
-    q->run.dphi2 = from->post.dphi2;
-    q->run.start = KICK_START_INITIAL;
-    if (q->actuation.profile == KICK_PROFILE_SINE)
-        q->actuation.phase = from->phase;
-    const struct kick_drive_settings ds = kick_params_drives(q);
-    *n_prior = kick_drives_carry(&ds) == KICK_CARRY_DURATIONS ? from->n_prior : 0;
-    for (int k = 0; k < *n_prior; k++)
-        prior[k] = from->prior[k];
-}
 
 /* What the run TR of settings Q hands on to the next cell: its last
  * strike, the sine's phase and the strikes before it (t = 0 counts as one). */
@@ -270,12 +251,13 @@ static void hand_on(const struct kick_params *q, const struct kick_trajectory *t
     if (n == 0)
         return; /* no strike: the next cell starts where this one did */
     const struct kick_strike *last = &tr->strikes[n - 1];
+    struct kick_handoff *at = &to->at;
     to->valid = 1;
-    to->post = last->post;
-    to->phase = kick_wrap_angle(q->actuation.omega * last->t + q->actuation.phase);
-    to->n_prior = 0;
-    for (size_t k = n - 1; to->n_prior < KICK_STRIDE_MAX_CARRY; k--) {
-        to->prior[to->n_prior++] = (k > 0 ? tr->strikes[k - 1].t : 0.0) - last->t;
+    at->post = last->post;
+    at->phase = kick_wrap_angle(q->actuation.omega * last->t + q->actuation.phase);
+    at->n_prior = 0;
+    for (size_t k = n - 1; at->n_prior < KICK_STRIDE_MAX_CARRY; k--) {
+        at->prior[at->n_prior++] = (k > 0 ? tr->strikes[k - 1].t : 0.0) - last->t;
         if (k == 0)
             break;
     }
@@ -301,23 +283,20 @@ static long compute_cell(const struct kick_sweep_result *r, const struct kick_pa
         c->status = KICK_CELL_INVALID;
         return 0;
     }
-    if (kick_feedback_resolve(&q, err, sizeof err)) {
-        c->status = KICK_CELL_NO_GAIT;
+    const int fixpoint = r->start == KICK_SWEEP_START_FIXPOINT;
+    const struct kick_start_options so = {
+        .from = !fixpoint && from && from->valid ? &from->at : NULL, .search = fixpoint};
+    const struct kick_sim_options o = {.record_samples = 0};
+    struct kick_start_how st;
+    struct kick_trajectory tr;
+    if (kick_start_run(&q, &o, &so, &st, &tr, err, sizeof err) != 0) {
+        c->status = KICK_CELL_NO_GAIT; /* no gait, or none for the feedback's target */
         return 0;
     }
-    if (r->start == KICK_SWEEP_START_FIXPOINT) {
-        if (kick_fixpoint_start_prior(&q, prior, &n_prior, &fp, err, sizeof err)) {
-            c->status = KICK_CELL_NO_GAIT;
-            return 0;
-        }
+    if (fixpoint) {
+        fp = st.gait;
         have_fp = 1;
-    } else if (from && from->valid) {
-        start_from(&q, from, prior, &n_prior);
     }
-    const struct kick_sim_options o = {.record_samples = 0, .prior_strikes = prior,
-                                       .n_prior_strikes = n_prior};
-    struct kick_trajectory tr;
-    kick_simulate(&q, &o, &tr);
     c->status = KICK_CELL_DONE;
     c->outcome = tr.outcome;
     const size_t n = tr.n_strikes;
@@ -354,7 +333,7 @@ static long compute_cell(const struct kick_sweep_result *r, const struct kick_pa
             struct kick_params g;
             if (kick_sweep_cell_params(r, base, i, &g, err, sizeof err) == 0) {
                 if (from && from->valid)
-                    start_from(&g, from, prior, &n_prior);
+                    kick_start_put(&g, &from->at, prior, &n_prior);
                 if (kick_fixpoint_find(&g, NULL, &fp) == 0 && fp.found)
                     have_fp = 1;
             }

@@ -7,8 +7,7 @@
 #include <unistd.h>
 
 #include "kick_config.h"
-#include "analysis/fixpoint.h"
-#include "analysis/stride.h"
+#include "analysis/start.h"
 #include "cli/commands.h"
 #include "cli/common.h"
 #include "io/outdir.h"
@@ -335,30 +334,29 @@ static int run_lesson(const char *path, const struct run_opts *o, char *page_ste
         const struct kick_params *p = &params[i];
         struct kick_folder folder;
         kick_folder_run(&folder, L.stem, runs[i]->name);
-        double prior[KICK_STRIDE_MAX_CARRY];
-        int n_prior = 0;
         char ferr[512];
-        if (kick_feedback_resolve(&params[i], ferr, sizeof ferr)) {
+        /* denser than the frame clock when drawing, so curves are smooth */
+        spf[i] = o->frames ? kick_samples_per_frame(p) : 1;
+        const double dt = kick_sample_dt(p) / spf[i];
+        const struct kick_sim_options so = {dt, 1, &kick_stop_signal, 0, NULL, 0};
+        /* on a gait whose kicks run through strikes, with the earlier strikes' kicks */
+        const struct kick_start_options start = {.search = p->run.start == KICK_START_FIXPOINT};
+        struct kick_start_how st;
+        const int srt = kick_start_run(&params[i], &so, &start, &st, &trs[i], ferr, sizeof ferr);
+        if (srt < 0) {
             fprintf(stderr, "%s:%d: [run %s]: %s\n", path, runs[i]->line, runs[i]->name, ferr);
             status = KICK_EXIT_FAILED;
             break;
         }
-        if (p->run.start == KICK_START_FIXPOINT) {
-            if (kick_fixpoint_start_prior(&params[i], prior, &n_prior, NULL, err, sizeof err)) {
-                fprintf(stderr, "%s:%d: [run %s] has start = fixpoint, but %s; set start = "
-                                "initial or move phi1, dphi1, phi2, dphi2 closer to a gait\n",
-                        path, runs[i]->line, runs[i]->name, err);
-                kick_cli_say_kept(o->out, &folder);
-                status = KICK_EXIT_FAILED;
-                break;
-            }
+        if (srt > 0) {
+            fprintf(stderr, "%s:%d: [run %s] has start = fixpoint, but %s; set start = "
+                            "initial or move phi1, dphi1, phi2, dphi2 closer to a gait\n",
+                    path, runs[i]->line, runs[i]->name, st.why);
+            kick_cli_say_kept(o->out, &folder);
+            status = KICK_EXIT_FAILED;
+            break;
         }
-        /* denser than the frame clock when drawing, so curves are smooth */
-        spf[i] = o->frames ? kick_samples_per_frame(p) : 1;
-        const double dt = kick_sample_dt(p) / spf[i];
-        /* on a gait whose kicks run through strikes, the earlier strikes' kicks */
-        const struct kick_sim_options so = {dt, 1, &kick_stop_signal, 0, prior, n_prior};
-        int rc = kick_simulate(p, &so, &trs[i]);
+        int rc = st.sim_rc;
         if (kick_stop_signal || trs[i].outcome == KICK_OUTCOME_INTERRUPTED) {
             status = kick_cli_interrupted_status();
             break;

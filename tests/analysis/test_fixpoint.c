@@ -12,6 +12,7 @@
 
 #include "analysis/eigen.h"
 #include "analysis/fixpoint.h"
+#include "analysis/start.h"
 #include "analysis/stride.h"
 #include "sim/sim.h"
 
@@ -207,7 +208,13 @@ static void actuated_gait_repeats(void **state)
     hip_heavy_kicked(&p);
     p.solver.rtol = p.solver.atol = 1e-10;
     q = p;
-    assert_int_equal(kick_fixpoint_start_prior(&q, prior, &n_prior, &fp, err, sizeof err), 0);
+    struct kick_start_how st;
+    const struct kick_start_options search = {.search = 1};
+    assert_int_equal(kick_start_prepare(&q, &search, &st, err, sizeof err), 0);
+    assert_int_equal(st.from, KICK_GAIT_FROM_RUN);
+    fp = st.gait;
+    n_prior = st.n_prior;
+    memcpy(prior, st.prior, sizeof prior);
     print_message("%s\n", fp.message);
     print_message("alpha %.6f, dphi1 %.6f, dphi2 %.6f, T %.6f s, CoT %.3g, lambda %.5f %.5f\n",
                   fp.alpha, fp.dphi1, fp.dphi2, fp.period, fp.cost_of_transport,
@@ -351,9 +358,12 @@ static void start_on_the_gait(void **state)
     (void)state;
     struct kick_params p;
     char err[600];
+    struct kick_start_how st;
+    const struct kick_start_options search = {.search = 1};
     simplest_walker(&p);
     p.run.start = KICK_START_FIXPOINT;
-    assert_int_equal(kick_fixpoint_start(&p, err, sizeof err), 0);
+    assert_int_equal(kick_start_prepare(&p, &search, &st, err, sizeof err), 0);
+    assert_int_equal(st.from, KICK_GAIT_FROM_RUN);
     assert_int_equal(p.run.start, KICK_START_INITIAL);
     assert_near(p.run.phi1, 0.20031, 1e-5);
     assert_near(p.run.phi2, p.run.phi1, 0.0);
@@ -372,8 +382,9 @@ static void start_on_the_gait(void **state)
     assert_non_null(strstr(fp.message, "no gait found"));
     assert_non_null(strstr(fp.message, "residual"));
     assert_true(isfinite(fp.residual) && fp.residual > fp.ftol);
-    assert_int_equal(kick_fixpoint_start(&p, err, sizeof err), -1);
-    assert_non_null(strstr(err, "no gait found"));
+    assert_int_equal(kick_start_prepare(&p, &search, &st, err, sizeof err), 1);
+    assert_int_equal(st.from, KICK_GAIT_NONE);
+    assert_non_null(strstr(st.why, "no gait found"));
 }
 
 /* Lesson 5's walker where no gait is (cells of its delay/amplitude sweep):
