@@ -50,9 +50,12 @@ kickcore_dep = declare_dependency(link_with : kickcore,
 # Rendering is optional at configure time so the core builds without GL.
 render_src = []
 render_deps = []
+media_src = []
+media_deps = []
 have_video = false
 have_isal = false
 subdir('src/render')
+subdir('src/media')
 conf.set10('KICK_HAVE_RENDER', render_src.length() > 0)
 conf.set10('KICK_HAVE_VIDEO', have_video)
 conf.set10('KICK_HAVE_ISAL', have_isal)
@@ -60,10 +63,15 @@ configure_file(output : 'kick_config.h', configuration : conf)
 
 kick_render_dep = []
 if render_src.length() > 0
+  kickmedia = static_library('kickmedia', media_src,
+    include_directories : [inc, config_inc], dependencies : media_deps)
+  kickmedia_dep = declare_dependency(link_with : kickmedia, include_directories : inc,
+    dependencies : media_deps)
   kickrender = static_library('kickrender', render_src,
-    include_directories : [inc, config_inc], dependencies : [kickcore_dep] + render_deps)
+    include_directories : [inc, config_inc],
+    dependencies : [kickmedia_dep, kickcore_dep] + render_deps)
   kick_render_dep = [declare_dependency(link_with : kickrender,
-    include_directories : inc, dependencies : render_deps)]
+    include_directories : inc, dependencies : [kickmedia_dep] + render_deps)]
 endif
 
 # The figure layer is built whether or not the renderer is: it reaches it
@@ -87,7 +95,8 @@ kickcli_dep = declare_dependency(link_with : kickcli, include_directories : inc,
 # library above, which the tests link, has the renderer linked in.
 if render_src.length() > 0
   kick_render_module = shared_module('kick-render', link_whole : kickrender,
-    link_with : kickcore, dependencies : render_deps, name_prefix : '')
+    link_with : [kickmedia, kickcore], dependencies : media_deps + render_deps,
+    name_prefix : '')
   kick = executable('kick', cli_main + cli_src,
     include_directories : [inc, config_inc],
     dependencies : [kickfigure_dep, kickcore_dep, cc.find_library('dl')],

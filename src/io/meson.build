@@ -1,6 +1,7 @@
 # io: every output path (paths.c), atomic output folders, the CSV and summary
-# writers, the PNG writer. May include lesson/ up to render/ and io/
-# (tests/layers); io/png.h, io/video.h and io/paths.h are also used by render.
+# writers, the lesson page. May include lesson/ up to render/ and io/
+# (tests/layers); io/paths.h is also used by render. (The PNG and video
+# writers are media/'s.)
 
 # The lesson page's style, controls and script (assets/page/), compiled in
 # as text so a page needs nothing of the source tree.

@@ -47,7 +47,7 @@
 
 /* ---- the lesson level: OUT/<stem>/ (and the top: OUT/) ---- */
 #define KICK_FILE_INDEX "index.html"
-#define KICK_NAME_SLIDE_VIDEO "slide" /* the videos' name without extension (io/video.h) */
+#define KICK_NAME_SLIDE_VIDEO "slide" /* the videos' name without extension (media/video.h) */
 #define KICK_FILE_SLIDE_MP4 KICK_NAME_SLIDE_VIDEO ".mp4"
 #define KICK_FILE_SLIDE_WEBM KICK_NAME_SLIDE_VIDEO ".webm"
 #define KICK_FILE_SLIDE_GIF KICK_NAME_SLIDE_VIDEO ".gif"

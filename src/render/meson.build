@@ -1,8 +1,9 @@
 # render: pictures from trajectories and plain figure descriptions (OSMesa,
-# FreeType). May include lesson/, model/, sim/ and render/ (not analysis/),
-# and io/png.h, io/video.h and io/paths.h (tests/layers; render.h says why).
-# Rendering (OSMesa, FreeType, fontconfig, libpng) appends to render_src and
-# render_deps only when every library is found, so the core builds without GL.
+# FreeType). May include every layer below it but analysis/ (tests/layers;
+# render.h says why); its frames go to files through media/.
+# Rendering (OSMesa, FreeType, fontconfig, and libpng for media/) appends to
+# render_src and render_deps only when every library is found, so the core
+# builds without GL.
 osmesa_dep = dependency('osmesa', required : get_option('render'))
 png_dep = dependency('libpng', required : get_option('render'))
 freetype_dep = dependency('freetype2', required : get_option('render'))
@@ -10,9 +11,7 @@ fontconfig_dep = dependency('fontconfig', required : get_option('render'))
 
 if osmesa_dep.found() and png_dep.found() and freetype_dep.found() and fontconfig_dep.found()
   render_src += files(
-    '../io/png.c',
     'canvas.c',
-    'encode.c',
     'fixpoint_plot.c',
     'gl.c',
     'module.c',
@@ -31,30 +30,5 @@ if osmesa_dep.found() and png_dep.found() and freetype_dep.found() and fontconfi
     'theme.c',
     'walker.c',
   )
-  render_deps += [osmesa_dep, png_dep, freetype_dep, fontconfig_dep, thread_dep, m_dep]
-  # ISA-L's igzip compresses the PNG frames five times faster than zlib (io/png.h)
-  isal_dep = dependency('libisal', required : get_option('isal'))
-  if isal_dep.found()
-    have_isal = true
-    render_deps += isal_dep
-  endif
-endif
-
-# Video (FFmpeg's libraries) rides on the renderer: its frames are the input.
-if get_option('video').enabled() and render_src.length() == 0
-  error('-Dvideo=enabled needs the renderer (OSMesa, libpng, FreeType, fontconfig)')
-endif
-if render_src.length() > 0
-  video_deps = []
-  foreach lib : ['libavcodec', 'libavformat', 'libswscale', 'libavutil']
-    d = dependency(lib, required : get_option('video'))
-    if d.found()
-      video_deps += d
-    endif
-  endforeach
-  if video_deps.length() == 4
-    have_video = true
-    render_src += files('../io/video.c')
-    render_deps += video_deps
-  endif
+  render_deps += [osmesa_dep, freetype_dep, fontconfig_dep, thread_dep, m_dep]
 endif

@@ -6,7 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "io/png.h"
+#include "media/png.h"
 #include "render/gl.h"
 #include "render/render.h"
 #include "render/text.h"

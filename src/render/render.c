@@ -13,9 +13,9 @@
 
 #include "kick_config.h"
 #include "io/paths.h"
-#include "render/encode.h"
+#include "media/encode.h"
 #if KICK_HAVE_VIDEO
-#include "io/video.h"
+#include "media/video.h"
 #endif
 #include "render/gl.h"
 #include "render/scene.h"

@@ -5,12 +5,14 @@
  * legends and curves (plot.c), the stick figure (walker.c), the scene of
  * one or more runs and the pictures it keeps between frames (scene.c), the
  * picture kinds, one file each (picture_*.c, listed in scene.c's table;
- * picture.h), the frame loops and encoder threads (render.c, encode.c), and
- * the figures drawn from a plain description (sweep_plot.c, fixpoint_plot.c).
+ * picture.h), the frame loops (render.c), and the figures drawn from a
+ * plain description (sweep_plot.c, fixpoint_plot.c). The encoder threads
+ * and the PNG and video writers its frames go to are media/'s.
  * What it may include: sim/params.h (a run's settings), sim/trajectory.h
- * (what a run produced), io/png.h (the writer), and itself. Nothing from
- * analysis/ or cli/: a caller above turns its results into a description
- * (figure/sweep_figure.c for sweeps). tests/layers checks it.
+ * (what a run produced), media/ (the writers of its frames), io/paths.h
+ * (output names), and itself. Nothing from analysis/ or cli/: a caller
+ * above turns its results into a description (figure/sweep_figure.c for
+ * sweeps). tests/layers checks it.
  *
  * Off-screen through one OSMesa context per process; PNG encoding runs on
  * encoder threads while the next frame renders, with a fixed number of

@@ -5,7 +5,7 @@
 # written; each src/FOLDER/meson.build says in its first comment what the
 # folder owns and may include.
 #
-#   model < sim < lesson < analysis < render < figure < io < cli
+#   model < sim < lesson < analysis < media < render < figure < io < cli
 #
 # model/ is the lowest: the physics and its own parameter types
 # (model/params.h); sim/ integrates it, taking every setting of a run as
@@ -15,14 +15,15 @@
 # but reads none of them (the frame clock is the caller's: lesson.h).
 # figure/ turns analysis results into render's plain descriptions (the
 # pictures that combine the two), so that neither cli/ nor render/ does.
+# media/ (the PNG and video writers and their encoder threads, linked only
+# into the renderer) includes nothing of kick's but media/.
 # Exceptions: render draws from plain descriptions, so it may not include
-# analysis/ (src/render/render.h says why), but it may include the writers it
-# encodes frames with, io/png.h and io/video.h (built into the render
-# library), and io/paths.h (output names, a header that includes nothing).
+# analysis/ (src/render/render.h says why), but it may include io/paths.h
+# (output names, a header that includes nothing).
 # Any layer may include the generated kick_config.h (what the build has).
 # Prints every include that breaks the rule and exits 1 if there was one.
 root=${1:-.}
-order="model sim lesson analysis render figure io cli"
+order="model sim lesson analysis media render figure io cli"
 status=0
 # rank NAME: sets r to NAME's place in the order (0 lowest), -1 when not a layer
 rank() { r=-1; i=0; for l in $order; do [ "$l" = "$1" ] && r=$i; i=$((i + 1)); done; }
@@ -46,7 +47,12 @@ for dir in "$root"/src/*/; do
         kick_config.h) continue ;;
         *) to=$layer ;; # a header beside the file
       esac
-      [ "$layer" = render ] && case "$inc" in io/png.h|io/video.h|io/paths.h) true ;; *) false ;; esac && continue
+      [ "$layer" = render ] && [ "$inc" = io/paths.h ] && continue
+      if [ "$layer" = media ] && [ "$to" != media ]; then
+        echo "src/$layer/${f##*/}:$line: includes $inc: media/ is linked only into the renderer and includes nothing of kick's but media/"
+        status=1
+        continue
+      fi
       if [ "$layer" = render ] && [ "$to" = analysis ]; then
         echo "src/$layer/${f##*/}:$line: includes $inc: render draws from plain descriptions and includes nothing of analysis"
         status=1

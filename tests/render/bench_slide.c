@@ -24,7 +24,7 @@
 #include <time.h>
 #include <unistd.h>
 
-#include "io/png.h"
+#include "media/png.h"
 #include "kick_config.h"
 #include "render/render.h"
 #include "render/scene.h"

@@ -31,8 +31,8 @@
 #include <libavutil/imgutils.h>
 #include <libswscale/swscale.h>
 
-#include "io/png.h"
-#include "io/video.h"
+#include "media/png.h"
+#include "media/video.h"
 #include "render/render.h"
 #include "synth.h"
 

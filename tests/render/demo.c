@@ -11,7 +11,7 @@
 #include <string.h>
 #include <sys/stat.h>
 
-#include "io/png.h"
+#include "media/png.h"
 #include "lesson/lesson.h"
 #include "render/render.h"
 #include "render/scene.h"

@@ -12,7 +12,7 @@
 #include <stdlib.h>
 #include <sys/stat.h>
 
-#include "io/png.h"
+#include "media/png.h"
 #include "render/render.h"
 #include "render/theme.h"
 

@@ -26,7 +26,7 @@
 #include "analysis/fixpoint.h"
 #include "analysis/stride.h"
 #include "figure/fixpoint_figure.h"
-#include "io/png.h"
+#include "media/png.h"
 #include "lesson/lesson.h"
 #include "render/fixpoint_plot.h"
 #include "render/render.h"

@@ -21,7 +21,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include "io/png.h"
+#include "media/png.h"
 #include "kick_config.h"
 
 #include "gl_group.h"
@@ -715,7 +715,7 @@ static void test_run_files_match_memory(void **state)
 
 /* PA and PB hold the same picture: the same pixels, and the same bytes. With
  * ISA-L that holds because its compression states keep their addresses for
- * the whole process (src/io/png.c: its output depends on where its state
+ * the whole process (src/media/png.c: its output depends on where its state
  * lies); the pixels are compared first, so that a failure says which of the
  * two differs. SAY: print what differs. */
 static int same_picture(const char *pa, const char *pb, int say)

@@ -28,7 +28,7 @@
 #include "analysis/fixpoint.h"
 #include "analysis/sweep.h"
 #include "figure/sweep_figure.h"
-#include "io/png.h"
+#include "media/png.h"
 #include "render/plot.h"
 #include "render/module.h"
 #include "render/render.h"

@@ -28,8 +28,8 @@
 #include <libavformat/avformat.h>
 #include <libswscale/swscale.h>
 
-#include "io/png.h"
-#include "io/video.h"
+#include "media/png.h"
+#include "media/video.h"
 #include "lesson/lesson.h"
 #include "render/render.h"
 #include "synth.h"

@@ -1,6 +1,6 @@
 /* encode.c - bounded frame queue, PNG encoder threads and the video thread
  * (see encode.h). */
-#include "render/encode.h"
+#include "media/encode.h"
 
 #include <pthread.h>
 #include <stdio.h>
@@ -11,7 +11,7 @@
 
 #include "kick_config.h"
 #if KICK_HAVE_VIDEO
-#include "io/video.h"
+#include "media/video.h"
 #endif
 
 /* A PNG to write. */

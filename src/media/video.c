@@ -1,5 +1,5 @@
 /* video.c - MP4, WebM and GIF files from frames in memory (see video.h). */
-#include "io/video.h"
+#include "media/video.h"
 
 #include <errno.h>
 #include <fcntl.h>
@@ -16,7 +16,7 @@
 #include <libavutil/opt.h>
 #include <libswscale/swscale.h>
 
-#include "io/clones.h"
+#include "media/clones.h"
 
 #define VIDEO_PATH_MAX 4096
 #define N_FORMATS 3

@@ -23,12 +23,13 @@
  * a new angle) take the nearest entry. Flat colours of the first frame are
  * kept exactly, so the background, ink and legs are not shifted.
  *
- * Not thread-safe: one thread feeds one writer (render/encode.c's video
- * thread). Part of the render library when the build has video
- * (KICK_HAVE_VIDEO); the core builds without it.
+ * Not thread-safe: one thread feeds one writer (media/encode.c's video
+ * thread). Part of the media library when the build has video
+ * (KICK_HAVE_VIDEO), linked only into the renderer; the core builds
+ * without it.
  */
-#ifndef KICK_IO_VIDEO_H
-#define KICK_IO_VIDEO_H
+#ifndef KICK_MEDIA_VIDEO_H
+#define KICK_MEDIA_VIDEO_H
 
 #include <stddef.h>
 #include <stdint.h>

@@ -5,10 +5,11 @@
  * written: the files are RGB), rows top first, `stride` bytes apart. Files
  * carry no time stamp or other varying chunk: the same pixels give the same
  * bytes.
- * Part of the render library (it needs libpng); the core builds without it.
+ * Part of the media library (it needs libpng), linked only into the renderer;
+ * the core builds without it.
  */
-#ifndef KICK_IO_PNG_H
-#define KICK_IO_PNG_H
+#ifndef KICK_MEDIA_PNG_H
+#define KICK_MEDIA_PNG_H
 
 #include <stddef.h>
 #include <stdint.h>

@@ -1,5 +1,5 @@
 /* png.c - PNG writer and reader on libpng (see png.h). */
-#include "io/png.h"
+#include "media/png.h"
 
 #include <errno.h>
 #include <png.h>
@@ -15,7 +15,7 @@
 #include <stdint.h>
 #include <sys/mman.h>
 
-#include "io/clones.h"
+#include "media/clones.h"
 #endif
 
 struct png_ctx {

@@ -6,18 +6,18 @@
  * memory in use does not grow with the length of the run. Each file depends
  * only on its own pixels, so the output does not depend on thread order.
  *
- * A buffer can also be the next frame of a video (io/video.h): one video
+ * A buffer can also be the next frame of a video (media/video.h): one video
  * thread takes those in the order they were submitted, so a frame goes to
  * the PNG encoder and the video encoder from the same memory, and the
  * buffer is free again once both are done with it.
  */
-#ifndef KICK_RENDER_ENCODE_H
-#define KICK_RENDER_ENCODE_H
+#ifndef KICK_MEDIA_ENCODE_H
+#define KICK_MEDIA_ENCODE_H
 
 #include <stddef.h>
 #include <stdint.h>
 
-#include "io/png.h"
+#include "media/png.h"
 
 struct kick_encoder;
 struct kick_video;
