@@ -98,6 +98,7 @@ REAL(step_length, step_length)
 REAL(energy, energy_per_step)
 REAL(cot, cost_of_transport)
 REAL(settled, settled)
+REAL(clearance, foot_clearance_min)
 #undef REAL
 
 static double alpha_value(const struct kick_sweep_cell *c)
@@ -182,6 +183,16 @@ static const struct kick_measure_info table[KICK_MEASURE_COUNT] = {
                               .best = KICK_BEST_NONE, .limit = NAN, .columns = 1,
                               .value = settled_value, .write = settled_write,
                               .read = settled_read},
+    [KICK_MEASURE_FOOT_CLEARANCE] = {.id = KICK_MEASURE_FOOT_CLEARANCE,
+                                     .name = "foot_clearance_min", .unit = "m",
+                                     .about = "the lowest the swing foot came in mid-swing; "
+                                              "below 0 it passed under the floor",
+                                     .tail = "m", .values = KICK_VALUES_REAL,
+                                     .best = KICK_BEST_HIGHEST,
+                                     .best_words = "most foot clearance",
+                                     .best_walking_only = 1, .limit = 0.0, .columns = 1,
+                                     .value = clearance_value, .write = clearance_write,
+                                     .read = clearance_read},
 };
 
 const struct kick_measure_info *kick_measure_info(enum kick_measure m)

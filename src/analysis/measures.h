@@ -35,6 +35,9 @@ enum kick_measure {
     KICK_MEASURE_SETTLED,           /* 1 when the post-strike state stopped changing by the
                                        end (analysis/settle.h's rule), else 0: a cell that
                                        walked its steps while dying is not a gait */
+    KICK_MEASURE_FOOT_CLEARANCE,    /* m, the lowest the swing foot came in mid-swing
+                                       (sim/trajectory.h's foot_clearance_min); < 0: it
+                                       passed below the floor */
     KICK_MEASURE_COUNT
 };
 

@@ -229,6 +229,7 @@ static void undefined_cell(struct kick_sweep_cell *c)
     c->lambda_max = c->speed = c->step_length = NAN;
     c->energy_per_step = c->cost_of_transport = NAN;
     c->settled = NAN;
+    c->foot_clearance_min = NAN;
     c->steps = 0;
     c->n_alpha = 0;
     for (int k = 0; k < KICK_SWEEP_ALPHA; k++)
@@ -323,6 +324,7 @@ static long compute_cell(const struct kick_sweep_result *r, const struct kick_pa
     struct kick_settle settle;
     kick_settle_assess(&tr, &settle);
     c->settled = settle.settled ? 1.0 : 0.0;
+    c->foot_clearance_min = tr.foot_clearance_min;
     if (to)
         hand_on(&q, &tr, to);
     kick_trajectory_free(&tr);

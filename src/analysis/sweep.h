@@ -63,6 +63,7 @@ struct kick_sweep_cell {
     int n_alpha;                      /* alpha[0..n_alpha) valid, oldest first */
     double alpha[KICK_SWEEP_ALPHA];
     double settled;                   /* 1 or 0 (analysis/settle.h), NaN when undefined */
+    double foot_clearance_min;        /* m (sim/trajectory.h), NaN when undefined */
 };
 
 /* One axis of the grid, values resolved. */

@@ -96,6 +96,10 @@ static const struct {
     {KICK_MEASURE_LAMBDA_MAX, "|\u03bb| = 1", "stable below",
      "white line: |\u03bb|\u00a0=\u00a01, stable on its darker side", "|\u03bb| = 1: stable below",
      "every gait found is stable (|\u03bb| < 1)", "no gait found is stable (|\u03bb| > 1)"},
+    {KICK_MEASURE_FOOT_CLEARANCE, "the floor", "scuffed below",
+     "white line: the floor (0 m), the foot scuffed on its darker side",
+     "0 m: the floor, scuffed below", "every swing foot passed below the floor",
+     "every swing foot cleared the floor"},
 };
 
 /* The paper's actuation (Section 4): amplitude and frequency of the sine. */

@@ -153,6 +153,8 @@ static int write_summary(const char *dir, const struct kick_provenance *how,
     fprintf(f, "t_end = %.9g\n", tr->t_end);
     fprintf(f, "distance = %.9g\n", tr->distance);
     fprintf(f, "speed = %.9g\n", tr->t_end > 0 ? tr->distance / tr->t_end : 0.0);
+    fprintf(f, "foot_clearance_min = %.9g\n", tr->foot_clearance_min);
+    fprintf(f, "foot_clearance_min_t = %.9g\n", tr->foot_clearance_min_t);
     fprintf(f, "energy_start = %.9g\n", tr->energy_start);
     fprintf(f, "energy_end = %.9g\n", e_end);
     fprintf(f, "impact_loss = %.9g\n", loss);

@@ -70,7 +70,9 @@
       "eta: the striking foot's normal velocity after the strike is -eta times before")         \
     P("events", "scuffing", CHOICE, events.scuffing, CHOICE, 0, 0, "ignore | fall", "ignore",   \
       "",                                                                                       \
-      "ignore: the swing foot may pass the floor at mid-stance; fall: that ends the run")       \
+      "ignore: the swing foot may scuff, passing below the floor at mid-stance by at most "  \
+      "5 % of l0 (5 cm of a 1 m leg); deeper, it went through the floor and the run ends as a " \
+      "fall; fall: any touch of the floor but a heel strike ends the run")                     \
     P("events", "min_step", NUMBER, events.min_step, IN, 0, 1, "", "0.01", "rad",               \
       "a heel strike counts only once the stance angle phi1 <= -min_step")                      \
     P("events", "max_step_time", NUMBER, events.max_step_time, GT_LE, 0, 1000, "", "3", "s",    \
@@ -199,7 +201,7 @@
       "from the run's state), following a branch")                                              \
     O("sweep", "measure", LIST, LIST, 0, 0,                                                     \
       "steps | outcome | lambda_max | speed | step_length | energy_per_step | "                 \
-      "cost_of_transport | alpha | settled",                                                              \
+      "cost_of_transport | alpha | settled | foot_clearance_min",                                         \
       "steps", "", "what each cell records, separated by spaces; the first is drawn")
 
 enum bound { B_NONE, B_OPEN, B_CLOSED };

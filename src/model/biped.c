@@ -51,6 +51,12 @@ double kick_swing_foot_height(const struct kick_state *s, const struct kick_leg_
          - 2.0 * L->l2 * sin(0.5 * (s->phi1 + s->phi2)) * sin(0.5 * (s->phi1 - s->phi2));
 }
 
+double kick_swing_foot_rise_rate(const struct kick_state *s, const struct kick_leg_lengths *L)
+{
+    return L->dl1 * cos(s->phi1) - L->l1 * s->dphi1 * sin(s->phi1)
+         - L->dl2 * cos(s->phi2) + L->l2 * s->dphi2 * sin(s->phi2);
+}
+
 double kick_kinetic_energy(const struct kick_biped *b, const struct kick_state *s,
                            const struct kick_leg_lengths *L)
 {

@@ -52,6 +52,10 @@ void kick_biped_points(const struct kick_state *s, const struct kick_leg_lengths
 /* Swing foot height above the floor, l1 cos phi1 - l2 cos phi2 (m). */
 double kick_swing_foot_height(const struct kick_state *s, const struct kick_leg_lengths *L);
 
+/* Its rate, m/s: d/dt (l1 cos phi1 - l2 cos phi2), the swing foot's
+ * vertical velocity (zero at the lowest and highest points of its path). */
+double kick_swing_foot_rise_rate(const struct kick_state *s, const struct kick_leg_lengths *L);
+
 /* Kinetic energy (J) with the stance foot at rest. */
 double kick_kinetic_energy(const struct kick_biped *b, const struct kick_state *s,
                            const struct kick_leg_lengths *L);

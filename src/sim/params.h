@@ -30,9 +30,21 @@
 #include "model/params.h"
 
 enum kick_scuffing {
-    KICK_SCUFF_IGNORE, /* the swing foot may pass through the floor at mid-stance */
+    KICK_SCUFF_IGNORE, /* the swing foot may pass below the floor at mid-stance, by at
+                          most KICK_SCUFF_DEPTH l0; deeper is a fall */
     KICK_SCUFF_FALL    /* touching the floor anywhere but ahead ends the run */
 };
+
+/* How deep an ignored scuff may go, in leg lengths l0: a point foot on a
+ * rigid leg dips below the floor as the legs pass each other unless the
+ * swing leg is the shorter (l (cos phi1 - cos phi2) < 0 while |phi1| >
+ * |phi2|); the simplest walking model ignores it as if a knee lifted the
+ * foot. 5 % of the leg is what a knee bent by 36 degrees takes off a leg
+ * of two equal segments (l (1 - cos 18 deg)); people bend theirs about 60
+ * degrees in mid-swing. The lessons' own gaits dip less than 0.2 %.
+ * Deeper, the foot has gone through the floor: the run ends as a fall
+ * (sim.c). events.scuffing's help in lesson/keys.c states this number. */
+#define KICK_SCUFF_DEPTH 0.05
 
 enum kick_events_backward {
     KICK_BACKWARD_FALL, /* the stance leg rotating back past its start ends the run */

@@ -41,6 +41,21 @@
 #include "sim/small_vector.h"
 
 #define TIP_MARGIN 1e-6 /* rad past the starting stance angle that is a tip-back */
+
+/* The root functions, in CVODE's order. The first four end a step or the
+ * run; the others only observe (they stop the integrator at their root,
+ * which is recorded, and it goes on: CVODE keeps its steps through a root
+ * return, so they move no other event).
+ *   ROOT_FOOT     swing foot height, falling: a heel strike or a scuff
+ *   ROOT_HIP      hip height, falling: the hip is on the floor
+ *   ROOT_TIP      phi1 - phi1(step start), rising: tipped backwards
+ *                 (events.backward = fall; else a constant)
+ *   ROOT_DEEP     swing foot height + the scuff depth, falling: the foot
+ *                 went through the floor (events.scuffing = ignore; else
+ *                 a constant)
+ *   ROOT_FOOT_MIN the swing foot's vertical velocity, rising: a lowest
+ *                 point of its path (foot_clearance_min) */
+enum sim_root { ROOT_FOOT, ROOT_HIP, ROOT_TIP, ROOT_DEEP, ROOT_FOOT_MIN, N_ROOTS };
 #define KICK_FIRST_STEP 1e-6 /* s, CVODE's first step after every (re)start */
 
 struct sim {
@@ -52,6 +67,8 @@ struct sim {
     double work_done; /* J, the drives' work over the finished steps, pushes included */
     double stance_x; /* m, floor frame */
     double phi1_start;
+    double scuff_depth; /* m below the floor an ignored scuff may reach (KICK_SCUFF_DEPTH l0) */
+    int on_floor;     /* 1 from a heel strike on: the run ends with the swing foot on the floor */
     int no_events;   /* integrate only: no root functions, no step time limit */
     char cvode_msg[200];
     /* The leg lengths last asked for by the integrator, at len_t with that
@@ -117,10 +134,14 @@ static int roots(sunrealtype t, N_Vector yv, sunrealtype *g, void *user)
     struct kick_leg_lengths L;
 
     lengths_at(s, t, &L);
-    g[0] = kick_swing_foot_height(&st, &L);
-    g[1] = L.l1 * cos(st.phi1);
-    if (s->p->events.backward == KICK_BACKWARD_FALL) /* the third root only then */
-        g[2] = st.phi1 - s->phi1_start - TIP_MARGIN;
+    const double h = kick_swing_foot_height(&st, &L);
+    g[ROOT_FOOT] = h;
+    g[ROOT_HIP] = L.l1 * cos(st.phi1);
+    /* a constant where the rule is off: never a root */
+    g[ROOT_TIP] = s->p->events.backward == KICK_BACKWARD_FALL
+                ? st.phi1 - s->phi1_start - TIP_MARGIN : -1.0;
+    g[ROOT_DEEP] = s->p->events.scuffing == KICK_SCUFF_IGNORE ? h + s->scuff_depth : 1.0;
+    g[ROOT_FOOT_MIN] = kick_swing_foot_rise_rate(&st, &L);
     return 0;
 }
 
@@ -212,6 +233,25 @@ static double total_energy(struct sim *s, double t, const struct kick_state *st)
          + kick_potential_energy(&s->biped, st, &L, s->stance_x);
 }
 
+/* The swing foot's height at t, m. */
+static double foot_height(struct sim *s, double t, const struct kick_state *st)
+{
+    struct kick_leg_lengths L;
+    kick_drives_lengths(&s->drv, t, s->stance_leg, &L);
+    return kick_swing_foot_height(st, &L);
+}
+
+/* A lowest point of the swing foot's path at t: the run's lowest so far? */
+static void lowest_point(struct sim *s, struct kick_trajectory *tr, double t,
+                         const struct kick_state *st)
+{
+    const double h = foot_height(s, t, st);
+    if (!(h >= tr->foot_clearance_min)) { /* NaN: the first */
+        tr->foot_clearance_min = h;
+        tr->foot_clearance_min_t = t;
+    }
+}
+
 static void end_run_v(struct kick_trajectory *tr, enum kick_outcome o, double t,
                       const char *fmt, va_list ap) __attribute__((format(printf, 4, 0)));
 static void end_run_v(struct kick_trajectory *tr, enum kick_outcome o, double t,
@@ -252,11 +292,14 @@ static int error_weights(N_Vector y, N_Vector w, void *user)
 /* Sets up the integrator for the first segment; the caller frees it. */
 static int integrator_setup(struct sim *s, SUNContext ctx, N_Vector y, struct kick_integrator *it)
 {
-    static const int dirs[3] = {-1, -1, +1};
+    static const int dirs[N_ROOTS] = {
+        [ROOT_FOOT] = -1, [ROOT_HIP] = -1, [ROOT_TIP] = +1, [ROOT_DEEP] = -1,
+        [ROOT_FOOT_MIN] = +1,
+    };
     const struct kick_integrator_problem pb = {
         .f = rhs,
         .g = roots,
-        .n_roots = s->no_events ? 0 : s->p->events.backward == KICK_BACKWARD_ALLOW ? 2 : 3,
+        .n_roots = s->no_events ? 0 : N_ROOTS,
         .directions = dirs,
         .rtol = s->p->solver.rtol,
         .atol = s->p->solver.atol,
@@ -295,6 +338,8 @@ static void finish(struct sim *s, struct kick_integrator *mem, struct kick_traje
     const struct kick_state st = {y[0], y[1], y[2], y[3]};
     tr->work_unfinished = y[4]; /* actuator_work stays the sum over the strikes */
     tr->energy_end = total_energy(s, t, &st);
+    if (!s->on_floor && !s->no_events) /* a run that ends mid-swing: its last height counts */
+        lowest_point(s, tr, t, &st);
 }
 
 static enum stretch_end failed(struct sim *s, struct kick_integrator *mem, struct kick_trajectory *tr,
@@ -317,23 +362,31 @@ static enum stretch_end classify_root(struct sim *s, struct kick_integrator *mem
 {
     const struct kick_params *p = s->p;
     const struct kick_state st = {y[0], y[1], y[2], y[3]};
-    int info[3] = {0, 0, 0};
+    int info[N_ROOTS] = {0};
     if (kick_integrator_roots(mem, info) != 0)
         return failed(s, mem, tr, t, 0);
-    if (info[1] || info[2]) {
+    if (info[ROOT_FOOT_MIN])
+        lowest_point(s, tr, t, &st);
+    if (info[ROOT_HIP] || info[ROOT_TIP] || info[ROOT_DEEP]) {
         if (o->record_samples && record(s, tr, t, -1, step, &st))
             return failed(s, mem, tr, t, 1);
-        if (info[1])
+        if (info[ROOT_HIP])
             finish(s, mem, tr, y, t, KICK_OUTCOME_FELL,
                    "fell: the hip hit the floor at t = %.3f s", t);
-        else
+        else if (info[ROOT_TIP])
             finish(s, mem, tr, y, t, KICK_OUTCOME_FELL,
                    "fell: tipped backwards at t = %.3f s (the stance leg rotated back past "
                    "its starting angle %.3f rad)",
                    t, s->phi1_start);
+        else
+            finish(s, mem, tr, y, t, KICK_OUTCOME_FELL,
+                   "fell: the swing foot went through the floor at t = %.3f s: it reached "
+                   "%.3f m below it, deeper than a scuff may go (events.scuffing = ignore "
+                   "allows %g %% of l0)",
+                   t, s->scuff_depth, 100.0 * KICK_SCUFF_DEPTH);
         return STRETCH_DONE;
     }
-    if (!info[0])
+    if (!info[ROOT_FOOT])
         return STRETCH_ON;
     /* The swing foot reached the floor: a heel strike when it is ahead of
      * the stance foot, both angles past vertical and the stance angle past
@@ -435,6 +488,7 @@ static enum stretch_end heel_strike(struct sim *s, struct kick_integrator *mem, 
 {
     const struct kick_params *p = s->p;
     add_stats(mem, tr);
+    s->on_floor = 1; /* until the next step begins */
     const struct kick_state pre = {y[0], y[1], y[2], y[3]};
     struct kick_leg_lengths L;
     struct kick_impact_result res;
@@ -548,6 +602,7 @@ static int run_steps(struct sim *s, struct kick_integrator *mem, N_Vector yv, co
 
     for (int step = 0;; step++) {
         s->phi1_start = y[0];
+        s->on_floor = 0;
         y[4] = 0.0;
         if (step > 0 && kick_integrator_reinit(mem, t, yv) != 0)
             return failed(s, mem, tr, t, 0), -1;
@@ -574,6 +629,8 @@ int kick_simulate(const struct kick_params *p, const struct kick_sim_options *o,
     if (!o)
         o = &none;
     memset(tr, 0, sizeof *tr);
+    tr->foot_clearance_min = NAN; /* until the foot's first lowest point */
+    tr->foot_clearance_min_t = NAN;
     if (p->feedback.setting != KICK_FEEDBACK_NONE && !p->feedback.target.resolved) {
         end_run(tr, KICK_OUTCOME_SOLVER_FAILED, 0.0, "internal error: feedback.target = "
                 "fixpoint was not resolved (kick_feedback_resolve) before the run");
@@ -582,6 +639,7 @@ int kick_simulate(const struct kick_params *p, const struct kick_sim_options *o,
     memset(&s, 0, sizeof s);
     s.p = p;
     s.no_events = o->no_events;
+    s.scuff_depth = KICK_SCUFF_DEPTH * p->model.leg_length;
     kick_biped_init(&s.biped, &p->model);
     const struct kick_drive_settings ds = kick_params_drives(p);
     kick_drives_init(&s.drv, &ds, p->model.leg_length);

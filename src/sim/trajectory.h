@@ -61,7 +61,8 @@ struct kick_strike {
 
 enum kick_outcome {
     KICK_OUTCOME_WALKING,        /* reached its step or time budget */
-    KICK_OUTCOME_FELL,           /* hip down, tipped back, no strike in time, scuffed */
+    KICK_OUTCOME_FELL,           /* hip down, tipped back, no strike in time, scuffed, foot
+                                    through the floor */
     KICK_OUTCOME_DOUBLE_SUPPORT, /* the trailing foot would be pushed into the floor */
     KICK_OUTCOME_SOLVER_FAILED,  /* CVODE gave up; reason holds its message */
     KICK_OUTCOME_INTERRUPTED     /* a signal asked us to stop */
@@ -79,6 +80,14 @@ struct kick_trajectory {
     double actuator_work;  /* J over the steps that ended with a strike */
     double work_unfinished; /* J over the step the end cut short (the run's total is
                                actuator_work + work_unfinished) */
+    /* m, the lowest the swing foot came: the least of its height at the
+     * lowest points of its path (gait analysis's minimum foot clearance,
+     * in mid-swing) and at the run's end if that came mid-swing; < 0 where
+     * it passed below the floor (a scuff); NaN when it had no such point.
+     * The heel strikes, where it is on the floor by definition, do not
+     * count. */
+    double foot_clearance_min;
+    double foot_clearance_min_t; /* s, when (NaN with it) */
     double energy_start;   /* J at t = 0 */
     double energy_end;     /* J at t_end */
     /* Solver statistics, for the benchmark and summary.txt. */

@@ -386,6 +386,31 @@ static const char *every_measure_lesson(const char *dir, const char *start)
     return path;
 }
 
+/* 1 when some row of CSV has VALUE in column NAME. */
+static int column_has(const char *csv, const char *name, const char *value)
+{
+    int col = -1, i = 0;
+    const char *c = csv;
+    for (const char *end = csv + strcspn(csv, "\n"); c < end; i++) {
+        const size_t n = strcspn(c, ",\n");
+        if (n == strlen(name) && !strncmp(c, name, n))
+            col = i;
+        c += n + (c[n] == ',');
+    }
+    if (col < 0)
+        return 0;
+    for (const char *row = strchr(csv, '\n'); row && row[1]; row = strchr(row + 1, '\n')) {
+        const char *f = row + 1;
+        for (int k = 0; k < col && f; k++) {
+            f = strpbrk(f, ",\n");
+            f = f && *f == ',' ? f + 1 : NULL;
+        }
+        if (f && !strncmp(f, value, strlen(value)) && strchr(",\n", f[strlen(value)]))
+            return 1;
+    }
+    return 0;
+}
+
 static int every_cmd(const char *lesson, const char *out, const char *a1, const char *a2)
 {
     char *argv[] = {(char *)lesson, (char *)"--out", (char *)out, (char *)a1, (char *)a2, NULL};
@@ -417,7 +442,7 @@ static void every_measure_merges_as_computed_in_every_start_mode(void **state)
         assert_non_null(a);
         assert_non_null(b);
         /* every measure is a column; some cells settled, some did not */
-        if (!strstr(a, ",1\n") || !strstr(a, ",0\n"))
+        if (!column_has(a, "settled", "1") || !column_has(a, "settled", "0"))
             fail_msg("start = %s: settled is one value in every cell:\n%s", starts[s], a);
         for (int m = 0; m < KICK_MEASURE_COUNT; m++) {
             const struct kick_measure_info *mi = kick_measure_info((enum kick_measure)m);

@@ -18,7 +18,7 @@ test_lessons = executable('test_lessons', 'test_lessons.c',
 test('lessons', test_lessons, env : test_env, suite : 'cli', timeout : 600, depends : kick)
 
 # issue 12: flags, folders, failed writes, summary.txt
-test_outputs = executable('test_outputs', 'test_outputs.c', dependencies : [cmocka_dep],
+test_outputs = executable('test_outputs', 'test_outputs.c', dependencies : [cmocka_dep, m_dep],
   include_directories : config_inc)
 test('outputs', test_outputs, env : test_env, suite : 'cli', timeout : 300, depends : kick)
 

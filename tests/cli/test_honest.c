@@ -68,11 +68,16 @@ static void refreshing_one_run_keeps_the_page_s_other_runs(void **state)
     "[run gait]\nphi1 = 0.0385\ndphi1 = -0.141\nphi2 = 0.0385\ndphi2 = 0.141\n"             \
     "start = fixpoint\nsteps = 30\nduration = 40\n"
 
-/* Item 10: a gait whose stability Jacobian cannot be formed (with the kick
- * on the stance leg at 0.7 s and scuffs that end the run, the step from the
- * gait integrated to 1e-12 scuffs) is not called unstable, and no
- * eigenvalue is printed: kick fixpoint says what failed, exits 1 and writes
- * no fixpoint.csv. */
+/* Item 10: a number that was not computed is never printed. The issue's
+ * case (the kick on the stance leg at 0.7 s, scuffs that end the run) used
+ * to find a "gait" whose stability Jacobian, integrated to 1e-12, scuffed:
+ * at the default tolerance the integrator stepped over the foot's dip
+ * below the floor at mid-stance (tens of nanometres, where the equal legs
+ * pass each other) unless a sample of the frame clock fell inside it.
+ * Since issue 31's solid floor the simulator stops at the foot's lowest
+ * point, so the dip is a scuff at every tolerance: kick fixpoint says the
+ * walker does not complete a step from the guess, exits 1, prints no
+ * eigenvalue, no NaN and no verdict, and writes no fixpoint.csv. */
 static void an_eigenvalue_not_computed_is_never_printed(void **state)
 {
     (void)state;
@@ -80,16 +85,11 @@ static void an_eigenvalue_not_computed_is_never_printed(void **state)
     lesson_file(path, sizeof path, "stance07", LESSON5_GAIT);
     int st = kick(&out, &err, "fixpoint '%s' --out '%s/eig' --set events.scuffing=fall "
                   "--set actuation.legs=stance --set actuation.delay=0.7", path, tmp_root);
-    if (st != 1 || !strstr(out, "its stability could not be computed: the step from the gait "
-                                "itself, integrated to 1e-12, falls (fell: the swing foot "
-                                "scuffed the floor")
+    if (st != 1 || !strstr(out, "no gait found: from the initial guess the walker does not "
+                                "complete a step (fell: the swing foot scuffed the floor")
         || strstr(out, "|lambda|") || strstr(out, "nan") || strstr(out, "unstable")
-        || strstr(out, "largest modulus") || !strstr(err, "no fixpoint.csv written"))
+        || strstr(out, "stable") || strstr(out, "largest modulus"))
         fail_msg("kick fixpoint exited %d with\n%s\n%s", st, out, err);
-    /* the gait itself was computed and is printed */
-    assert_non_null(strstr(out, "period-one gait (stability unknown)"));
-    assert_non_null(strstr(out, "alpha (stance angle after the strike)"));
-    assert_non_null(strstr(out, " 0.0651"));
     char csv[600];
     snprintf(csv, sizeof csv, "%s/eig/stance07/gait/fixpoint.csv", tmp_root);
     assert_int_equal(access(csv, F_OK), -1);

@@ -79,6 +79,32 @@ static double csv(const char *rel, int row, const char *col)
     return v;
 }
 
+/* The smallest value of column COL of OUT/REL (a CSV file). */
+static double csv_min(const char *rel, const char *col)
+{
+    double lo = INFINITY;
+    for (int row = 1;; row++) {
+        const double v = csv(rel, row, col);
+        if (isnan(v))
+            return lo;
+        lo = fmin(lo, v);
+    }
+}
+
+/* An edit that swings the leg through the floor (issue 31): the run ends
+ * as a fall where the swing foot is KICK_SCUFF_DEPTH l0 (here 5 cm) deep,
+ * says so, and records that depth as its lowest point; no row of
+ * trajectory.csv is deeper. */
+static void check_through_the_floor(const char *rel)
+{
+    char traj[300];
+    snprintf(traj, sizeof traj, "%s/trajectory.csv", rel);
+    assert_string_equal(summary(rel, "outcome"), "fell");
+    assert_non_null(strstr(summary(rel, "reason"), "the swing foot went through the floor at t = "));
+    assert_near(atof(summary(rel, "foot_clearance_min")), -KICK_SCUFF_DEPTH, 1e-9);
+    assert_true(csv_min(traj, "foot_y") >= -KICK_SCUFF_DEPTH - 1e-9);
+}
+
 static void every_lesson_passes_check(void **state)
 {
     (void)state;
@@ -119,6 +145,11 @@ static void lesson1_figure2_start_scuffs_and_tips_back(void **state)
                           "--set events.backward=allow"), 0);
     assert_null(strstr(summary("01-double-pendulum/figure2", "reason"), "tipped backwards"));
     assert_true(atof(summary("01-double-pendulum/figure2", "t_end")) > 0.5);
+    /* Q3's edit, dphi1 = -1.8: no real step, the swing foot goes under */
+    assert_int_equal(kick("run lessons/01-double-pendulum.lesson --run figure2 --no-frames "
+                          "--set run.dphi1=-1.8"), 0);
+    assert_string_equal(summary("01-double-pendulum/figure2", "steps"), "0");
+    check_through_the_floor("01-double-pendulum/figure2");
 }
 
 /* Lesson 2: "the strike comes at t = 0.36 s with phi1 = phi2 = -0.20 rad";
@@ -156,6 +187,10 @@ static void lesson2_first_step_lands_at_the_mirror_angle(void **state)
     assert_true(near >= 1 && near < 10);
     assert_int_equal(last - first + 1, near);
     assert_true(below && above);
+    /* the header's edit dphi1 = -2.3: the stance leg outruns the swing leg,
+     * whose foot passes under the floor at mid-stance and stays there */
+    assert_int_equal(kick("run lessons/02-first-step.lesson --no-frames --set run.dphi1=-2.3"), 0);
+    check_through_the_floor("02-first-step/figure3");
 }
 
 /* Lesson 3: every run makes one step and collapses; the elastic strike,

@@ -4,6 +4,7 @@
  * leaves nothing behind and says what was kept, and summary.txt says how a
  * run was made and whether the walk settled. */
 #include <errno.h>
+#include <math.h>
 #include <sys/mount.h>
 #include <sys/stat.h>
 
@@ -818,6 +819,58 @@ static void sweeps_measure_whether_the_walk_settled(void **state)
     free(csv);
 }
 
+/* The value of KEY in summary.txt's text SUM (NaN when missing). */
+static double summary_value(const char *sum, const char *key)
+{
+    char k[100];
+    snprintf(k, sizeof k, "\n%s = ", key);
+    const char *at = strstr(sum, k);
+    return at ? strtod(at + strlen(k), NULL) : NAN;
+}
+
+/* A sweep measures the swing foot's lowest point as each cell's own run
+ * records it (issue 31): lesson 4's pushed_off with its swing leg shortened
+ * by 2, 4 and 6 cm, each cell equal to kick run's summary.txt with that
+ * amplitude (summary.txt has 9 digits). */
+static void sweeps_measure_the_swing_foot_s_lowest_point(void **state)
+{
+    (void)state;
+    char src[600], lesson[600], path[800];
+    snprintf(src, sizeof src, "%s/lessons/04-actuated-gait.lesson", src_root);
+    char *text = slurp(src);
+    assert_non_null(text);
+    char *with = malloc(strlen(text) + 200);
+    sprintf(with, "%s[sweep]\nrun = pushed_off\nx = actuation.amplitude -0.06 -0.02 3\n"
+                  "start = initial\nmeasure = foot_clearance_min steps\n", text);
+    lesson_file(lesson, sizeof lesson, "clearance", with);
+    free(with);
+    free(text);
+    const char *few = "--set run.steps=3 --set run.start=initial";
+    assert_int_equal(kick(NULL, NULL, "sweep '%s' --jobs 2 --out '%s/fc' %s", lesson, tmp_root,
+                          few), 0);
+    snprintf(path, sizeof path, "%s/fc/clearance/sweep/sweep.csv", tmp_root);
+    char *csv = slurp(path);
+    assert_non_null(csv);
+    assert_non_null(strstr(csv, "actuation.amplitude,foot_clearance_min,steps\n"));
+    const char *row = strchr(csv, '\n') + 1;
+    for (int i = 0; i < 3; i++, row = strchr(row, '\n') + 1) {
+        double a, fc;
+        assert_int_equal(sscanf(row, "%lf,%lf", &a, &fc), 2);
+        assert_int_equal(kick(NULL, NULL, "run '%s' --run pushed_off --no-frames --out '%s/fr' "
+                                          "%s --set actuation.amplitude=%.17g",
+                              lesson, tmp_root, few, a), 0);
+        snprintf(path, sizeof path, "%s/fr/clearance/pushed_off/summary.txt", tmp_root);
+        char *sum = slurp(path);
+        assert_non_null(sum);
+        const double want = summary_value(sum, "foot_clearance_min");
+        print_message("amplitude %g m: foot_clearance_min %.9g m (summary %.9g)\n", a, fc, want);
+        assert_true(fabs(fc - want) <= 1e-8 * fabs(want));
+        assert_true(fc > 0.0 && fc < 0.1); /* clear of the floor by a few cm */
+        free(sum);
+    }
+    free(csv);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -837,6 +890,7 @@ int main(void)
         cmocka_unit_test(summary_says_how_the_run_was_made),
         cmocka_unit_test(summary_says_whether_the_walk_settled),
         cmocka_unit_test(sweeps_measure_whether_the_walk_settled),
+        cmocka_unit_test(sweeps_measure_the_swing_foot_s_lowest_point),
     };
     return cmocka_run_group_tests(tests, setup, teardown);
 }

@@ -21,3 +21,11 @@ test('drives-dopri', test_drives, env : ['KICK_TEST_METHOD=dopri'], suite : 'dri
 test_small_vector = executable('test_small_vector', 'test_small_vector.c',
   dependencies : [kickcore_dep, cmocka_dep])
 test('small_vector', test_small_vector, env : test_env, suite : 'core', timeout : 60)
+
+# What a run records against what happened (issue 31): the solid floor, the
+# swing foot's lowest point.
+test_record = executable('test_record', 'test_record.c',
+  dependencies : [kickcore_dep, cmocka_dep])
+test('record', test_record, env : test_env, suite : 'core', timeout : 120)
+test('record-dopri', test_record, env : ['KICK_TEST_METHOD=dopri'], suite : 'core',
+  timeout : 120)

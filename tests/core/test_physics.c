@@ -117,7 +117,9 @@ static void energy_change_equals_actuator_work_one_leg_kick(void **state)
 {
     (void)state;
     struct kick_params p;
-    kicked_hip_heavy(&p, 0.0, KICK_LEGS_SWING, 0.05, 0.05, 0.2);
+    /* the swing leg shortens by 5 cm (lengthened, it would push its foot
+     * through the floor in mid-swing: a fall since issue 31) */
+    kicked_hip_heavy(&p, 0.0, KICK_LEGS_SWING, -0.05, 0.05, 0.2);
     p.run = (struct kick_start){0.2, -1.0, 0.2, -1.0, 3, 10.0, KICK_START_INITIAL};
     check_work_balance(&p);
 }

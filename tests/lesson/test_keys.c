@@ -254,6 +254,24 @@ static void the_docs_spell_ranges_and_units(void **state)
     assert_int_equal(seen, 5);
 }
 
+/* events.scuffing's help states the depth rule with the number the
+ * simulator uses (issue 31: "state the rule and its number"). */
+static void the_scuffing_help_states_how_deep_a_scuff_may_go(void **state)
+{
+    (void)state;
+    size_t n;
+    const struct kick_key_doc *d = kick_key_docs(&n);
+    char want[64];
+    snprintf(want, sizeof want, "by at most %g %% of l0", 100.0 * KICK_SCUFF_DEPTH);
+    for (size_t i = 0; i < n; i++)
+        if (!strcmp(d[i].section, "events") && !strcmp(d[i].key, "scuffing")) {
+            assert_non_null(strstr(d[i].doc, want));
+            assert_non_null(strstr(d[i].doc, "through the floor"));
+            return;
+        }
+    fail_msg("no events.scuffing in the key table");
+}
+
 static void an_unknown_key_suggests_the_closest_and_lists_the_allowed(void **state)
 {
     (void)state;
@@ -503,6 +521,7 @@ int main(void)
         cmocka_unit_test(a_video_needs_a_build_with_video),
         cmocka_unit_test(every_documented_default_is_accepted),
         cmocka_unit_test(the_docs_spell_ranges_and_units),
+        cmocka_unit_test(the_scuffing_help_states_how_deep_a_scuff_may_go),
         cmocka_unit_test(an_unknown_key_suggests_the_closest_and_lists_the_allowed),
         cmocka_unit_test(lookup_tells_the_type_of_a_key),
         cmocka_unit_test(choices_map_to_their_enum_values),

@@ -1,0 +1,198 @@
+/* test_record.c - what a run records is what happened (issue 31): the floor
+ * is solid (a scuff may go only so deep), the lowest point of the swing
+ * foot is on record. */
+#include <math.h>
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <cmocka.h>
+
+#include "common.h"
+#include "model/biped.h"
+#include "sim/sim.h"
+
+static void simulate(const struct kick_params *p, double dt, struct kick_trajectory *tr)
+{
+    const struct kick_sim_options o = {.sample_dt = dt, .record_samples = dt > 0};
+    assert_int_equal(kick_simulate(p, &o, tr), 0);
+}
+
+/* ---- a solid floor -------------------------------------------------------- */
+
+/* Lesson 1's Q3 edit (the paper's Figure 2 start with dphi1 = -1.8): the
+ * light hip lets the stance leg run ahead, the swing foot passes below the
+ * floor at mid-stance and never comes back up. It used to swing a metre
+ * through the floor until the hip hit it; now the run ends where the foot
+ * is KICK_SCUFF_DEPTH l0 deep, located by the root finder (to CVODE's root
+ * tolerance in t: far below 1e-9 m at the foot's speed of a few m/s), and
+ * no sample is deeper. */
+static void a_foot_deeper_than_a_scuff_ends_the_run_as_a_fall(void **state)
+{
+    (void)state;
+    struct kick_params p;
+    struct kick_trajectory tr;
+    paper_biped(&p);
+    p.run = (struct kick_start){.phi1 = 0.1, .dphi1 = -1.8, .phi2 = 0.1, .dphi2 = 0.0,
+                                .steps = 4, .duration = 2.0, .start = KICK_START_INITIAL};
+    simulate(&p, 0.001, &tr);
+    assert_int_equal(tr.outcome, KICK_OUTCOME_FELL);
+    assert_int_equal(tr.n_strikes, 0);
+    assert_non_null(strstr(tr.reason, "fell: the swing foot went through the floor at t = "));
+    const double depth = KICK_SCUFF_DEPTH * p.model.leg_length;
+    double lowest = INFINITY;
+    for (size_t i = 0; i < tr.n_samples; i++)
+        lowest = fmin(lowest, tr.samples[i].foot_y);
+    assert_near(lowest, -depth, 1e-9);
+    assert_near(tr.samples[tr.n_samples - 1].foot_y, -depth, 1e-9);
+    assert_near(tr.t_end, tr.samples[tr.n_samples - 1].t, 0.0);
+    assert_near(tr.foot_clearance_min, -depth, 1e-9);
+    assert_near(tr.foot_clearance_min_t, tr.t_end, 0.0);
+    kick_trajectory_free(&tr);
+}
+
+/* The same start with scuffing a fall ends at the first touch, as before:
+ * the depth rule is ignore's. */
+static void a_scuff_that_is_a_fall_ends_at_the_floor(void **state)
+{
+    (void)state;
+    struct kick_params p;
+    struct kick_trajectory tr;
+    paper_biped(&p);
+    p.events.scuffing = KICK_SCUFF_FALL;
+    p.run = (struct kick_start){.phi1 = 0.1, .dphi1 = -1.8, .phi2 = 0.1, .dphi2 = 0.0,
+                                .steps = 4, .duration = 2.0, .start = KICK_START_INITIAL};
+    simulate(&p, 0.001, &tr);
+    assert_int_equal(tr.outcome, KICK_OUTCOME_FELL);
+    assert_non_null(strstr(tr.reason, "scuffed the floor"));
+    assert_near(tr.samples[tr.n_samples - 1].foot_y, 0.0, 1e-9);
+    kick_trajectory_free(&tr);
+}
+
+/* Lesson 3's plastic strike: the swing foot dips 2 mm under the floor at
+ * mid-stance, a scuff within the rule, and the step goes on to its strike. */
+static void a_shallow_scuff_is_ignored(void **state)
+{
+    (void)state;
+    struct kick_params p;
+    struct kick_trajectory tr;
+    paper_biped(&p);
+    p.impact.restitution = 0.0;
+    simulate(&p, 0.001, &tr);
+    assert_true(tr.n_strikes >= 1);
+    assert_null(strstr(tr.reason, "through the floor"));
+    assert_true(tr.foot_clearance_min < -1e-3);
+    assert_true(tr.foot_clearance_min > -KICK_SCUFF_DEPTH * p.model.leg_length);
+    kick_trajectory_free(&tr);
+}
+
+/* Lesson 5's kicked hip-heavy walker near its gait, scuffs a fall: with
+ * equal legs its swing foot dips some 55 nm below the floor as the legs
+ * pass each other at mid-stance (0.6 s). The dip lies inside one of the
+ * integrator's steps; it used to be seen only when a sample of the frame
+ * clock fell into it (kick run scuffed, a sweep's unsampled cell walked).
+ * The simulator stops at the foot's lowest point, so every run sees it. */
+static void a_scuff_is_seen_whether_or_not_the_run_is_sampled(void **state)
+{
+    (void)state;
+    struct kick_params p;
+    kicked_hip_heavy(&p, 0.5, KICK_LEGS_BOTH, 0.09, 0.6, 0.25);
+    p.events.scuffing = KICK_SCUFF_FALL;
+    p.run = (struct kick_start){.phi1 = 0.0385, .dphi1 = -0.141, .phi2 = 0.0385,
+                                .dphi2 = 0.141, .steps = 1, .duration = 4.0,
+                                .start = KICK_START_INITIAL};
+    const double dts[] = {0.0, 1.0 / 120.0, 1e-3};
+    for (size_t k = 0; k < sizeof dts / sizeof dts[0]; k++) {
+        struct kick_trajectory tr;
+        const struct kick_sim_options o = {.sample_dt = dts[k], .record_samples = 1};
+        assert_int_equal(kick_simulate(&p, &o, &tr), 0);
+        print_message("sampled every %g s: %s\n", dts[k], tr.reason);
+        assert_int_equal(tr.n_strikes, 0);
+        assert_non_null(strstr(tr.reason, "scuffed the floor at t = 0.598 s"));
+        kick_trajectory_free(&tr);
+    }
+}
+
+/* ---- the swing foot's lowest point ---------------------------------------- */
+
+/* The lowest local minimum of the foot's height in a trajectory sampled
+ * every DT (its ends and the strikes' instants are no minima). */
+static double sampled_lowest_minimum(const struct kick_trajectory *tr, double *t_at)
+{
+    double lowest = NAN;
+    for (size_t i = 1; i + 1 < tr->n_samples; i++) {
+        const struct kick_sample *a = &tr->samples[i - 1], *b = &tr->samples[i],
+                                 *c = &tr->samples[i + 1];
+        if (a->step != b->step || b->step != c->step)
+            continue;
+        if (b->foot_y < a->foot_y && b->foot_y <= c->foot_y && !(b->foot_y >= lowest)) {
+            lowest = b->foot_y;
+            *t_at = b->t;
+        }
+    }
+    return lowest;
+}
+
+/* foot_clearance_min is the lowest point of the swing foot's path, found by
+ * the root finder on its vertical velocity: a trajectory sampled every
+ * 0.1 ms has its lowest sampled minimum at most |h''| dt^2 / 2 above it
+ * (|h''| < 30 m/s^2 here: 1.5e-7 m) and never below it (beyond the
+ * integrator's 1e-9). Lesson 4's gait lifts the foot clear of the floor
+ * in mid-swing (by about 2 cm); Garcia's gait scuffs. */
+static void check_lowest_point(const struct kick_params *p)
+{
+    struct kick_trajectory tr;
+    simulate(p, 1e-4, &tr);
+    assert_true(tr.n_strikes >= 2);
+    double t_s = NAN;
+    const double sampled = sampled_lowest_minimum(&tr, &t_s);
+    print_message("foot_clearance_min %.9g m at %.6f s, sampled %.9g m at %.6f s\n",
+                  tr.foot_clearance_min, tr.foot_clearance_min_t, sampled, t_s);
+    assert_true(sampled >= tr.foot_clearance_min - 1e-9);
+    assert_true(sampled <= tr.foot_clearance_min + 1.5e-7);
+    assert_near(t_s, tr.foot_clearance_min_t, 2e-4);
+    kick_trajectory_free(&tr);
+}
+
+/* Lesson 4's pushed_off: the paper's biped with a push-off before each
+ * strike, a 60 N m/rad hip spring and the swing leg shortened by a 4 cm
+ * bump 0.1 s after each strike, near its gait. */
+static void lesson4_gait(struct kick_params *p)
+{
+    paper_biped(p);
+    p->pushoff = (struct kick_pushoff){.impulse = 0.6, .timing = KICK_PUSH_BEFORE};
+    p->hip.stiffness = 60.0;
+    p->actuation = (struct kick_actuation){.profile = KICK_PROFILE_PULSE, .amplitude = -0.04,
+                                           .omega = 10.0, .delay = 0.1, .width = 0.2,
+                                           .legs = KICK_LEGS_SWING};
+    p->events.scuffing = KICK_SCUFF_FALL;
+    p->run = (struct kick_start){.phi1 = 0.1402, .dphi1 = -2.038, .phi2 = 0.1402,
+                                 .dphi2 = 1.949, .steps = 6, .duration = 40.0,
+                                 .start = KICK_START_INITIAL};
+}
+
+static void foot_clearance_min_is_the_lowest_point_of_the_swing(void **state)
+{
+    (void)state;
+    struct kick_params p;
+    lesson4_gait(&p);
+    check_lowest_point(&p);
+    simplest_walker(&p);
+    p.run.steps = 3;
+    p.solver.max_time = 1000.0;
+    check_lowest_point(&p);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(a_foot_deeper_than_a_scuff_ends_the_run_as_a_fall),
+        cmocka_unit_test(a_scuff_that_is_a_fall_ends_at_the_floor),
+        cmocka_unit_test(a_shallow_scuff_is_ignored),
+        cmocka_unit_test(a_scuff_is_seen_whether_or_not_the_run_is_sampled),
+        cmocka_unit_test(foot_clearance_min_is_the_lowest_point_of_the_swing),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
