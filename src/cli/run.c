@@ -57,7 +57,8 @@ struct run_opts {
  * says so. */
 static int write_run(const struct kick_lesson *L, const struct kick_run *r,
                      const struct kick_params *p, const struct kick_trajectory *tr,
-                     int ticks_per_frame, const struct run_opts *o, const char *sha256)
+                     int ticks_per_frame, const struct run_opts *o, const char *sha256,
+                     const char *start)
 {
     char err[512];
     struct kick_outdir od;
@@ -75,6 +76,7 @@ static int write_run(const struct kick_lesson *L, const struct kick_run *r,
         .lesson_sha256 = sha256,
         .run = r->name,
         .settings = &r->params,
+        .start = start,
     };
     if (kick_write_results(od.tmp_path, &how, p, tr, ticks_per_frame, err, sizeof err)) {
         fprintf(stderr, "kick: %s: %s\n", od.final_path, err);
@@ -339,20 +341,13 @@ static int run_lesson(const char *path, const struct run_opts *o, char *page_ste
         spf[i] = o->frames ? kick_samples_per_frame(p) : 1;
         const double dt = kick_sample_dt(p) / spf[i];
         const struct kick_sim_options so = {dt, 1, &kick_stop_signal, 0, NULL, 0};
-        /* on a gait whose kicks run through strikes, with the earlier strikes' kicks */
-        const struct kick_start_options start = {.search = p->run.start == KICK_START_FIXPOINT};
+        /* on a gait whose kicks run through strikes, with the earlier
+         * strikes' kicks; where no gait is found, from the run's own state */
+        const int search = p->run.start == KICK_START_FIXPOINT;
+        const struct kick_start_options start = {.search = search, .initial_when_none = 1};
         struct kick_start_how st;
-        const int srt = kick_start_run(&params[i], &so, &start, &st, &trs[i], ferr, sizeof ferr);
-        if (srt < 0) {
+        if (kick_start_run(&params[i], &so, &start, &st, &trs[i], ferr, sizeof ferr) != 0) {
             fprintf(stderr, "%s:%d: [run %s]: %s\n", path, runs[i]->line, runs[i]->name, ferr);
-            status = KICK_EXIT_FAILED;
-            break;
-        }
-        if (srt > 0) {
-            fprintf(stderr, "%s:%d: [run %s] has start = fixpoint, but %s; set start = "
-                            "initial or move phi1, dphi1, phi2, dphi2 closer to a gait\n",
-                    path, runs[i]->line, runs[i]->name, st.why);
-            kick_cli_say_kept(o->out, &folder);
             status = KICK_EXIT_FAILED;
             break;
         }
@@ -369,7 +364,13 @@ static int run_lesson(const char *path, const struct run_opts *o, char *page_ste
             break;
         }
         /* the success line only once the folder is in place */
-        status = write_run(&L, runs[i], p, &trs[i], spf[i], o, sha256);
+        char how[700];
+        kick_start_describe(&st, how, sizeof how);
+        status = write_run(&L, runs[i], p, &trs[i], spf[i], o, sha256, search ? how : NULL);
+        if (status == KICK_EXIT_OK && st.from == KICK_GAIT_NONE)
+            printf("%s/%s: start = fixpoint, but %s; it started from the lesson's own state "
+                   "instead\n",
+                   L.stem, runs[i]->name, st.why);
         if (status == KICK_EXIT_OK)
             print_outcome(&L, runs[i], &trs[i], o);
     }

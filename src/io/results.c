@@ -146,6 +146,8 @@ static int write_summary(const char *dir, const struct kick_provenance *how,
                                        : tr->energy_start;
     fprintf(f, "lesson = %s\n", how->lesson_path);
     fprintf(f, "run = %s\n", how->run);
+    if (how->start)
+        fprintf(f, "start = %s\n", how->start);
     fprintf(f, "steps = %zu\n", tr->n_strikes);
     fprintf(f, "outcome = %s\n", tr->outcome == KICK_OUTCOME_WALKING ? "walking" : "fell");
     fprintf(f, "end = %s\n", kick_outcome_name(tr->outcome));

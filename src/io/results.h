@@ -28,6 +28,9 @@ struct kick_provenance {
     const struct kick_params *settings; /* the run's settings as the lesson and --set
                                            gave them (before a start = fixpoint search
                                            moved the state onto the gait) */
+    const char *start;         /* with start = fixpoint, how the run started
+                                  (kick_start_describe: "fixpoint (...)", or "initial (no
+                                  gait found: ...)"); NULL: no such line */
 };
 
 /* Writes the three files into DIR. The trajectory was sampled every

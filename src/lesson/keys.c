@@ -188,7 +188,8 @@
     P("run", "duration", NUMBER, run.duration, GT_LE, 0, 100000, "", "10", "s",                 \
       "simulated time at most")                                                                 \
     P("run", "start", CHOICE, run.start, CHOICE, 0, 0, "initial | fixpoint", "initial", "",     \
-      "initial: start from phi1, dphi1, phi2, dphi2; fixpoint: on the periodic gait near them") \
+      "initial: start from phi1, dphi1, phi2, dphi2; fixpoint: on the periodic gait searched "  \
+      "from them (none found: from them, and summary.txt's start line says why)")              \
     O("sweep", "x", AXIS, AXIS, 0, 0, "", "", "",                                               \
       "first axis: SECTION.KEY FROM TO COUNT, or SECTION.KEY VALUE VALUE ... for a choice")     \
     O("sweep", "y", AXIS, AXIS, 0, 0, "", "", "",                                               \

@@ -147,12 +147,82 @@ static void a_missing_sweep_is_suggested_to_fit_the_lesson(void **state)
     }
 }
 
+/* The value of KEY in DIR/summary.txt (malloc'd), NULL when it has none. */
+static char *summary_value(const char *dir, const char *key)
+{
+    char path[800];
+    snprintf(path, sizeof path, "%s/summary.txt", dir);
+    char *text = slurp(path);
+    if (!text)
+        return NULL;
+    char want[80];
+    snprintf(want, sizeof want, "\n%s = ", key);
+    char *at = strstr(text, want), *value = NULL;
+    if (at) {
+        at += strlen(want);
+        value = strndup(at, strcspn(at, "\n"));
+    }
+    free(text);
+    return value;
+}
+
+/* Item 8: a run with start = fixpoint whose gait search fails (lesson 4
+ * with a soft hip spring, or its Q4 edit: no shortening) runs from the
+ * lesson's own state, and says so on stdout and in summary.txt; on its
+ * gait it says that too. */
+static void a_failed_gait_search_runs_from_the_lesson_s_state(void **state)
+{
+    (void)state;
+    static const char *const sets[] = {"--set hip.stiffness=20",
+                                       "--set pushed_off.actuation.amplitude=0"};
+    char run_dir[600];
+    snprintf(run_dir, sizeof run_dir, "%s/start/04-actuated-gait/pushed_off", tmp_root);
+    for (size_t i = 0; i < sizeof sets / sizeof sets[0]; i++) {
+        char *out = NULL, *err = NULL;
+        const int st = kick(&out, &err, "run lessons/04-actuated-gait.lesson --no-frames "
+                            "--out '%s/start' %s", tmp_root, sets[i]);
+        if (st != 0 || !strstr(out, "04-actuated-gait/pushed_off: start = fixpoint, but no gait "
+                                    "found: ")
+            || !strstr(out, "; it started from the lesson's own state instead\n"))
+            fail_msg("kick run %s exited %d:\n%s\n%s", sets[i], st, out, err);
+        char *start = summary_value(run_dir, "start");
+        if (!start || strncmp(start, "initial (no gait found: ", 24))
+            fail_msg("%s: summary.txt says start = %s", sets[i], start ? start : "(nothing)");
+        free(start);
+        char *setting = summary_value(run_dir, "run.start");
+        assert_string_equal(setting, "fixpoint"); /* the setting is kept as given */
+        free(setting);
+        /* it ran from the lesson's own state: phi1 = 0.1402 rad at t = 0 */
+        char path[700];
+        snprintf(path, sizeof path, "%s/trajectory.csv", run_dir);
+        char *traj = slurp(path);
+        assert_non_null(traj);
+        double t = -1, step = -1, phi1 = 0;
+        assert_int_equal(sscanf(strchr(traj, '\n') + 1, "%lf,%lf,%lf", &t, &step, &phi1), 3);
+        assert_true(t == 0 && fabs(phi1 - 0.1402) < 1e-12);
+        free(traj);
+        free(out);
+        free(err);
+    }
+    char *out = NULL, *err = NULL;
+    assert_int_equal(kick(&out, &err, "run lessons/04-actuated-gait.lesson --no-frames "
+                          "--run pushed_off --out '%s/start'", tmp_root), 0);
+    assert_null(strstr(out, "no gait found"));
+    char *start = summary_value(run_dir, "start");
+    assert_non_null(start);
+    assert_string_equal(start, "fixpoint (the periodic gait, found from the run's state)");
+    free(start);
+    free(out);
+    free(err);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(refreshing_one_run_keeps_the_page_s_other_runs),
         cmocka_unit_test(an_eigenvalue_not_computed_is_never_printed),
         cmocka_unit_test(a_missing_sweep_is_suggested_to_fit_the_lesson),
+        cmocka_unit_test(a_failed_gait_search_runs_from_the_lesson_s_state),
     };
     return cmocka_run_group_tests(tests, setup, teardown);
 }
