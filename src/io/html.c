@@ -29,6 +29,12 @@ void kick_html_text(FILE *f, const char *s)
         text_char(f, *p);
 }
 
+void kick_html_text_n(FILE *f, const char *s, size_t n)
+{
+    for (size_t i = 0; i < n && s[i]; i++)
+        text_char(f, (unsigned char)s[i]);
+}
+
 void kick_json_string(FILE *f, const char *s)
 {
     fputc('"', f);

@@ -12,12 +12,16 @@
 #ifndef KICK_IO_HTML_H
 #define KICK_IO_HTML_H
 
+#include <stddef.h>
 #include <stdio.h>
 
 /* Writes S as HTML text, safe both between tags and inside a quoted
  * attribute value. Control characters other than tab and newline become
  * U+FFFD: they have no place in a page. */
 void kick_html_text(FILE *f, const char *s);
+
+/* The same for the N bytes at S (a part of a longer text). */
+void kick_html_text_n(FILE *f, const char *s, size_t n);
 
 /* Writes S as a quoted JSON string (the quotes included). */
 void kick_json_string(FILE *f, const char *s);

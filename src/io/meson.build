@@ -13,6 +13,6 @@ page_assets = custom_target('page_assets',
              'kick_page_css=@INPUT1@', 'kick_page_player_html=@INPUT2@',
              'kick_page_js=@INPUT3@'])
 
-core_src += files('digest.c', 'fastfmt.c', 'html.c', 'outdir.c', 'page.c', 'page_file.c',
+core_src += files('digest.c', 'fastfmt.c', 'html.c', 'markdown.c', 'outdir.c', 'page.c', 'page_file.c',
                   'page_index.c', 'paths.c', 'results.c', 'sweep_files.c')
 core_src += page_assets

@@ -9,6 +9,7 @@
 #include "io/page.h"
 
 #include <dirent.h>
+#include <fcntl.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -16,6 +17,7 @@
 #include <unistd.h>
 
 #include "io/html.h"
+#include "io/markdown.h"
 #include "io/outdir.h"
 #include "io/page_assets.h"
 #include "io/page_file.h"
@@ -107,6 +109,7 @@ struct page_lesson {
     int has_video[3];           /* slide.mp4, slide.webm, slide.gif at the lesson level */
     int sweep_png[KICK_MAX_SWEEPS]; /* sweep folder i has sweep.png */
     int sweep_csv[KICK_MAX_SWEEPS]; /* ... and sweep.csv */
+    char *answers;              /* the lesson's answer key (its Markdown), or NULL */
 };
 
 /* ---- reading OUT -------------------------------------------------------- */
@@ -243,6 +246,25 @@ static void read_run(int lesson_fd, struct page_run *r)
     close(fd);
 }
 
+/* The answer key of the lesson at PATH: answers/<stem>.md beside it
+ * (lessons/answers/02-first-step.md), or NULL. */
+static char *read_answers(const char *path, const char *stem)
+{
+    const char *slash = strrchr(path, '/');
+    char dir[KICK_PATH_MAX], name[KICK_NAME_MAX + 8];
+    if (slash)
+        snprintf(dir, sizeof dir, "%.*s/answers", (int)(slash - path), path);
+    else
+        snprintf(dir, sizeof dir, "answers");
+    snprintf(name, sizeof name, "%s.md", stem);
+    const int fd = open(dir, O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    if (fd < 0)
+        return NULL;
+    char *text = kick_page_read_at(fd, name);
+    close(fd);
+    return text;
+}
+
 static void sweep_dir(const struct kick_sweep *s, char *buf, size_t n)
 {
     if (s->name[0])
@@ -273,6 +295,7 @@ static void read_lesson(int lesson_fd, const struct kick_lesson *L,
             read_run(lesson_fd, r);
     }
     pl->slide_frames = count_frames(lesson_fd, KICK_DIR_SLIDE);
+    pl->answers = read_answers(L->path, L->stem);
     for (int v = 0; v < 3; v++)
         pl->has_video[v] = kick_page_file_at(lesson_fd, run_file_name[RF_MP4 + v]);
     for (size_t i = 0; i < L->n_sweeps; i++) {
@@ -289,6 +312,7 @@ static void read_lesson(int lesson_fd, const struct kick_lesson *L,
 
 static void free_lesson(struct page_lesson *pl)
 {
+    free(pl->answers);
     for (size_t i = 0; i < pl->n_runs; i++) {
         free(pl->runs[i].summary);
         free(pl->runs[i].fixpoint);
@@ -764,6 +788,49 @@ static const char *base_name(const char *path)
     return slash ? slash + 1 : path;
 }
 
+/* S as one word of a shell command: as it is when it holds only
+ * characters no shell treats specially, else in single quotes. */
+static void shell_word(FILE *f, const char *s)
+{
+    if (s[0] && strspn(s, "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789"
+                          "_.,:=+-/@%") == strlen(s)) {
+        kick_html_text(f, s);
+        return;
+    }
+    fputs("&#39;", f);
+    for (const char *p = s; *p; p++) {
+        if (*p == '\'')
+            fputs("&#39;\\&#39;&#39;", f); /* ' ends the quotes, \' is one, ' opens again */
+        else
+            kick_html_text_n(f, p, 1);
+    }
+    fputs("&#39;", f);
+}
+
+/* The lesson's suggested edits, each as it is made in the file and as the
+ * command that makes it without editing the file. */
+static void write_tries(FILE *f, const struct kick_lesson *L)
+{
+    if (!L->n_tries)
+        return;
+    fputs("<section class=\"tries\" id=\"tries\">\n<h2>Try this</h2>\n<p>Make one of these "
+          "edits in the lesson file and run it again, or run it without editing the file:</p>\n"
+          "<ul>\n", f);
+    for (size_t k = 0; k < L->n_tries; k++) {
+        const struct kick_try *t = &L->tries[k];
+        fputs("<li><code class=\"edit\">", f);
+        kick_html_text(f, t->text);
+        fputs("</code><br><code class=\"command\">build/kick run ", f);
+        shell_word(f, L->path);
+        for (size_t i = 0; i < t->n_edits; i++) {
+            fputs(" --set ", f);
+            shell_word(f, t->edit[i]);
+        }
+        fputs("</code></li>\n", f);
+    }
+    fputs("</ul>\n</section>\n", f);
+}
+
 static void write_lesson_page(FILE *f, const struct page_lesson *pl)
 {
     const struct kick_lesson *L = pl->L;
@@ -817,6 +884,14 @@ static void write_lesson_page(FILE *f, const struct page_lesson *pl)
             fputs("</section>\n", f);
         }
         fputs("</div>\n", f);
+    }
+
+    write_tries(f, L);
+    if (pl->answers) {
+        fputs("<section class=\"answers\" id=\"answers\">\n<h2>Answers</h2>\n"
+              "<details>\n<summary>Show answers</summary>\n<div class=\"answer-key\">\n", f);
+        kick_html_markdown(f, pl->answers);
+        fputs("</div>\n</details>\n</section>\n", f);
     }
 
     fputs("<section class=\"runs\">\n<h2>Runs</h2>\n<div class=\"cards\">\n", f);

@@ -32,3 +32,8 @@ test('integrity', test_integrity, env : test_env, suite : 'cli', timeout : 300, 
 test_honest = executable('test_honest', 'test_honest.c', dependencies : [cmocka_dep, m_dep],
   include_directories : config_inc)
 test('honest', test_honest, env : test_env, suite : 'cli', timeout : 300, depends : kick)
+
+# issue 32: every lesson's answer key (lessons/answers/) against kick's own
+# outputs, and every suggested edit ([lesson] try) run by it
+test('answers', import('python').find_installation(), args : [files('test_answers.py')],
+  env : test_env, suite : 'cli', timeout : 900, depends : kick)

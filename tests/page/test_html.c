@@ -10,6 +10,7 @@
 #include <cmocka.h>
 
 #include "io/html.h"
+#include "io/markdown.h"
 
 /* What WRITE puts out for S, as a string (malloc'd). */
 static char *written(void (*write)(FILE *, const char *), const char *s)
@@ -81,6 +82,39 @@ static void prose_code_spans_are_escaped_and_a_lone_backtick_stays(void **state)
     expect(kick_html_prose, "``", "<p>``</p>\n");
 }
 
+/* An answer key's Markdown: headings a level below the page's <h2>,
+ * paragraphs of joined lines, lists, code blocks and tables; the comments
+ * that say where each number comes from are left out. */
+static void markdown_writes_the_answer_keys_subset(void **state)
+{
+    (void)state;
+    expect(kick_html_markdown,
+           "# Answers\n\n## Q1\nThe strike comes at t = 0.361<!-- csv(\"f/steps.csv\", \"t\", 1)"
+           " | %.3f --> s,\nwith `phi1` **equal** to *phi2*.\n\n"
+           "- one\n  still one\n- two\n\n"
+           "```sh\nbuild/kick run a.lesson --set 'r.run.dphi1=-2' # x < y\n```\n"
+           "| slope | period |\n|---|---:|\n| 0.016 | 2 |\n",
+           "<h3>Answers</h3>\n<h4>Q1</h4>\n<p>The strike comes at t = 0.361 s, with "
+           "<code>phi1</code> <strong>equal</strong> to <em>phi2</em>.</p>\n"
+           "<ul>\n<li>one still one</li>\n<li>two</li>\n</ul>\n"
+           "<pre><code>build/kick run a.lesson --set &#39;r.run.dphi1=-2&#39; # x &lt; y\n"
+           "</code></pre>\n"
+           "<table>\n<tr><th>slope</th><th>period</th></tr>\n<tr><td>0.016</td><td>2</td>"
+           "</tr>\n</table>\n");
+}
+
+/* Nothing in a key is markup: tags, attributes and links are text; a lone
+ * `*` or `**` and a comment left open do no harm. */
+static void markdown_is_text_never_markup(void **state)
+{
+    (void)state;
+    expect(kick_html_markdown,
+           "<script>alert(1)</script> [x](javascript:alert(1)) `<b>` a * b ** c\n"
+           "<img src=x onerror=alert(1)> <!-- open",
+           "<p>&lt;script&gt;alert(1)&lt;/script&gt; [x](javascript:alert(1)) "
+           "<code>&lt;b&gt;</code> a * b ** c &lt;img src=x onerror=alert(1)&gt; </p>\n");
+}
+
 static void unescape_inverts_html_text(void **state)
 {
     (void)state;
@@ -101,6 +135,8 @@ int main(void)
         cmocka_unit_test(prose_joins_wrapped_lines_and_lists_the_questions),
         cmocka_unit_test(prose_starts_paragraphs_at_items_and_blank_lines),
         cmocka_unit_test(prose_code_spans_are_escaped_and_a_lone_backtick_stays),
+        cmocka_unit_test(markdown_writes_the_answer_keys_subset),
+        cmocka_unit_test(markdown_is_text_never_markup),
         cmocka_unit_test(unescape_inverts_html_text),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

@@ -309,6 +309,58 @@ def test_title_goal_and_notes_are_text_not_markup(c):
     check("</textarea><script>window.kickPwned = 3</script>" in qs[1], "question 2: %r" % qs[1])
 
 
+def test_suggested_edits_are_listed_with_their_commands(c):
+    b = c.browser
+    b.open(c.page_url())
+    edits = b.js("[...document.querySelectorAll('.tries li')].map(l => ["
+                 "l.querySelector('code.edit').textContent, l.querySelector('code.command').textContent])")
+    check(edits == [["walks.run.steps = 3",
+                     "build/kick run %s --set walks.run.steps=3" % c.lesson],
+                    ["render.pictures = slide poster, falls.run.dphi1 = -0.06",
+                     "build/kick run %s --set 'render.pictures=slide poster' --set "
+                     "falls.run.dphi1=-0.06" % c.lesson]],
+          "the page's suggested edits: %r" % edits)
+
+
+def test_answers_are_behind_a_switch_and_are_text(c):
+    b = c.browser
+    b.open(c.page_url(), 1920, 1080, False)
+    check(b.js("document.querySelector('.answers summary').textContent") == "Show answers",
+          "no `Show answers` switch")
+    check(b.js("document.querySelector('.answers details').open") is False,
+          "the answers are open before the switch is used")
+    closed = b.js("document.querySelector('.answers details').getBoundingClientRect().height")
+    check(b.js("document.querySelector('.answer-key').checkVisibility()") is False and closed < 80,
+          "the closed answers are shown (%r px)" % closed)
+    # the switch, clicked as a reader would
+    x, y = b.js("(() => { const e = document.querySelector('.answers summary');"
+                " e.scrollIntoView({block: 'start'}); const r = e.getBoundingClientRect();"
+                " return [r.left + r.width / 2, r.top + r.height / 2]; })()")
+    for kind in ("mousePressed", "mouseReleased"):
+        b.call("Input.dispatchMouseEvent", {"type": kind, "x": x, "y": y, "button": "left",
+                                            "clickCount": 1})
+    check(b.until("document.querySelector('.answers details').open"), "the switch did not open them")
+    opened = b.js("document.querySelector('.answers details').getBoundingClientRect().height")
+    check(b.js("document.querySelector('.answer-key').checkVisibility()") is True
+          and opened > closed + 200, "the open answers are not shown (%r px)" % opened)
+    heads = b.js("[...document.querySelectorAll('.answer-key h4')].map(h => h.textContent)")
+    check(heads == ["Q1", "Q2"], "the answers' headings: %r" % heads)
+    q1 = b.js("document.querySelector('.answer-key h4 + p').textContent")
+    check(q1.startswith("walks makes 4 heel strikes, all of its budget.") and "kickPwned" in q1
+          and "<img" in q1, "Q1's answer as shown: %r" % q1)
+    key = b.js("document.querySelector('.answer-key').innerHTML")
+    check("<!--" not in key and "summary(" not in key and "a comment in a cell" not in key,
+          "the key's notes on its numbers are on the page")
+    cells = b.js("[...document.querySelectorAll('.answer-key td')].map(t => t.textContent)")
+    check(cells == ["walks", "walking", "falls", "fell"], "the table's cells: %r" % cells)
+    check(b.js("document.querySelector('.answer-key pre code').textContent").startswith(
+        "build/kick run tests/page/page.lesson </script>"), "the code block is not shown as written")
+    check(b.js("document.querySelectorAll('.answer-key a, .answer-key img, .answer-key script')"
+               ".length") == 0, "markup in the key became elements")
+    check(b.js("typeof window.kickPwned") == "undefined", "a script from the key ran")
+    c.save_shot("answers.png", b.screenshot())
+
+
 def test_scrubber_has_one_mark_per_strike_and_fall(c):
     b = c.browser
     b.open(c.page_url())
@@ -627,6 +679,7 @@ def test_index_lists_every_lesson_run_one_by_one(c):
     with open(os.path.join(c.lesson)) as f:
         text = f.read()
     text = text.replace(TITLE, "Second lesson").split("[run falls]")[0]
+    text = re.sub(r"^try = .*\n", "", text, flags=re.M)  # its edits need the run falls
     with open(second, "w") as f:
         f.write(text)
     rc, _, err = c.run_kick(second)
