@@ -15,7 +15,9 @@
 
 #include "io/paths.h"
 #include "render/canvas.h"
+#include "render/curve.h"
 #include "render/gl.h"
+#include "render/render.h"
 #include "render/text.h"
 #include "render/theme.h"
 
@@ -36,17 +38,11 @@ struct fig {
     struct kick_fixpoint_plot_layout L;  /* the public part */
     const struct kick_gait_figure *d; /* what is drawn */
     const struct kick_theme *th;          /* the theme in use */
-    struct kick_rect title_r, sub_r;      /* the title bar's lines */
-    double rule_y;                        /* the rule under it */
+    struct kick_title_bar bar;            /* title, subtitle, rule */
     struct kick_rect head[3], note[3];    /* each panel's heading and note lines */
     struct kick_legend_item eig_legend[2], ret_legend[2], orbit_legend[3]; /* over the axes */
     char ret_xlabel[160], ret_ylabel[160]; /* "<value> after strike k", "... k + 1" */
 };
-
-static struct kick_rect rect(double x, double y, double w, double h)
-{
-    return (struct kick_rect){x, y, w > 1 ? w : 1, h > 1 ? h : 1};
-}
 
 static int check(const struct kick_gait_figure *d, char *err, size_t errlen)
 {
@@ -121,20 +117,16 @@ static int fig_init(struct fig *f, const struct kick_gait_figure *d, char *err, 
     f->L.w = d->w;
     f->L.h = d->h;
     const double s = f->L.s = kick_theme_scale(d->w, d->h);
-    const double m = 28 * s, W = d->w, H = d->h;
-    const double title_h = kick_text_line_height(KICK_FACE_BOLD, th->font.title * s);
-    const double line_h = kick_text_line_height(KICK_FACE_REGULAR, th->font.label * s);
+    const double m = kick_plot_margin(s), W = d->w, H = d->h;
     const double head_h = kick_text_line_height(KICK_FACE_BOLD, th->font.label * s);
     const double note_h = kick_text_line_height(KICK_FACE_REGULAR, th->font.legend * s);
-    f->title_r = rect(m, 0.5 * m, W - 2 * m, title_h);
-    f->sub_r = rect(m, f->title_r.y + title_h + 0.1 * m, W - 2 * m, line_h);
-    f->rule_y = f->sub_r.y + line_h + 0.35 * m;
-    const double top = f->rule_y + 0.6 * m, gap = 1.4 * m;
+    kick_title_bar_layout(&f->bar, W, s, th);
+    const double top = f->bar.bottom, gap = 1.4 * m;
     const double pw = (W - 2 * m - 2 * gap) / 3;
     for (int k = 0; k < 3; k++) {
         const double x = m + k * (pw + gap);
-        f->head[k] = rect(x, top, pw, head_h);
-        f->note[k] = rect(x, H - 0.6 * m - 2 * note_h, pw, 2 * note_h);
+        f->head[k] = kick_rect_at(x, top, pw, head_h);
+        f->note[k] = kick_rect_at(x, H - 0.6 * m - 2 * note_h, pw, 2 * note_h);
     }
     const double py = top + head_h + 0.4 * m, ph = f->note[0].y - 0.3 * m - py;
 
@@ -146,8 +138,8 @@ static int fig_init(struct fig *f, const struct kick_gait_figure *d, char *err, 
     f->eig_legend[0] = (struct kick_legend_item){"eigenvalue", kick_fixpoint_plot_point_color(), 2};
     f->eig_legend[1] = (struct kick_legend_item){"|\u03bb| = 1", kick_fixpoint_plot_circle_color(),
                                                  0};
-    kick_plot_layout(&f->L.eig, rect(f->head[0].x, py, pw, ph), ea, ea, "Re \u03bb", "Im \u03bb",
-                     f->eig_legend, 2, th, s);
+    kick_plot_layout(&f->L.eig, kick_rect_at(f->head[0].x, py, pw, ph), ea, ea, "Re \u03bb",
+                     "Im \u03bb", f->eig_legend, 2, th, s);
     equal_scales(&f->L.eig);
 
     /* Return map: the same range on both axes. */
@@ -164,7 +156,7 @@ static int fig_init(struct fig *f, const struct kick_gait_figure *d, char *err, 
              u ? u : "", u ? ")" : "");
     snprintf(f->ret_ylabel, sizeof f->ret_ylabel, "%s after strike k + 1%s%s%s", v,
              u ? " (" : "", u ? u : "", u ? ")" : "");
-    kick_plot_layout(&f->L.ret, rect(f->head[1].x, py, pw, ph), ra, ra, f->ret_xlabel,
+    kick_plot_layout(&f->L.ret, kick_rect_at(f->head[1].x, py, pw, ph), ra, ra, f->ret_xlabel,
                      f->ret_ylabel, f->ret_legend, 2, th, s);
     equal_scales(&f->L.ret);
 
@@ -189,7 +181,7 @@ static int fig_init(struct fig *f, const struct kick_gait_figure *d, char *err, 
     f->orbit_legend[1] = (struct kick_legend_item){"swing leg",
                                                    th->color.swing, 0};
     f->orbit_legend[2] = (struct kick_legend_item){"strike", th->color.strike, 1};
-    kick_plot_layout(&f->L.orbit, rect(f->head[2].x, py, pw, ph), ox, oy,
+    kick_plot_layout(&f->L.orbit, kick_rect_at(f->head[2].x, py, pw, ph), ox, oy,
                      d->orbit_xlabel ? d->orbit_xlabel : "angle (rad)",
                      d->orbit_ylabel ? d->orbit_ylabel : "rate (rad/s)", f->orbit_legend, 3, th,
                      s);
@@ -334,13 +326,7 @@ static void draw(struct kick_canvas *c, const struct fig *f)
     const struct kick_theme *th = f->th;
     const double s = f->L.s;
     const char *title = d->title && d->title[0] ? d->title : "kick fixpoint";
-    kick_text_fit(c, KICK_FACE_BOLD, th->font.title * s, f->title_r.x, f->title_r.y, KICK_LEFT,
-                  KICK_TOP, th->color.title, title, f->title_r.w);
-    kick_text_fit(c, KICK_FACE_REGULAR, th->font.label * s, f->sub_r.x, f->sub_r.y, KICK_LEFT,
-                  KICK_TOP, th->color.muted, d->subtitle ? d->subtitle : "", f->sub_r.w);
-    if (th->line.rule > 0)
-        kick_canvas_line(c, f->title_r.x, f->rule_y, f->title_r.x + f->title_r.w, f->rule_y,
-                         th->line.rule * s, KICK_CAP_BUTT, th->color.rule);
+    kick_title_bar_draw(c, &f->bar, th, s, title, d->subtitle);
     draw_words(c, f, 0, "Eigenvalues of the stride map", d->eig_note);
     draw_words(c, f, 1, "Return map from a perturbed start", d->return_note);
     draw_words(c, f, 2, "One step on the gait (phase plane)", d->orbit_note);
@@ -380,7 +366,7 @@ int kick_fixpoint_plot_render(const struct kick_gait_figure *d, uint8_t *rgba, c
     return rc;
 }
 
-/* kick_fixpoint_plot_render as a kick_plot_render_fn. */
+/* kick_fixpoint_plot_render as a kick_render_fn. */
 static int render_figure(const void *d, uint8_t *rgba, char *err, size_t errlen)
 {
     return kick_fixpoint_plot_render(d, rgba, err, errlen);
@@ -391,6 +377,6 @@ int kick_fixpoint_plot_png(const struct kick_gait_figure *d, const char *dir, ch
 {
     if (check(d, err, errlen))
         return -1;
-    return kick_plot_png(render_figure, d, d->w, d->h, d->compression, dir,
-                         KICK_FILE_FIXPOINT_PNG, err, errlen);
+    return kick_render_figure_png(render_figure, d, d->w, d->h, d->compression, dir,
+                                  KICK_FILE_FIXPOINT_PNG, err, errlen);
 }

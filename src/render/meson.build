@@ -12,6 +12,7 @@ fontconfig_dep = dependency('fontconfig', required : get_option('render'))
 if osmesa_dep.found() and png_dep.found() and freetype_dep.found() and fontconfig_dep.found()
   render_src += files(
     'canvas.c',
+    'curve.c',
     'fixpoint_plot.c',
     'gl.c',
     'module.c',

@@ -14,7 +14,7 @@ struct kick_margins kick_picture_margins(const struct kick_scene *sc)
     g.s = kick_scene_scale(sc);
     g.W = sc->w;
     g.H = sc->h;
-    g.m = 28 * g.s;
+    g.m = kick_plot_margin(g.s);
     g.gap = g.m;
     g.title_h = kick_text_line_height(KICK_FACE_BOLD, th->font.title * g.s) + 0.7 * g.m;
     g.head_h = kick_text_line_height(KICK_FACE_BOLD, th->font.heading * g.s) + 0.5 * g.m;
@@ -105,31 +105,6 @@ void kick_picture_reason(const struct kick_scene *sc, size_t run, char *buf, siz
         buf[0] = (char)(buf[0] - 'a' + 'A');
 }
 
-int kick_picture_wrap2(enum kick_face f, double px, const char *s, double maxw, char out[2][300])
-{
-    snprintf(out[0], 300, "%s", s);
-    out[1][0] = 0;
-    if (kick_text_width(f, px, s) <= maxw)
-        return 1;
-    size_t best = 0;
-    for (size_t i = 1; i < 299 && s[i]; i++) {
-        if (s[i] != ' ')
-            continue;
-        char head[300];
-        memcpy(head, s, i);
-        head[i] = 0;
-        if (kick_text_width(f, px, head) > maxw)
-            break;
-        best = i;
-    }
-    if (!best)
-        return 1;
-    memcpy(out[0], s, best);
-    out[0][best] = 0;
-    snprintf(out[1], 300, "%s", s + best + 1);
-    return 2;
-}
-
 const struct kick_legend_item *kick_picture_plot_legend(const struct kick_theme *th, int v,
                                                         size_t *n)
 {
@@ -192,27 +167,10 @@ void kick_picture_header(struct kick_canvas *c, const struct kick_scene *sc,
 void kick_picture_title(struct kick_canvas *c, const struct kick_scene *sc,
                         const struct kick_rect *t, const char *right, int legend)
 {
-    const struct kick_theme *th = sc->th;
-    double s = kick_scene_scale(sc), fs = th->font.title * s;
-    double ym = t->y + t->h * 0.5;
     size_t nl = 0;
-    const struct kick_legend_item *items = kick_picture_plot_legend(th, -1, &nl);
-    double rw = 0;
-    if (legend)
-        rw = kick_legend_width(items, nl, th, s);
-    else if (right && *right)
-        rw = kick_text_width(KICK_FACE_REGULAR, th->font.heading * s, right);
-    double maxw = t->w - (rw > 0 ? rw + 1.5 * fs : 0);
-    kick_text_fit(c, KICK_FACE_BOLD, fs, t->x, ym, KICK_LEFT, KICK_MIDDLE, th->color.title,
-             sc->title[0] ? sc->title : "kick", maxw);
-    if (legend)
-        kick_legend_draw(c, items, nl, th, s, t->x + t->w, ym);
-    else if (rw > 0)
-        kick_text_draw(c, KICK_FACE_REGULAR, th->font.heading * s, t->x + t->w, ym, KICK_RIGHT,
-                       KICK_MIDDLE, th->color.muted, right, NULL);
-    if (th->line.rule > 0)
-        kick_canvas_line(c, t->x, t->y + t->h, t->x + t->w, t->y + t->h, th->line.rule * s,
-                         KICK_CAP_BUTT, th->color.rule);
+    const struct kick_legend_item *items = kick_picture_plot_legend(sc->th, -1, &nl);
+    kick_title_line_draw(c, t, sc->th, kick_scene_scale(sc), sc->title[0] ? sc->title : "kick",
+                         right, items, legend ? nl : 0);
 }
 
 void kick_picture_one_panel(struct kick_canvas *c, struct kick_scene *sc, enum kick_view v,

@@ -1,13 +1,9 @@
-/* picture.h - the picture kinds, one file each, and what they share.
- *
- * Each kind of picture of a run (scene.h's enum kick_view) is one file that
- * fills one constant struct kick_picture_kind, as each drive is one file
- * (model/drive.h): picture_walker.c, picture_phase.c, picture_angles.c
- * (with the legs' lengths under the angles), picture_slide.c,
- * picture_poster.c and picture_energy.c. scene.c builds the scene, keeps
- * the pictures kept between frames and lists the kinds in its one table;
- * picture.c holds what several kinds draw alike (the margins, a header, the
- * title bar, the plots' legend). Nothing outside render/ includes this.
+/* picture.h - what the picture kinds (picture_*.c, scene.h) share: the
+ * panels the slide and the poster put together from the one-run kinds, and
+ * what several kinds lay out and draw alike (picture.c: the margins, a
+ * header, the title bar, the plots' legend). Only the kinds' files include
+ * it; scene.c reaches the kinds through their entries in scene.h, so the
+ * kinds sit above the scene and nothing below includes them.
  */
 #ifndef KICK_RENDER_PICTURE_H
 #define KICK_RENDER_PICTURE_H
@@ -16,14 +12,6 @@
 
 #include "render/scene.h"
 #include "render/text.h"
-
-/* The kinds, listed in scene.c's table. */
-extern const struct kick_picture_kind kick_picture_walker_kind; /* picture_walker.c */
-extern const struct kick_picture_kind kick_picture_phase_kind;  /* picture_phase.c */
-extern const struct kick_picture_kind kick_picture_angles_kind; /* picture_angles.c */
-extern const struct kick_picture_kind kick_picture_slide_kind;  /* picture_slide.c */
-extern const struct kick_picture_kind kick_picture_poster_kind; /* picture_poster.c */
-extern const struct kick_picture_kind kick_picture_energy_kind; /* picture_energy.c */
 
 /* The panels the slide and the poster put together from the one-run kinds,
  * drawn for run RUN in view V at FRAME in pass PASS. The walker panel
@@ -37,14 +25,6 @@ void kick_picture_phase_panel(struct kick_canvas *c, struct kick_scene *sc, enum
                               size_t run, size_t frame, enum kick_pass pass);
 void kick_picture_angles_panel(struct kick_canvas *c, struct kick_scene *sc, enum kick_view v,
                                size_t run, size_t frame, enum kick_pass pass);
-/* The walker panels' readout size in the walker picture and the slide, and
- * each run's widest readout at it (kick_scene_init, once per scene). */
-void kick_picture_readouts(struct kick_scene *sc);
-
-/* The curves run RUN keeps in view V's kept picture (KICK_CURVES_PER_RUN:
- * phase phi2, phi1; angles phi2, phi1; lengths A, B), NULL for a still
- * (scene.c). */
-struct kick_curve_state *kick_scene_curves(struct kick_scene *sc, enum kick_view v, size_t run);
 
 /* ------------------------------------------------------------------ */
 /* Layout (picture.c)                                                  */
@@ -81,10 +61,6 @@ void kick_picture_number(char *buf, size_t n, double v, int dec);
 /* Run RUN's reason in its labels' units, first letter up (the simulator
  * writes whole sentences). */
 void kick_picture_reason(const struct kick_scene *sc, size_t run, char *buf, size_t n);
-/* Splits S into at most two lines that fit MAXW at PX (the second one may
- * still be too long: kick_text_fit shortens it). Returns the count. */
-int kick_picture_wrap2(enum kick_face f, double px, const char *s, double maxw,
-                       char out[2][300]);
 
 /* ------------------------------------------------------------------ */
 /* Drawing (picture.c)                                                 */

@@ -365,16 +365,12 @@ static void draw_energy(struct kick_canvas *c, struct kick_scene *sc, size_t run
     double nfs = th->font.legend * s;
     double lh = kick_text_line_height(KICK_FACE_REGULAR, nfs);
     double ny = L.masses.y + L.masses.h - masses_note_h(sc) + 0.1 * lh;
-    const char *rest = note;
-    for (int i = 0; i < 3 && *rest; i++) {
-        char lines[2][300];
-        kick_picture_wrap2(KICK_FACE_REGULAR, nfs, rest, L.masses.w, lines);
+    /* Three lines at most (what does not fit in them is left out). */
+    char lines[4][KICK_WRAP_LEN];
+    const int nl = kick_text_wrap(KICK_FACE_REGULAR, nfs, note, L.masses.w, lines, 4);
+    for (int i = 0; i < nl && i < 3; i++)
         kick_text_fit(c, KICK_FACE_REGULAR, nfs, L.masses.x, ny + i * lh, KICK_LEFT, KICK_TOP,
-                      th->color.muted, lines[0], L.masses.w);
-        rest += strlen(lines[0]);
-        while (*rest == ' ')
-            rest++;
-    }
+                      th->color.muted, lines[i], L.masses.w);
 }
 
 const struct kick_picture_kind kick_picture_energy_kind = {

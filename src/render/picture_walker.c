@@ -170,13 +170,13 @@ static void draw_note(struct kick_canvas *c, const struct kick_scene *sc, int ba
     double s = kick_scene_scale(sc), fs = th->font.note * s, pad = 0.45 * fs;
     double top_h, ground_h;
     walker_bands(sc, &top_h, &ground_h);
-    char lines[2][300];
+    char lines[2][KICK_WRAP_LEN];
     int n = 1;
     double lh = 0;
     /* The largest size (down to 60 %) at which two lines hold the text and
      * the box fits in the ground band. */
     for (;;) {
-        n = kick_picture_wrap2(KICK_FACE_BOLD, fs, text, w - 2 * pad, lines);
+        n = kick_text_wrap(KICK_FACE_BOLD, fs, text, w - 2 * pad, lines, 2);
         lh = kick_text_line_height(KICK_FACE_BOLD, fs);
         int fits = n * lh + 1.2 * pad <= ground_h - 4 * s &&
                    (n == 1 || kick_text_width(KICK_FACE_BOLD, fs, lines[1]) <= w - 2 * pad);

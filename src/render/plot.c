@@ -6,16 +6,82 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "media/png.h"
-#include "render/gl.h"
-#include "render/render.h"
 #include "render/text.h"
+
+/* ------------------------------------------------------------------ */
+/* A picture's frame                                                   */
 
 struct kick_rect kick_rect_at(double x, double y, double w, double h)
 {
     struct kick_rect r = {x, y, w > 1 ? w : 1, h > 1 ? h : 1};
     return r;
 }
+
+double kick_plot_margin(double s) { return 28 * s; }
+
+void kick_title_bar_layout(struct kick_title_bar *b, double w, double s,
+                           const struct kick_theme *th)
+{
+    const double m = kick_plot_margin(s);
+    const double title_h = kick_text_line_height(KICK_FACE_BOLD, th->font.title * s);
+    const double sub_h = kick_text_line_height(KICK_FACE_REGULAR, th->font.label * s);
+    b->title = kick_rect_at(m, 0.5 * m, w - 2 * m, title_h);
+    b->sub = kick_rect_at(m, b->title.y + title_h + 0.1 * m, w - 2 * m, sub_h);
+    b->rule_y = b->sub.y + sub_h + 0.35 * m;
+    b->bottom = b->rule_y + 0.6 * m;
+}
+
+void kick_title_bar_draw(struct kick_canvas *c, const struct kick_title_bar *b,
+                         const struct kick_theme *th, double s, const char *title,
+                         const char *subtitle)
+{
+    kick_text_fit(c, KICK_FACE_BOLD, th->font.title * s, b->title.x, b->title.y, KICK_LEFT,
+                  KICK_TOP, th->color.title, title, b->title.w);
+    kick_text_fit(c, KICK_FACE_REGULAR, th->font.label * s, b->sub.x, b->sub.y, KICK_LEFT,
+                  KICK_TOP, th->color.muted, subtitle ? subtitle : "", b->sub.w);
+    if (th->line.rule > 0)
+        kick_canvas_line(c, b->title.x, b->rule_y, b->title.x + b->title.w, b->rule_y,
+                         th->line.rule * s, KICK_CAP_BUTT, th->color.rule);
+}
+
+int kick_text_wrap(enum kick_face f, double px, const char *s, double maxw,
+                   char out[][KICK_WRAP_LEN], int maxl)
+{
+    int n = 0;
+    while (*s && n < maxl) {
+        while (*s == ' ')
+            s++;
+        size_t len = strlen(s), best = 0;
+        if (n == maxl - 1 || kick_text_width(f, px, s) <= maxw) {
+            snprintf(out[n++], KICK_WRAP_LEN, "%s", s);
+            break;
+        }
+        for (size_t i = 1; i < len && i < KICK_WRAP_LEN - 1; i++) {
+            if (s[i] != ' ')
+                continue;
+            char head[KICK_WRAP_LEN];
+            memcpy(head, s, i);
+            head[i] = 0;
+            if (kick_text_width(f, px, head) > maxw)
+                break;
+            best = i;
+        }
+        if (!best) { /* one long word: it goes on its own line */
+            const char *sp = strchr(s, ' ');
+            best = sp ? (size_t)(sp - s) : len;
+            if (best >= KICK_WRAP_LEN)
+                best = KICK_WRAP_LEN - 1;
+        }
+        memcpy(out[n], s, best);
+        out[n][best] = 0;
+        n++;
+        s += best;
+    }
+    return n;
+}
+
+/* ------------------------------------------------------------------ */
+/* Axes and ticks                                                      */
 
 /* The 1-2-5 number nearest to RAW (in ratio). */
 static double nice_step(double raw)
@@ -323,6 +389,19 @@ void kick_axis_fit(struct kick_axis *a, double len_px, double min_px, double lab
     }
 }
 
+void kick_plot_room(const struct kick_theme *th, double s, double wy, int xlabel, double tick_gap,
+                    int top_rows, struct kick_plot_room *r)
+{
+    const double tick_fs = th->font.tick * s, label_fs = th->font.label * s;
+    const double tl = th->line.tick_length * s, pad = 0.45 * tick_fs;
+    const double label_h = kick_text_line_height(KICK_FACE_REGULAR, label_fs);
+    r->left = wy + tl + 2 * pad;
+    r->right = 0.7 * tick_fs + pad; /* room for half the last x tick label */
+    r->top = (label_h + pad) * top_rows + pad;
+    r->bottom = tl + tick_gap * pad + kick_text_line_height(KICK_FACE_REGULAR, tick_fs)
+                + (xlabel ? pad + label_h : 0) + 0.5 * pad;
+}
+
 void kick_plot_layout(struct kick_plot *p, struct kick_rect outer, struct kick_axis x,
                       struct kick_axis y, const char *xlabel, const char *ylabel,
                       const struct kick_legend_item *legend, size_t nlegend,
@@ -339,25 +418,22 @@ void kick_plot_layout(struct kick_plot *p, struct kick_rect outer, struct kick_a
     p->legend = legend;
     p->nlegend = nlegend;
     double tick_fs = th->font.tick * s, label_fs = th->font.label * s;
-    double tl = th->line.tick_length * s, pad = 0.45 * tick_fs;
+    double pad = 0.45 * tick_fs;
     /* Widest y tick label. */
     const double wmax = kick_axis_widest_label(&y, tick_fs);
-    double left = wmax + tl + 2 * pad;
-    double bottom = tl + pad + kick_text_line_height(KICK_FACE_REGULAR, tick_fs)
-                    + (xlabel ? pad + kick_text_line_height(KICK_FACE_REGULAR, label_fs) : 0)
-                    + pad * 0.5;
-    double top_row = kick_text_line_height(KICK_FACE_REGULAR, label_fs) + pad;
+    struct kick_plot_room r;
+    kick_plot_room(th, s, wmax, xlabel != NULL, 1, 1, &r);
     double ylabel_w = ylabel ? kick_text_width(KICK_FACE_REGULAR, label_fs, ylabel) : 0;
-    double avail = outer.w - left - pad;
+    double avail = outer.w - r.left - pad;
     p->legend_rows = 1;
-    if (nlegend && ylabel_w + 2 * label_fs + legend_width(p) > avail)
+    if (nlegend && ylabel_w + 2 * label_fs + legend_width(p) > avail) {
         p->legend_rows = 2;
-    double top = top_row * (p->legend_rows == 2 ? 2 : 1) + pad;
-    double right = 0.7 * tick_fs + pad; /* room for half the last x tick label */
-    p->area.x = outer.x + left;
-    p->area.y = outer.y + top;
-    p->area.w = fmax(outer.w - left - right, 10);
-    p->area.h = fmax(outer.h - top - bottom, 10);
+        kick_plot_room(th, s, wmax, xlabel != NULL, 1, 2, &r);
+    }
+    p->area.x = outer.x + r.left;
+    p->area.y = outer.y + r.top;
+    p->area.w = fmax(outer.w - r.left - r.right, 10);
+    p->area.h = fmax(outer.h - r.top - r.bottom, 10);
     /* Ticks no closer than two lines of numbers (y) or a wide number (x). */
     kick_axis_coarsen(&p->y, p->area.h, 2.2 * tick_fs);
     const double xw = kick_axis_widest_label(&p->x, tick_fs);
@@ -411,6 +487,31 @@ void kick_legend_draw(struct kick_canvas *c, const struct kick_legend_item *item
     }
 }
 
+void kick_title_line_draw(struct kick_canvas *c, const struct kick_rect *t,
+                          const struct kick_theme *th, double s, const char *title,
+                          const char *right, const struct kick_legend_item *legend,
+                          size_t nlegend)
+{
+    const double fs = th->font.title * s;
+    const double ym = t->y + t->h * 0.5;
+    double rw = 0;
+    if (nlegend)
+        rw = kick_legend_width(legend, nlegend, th, s);
+    else if (right && *right)
+        rw = kick_text_width(KICK_FACE_REGULAR, th->font.heading * s, right);
+    const double maxw = t->w - (rw > 0 ? rw + 1.5 * fs : 0);
+    kick_text_fit(c, KICK_FACE_BOLD, fs, t->x, ym, KICK_LEFT, KICK_MIDDLE, th->color.title, title,
+                  maxw);
+    if (nlegend)
+        kick_legend_draw(c, legend, nlegend, th, s, t->x + t->w, ym);
+    else if (rw > 0)
+        kick_text_draw(c, KICK_FACE_REGULAR, th->font.heading * s, t->x + t->w, ym, KICK_RIGHT,
+                       KICK_MIDDLE, th->color.muted, right, NULL);
+    if (th->line.rule > 0)
+        kick_canvas_line(c, t->x, t->y + t->h, t->x + t->w, t->y + t->h, th->line.rule * s,
+                         KICK_CAP_BUTT, th->color.rule);
+}
+
 void kick_ticks_of_axis(struct kick_ticks *t, const struct kick_axis *a, double fs)
 {
     memset(t, 0, sizeof *t);
@@ -420,6 +521,29 @@ void kick_ticks_of_axis(struct kick_ticks *t, const struct kick_axis *a, double 
         t->label[k] = t->text[k];
     }
     t->fs = fs;
+}
+
+int kick_values_tickable(const double *v, int n) { return n <= 12 && kick_values_round(v, n); }
+
+void kick_ticks_at_values(struct kick_ticks *t, const double *v, int n, double fs)
+{
+    memset(t, 0, sizeof *t);
+    const int digits = kick_values_digits(v, n);
+    for (int k = 0; k < n && k < KICK_AXIS_MAX_TICKS; k++) {
+        t->at[k] = v[k];
+        kick_format_sig(t->text[k], sizeof t->text[k], v[k], digits);
+        t->label[k] = t->text[k];
+        t->n = k + 1;
+    }
+    t->fs = fs;
+}
+
+double kick_ticks_widest(const struct kick_ticks *t)
+{
+    double w = 0;
+    for (int k = 0; k < t->n; k++)
+        w = fmax(w, kick_text_width(KICK_FACE_REGULAR, t->fs, t->label[k]));
+    return w;
 }
 
 void kick_plot_grid(struct kick_canvas *c, const struct kick_plot *p, const struct kick_ticks *x,
@@ -544,248 +668,4 @@ void kick_plot_frame(struct kick_canvas *c, const struct kick_plot *p)
     kick_plot_ticks(c, p, 0, &t[0]);
     kick_plot_ticks(c, p, 1, &t[1]);
     kick_plot_labels(c, p, 0);
-}
-
-void kick_curve_point(enum kick_curve k, const struct kick_sample *s, double *x, double *y)
-{
-    switch (k) {
-    case KICK_CURVE_PHASE1: *x = s->phi1; *y = s->dphi1; break;
-    case KICK_CURVE_PHASE2: *x = s->phi2; *y = s->dphi2; break;
-    case KICK_CURVE_ANGLE1: *x = s->t; *y = s->phi1; break;
-    case KICK_CURVE_ANGLE2: *x = s->t; *y = s->phi2; break;
-    case KICK_CURVE_LENGTH_A: *x = s->t; *y = s->stance_leg == 1 ? s->l2 : s->l1; break;
-    case KICK_CURVE_LENGTH_B: *x = s->t; *y = s->stance_leg == 1 ? s->l1 : s->l2; break;
-    }
-}
-
-static int is_jump(const struct kick_sample *a, const struct kick_sample *b)
-{
-    return fabs(b->t - a->t) < 1e-12 && b->step != a->step;
-}
-
-/* The rate of the curve's y at sample I, for the phase portrait (y is
- * itself a rate): from the neighbours on the same side of any strike. */
-static double rate_of_rate(enum kick_curve k, const struct kick_sample *s, size_t n, size_t i)
-{
-    double v[3], t[3];
-    int have[3] = {0, 1, 0};
-    const size_t idx[3] = {i - 1, i, i + 1};
-    for (int j = 0; j < 3; j++) {
-        if ((j == 0 && i == 0) || (j == 2 && i + 1 >= n))
-            continue;
-        size_t q = idx[j];
-        if (j == 0)
-            have[0] = !is_jump(&s[q], &s[i]) && s[i].t - s[q].t > 1e-12;
-        if (j == 2)
-            have[2] = !is_jump(&s[i], &s[q]) && s[q].t - s[i].t > 1e-12;
-        t[j] = s[q].t;
-        v[j] = k == KICK_CURVE_PHASE1 ? s[q].dphi1 : s[q].dphi2;
-    }
-    t[1] = s[i].t;
-    v[1] = k == KICK_CURVE_PHASE1 ? s[i].dphi1 : s[i].dphi2;
-    if (have[0] && have[2])
-        return (v[2] - v[0]) / (t[2] - t[0]);
-    if (have[2])
-        return (v[2] - v[1]) / (t[2] - t[1]);
-    if (have[0])
-        return (v[1] - v[0]) / (t[1] - t[0]);
-    return 0;
-}
-
-static void tangent(enum kick_curve k, const struct kick_sample *s, size_t n, size_t i, double *mx,
-                    double *my)
-{
-    switch (k) {
-    case KICK_CURVE_PHASE1: *mx = s[i].dphi1; *my = rate_of_rate(k, s, n, i); break;
-    case KICK_CURVE_PHASE2: *mx = s[i].dphi2; *my = rate_of_rate(k, s, n, i); break;
-    case KICK_CURVE_ANGLE1: *mx = 1; *my = s[i].dphi1; break;
-    case KICK_CURVE_ANGLE2: *mx = 1; *my = s[i].dphi2; break;
-    case KICK_CURVE_LENGTH_A: *mx = 1; *my = s[i].stance_leg == 1 ? s[i].dl2 : s[i].dl1; break;
-    case KICK_CURVE_LENGTH_B: *mx = 1; *my = s[i].stance_leg == 1 ? s[i].dl1 : s[i].dl2; break;
-    }
-}
-
-void kick_curve_eval(enum kick_curve k, const struct kick_sample *s, size_t n, size_t i, double f,
-                     double *x, double *y)
-{
-    double x0, y0, x1, y1;
-    kick_curve_point(k, &s[i], &x0, &y0);
-    if (i + 1 >= n || f <= 0) {
-        *x = x0;
-        *y = y0;
-        return;
-    }
-    kick_curve_point(k, &s[i + 1], &x1, &y1);
-    double dt = s[i + 1].t - s[i].t;
-    if (!(dt > 1e-12) || is_jump(&s[i], &s[i + 1])) {
-        *x = x0 + f * (x1 - x0);
-        *y = y0 + f * (y1 - y0);
-        return;
-    }
-    double mx0, my0, mx1, my1;
-    tangent(k, s, n, i, &mx0, &my0);
-    tangent(k, s, n, i + 1, &mx1, &my1);
-    double f2 = f * f, f3 = f2 * f;
-    double h00 = 2 * f3 - 3 * f2 + 1, h10 = f3 - 2 * f2 + f, h01 = -2 * f3 + 3 * f2, h11 = f3 - f2;
-    *x = h00 * x0 + h10 * dt * mx0 + h01 * x1 + h11 * dt * mx1;
-    *y = h00 * y0 + h10 * dt * my0 + h01 * y1 + h11 * dt * my1;
-}
-
-/* Chord simplification: the points since the last one drawn stay within
- * TOL px of the chord from it to the newest point, or the run is cut. */
-static int within(const struct kick_curve_state *r, double px, double py, double tol)
-{
-    double dx = px - r->x[0], dy = py - r->y[0], len = hypot(dx, dy);
-    for (int j = 1; j < r->n; j++) {
-        double ex = r->x[j] - r->x[0], ey = r->y[j] - r->y[0];
-        double d = len > 1e-9 ? fabs(ex * dy - ey * dx) / len : hypot(ex, ey);
-        /* Also cut where the curve turns back along the chord. */
-        double along = len > 1e-9 ? (ex * dx + ey * dy) / len : 0;
-        if (d > tol || along < -tol || along > len + tol)
-            return 0;
-    }
-    return 1;
-}
-
-static void clip_to(struct kick_canvas *c, const struct kick_plot *p, double width)
-{
-    kick_canvas_clip(c, p->area.x - width, p->area.y - width, p->area.w + 2 * width,
-                     p->area.h + 2 * width);
-}
-
-void kick_curve_begin(struct kick_curve_state *st, size_t from)
-{
-    st->next = from;
-    st->n = 0;
-}
-
-/* Adds pixel point (PX, PY) to the run, drawing what the run can no longer
- * hold straight. */
-static void run_add(struct kick_canvas *c, struct kick_curve_state *st, double px, double py,
-                    double width, struct kick_color col)
-{
-    const double tol = 0.2; /* px */
-    if (st->n == 0) {
-        st->x[0] = px;
-        st->y[0] = py;
-        st->n = 1;
-        return;
-    }
-    if (st->n == KICK_CURVE_RUN || !within(st, px, py, tol)) {
-        /* Draw to the last point that kept the run straight. */
-        double lx = st->x[st->n - 1], ly = st->y[st->n - 1];
-        kick_canvas_line(c, st->x[0], st->y[0], lx, ly, width, KICK_CAP_ROUND, col);
-        st->x[0] = lx;
-        st->y[0] = ly;
-        st->n = 1;
-    }
-    st->x[st->n] = px;
-    st->y[st->n] = py;
-    st->n++;
-}
-
-static int finite_px(double px, double py)
-{
-    return isfinite(px) && isfinite(py) && fabs(px) < 1e6 && fabs(py) < 1e6;
-}
-
-void kick_curve_advance(struct kick_canvas *c, const struct kick_plot *p, enum kick_curve k,
-                        const struct kick_sample *s, size_t n, struct kick_curve_state *st,
-                        size_t to, double width, struct kick_color col,
-                        struct kick_color strike_col)
-{
-    if (st->next > to || to >= n)
-        return;
-    const struct kick_theme *th = p->th;
-    clip_to(c, p, width);
-    for (size_t i = st->next; i <= to; i++) {
-        double x, y, px, py;
-        kick_curve_point(k, &s[i], &x, &y);
-        kick_plot_project(p, x, y, &px, &py);
-        if (!finite_px(px, py))
-            continue;
-        if (st->n == 0 || i == 0) {
-            run_add(c, st, px, py, width, col);
-            continue;
-        }
-        if (is_jump(&s[i - 1], &s[i])) {
-            /* Finish the line up to the pre-strike point, then the jump. */
-            double lx = st->x[st->n - 1], ly = st->y[st->n - 1];
-            if (st->n > 1)
-                kick_canvas_line(c, st->x[0], st->y[0], lx, ly, width, KICK_CAP_ROUND, col);
-            if (strike_col.a)
-                kick_canvas_dashed(c, lx, ly, px, py, th->line.strike * p->s, th->line.dash * p->s,
-                                   th->line.gap * p->s, strike_col);
-            st->x[0] = px;
-            st->y[0] = py;
-            st->n = 1;
-            continue;
-        }
-        /* Between samples, points of the Hermite curve about 3 px apart. */
-        double lx = st->x[st->n - 1], ly = st->y[st->n - 1];
-        int sub = (int)ceil(hypot(px - lx, py - ly) / 3.0);
-        if (sub > 32)
-            sub = 32;
-        for (int j = 1; j < sub; j++) {
-            double ix, iy, ipx, ipy;
-            kick_curve_eval(k, s, n, i - 1, (double)j / sub, &ix, &iy);
-            kick_plot_project(p, ix, iy, &ipx, &ipy);
-            if (finite_px(ipx, ipy))
-                run_add(c, st, ipx, ipy, width, col);
-        }
-        run_add(c, st, px, py, width, col);
-    }
-    st->next = to + 1;
-    kick_canvas_unclip(c);
-}
-
-void kick_curve_tail(struct kick_canvas *c, const struct kick_plot *p,
-                     const struct kick_curve_state *st, double width, struct kick_color col)
-{
-    if (st->n == 0)
-        return;
-    clip_to(c, p, width);
-    if (st->n == 1)
-        kick_canvas_disc(c, st->x[0], st->y[0], width * 0.5, col);
-    else
-        kick_canvas_line(c, st->x[0], st->y[0], st->x[st->n - 1], st->y[st->n - 1], width,
-                         KICK_CAP_ROUND, col);
-    kick_canvas_unclip(c);
-}
-
-void kick_plot_curve(struct kick_canvas *c, const struct kick_plot *p, enum kick_curve k,
-                     const struct kick_sample *s, size_t n, size_t from, size_t to, double width,
-                     struct kick_color col, struct kick_color strike_col)
-{
-    if (to < from)
-        return;
-    struct kick_curve_state *st = malloc(sizeof *st);
-    if (!st)
-        return;
-    kick_curve_begin(st, from);
-    kick_curve_advance(c, p, k, s, n, st, to, width, col, strike_col);
-    kick_curve_tail(c, p, st, width, col);
-    free(st);
-}
-
-int kick_plot_png(kick_plot_render_fn render, const void *desc, int w, int h, int compression,
-                  const char *dir, const char *name, char *err, size_t errlen)
-{
-    const int own = !kick_gl_ready();
-    if (own && kick_render_init(err, errlen))
-        return -1;
-    int rc = -1;
-    uint8_t *rgba = malloc((size_t)w * (size_t)h * 4);
-    if (!rgba)
-        snprintf(err, errlen, "out of memory");
-    else if (render(desc, rgba, err, errlen) == 0) {
-        char path[4096];
-        snprintf(path, sizeof path, "%s/%s", dir, name);
-        rc = kick_png_write(path, rgba, w, h, 4, (size_t)w * 4, compression,
-                            KICK_PNG_DEFAULT_FILTER, err, errlen);
-    }
-    free(rgba);
-    if (own)
-        kick_render_shutdown();
-    return rc;
 }

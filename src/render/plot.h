@@ -1,5 +1,8 @@
-/* plot.h - axes with "nice" ticks, legends and data curves, for the phase
- * portrait and the angle plot. Pixel coordinates as in gl.h (y down).
+/* plot.h - the figure toolkit of every picture (the scene's kinds,
+ * fixpoint.png, sweep.png): rectangles and the margin, title bars, wrapped
+ * text, axes with "nice" ticks and their labels, legends, and a plot's frame
+ * (grid, axes, ticks, labels). A run's curves on a plot are curve.h's.
+ * Pixel coordinates as in gl.h (y down).
  */
 #ifndef KICK_RENDER_PLOT_H
 #define KICK_RENDER_PLOT_H
@@ -8,14 +11,43 @@
 #include <stdint.h>
 
 #include "render/canvas.h"
+#include "render/text.h"
 #include "render/theme.h"
-#include "sim/trajectory.h"
 
 struct kick_rect {
     double x, y, w, h;
 };
+
+/* ------------------------------------------------------------------ */
+/* A picture's frame: rectangles, its margin, its title bar, wrapped   */
+/* text (every picture's: the scene's kinds, fixpoint.png, sweep.png)  */
+
 /* A rectangle at X, Y at least 1 px wide and high (a layout's parts never vanish). */
 struct kick_rect kick_rect_at(double x, double y, double w, double h);
+/* px between a picture's edges and what it holds, at picture scale S. */
+double kick_plot_margin(double s);
+
+/* A figure's title bar across a picture W px wide at scale S: the title
+ * and, under it, the subtitle on lines of their own, then a rule. */
+struct kick_title_bar {
+    struct kick_rect title, sub; /* their lines (the text's tops at y) */
+    double rule_y;               /* the rule under them */
+    double bottom;               /* where what the bar heads starts */
+};
+void kick_title_bar_layout(struct kick_title_bar *b, double w, double s,
+                           const struct kick_theme *th);
+void kick_title_bar_draw(struct kick_canvas *c, const struct kick_title_bar *b,
+                         const struct kick_theme *th, double s, const char *title,
+                         const char *subtitle);
+
+/* Bytes of one wrapped line, its terminator included. */
+#define KICK_WRAP_LEN 300
+/* Splits S into at most MAXL lines of at most MAXW px in face F at size
+ * PX, greedily at spaces: a word wider than MAXW stands on a line of its
+ * own, the last line takes the rest (kick_text_fit shortens it when drawn).
+ * Returns the count. */
+int kick_text_wrap(enum kick_face f, double px, const char *s, double maxw,
+                   char out[][KICK_WRAP_LEN], int maxl);
 
 /* A data range and its tick step; ticks are the multiples of step in it.
  * UNIT: how much data one unit of the tick labels is (0 or 1: the data's
@@ -86,6 +118,25 @@ double kick_legend_width(const struct kick_legend_item *items, size_t n,
 void kick_legend_draw(struct kick_canvas *c, const struct kick_legend_item *items, size_t n,
                       const struct kick_theme *th, double s, double x_right, double y_mid);
 
+/* The room a plot's frame takes around its data area, px, at scale S: on
+ * the left for y tick labels WY px wide, on the right for half an x tick
+ * label, under it for the x ticks' labels (TICK_GAP paddings below the
+ * tick marks) and, with XLABEL, the x label's row, and above it for
+ * TOP_ROWS rows of labels (the y label, the legend). */
+struct kick_plot_room {
+    double left, right, top, bottom;
+};
+void kick_plot_room(const struct kick_theme *th, double s, double wy, int xlabel, double tick_gap,
+                    int top_rows, struct kick_plot_room *r);
+
+/* A title bar on one line T (the slides', the posters'): TITLE, then at its
+ * right end the NLEGEND items of LEGEND or, with none, the note RIGHT
+ * (NULL: none), the title shortened to leave them room; a rule under T. */
+void kick_title_line_draw(struct kick_canvas *c, const struct kick_rect *t,
+                          const struct kick_theme *th, double s, const char *title,
+                          const char *right, const struct kick_legend_item *legend,
+                          size_t nlegend);
+
 /* A plot: the outer rectangle it was given, its data area and axes. */
 struct kick_plot {
     struct kick_rect outer, area;
@@ -121,6 +172,14 @@ struct kick_ticks {
 /* A's multiples of its step, labelled by kick_axis_tick_label (in A's
  * units), at font size FS. */
 void kick_ticks_of_axis(struct kick_ticks *t, const struct kick_axis *a, double fs);
+/* 1 when ticks at the N values V (a grid's) read well as they are: at
+ * most 12 of them, all round numbers (kick_values_round). */
+int kick_values_tickable(const double *v, int n);
+/* Ticks at the N values V, labelled with the fewest significant digits
+ * that tell them apart (kick_values_digits), at font size FS. */
+void kick_ticks_at_values(struct kick_ticks *t, const double *v, int n, double fs);
+/* The width of T's widest label, px. */
+double kick_ticks_widest(const struct kick_ticks *t);
 /* Grid lines at the ticks X (vertical) and Y (horizontal), zero a little
  * darker; NULL: none along that axis. */
 void kick_plot_grid(struct kick_canvas *c, const struct kick_plot *p, const struct kick_ticks *x,
@@ -132,64 +191,5 @@ void kick_plot_ticks(struct kick_canvas *c, const struct kick_plot *p, int y_axi
                      const struct kick_ticks *t);
 /* The axis labels (fitted into MAX_W px when > 0) and the legend. */
 void kick_plot_labels(struct kick_canvas *c, const struct kick_plot *p, double max_w);
-
-/* Which quantity of a sample a curve follows. */
-enum kick_curve {
-    KICK_CURVE_PHASE1, /* (phi1, dphi1) */
-    KICK_CURVE_PHASE2, /* (phi2, dphi2) */
-    KICK_CURVE_ANGLE1, /* (t, phi1) */
-    KICK_CURVE_ANGLE2, /* (t, phi2) */
-    KICK_CURVE_LENGTH_A, /* (t, length of physical leg A, stance_leg 0) */
-    KICK_CURVE_LENGTH_B  /* (t, length of physical leg B) */
-};
-void kick_curve_point(enum kick_curve k, const struct kick_sample *s, double *x, double *y);
-/* The point of curve K a fraction F (0..1) of the way from sample I to
- * I + 1 of the N samples S: a cubic Hermite through both with the samples'
- * rates as tangents (for the phase portrait, the second derivative comes
- * from the neighbouring samples). Sparse samples still draw smooth curves. */
-void kick_curve_eval(enum kick_curve k, const struct kick_sample *s, size_t n, size_t i, double f,
-                     double *x, double *y);
-
-/* A curve drawn a piece at a time: finished segments go wherever the
- * canvas draws when kick_curve_advance runs (a layer kept between frames),
- * the unfinished end is drawn by kick_curve_tail (on each frame). The
- * segments are the same however the samples are handed over, so a curve
- * advanced frame by frame looks exactly like one drawn in one go. */
-#define KICK_CURVE_RUN 128
-struct kick_curve_state {
-    size_t next; /* the next sample to take */
-    int n;       /* points in the run; x[0], y[0] is the last point drawn to */
-    double x[KICK_CURVE_RUN], y[KICK_CURVE_RUN];
-};
-void kick_curve_begin(struct kick_curve_state *st, size_t from);
-/* Takes samples up to TO (inclusive), drawing the finished segments and
- * heel strikes (dashed jumps in STRIKE_COL, none when its alpha is 0). */
-void kick_curve_advance(struct kick_canvas *c, const struct kick_plot *p, enum kick_curve k,
-                        const struct kick_sample *s, size_t n, struct kick_curve_state *st,
-                        size_t to, double width, struct kick_color col,
-                        struct kick_color strike_col);
-/* Draws the unfinished end of the curve. */
-void kick_curve_tail(struct kick_canvas *c, const struct kick_plot *p,
-                     const struct kick_curve_state *st, double width, struct kick_color col);
-
-/* Draws samples FROM..TO (inclusive, of N) of a curve as a solid line, heel
- * strikes (two samples at one t) as dashed jumps in STRIKE_COL (skipped when
- * its alpha is 0). Runs of points within 0.2 px of a chord become one segment
- * (a smooth curve needs few quads). Clipped to the area. */
-void kick_plot_curve(struct kick_canvas *c, const struct kick_plot *p, enum kick_curve k,
-                     const struct kick_sample *s, size_t n, size_t from, size_t to, double width,
-                     struct kick_color col, struct kick_color strike_col);
-
-/* Fills RGBA (4 * w * h bytes, rows top first) with the picture DESC
- * describes: 0, or -1 with a message. */
-typedef int (*kick_plot_render_fn)(const void *desc, uint8_t *rgba, char *err, size_t errlen);
-
-/* Renders the W x H figure DESC with RENDER and writes it to DIR/NAME as a
- * PNG at zlib level COMPRESSION: the one render-to-file path of the
- * analysis pictures (fixpoint.png, sweep.png). Opens the GL context for the
- * call (and shuts it down again) when kick_render_init has not been called.
- * A failed render writes nothing. 0, or -1 with a message. */
-int kick_plot_png(kick_plot_render_fn render, const void *desc, int w, int h, int compression,
-                  const char *dir, const char *name, char *err, size_t errlen);
 
 #endif

@@ -14,6 +14,7 @@
 #include "kick_config.h"
 #include "io/paths.h"
 #include "media/encode.h"
+#include "media/png.h"
 #if KICK_HAVE_VIDEO
 #include "media/video.h"
 #endif
@@ -53,6 +54,29 @@ void kick_render_shutdown(void)
     kick_gl_shutdown();
     kick_render_set_theme(NULL);
     g_ready = 0;
+}
+
+int kick_render_figure_png(kick_render_fn render, const void *desc, int w, int h,
+                           int compression, const char *dir, const char *name, char *err,
+                           size_t errlen)
+{
+    const int own = !kick_gl_ready();
+    if (own && kick_render_init(err, errlen))
+        return -1;
+    int rc = -1;
+    uint8_t *rgba = malloc((size_t)w * (size_t)h * 4);
+    if (!rgba)
+        snprintf(err, errlen, "out of memory");
+    else if (render(desc, rgba, err, errlen) == 0) {
+        char path[4096];
+        snprintf(path, sizeof path, "%s/%s", dir, name);
+        rc = kick_png_write(path, rgba, w, h, 4, (size_t)w * 4, compression,
+                            KICK_PNG_DEFAULT_FILTER, err, errlen);
+    }
+    free(rgba);
+    if (own)
+        kick_render_shutdown();
+    return rc;
 }
 
 static double now(void)

@@ -1,13 +1,14 @@
 /* render.h - pictures of runs: frame sequences and posters as PNG files.
  *
  * What render/ owns: the OSMesa context (gl.c), primitives (canvas.c),
- * text (text.c), the theme (theme.c), the plotting toolkit of axes, ticks,
- * legends and curves (plot.c), the stick figure (walker.c), the scene of
+ * text (text.c), the theme (theme.c), the figure toolkit of rectangles,
+ * margins, title bars, wrapped text, axes, ticks and legends (plot.c), a
+ * run's curves (curve.c), the stick figure (walker.c), the scene of
  * one or more runs and the pictures it keeps between frames (scene.c), the
- * picture kinds, one file each (picture_*.c, listed in scene.c's table;
- * picture.h), the frame loops (render.c), and the figures drawn from a
- * plain description (sweep_plot.c, fixpoint_plot.c). The encoder threads
- * and the PNG and video writers its frames go to are media/'s.
+ * picture kinds, one file each (picture_*.c, listed in scene.c's table,
+ * sharing picture.c), the frame loops (render.c), and the figures drawn
+ * from a plain description (sweep_plot.c, fixpoint_plot.c). The encoder
+ * threads and the PNG and video writers its frames go to are media/'s.
  * What it may include: sim/params.h (a run's settings), sim/trajectory.h
  * (what a run produced), media/ (the writers of its frames), io/paths.h
  * (output names), and itself. Nothing from analysis/ or cli/: a caller
@@ -29,7 +30,9 @@
 
 #include <signal.h>
 #include <stddef.h>
+#include <stdint.h>
 
+#include "render/input.h"
 #include "sim/params.h"
 #include "sim/trajectory.h"
 
@@ -39,13 +42,6 @@
  * fontconfig). 0, or -1 with a message. Call once, from one thread. */
 int kick_render_init(char *err, size_t errlen);
 void kick_render_shutdown(void);
-
-struct kick_render_run_input {
-    const char *name;                 /* the run's name (its folder) */
-    const struct kick_params *params; /* its settings */
-    const struct kick_trajectory *tr; /* what it did */
-    const char *label;                /* what it changes, e.g. "η = 0" (NULL: nothing) */
-};
 
 struct kick_render_status {
     volatile sig_atomic_t *stop; /* checked between frames (may be NULL) */
@@ -72,6 +68,19 @@ int kick_render_run(const char *lesson_title, const struct kick_render_run_input
 int kick_render_lesson(const char *lesson_title, const struct kick_render_run_input *runs,
                        size_t n, const char *frames_dir, const char *video_dir,
                        const struct kick_render_status *st, char *err, size_t errlen);
+
+/* Fills RGBA (4 * w * h bytes, rows top first) with the picture DESC
+ * describes: 0, or -1 with a message. */
+typedef int (*kick_render_fn)(const void *desc, uint8_t *rgba, char *err, size_t errlen);
+
+/* Renders the W x H figure DESC with RENDER and writes it to DIR/NAME as a
+ * PNG at zlib level COMPRESSION: the one render-to-file path of the
+ * figures (fixpoint.png, sweep.png). Opens the GL context for the call
+ * (and shuts it down again) when kick_render_init has not been called.
+ * A failed render writes nothing. 0, or -1 with a message. */
+int kick_render_figure_png(kick_render_fn render, const void *desc, int w, int h,
+                           int compression, const char *dir, const char *name, char *err,
+                           size_t errlen);
 
 /* kick_render_lesson with PNG frames into DIR and no video. */
 int kick_render_lesson_slide(const char *lesson_title, const struct kick_render_run_input *runs,

@@ -10,7 +10,6 @@
 
 #include "lesson/lesson.h"
 #include "render/gl.h"
-#include "render/picture.h"
 #include "render/text.h"
 
 /* ------------------------------------------------------------------ */
@@ -291,7 +290,7 @@ const char *kick_scene_unit(const struct kick_scene *sc, size_t run, enum kick_q
 /* ------------------------------------------------------------------ */
 /* The picture kinds                                                   */
 
-/* One kind per file (picture.h), in enum kick_view order; the bits are the
+/* One kind per file (scene.h), in enum kick_view order; the bits are the
  * lesson's (sim/params.h) and the names its words for them
  * (lesson/keys.c's render.pictures, checked against this table by
  * tests/render/test_render.c). */

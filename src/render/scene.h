@@ -15,8 +15,9 @@
 #include <stdint.h>
 
 #include "render/canvas.h"
+#include "render/curve.h"
+#include "render/input.h"
 #include "render/plot.h"
-#include "render/render.h"
 #include "render/theme.h"
 #include "render/walker.h"
 
@@ -114,6 +115,22 @@ struct kick_picture_kind {
 
 /* The kind of V (an unknown V: the walker's). */
 const struct kick_picture_kind *kick_picture_kind(enum kick_view v);
+
+/* The kinds, one file each (as model/drive.h's drives are), listed in
+ * scene.c's table; render/picture.h is what their files share. */
+extern const struct kick_picture_kind kick_picture_walker_kind; /* picture_walker.c */
+extern const struct kick_picture_kind kick_picture_phase_kind;  /* picture_phase.c */
+extern const struct kick_picture_kind kick_picture_angles_kind; /* picture_angles.c */
+extern const struct kick_picture_kind kick_picture_slide_kind;  /* picture_slide.c */
+extern const struct kick_picture_kind kick_picture_poster_kind; /* picture_poster.c */
+extern const struct kick_picture_kind kick_picture_energy_kind; /* picture_energy.c */
+/* The walker panels' readout size in the walker picture and the slide, and
+ * each run's widest readout at it (picture_walker.c; kick_scene_init calls
+ * it once per scene). */
+void kick_picture_readouts(struct kick_scene *sc);
+/* The curves run RUN keeps in view V's kept picture (KICK_CURVES_PER_RUN:
+ * phase phi2, phi1; angles phi2, phi1; lengths A, B), NULL for a still. */
+struct kick_curve_state *kick_scene_curves(struct kick_scene *sc, enum kick_view v, size_t run);
 
 /* Builds a scene over RUNS (the first run's params give size and clock).
  * 0, or -1 with a message (e.g. a trajectory without samples). */

@@ -21,7 +21,7 @@
 #include "io/paths.h"
 #include "render/canvas.h"
 #include "render/gl.h"
-#include "render/scene.h"
+#include "render/render.h"
 #include "render/text.h"
 
 /* ------------------------------------------------------------------ */
@@ -126,49 +126,6 @@ static void fmt_value(char *buf, size_t n, const struct kick_figure_values *fv, 
 }
 
 /* ------------------------------------------------------------------ */
-/* Text helpers                                                        */
-
-#define WRAP_MAX 4
-#define WRAP_LEN 240
-/* Splits S into at most MAXL lines of at most MAXW (greedy, at spaces; the
- * last line takes the rest and is cut when drawn). Returns the count. */
-static int wrap(enum kick_face f, double px, const char *s, double maxw, char out[][WRAP_LEN],
-                int maxl)
-{
-    int n = 0;
-    while (*s && n < maxl) {
-        while (*s == ' ')
-            s++;
-        size_t len = strlen(s), best = 0;
-        if (n == maxl - 1 || kick_text_width(f, px, s) <= maxw) {
-            snprintf(out[n++], WRAP_LEN, "%s", s);
-            break;
-        }
-        for (size_t i = 1; i < len && i < WRAP_LEN - 1; i++) {
-            if (s[i] != ' ')
-                continue;
-            char head[WRAP_LEN];
-            memcpy(head, s, i);
-            head[i] = 0;
-            if (kick_text_width(f, px, head) > maxw)
-                break;
-            best = i;
-        }
-        if (!best) { /* one long word: it goes on its own line */
-            const char *sp = strchr(s, ' ');
-            best = sp ? (size_t)(sp - s) : len;
-            if (best >= WRAP_LEN)
-                best = WRAP_LEN - 1;
-        }
-        memcpy(out[n], s, best);
-        out[n][best] = 0;
-        n++;
-        s += best;
-    }
-    return n;
-}
-
-/* ------------------------------------------------------------------ */
 /* Axes of our own frame (heatmaps and choice axes)                    */
 
 enum ax_kind { AX_NONE, AX_NUMERIC, AX_CHOICE };
@@ -179,7 +136,6 @@ struct ax {
     double lo, hi, step;                  /* coordinate range and numeric tick step */
     char label[200];
     int at_values;                        /* numeric: a tick at each grid value */
-    int digits;                           /* at_values: significant digits of their labels */
     double name_fs;                       /* choices: the size their names fit at */
     int name_every;                       /* choices: name every k-th */
 };
@@ -259,9 +215,8 @@ struct fig {
     size_t n_points;
     const struct kick_figure_mark *limit; /* the limit (NULL: none) */
     double page_s;                    /* the title bar's scale (L.s: the panel's) */
-    struct kick_rect title_r, sub_r;  /* title and subtitle lines */
+    struct kick_title_bar bar;        /* title, subtitle, rule */
     struct kick_rect body, panel;     /* below the title bar; a heatmap's right-hand panel */
-    double rule_y;                    /* the rule under the title bar */
     struct ax x, y;                   /* own frame (heatmap, choice axes) */
     int own_frame;                    /* 1: x and y above; 0: kick_plot_frame */
     struct kick_legend_item legend[MAX_XY_LEGEND]; /* a plot's legend */
@@ -448,12 +403,6 @@ static double bar_t(const struct fig *f, double v)
     return (v - L->lo) / (L->hi - L->lo);
 }
 
-static struct kick_rect rect(double x, double y, double w, double h)
-{
-    struct kick_rect r = {x, y, w > 1 ? w : 1, h > 1 ? h : 1};
-    return r;
-}
-
 /* The panels' grid: one axis, up to three stacked; else two columns. */
 static void panel_grid(const struct kick_figure *d, int *cols, int *rows)
 {
@@ -472,22 +421,17 @@ static void panel_grid(const struct kick_figure *d, int *cols, int *rows)
 /* Title, subtitle, and the body of the panel f->L.panel. */
 static void layout_page(struct fig *f)
 {
-    const struct kick_theme *th = f->th;
-    double s = f->page_s, W = f->L.w, H = f->L.h, m = 28 * s;
-    double th_ = kick_text_line_height(KICK_FACE_BOLD, th->font.title * s);
-    double sh = kick_text_line_height(KICK_FACE_REGULAR, th->font.label * s);
-    f->title_r = rect(m, 0.5 * m, W - 2 * m, th_);
-    f->sub_r = rect(m, f->title_r.y + th_ + 0.1 * m, W - 2 * m, sh);
-    f->rule_y = f->sub_r.y + sh + 0.35 * m;
-    double y = f->rule_y + 0.6 * m;
-    const struct kick_rect all = rect(m, y, W - 2 * m, H - y - 0.6 * m);
+    double s = f->page_s, W = f->L.w, H = f->L.h, m = kick_plot_margin(s);
+    kick_title_bar_layout(&f->bar, W, s, f->th);
+    double y = f->bar.bottom;
+    const struct kick_rect all = kick_rect_at(m, y, W - 2 * m, H - y - 0.6 * m);
     int cols, rows;
     panel_grid(f->d, &cols, &rows);
     const double gx = 2.0 * m, gy = 1.0 * m;
     const double pw = (all.w - (cols - 1) * gx) / cols, ph = (all.h - (rows - 1) * gy) / rows;
     const int k = (int)f->L.panel, col = k % cols, row = k / cols;
-    f->body = rect(round(all.x + col * (pw + gx)), round(all.y + row * (ph + gy)), floor(pw),
-                   floor(ph));
+    f->body = kick_rect_at(round(all.x + col * (pw + gx)), round(all.y + row * (ph + gy)),
+                           floor(pw), floor(ph));
     f->L.body = f->body;
 }
 
@@ -502,55 +446,41 @@ static double fit_step(double lo, double hi, double len, double min_px, double l
     return a.step;
 }
 
-/* The ticks of a numeric axis and their labels: at the grid's values, or
- * at the multiples of the step. */
-static int ax_ticks(const struct ax *x, double *v, char lab[][48])
+/* The ticks of a numeric axis at font size FS: at the grid's values, or at
+ * the multiples of the step. */
+static void numeric_ticks(const struct ax *x, double fs, struct kick_ticks *t)
 {
-    int n = 0;
-    if (x->kind != AX_NUMERIC)
-        return 0;
     if (x->at_values) {
-        for (int i = 0; i < x->g->count && n < MAX_TICKS; i++, n++) {
-            v[n] = x->g->value[i];
-            kick_format_sig(lab[n], 48, v[n], x->digits);
-        }
-        return n;
+        kick_ticks_at_values(t, x->g->value, x->g->count, fs);
+        return;
     }
     const struct kick_axis a = {x->lo, x->hi, x->step, 1};
-    n = kick_axis_ticks(&a, v, MAX_TICKS);
-    for (int i = 0; i < n; i++)
-        kick_axis_tick_label(lab[i], 48, v[i], &a);
-    return n;
+    kick_ticks_of_axis(t, &a, fs);
 }
 
 /* Our frame: margins for ticks, names and labels; sets the plot's area. */
 static void own_frame_layout(struct fig *f, struct kick_rect F)
 {
     const struct kick_theme *th = f->th;
-    double s = sc(f), tick_fs = th->font.tick * s, label_fs = th->font.label * s;
-    double tl = th->line.tick_length * s, pad = 0.45 * tick_fs;
+    double s = sc(f), tick_fs = th->font.tick * s;
     struct ax *x = &f->x, *y = &f->y;
-    double top = (y->label[0] ? kick_text_line_height(KICK_FACE_REGULAR, label_fs) + pad : 0) + pad;
-    double bottom = tl + 0.6 * pad + kick_text_line_height(KICK_FACE_REGULAR, tick_fs)
-                    + (x->label[0] ? pad + kick_text_line_height(KICK_FACE_REGULAR, label_fs) : 0) + 0.5 * pad;
+    /* Ticks' labels just under the tick marks, as kick_plot_ticks draws them. */
+    struct kick_plot_room room;
+    kick_plot_room(th, s, 0, x->label[0] != 0, 0.6, y->label[0] ? 1 : 0, &room);
     struct kick_rect *a = &f->L.plot.area;
-    a->y = F.y + top;
-    a->h = fmax(F.h - top - bottom, 10);
+    a->y = F.y + room.top;
+    a->h = fmax(F.h - room.top - room.bottom, 10);
     /* y: the width its numbers or names need. */
     double wy = 0;
-    double tv[MAX_TICKS];
-    char tl_[MAX_TICKS][48];
+    struct kick_ticks tk;
     if (y->kind == AX_NUMERIC) {
         y->at_values = 0;
         y->step = fit_step(y->lo, y->hi, a->h, 2.2 * tick_fs, 0, !y->g && f->p->values.count);
-        if (y->g && y->g->count <= 12 && kick_values_round(y->g->value, y->g->count)
-            && a->h / y->g->count >= 1.3 * kick_text_line_height(KICK_FACE_REGULAR, tick_fs)) {
+        if (y->g && kick_values_tickable(y->g->value, y->g->count)
+            && a->h / y->g->count >= 1.3 * kick_text_line_height(KICK_FACE_REGULAR, tick_fs))
             y->at_values = 1;
-            y->digits = kick_values_digits(y->g->value, y->g->count);
-        }
-        int n = ax_ticks(y, tv, tl_);
-        for (int k = 0; k < n; k++)
-            wy = fmax(wy, kick_text_width(KICK_FACE_REGULAR, tick_fs, tl_[k]));
+        numeric_ticks(y, tick_fs, &tk);
+        wy = kick_ticks_widest(&tk);
     } else if (y->kind == AX_CHOICE) {
         double cap = 0.25 * F.w;
         y->name_fs = tick_fs;
@@ -563,10 +493,10 @@ static void own_frame_layout(struct fig *f, struct kick_rect F)
         if (y->name_every < 1)
             y->name_every = 1;
     }
-    double left = (y->kind == AX_NONE ? 0 : wy + tl + 2 * pad);
-    double right = 0.7 * tick_fs + pad;
+    kick_plot_room(th, s, wy, x->label[0] != 0, 0.6, y->label[0] ? 1 : 0, &room);
+    double left = (y->kind == AX_NONE ? 0 : room.left);
     a->x = F.x + left;
-    a->w = fmax(F.w - left - right, 10);
+    a->w = fmax(F.w - left - room.right, 10);
     /* Whole pixels. */
     double x0 = round(a->x), y0 = round(a->y), x1 = round(a->x + a->w), y1 = round(a->y + a->h);
     a->x = x0;
@@ -576,14 +506,10 @@ static void own_frame_layout(struct fig *f, struct kick_rect F)
     if (x->kind == AX_NUMERIC) {
         x->at_values = 0;
         x->step = fit_step(x->lo, x->hi, a->w, 0, tick_fs, 0);
-        if (x->g && x->g->count <= 12 && kick_values_round(x->g->value, x->g->count)) {
+        if (x->g && kick_values_tickable(x->g->value, x->g->count)) {
             x->at_values = 1;
-            x->digits = kick_values_digits(x->g->value, x->g->count);
-            int n = ax_ticks(x, tv, tl_);
-            double wmax = 0;
-            for (int k = 0; k < n; k++)
-                wmax = fmax(wmax, kick_text_width(KICK_FACE_REGULAR, tick_fs, tl_[k]));
-            if (a->w / x->g->count < wmax + 1.2 * tick_fs)
+            numeric_ticks(x, tick_fs, &tk);
+            if (a->w / x->g->count < kick_ticks_widest(&tk) + 1.2 * tick_fs)
                 x->at_values = 0;
         }
     } else if (x->kind == AX_CHOICE) {
@@ -620,9 +546,7 @@ static void ax_ticks_of(const struct fig *f, const struct ax *x, double max_w,
     memset(t, 0, sizeof *t);
     t->fs = tick_fs;
     if (x->kind == AX_NUMERIC) {
-        t->n = ax_ticks(x, t->at, t->text);
-        for (int k = 0; k < t->n; k++)
-            t->label[k] = t->text[k];
+        numeric_ticks(x, tick_fs, t);
     } else if (x->kind == AX_CHOICE) {
         for (int i = 0; i < x->g->count && t->n < KICK_AXIS_MAX_TICKS; i += x->name_every) {
             t->at[t->n] = i;
@@ -701,13 +625,13 @@ static void layout_heatmap(struct fig *f)
 {
     const struct kick_figure *d = f->d;
     const struct kick_theme *th = f->th;
-    double s = sc(f), m = 28 * s;
+    double s = sc(f), m = kick_plot_margin(s);
     f->L.kind = KICK_SWEEP_PLOT_HEATMAP;
     f->own_frame = 1;
     grid_ax(&f->x, &d->x);
     grid_ax(&f->y, &d->y);
     double panel_w = fmin(400 * s, 0.3 * f->body.w), gap = 1.6 * m;
-    struct kick_rect F = rect(f->body.x, f->body.y, f->body.w - panel_w - gap, f->body.h);
+    struct kick_rect F = kick_rect_at(f->body.x, f->body.y, f->body.w - panel_w - gap, f->body.h);
     if (d->y.kind == KICK_FIGURE_AXIS_NONE) {
         /* A strip: one row of cells, not the whole height. */
         double tick_fs = th->font.tick * s, label_fs = th->font.label * s;
@@ -715,7 +639,7 @@ static void layout_heatmap(struct fig *f)
         F.h = band + 2 * kick_text_line_height(KICK_FACE_REGULAR, tick_fs)
               + kick_text_line_height(KICK_FACE_REGULAR, label_fs);
     }
-    f->panel = rect(F.x + F.w + gap, f->body.y, panel_w, f->body.h);
+    f->panel = kick_rect_at(F.x + F.w + gap, f->body.y, panel_w, f->body.h);
     own_frame_layout(f, F);
 
     /* Every cell's value written in it, when all of them fit. */
@@ -1078,16 +1002,8 @@ struct kick_rect kick_sweep_plot_cell(const struct kick_sweep_plot_layout *L,
 
 static void draw_page(struct kick_canvas *c, const struct fig *f)
 {
-    const struct kick_theme *th = f->th;
-    double s = f->page_s;
     const char *title = f->d->title && f->d->title[0] ? f->d->title : "kick sweep";
-    kick_text_fit(c, KICK_FACE_BOLD, th->font.title * s, f->title_r.x, f->title_r.y, KICK_LEFT,
-                  KICK_TOP, th->color.title, title, f->title_r.w);
-    kick_text_fit(c, KICK_FACE_REGULAR, th->font.label * s, f->sub_r.x, f->sub_r.y, KICK_LEFT,
-                  KICK_TOP, th->color.muted, f->d->subtitle ? f->d->subtitle : "", f->sub_r.w);
-    if (th->line.rule > 0)
-        kick_canvas_line(c, f->title_r.x, f->rule_y, f->title_r.x + f->title_r.w, f->rule_y,
-                         th->line.rule * s, KICK_CAP_BUTT, th->color.rule);
+    kick_title_bar_draw(c, &f->bar, f->th, f->page_s, title, f->d->subtitle);
 }
 
 static double luminance(struct kick_color c)
@@ -1375,8 +1291,8 @@ static double draw_rows(struct kick_canvas *c, const struct fig *f, const struct
     double s = sc(f), fs = th->font.legend * s, lh = kick_text_line_height(KICK_FACE_REGULAR, fs);
     double sw = 1.9 * fs, sh = 1.3 * fs, tx = x + sw + 0.6 * fs, y0 = y;
     for (int k = 0; k < n; k++) {
-        char lines[WRAP_MAX][WRAP_LEN];
-        int nl = wrap(KICK_FACE_REGULAR, fs, items[k].text, x + w - tx, lines, 3);
+        char lines[4][KICK_WRAP_LEN];
+        int nl = kick_text_wrap(KICK_FACE_REGULAR, fs, items[k].text, x + w - tx, lines, 3);
         double rh = fmax(sh, nl * lh);
         if (draw) {
             draw_swatch(c, f, &items[k], x, y + 0.5 * (rh - sh), sw, sh);
@@ -1400,10 +1316,10 @@ static void draw_panel(struct kick_canvas *c, struct fig *f, int draw)
     double s = sc(f), label_fs = th->font.label * s, tick_fs = th->font.tick * s;
     double leg_fs = th->font.legend * s, tl = th->line.tick_length * s, pad = 0.45 * tick_fs;
     double y = P->y;
-    char lines[WRAP_MAX][WRAP_LEN];
+    char lines[4][KICK_WRAP_LEN];
     /* The measure: its name, and what it is. */
-    int nl = wrap(KICK_FACE_BOLD, label_fs, f->p->values.label ? f->p->values.label : "", P->w, lines,
-                  2);
+    int nl = kick_text_wrap(KICK_FACE_BOLD, label_fs,
+                            f->p->values.label ? f->p->values.label : "", P->w, lines, 2);
     for (int j = 0; j < nl; j++) {
         if (draw)
             kick_text_fit(c, KICK_FACE_BOLD, label_fs, P->x, y, KICK_LEFT, KICK_TOP, th->color.text,
@@ -1413,7 +1329,7 @@ static void draw_panel(struct kick_canvas *c, struct fig *f, int draw)
     char about[300];
     snprintf(about, sizeof about, "%s%s", f->p->values.about ? f->p->values.about : "",
              f->L.log_scale ? " (log scale)" : "");
-    nl = wrap(KICK_FACE_REGULAR, leg_fs, about, P->w, lines, 3);
+    nl = kick_text_wrap(KICK_FACE_REGULAR, leg_fs, about, P->w, lines, 3);
     for (int j = 0; j < nl; j++) {
         if (draw)
             kick_text_fit(c, KICK_FACE_REGULAR, leg_fs, P->x, y, KICK_LEFT, KICK_TOP, th->color.muted,
@@ -1709,16 +1625,17 @@ static void draw(struct kick_canvas *c, struct fig *f)
     }
 }
 
-/* The page and its panels, one after the other (each panel lays the figure
- * out anew), as a kick_canvas_draw_fn. */
-struct page {
+/* What paint draws: the figure, and where each panel is laid out. */
+struct paint_job {
     struct fig *f;
     const struct kick_figure *d;
 };
 
+/* The title bar and the panels, one after the other (each panel lays the
+ * figure out anew), as a kick_canvas_draw_fn. */
 static int paint(struct kick_canvas *c, const void *ctx, char *err, size_t errlen)
 {
-    const struct page *pg = ctx;
+    const struct paint_job *pg = ctx;
     draw_page(c, pg->f);
     for (size_t k = 0; k < pg->d->n_panels; k++) {
         if (k > 0 && fig_init(pg->f, pg->d, k, err, errlen))
@@ -1743,14 +1660,14 @@ int kick_sweep_plot_render(const struct kick_figure *d, uint8_t *rgba, char *err
         free(f);
         return -1;
     }
-    const struct page pg = {f, d};
+    const struct paint_job pg = {f, d};
     const int rc = kick_canvas_paint(f->L.w, f->L.h, f->th->color.background, paint, &pg, rgba,
                                      err, errlen);
     free(f);
     return rc;
 }
 
-/* kick_sweep_plot_render as a kick_plot_render_fn. */
+/* kick_sweep_plot_render as a kick_render_fn. */
 static int render_figure(const void *d, uint8_t *rgba, char *err, size_t errlen)
 {
     return kick_sweep_plot_render(d, rgba, err, errlen);
@@ -1760,6 +1677,6 @@ int kick_sweep_plot_png(const struct kick_figure *d, const char *dir, char *err,
 {
     if (check(d, err, errlen))
         return -1;
-    return kick_plot_png(render_figure, d, d->w, d->h, d->compression, dir,
-                         KICK_FILE_SWEEP_PNG, err, errlen);
+    return kick_render_figure_png(render_figure, d, d->w, d->h, d->compression, dir,
+                                  KICK_FILE_SWEEP_PNG, err, errlen);
 }

@@ -21,10 +21,23 @@
 # analysis/ (src/render/render.h says why), but it may include io/paths.h
 # (output names, a header that includes nothing).
 # Any layer may include the generated kick_config.h (what the build has).
-# Prints every include that breaks the rule and exits 1 if there was one.
+#
+# Within a folder, its files' includes form no circle: a file X.c and its
+# header X.h are one part X, which uses part Y when either includes Y.h,
+# and no part uses itself through others (so render.c may use the scene,
+# but the scene not render.h, and plot.c, below the scene, not render.h).
+# A table of kinds with one file each (model/drive_*.c, render/picture_*.c)
+# keeps to it by declaring its rows in the table's header, as drive.h does.
+# One circle is known and allowed until its types move:
+# analysis/measures <-> analysis/sweep (the measures read struct
+# kick_sweep_cell, the cell holds the measures' enum).
+# Prints every include that breaks a rule and exits 1 if there was one.
 root=${1:-.}
 order="model sim lesson analysis media render figure io cli"
+allowed_circles="analysis/measures analysis/sweep"
 status=0
+edges=$(mktemp) || exit 1
+trap 'rm -f "$edges"' EXIT
 # rank NAME: sets r to NAME's place in the order (0 lowest), -1 when not a layer
 rank() { r=-1; i=0; for l in $order; do [ "$l" = "$1" ] && r=$i; i=$((i + 1)); done; }
 for dir in "$root"/src/*/; do
@@ -53,6 +66,10 @@ for dir in "$root"/src/*/; do
         status=1
         continue
       fi
+      if [ "$to" = "$layer" ]; then # a part of this folder: for the circles below
+        part=${f##*/}; part=${part%.*}; used=${inc##*/}; used=${used%.h}
+        [ "$part" = "$used" ] || echo "$layer/$part $layer/$used" >>"$edges"
+      fi
       if [ "$layer" = render ] && [ "$to" = analysis ]; then
         echo "src/$layer/${f##*/}:$line: includes $inc: render draws from plain descriptions and includes nothing of analysis"
         status=1
@@ -68,6 +85,30 @@ $hits
 EOF_HITS
   done
 done
+# Circles among a folder's parts: a depth-first walk from each part prints
+# every circle it closes, but one whose parts are all allowed.
+circles=$(awk -v allowed="$allowed_circles" '
+  { use[$1] = use[$1] " " $2; part[$1]; part[$2] }
+  function walk(u,   n, a, i, v, j, s, ok) {
+    state[u] = 1; path[++depth] = u
+    n = split(use[u], a, " ")
+    for (i = 1; i <= n; i++) {
+      v = a[i]
+      if (state[v] == 1) {
+        s = v; ok = index(" " allowed " ", " " v " ") > 0
+        for (j = depth; j >= 1 && path[j] != v; j--) {
+          s = path[j] " -> " s; ok = ok && index(" " allowed " ", " " path[j] " ") > 0
+        }
+        if (!ok) print v " -> " s
+      } else if (!state[v]) walk(v)
+    }
+    depth--; state[u] = 2
+  }
+  END { for (u in part) if (!state[u]) walk(u) }' "$edges")
+if [ -n "$circles" ]; then
+  echo "$circles" | sed 's#^#src/: a circle of includes: #; s#$# (move what both need into a header below them)#'
+  status=1
+fi
 # The simulator reads no picture setting: no code of src/sim/*.c says
 # render.X (sim/params.h defines them, for the layers above).
 hits=$(grep -n 'render\.[a-z_]' "$root"/src/sim/*.c | grep -v '^[^:]*:[0-9]*:[[:space:]]*\(/\*\|\*\)')
