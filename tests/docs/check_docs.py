@@ -8,6 +8,8 @@
   `tests/analysis/`, `src/model/drive_*.c`, `model/drive.h` from src/, or a source
   file by its name, `drive_hip.c`) exists, so a file that moves takes its
   documentation with it.
+- Every identifier with an underscore a document names in backticks (`kick_drives_init`,
+  `drive_table`) is a word of the code.
 - Every comment in src/ and tests/ that cites a document by section
   (docs/design.md, "Output (stable)") names a heading that document has, and none
   cites a design.md that is not docs/design.md.
@@ -104,10 +106,37 @@ for page in pages:
         p = m.group(1)
         if not glob.glob("src/" + p) and not glob.glob(p):
             fail("%s: names `%s`, which is not in src/" % (page, p))
+    made_up = [w.lower() for m in re.finditer(r"<!--\s*hypothetical:([^>]*)-->", text)
+               for w in re.split(r"[\s,]+", m.group(1)) if w]
     for m in SRC_NAME.finditer(text):
         name = m.group(1)
+        if any(w in name.lower() for w in made_up):
+            continue
         if not any(re.fullmatch(name.replace(".", r"\.").replace("*", r"\w*"), s) for s in sources):
             fail("%s: names `%s`, which is no file of src/ or tests/" % (page, name))
+
+# identifiers named in backticks (`kick_drives_init`, `drive_table`, `limits[]`): every
+# one with an underscore is a word of the code, so a renamed function takes its
+# documentation with it. A document's examples of what a reader would add (a drive
+# `[ankle]`) are declared in it as <!-- hypothetical: ankle gait --> and not looked for.
+code_files = (glob.glob("src/**/*.[ch]", recursive=True) + glob.glob("tests/**/*.[ch]", recursive=True)
+              + glob.glob("tests/**/*.py", recursive=True) + glob.glob("tests/**/*.sh", recursive=True)
+              + glob.glob("**/meson.build", recursive=True) + glob.glob(".ci/*"))
+words = set()
+for f in code_files:
+    if os.path.isfile(f):
+        words |= set(re.findall(r"\w+", read(f)))
+IDENT = re.compile(r"`(?:struct |enum )?([A-Za-z_]\w*_\w*)(?:\[\]|\(\))?`")
+for page in pages:
+    text = read(page)
+    made_up = [w.lower() for m in re.finditer(r"<!--\s*hypothetical:([^>]*)-->", text)
+               for w in re.split(r"[\s,]+", m.group(1)) if w]
+    for m in IDENT.finditer(text):
+        name = m.group(1)
+        if any(w in name.lower() for w in made_up):
+            continue
+        if name not in words:
+            fail("%s: names `%s`, which is no word of the code" % (page, name))
 
 # section citations in comments
 CITE = re.compile(r"((?:docs/)?[\w-]+\.md)[,:]?\s*\(?\s*\"([^\"]+)\"")
