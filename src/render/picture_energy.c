@@ -332,6 +332,10 @@ static void draw_energy(struct kick_canvas *c, struct kick_scene *sc, size_t run
             bar(c, &pl, x - 0.5 * bw, x + 0.5 * bw, st->impact_loss / eu, th->color.impulse);
         }
     }
+    if (tr->n_strikes == 0) /* an empty chart would read as a loss of nothing */
+        kick_text_draw(c, KICK_FACE_REGULAR, th->font.label * s, pl.area.x + 0.5 * pl.area.w,
+                       pl.area.y + 0.5 * pl.area.h, KICK_CENTER, KICK_MIDDLE, th->color.muted,
+                       "no heel strike, so no step to account for", NULL);
 
     /* The first strike's energy per mass. */
     kick_plot_frame(c, &pm);
@@ -357,11 +361,23 @@ static void draw_energy(struct kick_canvas *c, struct kick_scene *sc, size_t run
         kick_text_draw(c, KICK_FACE_REGULAR, th->font.label * s, pm.area.x + 0.5 * pm.area.w,
                        pm.area.y + 0.5 * pm.area.h, KICK_CENTER, KICK_MIDDLE, th->color.muted,
                        "no heel strike in this run", NULL);
-    /* Why the pin costs: its note under the chart. */
-    static const char note[] =
-        "Compare each mass's bars to see whose velocity the strike changes most. The pin of "
-        "the new stance foot stops its rebound (\u03b7 times its landing speed): the more "
-        "the foot bounces, the more the pin takes, so \u03b7 = 1 loses the most.";
+    /* Why the pin costs: its note under the chart, with what it took in
+     * this run (a lesson compares runs; the note answers none of them). */
+    char note[400];
+    int n_note = snprintf(note, sizeof note,
+                          "Compare each mass's bars to see whose velocity the strike changes "
+                          "most. The pin of the new stance foot stops its rebound (\u03b7 times "
+                          "its landing speed)");
+    if (tr->n_strikes > 0 && n_note > 0 && (size_t)n_note < sizeof note) {
+        const struct kick_strike *st = &tr->strikes[0];
+        char eta[32], took[32];
+        snprintf(eta, sizeof eta, "%g", pp->impact.restitution);
+        kick_picture_number(took, sizeof took, (st->ke_free[1] - st->ke_post[1]) / eu, 3);
+        snprintf(note + n_note, sizeof note - (size_t)n_note,
+                 ": here, with \u03b7 = %s, it took %s %s.", eta, took, eunit);
+    } else if (n_note > 0 && (size_t)n_note + 1 < sizeof note) {
+        snprintf(note + n_note, sizeof note - (size_t)n_note, ".");
+    }
     double nfs = th->font.legend * s;
     double lh = kick_text_line_height(KICK_FACE_REGULAR, nfs);
     double ny = L.masses.y + L.masses.h - masses_note_h(sc) + 0.1 * lh;
