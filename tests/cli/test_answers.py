@@ -44,8 +44,8 @@ import tempfile
 COMMENT = re.compile(r"<!--(.*?)-->", re.S)
 # Lessons whose answer key is still to be written (issue 32): each is listed
 # when the test runs; every other lesson must have one.
-KEYLESS = {"01-double-pendulum", "03-heel-strike", "04-actuated-gait", "05-when-and-where",
-           "06-downhill", "07-reading-critically", "08-push-off", "09-feedback"}
+KEYLESS = {"05-when-and-where",
+           "06-downhill", "08-push-off", "09-feedback"}
 WORD = re.compile(r"[0-9A-Za-z_.%+\-]+$")
 
 
@@ -145,7 +145,7 @@ class Outputs:
                   any=any, all=all, int=int, float=float, str=str, isnan=math.isnan,
                   count=lambda xs: sum(1 for x in xs if x), mean=lambda xs: sum(xs) / len(xs),
                   sqrt=math.sqrt, cos=math.cos, sin=math.sin, tan=math.tan, atan=math.atan,
-                  pi=math.pi, nan=math.nan, hypot=math.hypot)
+                  pi=math.pi, nan=math.nan, hypot=math.hypot, log=math.log, exp=math.exp)
         return ns
 
 
