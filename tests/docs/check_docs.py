@@ -10,6 +10,7 @@
   documentation with it.
 - Every identifier with an underscore a document names in backticks (`kick_drives_init`,
   `drive_table`) is a word of the code.
+- docs/design.md gives every CSV header the code writes (`kick_*_header`) exactly.
 - Every comment in src/ and tests/ that cites a document by section
   (docs/design.md, "Output (stable)") names a heading that document has, and none
   cites a design.md that is not docs/design.md.
@@ -137,6 +138,16 @@ for page in pages:
             continue
         if name not in words:
             fail("%s: names `%s`, which is no word of the code" % (page, name))
+
+# the stable headers: each `const char kick_NAME_header[]` of the code is in
+# docs/design.md, "Output (stable)", exactly
+design = read("docs/design.md")
+for f in glob.glob("src/**/*.c", recursive=True):
+    for m in re.finditer(r"const char (kick_\w+_header)\[\]\s*=\s*((?:\s*\"[^\"]*\")+)\s*;", read(f)):
+        header = "".join(re.findall(r'"([^"]*)"', m.group(2)))
+        if "`%s`" % header not in design:
+            fail("docs/design.md: %s (%s) is `%s`, which the Output section does not give"
+                 % (m.group(1), f, header))
 
 # section citations in comments
 CITE = re.compile(r"((?:docs/)?[\w-]+\.md)[,:]?\s*\(?\s*\"([^\"]+)\"")
