@@ -2,11 +2,13 @@
 #include "analysis/measures.h"
 
 #include <errno.h>
+#include <limits.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "analysis/sweep.h"
+#include "lesson/integer.h"
 
 /* ---- CSV cells ----------------------------------------------------------- */
 
@@ -44,9 +46,7 @@ static double steps_value(const struct kick_sweep_cell *c) { return (double)c->s
 static void steps_write(FILE *f, const struct kick_sweep_cell *c) { fprintf(f, ",%d", c->steps); }
 static int steps_read(char *const *v, struct kick_sweep_cell *c)
 {
-    char *end;
-    c->steps = (int)strtol(v[0], &end, 10);
-    return *end == '\0' ? 0 : -1;
+    return kick_int_parse_int(v[0], 0, INT_MAX, &c->steps) == KICK_INT_OK ? 0 : -1;
 }
 
 /* enum kick_outcome, -1 settings refused, -2 no gait. */

@@ -15,6 +15,7 @@
 #include "analysis/settle.h"
 #include "analysis/start.h"
 #include "analysis/stride.h"
+#include "lesson/integer.h"
 #include "sim/sim.h"
 
 /* a lesson may list every measure, and the result holds them all */
@@ -58,25 +59,23 @@ static void fnv_num(uint64_t *h, double v)
     fnv(h, buf);
 }
 
-/* Of every setting a cell's result depends on (not [render]) and the grid. */
+/* Of every setting a cell's result depends on and the grid: each setting
+ * of the key table (lesson/keys.c) but [render]'s, as its text, so a
+ * setting added to the table is in it without being listed here again. */
 static uint64_t fingerprint(const struct kick_params *p, const struct kick_sweep_result *r)
 {
     uint64_t h = 14695981039346656037ull;
-    const double nums[] = {
-        p->model.hip_mass, p->model.foot_mass, p->model.leg_length, p->model.gravity,
-        p->model.slope, p->model.equations, p->impact.restitution, p->events.scuffing,
-        p->events.min_step, p->events.max_step_time, p->actuation.profile,
-        p->actuation.amplitude, p->actuation.omega, p->actuation.phase,
-        p->actuation.delay, p->actuation.width, p->actuation.legs, p->solver.rtol,
-        p->solver.atol, p->solver.max_time, p->solver.max_steps, p->run.phi1, p->run.dphi1, p->run.phi2,
-        p->run.dphi2, p->run.steps, p->run.duration, p->run.start, r->start,
-        r->n_axes, r->n_measures, p->events.backward, p->pushoff.impulse,
-        p->pushoff.timing, p->hip.stiffness, p->hip.rest_angle, p->hip.torque,
-        p->hip.delay, p->hip.width, p->feedback.setting, p->feedback.gain_alpha,
-        p->feedback.gain_dphi1, p->feedback.gain_dphi2, p->feedback.target.fixpoint,
-        p->feedback.target.value[0], p->feedback.target.value[1],
-        p->feedback.target.value[2], p->feedback.min, p->feedback.max,
-    };
+    size_t nk;
+    const struct kick_key_doc *k = kick_key_docs(&nk);
+    for (size_t i = 0; i < nk; i++) {
+        char v[256];
+        if (!strcmp(k[i].section, "render") || kick_params_format(p, i, v, sizeof v) != 0)
+            continue;
+        fnv(&h, k[i].section);
+        fnv(&h, k[i].key);
+        fnv(&h, v);
+    }
+    const double nums[] = {r->start, r->n_axes, r->n_measures};
     for (size_t i = 0; i < sizeof nums / sizeof nums[0]; i++)
         fnv_num(&h, nums[i]);
     for (int a = 0; a < 2; a++) {
@@ -664,27 +663,64 @@ static int split_fields(char *line, char **fields, int max)
 
 #define MAX_FIELDS (4 + 2 + KICK_MEASURE_COUNT + KICK_SWEEP_ALPHA)
 
+/* Steps *at past TEXT when it starts there. 0, or -1. */
+static int take_text(const char **at, const char *text)
+{
+    const size_t n = strlen(text);
+    if (strncmp(*at, text, n) != 0)
+        return -1;
+    *at += n;
+    return 0;
+}
+
+/* A whole number lo..hi at *at (its digits, lesson/integer.h), stepped past. */
+static int take_whole(const char **at, long long lo, long long hi, long long *v)
+{
+    const size_t n = strspn(*at, "0123456789");
+    if (kick_int_parse_n(*at, n, lo, hi, v) != KICK_INT_OK)
+        return -1;
+    *at += n;
+    return 0;
+}
+
+/* Sixteen hexadecimal digits at *at (a fingerprint), stepped past. */
+static int take_hex64(const char **at, unsigned long long *v)
+{
+    *v = 0;
+    for (int i = 0; i < 16; i++) {
+        const char c = (*at)[i];
+        const int d = c >= '0' && c <= '9' ? c - '0' : c >= 'a' && c <= 'f' ? c - 'a' + 10 : -1;
+        if (d < 0)
+            return -1;
+        *v = *v << 4 | (unsigned long long)d;
+    }
+    *at += 16;
+    return 0;
+}
+
 int kick_sweep_read_shard(FILE *f, const char *shown, int k, int n, struct kick_sweep_result *r,
                           unsigned char *seen, char *err, size_t errlen)
 {
     char line[8192], want[8192];
-    int kk, nn;
-    size_t cells;
+    long long kk, nn, cells;
     unsigned long long fpr;
-    if (!fgets(line, sizeof line, f)
-        || sscanf(line, "# kick sweep shard %d of %d, cells %zu, settings %llx", &kk, &nn,
-                  &cells, &fpr) != 4) {
+    const char *at = line;
+    if (!fgets(line, sizeof line, f) || take_text(&at, "# kick sweep shard ")
+        || take_whole(&at, 1, KICK_SWEEP_MAX_SHARDS, &kk) || take_text(&at, " of ")
+        || take_whole(&at, kk, KICK_SWEEP_MAX_SHARDS, &nn) || take_text(&at, ", cells ")
+        || take_whole(&at, 0, KICK_SWEEP_MAX_CELLS, &cells) || take_text(&at, ", settings ")
+        || take_hex64(&at, &fpr) || take_text(&at, "\n") || *at) {
         snprintf(err, errlen, "%s: not a kick sweep shard (its first line is not "
-                              "`# kick sweep shard K of N, ...`)", shown);
+                              "`# kick sweep shard K of N, cells C, settings F`)", shown);
         return -1;
     }
     if (kk != k || nn != n) {
-        snprintf(err, errlen, "%s says it is shard %d of %d", shown, kk, nn);
+        snprintf(err, errlen, "%s says it is shard %lld of %lld", shown, kk, nn);
         return -1;
     }
-    if (cells != r->n_cells || fpr != (unsigned long long)r->fingerprint) {
+    if ((size_t)cells != r->n_cells || fpr != (unsigned long long)r->fingerprint) {
         snprintf(err, errlen,
-                 "%s was computed from other settings or another grid (%zu cells, settings "
+                 "%s was computed from other settings or another grid (%lld cells, settings "
                  "%016llx; the lesson now gives %zu cells, settings %016llx): compute that "
                  "shard again",
                  shown, cells, fpr, r->n_cells, (unsigned long long)r->fingerprint);
@@ -715,38 +751,41 @@ int kick_sweep_read_shard(FILE *f, const char *shown, int k, int n, struct kick_
         int want_fields = 2 + r->n_axes;
         for (int m = 0; m < KICK_MEASURE_COUNT; m++)
             want_fields += kick_measure_info((enum kick_measure)m)->columns;
-        char *end;
-        const unsigned long long i = strtoull(fl[0], &end, 10);
-        if (nf != want_fields || *end || i >= r->n_cells
-            || kick_sweep_shard_of(r, (size_t)i, n) != k - 1) {
+        long long cell = -1;
+        if (nf == want_fields)
+            kick_int_parse(fl[0], 0, (long long)r->n_cells - 1, &cell);
+        const size_t i = (size_t)cell;
+        if (cell < 0 || kick_sweep_shard_of(r, i, n) != k - 1) {
             snprintf(err, errlen, "%s: row %zu is not a row of this shard", shown, rows + 1);
             return -1;
         }
         if (seen[i]) {
-            snprintf(err, errlen, "%s: cell %llu appears twice", shown, i);
+            snprintf(err, errlen, "%s: cell %zu appears twice", shown, i);
             return -1;
         }
         const int idx[2] = {(int)(i % (size_t)r->axis[0].count),
                             (int)(i / (size_t)r->axis[0].count)};
         for (int a = 0; a < r->n_axes; a++)
             if (strcmp(fl[2 + a], r->axis[a].text[idx[a]]) != 0) {
-                snprintf(err, errlen, "%s: cell %llu has %s = %s, the grid says %s", shown, i,
+                snprintf(err, errlen, "%s: cell %zu has %s = %s, the grid says %s", shown, i,
                          r->axis[a].key, fl[2 + a], r->axis[a].text[idx[a]]);
                 return -1;
             }
         struct kick_sweep_cell c;
         memset(&c, 0, sizeof c);
         char **v = fl + 2 + r->n_axes;
-        int ok = 1;
-        c.n_alpha = atoi(fl[1]);
+        const char *bad =
+            kick_int_parse_int(fl[1], 0, KICK_SWEEP_ALPHA, &c.n_alpha) == KICK_INT_OK ? NULL
+                                                                               : "n_alpha";
         for (int m = 0; m < KICK_MEASURE_COUNT; m++) {
             const struct kick_measure_info *mi = kick_measure_info((enum kick_measure)m);
-            ok &= mi->read(v, &c) == 0;
+            if (mi->read(v, &c) != 0 && !bad)
+                bad = mi->name;
             v += mi->columns;
         }
-        ok &= c.n_alpha >= 0 && c.n_alpha <= KICK_SWEEP_ALPHA;
-        if (!ok) {
-            snprintf(err, errlen, "%s: cell %llu has a value that is not a number", shown, i);
+        if (bad) {
+            snprintf(err, errlen, "%s: cell %zu has a %s that is not one kick writes: compute "
+                                  "that shard again", shown, i, bad);
             return -1;
         }
         r->cells[i] = c;

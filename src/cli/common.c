@@ -9,6 +9,7 @@
 
 #include "io/outdir.h"
 #include "io/paths.h"
+#include "lesson/integer.h"
 
 volatile sig_atomic_t kick_stop_signal = 0;
 
@@ -49,6 +50,16 @@ int kick_cli_usage_error(const char *usage, const char *fmt, const char *arg)
     fprintf(stderr, fmt, arg);
     fprintf(stderr, "\n\n%s", usage);
     return KICK_EXIT_USAGE;
+}
+
+int kick_cli_int_option(const char *usage, const char *opt, const char *v, int lo, int hi,
+                        int *out)
+{
+    if (kick_int_parse_int(v, lo, hi, out) == KICK_INT_OK)
+        return 0;
+    char what[160];
+    snprintf(what, sizeof what, "%s needs a whole number from %d to %d, not `%%s`", opt, lo, hi);
+    return kick_cli_usage_error(usage, what, v);
 }
 
 int kick_cli_add_set(struct kick_cli_sets *s, const char *v)

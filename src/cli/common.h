@@ -28,6 +28,14 @@ int kick_cli_wants_help(int argc, char **argv);
 /* Prints `kick: ` FMT (with ARG) and USAGE to stderr; returns KICK_EXIT_USAGE. */
 int kick_cli_usage_error(const char *usage, const char *fmt, const char *arg);
 
+#define KICK_CLI_MAX_JOBS 1024 /* --jobs N */
+
+/* Reads option OPT's value V as a whole number lo..hi (lesson/integer.h)
+ * into *out. 0, or the usage error printed with USAGE and KICK_EXIT_USAGE
+ * returned ("--jobs needs a whole number from 1 to 1024, not `1abc`"). */
+int kick_cli_int_option(const char *usage, const char *opt, const char *v, int lo, int hi,
+                        int *out);
+
 /* The --set SECTION.KEY=VALUE overrides of one command line. */
 #define KICK_CLI_MAX_SETS 256 /* enough to give every setting of a summary.txt back */
 struct kick_cli_sets {

@@ -425,7 +425,7 @@ int kick_cmd_run(int argc, char **argv)
 {
     struct run_opts o = {.only_run = NULL, .out = "out", .frames = 1, .sets = {.n = 0}};
     const char *lessons[64];
-    int n = 0;
+    int n = 0, jobs = 1;
 
     if (kick_cli_wants_help(argc, argv)) {
         fputs(usage_run, stdout);
@@ -448,8 +448,8 @@ int kick_cmd_run(int argc, char **argv)
                 continue;
             else if (!strcmp(a, "--out"))
                 o.out = v;
-            else if (atoi(v) < 1)
-                return kick_cli_usage_error(usage_run, "--jobs needs a positive number, not `%s`", v);
+            else if (kick_cli_int_option(usage_run, "--jobs", v, 1, KICK_CLI_MAX_JOBS, &jobs))
+                return KICK_EXIT_USAGE;
         } else if (a[0] == '-') {
             return kick_cli_usage_error(usage_run, "unknown option `%s`", a);
         } else if (n < 64) {

@@ -15,6 +15,7 @@
 #include "io/outdir.h"
 #include "io/paths.h"
 #include "io/sweep_files.h"
+#include "lesson/integer.h"
 #include "lesson/lesson.h"
 
 static const char usage_sweep[] =
@@ -32,7 +33,7 @@ static const char usage_sweep[] =
     "  --sweep NAME only the sweep [sweep NAME]\n"
     "  --jobs N     cells computed at once (default: the number of cores)\n"
     "  --shard K/N  compute only the K-th of N interleaved slices of the cells\n"
-    "               (cell i when i mod N = K - 1) and write\n"
+    "               (cell i when i mod N = K - 1; N <= 100000) and write\n"
     "               OUT/<lesson>/sweep-shards/K-of-N/sweep-K-of-N.csv\n"
     "  --merge      combine the N shards (all must be there, from the same settings)\n"
     "               into OUT/<lesson>/sweep/sweep.csv and sweep.png\n"
@@ -44,12 +45,18 @@ static const char usage_sweep[] =
     "          for k in 1 2 3 4; do kick sweep L.lesson --shard $k/4; done; "
     "kick sweep L.lesson --merge\n";
 
+/* --shard K/N: 1 <= K <= N <= KICK_SWEEP_MAX_SHARDS. */
 static int parse_shard(const char *v, int *k, int *n)
 {
-    int used = 0;
-    if (sscanf(v, "%d/%d%n", k, n, &used) != 2 || v[used] != '\0')
+    const char *slash = strchr(v, '/');
+    long long kk, nn;
+    if (!slash
+        || kick_int_parse_n(v, (size_t)(slash - v), 1, KICK_SWEEP_MAX_SHARDS, &kk) != KICK_INT_OK
+        || kick_int_parse(slash + 1, kk, KICK_SWEEP_MAX_SHARDS, &nn) != KICK_INT_OK)
         return -1;
-    return *n >= 1 && *k >= 1 && *k <= *n && *n <= 100000 ? 0 : -1;
+    *k = (int)kk;
+    *n = (int)nn;
+    return 0;
 }
 
 static void print_sweep_summary(const struct kick_sweep_result *r, size_t computed)
@@ -188,15 +195,13 @@ int kick_cmd_sweep(int argc, char **argv)
             } else if (!strcmp(a, "--sweep")) {
                 only = v;
             } else if (!strcmp(a, "--jobs")) {
-                char *end;
-                long j = strtol(v, &end, 10);
-                if (*end || j < 1 || j > 1024)
-                    return kick_cli_usage_error(usage_sweep, "--jobs needs a number 1..1024, not `%s`",
-                                       v);
-                jobs = (int)j;
+                if (kick_cli_int_option(usage_sweep, "--jobs", v, 1, KICK_CLI_MAX_JOBS, &jobs))
+                    return KICK_EXIT_USAGE;
             } else if (parse_shard(v, &shard, &shards)) {
-                return kick_cli_usage_error(usage_sweep, "--shard needs K/N with 1 <= K <= N, not `%s`",
-                                   v);
+                char what[128];
+                snprintf(what, sizeof what, "--shard needs K/N, whole numbers with 1 <= K <= N "
+                                            "<= %d, not `%%s`", KICK_SWEEP_MAX_SHARDS);
+                return kick_cli_usage_error(usage_sweep, what, v);
             }
         } else if (!strcmp(a, "--merge")) {
             merge = 1;
@@ -274,9 +279,10 @@ static int run_sweep(const char *lesson, const struct kick_lesson *L, const stru
     if (merge) {
         int n = 0;
         printf("%s/%s: merging the sweep's shards\n", L->stem, result_dir);
-        if (kick_read_sweep_shards(out, L->stem, sw->name, &r, &n, err, sizeof err)) {
+        if (kick_read_sweep_shards(out, L->stem, sw->name, &r, &n, &kick_stop_signal, err,
+                                   sizeof err)) {
             fprintf(stderr, "kick: %s\n", err);
-            status = KICK_EXIT_FAILED;
+            status = kick_stop_signal ? kick_cli_interrupted_status() : KICK_EXIT_FAILED;
         } else {
             print_sweep_summary(&r, 0);
             status = write_sweep_folder(L, sw, &run->params, &r, out, 0, 0);

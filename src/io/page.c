@@ -10,6 +10,7 @@
 
 #include <dirent.h>
 #include <fcntl.h>
+#include <limits.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -22,6 +23,7 @@
 #include "io/page_assets.h"
 #include "io/page_file.h"
 #include "io/paths.h"
+#include "lesson/integer.h"
 
 #define MAX_KV 256          /* summary.txt lines kept */
 #define MAX_FIX 16          /* fixpoint.csv columns kept */
@@ -129,14 +131,17 @@ static long count_frames(int dirfd, const char *name)
     long count = 0, last = 0;
     const struct dirent *e;
     while ((e = readdir(d))) {
-        char tail[8];
-        long k;
-        int used = 0;
-        if (sscanf(e->d_name, "frame_%ld%7s%n", &k, tail, &used) == 2 && !strcmp(tail, ".png")
-            && e->d_name[used] == '\0' && k >= 1 && strlen(e->d_name) >= 15) {
+        /* frame_NNNNN.png: five digits or more, from 1 */
+        if (strncmp(e->d_name, "frame_", 6) != 0)
+            continue;
+        const char *digits = e->d_name + 6;
+        const size_t nd = strspn(digits, "0123456789");
+        long long k;
+        if (nd >= 5 && !strcmp(digits + nd, ".png")
+            && kick_int_parse_n(digits, nd, 1, LONG_MAX, &k) == KICK_INT_OK) {
             count++;
             if (k > last)
-                last = k;
+                last = (long)k;
         }
     }
     closedir(d);
@@ -203,9 +208,11 @@ static void read_strikes(int run_fd, struct page_run *r)
     size_t cap = 0;
     char *line = strchr(text, '\n'); /* past the header */
     while (line && *++line) {
-        int step;
-        double t;
-        if (sscanf(line, "%d,%lf", &step, &t) == 2 && isfinite(t)) {
+        /* step,t,...: a whole number, then a number */
+        const size_t nd = strcspn(line, ",\n");
+        long long step;
+        const double t = line[nd] == ',' ? strtod(line + nd + 1, NULL) : NAN;
+        if (kick_int_parse_n(line, nd, 0, INT_MAX, &step) == KICK_INT_OK && isfinite(t)) {
             if (r->n_strikes == cap) {
                 size_t ncap = cap ? 2 * cap : 64;
                 struct strike *g = realloc(r->strikes, ncap * sizeof *g);
@@ -214,7 +221,7 @@ static void read_strikes(int run_fd, struct page_run *r)
                 r->strikes = g;
                 cap = ncap;
             }
-            r->strikes[r->n_strikes++] = (struct strike){.step = step, .t = t};
+            r->strikes[r->n_strikes++] = (struct strike){.step = (int)step, .t = t};
         }
         line = strchr(line, '\n');
     }

@@ -1,6 +1,8 @@
 /* paths.c - every output name in one place; see paths.h. */
 #include "io/paths.h"
 
+#include "lesson/integer.h"
+
 #include <stdio.h>
 #include <string.h>
 
@@ -73,10 +75,21 @@ void kick_path_shard_file(char *buf, size_t len, int k, int n)
     snprintf(buf, len, KICK_DIR_SWEEP_PREFIX "%d-of-%d.csv", k, n);
 }
 
-int kick_path_parse_shard_folder(const char *name, int *k, int *n)
+int kick_path_parse_shard_folder(const char *name, int max_n, int *k, int *n)
 {
-    int used = 0;
-    return sscanf(name, "%d-of-%d%n", k, n, &used) == 2 && name[used] == '\0' && *n > 0;
+    const char *of = strstr(name, "-of-");
+    if (!of)
+        return 0;
+    long long kk, nn;
+    const enum kick_int_read rk = kick_int_parse_n(name, (size_t)(of - name), 1, max_n, &kk);
+    const enum kick_int_read rn = kick_int_parse(of + 4, 1, max_n, &nn);
+    if (rk == KICK_INT_NOT_WHOLE || rn == KICK_INT_NOT_WHOLE)
+        return 0;
+    if (rk != KICK_INT_OK || rn != KICK_INT_OK || kk > nn)
+        return -1;
+    *k = (int)kk;
+    *n = (int)nn;
+    return 1;
 }
 
 int kick_path_reserved_run_name(const char *name, char *why, size_t n)

@@ -83,8 +83,10 @@ void kick_folder_sweep_shard(struct kick_folder *f, const char *stem, const char
 void kick_path_shard_folder(char *buf, size_t len, int k, int n);
 void kick_path_shard_file(char *buf, size_t len, int k, int n);
 
-/* 1 when NAME is a shard folder's name "K-of-N" (then *k, *n set). */
-int kick_path_parse_shard_folder(const char *name, int *k, int *n);
+/* 1 when NAME is a shard folder's name "K-of-N", whole numbers with
+ * 1 <= K <= N <= max_n (then *k, *n set); -1 when it is written so but
+ * its numbers are outside that (a split kick never makes); 0 otherwise. */
+int kick_path_parse_shard_folder(const char *name, int max_n, int *k, int *n);
 
 /* 1 when a run called NAME would share its folder OUT/<stem>/NAME with an
  * entry of the lesson level (slide, sweep, sweep-*, index.html, ...); then

@@ -13,6 +13,7 @@
 
 #include "io/outdir.h"
 #include "io/paths.h"
+#include "lesson/lesson.h"
 
 int kick_write_sweep_csv(const char *dir, const struct kick_sweep_result *r, int shard,
                          int shards, char *err, size_t errlen)
@@ -42,7 +43,8 @@ static int open_dir_at(int fd, const char *name)
 }
 
 int kick_read_sweep_shards(const char *out, const char *stem, const char *sweep,
-                           struct kick_sweep_result *r, int *shards_out, char *err, size_t errlen)
+                           struct kick_sweep_result *r, int *shards_out,
+                           volatile sig_atomic_t *stop, char *err, size_t errlen)
 {
     struct kick_folder all;
     kick_folder_sweep_shard(&all, stem, sweep, 0, 0);
@@ -61,21 +63,36 @@ int kick_read_sweep_shards(const char *out, const char *stem, const char *sweep,
                  shown, strerror(errno));
         return -1;
     }
-    /* which N: every K-of-N folder must agree */
+    /* which N: every K-of-N folder must agree, and be a split kick makes */
     int n = 0, conflict = 0;
+    char beyond[256] = ""; /* a folder name (at most 255 bytes) */
     DIR *d = fdopendir(dup(dir));
     if (d) {
         struct dirent *e;
-        while ((e = readdir(d))) {
+        while ((e = readdir(d)) && !(stop && *stop)) {
             int k, nn;
-            if (kick_path_parse_shard_folder(e->d_name, &k, &nn)) {
-                if (!n)
-                    n = nn;
-                else if (nn != n)
-                    conflict = nn;
-            }
+            const int is = kick_path_parse_shard_folder(e->d_name, KICK_SWEEP_MAX_SHARDS, &k, &nn);
+            if (is < 0 && !beyond[0])
+                memcpy(beyond, e->d_name, strlen(e->d_name) + 1);
+            if (is <= 0)
+                continue;
+            if (!n)
+                n = nn;
+            else if (nn != n)
+                conflict = nn;
         }
         closedir(d);
+    }
+    if (stop && *stop) {
+        snprintf(err, errlen, "%s: interrupted before the shards were read", shown);
+        close(dir);
+        return -1;
+    }
+    if (beyond[0]) {
+        snprintf(err, errlen, "%s/%s is not a shard kick makes (K-of-N needs 1 <= K <= N <= %d): "
+                              "remove it", shown, beyond, KICK_SWEEP_MAX_SHARDS);
+        close(dir);
+        return -1;
     }
     if (n == 0) {
         snprintf(err, errlen, "%s holds no K-of-N shard folders", shown);
@@ -94,10 +111,15 @@ int kick_read_sweep_shards(const char *out, const char *stem, const char *sweep,
         snprintf(err, errlen, "out of memory");
         return -1;
     }
-    int rc = 0;
-    char missing[512] = "";
+    int rc = 0, n_missing = 0;
+    char missing[96] = ""; /* the first 8 missing */
     size_t ml = 0;
     for (int k = 1; k <= n && rc == 0; k++) {
+        if (stop && *stop) {
+            snprintf(err, errlen, "%s: interrupted while reading the shards", shown);
+            rc = -1;
+            break;
+        }
         char name[64], file[80], path[4400];
         kick_path_shard_folder(name, sizeof name, k, n);
         kick_path_shard_file(file, sizeof file, k, n);
@@ -107,9 +129,10 @@ int kick_read_sweep_shards(const char *out, const char *stem, const char *sweep,
         if (kd >= 0)
             close(kd);
         if (fd < 0) {
-            if (ml < sizeof missing - 16)
+            if (n_missing < 8)
                 ml += (size_t)snprintf(missing + ml, sizeof missing - ml, "%s%d",
                                        ml ? ", " : "", k);
+            n_missing++;
             continue;
         }
         FILE *f = fdopen(fd, "r");
@@ -123,10 +146,12 @@ int kick_read_sweep_shards(const char *out, const char *stem, const char *sweep,
         fclose(f);
     }
     close(dir);
-    if (rc == 0 && missing[0]) {
-        snprintf(err, errlen, "%s: shard%s %s of %d %s missing: compute %s with --shard K/%d",
-                 shown, strchr(missing, ',') ? "s" : "", missing, n,
-                 strchr(missing, ',') ? "are" : "is", strchr(missing, ',') ? "them" : "it", n);
+    if (rc == 0 && n_missing) {
+        const int many = n_missing > 1;
+        snprintf(err, errlen, "%s: shard%s %s%s of %d %s missing (%d of %d): compute %s with "
+                              "--shard K/%d", shown, many ? "s" : "", missing,
+                 n_missing > 8 ? ", ..." : "", n, many ? "are" : "is", n_missing, n,
+                 many ? "them" : "it", n);
         rc = -1;
     }
     for (size_t i = 0; rc == 0 && i < r->n_cells; i++)

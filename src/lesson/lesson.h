@@ -258,6 +258,7 @@ int kick_params_format(const struct kick_params *p, size_t i, char *buf, size_t 
  * useful to the sweep and the command line. ---- */
 
 #define KICK_SWEEP_MAX_CELLS 100000 /* count_x * count_y of a [sweep] */
+#define KICK_SWEEP_MAX_SHARDS 100000 /* N of kick sweep --shard K/N and of a K-of-N folder */
 #define KICK_MAX_FRAMES 100000      /* frames one run may render */
 
 /* What kind of value a key takes. */

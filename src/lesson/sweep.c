@@ -16,6 +16,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "lesson/integer.h"
 #include "lesson/lesson.h"
 
 #define ERR_LEN 1024
@@ -100,13 +101,7 @@ int kick_lesson_sweep_axis_format(const struct kick_sweep_axis *a, int i, char *
 /* A whole number >= 1, the whole of s. */
 static int parse_count(const char *s, int *out)
 {
-    char *end;
-    errno = 0;
-    long c = strtol(s, &end, 10);
-    if (end == s || *end || errno || c < 1 || c > 1000000000L)
-        return -1;
-    *out = (int)c;
-    return 0;
+    return kick_int_parse_int(s, 1, 1000000000, out) == KICK_INT_OK ? 0 : -1;
 }
 
 /* A key written without its section: say which section has it. */

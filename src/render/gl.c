@@ -8,6 +8,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "lesson/integer.h"
+
 #define ATLAS_SIZE 2048
 #define MAX_LAYERS 16
 
@@ -234,7 +236,8 @@ int kick_gl_init(char *err, size_t errlen)
         pEnableVertexAttribArray(i);
 
     const char *ms = getenv("KICK_MSAA");
-    g.want_samples = ms ? atoi(ms) : 0;
+    if (!ms || kick_int_parse_int(ms, 0, 64, &g.want_samples) != KICK_INT_OK)
+        g.want_samples = 0;
     if (g.want_samples > 0) {
         GLint max = 0;
         glGetIntegerv(GL_MAX_SAMPLES, &max);

@@ -469,6 +469,85 @@ static void every_measure_merges_as_computed_in_every_start_mode(void **state)
     }
 }
 
+/* Another value setting I of the key table may take than P has (a number
+ * moved, another choice, three numbers for a target), set in P; 0, or -1
+ * when none was found. */
+static int change_setting(struct kick_params *p, size_t i)
+{
+    size_t nk;
+    const struct kick_key_doc *k = kick_key_docs(&nk);
+    char now[256], err[512];
+    if (kick_params_format(p, i, now, sizeof now) != 0)
+        return -1;
+    char tries[16][64];
+    size_t n = 0;
+    const int type = kick_key_lookup(k[i].section, k[i].key, NULL, 0);
+    if (type != KICK_KEY_NUMBER && type != KICK_KEY_INTEGER) { /* words, or a target */
+        const char *w = k[i].range;
+        while (*w && n < 12) {
+            const size_t len = strcspn(w, " |()");
+            if (len && len < 64) {
+                snprintf(tries[n++], 64, "%.*s", (int)len, w);
+            }
+            w += len;
+            w += strspn(w, " |()");
+        }
+        snprintf(tries[n++], 64, "0.2 -1.1 -0.3");
+    } else {
+        const double v = strtod(now, NULL);
+        const double c[] = {v * 2, v / 2, v + 1, v - 1, v + 0.01, v - 0.01, 0.5, 1e-3, 1e-6};
+        for (size_t j = 0; j < sizeof c / sizeof c[0]; j++)
+            snprintf(tries[n++], 64, "%.17g", c[j]);
+    }
+    for (size_t j = 0; j < n; j++) {
+        struct kick_params q = *p;
+        char then[256];
+        if (kick_params_set(&q, k[i].section, k[i].key, tries[j], err, sizeof err) == 0
+            && kick_params_format(&q, i, then, sizeof then) == 0 && strcmp(then, now) != 0) {
+            *p = q;
+            return 0;
+        }
+    }
+    return -1;
+}
+
+/* Every setting outside [render] is in the shards' fingerprint, so shards
+ * computed with any one of them changed do not merge (a setting added to
+ * the key table is in it without a list to extend); [render]'s are not
+ * (they change no number of a sweep). */
+static void every_setting_but_render_is_in_the_fingerprint(void **state)
+{
+    (void)state;
+    struct kick_lesson L;
+    load(&L);
+    char err[256];
+    struct kick_sweep_result r;
+    assert_int_equal(kick_sweep_prepare(&L.sweeps[0], &L.runs[0].params, "gait", &r, err,
+                                        sizeof err), 0);
+    const uint64_t base = r.fingerprint;
+    kick_sweep_result_free(&r);
+    size_t nk, tried = 0;
+    const struct kick_key_doc *k = kick_key_docs(&nk);
+    for (size_t i = 0; i < nk; i++) {
+        struct kick_params p = L.runs[0].params;
+        if (change_setting(&p, i) != 0) {
+            char v[64];
+            if (kick_params_format(&p, i, v, sizeof v) == 0)
+                fail_msg("no other value found for %s.%s", k[i].section, k[i].key);
+            continue; /* not a setting of a run ([lesson], [sweep]) */
+        }
+        assert_int_equal(kick_sweep_prepare(&L.sweeps[0], &p, "gait", &r, err, sizeof err), 0);
+        const int render = !strcmp(k[i].section, "render");
+        if (render ? r.fingerprint != base : r.fingerprint == base)
+            fail_msg("%s.%s %s the fingerprint", k[i].section, k[i].key,
+                     render ? "changes" : "does not change");
+        kick_sweep_result_free(&r);
+        tried++;
+    }
+    assert_true(tried >= 50); /* 58 settings when this was written */
+    kick_lesson_free(&L);
+}
+
 /* kick fixpoint writes docs/design.md's fixpoint.csv for the simplest walker,
  * keeps what else the run's folder holds, and fails plainly where there is
  * no gait. */
@@ -588,6 +667,7 @@ int main(void)
         cmocka_unit_test(continue_starts_each_cell_where_the_one_before_ended),
         cmocka_unit_test(shards_merge_to_the_whole),
         cmocka_unit_test(every_measure_merges_as_computed_in_every_start_mode),
+        cmocka_unit_test(every_setting_but_render_is_in_the_fingerprint),
         cmocka_unit_test(fixpoint_command),
         cmocka_unit_test(measure_words_are_the_lessons),
     };

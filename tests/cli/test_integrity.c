@@ -39,10 +39,137 @@ static void continue_shard_banner_counts_the_cells_it_computes(void **state)
     free(out);
 }
 
+/* The shard file K of N of lesson STEM's plain sweep below OUT. */
+static void shard_path(char *buf, size_t n, const char *out, const char *stem, int k, int of)
+{
+    snprintf(buf, n, "%s/%s/sweep-shards/%d-of-%d/sweep-%d-of-%d.csv", out, stem, k, of, k, of);
+}
+
+/* In shard file PATH, the value of column COL (0 = cell) of its first row
+ * replaced by VALUE. */
+static void edit_first_row(const char *path, int col, const char *value)
+{
+    char *text = slurp(path);
+    assert_non_null(text);
+    char *row = strchr(strchr(text, '\n') + 1, '\n') + 1; /* past the banner and header */
+    char *at = row;
+    for (int c = 0; c < col; c++)
+        at = strchr(at, ',') + 1;
+    const size_t old = strcspn(at, ",\n");
+    char *edited = malloc(strlen(text) + strlen(value) + 1);
+    sprintf(edited, "%.*s%s%s", (int)(at - text), text, value, at + old);
+    write_file(path, edited);
+    free(edited);
+    free(text);
+}
+
+/* A shard's numbers are whole numbers in range: a `steps` of 20 nines
+ * (strtol's LONG_MAX, then -1 as an int) or an empty one is refused with
+ * the shard and the cell named, not merged as -1 or 0. */
+static void shard_numbers_out_of_range_are_refused(void **state)
+{
+    (void)state;
+    char lesson[600], out[600], path[900], *err = NULL;
+    lesson_file(lesson, sizeof lesson, "steps", SMALL_SWEEP("initial"));
+    snprintf(out, sizeof out, "%s/steps-out", tmp_root);
+    for (int k = 1; k <= 2; k++)
+        assert_int_equal(kick(NULL, NULL, "sweep '%s' --shard %d/2 --out '%s'", lesson, k, out), 0);
+    shard_path(path, sizeof path, out, "steps", 1, 2);
+    char *good = slurp(path);
+    const char *bad[] = {"99999999999999999999", "", "-1", "12abc"};
+    for (size_t b = 0; b < sizeof bad / sizeof bad[0]; b++) {
+        write_file(path, good);
+        edit_first_row(path, 4, bad[b]); /* cell, n_alpha, model.slope, run.dphi1, steps */
+        const int st = kick(NULL, &err, "sweep '%s' --merge --out '%s'", lesson, out);
+        if (st != 1 || !strstr(err, "sweep-1-of-2.csv: cell 0 has a steps that is not one kick "
+                                    "writes"))
+            fail_msg("steps = `%s`: exit %d\n%s", bad[b], st, err);
+        free(err);
+    }
+    free(good);
+    char csv[900];
+    snprintf(csv, sizeof csv, "%s/steps/sweep/sweep.csv", out);
+    assert_int_equal(access(csv, F_OK), -1); /* nothing merged */
+}
+
+/* --merge trusts no folder name: an empty sweep-shards/1-of-2147483647 (a
+ * split --shard refuses) is named and refused at once, instead of 2^31
+ * opens of missing shards; a split of 100000 whose shards are missing says
+ * how many, quickly. */
+static void merge_refuses_a_split_beyond_the_shard_limit(void **state)
+{
+    (void)state;
+    char lesson[600], out[600], *err = NULL;
+    lesson_file(lesson, sizeof lesson, "huge", SMALL_SWEEP("initial"));
+    snprintf(out, sizeof out, "%s/huge-out", tmp_root);
+    assert_int_equal(sh(NULL, NULL, "mkdir -p '%s/huge/sweep-shards/1-of-2147483647'", out), 0);
+    int st = sh(NULL, &err, "timeout -s KILL 20 '%s' sweep '%s' --merge --out '%s'", kick_bin, lesson,
+                out);
+    if (st != 1 || !strstr(err, "sweep-shards/1-of-2147483647 is not a shard kick makes"))
+        fail_msg("exit %d\n%s", st, err);
+    free(err);
+    assert_int_equal(sh(NULL, NULL, "rm -r '%s/huge/sweep-shards' && mkdir -p "
+                                    "'%s/huge/sweep-shards/1-of-100000'", out, out), 0);
+    st = sh(NULL, &err, "timeout -s KILL 20 '%s' sweep '%s' --merge --out '%s'", kick_bin, lesson, out);
+    if (st != 1 || !strstr(err, "are missing (100000 of 100000)"))
+        fail_msg("exit %d\n%s", st, err);
+    free(err);
+}
+
+/* Options are whole numbers in range: --shard 1/4294967297 is not 1/1
+ * (which replaced the whole sweep), --jobs 1abc is not 1. */
+static void options_take_whole_numbers_in_range(void **state)
+{
+    (void)state;
+    char lesson[600], *err = NULL;
+    lesson_file(lesson, sizeof lesson, "opts", SMALL_SWEEP("initial"));
+    const char *cmds[] = {"sweep '%s' --shard 1/4294967297", "sweep '%s' --shard 1/0",
+                          "sweep '%s' --shard 2/1", "sweep '%s' --shard 1/", "sweep '%s' --jobs 1abc",
+                          "sweep '%s' --jobs 99999999999", "run '%s' --jobs 1abc --no-frames",
+                          "run '%s' --jobs 0 --no-frames"};
+    for (size_t i = 0; i < sizeof cmds / sizeof cmds[0]; i++) {
+        char args[900];
+        snprintf(args, sizeof args, cmds[i], lesson);
+        const int st = kick(NULL, &err, "%s --out '%s/opts-out'", args, tmp_root);
+        if (st != 2 || !strstr(err, "needs"))
+            fail_msg("`kick %s`: exit %d\n%s", args, st, err);
+        free(err);
+    }
+    char csv[700];
+    snprintf(csv, sizeof csv, "%s/opts-out/opts/sweep/sweep.csv", tmp_root);
+    assert_int_equal(access(csv, F_OK), -1);
+}
+
+/* Shards computed with another solver (solver.method: the numbers differ
+ * in their last digits) do not merge with these: every setting outside
+ * [render] is in the shards' fingerprint. */
+static void shards_of_another_solver_do_not_merge(void **state)
+{
+    (void)state;
+    char lesson[600], out[600], *err = NULL;
+    lesson_file(lesson, sizeof lesson, "method", SMALL_SWEEP("initial"));
+    snprintf(out, sizeof out, "%s/method-out", tmp_root);
+    assert_int_equal(kick(NULL, NULL, "sweep '%s' --shard 1/2 --out '%s'", lesson, out), 0);
+    assert_int_equal(kick(NULL, NULL, "sweep '%s' --shard 2/2 --set solver.method=dopri --out "
+                                      "'%s'", lesson, out), 0);
+    int st = kick(NULL, &err, "sweep '%s' --merge --out '%s'", lesson, out);
+    if (st != 1 || !strstr(err, "sweep-2-of-2.csv was computed from other settings"))
+        fail_msg("exit %d\n%s", st, err);
+    free(err);
+    /* render settings change no number: a shard drawn at another size merges */
+    assert_int_equal(kick(NULL, NULL, "sweep '%s' --shard 2/2 --set render.width=640 --out "
+                                      "'%s'", lesson, out), 0);
+    assert_int_equal(kick(NULL, NULL, "sweep '%s' --merge --out '%s'", lesson, out), 0);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(continue_shard_banner_counts_the_cells_it_computes),
+        cmocka_unit_test(shard_numbers_out_of_range_are_refused),
+        cmocka_unit_test(merge_refuses_a_split_beyond_the_shard_limit),
+        cmocka_unit_test(options_take_whole_numbers_in_range),
+        cmocka_unit_test(shards_of_another_solver_do_not_merge),
     };
     return cmocka_run_group_tests(tests, setup, teardown);
 }

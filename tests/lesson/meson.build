@@ -1,6 +1,7 @@
 # tests for lesson: the key table, good lessons and file-level problems, and
-# every bad lesson in bad/ (each announces its diagnostics in `; expect:` lines).
-foreach t : ['keys', 'lesson', 'bad_lessons']
+# every bad lesson in bad/ (each announces its diagnostics in `; expect:` lines),
+# and the reader of whole numbers (lesson/integer.h).
+foreach t : ['keys', 'lesson', 'bad_lessons', 'integer']
   exe = executable('test_lesson_' + t, 'test_' + t + '.c',
     dependencies : [kickcore_dep, cmocka_dep])
   test('lesson_' + t, exe, env : test_env, suite : 'lesson')
