@@ -35,7 +35,7 @@ static int converges(const struct kick_stride_map *m, const double *x, struct ki
 static int retry_starts(const struct kick_stride_map *m, const double *x0,
                         double x[N_RETRY_SCALES][KICK_STRIDE_MAX_DIM])
 {
-    double score[N_RETRY_SCALES];
+    double score[N_RETRY_SCALES] = {0}; /* set below for every j < n; cppcheck cannot see it */
     int n = 0;
     for (size_t k = 0; k < N_RETRY_SCALES; k++) {
         double y[KICK_STRIDE_MAX_DIM];
