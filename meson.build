@@ -12,14 +12,26 @@ if get_option('fuzz')
 endif
 
 m_dep = cc.find_library('m')
-thread_dep = dependency('threads')
+# The WebAssembly build (build/wasm, made by -Dlive=enabled through web/build.sh
+# with the cross file web/emscripten.ini) compiles the same sources for
+# wasm32. It has no threads: a page served without cross-origin isolation
+# has no SharedArrayBuffer, so sweeps there run one shard per web worker.
+web_target = host_machine.system() == 'emscripten'
+thread_dep = web_target ? declare_dependency() : dependency('threads')
 # Debian ships SUNDIALS with a CMake package file and no pkg-config file.
 # SUNDIALS 6 only: version 7 removed the error-handler calls (CVodeSetErrHandlerFn,
 # ERKStepSetErrHandlerFn) that sim/integrator.c uses for its messages.
-sundials_dep = dependency('SUNDIALS', method : 'cmake', version : ['>= 6.0', '< 7.0'],
-  modules : ['SUNDIALS::cvode', 'SUNDIALS::arkode', 'SUNDIALS::kinsol', 'SUNDIALS::nvecserial',
-             'SUNDIALS::sunnonlinsolfixedpoint', 'SUNDIALS::sunlinsoldense',
-             'SUNDIALS::sunmatrixdense'])
+sundials_version = ['>= 6.0', '< 7.0']
+if web_target
+  # web/build.sh describes its wasm32 SUNDIALS (the same modules) for
+  # pkg-config: meson's CMake lookup cannot run CMake with emcc.
+  sundials_dep = dependency('sundials', method : 'pkg-config', version : sundials_version)
+else
+  sundials_dep = dependency('SUNDIALS', method : 'cmake', version : sundials_version,
+    modules : ['SUNDIALS::cvode', 'SUNDIALS::arkode', 'SUNDIALS::kinsol', 'SUNDIALS::nvecserial',
+               'SUNDIALS::sunnonlinsolfixedpoint', 'SUNDIALS::sunlinsoldense',
+               'SUNDIALS::sunmatrixdense'])
+endif
 nettle_dep = dependency('nettle') # SHA-256 of the lesson in summary.txt
 lapacke_dep = dependency('lapacke', required : get_option('lapacke'))
 
@@ -33,6 +45,11 @@ inc = include_directories('src')
 # kick_config.h (made below, at configure time, so it exists before anything
 # compiles): the core reads KICK_HAVE_VIDEO from it for render.pictures.
 config_inc = include_directories('.')
+
+# kick.js, the command line for node (tests/live compares its outputs with
+# kick's): the host's files as they are (NODERAWFS), memory that grows.
+web_cli_link_args = ['-sNODERAWFS=1', '-sENVIRONMENT=node', '-sALLOW_MEMORY_GROWTH=1',
+  '-sEXIT_RUNTIME=1']
 
 subdir('src/lesson')
 subdir('src/model')
@@ -103,7 +120,13 @@ if render_src.length() > 0
     c_args : ['-DKICK_RENDER_DLOPEN=1'], link_depends : kick_render_module)
 else
   kick = executable('kick', cli_main,
-    include_directories : [inc, config_inc], dependencies : [kickcli_dep])
+    include_directories : [inc, config_inc], dependencies : [kickcli_dep],
+    link_args : web_target ? web_cli_link_args : [])
+endif
+
+# kick live: the WebAssembly build, made beside this one (web/meson.build).
+if web_target or get_option('live').enabled()
+  subdir('web')
 endif
 
 if get_option('tests')

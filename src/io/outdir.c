@@ -11,6 +11,19 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#ifdef __EMSCRIPTEN__
+/* emscripten's libc (the web build) has no renameat2: as on a file system
+ * without RENAME_EXCHANGE, kick_outdir_commit moves the old output aside. */
+#define RENAME_EXCHANGE (1 << 1)
+static int renameat2(int olddirfd, const char *oldpath, int newdirfd, const char *newpath,
+                     unsigned flags)
+{
+    (void)olddirfd, (void)oldpath, (void)newdirfd, (void)newpath, (void)flags;
+    errno = ENOSYS;
+    return -1;
+}
+#endif
+
 int kick_safe_name(const char *name)
 {
     size_t n = strlen(name);
@@ -381,7 +394,10 @@ int kick_outdir_commit(struct kick_outdir *od, char *err, size_t errlen)
         char aside[300];
         snprintf(aside, sizeof aside, "%s.old", od->tmp_name);
         rc = renameat(od->parent_fd, od->name, od->parent_fd, aside);
-        if (rc == 0) {
+        if (rc != 0 && errno == ENOENT) {
+            /* no old output to move aside */
+            rc = renameat(od->parent_fd, od->tmp_name, od->parent_fd, od->name);
+        } else if (rc == 0) {
             rc = renameat(od->parent_fd, od->tmp_name, od->parent_fd, od->name);
             if (rc == 0)
                 remove_tree_at(od->parent_fd, aside);
