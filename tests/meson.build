@@ -12,6 +12,9 @@ subdir('fuzz')
 subdir('layers')
 subdir('docs')
 subdir('page')
+if get_option('live').enabled()
+  subdir('live')
+endif
 if fs.exists('analysis/meson.build')
   subdir('analysis')
 endif

@@ -122,7 +122,8 @@ for page in pages:
 # `[ankle]`) are declared in it as <!-- hypothetical: ankle gait --> and not looked for.
 code_files = (glob.glob("src/**/*.[ch]", recursive=True) + glob.glob("tests/**/*.[ch]", recursive=True)
               + glob.glob("tests/**/*.py", recursive=True) + glob.glob("tests/**/*.sh", recursive=True)
-              + glob.glob("**/meson.build", recursive=True) + glob.glob(".ci/*"))
+              + glob.glob("**/meson.build", recursive=True) + glob.glob(".ci/*")
+              + glob.glob("web/*"))
 words = set()
 for f in code_files:
     if os.path.isfile(f):
