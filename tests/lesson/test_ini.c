@@ -9,27 +9,8 @@
 
 #include <cmocka.h>
 
+#include "ini_text.h"
 #include "lesson/ini.h"
-
-/* Hands TEXT over a line at a time, as fgets would. */
-struct text {
-    const char *p;
-};
-
-static char *next_line(char *line, int size, void *stream)
-{
-    struct text *t = stream;
-    if (!*t->p)
-        return NULL;
-    int n = 0;
-    while (n < size - 1 && t->p[n] && (n == 0 || t->p[n - 1] != '\n')) {
-        line[n] = t->p[n];
-        n++;
-    }
-    line[n] = '\0';
-    t->p += n;
-    return line;
-}
 
 /* Every call, as "[section] name=<value>|", into a string. */
 struct calls {
@@ -51,8 +32,8 @@ static const char *read_ini(const char *text, int *rc, int refuse)
     static struct calls c;
     memset(&c, 0, sizeof c);
     c.refuse = refuse;
-    struct text t = { text };
-    *rc = kick_ini_parse(next_line, &t, record, &c);
+    struct ini_text t = { text };
+    *rc = kick_ini_parse(ini_text_line, &t, record, &c);
     return c.log;
 }
 

@@ -14,28 +14,10 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "ini_text.h"
 #include "lesson/ini.h"
 
 #define TEXTS 300000
-
-struct text {
-    const char *p;
-};
-
-static char *next_line(char *line, int size, void *stream)
-{
-    struct text *t = stream;
-    if (!*t->p)
-        return NULL;
-    int n = 0;
-    while (n < size - 1 && t->p[n] && (n == 0 || t->p[n - 1] != '\n')) {
-        line[n] = t->p[n];
-        n++;
-    }
-    line[n] = '\0';
-    t->p += n;
-    return line;
-}
 
 struct calls {
     char log[1 << 15];
@@ -97,9 +79,9 @@ int main(void)
         int refuse = rand_r(&seed) % 4;
         theirs = (struct calls){ .refuse_every = refuse };
         ours = (struct calls){ .refuse_every = refuse };
-        struct text a = { text }, b = { text };
-        int rc_theirs = ini_parse_stream(next_line, &a, record, &theirs);
-        int rc_ours = kick_ini_parse(next_line, &b, record, &ours);
+        struct ini_text a = { text }, b = { text };
+        int rc_theirs = ini_parse_stream(ini_text_line, &a, record, &theirs);
+        int rc_ours = kick_ini_parse(ini_text_line, &b, record, &ours);
         if (rc_theirs != rc_ours || theirs.n != ours.n || memcmp(theirs.log, ours.log, ours.n)) {
             printf("text %ld reads differently: first error line %d (libinih), %d (kick)\n", i,
                    rc_theirs, rc_ours);
