@@ -510,7 +510,7 @@ static void every_runs_energy_ledger_balances(void **state)
         }
         closedir(d);
     }
-    assert_int_equal(runs, 18);
+    assert_int_equal(runs, 19);
 }
 
 int main(void)
