@@ -729,6 +729,19 @@ static void test_refuses_empty(void **state)
     err[0] = 0;
     assert_int_not_equal(kick_sweep_plot_png(&F, "/tmp", err, sizeof err), 0);
     assert_true(strlen(err) > 0);
+    /* ... and a panel of a kind that is none of the table's, by its number. */
+    static const double xs[2] = {1, 2}, vs[2] = {3, 4};
+    struct kick_figure G = {.w = 640, .h = 360, .n_cells = 2, .n_panels = 1};
+    G.x = (struct kick_figure_axis){KICK_FIGURE_AXIS_NUMERIC, "x", 2, xs, NULL};
+    G.y = (struct kick_figure_axis){KICK_FIGURE_AXIS_NONE, NULL, 1, NULL, NULL};
+    G.panels[0].kind = (enum kick_sweep_plot_kind)(KICK_SWEEP_PLOT_BIFURCATION + 1);
+    G.panels[0].values = (struct kick_figure_values){.v = vs, .name = "v", .label = "v (m)"};
+    struct kick_sweep_plot_layout L;
+    assert_int_not_equal(kick_sweep_plot_layout(&G, &L, err, sizeof err), 0);
+    assert_non_null(strstr(err, "panel 1 of the sweep picture is of no kind kick draws"));
+    /* The same panel as a line plot is drawn. */
+    G.panels[0].kind = KICK_SWEEP_PLOT_LINE;
+    assert_int_equal(kick_sweep_plot_layout(&G, &L, err, sizeof err), 0);
 }
 
 int main(void)
