@@ -79,6 +79,7 @@ int kick_cli_load_lesson(const char *path, const struct kick_cli_sets *sets, int
         .no_pictures = no_pictures,
         .run_name_rule = kick_path_reserved_run_name,
         .lesson_stem_rule = kick_path_reserved_lesson_stem,
+        .sweep_name_rule = kick_path_reserved_sweep_name,
     };
     struct kick_diags d = {0};
     int errors = kick_lesson_load_with(path, &o, L, &d);

@@ -112,6 +112,24 @@ int kick_path_reserved_run_name(const char *name, char *why, size_t n)
     return 0;
 }
 
+int kick_path_reserved_sweep_name(const char *name, char *why, size_t n)
+{
+    static const char suffix[] = "-shards";
+    const size_t len = strlen(name), sl = sizeof suffix - 1;
+    if (!strcmp(name, "shards"))
+        snprintf(why, n, "a sweep cannot be called `shards`: its results would go to "
+                         KICK_DIR_SWEEP_PREFIX "shards/, where the plain [sweep]'s shards go "
+                         "(kick sweep --shard K/N); rename the sweep");
+    else if (len > sl && !strcmp(name + len - sl, suffix))
+        snprintf(why, n, "a sweep cannot be called `%s`: its results would go to "
+                         KICK_DIR_SWEEP_PREFIX "%s/, where the shards of [sweep %.*s] go "
+                         "(kick sweep --shard K/N); rename the sweep, for example `%.*s-split`",
+                 name, name, (int)(len - sl), name, (int)(len - sl), name);
+    else
+        return 0;
+    return 1;
+}
+
 int kick_path_reserved_lesson_stem(const char *stem, char *why, size_t n)
 {
     if (strcmp(stem, KICK_FILE_INDEX) != 0)

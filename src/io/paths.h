@@ -93,6 +93,12 @@ int kick_path_parse_shard_folder(const char *name, int max_n, int *k, int *n);
  * writes the reason (a sentence) into why. */
 int kick_path_reserved_run_name(const char *name, char *why, size_t n);
 
+/* 1 when a sweep called NAME ([sweep NAME]) would have its results
+ * folder sweep-NAME/ where another sweep's shards go: `shards` (the plain
+ * [sweep]'s sweep-shards/) or a name ending in `-shards` ([sweep X]'s
+ * sweep-X-shards/); then writes the reason (a sentence) into why. */
+int kick_path_reserved_sweep_name(const char *name, char *why, size_t n);
+
 /* 1 when a lesson whose stem is STEM would collide with an entry of OUT
  * itself (index.html). */
 int kick_path_reserved_lesson_stem(const char *stem, char *why, size_t n);

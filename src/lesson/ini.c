@@ -2,6 +2,7 @@
 #include "lesson/ini.h"
 
 #include <ctype.h>
+#include <stdlib.h>
 #include <string.h>
 
 /* s without its trailing white space, cut in place. */
@@ -35,12 +36,22 @@ static char *find_stop(char *s, const char *stops)
 int kick_ini_parse(kick_ini_reader reader, void *stream, kick_ini_handler handler,
                    void *user)
 {
-    char line[KICK_INI_LINE];
-    char section[KICK_INI_LINE] = "";
-    char prev_name[KICK_INI_LINE] = ""; /* the key indented lines continue, "" none */
+    return kick_ini_parse_lines(reader, stream, handler, user, KICK_INI_LINE);
+}
+
+int kick_ini_parse_lines(kick_ini_reader reader, void *stream, kick_ini_handler handler,
+                         void *user, size_t line_size)
+{
+    if (line_size < 4 || line_size > (size_t)1 << 20)
+        return -1;
+    char *buffers = calloc(3, line_size);
+    if (!buffers)
+        return -1;
+    char *line = buffers, *section = buffers + line_size;
+    char *prev_name = buffers + 2 * line_size; /* the key indented lines continue, "" none */
     int lineno = 0, first_error = 0;
 
-    while (reader(line, (int)sizeof line, stream)) {
+    while (reader(line, (int)line_size, stream)) {
         lineno++;
         char *start = line;
         if (lineno == 1 && !strncmp(start, "\xEF\xBB\xBF", 3))
@@ -77,5 +88,6 @@ int kick_ini_parse(kick_ini_reader reader, void *stream, kick_ini_handler handle
         if (!ok && !first_error)
             first_error = lineno;
     }
+    free(buffers);
     return first_error;
 }

@@ -26,6 +26,8 @@
 #ifndef KICK_LESSON_INI_H
 #define KICK_LESSON_INI_H
 
+#include <stddef.h>
+
 #define KICK_INI_LINE 200 /* bytes of a line's buffer, with its "\n" and NUL */
 
 /* Fills LINE (SIZE bytes) with the next line, NUL-terminated, as fgets
@@ -42,5 +44,12 @@ typedef int (*kick_ini_handler)(void *user, const char *section, const char *nam
  * or the number of the first line that was an error (counting from 1). */
 int kick_ini_parse(kick_ini_reader reader, void *stream, kick_ini_handler handler,
                    void *user);
+
+/* The same with lines of up to LINE_SIZE - 1 bytes handed to READER's
+ * buffer (KICK_INI_LINE above: libinih's). The lesson reader takes more
+ * bytes, so that its limit is one of characters (lesson.c). Returns -1 when
+ * the buffers cannot be had. */
+int kick_ini_parse_lines(kick_ini_reader reader, void *stream, kick_ini_handler handler,
+                         void *user, size_t line_size);
 
 #endif

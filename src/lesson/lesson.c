@@ -3,7 +3,8 @@
  *
  * The INI reader splits lines into `key = value` pairs but tells nothing
  * about the lines it rejects (only the first bad line's number) and hands
- * over a line of at most KICK_INI_LINE - 1 bytes. So it reads through our
+ * over a line of at most so many bytes (KICK_LINE_BYTES here, room for
+ * KICK_LINE_CHARS characters of up to four bytes). So it reads through our
  * own line reader, which keeps a copy of each line and its number: a line
  * for which the reader did not call the handler is then classified here
  * (blank, comment, section header, or an error), and a line longer than
@@ -31,6 +32,8 @@
 
 #define ERR_LEN 1024
 #define QUOTE_MAX 60 /* bytes of a bad line quoted in its message */
+#define KICK_LINE_CHARS 197 /* characters of a line (what libinih's 200-byte buffer took) */
+#define KICK_LINE_BYTES (4 * KICK_LINE_CHARS + 3) /* its buffer: with "\r\n" and the NUL */
 
 /* The sections a lesson file may have besides [run NAME]. */
 static const char *const base_sections[] = {
@@ -449,13 +452,18 @@ static void section_header(struct parser *ps, char *name)
         return;
     }
     if (!strcmp(word, "sweep")) {
-        char why[128], better[KICK_NAME_MAX];
+        char why[ERR_LEN], better[KICK_NAME_MAX];
         if (*rest && check_folder_name(rest, why, sizeof why)) {
             suggest_folder_name(rest, better, sizeof better);
             report(ps, line,
                    "the sweep name `%s` %s: sweep names become folder names (sweep-NAME), "
                    "so " FOLDER_NAME_RULE " characters, for example `[sweep %s]`",
                    rest, why, better);
+            return;
+        }
+        if (*rest && ps->opts->sweep_name_rule
+            && ps->opts->sweep_name_rule(rest, why, sizeof why)) {
+            report(ps, line, "%s", why);
             return;
         }
         for (size_t i = 0; i < ps->n_sweeps; i++)
@@ -567,6 +575,16 @@ static int blank_or_comment(const char *s, int first_line)
     return !*s || *s == ';' || *s == '#';
 }
 
+/* The characters of the N bytes at S as UTF-8: every byte but the
+ * continuation bytes 10xxxxxx (a byte that is not UTF-8 counts as one). */
+static size_t utf8_chars(const char *s, size_t n)
+{
+    size_t c = 0;
+    for (size_t i = 0; i < n; i++)
+        c += ((unsigned char)s[i] & 0xC0) != 0x80;
+    return c;
+}
+
 /* The INI reader's line reader: one physical line per call, so its line
  * numbers are ours. A line longer than its buffer allows is reported here
  * and handed over as a blank line. */
@@ -579,28 +597,31 @@ static char *read_line(char *str, int num, void *stream)
     ps->lineno++;
     ps->handled = ps->too_long = ps->finished = 0;
 
-    size_t len = strlen(str), total = len;
+    size_t len = strlen(str), total = len, chars = utf8_chars(str, len);
     char last = len ? str[len - 1] : 0, before = len > 1 ? str[len - 2] : 0;
     if (last != '\n') {
         char chunk[512];
         while (fgets(chunk, sizeof chunk, ps->f)) {
             size_t k = strlen(chunk);
             total += k;
+            chars += utf8_chars(chunk, k);
             before = k > 1 ? chunk[k - 2] : last;
             last = chunk[k - 1];
             if (last == '\n')
                 break;
         }
     }
-    size_t content = total - (last == '\n' ? 1u + (before == '\r') : 0u);
-    size_t limit = (size_t)num - 3; /* room for "\r\n" and the NUL */
-    if (content > limit) {
+    const size_t end = last == '\n' ? 1u + (before == '\r') : 0u; /* "\n" or "\r\n" */
+    const size_t content = total - end;
+    chars -= end;
+    /* the buffer holds KICK_LINE_CHARS of the widest UTF-8 characters */
+    if (chars > KICK_LINE_CHARS || content > (size_t)num - 3) {
         ps->too_long = 1;
         ps->content++;
         report(ps, ps->lineno,
-               "line too long (at most %zu characters): split it; a text continues on "
+               "line too long (%zu characters, at most %d): split it; a text continues on "
                "indented lines below its key",
-               limit);
+               chars, KICK_LINE_CHARS);
         str[0] = '\n';
         str[1] = '\0';
         return str;
@@ -1095,7 +1116,8 @@ static void load_text(struct parser *ps, struct kick_lesson *l, char *text, long
             report(ps, 0, "cannot read the file: %s", strerror(errno));
             return;
         }
-        kick_ini_parse(read_line, ps, on_key, ps);
+        if (kick_ini_parse_lines(read_line, ps, on_key, ps, KICK_LINE_BYTES) < 0)
+            ps->out_of_memory = 1;
         finish_line(ps);
         fclose(ps->f);
         ps->f = NULL;

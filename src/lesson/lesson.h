@@ -202,6 +202,8 @@ struct kick_load_options {
                                  count) do not apply */
     kick_name_rule_fn run_name_rule;    /* names a run may not take (io's reserved names) */
     kick_name_rule_fn lesson_stem_rule; /* stems a lesson file may not have */
+    kick_name_rule_fn sweep_name_rule;  /* names a [sweep NAME] may not take (its folder would
+                                           be another sweep's) */
 };
 
 /* kick_lesson_load with options. The edits, then the overrides, are

@@ -162,6 +162,60 @@ static void shards_of_another_solver_do_not_merge(void **state)
     assert_int_equal(kick(NULL, NULL, "sweep '%s' --merge --out '%s'", lesson, out), 0);
 }
 
+/* A sweep's folder may not be where another sweep's shards go: [sweep x]
+ * beside [sweep x-shards], and [sweep] beside [sweep shards], are refused
+ * by kick check at the line of the sweep that takes the name (running one
+ * removed the other's shards). */
+static void sweep_names_that_share_a_folder_are_refused(void **state)
+{
+    (void)state;
+    const struct {
+        const char *name, *sweeps, *says;
+    } cases[] = {
+        {"named", "[sweep x]\nx = model.slope 0 0.01 2\n[sweep x-shards]\n"
+                  "x = model.slope 0 0.01 2\n",
+         ":19: a sweep cannot be called `x-shards`: its results would go to sweep-x-shards/, "
+         "where the shards of [sweep x] go"},
+        {"plain", "[sweep]\nx = model.slope 0 0.01 2\n[sweep shards]\nx = model.slope 0 0.01 2\n",
+         ":19: a sweep cannot be called `shards`: its results would go to sweep-shards/, where "
+         "the plain [sweep]'s shards go"},
+    };
+    for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+        char lesson[600], text[1000], *err = NULL;
+        snprintf(text, sizeof text, QUICK_WALKER QUICK_RUN("a") "%s", cases[i].sweeps);
+        lesson_file(lesson, sizeof lesson, cases[i].name, text);
+        const int st = kick(NULL, &err, "check '%s'", lesson);
+        if (st != 2 || !strstr(err, cases[i].says))
+            fail_msg("exit %d\n%s", st, err);
+        free(err);
+    }
+}
+
+/* ---- messages ---------------------------------------------------------------- */
+
+/* A message given at many lines is said once, with the count and where: a
+ * lesson of 10,000 runs gets one line about the runs past 16, not 9,984. */
+static void a_repeated_error_is_said_once_with_the_count(void **state)
+{
+    (void)state;
+    char path[600];
+    snprintf(path, sizeof path, "%s/many.lesson", tmp_root);
+    FILE *f = fopen(path, "w");
+    assert_non_null(f);
+    fputs(QUICK_WALKER, f);
+    for (int i = 0; i < 10000; i++)
+        fprintf(f, "[run r%d]\nsteps = 2\n", i);
+    fclose(f);
+    char *err = NULL;
+    assert_int_equal(kick(NULL, &err, "check '%s'", path), 2);
+    const char *want = ":42: too many runs: a lesson has at most 16 [run NAME] sections; move "
+                       "the others into another lesson (and at 9983 more lines: 44, 46, 48, "
+                       "50, 52 ... 20008)\n";
+    if (!strstr(err, want) || strchr(err, '\n') != err + strlen(err) - 1)
+        fail_msg("%.2000s", err);
+    free(err);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -170,6 +224,8 @@ int main(void)
         cmocka_unit_test(merge_refuses_a_split_beyond_the_shard_limit),
         cmocka_unit_test(options_take_whole_numbers_in_range),
         cmocka_unit_test(shards_of_another_solver_do_not_merge),
+        cmocka_unit_test(sweep_names_that_share_a_folder_are_refused),
+        cmocka_unit_test(a_repeated_error_is_said_once_with_the_count),
     };
     return cmocka_run_group_tests(tests, setup, teardown);
 }
