@@ -44,8 +44,7 @@ import tempfile
 COMMENT = re.compile(r"<!--(.*?)-->", re.S)
 # Lessons whose answer key is still to be written (issue 32): each is listed
 # when the test runs; every other lesson must have one.
-KEYLESS = {"05-when-and-where",
-           "08-push-off", "09-feedback"}
+KEYLESS = {"05-when-and-where"}
 WORD = re.compile(r"[0-9A-Za-z_.%+\-]+$")
 
 
@@ -141,7 +140,7 @@ class Outputs:
     def namespace(self):
         ns = {name: getattr(self, name) for name in ("rows", "csv", "col", "summary", "fix",
                                                       "out")}
-        ns.update(abs=abs, min=min, max=max, len=len, sum=sum, round=round, sorted=sorted, range=range,
+        ns.update(abs=abs, min=min, max=max, len=len, sum=sum, round=round, sorted=sorted, range=range, zip=zip,
                   any=any, all=all, int=int, float=float, str=str, isnan=math.isnan,
                   count=lambda xs: sum(1 for x in xs if x), mean=lambda xs: sum(xs) / len(xs),
                   sqrt=math.sqrt, cos=math.cos, sin=math.sin, tan=math.tan, atan=math.atan,
