@@ -10,6 +10,7 @@
 #include "io/outdir.h"
 #include "io/paths.h"
 #include "lesson/lesson.h"
+#include "model/drive.h"
 
 const char kick_steps_header[] =
     "step,t,phi1_pre,phi2_pre,dphi1_pre,dphi2_pre,phi1_post,phi2_post,dphi1_post,"
@@ -43,15 +44,24 @@ static int write_steps(const char *dir, const struct kick_trajectory *tr, char *
     FILE *f = open_in(dir, KICK_FILE_STEPS, err, n);
     if (!f)
         return -1;
-    fprintf(f, "%s\n", kick_steps_header);
+    /* the stable columns, then one work_<drive> per drive on record
+     * (docs/design.md, "Output (stable)": appended, never inserted):
+     * work_sine, work_pulse, work_pushoff, work_hip in table order */
+    fputs(kick_steps_header, f);
+    for (int k = 0; k < tr->n_work; k++)
+        fprintf(f, ",work_%s", kick_drive_type_of(tr->work_id[k])->name);
+    fputc('\n', f);
     for (size_t i = 0; i < tr->n_strikes; i++) {
         const struct kick_strike *s = &tr->strikes[i];
         fprintf(f, "%d,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,"
-                   "%.12g,%.12g,%.12g,%.12g,%.12g\n",
+                   "%.12g,%.12g,%.12g,%.12g,%.12g",
                 s->step, s->t, s->pre.phi1, s->pre.phi2, s->pre.dphi1, s->pre.dphi2, s->post.phi1,
                 s->post.phi2, s->post.dphi1, s->post.dphi2, s->energy_pre, s->energy_post,
                 s->impact_loss, s->actuator_work, s->step_length, s->impulse_normal,
                 s->friction_needed);
+        for (int k = 0; k < tr->n_work; k++)
+            fprintf(f, ",%.12g", s->work[tr->work_id[k]]);
+        fputc('\n', f);
     }
     return close_checked(f, KICK_FILE_STEPS, err, n);
 }
@@ -157,12 +167,19 @@ static int write_summary(const char *dir, const struct kick_provenance *how,
     fprintf(f, "speed = %.9g\n", tr->t_end > 0 ? tr->distance / tr->t_end : 0.0);
     fprintf(f, "foot_clearance_min = %.9g\n", tr->foot_clearance_min);
     fprintf(f, "foot_clearance_min_t = %.9g\n", tr->foot_clearance_min_t);
+    fprintf(f, "energy_definition = kinetic + gravitational + hip spring (J; the spring "
+               "stores energy, its work is not actuator_work)\n");
     fprintf(f, "energy_start = %.9g\n", tr->energy_start);
     fprintf(f, "energy_end = %.9g\n", e_end);
     fprintf(f, "impact_loss = %.9g\n", loss);
     fprintf(f, "actuator_work = %.9g\n", tr->actuator_work + tr->work_unfinished);
     if (tr->work_unfinished != 0.0)
         fprintf(f, "actuator_work_unfinished_step = %.9g\n", tr->work_unfinished);
+    for (int k = 0; k < tr->n_work; k++) { /* adding up to actuator_work */
+        const enum kick_drive_id id = tr->work_id[k];
+        fprintf(f, "work_%s = %.9g\n", kick_drive_type_of(id)->name,
+                tr->drive_work[id] + tr->drive_work_unfinished[id]);
+    }
     fprintf(f, "equations = %s\n", p->model.equations == KICK_EQ_PAPER ? "paper" : "derived");
     fprintf(f, "cvode_steps = %ld\n", tr->cvode_steps);
     fprintf(f, "rhs_evals = %ld\n", tr->rhs_evals);

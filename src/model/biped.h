@@ -82,6 +82,12 @@ void kick_biped_accel_forced(const struct kick_biped *b, const struct kick_state
 double kick_actuator_power(const struct kick_biped *b, const struct kick_state *s,
                            const struct kick_leg_lengths *L, const double acc[2]);
 
+/* The axial forces in the stance and swing legs, N (> 0 pushes the masses
+ * apart), that kick_actuator_power multiplies by the legs' rates: one leg
+ * drive's power is f . (its dl1, its dl2). */
+void kick_leg_forces(const struct kick_biped *b, const struct kick_state *s,
+                     const struct kick_leg_lengths *L, const double acc[2], double f[2]);
+
 /* Angular momentum (kg m^2/s) of the three masses about the point P of the
  * floor frame (stance foot at the origin, at rest). */
 double kick_angular_momentum(const struct kick_biped *b, const struct kick_state *s,

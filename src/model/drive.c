@@ -39,7 +39,7 @@ void kick_drives_init(struct kick_drives *d, const struct kick_drive_settings *p
         t->init(d, p);
         d->on[d->n_on++] = t;
         d->has_lengths |= t->leg != NULL;
-        d->has_force |= t->force != NULL;
+        d->has_force |= t->force != NULL || t->stored != NULL;
         d->has_pushoff |= t->pushoff != NULL;
     }
 }
@@ -78,6 +78,27 @@ void kick_drives_force(const struct kick_drives *d, double t, const struct kick_
     for (int i = 0; i < d->n_on; i++)
         if (d->on[i]->force)
             d->on[i]->force(d, t, s, Q);
+    /* the stored energies' forces after the others (the hip's spring after
+     * its pulse: the same sum, in the same bits, as when one drive added
+     * both) */
+    for (int i = 0; i < d->n_on; i++)
+        if (d->on[i]->stored) {
+            double dU[2] = {0.0, 0.0};
+            d->on[i]->stored(d, s, dU);
+            Q[0] -= dU[0];
+            Q[1] -= dU[1];
+        }
+}
+
+double kick_drives_stored(const struct kick_drives *d, const struct kick_state *s)
+{
+    double U = 0.0;
+    for (int i = 0; i < d->n_on; i++)
+        if (d->on[i]->stored) {
+            double dU[2] = {0.0, 0.0};
+            U += d->on[i]->stored(d, s, dU);
+        }
+    return U;
 }
 
 double kick_drives_pushoff(const struct kick_drives *d, enum kick_pushoff_timing when)

@@ -10,6 +10,10 @@
  *              lengths and rates must stay continuous, docs/physics.md)
  *   force      a generalised force (Q1, Q2) on (phi1, phi2), N m; its power
  *              Q . dphi is the drive's work rate
+ *   stored     the energy the drive stores, J (a spring's), and its gradient
+ *              dU/d(phi1, phi2): its force on the walker is -dU, which does
+ *              no work but moves energy into U; the walker's energy is
+ *              kinetic + gravitational + every drive's U (docs/physics.md)
  *   pushoff    an impulse along the trailing leg at a heel strike, just
  *              before it or just after it (model/impact.h says the law)
  *   next_break the next instant where the contributions' smoothness breaks,
@@ -127,7 +131,7 @@ struct kick_drives {
     const struct kick_drive_type *on[KICK_N_DRIVES]; /* the active drives, table order */
     int n_on;
     int has_lengths; /* some active drive moves the legs */
-    int has_force;   /* some active drive has a generalised force */
+    int has_force;   /* some active drive has a generalised force or stores energy */
     int has_pushoff; /* some active drive pushes at strikes */
     /* Counts the changes of the drives' state (restarts, strikes; 0 after init):
      * the lengths at t are the same while it is, so a caller may keep them
@@ -145,6 +149,7 @@ struct kick_drive_type {
                 double *ddl);
     void (*force)(const struct kick_drives *d, double t, const struct kick_state *s,
                   double Q[2]);
+    double (*stored)(const struct kick_drives *d, const struct kick_state *s, double dU[2]);
     double (*pushoff)(const struct kick_drives *d, enum kick_pushoff_timing when);
     double (*next_break)(const struct kick_drives *d, double t);
     void (*segment)(struct kick_drives *d, double t0, double t1);
@@ -175,9 +180,13 @@ void kick_drives_leg(const struct kick_drives *d, double t, int leg, double *l, 
 void kick_drives_lengths(const struct kick_drives *d, double t, int stance_leg,
                          struct kick_leg_lengths *L);
 
-/* The drives' generalised force on (phi1, phi2) at t, N m (zero if none). */
+/* The drives' generalised force on (phi1, phi2) at t, N m (zero if none):
+ * every force, less the gradient of every stored energy. */
 void kick_drives_force(const struct kick_drives *d, double t, const struct kick_state *s,
                        double Q[2]);
+
+/* The energy the drives store in state s, J (0 if none). */
+double kick_drives_stored(const struct kick_drives *d, const struct kick_state *s);
 
 /* The impulse along the trailing leg at this strike, N s, for the timing. */
 double kick_drives_pushoff(const struct kick_drives *d, enum kick_pushoff_timing when);

@@ -12,8 +12,12 @@
  *           leg forward. The next strike ends the pulse: a torque may jump
  *           at a strike (it is a force, not a length), and the integrator
  *           restarts there anyway.
- * The spring's energy is not counted as potential energy: its torque is
- * work done by the hip, so a spring's work over a periodic step is zero.
+ * The spring stores U = 1/2 k (theta - theta0)^2 (`stored`): its torque is
+ * -dU/dtheta on both angles and does no work; U is part of the walker's
+ * energy, and the hip's work is the pulse's alone. theta is the angle
+ * between the legs by role, and the roles swap at a strike: theta becomes
+ * -theta (phi1+ = -phi2-, phi2+ = -phi1-), so with theta0 != 0 U jumps
+ * there, an input the simulator books as the hip's work at that strike.
  */
 #include "model/drive.h"
 
@@ -42,8 +46,7 @@ static void hip_force(const struct kick_drives *d, double t, const struct kick_s
 {
     const struct kick_drive_hip *h = &d->hip;
     double tau = 0.0;
-    if (h->stiffness != 0.0)
-        tau -= h->stiffness * (s->phi1 + s->phi2 - h->rest_angle);
+    (void)s;
     if (h->torque != 0.0) {
         const double u = t - h->t_start;
         if (h->segment ? h->on : (u >= 0.0 && u <= h->width)) {
@@ -53,6 +56,19 @@ static void hip_force(const struct kick_drives *d, double t, const struct kick_s
     }
     Q[0] += tau;
     Q[1] += tau;
+}
+
+/* The spring: U = 1/2 k (theta - theta0)^2, dU/dphi1 = dU/dphi2 = k (theta - theta0). */
+static double hip_stored(const struct kick_drives *d, const struct kick_state *s, double dU[2])
+{
+    const struct kick_drive_hip *h = &d->hip;
+    if (h->stiffness == 0.0)
+        return 0.0;
+    const double e = s->phi1 + s->phi2 - h->rest_angle;
+    const double f = h->stiffness * e;
+    dU[0] += f;
+    dU[1] += f;
+    return 0.5 * f * e;
 }
 
 static int hip_strike(struct kick_drives *d, double t, int stance_leg,
@@ -103,6 +119,7 @@ const struct kick_drive_type kick_drive_hip_type = {
     .active = hip_active,
     .init = hip_init,
     .force = hip_force,
+    .stored = hip_stored,
     .next_break = hip_next_break,
     .segment = hip_segment,
     .strike = hip_strike,

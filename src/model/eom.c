@@ -119,8 +119,8 @@ void kick_biped_accel_forced(const struct kick_biped *b, const struct kick_state
     acc[1] = (M11 * r2 - M12 * r1) / det;
 }
 
-double kick_actuator_power(const struct kick_biped *b, const struct kick_state *s,
-                           const struct kick_leg_lengths *L, const double acc[2])
+void kick_leg_forces(const struct kick_biped *b, const struct kick_state *s,
+                     const struct kick_leg_lengths *L, const double acc[2], double f[2])
 {
     const double M = b->hip_mass, m = b->foot_mass;
     const double s1 = sin(s->phi1), c1 = cos(s->phi1);
@@ -144,5 +144,14 @@ double kick_actuator_power(const struct kick_biped *b, const struct kick_state *
         f2 += m * (aF[k] - gv[k]) * e2[k];
     for (int k = 0; k < 2; k++)
         f1 += (M * (aH[k] - gv[k]) + f2 * e2[k]) * e1[k];
-    return f1 * L->dl1 + f2 * L->dl2;
+    f[0] = f1;
+    f[1] = f2;
+}
+
+double kick_actuator_power(const struct kick_biped *b, const struct kick_state *s,
+                           const struct kick_leg_lengths *L, const double acc[2])
+{
+    double f[2];
+    kick_leg_forces(b, s, L, acc, f);
+    return f[0] * L->dl1 + f[1] * L->dl2;
 }

@@ -23,30 +23,20 @@ static void layout_energy(const struct kick_scene *sc, size_t run, struct kick_l
 /* What the energy picture plots of a sample, in J. */
 enum energy_series { E_KINETIC, E_POTENTIAL, E_TOTAL, E_INPUT };
 
-/* The hip spring's stored energy, J: 1/2 k (theta - theta0)^2 with theta =
- * phi1 + phi2 the angle between the legs (model/drive_hip.c's spring).
- * The simulator's energy is kinetic plus gravity's potential and counts
- * the spring's work as a drive's; the picture counts the spring as
- * potential energy instead, so a stiff spring's swing of energy back and
+/* The sample's energy is the walker's, kinetic + gravitational + the hip
+ * spring's stored energy (sim/trajectory.h), so the potential curve holds
+ * gravity and the spring, and a stiff spring's swing of energy back and
  * forth within a step does not hide the strikes' losses and the pushes'
- * gains. Continuous through a strike (the sum of the angles is). */
-static double spring_energy(const struct kick_params *p, double phi1, double phi2)
+ * gains. The drives' work leaves the spring out (it stores, it does not
+ * work): E(0) + work is what the drives have put in. */
+static double series_value(const struct kick_trajectory *tr, const struct kick_sample *s,
+                           enum energy_series k)
 {
-    double d = phi1 + phi2 - p->hip.rest_angle;
-    return 0.5 * p->hip.stiffness * d * d;
-}
-
-static double series_value(const struct kick_params *p, const struct kick_trajectory *tr,
-                           const struct kick_sample *s, enum energy_series k)
-{
-    double us = spring_energy(p, s->phi1, s->phi2);
     switch (k) {
     case E_KINETIC: return s->kinetic;
-    case E_POTENTIAL: return s->energy - s->kinetic + us;
-    case E_TOTAL: return s->energy + us;
-    /* E(0) + U(0) plus the work of every drive but the spring, whose work
-     * is U(0) - U(t): E(0) + work + U(t). */
-    case E_INPUT: return tr->samples[0].energy + s->work + us;
+    case E_POTENTIAL: return s->energy - s->kinetic;
+    case E_TOTAL: return s->energy;
+    case E_INPUT: return tr->samples[0].energy + s->work;
     }
     return 0;
 }
@@ -114,7 +104,7 @@ void kick_scene_energy_plots(const struct kick_scene *sc, size_t run, struct kic
     double lo = INFINITY, hi = -INFINITY;
     for (size_t i = 0; i < tr->n_samples; i++)
         for (int k = E_KINETIC; k <= (work ? E_INPUT : E_TOTAL); k++) {
-            double v = series_value(tk->in.params, tr, &tr->samples[i], (enum energy_series)k) / eu;
+            double v = series_value(tr, &tr->samples[i], (enum energy_series)k) / eu;
             if (isfinite(v)) {
                 lo = fmin(lo, v);
                 hi = fmax(hi, v);
@@ -174,7 +164,7 @@ void kick_scene_energy_plots(const struct kick_scene *sc, size_t run, struct kic
 /* Curve K of the samples over plot P: one polyline, broken where a value
  * is not finite; strikes (two samples at one t) join as vertical drops. */
 static void energy_curve(struct kick_canvas *c, const struct kick_plot *p,
-                         const struct kick_params *pp, const struct kick_trajectory *tr,
+                         const struct kick_trajectory *tr,
                          enum energy_series k, double eu, double width, struct kick_color col,
                          int dashed)
 {
@@ -186,7 +176,7 @@ static void energy_curve(struct kick_canvas *c, const struct kick_plot *p,
     double *xy = malloc(tr->n_samples * 2 * sizeof *xy);
     size_t m = 0;
     for (size_t i = 0; i < tr->n_samples; i++) {
-        double v = series_value(pp, tr, &tr->samples[i], k) / eu, px, py;
+        double v = series_value(tr, &tr->samples[i], k) / eu, px, py;
         kick_plot_project(p, tr->samples[i].t, v, &px, &py);
         if (!isfinite(px) || !isfinite(py)) {
             have = 0;
@@ -236,12 +226,10 @@ static void bar(struct kick_canvas *c, const struct kick_plot *p, double x0, dou
  * reads as a spike, not as no change; a push after the strike rises after
  * the drop. Without a push, one drop. */
 static void strike_jump(struct kick_canvas *c, const struct kick_plot *pe,
-                        const struct kick_params *pp, const struct kick_strike *st, double eu,
-                        double w)
+                        const struct kick_strike *st, double eu, double w)
 {
     const struct kick_theme *th = pe->th;
-    const double us = spring_energy(pp, st->pre.phi1, st->pre.phi2);
-    const double e0 = (st->energy_pre + us) / eu, push = st->push_work / eu;
+    const double e0 = st->energy_pre / eu, push = st->push_work / eu;
     const double loss = st->impact_loss / eu;
     const double lw = 2.2 * w;
     double px, py0, py1, py2;
@@ -287,10 +275,9 @@ static void draw_energy(struct kick_canvas *c, struct kick_scene *sc, size_t run
         lost += tr->strikes[k].impact_loss;
     const char *eunit = kick_scene_unit(sc, run, KICK_Q_ENERGY);
     char e0[32], e1[32], ls[32], ws[32], sum[400];
-    const struct kick_params *pp = tk->in.params;
-    kick_picture_number(e0, sizeof e0, series_value(pp, tr, &tr->samples[0], E_TOTAL) / eu, 3);
+    kick_picture_number(e0, sizeof e0, series_value(tr, &tr->samples[0], E_TOTAL) / eu, 3);
     kick_picture_number(e1, sizeof e1,
-                        series_value(pp, tr, &tr->samples[tr->n_samples - 1], E_TOTAL) / eu, 3);
+                        series_value(tr, &tr->samples[tr->n_samples - 1], E_TOTAL) / eu, 3);
     kick_picture_number(ls, sizeof ls, lost / eu, 3);
     kick_picture_number(ws, sizeof ws, work / eu, 3);
     int n_sum = snprintf(sum, sizeof sum, "E from %s to %s %s: %zu heel strike%s took %s %s", e0,
@@ -308,14 +295,14 @@ static void draw_energy(struct kick_canvas *c, struct kick_scene *sc, size_t run
     /* Energies against time; strikes as drops of the total in the loss colour. */
     kick_plot_frame(c, &pe);
     kick_picture_strike_lines(c, sc, tr, &pe);
-    energy_curve(c, &pe, tk->in.params, tr, E_POTENTIAL, eu, w, th->color.leg_a, 0);
-    energy_curve(c, &pe, tk->in.params, tr, E_KINETIC, eu, w, th->color.hip, 0);
+    energy_curve(c, &pe, tr, E_POTENTIAL, eu, w, th->color.leg_a, 0);
+    energy_curve(c, &pe, tr, E_KINETIC, eu, w, th->color.hip, 0);
     if (run_has_work(tr))
-        energy_curve(c, &pe, tk->in.params, tr, E_INPUT, eu, w, th->color.push, 1);
-    energy_curve(c, &pe, tk->in.params, tr, E_TOTAL, eu, 1.3 * w, th->color.text, 0);
+        energy_curve(c, &pe, tr, E_INPUT, eu, w, th->color.push, 1);
+    energy_curve(c, &pe, tr, E_TOTAL, eu, 1.3 * w, th->color.text, 0);
     kick_canvas_clip(c, pe.area.x, pe.area.y, pe.area.w, pe.area.h);
     for (size_t k = 0; k < tr->n_strikes; k++)
-        strike_jump(c, &pe, tk->in.params, &tr->strikes[k], eu, w);
+        strike_jump(c, &pe, &tr->strikes[k], eu, w);
     kick_canvas_unclip(c);
 
     /* The ledger per step. */
@@ -371,7 +358,7 @@ static void draw_energy(struct kick_canvas *c, struct kick_scene *sc, size_t run
     if (tr->n_strikes > 0 && n_note > 0 && (size_t)n_note < sizeof note) {
         const struct kick_strike *st = &tr->strikes[0];
         char eta[32], took[32];
-        snprintf(eta, sizeof eta, "%g", pp->impact.restitution);
+        snprintf(eta, sizeof eta, "%g", tk->in.params->impact.restitution);
         kick_picture_number(took, sizeof took, (st->ke_free[1] - st->ke_post[1]) / eu, 3);
         snprintf(note + n_note, sizeof note - (size_t)n_note,
                  ": here, with \u03b7 = %s, it took %s %s.", eta, took, eunit);

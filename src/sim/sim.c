@@ -1,10 +1,18 @@
 /* sim.c - hybrid integration of the walker: CVODE steps, heel strikes, falls.
  *
- * Problem. Between heel strikes the state y = (phi1, phi2, dphi1, dphi2, W)
- * obeys y' = (dphi1, dphi2, ddphi1, ddphi2, P) with the accelerations of
- * model/eom.c and P the actuators' power (model/eom.c, from the leg forces),
- * so W integrates the actuator work over the step independently of the
- * energy. CVODE (Adams-Moulton, fixed-point iteration: the problem is not
+ * Problem. Between heel strikes the state y = (phi1, phi2, dphi1, dphi2, W,
+ * W_1 .. W_n) obeys y' = (dphi1, dphi2, ddphi1, ddphi2, P, P_1 .. P_n) with
+ * the accelerations of model/eom.c and the drives' powers (from the leg
+ * forces, model/eom.c, and the generalised forces), so the works are
+ * integrated independently of the energy. W_k is the work of the k-th
+ * drive that works between strikes (a leg profile, the hip's torque), the
+ * books of the run (steps.csv's work_<drive>, their sum actuator_work);
+ * W is the power of every drive's force and leg together, a stored
+ * energy's (the hip spring's) included: the number the integrator's error
+ * test has always held to the tolerances along with the angles. The W_k
+ * are left out of that test (error weight 0, sim/small_vector.h): they
+ * follow the same steps, so the angles, W and every event are the same
+ * whatever drives are on record, bit for bit. CVODE (Adams-Moulton, fixed-point iteration: the problem is not
  * stiff) integrates each step with three root functions:
  *   g0 = swing foot height, falling through zero: a heel strike when the
  *        foot is ahead of the stance foot (x < 0), the swing angle past
@@ -57,14 +65,25 @@
  *                 point of its path (foot_clearance_min) */
 enum sim_root { ROOT_FOOT, ROOT_HIP, ROOT_TIP, ROOT_DEEP, ROOT_FOOT_MIN, N_ROOTS };
 #define KICK_FIRST_STEP 1e-6 /* s, CVODE's first step after every (re)start */
+#define Y_WORK 5             /* y[Y_WORK + k]: drive k's work (see the header) */
 
 struct sim {
     struct kick_biped biped;
     struct kick_drives drv;
     const struct kick_params *p;
     int stance_leg;  /* physical leg 0 or 1 */
-    const sunrealtype *y; /* CVODE's state; y[4] the work of the step so far */
+    const sunrealtype *y; /* CVODE's state; y[Y_WORK + k] drive k's work of the step so far */
     double work_done; /* J, the drives' work over the finished steps, pushes included */
+    /* The drives whose work is on record, in table order: every active
+     * drive that moves a leg, has a force or pushes at strikes (not
+     * feedback, which only sets another drive's value). slot[k] is the
+     * component of y that integrates drive k's work between strikes (-1:
+     * it works only at strikes). */
+    int n_work;
+    enum kick_drive_id work_id[KICK_N_DRIVES];
+    int slot[KICK_N_DRIVES];
+    int n_slots;             /* components of y after Y_WORK */
+    int n_leg_drives;        /* of those, drives that move a leg */
     double stance_x; /* m, floor frame */
     double phi1_start;
     double scuff_depth; /* m below the floor an ignored scuff may reach (KICK_SCUFF_DEPTH l0) */
@@ -98,6 +117,54 @@ static void lengths_at(struct sim *s, double t, struct kick_leg_lengths *L)
     *L = s->len;
 }
 
+/* Which drives' work is on record, and their components of y. */
+static void work_on_record(struct sim *s)
+{
+    for (int k = 0; k < KICK_N_DRIVES; k++) {
+        const struct kick_drive_type *dt = kick_drive_type_of((enum kick_drive_id)k);
+        int on = 0;
+        for (int i = 0; i < s->drv.n_on; i++)
+            on |= s->drv.on[i] == dt;
+        s->slot[k] = -1;
+        if (!on || !(dt->leg || dt->force || dt->pushoff))
+            continue;
+        s->work_id[s->n_work++] = (enum kick_drive_id)k;
+        if (dt->leg || dt->force)
+            s->slot[k] = s->n_slots++;
+        s->n_leg_drives += dt->leg != NULL;
+    }
+}
+
+/* Each drive's power apart, W: the work it does between strikes. A leg
+ * drive's is f . (its own dl1, dl2), the leg forces f being the same for
+ * all (the one drive that moves the legs: f . dl, LEGS, as the total); a
+ * force's is its Q . dphi, a stored energy's force left out (it does no
+ * work). */
+static void drive_powers(struct sim *s, double t, const struct kick_state *st, double legs,
+                         const double f[2], sunrealtype *P)
+{
+    for (int k = 0; k < KICK_N_DRIVES; k++) {
+        if (s->slot[k] < 0)
+            continue;
+        const struct kick_drive_type *dt = kick_drive_type_of((enum kick_drive_id)k);
+        double p = 0.0;
+        if (dt->leg && s->n_leg_drives == 1) {
+            p = legs;
+        } else if (dt->leg) {
+            double l = 0.0, ddl = 0.0, dl1 = 0.0, dl2 = 0.0;
+            dt->leg(&s->drv, t, s->stance_leg, &l, &dl1, &ddl);
+            dt->leg(&s->drv, t, 1 - s->stance_leg, &l, &dl2, &ddl);
+            p = f[0] * dl1 + f[1] * dl2;
+        }
+        if (dt->force) {
+            double Q[2] = {0.0, 0.0};
+            dt->force(&s->drv, t, st, Q);
+            p += Q[0] * st->dphi1 + Q[1] * st->dphi2;
+        }
+        P[s->slot[k]] = p;
+    }
+}
+
 static int rhs(sunrealtype t, N_Vector yv, N_Vector ydotv, void *user)
 {
     struct sim *s = user;
@@ -119,10 +186,17 @@ static int rhs(sunrealtype t, N_Vector yv, N_Vector ydotv, void *user)
     yd[1] = st.dphi2;
     yd[2] = acc[0];
     yd[3] = acc[1];
-    yd[4] = (L.dl1 != 0.0 || L.dl2 != 0.0)
-          ? kick_actuator_power(&s->biped, &st, &L, acc) : 0.0;
+    double f[2] = {0.0, 0.0}, legs = 0.0;
+    const int moving = L.dl1 != 0.0 || L.dl2 != 0.0;
+    if (moving || s->n_leg_drives > 1) /* two drives' rates may cancel */
+        kick_leg_forces(&s->biped, &st, &L, acc, f);
+    if (moving) /* the leg actuators' power f1 dl1 + f2 dl2 */
+        legs = f[0] * L.dl1 + f[1] * L.dl2;
+    yd[4] = legs;
     if (s->drv.has_force)
         yd[4] += Q[0] * st.dphi1 + Q[1] * st.dphi2; /* the generalised force's power */
+    if (s->n_slots > 0)
+        drive_powers(s, t, &st, legs, f, yd + Y_WORK);
     return isfinite(acc[0]) && isfinite(acc[1]) ? 0 : 1;
 }
 
@@ -187,6 +261,41 @@ static int grow(void **v, size_t *cap, size_t need, size_t size)
     return 0;
 }
 
+/* The drives' work over the step so far, J, their sum in table order. */
+static double step_work(const struct sim *s, const sunrealtype *y)
+{
+    double w = 0.0;
+    for (int k = 0; k < KICK_N_DRIVES; k++)
+        if (s->slot[k] >= 0)
+            w += y[Y_WORK + s->slot[k]];
+    return w;
+}
+
+/* Drive K's work over the step so far, J. */
+static double drive_step_work(const struct sim *s, const sunrealtype *y, int k)
+{
+    return s->slot[k] >= 0 ? y[Y_WORK + s->slot[k]] : 0.0;
+}
+
+/* The energy drive K stores in state st, J. */
+static double drive_stored(const struct sim *s, int k, const struct kick_state *st)
+{
+    const struct kick_drive_type *dt = kick_drive_type_of((enum kick_drive_id)k);
+    double dU[2] = {0.0, 0.0};
+    return dt->stored ? dt->stored(&s->drv, st, dU) : 0.0;
+}
+
+/* The walker's energy at t in state st, J: kinetic + gravitational + every
+ * drive's stored energy (the hip spring's). */
+static double total_energy(struct sim *s, double t, const struct kick_state *st)
+{
+    struct kick_leg_lengths L;
+    kick_drives_lengths(&s->drv, t, s->stance_leg, &L);
+    return kick_kinetic_energy(&s->biped, st, &L)
+         + kick_potential_energy(&s->biped, st, &L, s->stance_x)
+         + kick_drives_stored(&s->drv, st);
+}
+
 static int record(struct sim *s, struct kick_trajectory *tr, double t, long tick, int step,
                   const struct kick_state *st)
 {
@@ -216,21 +325,14 @@ static int record(struct sim *s, struct kick_trajectory *tr, double t, long tick
     o->foot_x = s->stance_x + pt.foot[0];
     o->foot_y = pt.foot[1];
     o->kinetic = kick_kinetic_energy(&s->biped, st, &L);
-    o->energy = o->kinetic + kick_potential_energy(&s->biped, st, &L, s->stance_x);
+    o->energy = o->kinetic + kick_potential_energy(&s->biped, st, &L, s->stance_x)
+              + kick_drives_stored(&s->drv, st);
     double Q[2] = {0.0, 0.0};
     if (s->drv.has_force)
         kick_drives_force(&s->drv, t, st, Q);
     o->hip_torque = Q[0];
-    o->work = s->work_done + (s->y ? s->y[4] : 0.0);
+    o->work = s->work_done + (s->y ? step_work(s, s->y) : 0.0);
     return 0;
-}
-
-static double total_energy(struct sim *s, double t, const struct kick_state *st)
-{
-    struct kick_leg_lengths L;
-    kick_drives_lengths(&s->drv, t, s->stance_leg, &L);
-    return kick_kinetic_energy(&s->biped, st, &L)
-         + kick_potential_energy(&s->biped, st, &L, s->stance_x);
 }
 
 /* The swing foot's height at t, m. */
@@ -286,7 +388,7 @@ static void add_stats(struct kick_integrator *mem, struct kick_trajectory *tr)
 static int error_weights(N_Vector y, N_Vector w, void *user)
 {
     const struct sim *s = user;
-    return kick_small_vector_weights(y, w, s->p->solver.rtol, s->p->solver.atol);
+    return kick_small_vector_weights(y, w, s->p->solver.rtol, s->p->solver.atol, Y_WORK);
 }
 
 /* Sets up the integrator for the first segment; the caller frees it. */
@@ -336,7 +438,9 @@ static void finish(struct sim *s, struct kick_integrator *mem, struct kick_traje
     if (mem)
         add_stats(mem, tr);
     const struct kick_state st = {y[0], y[1], y[2], y[3]};
-    tr->work_unfinished = y[4]; /* actuator_work stays the sum over the strikes */
+    tr->work_unfinished = step_work(s, y); /* actuator_work stays the sum over the strikes */
+    for (int k = 0; k < KICK_N_DRIVES; k++)
+        tr->drive_work_unfinished[k] = drive_step_work(s, y, k);
     tr->energy_end = total_energy(s, t, &st);
     if (!s->on_floor && !s->no_events) /* a run that ends mid-swing: its last height counts */
         lowest_point(s, tr, t, &st);
@@ -530,12 +634,26 @@ static enum stretch_end heel_strike(struct sim *s, struct kick_integrator *mem, 
     }
     if (grow((void **)&tr->strikes, &tr->cap_strikes, tr->n_strikes + 1, sizeof *tr->strikes))
         return failed(s, NULL, tr, t, 1);
+    /* each drive's work over the step, its push and the jump of its stored
+     * energy at the swap (a spring between the legs by role, theta -> -theta:
+     * none when its rest angle is 0) included */
+    double work[KICK_N_DRIVES], actuator_work = 0.0, strike_work = push_work;
+    for (int k = 0; k < KICK_N_DRIVES; k++) {
+        work[k] = drive_step_work(s, y, k);
+        if (k == KICK_DRIVE_PUSHOFF)
+            work[k] += push_work;
+        const double jump = drive_stored(s, k, &res.post) - drive_stored(s, k, &pre);
+        work[k] += jump;
+        strike_work += jump;
+    }
+    for (int i = 0; i < s->n_work; i++)
+        actuator_work += work[s->work_id[i]];
     struct kick_strike *ks = &tr->strikes[tr->n_strikes++];
     *ks = (struct kick_strike){
         .step = step + 1,
         .t = t,
         .pre = pre,
-        .actuator_work = y[4] + push_work,
+        .actuator_work = actuator_work,
         .push_work = push_work,
         .step_length = -res.foot_step[0],
         .impulse_normal = res.impulse[1],
@@ -550,24 +668,29 @@ static enum stretch_end heel_strike(struct sim *s, struct kick_integrator *mem, 
     memcpy(ks->ke_pre, res.ke_pre, sizeof ks->ke_pre);
     memcpy(ks->ke_free, res.ke_free, sizeof ks->ke_free);
     memcpy(ks->ke_post, res.ke_post, sizeof ks->ke_post);
-    tr->actuator_work += y[4] + push_work;
-    s->work_done += y[4] + push_work;
+    memcpy(ks->work, work, sizeof ks->work);
+    for (int k = 0; k < KICK_N_DRIVES; k++)
+        tr->drive_work[k] += work[k];
+    tr->actuator_work += actuator_work;
+    s->work_done += actuator_work;
     s->stance_x += res.foot_step[0];
     s->stance_leg = 1 - s->stance_leg;
     ks->stance_x = s->stance_x;
     ks->post = res.post;
     ks->energy_pre = e_pre;
     ks->energy_post = total_energy(s, t, &res.post);
-    /* what the event put in (the pushes) less what it took out */
-    ks->impact_loss = push_work != 0.0 ? ks->energy_pre + push_work - ks->energy_post
-                                       : ks->energy_pre - ks->energy_post;
+    /* what the event put in (the pushes, a stored energy's jump) less what
+     * it took out */
+    ks->impact_loss = strike_work != 0.0 ? ks->energy_pre + strike_work - ks->energy_post
+                                         : ks->energy_pre - ks->energy_post;
     tr->distance = -s->stance_x;
 
     y[0] = res.post.phi1;
     y[1] = res.post.phi2;
     y[2] = res.post.dphi1;
     y[3] = res.post.dphi2;
-    y[4] = 0.0;
+    for (int k = 4; k < Y_WORK + s->n_slots; k++)
+        y[k] = 0.0;
     if (o->record_samples && record(s, tr, t, -1, step + 1, &res.post))
         return failed(s, NULL, tr, t, 1);
     if (kick_drives_strike(&s->drv, t, s->stance_leg, &res.post)) {
@@ -603,7 +726,8 @@ static int run_steps(struct sim *s, struct kick_integrator *mem, N_Vector yv, co
     for (int step = 0;; step++) {
         s->phi1_start = y[0];
         s->on_floor = 0;
-        y[4] = 0.0;
+        for (int k = 4; k < Y_WORK + s->n_slots; k++)
+            y[k] = 0.0;
         if (step > 0 && kick_integrator_reinit(mem, t, yv) != 0)
             return failed(s, mem, tr, t, 0), -1;
         enum stretch_end e = integrate_step(s, mem, yv, o, tr, &t, &k_sample, step);
@@ -643,6 +767,9 @@ int kick_simulate(const struct kick_params *p, const struct kick_sim_options *o,
     kick_biped_init(&s.biped, &p->model);
     const struct kick_drive_settings ds = kick_params_drives(p);
     kick_drives_init(&s.drv, &ds, p->model.leg_length);
+    work_on_record(&s);
+    tr->n_work = s.n_work;
+    memcpy(tr->work_id, s.work_id, sizeof tr->work_id);
     /* earlier strikes first, oldest first, so bumps keep their order */
     for (int k = o->n_prior_strikes - 1; k >= 0; k--) {
         if (!(o->prior_strikes[k] < 0.0)) {
@@ -668,7 +795,7 @@ int kick_simulate(const struct kick_params *p, const struct kick_sim_options *o,
         end_run(tr, KICK_OUTCOME_SOLVER_FAILED, 0.0, "solver failure: no SUNContext");
         return -1;
     }
-    y = N_VNew_Serial(5, ctx);
+    y = N_VNew_Serial(Y_WORK + s.n_slots, ctx);
     if (!y) {
         end_run(tr, KICK_OUTCOME_SOLVER_FAILED, 0.0, "out of memory");
         goto out;
@@ -679,7 +806,8 @@ int kick_simulate(const struct kick_params *p, const struct kick_sim_options *o,
     yv[1] = st0.phi2;
     yv[2] = st0.dphi1;
     yv[3] = st0.dphi2;
-    yv[4] = 0.0;
+    for (int k = 4; k < Y_WORK + s.n_slots; k++)
+        yv[k] = 0.0;
     if (o->record_samples && record(&s, tr, 0.0, 0, 0, &st0)) {
         end_run(tr, KICK_OUTCOME_SOLVER_FAILED, 0.0, "out of memory");
         goto out;

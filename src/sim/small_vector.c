@@ -86,17 +86,22 @@ static void linear_sum(sunrealtype a, N_Vector x, sunrealtype b, N_Vector y, N_V
         zd[i] = (a * xd[i]) + (b * yd[i]);
 }
 
-/* sqrt(sum (x_i w_i)^2 / n), summed in order */
+/* sqrt(sum (x_i w_i)^2 / n), summed in order, n the components with a
+ * weight: a component of weight 0 is not in the error test (small_vector.h),
+ * so a state with such components has the norm of the state without them,
+ * to the bit (their terms add 0). All weighted: the serial vector's norm. */
 static sunrealtype wrms_norm(N_Vector x, N_Vector w)
 {
     const sunindextype n = LENGTH(x);
     const sunrealtype *xd = DATA(x), *wd = DATA(w);
     sunrealtype sum = 0.0;
+    sunindextype tested = 0;
     for (sunindextype i = 0; i < n; i++) {
         const sunrealtype p = xd[i] * wd[i];
         sum += p * p;
+        tested += wd[i] != 0.0;
     }
-    sum /= (sunrealtype)n;
+    sum /= (sunrealtype)(tested > 0 ? tested : n);
     return sum <= 0.0 ? 0.0 : sqrt(sum);
 }
 
@@ -167,12 +172,16 @@ static int linear_combination(int nvec, sunrealtype *c, N_Vector *X, N_Vector z)
     return 0;
 }
 
-int kick_small_vector_weights(N_Vector y, N_Vector w, double rtol, double atol)
+int kick_small_vector_weights(N_Vector y, N_Vector w, double rtol, double atol, long tested)
 {
     const sunindextype n = LENGTH(y);
     const sunrealtype *yd = DATA(y);
     sunrealtype *wd = DATA(w);
     for (sunindextype i = 0; i < n; i++) {
+        if (i >= tested) {
+            wd[i] = 0.0;
+            continue;
+        }
         const sunrealtype d = fabs(yd[i]) * rtol + atol;
         if (d <= 0.0) /* refused, as theirs (W is not used then) */
             return -1;

@@ -11,6 +11,7 @@
 #include <stddef.h>
 
 #include "model/biped.h"
+#include "model/drive.h"
 
 /* One instant of the run. Samples come on the frame clock plus every event
  * instant; a heel strike gives two samples with the same t (pre, post). */
@@ -27,10 +28,12 @@ struct kick_sample {
     double stance_x;     /* m, stance foot (on the floor, y = 0) */
     double hip_x, hip_y; /* m */
     double foot_x, foot_y; /* m, swing foot */
-    double energy;       /* J, kinetic + potential (zero at the first stance foot) */
+    double energy;       /* J, kinetic + gravitational (zero at the first stance foot)
+                            + the hip spring's stored energy: the walker's energy */
     double kinetic;      /* J, of that the kinetic energy */
     double hip_torque;   /* N m between the legs from the drives (Q1 = Q2), > 0 opens them */
-    double work;         /* J, the drives' work since the run's start (pushes included) */
+    double work;         /* J, the drives' work since the run's start (pushes included;
+                            a spring's is not work: its energy is in `energy`) */
 };
 
 /* One heel strike: the state just before the impulse and just after it,
@@ -40,10 +43,13 @@ struct kick_strike {
     double t;              /* s */
     struct kick_state pre;  /* just before the impulse */
     struct kick_state post; /* just after it, roles swapped */
-    double energy_pre, energy_post; /* J */
-    double impact_loss;    /* J, energy_pre - energy_post */
+    double energy_pre, energy_post; /* J, kinetic + gravitational + spring */
+    double impact_loss;    /* J, energy_pre - energy_post, plus what the drives put in
+                              at the strike (the push-offs) */
     double actuator_work;  /* J, done by the actuators over the step ending here,
-                              the push-offs at this strike included */
+                              the push-offs at this strike included: the sum of
+                              work[] over the drives on record, in table order */
+    double work[KICK_N_DRIVES]; /* J, of that each drive's (enum kick_drive_id) */
     double push_work;      /* J, of that the push-offs' at this strike */
     double impulse_normal; /* N s, the floor's normal impulse on the striking foot */
     double friction_needed; /* |tangential| / normal impulse: the friction coefficient
@@ -80,6 +86,13 @@ struct kick_trajectory {
     double actuator_work;  /* J over the steps that ended with a strike */
     double work_unfinished; /* J over the step the end cut short (the run's total is
                                actuator_work + work_unfinished) */
+    /* The drives whose work is on record (steps.csv's work_<drive>): every
+     * active drive that moves a leg, has a force or pushes at strikes, in
+     * table order; feedback only sets another's value. */
+    int n_work;
+    enum kick_drive_id work_id[KICK_N_DRIVES];
+    double drive_work[KICK_N_DRIVES];            /* J, each drive's over the finished steps */
+    double drive_work_unfinished[KICK_N_DRIVES]; /* J, and over the step the end cut short */
     /* m, the lowest the swing foot came: the least of its height at the
      * lowest points of its path (gait analysis's minimum foot clearance,
      * in mid-swing) and at the run's end if that came mid-swing; < 0 where

@@ -513,6 +513,100 @@ static void every_runs_energy_ledger_balances(void **state)
     assert_int_equal(runs, 19);
 }
 
+/* Row ROW (0: the header) of OUT/REL split at its commas into F (at most
+ * N fields); the number of fields, 0 past the end. LINE holds the text. */
+static int csv_row(const char *rel, int row, char *line, size_t len, char **f, int n)
+{
+    char path[2000];
+    snprintf(path, sizeof path, "%s/%s", out, rel);
+    FILE *in = fopen(path, "r");
+    if (!in)
+        fail_msg("no %s", path);
+    int r = 0, got = 0;
+    while (fgets(line, (int)len, in))
+        if (r++ == row) {
+            line[strcspn(line, "\n")] = '\0';
+            for (char *save = NULL, *t = strtok_r(line, ",", &save); t && got < n;
+                 t = strtok_r(NULL, ",", &save))
+                f[got++] = t;
+            break;
+        }
+    fclose(in);
+    return got;
+}
+
+/* Every lesson's every run: steps.csv has one work_<drive> column per drive
+ * that works (issue 31), and in every row they add up to actuator_work to
+ * the rounding of their twelve printed digits (each value within 5e-12 of
+ * itself, so the sum within 5e-12 of the values' sizes); summary.txt's
+ * work_<drive> add up to its actuator_work to its nine digits (5e-9). A
+ * run whose drives did work has at least one such column. */
+static void every_runs_work_adds_up_by_drive(void **state)
+{
+    (void)state;
+    static const char *const lessons[] = {
+        "01-double-pendulum", "02-first-step", "03-heel-strike", "04-actuated-gait",
+        "05-when-and-where", "06-downhill", "07-reading-critically", "08-push-off",
+        "09-feedback"};
+    int runs = 0, with_work = 0;
+    for (size_t k = 0; k < sizeof lessons / sizeof lessons[0]; k++) {
+        assert_int_equal(kick("run lessons/%s.lesson --no-frames", lessons[k]), 0);
+        char dir[600];
+        snprintf(dir, sizeof dir, "%s/%s", out, lessons[k]);
+        DIR *d = opendir(dir);
+        assert_non_null(d);
+        struct dirent *e;
+        while ((e = readdir(d))) {
+            char rel[700], steps[800], head[4096], line[4096], *h[64], *f[64];
+            snprintf(rel, sizeof rel, "%s/%s", lessons[k], e->d_name);
+            snprintf(steps, sizeof steps, "%s/steps.csv", rel);
+            char probe[2000];
+            snprintf(probe, sizeof probe, "%s/%s", out, steps);
+            FILE *pf = fopen(probe, "r");
+            if (!pf)
+                continue;
+            fclose(pf);
+            runs++;
+            const int nh = csv_row(steps, 0, head, sizeof head, h, 64);
+            int aw = -1, cols[8], nw = 0;
+            for (int i = 0; i < nh; i++) {
+                if (!strcmp(h[i], "actuator_work"))
+                    aw = i;
+                if (!strncmp(h[i], "work_", 5) && nw < 8)
+                    cols[nw++] = i;
+            }
+            assert_true(aw >= 0);
+            double total = atof(summary(rel, "actuator_work")), named = 0.0, size = fabs(total);
+            for (int i = 0; i < nw; i++) {
+                char key[80];
+                snprintf(key, sizeof key, "%s", h[cols[i]]);
+                named += atof(summary(rel, key));
+                size += fabs(atof(summary(rel, key)));
+            }
+            if (!(fabs(named - total) <= 5e-9 * size))
+                fail_msg("%s: summary's work_ add up to %.9g J, actuator_work %.9g J", rel,
+                         named, total);
+            if (total != 0.0)
+                assert_true(nw >= 1);
+            with_work += nw >= 1;
+            for (int row = 1; csv_row(steps, row, line, sizeof line, f, 64) == nh; row++) {
+                double sum = 0.0, size = fabs(atof(f[aw]));
+                for (int i = 0; i < nw; i++) {
+                    sum += atof(f[cols[i]]);
+                    size += fabs(atof(f[cols[i]]));
+                }
+                if (!(fabs(sum - atof(f[aw])) <= 5e-12 * size))
+                    fail_msg("%s row %d: work_ columns add up to %.17g J, actuator_work %s J",
+                             steps, row, sum, f[aw]);
+            }
+        }
+        closedir(d);
+    }
+    assert_int_equal(runs, 19); /* as every_runs_energy_ledger_balances counts */
+    print_message("%d of %d runs have drives' work on record\n", with_work, runs);
+    assert_true(with_work >= 6);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -527,6 +621,7 @@ int main(void)
         cmocka_unit_test(lesson8_push_before_the_strike_costs_four_cos4_less),
         cmocka_unit_test(lesson9_feedback_makes_the_unstable_gait_stable),
         cmocka_unit_test(every_runs_energy_ledger_balances),
+        cmocka_unit_test(every_runs_work_adds_up_by_drive),
     };
     return cmocka_run_group_tests(tests, setup, teardown);
 }

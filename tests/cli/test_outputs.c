@@ -608,7 +608,9 @@ static void out_naming_a_file_fails_without_a_success_line(void **state)
 
 /* A file over `ulimit -f` (a disk that fills up): the run exits 1 with the
  * reason, prints no success line, and the earlier output stays byte for
- * byte; the same with no earlier output leaves no folder at all. */
+ * byte; the same with no earlier output leaves no folder at all. The limit
+ * (sh's ulimit counts 512-byte blocks: 16 KiB) lets steps.csv (8.4 KB for
+ * 30 strikes) through and stops trajectory.csv (55 KB). */
 static void full_disk_fails_cleanly_and_keeps_the_previous_output(void **state)
 {
     (void)state;
@@ -616,7 +618,7 @@ static void full_disk_fails_cleanly_and_keeps_the_previous_output(void **state)
     snprintf(outdir, sizeof outdir, "%s/full", tmp_root);
     const char *l = "tests/cli/hip-heavy.lesson --no-frames";
     /* nothing earlier: nothing is left, not even the lesson's folder */
-    int st = sh(&out, &err, "ulimit -f 16; '%s' run %s --out '%s'", kick_bin, l, outdir);
+    int st = sh(&out, &err, "ulimit -f 32; '%s' run %s --out '%s'", kick_bin, l, outdir);
     assert_clean_failure(st, out, err, "cannot write trajectory.csv: File too large", tmp_root);
     free(out);
     free(err);
@@ -627,7 +629,7 @@ static void full_disk_fails_cleanly_and_keeps_the_previous_output(void **state)
     snprintf(steps, sizeof steps, "%s/hip-heavy/hip_heavy/trajectory.csv", outdir);
     char *before = slurp(steps);
     assert_non_null(before);
-    st = sh(&out, &err, "ulimit -f 16; '%s' run %s --set run.steps=20 --out '%s'", kick_bin, l,
+    st = sh(&out, &err, "ulimit -f 32; '%s' run %s --set run.steps=20 --out '%s'", kick_bin, l,
             outdir);
     assert_clean_failure(st, out, err, "File too large", outdir);
     char want[800];

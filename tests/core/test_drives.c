@@ -196,9 +196,11 @@ static void kuo_actuated_walker_matches_an_independent_integrator(void **state)
  * Between two strikes the energy changes by the work the drives did, W,
  * which the simulator integrates from the power (leg forces from Newton's
  * law for each mass, f1 dl1 + f2 dl2, plus Q . dphi of the generalised
- * force): independent of the energy, which is computed from the state.
- * At rtol = atol = 1e-11 both agree to 1e-7 J over every step. */
-static void check_step_balance(const struct kick_params *p, int min_steps)
+ * force, a spring's left out): independent of the energy (kinetic +
+ * gravitational + the spring's), which is computed from the state.
+ * At rtol = atol = 1e-11 both agree to 1e-7 J over every step. Returns
+ * the work done, pushes included, in J. */
+static double step_balance(const struct kick_params *p, int min_steps)
 {
     struct kick_trajectory tr;
     const struct kick_sim_options o = {.record_samples = 0};
@@ -219,8 +221,14 @@ static void check_step_balance(const struct kick_params *p, int min_steps)
         loss += tr.strikes[i].impact_loss;
     assert_near(tr.energy_end - tr.energy_start,
                 tr.actuator_work + tr.work_unfinished - loss, 1e-7);
-    assert_true(fabs(total_push) + fabs(total_cont) + fabs(tr.work_unfinished) > 1e-4);
     kick_trajectory_free(&tr);
+    return fabs(total_push) + fabs(total_cont) + fabs(tr.work_unfinished);
+}
+
+/* The balance, for drives that do work. */
+static void check_step_balance(const struct kick_params *p, int min_steps)
+{
+    assert_true(step_balance(p, min_steps) > 1e-4);
 }
 
 /* Lesson 4's hip-heavy walker (M = 1 kg, m = 0.1 kg) near its kicked gait. */
@@ -238,6 +246,13 @@ static void tight(struct kick_params *p)
     p->solver.atol = 1e-11;
 }
 
+/* A spring stores energy and does no work (issue 31: one energy): with a
+ * hip spring alone the walker's energy, kinetic + gravitational + the
+ * spring's 1/2 k theta^2, is constant between strikes to what the
+ * tolerance gives (1e-7 J over a step at 1e-11, as the balances above),
+ * while the spring's own energy swings by more than 0.1 J within each step
+ * (so kinetic + gravitational alone is not constant), and the drives'
+ * work is zero, exactly, at every strike. */
 static void energy_balance_with_a_hip_spring(void **state)
 {
     (void)state;
@@ -248,7 +263,33 @@ static void energy_balance_with_a_hip_spring(void **state)
     p.events.backward = KICK_BACKWARD_ALLOW;
     p.run.steps = 3;
     p.run.duration = 2.0;
-    check_step_balance(&p, 0);
+    assert_true(step_balance(&p, 1) == 0.0);
+    struct kick_trajectory tr;
+    const struct kick_sim_options o = {.sample_dt = 1e-3, .record_samples = 1};
+    assert_int_equal(kick_simulate(&p, &o, &tr), 0);
+    assert_true(tr.n_strikes >= 1);
+    double e_step = tr.samples[0].energy, u_lo = INFINITY, u_hi = -INFINITY, worst = 0.0;
+    int step = 0;
+    for (size_t i = 0; i < tr.n_samples; i++) {
+        const struct kick_sample *smp = &tr.samples[i];
+        if (smp->step != step) {
+            step = smp->step;
+            e_step = smp->energy; /* the strike's loss is the strike's */
+        }
+        const double th = smp->phi1 + smp->phi2, u = 0.5 * p.hip.stiffness * th * th;
+        u_lo = fmin(u_lo, u);
+        u_hi = fmax(u_hi, u);
+        worst = fmax(worst, fabs(smp->energy - e_step));
+        assert_true(smp->work == 0.0);
+    }
+    print_message("spring energy %.3g..%.3g J, energy constant to %.2g J\n", u_lo, u_hi, worst);
+    assert_true(u_hi - u_lo > 0.1);
+    assert_true(worst < 1e-7);
+    for (size_t i = 0; i < tr.n_strikes; i++) {
+        assert_true(tr.strikes[i].actuator_work == 0.0);
+        assert_true(tr.strikes[i].work[KICK_DRIVE_HIP] == 0.0);
+    }
+    kick_trajectory_free(&tr);
 }
 
 static void energy_balance_with_a_hip_torque_pulse(void **state)

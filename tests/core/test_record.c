@@ -12,6 +12,7 @@
 
 #include "common.h"
 #include "model/biped.h"
+#include "model/drive.h"
 #include "sim/sim.h"
 
 static void simulate(const struct kick_params *p, double dt, struct kick_trajectory *tr)
@@ -185,6 +186,69 @@ static void foot_clearance_min_is_the_lowest_point_of_the_swing(void **state)
     check_lowest_point(&p);
 }
 
+/* ---- which drive did the work ---------------------------------------------- */
+
+/* Lesson 4's gait with a hip torque pulse too (1.5 N m, 0.05 s after the
+ * strike, for 0.2 s): four drives at once, three of them working (the
+ * shortening pulse, the push-off and the hip's pulse; the spring stores,
+ * it does not work). At every strike actuator_work is the sum of the drives' works
+ * (the same additions, exactly), the push-off's is its push at that
+ * strike, and the hip's is its pulse's torque times the rate of the angle
+ * between the legs, integrated independently here from a trajectory
+ * sampled every 0.1 ms (trapezoid rule: its error, dt^2/12 x 0.4 s x the
+ * power's second derivative, stays below 1e-6 J; the hip's pulse does
+ * about 0.34 J a step, the legs' 0.13-0.15 J, the push-off 0.3 J, so a
+ * work booked to the wrong drive misses by 0.1 J or more). And the step's
+ * energy change is the work done in it (1e-7 J at 1e-11, as
+ * test_drives.c). */
+static void every_drive_s_work_is_on_record(void **state)
+{
+    (void)state;
+    struct kick_params p;
+    lesson4_gait(&p);
+    p.hip.torque = 1.5;
+    p.hip.delay = 0.05;
+    p.hip.width = 0.2;
+    p.solver.rtol = p.solver.atol = 1e-11;
+    p.run.steps = 3;
+    struct kick_trajectory tr;
+    simulate(&p, 1e-4, &tr);
+    assert_true(tr.n_strikes >= 2);
+    assert_int_equal(tr.n_work, 3);
+    assert_int_equal(tr.work_id[0], KICK_DRIVE_PULSE);
+    assert_int_equal(tr.work_id[1], KICK_DRIVE_PUSHOFF);
+    assert_int_equal(tr.work_id[2], KICK_DRIVE_HIP);
+    size_t i = 0;
+    double e_prev = tr.energy_start;
+    for (size_t k = 0; k < tr.n_strikes; k++) {
+        const struct kick_strike *st = &tr.strikes[k];
+        double sum = 0.0;
+        for (int d = 0; d < tr.n_work; d++)
+            sum += st->work[tr.work_id[d]];
+        assert_true(sum == st->actuator_work);
+        assert_true(st->work[KICK_DRIVE_PUSHOFF] == st->push_work);
+        assert_true(st->push_work > 0.1);
+        assert_near(st->energy_pre - e_prev, st->actuator_work - st->push_work, 1e-7);
+        e_prev = st->energy_post;
+        /* the hip pulse's work over this step, from the samples */
+        double w = 0.0;
+        for (; i + 1 < tr.n_samples && tr.samples[i + 1].t <= st->t; i++) {
+            const struct kick_sample *a = &tr.samples[i], *b = &tr.samples[i + 1];
+            if (a->step != (int)k || b->step != (int)k)
+                continue;
+            const double ta = a->hip_torque + p.hip.stiffness * (a->phi1 + a->phi2);
+            const double tb = b->hip_torque + p.hip.stiffness * (b->phi1 + b->phi2);
+            w += 0.5 * (b->t - a->t) * (ta * (a->dphi1 + a->dphi2) + tb * (b->dphi1 + b->dphi2));
+        }
+        print_message("step %zu: pulse %.6f J, push-off %.6f J, hip %.9f J (sampled %.9f J)\n",
+                      k + 1, st->work[KICK_DRIVE_PULSE], st->work[KICK_DRIVE_PUSHOFF],
+                      st->work[KICK_DRIVE_HIP], w);
+        assert_true(fabs(st->work[KICK_DRIVE_HIP]) > 0.01);
+        assert_near(st->work[KICK_DRIVE_HIP], w, 1e-6);
+    }
+    kick_trajectory_free(&tr);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -193,6 +257,7 @@ int main(void)
         cmocka_unit_test(a_shallow_scuff_is_ignored),
         cmocka_unit_test(a_scuff_is_seen_whether_or_not_the_run_is_sampled),
         cmocka_unit_test(foot_clearance_min_is_the_lowest_point_of_the_swing),
+        cmocka_unit_test(every_drive_s_work_is_on_record),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -227,12 +227,12 @@ static void weights_match(void **state)
                 N_VScale_Serial(rtol, t, t);
                 N_VAddConst_Serial(t, atol, t);
                 N_VInv_Serial(t, w);
-                assert_int_equal(kick_small_vector_weights(y, w2, rtol, atol), 0);
+                assert_int_equal(kick_small_vector_weights(y, w2, rtol, atol, n), 0);
                 assert_same_bits(w, w2, "the error weights", rtol, atol);
             }
         N_VConst(0.0, y);
-        assert_int_equal(kick_small_vector_weights(y, w2, 1e-9, 0.0), -1);
-        assert_int_equal(kick_small_vector_weights(y, w2, 1e-9, 1e-9), 0);
+        assert_int_equal(kick_small_vector_weights(y, w2, 1e-9, 0.0, n), -1);
+        assert_int_equal(kick_small_vector_weights(y, w2, 1e-9, 1e-9, n), 0);
         assert_true(NV_DATA_S(w2)[n - 1] == 1.0 / 1e-9);
         N_VDestroy(y);
         N_VDestroy(w);
@@ -241,16 +241,48 @@ static void weights_match(void **state)
     }
 }
 
+/* Components past TESTED get weight 0, and the norm of a vector with
+ * them is the norm of the vector without them, to the bit. */
+static void untested_components_weigh_nothing(void **state)
+{
+    (void)state;
+    for (sunindextype n = 1; n <= 5; n++)
+        for (sunindextype extra = 1; extra <= 3; extra++) {
+            N_Vector y = N_VNew_Serial(n, ctx), w = N_VNew_Serial(n, ctx);
+            N_Vector Y = N_VNew_Serial(n + extra, ctx), W = N_VNew_Serial(n + extra, ctx);
+            assert_int_equal(kick_small_vector_ops(y), 0);
+            assert_int_equal(kick_small_vector_ops(Y), 0);
+            for (int rep = 0; rep < 50; rep++) {
+                fill(Y);
+                memcpy(NV_DATA_S(y), NV_DATA_S(Y), (size_t)n * sizeof(sunrealtype));
+                assert_int_equal(kick_small_vector_weights(y, w, 1e-9, 1e-10, n), 0);
+                assert_int_equal(kick_small_vector_weights(Y, W, 1e-9, 1e-10, n), 0);
+                for (sunindextype i = 0; i < n + extra; i++)
+                    assert_true(i < n ? NV_DATA_S(W)[i] == NV_DATA_S(w)[i]
+                                      : NV_DATA_S(W)[i] == 0.0);
+                const sunrealtype a = N_VWrmsNorm(y, w), b = N_VWrmsNorm(Y, W);
+                if (memcmp(&a, &b, sizeof a))
+                    fail_msg("norm %.17g with %ld untested components, %.17g without",
+                             (double)b, (long)extra, (double)a);
+            }
+            N_VDestroy(y);
+            N_VDestroy(w);
+            N_VDestroy(Y);
+            N_VDestroy(W);
+        }
+}
+
 /* A small nonlinear system of five numbers (two coupled pendulums and an
- * accumulated power, like the walker's state), for the integrators. */
+ * accumulated power, like the walker's state), for the integrators, and
+ * (extra) two untested ones: a copy of the power and another integral. */
 struct toy {
     double rtol, atol;
+    int extra;
 };
 
 static int toy_rhs(sunrealtype t, N_Vector yv, N_Vector dv, void *user)
 {
     (void)t;
-    (void)user;
     const sunrealtype *y = NV_DATA_S(yv);
     sunrealtype *d = NV_DATA_S(dv);
     d[0] = y[2];
@@ -258,24 +290,29 @@ static int toy_rhs(sunrealtype t, N_Vector yv, N_Vector dv, void *user)
     d[2] = -sin(y[0]) + 0.3 * sin(y[1] - y[0]);
     d[3] = -2.0 * sin(y[1]) - 0.3 * sin(y[1] - y[0]);
     d[4] = y[2] * y[2] + 0.5 * y[3] * y[3];
+    if (((const struct toy *)user)->extra) {
+        d[5] = y[2] * y[2] + 0.5 * y[3] * y[3];
+        d[6] = y[2] * y[3];
+    }
     return 0;
 }
 
 static int toy_weights(N_Vector y, N_Vector w, void *user)
 {
     const struct toy *tp = user;
-    return kick_small_vector_weights(y, w, tp->rtol, tp->atol);
+    return kick_small_vector_weights(y, w, tp->rtol, tp->atol, 5);
 }
 
 /* Integrates the toy system to t = 20 with METHOD, with kick's weight
  * function or (WEIGHTS 0) the integrator's scalar tolerances; the state at
  * the end into Y_END and the steps taken. */
-static long toy_run(enum kick_method method, int weights, sunrealtype y_end[5])
+static long toy_run_n(enum kick_method method, int weights, int extra, sunrealtype *y_end)
 {
-    struct toy tp = {1e-9, 1e-10};
-    N_Vector y = N_VNew_Serial(5, ctx);
-    static const sunrealtype y0[5] = {0.9, -0.4, 0.0, 1.1, 0.0};
-    memcpy(NV_DATA_S(y), y0, sizeof y0);
+    struct toy tp = {1e-9, 1e-10, extra};
+    const int n = extra ? 7 : 5;
+    N_Vector y = N_VNew_Serial(n, ctx);
+    static const sunrealtype y0[7] = {0.9, -0.4, 0.0, 1.1, 0.0, 0.0, 0.0};
+    memcpy(NV_DATA_S(y), y0, (size_t)n * sizeof *y0);
     const struct kick_integrator_problem pb = {
         .f = toy_rhs,
         .rtol = tp.rtol,
@@ -291,10 +328,15 @@ static long toy_run(enum kick_method method, int weights, sunrealtype y_end[5])
     assert_int_equal(kick_integrator_step(&it, 20.0, y, &t), KICK_INTEGRATE_REACHED);
     long steps, rhs, roots;
     kick_integrator_stats(&it, &steps, &rhs, &roots);
-    memcpy(y_end, NV_DATA_S(y), 5 * sizeof *y_end);
+    memcpy(y_end, NV_DATA_S(y), (size_t)n * sizeof *y_end);
     kick_integrator_free(&it);
     N_VDestroy(y);
     return steps;
+}
+
+static long toy_run(enum kick_method method, int weights, sunrealtype y_end[5])
+{
+    return toy_run_n(method, weights, 0, y_end);
 }
 
 /* The integrators with kick's weight function take the steps their own
@@ -312,6 +354,25 @@ static void integrators_step_alike_with_kick_weights(void **state)
         assert_int_equal(sa, sb);
         if (memcmp(a, b, sizeof a))
             fail_msg("method %d: the state after t = 20 differs with kick's weights", m);
+    }
+}
+
+/* Two more components of weight 0 change no step of either integrator: the
+ * five numbers after t = 20 are the same to the bit, and the copy of the
+ * power integrates to the same bits as the power (the simulator's per-drive
+ * works against its total, sim.c). */
+static void untested_components_change_no_step(void **state)
+{
+    (void)state;
+    for (int m = 0; m < 2; m++) {
+        sunrealtype a[5], b[7];
+        const long sa = toy_run_n((enum kick_method)m, 1, 0, a);
+        const long sb = toy_run_n((enum kick_method)m, 1, 1, b);
+        assert_int_equal(sa, sb);
+        if (memcmp(a, b, sizeof a))
+            fail_msg("method %d: the state after t = 20 differs with untested components", m);
+        assert_memory_equal(&b[5], &b[4], sizeof b[4]);
+        assert_true(b[6] != 0.0);
     }
 }
 
@@ -336,6 +397,8 @@ int main(void)
         cmocka_unit_test(linear_combination_matches),
         cmocka_unit_test(weights_match),
         cmocka_unit_test(integrators_step_alike_with_kick_weights),
+        cmocka_unit_test(untested_components_weigh_nothing),
+        cmocka_unit_test(untested_components_change_no_step),
     };
     return cmocka_run_group_tests(tests, setup, teardown);
 }
