@@ -12,6 +12,14 @@
 static const double retry_scale[] = {0.5, 1.5, 2.0, 3.0};
 #define N_RETRY_SCALES (sizeof retry_scale / sizeof retry_scale[0])
 
+/* A scaled start is tried only when one step from it lands this near
+ * where it began (relative_residual): lesson 5's gaits at widths 0.45-0.6 s,
+ * which its run's state misses, are found from scaled starts at 0.007 to
+ * 0.028, while over the delays of its delay/amplitude sweep that have no
+ * gait, nine in ten scaled starts that step are further (0.01 to 0.7), and
+ * each search from one costs some 40 simulated steps. */
+#define RETRY_NEAR 0.03
+
 /* max_i |P(x) - x|_i / (|x_i| + 0.05): how near a fixed point x is, in
  * proportion (the order in which the retries are tried). */
 static double relative_residual(const struct kick_stride_map *m, const double *x,
@@ -46,6 +54,8 @@ static int retry_starts(const struct kick_stride_map *m, const double *x0,
         if (kick_stride_apply(m, y, &s) != 0)
             continue;
         const double sc = relative_residual(m, y, s.x_next);
+        if (!(sc <= RETRY_NEAR))
+            continue;
         int j = n++;
         for (; j > 0 && score[j - 1] > sc; j--) {
             score[j] = score[j - 1];
@@ -76,6 +86,7 @@ static int put_on_gait(struct kick_params *p, const struct kick_stride_map *m,
     return 0;
 }
 
+
 /* Step 2: the search. Sets st->from (never NOT_SEARCHED) and, when a gait
  * was found, puts P on it. */
 static void search(struct kick_params *p, const struct kick_start_options *o,
@@ -83,30 +94,38 @@ static void search(struct kick_params *p, const struct kick_start_options *o,
 {
     struct kick_stride_map m;
     char err[512];
-    st->from = KICK_GAIT_NONE;
-    if (kick_stride_init(&m, p, err, sizeof err)) {
-        snprintf(st->why, sizeof st->why, "no gait found: %s", err);
-        return;
-    }
     double x0[KICK_STRIDE_MAX_DIM];
-    kick_stride_guess(&m, x0);
-    st->starts = 1;
-    if (converges(&m, x0, &st->gait)) {
-        st->from = KICK_GAIT_FROM_RUN;
-        if (put_on_gait(p, &m, st, err, sizeof err) == 0)
+    st->from = KICK_GAIT_NONE;
+    /* the run's own map and state, for its own search and the scaled starts */
+    const int own_map = !o->skip_run_state || o->retries > 0;
+    if (own_map) {
+        if (kick_stride_init(&m, p, err, sizeof err)) {
+            snprintf(st->why, sizeof st->why, "no gait found: %s", err);
             return;
-        st->from = KICK_GAIT_NONE;
-        snprintf(st->why, sizeof st->why, "no gait found: %s", err);
-        return;
+        }
+        kick_stride_guess(&m, x0);
+    }
+    if (!o->skip_run_state) {
+        st->starts = 1;
+        if (converges(&m, x0, &st->gait)) {
+            st->from = KICK_GAIT_FROM_RUN;
+            if (put_on_gait(p, &m, st, err, sizeof err) == 0)
+                return;
+            st->from = KICK_GAIT_NONE;
+            snprintf(st->why, sizeof st->why, "no gait found: %s", err);
+            return;
+        }
+    } else {
+        snprintf(st->gait.message, sizeof st->gait.message,
+                 "no gait found from the run's state (searched before)");
     }
     const struct kick_fixpoint own = st->gait;
     struct kick_fixpoint fp;
     for (int g = 0; g < o->n_guesses; g++) {
+        /* the map of the guess's own carry (pulses: as many step durations) */
         const struct kick_gait_guess *gs = &o->guesses[g];
-        struct kick_stride_map mg = m;
-        if (gs->n != m.n
-            && (m.carry != KICK_CARRY_DURATIONS || gs->n < 3
-                || kick_stride_init_k(&mg, p, gs->n - 3, err, sizeof err) || mg.n != gs->n))
+        struct kick_stride_map mg;
+        if (gs->n < 3 || kick_stride_init_k(&mg, p, gs->n - 3, err, sizeof err) || mg.n != gs->n)
             continue; /* a state of another map */
         st->starts++;
         if (converges(&mg, gs->x, &fp)) {
@@ -133,9 +152,10 @@ static void search(struct kick_params *p, const struct kick_start_options *o,
         }
     }
     st->gait = own;
-    if (st->starts > 1)
+    const int others = st->starts - (o->skip_run_state ? 0 : 1);
+    if (others > 0)
         snprintf(st->why, sizeof st->why, "%.400s; nor from %d other start%s", own.message,
-                 st->starts - 1, st->starts == 2 ? "" : "s");
+                 others, others == 1 ? "" : "s");
     else
         snprintf(st->why, sizeof st->why, "%s", own.message);
 }

@@ -7,13 +7,14 @@
  *   2. with a gait search (start = fixpoint), the run's periodic gait is
  *      searched from a list of starts, in order, until Newton converges on
  *      one (analysis/fixpoint.h):
- *        - the run's own state (kick_stride_guess);
+ *        - the run's own state (kick_stride_guess), unless skip_run_state;
  *        - the caller's guesses, in its order (a sweep: the gaits of the
  *          neighbouring cells);
  *        - with retries, the run's state scaled along its ray (stance angle
  *          and both rates times 0.5, 1.5, 2 and 3, the carry kept): each
- *          is tried for one step, and Newton runs from those that step, the
- *          nearest to a fixed point first, at most `retries` of them;
+ *          is tried for one step, and Newton runs from those whose step
+ *          lands within 3 % (relative) of where it began, the nearest to a
+ *          fixed point first, at most `retries` of them (start.c says why);
  *      the run is put on the gait found (its state, the sine's phase, the
  *      earlier strikes whose kicks are still pending); when none is, it
  *      starts from its own state (initial_when_none) or not at all;
@@ -68,6 +69,8 @@ struct kick_start_options {
     const struct kick_handoff *from; /* not NULL: start there instead of the run's
                                             state (and search from there) */
     int search;                          /* 1: start on the periodic gait */
+    int skip_run_state;                  /* 1: not from the run's own state (a search that
+                                            tried it before) */
     const struct kick_gait_guess *guesses; /* tried after the run's own state */
     int n_guesses;
     int retries;                         /* Newton searches from the scaled starts, at most */

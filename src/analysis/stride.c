@@ -104,15 +104,21 @@ int kick_stride_init(struct kick_stride_map *m, const struct kick_params *p, cha
                      size_t errlen)
 {
     int k = 0;
+    double first = 0.0;
     if (pulses(p)) {
-        double T = first_step_duration(p);
-        if (T <= 0.0)
-            T = 1.0;
+        first = first_step_duration(p);
+        const double T = first > 0.0 ? first : 1.0;
         const double span = p->actuation.delay + p->actuation.width;
         if (span > CARRY_MARGIN * T)
             k = (int)ceil(span / (CARRY_MARGIN * T));
     }
-    return kick_stride_init_k(m, p, k, err, errlen);
+    const int rc = kick_stride_init_k(m, p, k, err, errlen);
+    if (rc == 0 && pulses(p)) {
+        /* kick_stride_guess needs the same step: simulated once */
+        m->first_step_known = 1;
+        m->first_step = first;
+    }
+    return rc;
 }
 
 void kick_stride_guess(const struct kick_stride_map *m, double *x)
@@ -123,7 +129,7 @@ void kick_stride_guess(const struct kick_stride_map *m, double *x)
     if (m->carry == KICK_CARRY_PHASE) {
         x[3] = kick_wrap_angle(m->p.actuation.phase);
     } else if (m->carry == KICK_CARRY_DURATIONS) {
-        double T = first_step_duration(&m->p);
+        double T = m->first_step_known ? m->first_step : first_step_duration(&m->p);
         if (T <= 0.0)
             T = 1.0;
         for (int i = 0; i < m->n_durations; i++)

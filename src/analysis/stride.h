@@ -45,6 +45,8 @@ struct kick_stride_map {
     int n;                /* dimension of x: 3 + carry */
     enum kick_carry carry;
     int n_durations;      /* K (KICK_CARRY_DURATIONS) */
+    int first_step_known; /* 1: first_step holds the step simulated from p->run */
+    double first_step;    /* s, that step's duration (0 when it fell) */
 };
 
 /* What one application of the map gives. */

@@ -263,11 +263,41 @@ static void hand_on(const struct kick_params *q, const struct kick_trajectory *t
     }
 }
 
+static const char *const cell_gait_names[] = {
+    [KICK_CELL_GAIT_NOT_SEARCHED] = "not_searched", [KICK_CELL_GAIT_RUN_STATE] = "run_state",
+    [KICK_CELL_GAIT_BEFORE] = "cell_before",        [KICK_CELL_GAIT_AFTER] = "cell_after",
+    [KICK_CELL_GAIT_SCALED] = "scaled_start",       [KICK_CELL_GAIT_NONE] = "none",
+};
+#define N_CELL_GAITS (sizeof cell_gait_names / sizeof cell_gait_names[0])
+
+const char *kick_cell_gait_name(enum kick_cell_gait g)
+{
+    return (unsigned)g < N_CELL_GAITS ? cell_gait_names[g] : "?";
+}
+
+int kick_cell_gait_from_name(const char *name)
+{
+    for (size_t k = 0; k < N_CELL_GAITS; k++)
+        if (!strcmp(name, cell_gait_names[k]))
+            return (int)k;
+    return -1;
+}
+
+/* 1 when cell C (start = fixpoint) started on a gait. */
+static int has_gait(const struct kick_sweep_cell *c)
+{
+    return c->gait != KICK_CELL_GAIT_NOT_SEARCHED && c->gait != KICK_CELL_GAIT_NONE;
+}
+
 /* One cell; with FROM (start = continue) from the state it holds, and what
- * the cell hands on in TO. */
+ * the cell hands on in TO. With start = fixpoint, PLAN (NULL: from the
+ * run's state alone) says where its gait is searched from, and the gait
+ * found goes into AT; a gait found from PLAN's guess is marked
+ * KICK_CELL_GAIT_BEFORE, for the caller to say which guess it was. */
 static long compute_cell(const struct kick_sweep_result *r, const struct kick_params *base,
                          size_t i, const struct handoff *from, struct handoff *to,
-                         struct kick_sweep_cell *c)
+                         const struct kick_start_options *plan, struct kick_sweep_cell *c,
+                         struct kick_gait_guess *at)
 {
     struct kick_params q;
     char err[512];
@@ -284,12 +314,23 @@ static long compute_cell(const struct kick_sweep_result *r, const struct kick_pa
         return 0;
     }
     const int fixpoint = r->start == KICK_SWEEP_START_FIXPOINT;
-    const struct kick_start_options so = {
-        .from = !fixpoint && from && from->valid ? &from->at : NULL, .search = fixpoint};
+    struct kick_start_options so = fixpoint && plan ? *plan : (struct kick_start_options){0};
+    so.from = !fixpoint && from && from->valid ? &from->at : NULL;
+    so.search = fixpoint;
     const struct kick_sim_options o = {.record_samples = 0};
     struct kick_start_how st;
     struct kick_trajectory tr;
-    if (kick_start_run(&q, &o, &so, &st, &tr, err, sizeof err) != 0) {
+    const int started = kick_start_run(&q, &o, &so, &st, &tr, err, sizeof err);
+    if (fixpoint && started >= 0) {
+        c->gait_starts = st.starts;
+        c->gait = st.from == KICK_GAIT_FROM_RUN     ? KICK_CELL_GAIT_RUN_STATE
+                  : st.from == KICK_GAIT_FROM_GUESS ? KICK_CELL_GAIT_BEFORE
+                  : st.from == KICK_GAIT_FROM_RETRY ? KICK_CELL_GAIT_SCALED
+                                                    : KICK_CELL_GAIT_NONE;
+        if (at && has_gait(c))
+            *at = st.at;
+    }
+    if (started != 0) {
         c->status = KICK_CELL_NO_GAIT; /* no gait, or none for the feedback's target */
         return 0;
     }
@@ -344,18 +385,18 @@ static long compute_cell(const struct kick_sweep_result *r, const struct kick_pa
     return (long)n;
 }
 
-long kick_sweep_compute_cell(const struct kick_sweep_result *r,
-                             const struct kick_params *base, size_t i,
-                             struct kick_sweep_cell *c)
+/* 1 when a row is computed together: start = continue (a chain) and start =
+ * fixpoint (its cells continue from each other's gaits). */
+static int by_rows(const struct kick_sweep_result *r)
 {
-    return compute_cell(r, base, i, NULL, NULL, c);
+    return r->start == KICK_SWEEP_START_CONTINUE || r->start == KICK_SWEEP_START_FIXPOINT;
 }
 
 int kick_sweep_shard_of(const struct kick_sweep_result *r, size_t i, int shards)
 {
     if (shards <= 1)
         return 0;
-    const size_t unit = r->start == KICK_SWEEP_START_CONTINUE ? i / (size_t)r->axis[0].count : i;
+    const size_t unit = by_rows(r) ? i / (size_t)r->axis[0].count : i;
     return (int)(unit % (size_t)shards);
 }
 
@@ -374,6 +415,9 @@ size_t kick_sweep_shard_cells(const struct kick_sweep_result *r, int shard, int 
 struct pool {
     struct kick_sweep_result *r;
     const struct kick_params *base;
+    struct kick_gait_guess *gaits; /* start = fixpoint: each cell's gait (when it has one) */
+    int rows;           /* 1: todo lists rows (their first cells): a chain (start = continue)
+                           or a row's search (start = fixpoint, after its cells' own) */
     const size_t *todo; /* cell indices; start = continue: the first cell of each row */
     size_t n_todo;
     size_t n_cells;     /* cells the todo list stands for */
@@ -382,11 +426,62 @@ struct pool {
     volatile sig_atomic_t *stop;
 };
 
+/* Cell I of a start = fixpoint row searched again from GUESS (NULL: none)
+ * and with RETRIES scaled starts, not from the run's state (searched
+ * before); a gait found from GUESS is marked FROM. The cell's starts add
+ * up. */
+static void search_again(struct pool *pl, size_t i, const struct kick_gait_guess *guess,
+                         int retries, enum kick_cell_gait from)
+{
+    if (!guess && retries == 0)
+        return;
+    const struct kick_start_options plan = {.skip_run_state = 1, .guesses = guess,
+                                            .n_guesses = guess ? 1 : 0, .retries = retries};
+    struct kick_sweep_cell cell;
+    const long s = compute_cell(pl->r, pl->base, i, NULL, NULL, &plan, &cell, &pl->gaits[i]);
+    if (cell.gait == KICK_CELL_GAIT_BEFORE)
+        cell.gait = from;
+    cell.gait_starts += pl->r->cells[i].gait_starts;
+    pl->r->cells[i] = cell;
+    atomic_fetch_add(&pl->strikes, s);
+}
+
+/* 1 when start = fixpoint cell C is one to search again: its settings were
+ * good and no gait was found from the run's state. */
+static int searches_again(const struct kick_sweep_cell *c)
+{
+    return c->status == KICK_CELL_NO_GAIT && c->gait == KICK_CELL_GAIT_NONE;
+}
+
+/* Steps 2 and 3 of a start = fixpoint row (sweep.h) that starts at cell I,
+ * after every cell's own search: left to right from the gait of the cell
+ * before, then right to left from the gait of the cell after and the
+ * scaled starts. Each step reads the row's cells as the one before left
+ * them, so the outcome is the row's alone. */
+static void search_row(struct pool *pl, size_t i)
+{
+    const size_t nx = (size_t)pl->r->axis[0].count;
+    struct kick_sweep_cell *c = pl->r->cells + i;
+    for (size_t k = 1; k < nx && !(pl->stop && *pl->stop); k++)
+        if (searches_again(&c[k]) && has_gait(&c[k - 1]))
+            search_again(pl, i + k, &pl->gaits[i + k - 1], 0, KICK_CELL_GAIT_BEFORE);
+    for (size_t k = nx; k-- > 0 && !(pl->stop && *pl->stop);)
+        if (searches_again(&c[k]))
+            search_again(pl, i + k,
+                         k + 1 < nx && has_gait(&c[k + 1]) ? &pl->gaits[i + k + 1] : NULL,
+                         KICK_SWEEP_RETRIES, KICK_CELL_GAIT_AFTER);
+}
+
 /* A cell, or with start = continue the row that starts at cell i, from
- * left to right, each cell started where the one before it ended. */
+ * left to right, each cell started where the one before it ended; or with
+ * start = fixpoint, after its cells' own search, that row's search. */
 static void work_on(struct pool *pl, size_t i)
 {
-    const int chain = pl->r->start == KICK_SWEEP_START_CONTINUE;
+    if (pl->rows && pl->r->start == KICK_SWEEP_START_FIXPOINT) {
+        search_row(pl, i);
+        return;
+    }
+    const int chain = pl->rows;
     const size_t nx = chain ? (size_t)pl->r->axis[0].count : 1;
     struct handoff h = {.valid = 0};
     for (size_t k = 0; k < nx; k++) {
@@ -394,7 +489,8 @@ static void work_on(struct pool *pl, size_t i)
             break;
         struct kick_sweep_cell cell;
         const long s = compute_cell(pl->r, pl->base, i + k, chain ? &h : NULL,
-                                    chain ? &h : NULL, &cell);
+                                    chain ? &h : NULL, NULL, &cell,
+                                    pl->gaits ? &pl->gaits[i + k] : NULL);
         pl->r->cells[i + k] = cell; /* each index is written by one thread only */
         atomic_fetch_add(&pl->strikes, s);
         atomic_fetch_add(&pl->done, 1);
@@ -429,6 +525,47 @@ static void show_progress(size_t done, size_t total, double elapsed, int final)
     fflush(stderr);
 }
 
+/* Runs the pool's todo list on JOBS threads (fewer when there are fewer
+ * items), with a progress line when PROGRESS. 0, or -1 when not even one
+ * thread started (message in err). */
+static int run_pool(struct pool *pl, int jobs, int progress, double t0, char *err,
+                    size_t errlen)
+{
+    if ((size_t)jobs > pl->n_todo)
+        jobs = pl->n_todo > 0 ? (int)pl->n_todo : 1;
+    atomic_store(&pl->next, 0);
+    pthread_t *th = calloc((size_t)jobs, sizeof *th);
+    int started = 0;
+    if (!th) {
+        snprintf(err, errlen, "out of memory");
+        return -1;
+    }
+    for (int j = 0; j < jobs; j++) {
+        if (pthread_create(&th[j], NULL, worker, pl) != 0) {
+            if (started == 0) {
+                snprintf(err, errlen, "cannot start a thread: %s", strerror(errno));
+                free(th);
+                return -1;
+            }
+            break; /* run with the threads we have */
+        }
+        started++;
+    }
+    if (progress) {
+        while (atomic_load(&pl->done) < pl->n_cells && !(pl->stop && *pl->stop)) {
+            show_progress(atomic_load(&pl->done), pl->n_cells, now_seconds() - t0, 0);
+            const struct timespec ts = {0, 200 * 1000 * 1000};
+            nanosleep(&ts, NULL);
+            if (atomic_load(&pl->next) >= pl->n_todo + (size_t)started)
+                break; /* every worker has taken its last item */
+        }
+    }
+    for (int j = 0; j < started; j++)
+        pthread_join(th[j], NULL);
+    free(th);
+    return 0;
+}
+
 int kick_sweep_compute(struct kick_sweep_result *r, const struct kick_params *base,
                        const struct kick_sweep_options *o, char *err, size_t errlen)
 {
@@ -441,34 +578,45 @@ int kick_sweep_compute(struct kick_sweep_result *r, const struct kick_params *ba
         snprintf(err, errlen, "shard %d of %d does not exist", shard, shards);
         return -1;
     }
+    const int fixpoint = r->start == KICK_SWEEP_START_FIXPOINT;
     size_t *todo = malloc((r->n_cells ? r->n_cells : 1) * sizeof *todo);
-    if (!todo) {
+    size_t *rows = malloc((r->n_cells ? r->n_cells : 1) * sizeof *rows);
+    struct kick_gait_guess *gaits = fixpoint ? calloc(r->n_cells ? r->n_cells : 1,
+                                                       sizeof *gaits) : NULL;
+    if (!todo || !rows || (fixpoint && !gaits)) {
+        free(todo);
+        free(rows);
+        free(gaits);
         snprintf(err, errlen, "out of memory");
         return -1;
     }
-    /* Cells, or with start = continue the first cell of each row. */
-    const int chain = r->start == KICK_SWEEP_START_CONTINUE;
-    const size_t unit = chain ? (size_t)r->axis[0].count : 1;
-    size_t n_todo = 0;
-    for (size_t i = 0; i < r->n_cells; i += unit)
-        if (kick_sweep_shard_of(r, i, shards) == shard - 1)
-            todo[n_todo++] = i;
-    const size_t n_cells = n_todo * unit;
+    /* The shard's cells, and the first cell of each of its rows. */
+    const size_t nx = (size_t)r->axis[0].count;
+    size_t n_cells = 0, n_rows = 0;
+    for (size_t i = 0; i < r->n_cells; i++)
+        if (kick_sweep_shard_of(r, i, shards) == shard - 1) {
+            todo[n_cells++] = i;
+            if (i % nx == 0)
+                rows[n_rows++] = i;
+        }
 
     int jobs = o->jobs;
     if (jobs <= 0) {
         const long nc = sysconf(_SC_NPROCESSORS_ONLN);
         jobs = nc > 0 ? (int)nc : 1;
     }
-    if ((size_t)jobs > n_todo)
-        jobs = n_todo > 0 ? (int)n_todo : 1;
 
     struct pool pl;
     memset(&pl, 0, sizeof pl);
     pl.r = r;
     pl.base = base;
-    pl.todo = todo;
-    pl.n_todo = n_todo;
+    pl.gaits = gaits;
+    /* start = continue: the rows' chains; otherwise every cell on its own
+     * (start = fixpoint: its search from the run's state), then with start =
+     * fixpoint each row's search */
+    pl.rows = r->start == KICK_SWEEP_START_CONTINUE;
+    pl.todo = pl.rows ? rows : todo;
+    pl.n_todo = pl.rows ? n_rows : n_cells;
     pl.n_cells = n_cells;
     atomic_init(&pl.next, 0);
     atomic_init(&pl.done, 0);
@@ -476,43 +624,23 @@ int kick_sweep_compute(struct kick_sweep_result *r, const struct kick_params *ba
     pl.stop = o->stop;
 
     const double t0 = now_seconds();
-    pthread_t *th = calloc((size_t)jobs, sizeof *th);
-    int started = 0, rc = 0;
-    if (!th) {
-        free(todo);
-        snprintf(err, errlen, "out of memory");
-        return -1;
+    int rc = run_pool(&pl, jobs, o->progress, t0, err, errlen);
+    if (rc == 0 && fixpoint && !(o->stop && *o->stop)) {
+        pl.rows = 1;
+        pl.todo = rows;
+        pl.n_todo = n_rows;
+        rc = run_pool(&pl, jobs, 0, t0, err, errlen);
     }
-    for (int j = 0; j < jobs; j++) {
-        if (pthread_create(&th[j], NULL, worker, &pl) != 0) {
-            if (started == 0) {
-                snprintf(err, errlen, "cannot start a thread: %s", strerror(errno));
-                rc = -1;
-            }
-            break; /* run with the threads we have */
-        }
-        started++;
-    }
-    if (o->progress && started > 0) {
-        while (atomic_load(&pl.done) < n_cells && !(o->stop && *o->stop)) {
-            show_progress(atomic_load(&pl.done), n_cells, now_seconds() - t0, 0);
-            const struct timespec ts = {0, 200 * 1000 * 1000};
-            nanosleep(&ts, NULL);
-            if (atomic_load(&pl.next) >= n_todo + (size_t)started)
-                break; /* every worker has taken its last cell */
-        }
-    }
-    for (int j = 0; j < started; j++)
-        pthread_join(th[j], NULL);
-    if (o->progress && started > 0)
+    if (o->progress && rc == 0)
         show_progress(atomic_load(&pl.done), n_cells, now_seconds() - t0, 1);
-    free(th);
     free(todo);
+    free(rows);
+    free(gaits);
     r->wall_seconds = now_seconds() - t0;
     r->strikes = atomic_load(&pl.strikes);
     if (rc)
         return rc;
-    return atomic_load(&pl.done) < n_cells ? 1 : 0;
+    return atomic_load(&pl.done) < n_cells || (o->stop && *o->stop) ? 1 : 0;
 }
 
 /* ---- values -------------------------------------------------------------- */
@@ -564,6 +692,42 @@ size_t kick_sweep_best_of(const struct kick_sweep_result *r, enum kick_measure m
     return best;
 }
 
+void kick_sweep_search_summary(const struct kick_sweep_result *r, struct kick_sweep_search *s)
+{
+    memset(s, 0, sizeof *s);
+    for (size_t i = 0; i < r->n_cells; i++) {
+        const struct kick_sweep_cell *c = &r->cells[i];
+        if (c->status == KICK_CELL_PENDING || (unsigned)c->gait > KICK_CELL_GAIT_NONE)
+            continue;
+        s->by[c->gait]++;
+        s->retried += c->gait_starts > 1;
+        if (c->gait == KICK_CELL_GAIT_NONE) {
+            if (s->by[c->gait] == 1 || c->gait_starts < s->none_min)
+                s->none_min = c->gait_starts;
+            if (c->gait_starts > s->none_max)
+                s->none_max = c->gait_starts;
+        }
+    }
+}
+
+int kick_sweep_best_info(const struct kick_sweep_result *r, enum kick_measure m,
+                         struct kick_sweep_best *b)
+{
+    memset(b, 0, sizeof *b);
+    b->cell = kick_sweep_best_of(r, m);
+    if (b->cell == (size_t)-1)
+        return -1;
+    const double v = kick_sweep_value(r, b->cell, m);
+    for (size_t i = 0; i < r->n_cells; i++)
+        b->ties += kick_sweep_value(r, i, m) == v;
+    const int idx[2] = {(int)(b->cell % (size_t)r->axis[0].count),
+                        (int)(b->cell / (size_t)r->axis[0].count)};
+    for (int a = 0; a < r->n_axes; a++)
+        b->edge[a] = r->axis[a].numeric && r->axis[a].count > 1
+                     && (idx[a] == 0 || idx[a] == r->axis[a].count - 1);
+    return 0;
+}
+
 /* ---- CSV ----------------------------------------------------------------- */
 
 /* The measure columns of the header (after the axis keys). */
@@ -594,6 +758,20 @@ static void axes_row(FILE *f, const struct kick_sweep_result *r, size_t i, int l
         fprintf(f, "%s%s", (a || leading_comma) ? "," : "", r->axis[a].text[idx[a]]); // NOLINT(clang-analyzer-core.uninitialized.ArraySubscript)
 }
 
+/* With start = fixpoint, after the measures: how each cell's gait search
+ * went (sweep.h). */
+static void gait_header(FILE *f, const struct kick_sweep_result *r)
+{
+    if (r->start == KICK_SWEEP_START_FIXPOINT)
+        fputs(",gait_search,gait_starts", f);
+}
+
+static void gait_row(FILE *f, const struct kick_sweep_result *r, const struct kick_sweep_cell *c)
+{
+    if (r->start == KICK_SWEEP_START_FIXPOINT)
+        fprintf(f, ",%s,%d", kick_cell_gait_name(c->gait), c->gait_starts);
+}
+
 /* Shard files carry every measure, in the table's order, so the merge
  * loses nothing: the list is the table's (measures.c), not written again
  * here, so a measure added there is in the shards too. */
@@ -610,6 +788,7 @@ static void shard_header(FILE *f, const struct kick_sweep_result *r)
     fputs("cell,n_alpha", f);
     axes_header(f, r, 1);
     header_measures(f, all, KICK_MEASURE_COUNT);
+    gait_header(f, r);
     fputc('\n', f);
 }
 
@@ -627,15 +806,18 @@ void kick_sweep_write_rows(FILE *f, const struct kick_sweep_result *r, int shard
             fprintf(f, "%zu,%d", i, r->cells[i].n_alpha);
             axes_row(f, r, i, 1);
             row_measures(f, &r->cells[i], all, KICK_MEASURE_COUNT);
+            gait_row(f, r, &r->cells[i]);
             fputc('\n', f);
         }
     } else {
         axes_header(f, r, 0);
         header_measures(f, r->measure, r->n_measures);
+        gait_header(f, r);
         fputc('\n', f);
         for (size_t i = 0; i < r->n_cells; i++) {
             axes_row(f, r, i, 0);
             row_measures(f, &r->cells[i], r->measure, r->n_measures);
+            gait_row(f, r, &r->cells[i]);
             fputc('\n', f);
         }
     }
@@ -661,7 +843,7 @@ static int split_fields(char *line, char **fields, int max)
     return n;
 }
 
-#define MAX_FIELDS (4 + 2 + KICK_MEASURE_COUNT + KICK_SWEEP_ALPHA)
+#define MAX_FIELDS (4 + 2 + KICK_MEASURE_COUNT + KICK_SWEEP_ALPHA + 2)
 
 /* Steps *at past TEXT when it starts there. 0, or -1. */
 static int take_text(const char **at, const char *text)
@@ -751,6 +933,8 @@ int kick_sweep_read_shard(FILE *f, const char *shown, int k, int n, struct kick_
         int want_fields = 2 + r->n_axes;
         for (int m = 0; m < KICK_MEASURE_COUNT; m++)
             want_fields += kick_measure_info((enum kick_measure)m)->columns;
+        const int fixpoint = r->start == KICK_SWEEP_START_FIXPOINT;
+        want_fields += fixpoint ? 2 : 0; /* gait_search, gait_starts */
         long long cell = -1;
         if (nf == want_fields)
             kick_int_parse(fl[0], 0, (long long)r->n_cells - 1, &cell);
@@ -782,6 +966,14 @@ int kick_sweep_read_shard(FILE *f, const char *shown, int k, int n, struct kick_
             if (mi->read(v, &c) != 0 && !bad)
                 bad = mi->name;
             v += mi->columns;
+        }
+        if (fixpoint && !bad) {
+            const int g = kick_cell_gait_from_name(v[0]);
+            c.gait = g >= 0 ? (enum kick_cell_gait)g : KICK_CELL_GAIT_NOT_SEARCHED;
+            if (g < 0)
+                bad = "gait_search";
+            else if (kick_int_parse_int(v[1], 0, 1000, &c.gait_starts) != KICK_INT_OK)
+                bad = "gait_starts";
         }
         if (bad) {
             snprintf(err, errlen, "%s: cell %zu has a %s that is not one kick writes: compute "

@@ -3,12 +3,24 @@
  * Each cell copies the sweep's run, sets the axis values through
  * kick_params_set (so any key works: actuation.amplitude, run.phi1,
  * actuation.legs, ...), checks the settings together, starts from the run's
- * initial state or, with the [sweep]'s start = fixpoint, on the periodic
- * gait found from that state (with the earlier strikes' kicks pending when
- * they run through strikes; the run's own start key is not used), runs
- * run.steps steps without samples and computes the measures (listed once,
- * in analysis/measures.h and measures.c).
+ * initial state or, with the [sweep]'s start = fixpoint, on its periodic
+ * gait (with the earlier strikes' kicks pending when they run through
+ * strikes; the run's own start key is not used), runs run.steps steps
+ * without samples and computes the measures (listed once, in
+ * analysis/measures.h and measures.c).
  * Undefined values (no strike, no gait) are NaN, written `nan`.
+ *
+ * With start = fixpoint a cell's gait is searched (analysis/start.h) from,
+ * in this order, until Newton converges:
+ *   1. the run's state;
+ *   2. the gait of the cell before it along x (a row is searched left to
+ *      right);
+ *   3. the gait of the cell after it along x (then right to left), and the
+ *      run's state scaled (KICK_SWEEP_RETRIES of start.h's scaled starts);
+ * the first pass (1) is every cell's alone, the others follow a row. A
+ * cell without a gait is "no gait found from N starts", N the Newton
+ * searches it took (sweep.csv's gait_search and gait_starts columns, after
+ * the measures; kick_cell_gait).
  *
  * With start = continue each cell starts instead from the last post-strike
  * state (phi1, phi2, dphi1, dphi2) of the cell before it along x, for the
@@ -22,15 +34,21 @@
  * are computed in parallel (one thread per job, each simulation with its
  * own solver memory) and stored by index, so the results do not depend on
  * the number of jobs. With start = continue a row is a chain, so a thread
- * takes a whole row and computes it from left to right. A shard K of N
- * (1 <= K <= N) computes the cells with i % N == K - 1 (interleaved, so that
- * slow regions of the grid spread over all shards), with start = continue
- * the rows with iy % N == K - 1 (kick_sweep_shard_of).
+ * takes a whole row and computes it from left to right; with start =
+ * fixpoint the cells are searched each on its own first (in parallel),
+ * then a thread takes a row for steps 2 and 3, which read only that row's
+ * earlier results: nothing depends on which thread did what, or when. A
+ * shard K of N (1 <= K <= N) computes the cells with i % N == K - 1
+ * (interleaved, so that slow regions of the grid spread over all shards),
+ * with start = continue or fixpoint the rows with iy % N == K - 1
+ * (kick_sweep_shard_of), so that a shard has every neighbour a cell of it
+ * continues from.
  *
  * Files (named and written by io/sweep_files.c, through atomic output
  * folders): sweep.csv, the whole grid, and one file per shard.
- * sweep.csv: a header `<x key>[,<y key>],<measure columns>` and one row
- * per cell in cell order; numbers as %.17g (they read back exactly).
+ * sweep.csv: a header `<x key>[,<y key>],<measure columns>` (with start =
+ * fixpoint then `gait_search,gait_starts`) and one row per cell in cell
+ * order; numbers as %.17g (they read back exactly).
  * A shard file starts with a line `# kick sweep shard K of N, cells C,
  * settings F` (F a fingerprint of the run's settings and the grid), then
  * the header with a leading `cell` column, then its cells' rows.
@@ -55,6 +73,24 @@ enum kick_cell_status {
     KICK_CELL_NO_GAIT   /* start = fixpoint and the search failed */
 };
 
+/* How a start = fixpoint cell's gait was found (sweep.csv's gait_search:
+ * kick_cell_gait_name). */
+enum kick_cell_gait {
+    KICK_CELL_GAIT_NOT_SEARCHED, /* not searched: no fixpoint start, settings refused, or
+                                    the feedback's own target not found */
+    KICK_CELL_GAIT_RUN_STATE,    /* Newton from the run's state converged */
+    KICK_CELL_GAIT_BEFORE,       /* from the gait of the cell before it along x */
+    KICK_CELL_GAIT_AFTER,        /* from the gait of the cell after it along x */
+    KICK_CELL_GAIT_SCALED,       /* from the run's state scaled (analysis/start.h) */
+    KICK_CELL_GAIT_NONE          /* from none of its gait_starts starts */
+};
+#define KICK_SWEEP_RETRIES 2 /* Newton searches from scaled starts, at most, per cell */
+
+/* "not_searched", "run_state", "cell_before", "cell_after", "scaled_start",
+ * "none"; and back (-1 when unknown). */
+const char *kick_cell_gait_name(enum kick_cell_gait g);
+int kick_cell_gait_from_name(const char *name);
+
 struct kick_sweep_cell {
     enum kick_cell_status status;
     enum kick_outcome outcome;  /* when status is DONE */
@@ -64,6 +100,8 @@ struct kick_sweep_cell {
     double alpha[KICK_SWEEP_ALPHA];
     double settled;                   /* 1 or 0 (analysis/settle.h), NaN when undefined */
     double foot_clearance_min;        /* m (sim/trajectory.h), NaN when undefined */
+    enum kick_cell_gait gait;         /* start = fixpoint: how its gait was found */
+    int gait_starts;                  /* start = fixpoint: Newton searches it took */
 };
 
 /* One axis of the grid, values resolved. */
@@ -102,6 +140,25 @@ size_t kick_sweep_best(const struct kick_sweep_result *r);
 /* The same for measure M. */
 size_t kick_sweep_best_of(const struct kick_sweep_result *r, enum kick_measure m);
 
+/* How a start = fixpoint sweep's gait searches went, over its computed cells. */
+struct kick_sweep_search {
+    size_t by[KICK_CELL_GAIT_NONE + 1]; /* cells per enum kick_cell_gait */
+    size_t retried;                     /* cells that took more than one start */
+    int none_min, none_max;             /* starts of the cells without a gait (0 0: none) */
+};
+void kick_sweep_search_summary(const struct kick_sweep_result *r, struct kick_sweep_search *s);
+
+/* What a best cell is worth saying about it. */
+struct kick_sweep_best {
+    size_t cell;  /* kick_sweep_best_of's, the first of a tie in cell order */
+    size_t ties;  /* cells with its value (1: it alone) */
+    int edge[2];  /* 1: it lies at the first or last value of numeric axis x (0), y (1), so
+                     the best may lie beyond the grid */
+};
+/* The best cell of measure M and how it stands. 0, or -1 when none is. */
+int kick_sweep_best_info(const struct kick_sweep_result *r, enum kick_measure m,
+                         struct kick_sweep_best *b);
+
 struct kick_sweep_options {
     int jobs;          /* threads; <= 0: the number of online cores */
     int shard, shards; /* compute only shard K of N; 0/0 or 1/1: everything */
@@ -122,20 +179,13 @@ int kick_sweep_cell_params(const struct kick_sweep_result *r, const struct kick_
                            size_t i, struct kick_params *out, char *err, size_t errlen);
 
 /* The shard (0..shards-1) that computes cell i: i % shards, or with
- * start = continue its row's iy % shards. */
+ * start = continue or fixpoint its row's iy % shards. */
 int kick_sweep_shard_of(const struct kick_sweep_result *r, size_t i, int shards);
 
 /* How many cells shard K of N computes (all of them when N <= 1): with
  * start = continue whole rows, so it is a multiple of the row's length and
  * may be 0 when there are fewer rows than shards. */
 size_t kick_sweep_shard_cells(const struct kick_sweep_result *r, int shard, int shards);
-
-/* Computes one cell (used by the threads and by tests); with start =
- * continue as the first of its row, from the run's state. Returns the
- * number of heel strikes simulated. */
-long kick_sweep_compute_cell(const struct kick_sweep_result *r,
-                             const struct kick_params *base, size_t i,
-                             struct kick_sweep_cell *out);
 
 /* Computes the cells (all, or one shard's). Returns 0, 1 when stopped
  * early, -1 on a thread error (message in err). */

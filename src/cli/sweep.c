@@ -74,14 +74,44 @@ static void print_sweep_summary(const struct kick_sweep_result *r, size_t comput
         printf("; %.3g s, %.0f cells/s, %.0f heel strikes/s", r->wall_seconds,
                (double)computed / r->wall_seconds, (double)r->strikes / r->wall_seconds);
     printf("\n");
-    const size_t b = kick_sweep_best(r);
-    if (b != (size_t)-1) {
+    if (r->start == KICK_SWEEP_START_FIXPOINT) {
+        struct kick_sweep_search s;
+        kick_sweep_search_summary(r, &s);
+        printf("  gaits found in %zu cells: %zu from the run's state, %zu from the cell before "
+               "along x, %zu from the cell after, %zu from scaled starts; %zu cell%s needed "
+               "more than one start\n",
+               s.by[KICK_CELL_GAIT_RUN_STATE] + s.by[KICK_CELL_GAIT_BEFORE]
+                   + s.by[KICK_CELL_GAIT_AFTER] + s.by[KICK_CELL_GAIT_SCALED],
+               s.by[KICK_CELL_GAIT_RUN_STATE], s.by[KICK_CELL_GAIT_BEFORE],
+               s.by[KICK_CELL_GAIT_AFTER], s.by[KICK_CELL_GAIT_SCALED], s.retried,
+               s.retried == 1 ? "" : "s");
+        if (s.by[KICK_CELL_GAIT_NONE] > 0) {
+            printf("  no gait found in %zu cell%s, from ", s.by[KICK_CELL_GAIT_NONE],
+                   s.by[KICK_CELL_GAIT_NONE] == 1 ? "" : "s");
+            if (s.none_min == s.none_max)
+                printf("%d start%s each\n", s.none_min, s.none_min == 1 ? "" : "s");
+            else
+                printf("%d to %d starts each\n", s.none_min, s.none_max);
+        }
+    }
+    struct kick_sweep_best b;
+    if (kick_sweep_best_info(r, r->measure[0], &b) == 0) {
         const size_t nx = (size_t)r->axis[0].count;
-        printf("  %s (%s): %.6g at %s = %s", kick_measure_info(r->measure[0])->best_words,
-               kick_measure_name(r->measure[0]), kick_sweep_value(r, b, r->measure[0]),
-               r->axis[0].key, r->axis[0].text[b % nx]);
+        printf("  %s (%s): %.6g ", kick_measure_info(r->measure[0])->best_words,
+               kick_measure_name(r->measure[0]), kick_sweep_value(r, b.cell, r->measure[0]));
+        if (b.ties > 1)
+            printf("in %zu cells, a tie (the first in cell order at ", b.ties);
+        else
+            printf("at ");
+        printf("%s = %s", r->axis[0].key, r->axis[0].text[b.cell % nx]);
         if (r->n_axes == 2)
-            printf(", %s = %s", r->axis[1].key, r->axis[1].text[b / nx]);
+            printf(", %s = %s", r->axis[1].key, r->axis[1].text[b.cell / nx]);
+        if (b.ties > 1)
+            printf(")");
+        for (int a = 0; a < r->n_axes && b.ties == 1; a++)
+            if (b.edge[a])
+                printf("; at an end of the grid's %s, so the best may lie beyond it",
+                       r->axis[a].key);
         printf("\n");
     }
 }
@@ -291,10 +321,11 @@ static int run_sweep(const char *lesson, const struct kick_lesson *L, const stru
         const struct kick_sweep_options o = {jobs, shard, shards, isatty(STDERR_FILENO),
                                              &kick_stop_signal};
         const size_t n = kick_sweep_shard_cells(&r, shard, shards);
-        if (shards > 1 && r.start == KICK_SWEEP_START_CONTINUE)
+        if (shards > 1 && r.start != KICK_SWEEP_START_INITIAL)
             printf("%s/%s: shard %d of %d (%zu of %zu cells: %zu of the %d rows, as start = "
-                   "continue takes whole rows) of run %s\n", L->stem, result_dir, shard, shards,
-                   n, r.n_cells, n / (size_t)r.axis[0].count, r.axis[1].count, run->name);
+                   "%s takes whole rows) of run %s\n", L->stem, result_dir, shard, shards,
+                   n, r.n_cells, n / (size_t)r.axis[0].count, r.axis[1].count,
+                   r.start == KICK_SWEEP_START_CONTINUE ? "continue" : "fixpoint", run->name);
         else if (shards > 1)
             printf("%s/%s: shard %d of %d (%zu of %zu cells) of run %s\n", L->stem,
                    result_dir, shard, shards, n, r.n_cells, run->name);

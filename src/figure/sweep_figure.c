@@ -29,6 +29,8 @@ struct kick_sweep_figure {
     char xlabel[200], ylabel[200];     /* "section.key (unit)" of the axes */
     char subtitle[400];                /* the run, its start, the grid, how many kept walking */
     char gait_legend[200];             /* the gait's mark: where it is */
+    char no_gait[120];                 /* the no-gait reason's legend: from how many starts */
+    char best_label[KICK_FIGURE_MAX_PANELS][160]; /* each panel's best, where it lies */
 };
 
 /* The outcomes of a run, as kick_sweep_value gives them, in the legend's
@@ -290,6 +292,7 @@ static int describe_panel(struct kick_sweep_figure *f, size_t k, const struct ki
     pn->why = st->why;
     for (size_t q = 0; q < N_REASONS; q++)
         pn->reasons[q] = reasons[q];
+    pn->reasons[REASON_NO_GAIT].label = f->no_gait;
     pn->n_reasons = N_REASONS;
 
     if (pn->kind == KICK_SWEEP_PLOT_BIFURCATION)
@@ -353,14 +356,16 @@ static int describe_panel(struct kick_sweep_figure *f, size_t k, const struct ki
     /* The best only where it means something: a measure with a best, one
      * cell alone at it (a tie of many, as of every cell that survived the
      * step budget, says nothing). */
-    const size_t best = kick_sweep_best_of(r, m);
-    size_t ties = 0;
-    if (best != (size_t)-1)
-        for (size_t i = 0; i < r->n_cells; i++)
-            ties += st->values[i] == st->values[best];
-    if (best != (size_t)-1 && ties == 1)
+    struct kick_sweep_best best;
+    if (kick_sweep_best_info(r, m, &best) == 0 && best.ties == 1) {
+        /* at the grid's edge, the best may lie beyond it: the label says so */
+        char *label = f->best_label[k];
+        const int edge = best.edge[0] || best.edge[1];
+        snprintf(label, sizeof f->best_label[k], "%s%s", mi->best_words,
+                 edge ? ", at the grid's edge" : "");
         pn->marks[pn->n_marks++] = (struct kick_figure_mark){
-            .kind = KICK_MARK_BEST, .cell = best, .label = mi->best_words};
+            .kind = KICK_MARK_BEST, .cell = best.cell, .label = label};
+    }
     paper_point(pn, r, base);
     if (gait)
         pn->marks[pn->n_marks++] = *gait;
@@ -394,6 +399,19 @@ static int describe(struct kick_sweep_figure *f, const struct kick_render_module
             .value = outcomes[k].value, .label = outcomes[k].label,
             .color = R->sweep_palette(k), .always = outcomes[k].always};
 
+    /* No gait: from how many starts (sweep.h), or from the cell's own state */
+    if (r->start == KICK_SWEEP_START_FIXPOINT) {
+        struct kick_sweep_search s;
+        kick_sweep_search_summary(r, &s);
+        if (s.none_min == s.none_max)
+            snprintf(f->no_gait, sizeof f->no_gait, "no gait found from %d start%s",
+                     s.none_max, s.none_max == 1 ? "" : "s");
+        else
+            snprintf(f->no_gait, sizeof f->no_gait, "no gait found from %d to %d starts",
+                     s.none_min, s.none_max);
+    } else {
+        snprintf(f->no_gait, sizeof f->no_gait, "no gait found from the cell's state");
+    }
     struct kick_figure_mark gait;
     const int have_gait = gait_point(f, r, base, &gait) == 0;
     /* every measure listed, a panel each, in the lesson's order */

@@ -197,7 +197,9 @@
     O("sweep", "run", TEXT, TEXT, 0, 0, "", "", "",                                             \
       "the run whose settings every cell starts from (empty: the first run)")                   \
     O("sweep", "start", CHOICE, CHOICE, 0, 0, "initial | fixpoint | continue", "initial", "",   \
-      "initial: every cell starts from the run's state; fixpoint: on its periodic gait; "       \
+      "initial: every cell starts from the run's state; fixpoint: on its periodic gait, "       \
+      "searched from the run's state, its row's neighbours' gaits and scaled starts "          \
+      "(sweep.csv's gait_search says which); "                                                 \
       "continue: from the last post-strike state of the cell before it along x (the first "     \
       "from the run's state), following a branch")                                              \
     O("sweep", "measure", LIST, LIST, 0, 0,                                                     \

@@ -10,6 +10,14 @@
 
 #include "helpers.h"
 
+/* |A - B| <= TOL, else a failure naming both. */
+#define assert_near(a, b, tol)                                                              \
+    do {                                                                                    \
+        const double a_ = (a), b_ = (b);                                                    \
+        if (!(fabs(a_ - b_) <= (tol)))                                                      \
+            fail_msg("%.17g is not within %g of %.17g", a_, (double)(tol), b_);             \
+    } while (0)
+
 /* The player's source for the lesson's side-by-side in OUT/<stem>/index.html
  * (malloc'd), or NULL when the page has none. */
 static char *side_by_side_source(const char *out, const char *stem)
@@ -216,6 +224,216 @@ static void a_failed_gait_search_runs_from_the_lesson_s_state(void **state)
     free(err);
 }
 
+/* Column COL of data row ROW (1: the first) of CSV text TEXT, as text into
+ * BUF (""when there is none). */
+static const char *csv_cell(const char *text, int row, const char *col, char *buf, size_t n)
+{
+    buf[0] = '\0';
+    int c = -1, r = 0;
+    for (const char *line = text; line && *line; r++) {
+        const char *end = strchr(line, '\n');
+        const size_t len = end ? (size_t)(end - line) : strlen(line);
+        int k = 0;
+        for (const char *f = line; f < line + len; k++) {
+            const char *comma = memchr(f, ',', (size_t)(line + len - f));
+            const size_t fl = comma ? (size_t)(comma - f) : (size_t)(line + len - f);
+            if (r == 0 && fl == strlen(col) && !strncmp(f, col, fl))
+                c = k;
+            if (r == row && k == c) {
+                snprintf(buf, n, "%.*s", (int)fl, f);
+                return buf;
+            }
+            f += fl + 1;
+            if (!comma)
+                break;
+        }
+        line = end ? end + 1 : NULL;
+    }
+    return buf;
+}
+
+/* OUT/05-when-and-where/sweep-NAME/sweep.csv's text (malloc'd). */
+static char *lesson5_sweep(const char *out, const char *name)
+{
+    char path[700];
+    snprintf(path, sizeof path, "%s/05-when-and-where/sweep-%s/sweep.csv", out, name);
+    char *text = slurp(path);
+    if (!text)
+        fail_msg("no %s", path);
+    return text;
+}
+
+/* Item 2: lesson 5's width sweep said "no gait" at 0.45-0.6 s, where
+ * kick fixpoint finds stable gaits from a nearby start (|lambda| 0.80,
+ * 0.70, 0.48, 0.54). Each cell now continues from the gait of the cell
+ * before it, and says how its gait was found; the cell without one says
+ * from how many starts; stdout counts them. */
+static void a_fixpoint_sweep_continues_from_its_neighbours(void **state)
+{
+    (void)state;
+    char out[400], *so = NULL, *se = NULL, v[64];
+    snprintf(out, sizeof out, "%s/sweeps", tmp_root);
+    assert_int_equal(kick(&so, &se, "sweep lessons/05-when-and-where.lesson --sweep width "
+                          "--out '%s'", out), 0);
+    char *csv = lesson5_sweep(out, "width");
+    assert_non_null(strstr(csv, "actuation.width,lambda_max,cost_of_transport,steps,"
+                                "gait_search,gait_starts\n"));
+    /* the eigenvalues are held to about 1e-4 (fixpoint.h) */
+    static const double lambda[] = {0.7954, 0.6967, 0.4830, 0.5448};
+    for (int k = 0; k < 4; k++) {
+        const int row = 9 + k; /* 0.45, 0.5, 0.55, 0.6 s */
+        const double l = strtod(csv_cell(csv, row, "lambda_max", v, sizeof v), NULL);
+        if (!(fabs(l - lambda[k]) < 1e-3))
+            fail_msg("width row %d: lambda_max %s, expected %.4f", row, v, lambda[k]);
+        assert_string_equal(csv_cell(csv, row, "gait_search", v, sizeof v), "cell_before");
+        assert_string_equal(csv_cell(csv, row, "gait_starts", v, sizeof v), "2");
+        assert_string_equal(csv_cell(csv, row, "steps", v, sizeof v), "30");
+    }
+    assert_string_equal(csv_cell(csv, 2, "gait_search", v, sizeof v), "run_state");
+    assert_string_equal(csv_cell(csv, 2, "gait_starts", v, sizeof v), "1");
+    /* 0.05 s: none, from its own state, the cell after's gait and scaled starts */
+    assert_string_equal(csv_cell(csv, 1, "lambda_max", v, sizeof v), "nan");
+    assert_string_equal(csv_cell(csv, 1, "gait_search", v, sizeof v), "none");
+    assert_true(atoi(csv_cell(csv, 1, "gait_starts", v, sizeof v)) >= 2);
+    if (!strstr(so, "  gaits found in 11 cells: 7 from the run's state, 4 from the cell before "
+                    "along x, 0 from the cell after, 0 from scaled starts; 5 cells needed more "
+                    "than one start\n")
+        || !strstr(so, "  no gait found in 1 cell, from ")
+        || !strstr(so, "most stable gait (smallest |\u03bb|) (lambda_max): 0.48304 at "
+                       "actuation.width = 0.55\n")
+        || !strstr(so, " cells/s"))
+        fail_msg("kick sweep said\n%s", so);
+    free(csv);
+    free(so);
+    free(se);
+}
+
+/* Item 2: the delay/amplitude sweep missed the stable gaits at delays
+ * 0.75-0.8 s that search_gaits finds (|lambda| 0.85, 0.78 at A = 0.1 m;
+ * 0.74, 0.57 at A = 0.16 m). */
+static void the_delay_sweep_finds_the_late_kicks_gaits(void **state)
+{
+    (void)state;
+    char out[400], *so = NULL, *se = NULL, v[64];
+    snprintf(out, sizeof out, "%s/sweeps", tmp_root);
+    assert_int_equal(kick(&so, &se, "sweep lessons/05-when-and-where.lesson --sweep "
+                          "delay_amplitude --out '%s'", out), 0);
+    char *csv = lesson5_sweep(out, "delay_amplitude");
+    /* rows: delay fastest (21 of 0.05 s), amplitude 0.01 m apart from 0.01 m */
+    static const struct {
+        double delay, amplitude, lambda;
+    } want[] = {{0.75, 0.10, 0.8508}, {0.8, 0.10, 0.7807}, {0.75, 0.16, 0.7442},
+                {0.8, 0.16, 0.5718}};
+    for (size_t k = 0; k < sizeof want / sizeof want[0]; k++) {
+        const int ix = (int)lround(want[k].delay / 0.05), iy = (int)lround(want[k].amplitude / 0.01) - 1;
+        const int row = 1 + ix + 21 * iy;
+        assert_near(strtod(csv_cell(csv, row, "actuation.delay", v, sizeof v), NULL),
+                    want[k].delay, 1e-12);
+        assert_near(strtod(csv_cell(csv, row, "actuation.amplitude", v, sizeof v), NULL),
+                    want[k].amplitude, 1e-12);
+        const double l = strtod(csv_cell(csv, row, "lambda_max", v, sizeof v), NULL);
+        if (!(fabs(l - want[k].lambda) < 2e-3))
+            fail_msg("delay %g, A %g: lambda_max %s, search_gaits found %.4f", want[k].delay,
+                     want[k].amplitude, v, want[k].lambda);
+        assert_string_not_equal(csv_cell(csv, row, "gait_search", v, sizeof v), "none");
+    }
+    free(csv);
+    free(so);
+    free(se);
+}
+
+/* Item 2: with no neighbour to continue from (one cell), lesson 5's walker
+ * at a 0.45 s bump finds its gait from its state scaled. */
+static void a_lone_cell_finds_its_gait_from_a_scaled_start(void **state)
+{
+    (void)state;
+    char src[600], path[400], out[400], *so = NULL, *se = NULL, v[64];
+    snprintf(src, sizeof src, "%s/lessons/05-when-and-where.lesson", src_root);
+    char *text = slurp(src);
+    assert_non_null(text);
+    char *x = strstr(text, "x = actuation.width 0.05 0.6 12");
+    assert_non_null(x);
+    memcpy(x, "x = actuation.width 0.45 0.45 1", 31); /* as long as the line it replaces */
+    lesson_file(path, sizeof path, "lone", text);
+    free(text);
+    snprintf(out, sizeof out, "%s/lone", tmp_root);
+    assert_int_equal(kick(&so, &se, "sweep '%s' --sweep width --out '%s'", path, out), 0);
+    char csvp[700];
+    snprintf(csvp, sizeof csvp, "%s/lone/sweep-width/sweep.csv", out);
+    char *csv = slurp(csvp);
+    assert_non_null(csv);
+    assert_string_equal(csv_cell(csv, 1, "gait_search", v, sizeof v), "scaled_start");
+    assert_near(strtod(csv_cell(csv, 1, "lambda_max", v, sizeof v), NULL), 0.7954, 1e-3);
+    free(csv);
+    free(so);
+    free(se);
+}
+
+/* Item 2: the result does not depend on the threads or the shards: a 2-D
+ * fixpoint sweep whose cells continue from each other, with --jobs 1, with
+ * --jobs 2, and as three shards merged, byte for byte. */
+static void a_fixpoint_sweep_is_the_same_however_it_is_split(void **state)
+{
+    (void)state;
+    char path[400], *so = NULL, *se = NULL;
+    lesson_file(path, sizeof path, "split",
+                LESSON5_GAIT "[sweep]\nx = actuation.width 0.3 0.6 7\n"
+                "y = actuation.amplitude 0.08 0.1 3\nrun = gait\nstart = fixpoint\n"
+                "measure = lambda_max steps\n");
+    const char *how[] = {"--jobs 1 --out '%s/j1'", "--jobs 2 --out '%s/j2'"};
+    for (int k = 0; k < 2; k++) {
+        char args[600];
+        snprintf(args, sizeof args, how[k], tmp_root);
+        assert_int_equal(kick(&so, &se, "sweep '%s' %s", path, args), 0);
+        free(so);
+        free(se);
+    }
+    for (int k = 1; k <= 3; k++) {
+        assert_int_equal(kick(&so, &se, "sweep '%s' --shard %d/3 --out '%s/sh'", path, k,
+                              tmp_root), 0);
+        free(so);
+        free(se);
+    }
+    assert_int_equal(kick(&so, &se, "sweep '%s' --merge --out '%s/sh'", path, tmp_root), 0);
+    free(so);
+    free(se);
+    char p1[600], p2[600], p3[600];
+    snprintf(p1, sizeof p1, "%s/j1/split/sweep/sweep.csv", tmp_root);
+    snprintf(p2, sizeof p2, "%s/j2/split/sweep/sweep.csv", tmp_root);
+    snprintf(p3, sizeof p3, "%s/sh/split/sweep/sweep.csv", tmp_root);
+    char *a = slurp(p1), *b = slurp(p2), *c = slurp(p3);
+    assert_non_null(a);
+    assert_non_null(b);
+    assert_non_null(c);
+    assert_non_null(strstr(a, "cell_before")); /* the cells do continue */
+    assert_string_equal(a, b);
+    assert_string_equal(a, c);
+    free(a);
+    free(b);
+    free(c);
+}
+
+/* Item 2: the best printed says when it is one of a tie, or at an end of
+ * the grid (where the best may lie beyond it). */
+static void the_best_says_when_it_is_a_tie_or_at_the_edge(void **state)
+{
+    (void)state;
+    char path[400], *so = NULL, *se = NULL;
+    lesson_file(path, sizeof path, "edge",
+                LESSON5_GAIT "[sweep]\nx = actuation.width 0.1 0.4 4\nrun = gait\n"
+                "start = fixpoint\nmeasure = lambda_max steps\n"
+                "[sweep tie]\nx = actuation.width 0.1 0.4 4\nrun = gait\n"
+                "start = fixpoint\nmeasure = steps\n");
+    assert_int_equal(kick(&so, &se, "sweep '%s' --out '%s/edge'", path, tmp_root), 0);
+    if (!strstr(so, "at actuation.width = 0.4; at an end of the grid's actuation.width, so the "
+                    "best may lie beyond it\n")
+        || !strstr(so, "most steps survived (steps): 30 in 4 cells, a tie (the first in cell "
+                       "order at actuation.width = 0.1)\n"))
+        fail_msg("kick sweep said\n%s", so);
+    free(so);
+    free(se);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -223,6 +441,11 @@ int main(void)
         cmocka_unit_test(an_eigenvalue_not_computed_is_never_printed),
         cmocka_unit_test(a_missing_sweep_is_suggested_to_fit_the_lesson),
         cmocka_unit_test(a_failed_gait_search_runs_from_the_lesson_s_state),
+        cmocka_unit_test(a_fixpoint_sweep_continues_from_its_neighbours),
+        cmocka_unit_test(the_delay_sweep_finds_the_late_kicks_gaits),
+        cmocka_unit_test(a_lone_cell_finds_its_gait_from_a_scaled_start),
+        cmocka_unit_test(a_fixpoint_sweep_is_the_same_however_it_is_split),
+        cmocka_unit_test(the_best_says_when_it_is_a_tie_or_at_the_edge),
     };
     return cmocka_run_group_tests(tests, setup, teardown);
 }

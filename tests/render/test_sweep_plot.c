@@ -638,6 +638,46 @@ static void test_best_says_what_and_only_when_alone(void **state)
     kick_sweep_result_free(&r);
 }
 
+/* A fixpoint sweep's cells without a gait say from how many starts they
+ * were searched, and a best at an end of the grid says so (issue 31). */
+static void test_no_gait_from_n_starts_and_best_at_the_edge(void **state)
+{
+    (void)state;
+    struct kick_sweep_result r;
+    memset(&r, 0, sizeof r);
+    r.n_axes = 1;
+    numeric_axis(&r.axis[0], "actuation.width", 0.1, 0.6, 6);
+    single_y(&r.axis[1]);
+    cells(&r, KICK_MEASURE_LAMBDA_MAX);
+    r.start = KICK_SWEEP_START_FIXPOINT;
+    for (size_t i = 0; i < r.n_cells; i++) {
+        r.cells[i].lambda_max = 0.9 - 0.05 * (double)i; /* the best is the last */
+        r.cells[i].gait = KICK_CELL_GAIT_RUN_STATE;
+        r.cells[i].gait_starts = 1;
+    }
+    for (size_t i = 0; i < 2; i++) {
+        r.cells[i].status = KICK_CELL_NO_GAIT;
+        r.cells[i].gait = KICK_CELL_GAIT_NONE;
+        r.cells[i].gait_starts = 2 + (int)i;
+    }
+    struct kick_params base;
+    base_params(&base, 1920, 1080);
+    struct kick_sweep_figure *sf = describe(&r, &base);
+    const struct kick_figure_panel *p = &kick_sweep_figure_get(sf)->panels[0];
+    assert_string_equal(p->reasons[p->why[0]].label, "no gait found from 2 to 3 starts");
+    int best = 0;
+    for (size_t k = 0; k < p->n_marks; k++)
+        if (p->marks[k].kind == KICK_MARK_BEST) {
+            best = 1;
+            assert_int_equal(p->marks[k].cell, 5);
+            assert_string_equal(p->marks[k].label,
+                                "most stable gait (smallest |\u03bb|), at the grid's edge");
+        }
+    assert_true(best);
+    kick_sweep_figure_free(sf);
+    kick_sweep_result_free(&r);
+}
+
 /* Outcome colours cannot be read as the colour map's values: each is at
  * least 90 apart in RGB from every colour of the map. */
 static void test_outcome_colours_are_not_on_the_colour_map(void **state)
@@ -755,6 +795,7 @@ int main(void)
         cmocka_unit_test(test_bifurcation),
         cmocka_unit_test(test_every_measure_a_panel),
         cmocka_unit_test(test_best_says_what_and_only_when_alone),
+        cmocka_unit_test(test_no_gait_from_n_starts_and_best_at_the_edge),
         cmocka_unit_test(test_outcome_colours_are_not_on_the_colour_map),
         cmocka_unit_test(test_basin_marks_the_gait),
         cmocka_unit_test(test_refuses_empty),
