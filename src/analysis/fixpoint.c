@@ -141,7 +141,8 @@ static int eval_map(struct solve_ctx *c, const double *x, struct kick_stride *s)
 static int at_edge(const struct solve_ctx *c, const double *x)
 {
     for (int i = 0; i < c->m->n; i++)
-        if (fabs(x[i] - c->stepped_x[i]) > EDGE_DELTA * fmax(fabs(x[i]), FD_FLOOR))
+        if (fabs(x[i] - c->stepped_x[i])
+            > (c->o && c->o->edge > 0.0 ? c->o->edge : EDGE_DELTA) * fmax(fabs(x[i]), FD_FLOOR))
             return 0;
     return 1;
 }
@@ -340,7 +341,7 @@ static void describe(const struct kick_stride_map *m, const struct kick_stride *
 int kick_fixpoint_solve(const struct kick_stride_map *m, const double *x0,
                         const struct kick_fixpoint_options *o, struct kick_fixpoint *out)
 {
-    static const struct kick_fixpoint_options defaults = {0.0, 0, 0};
+    static const struct kick_fixpoint_options defaults = {0.0, 0, 0, 0.0};
     const int n = m->n;
     struct solve_ctx c;
     struct kick_stride s;

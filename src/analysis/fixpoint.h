@@ -46,6 +46,8 @@ struct kick_fixpoint_options {
                      Newton goes on towards 1e-3 * max(rtol, atol) */
     int max_iter; /* Newton iterations; 0: 40 */
     int verbose;  /* 1: one line per map evaluation on stderr */
+    double edge;  /* give up at a fall this close (relative) to a state that stepped
+                     (fixpoint.c's EDGE_DELTA); 0: 1e-4 */
 };
 
 struct kick_fixpoint {

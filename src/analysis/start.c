@@ -33,9 +33,12 @@ static double relative_residual(const struct kick_stride_map *m, const double *x
 }
 
 /* Newton from X on map M; 1 when it converged (the gait in *fp). */
-static int converges(const struct kick_stride_map *m, const double *x, struct kick_fixpoint *fp)
+/* Newton from X on map M with options FO (NULL: the defaults); 1 when it
+ * converged (the gait in *fp). */
+static int converges(const struct kick_stride_map *m, const double *x, struct kick_fixpoint *fp,
+                     const struct kick_fixpoint_options *fo)
 {
-    return kick_fixpoint_solve(m, x, NULL, fp) == 0 && fp->found;
+    return kick_fixpoint_solve(m, x, fo, fp) == 0 && fp->found;
 }
 
 /* The scaled starts that take a step, nearest a fixed point first (ties in
@@ -107,7 +110,7 @@ static void search(struct kick_params *p, const struct kick_start_options *o,
     }
     if (!o->skip_run_state) {
         st->starts = 1;
-        if (converges(&m, x0, &st->gait)) {
+        if (converges(&m, x0, &st->gait, NULL)) {
             st->from = KICK_GAIT_FROM_RUN;
             if (put_on_gait(p, &m, st, err, sizeof err) == 0)
                 return;
@@ -128,7 +131,7 @@ static void search(struct kick_params *p, const struct kick_start_options *o,
         if (gs->n < 3 || kick_stride_init_k(&mg, p, gs->n - 3, err, sizeof err) || mg.n != gs->n)
             continue; /* a state of another map */
         st->starts++;
-        if (converges(&mg, gs->x, &fp)) {
+        if (converges(&mg, gs->x, &fp, o->newton_others)) {
             st->gait = fp;
             st->from = KICK_GAIT_FROM_GUESS;
             st->guess = g;
@@ -142,7 +145,7 @@ static void search(struct kick_params *p, const struct kick_start_options *o,
         const int n = retry_starts(&m, x0, x);
         for (int k = 0; k < n && k < o->retries; k++) {
             st->starts++;
-            if (converges(&m, x[k], &fp)) {
+            if (converges(&m, x[k], &fp, o->newton_others)) {
                 st->gait = fp;
                 st->from = KICK_GAIT_FROM_RETRY;
                 if (put_on_gait(p, &m, st, err, sizeof err) == 0)

@@ -74,6 +74,9 @@ struct kick_start_options {
     const struct kick_gait_guess *guesses; /* tried after the run's own state */
     int n_guesses;
     int retries;                         /* Newton searches from the scaled starts, at most */
+    const struct kick_fixpoint_options *newton_others; /* Newton's options from the guesses
+                                            and scaled starts (NULL: the defaults; the
+                                            run's own state always has those) */
     int initial_when_none;               /* no gait: 1 start from the run's own state, 0 not */
 };
 

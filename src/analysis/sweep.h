@@ -15,8 +15,9 @@
  *   1. the run's state;
  *   2. the gait of the cell before it along x (a row is searched left to
  *      right);
- *   3. the gait of the cell after it along x (then right to left), and the
- *      run's state scaled (KICK_SWEEP_RETRIES of start.h's scaled starts);
+ *   3. the gait of the cell after it along x (then right to left), and, for
+ *      a cell with no gait on either side, the run's state scaled
+ *      (KICK_SWEEP_RETRIES of start.h's scaled starts);
  * the first pass (1) is every cell's alone, the others follow a row. A
  * cell without a gait is "no gait found from N starts", N the Newton
  * searches it took (sweep.csv's gait_search and gait_starts columns, after

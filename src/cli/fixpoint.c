@@ -51,7 +51,7 @@ static int fixpoint_one(const struct kick_lesson *L, const struct kick_run *r,
     struct kick_fixpoint fp;
     double x0[KICK_STRIDE_MAX_DIM];
     char err[512];
-    const struct kick_fixpoint_options o = {0.0, 0, verbose};
+    const struct kick_fixpoint_options o = {0.0, 0, verbose, 0.0};
 
     printf("%s/%s: ", L->stem, r->name);
     fflush(stdout);
