@@ -736,7 +736,7 @@ int kick_sweep_best_info(const struct kick_sweep_result *r, enum kick_measure m,
         b->ties += kick_sweep_value(r, i, m) == v;
     const int idx[2] = {(int)(b->cell % (size_t)r->axis[0].count),
                         (int)(b->cell / (size_t)r->axis[0].count)};
-    for (int a = 0; a < r->n_axes; a++)
+    for (int a = 0; a < r->n_axes && a < 2; a++)
         b->edge[a] = r->axis[a].numeric && r->axis[a].count > 1
                      && (idx[a] == 0 || idx[a] == r->axis[a].count - 1);
     return 0;
