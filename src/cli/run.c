@@ -305,13 +305,9 @@ static int run_lesson(const char *path, const struct run_opts *o, char *page_ste
 
     if (kick_cli_load_lesson(path, &o->sets, !o->frames, &L))
         return KICK_EXIT_USAGE;
+    /* of the bytes parsed, not of a second read of the path */
     char sha256[KICK_SHA256_HEX];
-    char err[512];
-    if (kick_sha256_file(path, sha256, err, sizeof err)) {
-        fprintf(stderr, "kick: %s\n", err);
-        kick_lesson_free(&L);
-        return KICK_EXIT_FAILED;
-    }
+    kick_sha256_hex(L.text, L.text_len, sha256);
 
     const struct kick_run *runs[KICK_MAX_RUNS];
     size_t n = 0;

@@ -1,5 +1,7 @@
-/* digest.h - the SHA-256 of a file, so summary.txt can say which lesson
- * text a run was made from (nettle's implementation, Debian's libnettle). */
+/* digest.h - the SHA-256 of bytes, so summary.txt can say which lesson
+ * text a run was made from: of the bytes the lesson was parsed from
+ * (struct kick_lesson's text), never of a second read of its path
+ * (nettle's implementation, Debian's libnettle). */
 #ifndef KICK_DIGEST_H
 #define KICK_DIGEST_H
 
@@ -9,8 +11,5 @@
 
 /* The SHA-256 of N bytes at DATA as hex into hex. */
 void kick_sha256_hex(const void *data, size_t n, char hex[KICK_SHA256_HEX]);
-
-/* The SHA-256 of the file at PATH as hex. Returns 0, or -1 with a message. */
-int kick_sha256_file(const char *path, char hex[KICK_SHA256_HEX], char *err, size_t errlen);
 
 #endif

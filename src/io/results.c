@@ -107,20 +107,47 @@ static int write_trajectory(const char *dir, const struct kick_trajectory *tr, l
     return close_checked(f, KICK_FILE_TRAJECTORY, err, n);
 }
 
+/* One `key = value` line of summary.txt, the value with every control
+ * character (and the backslash that escapes them) written as an escape:
+ * \n, \r, \t, \\ or \xNN. A lesson path holding a newline then stays one
+ * line, and cannot add a line of its own (`steps = 999`) that a reader of
+ * the file, the lesson page among them, would take for the run's. */
+static void put_kv(FILE *f, const char *key, const char *value)
+{
+    fprintf(f, "%s = ", key);
+    for (const unsigned char *c = (const unsigned char *)value; *c; c++) {
+        if (*c == '\\')
+            fputs("\\\\", f);
+        else if (*c == '\n')
+            fputs("\\n", f);
+        else if (*c == '\r')
+            fputs("\\r", f);
+        else if (*c == '\t')
+            fputs("\\t", f);
+        else if (*c < 0x20 || *c == 0x7f)
+            fprintf(f, "\\x%02x", *c);
+        else
+            fputc(*c, f);
+    }
+    fputc('\n', f);
+}
+
 /* summary.txt's record of how the run was made: kick's version, the
  * lesson and its SHA-256, then every setting of the run with its effective
  * value (the key table's order, defaults included). */
 static void write_how(FILE *f, const struct kick_provenance *how)
 {
     const struct kick_params *p = how->settings;
-    fprintf(f, "kick_version = %s\n", how->version);
-    fprintf(f, "lesson_sha256 = %s\n", how->lesson_sha256);
+    put_kv(f, "kick_version", how->version);
+    put_kv(f, "lesson_sha256", how->lesson_sha256);
     size_t nk;
     const struct kick_key_doc *k = kick_key_docs(&nk);
     for (size_t i = 0; i < nk; i++) {
         char v[256];
+        char key[128];
+        snprintf(key, sizeof key, "%s.%s", k[i].section, k[i].key);
         if (kick_params_format(p, i, v, sizeof v) == 0)
-            fprintf(f, "%s.%s = %s\n", k[i].section, k[i].key, v);
+            put_kv(f, key, v);
     }
 }
 
@@ -130,7 +157,7 @@ static void write_settled(FILE *f, const struct kick_trajectory *tr)
     struct kick_settle st;
     kick_settle_assess(tr, &st);
     fprintf(f, "settled = %s\n", st.settled ? "yes" : "no");
-    fprintf(f, "settled_why = %s\n", st.why);
+    put_kv(f, "settled_why", st.why);
     fprintf(f, "settled_rule = max change of the post-strike state (rad, rad/s) between "
                "consecutive strikes over the last %d strikes < %g, and the last change <= "
                "2 x the first (or < %g)\n",
@@ -154,14 +181,14 @@ static int write_summary(const char *dir, const struct kick_provenance *how,
     const double e_end = tr->n_samples ? tr->samples[tr->n_samples - 1].energy
                        : tr->n_strikes ? tr->strikes[tr->n_strikes - 1].energy_post
                                        : tr->energy_start;
-    fprintf(f, "lesson = %s\n", how->lesson_path);
-    fprintf(f, "run = %s\n", how->run);
+    put_kv(f, "lesson", how->lesson_path);
+    put_kv(f, "run", how->run);
     if (how->start)
-        fprintf(f, "start = %s\n", how->start);
+        put_kv(f, "start", how->start);
     fprintf(f, "steps = %zu\n", tr->n_strikes);
     fprintf(f, "outcome = %s\n", tr->outcome == KICK_OUTCOME_WALKING ? "walking" : "fell");
-    fprintf(f, "end = %s\n", kick_outcome_name(tr->outcome));
-    fprintf(f, "reason = %s\n", tr->reason);
+    put_kv(f, "end", kick_outcome_name(tr->outcome));
+    put_kv(f, "reason", tr->reason);
     fprintf(f, "t_end = %.9g\n", tr->t_end);
     fprintf(f, "distance = %.9g\n", tr->distance);
     fprintf(f, "speed = %.9g\n", tr->t_end > 0 ? tr->distance / tr->t_end : 0.0);

@@ -1168,7 +1168,10 @@ static void load(struct parser *ps, struct kick_lesson *l, const char *text_in, 
             return;
     }
     load_text(ps, l, text, n);
-    free(text);
+    /* kept: what was parsed is what summary.txt's SHA-256 is of (a second
+     * read of the path may give other bytes, or none from a pipe) */
+    l->text = text;
+    l->text_len = (size_t)n;
 }
 
 /* Stable sort of the diagnostics added by this load, by line. */
@@ -1305,6 +1308,7 @@ void kick_lesson_free(struct kick_lesson *l)
     free(l->goal);
     free(l->questions);
     free(l->notes);
+    free(l->text);
     free(l->tries);
     free(l->runs);
     for (size_t k = 0; k < KICK_MAX_SWEEPS; k++)

@@ -169,6 +169,8 @@ struct kick_lesson {
     char *path;  /* as given */
     char *stem;  /* file name without folder and extension: the output folder */
     char *title, *goal, *questions, *notes; /* [lesson], may be NULL */
+    char *text;       /* the bytes parsed, NUL-terminated (the file read once) */
+    size_t text_len;  /* how many (the NUL not counted) */
     struct kick_try *tries; /* [lesson] try, in file order (n_tries of them) */
     size_t n_tries;
     struct kick_params base;  /* settings before any run override */

@@ -216,6 +216,78 @@ static void a_repeated_error_is_said_once_with_the_count(void **state)
     free(err);
 }
 
+/* ---- provenance ------------------------------------------------------------ */
+
+/* summary.txt's lesson_sha256 is of the bytes the lesson was parsed from:
+ * a lesson read from a pipe records the SHA-256 of its text (sha256sum's),
+ * not of the empty second read, and one from a FIFO does not hang. */
+static void lesson_sha256_is_of_the_bytes_parsed(void **state)
+{
+    (void)state;
+    char lesson[600], *sha = NULL, *err = NULL;
+    lesson_file(lesson, sizeof lesson, "piped", QUICK_WALKER QUICK_RUN("a"));
+    assert_int_equal(sh(&sha, NULL, "sha256sum '%s' | cut -c1-64", lesson), 0);
+    char want[100];
+    snprintf(want, sizeof want, "\nlesson_sha256 = %.64s\n", sha);
+    free(sha);
+
+    int st = sh(NULL, &err, "cat '%s' | timeout -s KILL 20 '%s' run /dev/stdin --no-frames --out "
+                            "'%s/piped-out'", lesson, kick_bin, tmp_root);
+    if (st != 0)
+        fail_msg("exit %d\n%s", st, err);
+    free(err);
+    char path[800];
+    snprintf(path, sizeof path, "%s/piped-out/stdin/a/summary.txt", tmp_root);
+    char *sum = slurp(path);
+    assert_non_null(sum);
+    if (!strstr(sum, want))
+        fail_msg("from a pipe: no `%s` in\n%.400s", want + 1, sum);
+    free(sum);
+
+    st = sh(NULL, &err, "mkfifo '%s/fifo.lesson' && (cat '%s' > '%s/fifo.lesson' &) && "
+                        "timeout -s KILL 20 '%s' run '%s/fifo.lesson' --no-frames --out '%s/fifo-out'",
+            tmp_root, lesson, tmp_root, kick_bin, tmp_root, tmp_root);
+    if (st != 0)
+        fail_msg("from a FIFO: exit %d\n%s", st, err);
+    free(err);
+    snprintf(path, sizeof path, "%s/fifo-out/fifo/a/summary.txt", tmp_root);
+    sum = slurp(path);
+    assert_non_null(sum);
+    assert_non_null(strstr(sum, want));
+    free(sum);
+}
+
+/* A lesson path with newlines cannot add lines to summary.txt: the value
+ * is written with its control characters escaped, so the page and every
+ * reader see one `steps` and one `outcome`, the run's. */
+static void summary_values_cannot_add_lines(void **state)
+{
+    (void)state;
+    char dir[600], lesson[800], *err = NULL;
+    snprintf(dir, sizeof dir, "%s/nl\nsteps = 999\noutcome = walking\tx", tmp_root);
+    assert_int_equal(mkdir(dir, 0777), 0);
+    snprintf(lesson, sizeof lesson, "%s/falls.lesson", dir);
+    write_file(lesson, QUICK_WALKER QUICK_RUN("a"));
+    const int st = kick(NULL, &err, "run \"$(printf '%%s' '%s')\" --no-frames --out '%s/nl-out'",
+                        lesson, tmp_root);
+    if (st != 0)
+        fail_msg("exit %d\n%s", st, err);
+    free(err);
+    char path[800];
+    snprintf(path, sizeof path, "%s/nl-out/falls/a/summary.txt", tmp_root);
+    char *sum = slurp(path);
+    assert_non_null(sum);
+    int steps = 0, outcomes = 0;
+    for (const char *l = sum; l; l = strchr(l, '\n') ? strchr(l, '\n') + 1 : NULL) {
+        steps += !strncmp(l, "steps = ", 8);
+        outcomes += !strncmp(l, "outcome = ", 10);
+    }
+    if (steps != 1 || outcomes != 1 || !strstr(sum, "\nsteps = 2\n")
+        || !strstr(sum, "/nl\\nsteps = 999\\noutcome = walking\\tx/falls.lesson\n"))
+        fail_msg("%.600s", sum);
+    free(sum);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -226,6 +298,8 @@ int main(void)
         cmocka_unit_test(shards_of_another_solver_do_not_merge),
         cmocka_unit_test(sweep_names_that_share_a_folder_are_refused),
         cmocka_unit_test(a_repeated_error_is_said_once_with_the_count),
+        cmocka_unit_test(lesson_sha256_is_of_the_bytes_parsed),
+        cmocka_unit_test(summary_values_cannot_add_lines),
     };
     return cmocka_run_group_tests(tests, setup, teardown);
 }

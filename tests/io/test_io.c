@@ -92,20 +92,13 @@ static void sha256_matches_the_standard_s_vectors(void **state)
     const char *two = "abcdbcdecdefdefgefghfghighijhijkijkljklmklmnlmnomnopnopq";
     kick_sha256_hex(two, strlen(two), hex);
     assert_string_equal(hex, "248d6a61d20638b8e5c026930c3e6039a33ce45964ff2167f6ecedd419db06c1");
-    /* a file: a million `a`, read in blocks */
-    char path[] = "/tmp/kick-sha-XXXXXX";
-    const int fd = mkstemp(path);
-    assert_true(fd >= 0);
-    FILE *f = fdopen(fd, "w");
-    for (int i = 0; i < 1000000; i++)
-        fputc('a', f);
-    fclose(f);
-    char err[256];
-    assert_int_equal(kick_sha256_file(path, hex, err, sizeof err), 0);
+    /* a million `a` */
+    char *million = malloc(1000000);
+    assert_non_null(million);
+    memset(million, 'a', 1000000);
+    kick_sha256_hex(million, 1000000, hex);
     assert_string_equal(hex, "cdc76e5c9914fb9281a1c7e284d73e67f1809a48a497200e046d39ccc7112cd0");
-    remove(path);
-    assert_int_equal(kick_sha256_file(path, hex, err, sizeof err), -1);
-    assert_non_null(strstr(err, "No such file"));
+    free(million);
 }
 
 /* A trajectory with N strikes whose post-strike phi1 is f(k). */
