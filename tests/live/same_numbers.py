@@ -62,6 +62,10 @@ WIDER = {
         "where it is unstable, and each stride multiplies a difference about tenfold (1e-8, "
         "4e-8, 3e-7, 7e-7, then 1.4e-6 at the fall after 6 strides); steps, outcome and reason "
         "stay identical"),
+    ("06-downhill", "short"): (
+        1e-2, "Garcia's short-period gait is unstable (lambda +4.8): each stride multiplies the "
+        "maths library's 1e-10 about fivefold, to 3e-3 of the small swing rates (dphi2 about "
+        "0.008 rad per time unit) by its 12th stride; steps, outcome and reason stay identical"),
     ("08-push-off", "before"): (5e-8, "the push-off gait carries the difference on: 8e-9"),
     ("08-push-off", "after"): (5e-8, "the push-off gait carries the difference on: 6e-9"),
     ("09-feedback", "feedback"): (2e-7, "30 strides of a gait held by feedback: 3.6e-8"),
