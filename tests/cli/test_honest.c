@@ -252,11 +252,26 @@ static const char *csv_cell(const char *text, int row, const char *col, char *bu
     return buf;
 }
 
-/* OUT/05-when-and-where/sweep-NAME/sweep.csv's text (malloc'd). */
+/* Lesson 5's sweeps as issue 31 found them, on its walker (LESSON5_GAIT):
+ * its file has moved on since, these stay. */
+#define LESSON5_SWEEPS                                                                   \
+    LESSON5_GAIT                                                                         \
+    "[sweep width]\nx = actuation.width 0.05 0.6 12\nrun = gait\nstart = fixpoint\n"       \
+    "measure = lambda_max cost_of_transport steps\n"                                     \
+    "[sweep delay]\nx = actuation.delay 0.5 0.85 8\ny = actuation.amplitude 0.1 0.16 2\n"  \
+    "run = gait\nstart = fixpoint\nmeasure = lambda_max steps\n"
+
+/* Writes LESSON5_SWEEPS as tmp_root/l5.lesson, its path into path. */
+static void lesson5_file(char *path, size_t n)
+{
+    lesson_file(path, n, "l5", LESSON5_SWEEPS);
+}
+
+/* OUT/l5/sweep-NAME/sweep.csv's text (malloc'd). */
 static char *lesson5_sweep(const char *out, const char *name)
 {
     char path[700];
-    snprintf(path, sizeof path, "%s/05-when-and-where/sweep-%s/sweep.csv", out, name);
+    snprintf(path, sizeof path, "%s/l5/sweep-%s/sweep.csv", out, name);
     char *text = slurp(path);
     if (!text)
         fail_msg("no %s", path);
@@ -271,10 +286,10 @@ static char *lesson5_sweep(const char *out, const char *name)
 static void a_fixpoint_sweep_continues_from_its_neighbours(void **state)
 {
     (void)state;
-    char out[400], *so = NULL, *se = NULL, v[64];
+    char out[400], path[400], *so = NULL, *se = NULL, v[64];
     snprintf(out, sizeof out, "%s/sweeps", tmp_root);
-    assert_int_equal(kick(&so, &se, "sweep lessons/05-when-and-where.lesson --sweep width "
-                          "--out '%s'", out), 0);
+    lesson5_file(path, sizeof path);
+    assert_int_equal(kick(&so, &se, "sweep '%s' --sweep width --out '%s'", path, out), 0);
     char *csv = lesson5_sweep(out, "width");
     assert_non_null(strstr(csv, "actuation.width,lambda_max,cost_of_transport,steps,"
                                 "gait_search,gait_starts\n"));
@@ -310,23 +325,23 @@ static void a_fixpoint_sweep_continues_from_its_neighbours(void **state)
 
 /* Item 2: the delay/amplitude sweep missed the stable gaits at delays
  * 0.75-0.8 s that search_gaits finds (|lambda| 0.85, 0.78 at A = 0.1 m;
- * 0.74, 0.57 at A = 0.16 m). */
+ * 0.74, 0.57 at A = 0.16 m): its rows at those amplitudes from 0.5 s on. */
 static void the_delay_sweep_finds_the_late_kicks_gaits(void **state)
 {
     (void)state;
-    char out[400], *so = NULL, *se = NULL, v[64];
+    char out[400], path[400], *so = NULL, *se = NULL, v[64];
     snprintf(out, sizeof out, "%s/sweeps", tmp_root);
-    assert_int_equal(kick(&so, &se, "sweep lessons/05-when-and-where.lesson --sweep "
-                          "delay_amplitude --out '%s'", out), 0);
-    char *csv = lesson5_sweep(out, "delay_amplitude");
-    /* rows: delay fastest (21 of 0.05 s), amplitude 0.01 m apart from 0.01 m */
+    lesson5_file(path, sizeof path);
+    assert_int_equal(kick(&so, &se, "sweep '%s' --sweep delay --out '%s'", path, out), 0);
+    char *csv = lesson5_sweep(out, "delay");
+    /* rows: delay fastest (8 of 0.05 s from 0.5 s), amplitudes 0.1 and 0.16 m */
     static const struct {
         double delay, amplitude, lambda;
     } want[] = {{0.75, 0.10, 0.8508}, {0.8, 0.10, 0.7807}, {0.75, 0.16, 0.7442},
                 {0.8, 0.16, 0.5718}};
     for (size_t k = 0; k < sizeof want / sizeof want[0]; k++) {
-        const int ix = (int)lround(want[k].delay / 0.05), iy = (int)lround(want[k].amplitude / 0.01) - 1;
-        const int row = 1 + ix + 21 * iy;
+        const int ix = (int)lround((want[k].delay - 0.5) / 0.05);
+        const int row = 1 + ix + 8 * (want[k].amplitude > 0.13);
         assert_near(strtod(csv_cell(csv, row, "actuation.delay", v, sizeof v), NULL),
                     want[k].delay, 1e-12);
         assert_near(strtod(csv_cell(csv, row, "actuation.amplitude", v, sizeof v), NULL),
@@ -347,15 +362,10 @@ static void the_delay_sweep_finds_the_late_kicks_gaits(void **state)
 static void a_lone_cell_finds_its_gait_from_a_scaled_start(void **state)
 {
     (void)state;
-    char src[600], path[400], out[400], *so = NULL, *se = NULL, v[64];
-    snprintf(src, sizeof src, "%s/lessons/05-when-and-where.lesson", src_root);
-    char *text = slurp(src);
-    assert_non_null(text);
-    char *x = strstr(text, "x = actuation.width 0.05 0.6 12");
-    assert_non_null(x);
-    memcpy(x, "x = actuation.width 0.45 0.45 1", 31); /* as long as the line it replaces */
-    lesson_file(path, sizeof path, "lone", text);
-    free(text);
+    char path[400], out[400], *so = NULL, *se = NULL, v[64];
+    lesson_file(path, sizeof path, "lone",
+                LESSON5_GAIT "[sweep width]\nx = actuation.width 0.45 0.45 1\nrun = gait\n"
+                "start = fixpoint\nmeasure = lambda_max steps\n");
     snprintf(out, sizeof out, "%s/lone", tmp_root);
     assert_int_equal(kick(&so, &se, "sweep '%s' --sweep width --out '%s'", path, out), 0);
     char csvp[700];
