@@ -21,14 +21,11 @@
 #include "render/text.h"
 #include "render/theme.h"
 
-struct kick_color kick_fixpoint_plot_point_color(void)
-{
-    return (struct kick_color){0xd5, 0x5e, 0x00, 255}; /* Okabe-Ito vermillion */
-}
+struct kick_color kick_fixpoint_plot_point_color(void) { return kick_render_theme()->figure.point; }
 
 struct kick_color kick_fixpoint_plot_circle_color(void)
 {
-    return (struct kick_color){0x00, 0x72, 0xb2, 255}; /* Okabe-Ito blue */
+    return kick_render_theme()->figure.circle;
 }
 
 static const struct kick_color white = {255, 255, 255, 255};

@@ -22,47 +22,34 @@
 /* ------------------------------------------------------------------ */
 /* Colours                                                             */
 
-/* viridis at 0, 1/8, ..., 1 (perceptually uniform, readable in grey and
- * by most colour-blind readers); linear in between. */
-static const uint8_t viridis[9][3] = {
-    {0x44, 0x01, 0x54}, {0x47, 0x2d, 0x7b}, {0x3b, 0x52, 0x8b}, {0x2c, 0x72, 0x8e},
-    {0x21, 0x90, 0x8c}, {0x27, 0xad, 0x81}, {0x5d, 0xc8, 0x63}, {0xaa, 0xdc, 0x32},
-    {0xfd, 0xe7, 0x25},
-};
-
 struct kick_color kick_sweep_plot_colormap(double t)
 {
     if (!(t > 0))
         t = 0;
     if (t > 1)
         t = 1;
-    double f = t * 8;
+    double f = t * (KICK_THEME_MAP_STOPS - 1);
     int i = (int)floor(f);
-    if (i > 7)
-        i = 7;
+    if (i > KICK_THEME_MAP_STOPS - 2)
+        i = KICK_THEME_MAP_STOPS - 2;
     f -= i;
+    const struct kick_color *map = kick_render_theme()->figure.map, a = map[i], b = map[i + 1];
     struct kick_color c;
-    c.r = (uint8_t)lround(viridis[i][0] + f * (viridis[i + 1][0] - viridis[i][0]));
-    c.g = (uint8_t)lround(viridis[i][1] + f * (viridis[i + 1][1] - viridis[i][1]));
-    c.b = (uint8_t)lround(viridis[i][2] + f * (viridis[i + 1][2] - viridis[i][2]));
+    c.r = (uint8_t)lround(a.r + f * (b.r - a.r));
+    c.g = (uint8_t)lround(a.g + f * (b.g - a.g));
+    c.b = (uint8_t)lround(a.b + f * (b.b - a.b));
     c.a = 255;
     return c;
 }
 
 struct kick_color kick_sweep_plot_undefined_color(void)
 {
-    return (struct kick_color){0xc4, 0xc4, 0xc4, 255};
+    return kick_render_theme()->figure.undefined;
 }
 
-struct kick_color kick_sweep_plot_mark_color(void)
-{
-    return (struct kick_color){0x11, 0x11, 0x11, 255};
-}
+struct kick_color kick_sweep_plot_mark_color(void) { return kick_render_theme()->figure.mark; }
 
-struct kick_color kick_sweep_plot_hatch_color(void)
-{
-    return (struct kick_color){0x6e, 0x6e, 0x6e, 255};
-}
+struct kick_color kick_sweep_plot_hatch_color(void) { return kick_render_theme()->figure.hatch; }
 
 struct kick_color kick_sweep_reason_dot(const struct kick_figure_reason *w)
 {
@@ -70,19 +57,9 @@ struct kick_color kick_sweep_reason_dot(const struct kick_figure_reason *w)
                     : w->color;
 }
 
-/* Categories: colours that lie away from viridis' purple-blue-green-yellow
- * path (each at least 90 apart in RGB from every colour of the map; a test
- * holds them to it), so that a category is never read as a value:
- * Okabe-Ito's sky blue, vermillion and reddish purple, a brown, Tol's
- * purple and pale pink. */
-static const struct kick_color palette[] = {
-    {0x56, 0xb4, 0xe9, 255}, {0xd5, 0x5e, 0x00, 255}, {0xcc, 0x79, 0xa7, 255},
-    {0x88, 0x44, 0x11, 255}, {0xaa, 0x33, 0x77, 255}, {0xff, 0xaa, 0xbb, 255},
-};
-
 struct kick_color kick_sweep_plot_palette(size_t k)
 {
-    return palette[k % (sizeof palette / sizeof palette[0])];
+    return kick_render_theme()->figure.category[k % KICK_THEME_CATEGORIES];
 }
 
 /* The category of value V, or -1. */

@@ -1,4 +1,5 @@
-/* theme.c - built-in theme and the INI reader (see theme.h). */
+/* theme.c - the theme's table of keys, the built-in theme it gives and the
+ * INI reader that reads a file over it (see theme.h). */
 #include "render/theme.h"
 
 #include <math.h>
@@ -13,70 +14,6 @@ static struct kick_color rgb(unsigned v)
 {
     struct kick_color c = {(uint8_t)(v >> 16), (uint8_t)(v >> 8), (uint8_t)v, 255};
     return c;
-}
-
-void kick_theme_default(struct kick_theme *t)
-{
-    memset(t, 0, sizeof *t);
-    t->color.background = rgb(0xffffff);
-    t->color.text = rgb(0x1a1a1a);
-    t->color.muted = rgb(0x6b6b6b);
-    t->color.title = rgb(0x111111);
-    t->color.rule = rgb(0xd0d0d0);
-    t->color.stance = rgb(0x000000);
-    t->color.swing = rgb(0xd01c1c);
-    t->color.hip = rgb(0x1f4e9c);
-    t->color.actuated = rgb(0xffb300);
-    t->color.leg_a = rgb(0x1b7837);
-    t->color.leg_b = rgb(0x762a83);
-    t->color.impulse = rgb(0xc51b7d);
-    t->color.push = rgb(0xd95f02);
-    t->color.torque = rgb(0x8c510a);
-    t->color.floor = rgb(0x3a3a3a);
-    t->color.ground = rgb(0xeeebe4);
-    t->color.floor_tick = rgb(0x8c8c8c);
-    t->color.footprint = rgb(0x5e554a);
-    t->color.trail = rgb(0x1f4e9c);
-    t->color.axis = rgb(0x333333);
-    t->color.grid = rgb(0xe8e8e8);
-    t->color.strike = rgb(0x8f8f8f);
-    t->color.cursor = rgb(0x1f4e9c);
-    t->color.fall = rgb(0xb00020);
-    t->color.note_bg = rgb(0xfff4f4);
-
-    t->line.leg = 7;
-    t->line.glow = 22;
-    t->line.floor = 3;
-    t->line.floor_tick = 2;
-    t->line.trail = 3;
-    t->line.curve = 3;
-    t->line.axis = 2;
-    t->line.grid = 1;
-    t->line.tick = 2;
-    t->line.tick_length = 8;
-    t->line.strike = 2;
-    t->line.dash = 9;
-    t->line.gap = 7;
-    t->line.cursor = 2;
-    t->line.rule = 2;
-    t->line.outline = 3;
-    t->line.arrow = 5;
-
-    t->font.title = 44;
-    t->font.heading = 30;
-    t->font.label = 26;
-    t->font.tick = 22;
-    t->font.readout = 28;
-    t->font.legend = 22;
-    t->font.note = 30;
-
-    t->walker.disc_max = 0.07;
-    t->walker.disc_min = 5;
-    t->walker.trail_time = 2.0;
-    t->walker.camera_time = 0.5;
-
-    t->anim.hold = 1.0;
-    t->anim.future_fade = 0.8;
 }
 
 int kick_color_parse(const char *s, struct kick_color *c)
@@ -140,34 +77,89 @@ double kick_theme_scale(int w, int h)
     return s > 0.05 ? s : 0.05;
 }
 
-/* The keys, for the reader: section, name, where the value goes. */
-enum kind { COLOR, LENGTH, NUMBER };
-struct key {
-    const char *section, *name;
-    enum kind kind;
-    size_t offset;
-    double lo, hi;
+/* ------------------------------------------------------------------ */
+/* The theme's fields, listed once                                     */
+
+#define C(sec, name, v) \
+    {#sec, #name, KICK_THEME_COLOR, offsetof(struct kick_theme, sec.name), 1, 0, 0, 0, \
+     (const uint32_t[]){v}}
+#define CS(sec, name, ...) \
+    {#sec, #name, KICK_THEME_COLORS, offsetof(struct kick_theme, sec.name), \
+     sizeof((const uint32_t[]){__VA_ARGS__}) / sizeof(uint32_t), 0, 0, 0, \
+     (const uint32_t[]){__VA_ARGS__}}
+#define L(name, v, lo, hi) \
+    {"line", #name, KICK_THEME_LENGTH, offsetof(struct kick_theme, line.name), 1, lo, hi, v, NULL}
+#define F(name, v) \
+    {"font", #name, KICK_THEME_LENGTH, offsetof(struct kick_theme, font.name), 1, 4, 200, v, NULL}
+#define W(sec, name, v, lo, hi) \
+    {#sec, #name, KICK_THEME_NUMBER, offsetof(struct kick_theme, sec.name), 1, lo, hi, v, NULL}
+
+/* Every field of struct kick_theme, its built-in value and the range a
+ * file's value must lie in (tests/render/test_render.c checks that the
+ * rows cover the struct, and that assets/theme.ini says what they say). */
+static const struct kick_theme_key keys[] = {
+    C(color, background, 0xffffff), C(color, text, 0x1a1a1a), C(color, muted, 0x6b6b6b),
+    C(color, title, 0x111111), C(color, rule, 0xd0d0d0), C(color, stance, 0x000000),
+    C(color, swing, 0xd01c1c), C(color, hip, 0x1f4e9c), C(color, actuated, 0xffb300),
+    C(color, leg_a, 0x1b7837), C(color, leg_b, 0x762a83), C(color, impulse, 0xc51b7d),
+    C(color, push, 0xd95f02), C(color, torque, 0x8c510a), C(color, floor, 0x3a3a3a),
+    C(color, ground, 0xeeebe4), C(color, floor_tick, 0x8c8c8c), C(color, footprint, 0x5e554a),
+    C(color, trail, 0x1f4e9c), C(color, axis, 0x333333), C(color, grid, 0xe8e8e8),
+    C(color, strike, 0x8f8f8f), C(color, cursor, 0x1f4e9c), C(color, fall, 0xb00020),
+    C(color, note_bg, 0xfff4f4),
+    /* viridis (perceptually uniform, readable in grey and by most
+     * colour-blind readers) */
+    CS(figure, map, 0x440154, 0x472d7b, 0x3b528b, 0x2c728e, 0x21908c, 0x27ad81, 0x5dc863,
+       0xaadc32, 0xfde725),
+    /* away from viridis' purple-blue-green-yellow path (each at least 90
+     * apart in RGB from every colour of the map; a test holds them to it),
+     * so that a category is never read as a value: Okabe-Ito's sky blue,
+     * vermillion and reddish purple, a brown, Tol's purple and pale pink */
+    CS(figure, category, 0x56b4e9, 0xd55e00, 0xcc79a7, 0x884411, 0xaa3377, 0xffaabb),
+    C(figure, undefined, 0xc4c4c4), C(figure, mark, 0x111111), C(figure, hatch, 0x6e6e6e),
+    C(figure, point, 0xd55e00), /* Okabe-Ito vermillion */
+    C(figure, circle, 0x0072b2), /* Okabe-Ito blue */
+    L(leg, 7, 0.5, 60), L(glow, 22, 0.5, 120), L(floor, 3, 0.5, 30), L(floor_tick, 2, 0.5, 30),
+    L(trail, 3, 0.5, 30), L(curve, 3, 0.5, 30), L(axis, 2, 0.5, 30), L(grid, 1, 0.5, 30),
+    L(tick, 2, 0.5, 30), L(tick_length, 8, 0, 60), L(strike, 2, 0.5, 30), L(dash, 9, 1, 100),
+    L(gap, 7, 1, 100), L(cursor, 2, 0.5, 30), L(rule, 2, 0, 30), L(outline, 3, 0, 30),
+    L(arrow, 5, 0.5, 30),
+    F(title, 44), F(heading, 30), F(label, 26), F(tick, 22), F(readout, 28), F(legend, 22),
+    F(note, 30),
+    W(walker, disc_max, 0.07, 0.005, 0.5), W(walker, disc_min, 5, 0, 100),
+    W(walker, trail_time, 2.0, 0, 60), W(walker, camera_time, 0.5, 0.01, 10),
+    W(anim, hold, 1.0, 0, 10), W(anim, future_fade, 0.8, 0, 1),
 };
 
-#define C(name) {"color", #name, COLOR, offsetof(struct kick_theme, color.name), 0, 0}
-#define L(name, lo, hi) {"line", #name, LENGTH, offsetof(struct kick_theme, line.name), lo, hi}
-#define F(name) {"font", #name, LENGTH, offsetof(struct kick_theme, font.name), 4, 200}
-#define W(sec, name, lo, hi) {#sec, #name, NUMBER, offsetof(struct kick_theme, sec.name), lo, hi}
+const struct kick_theme_key *kick_theme_keys(size_t *n)
+{
+    *n = sizeof keys / sizeof keys[0];
+    return keys;
+}
 
-static const struct key keys[] = {
-    C(background), C(text), C(muted), C(title), C(rule), C(stance), C(swing), C(hip),
-    C(actuated), C(leg_a), C(leg_b), C(impulse), C(push), C(torque), C(floor), C(ground), C(floor_tick), C(footprint), C(trail), C(axis),
-    C(grid), C(strike), C(cursor), C(fall), C(note_bg),
-    L(leg, 0.5, 60), L(glow, 0.5, 120), L(floor, 0.5, 30), L(floor_tick, 0.5, 30),
-    L(trail, 0.5, 30), L(curve, 0.5, 30), L(axis, 0.5, 30), L(grid, 0.5, 30),
-    L(tick, 0.5, 30), L(tick_length, 0, 60), L(strike, 0.5, 30), L(dash, 1, 100),
-    L(gap, 1, 100), L(cursor, 0.5, 30), L(rule, 0, 30),
-    L(outline, 0, 30), L(arrow, 0.5, 30),
-    F(title), F(heading), F(label), F(tick), F(readout), F(legend), F(note),
-    W(walker, disc_max, 0.005, 0.5), W(walker, disc_min, 0, 100),
-    W(walker, trail_time, 0, 60), W(walker, camera_time, 0.01, 10),
-    W(anim, hold, 0, 10), W(anim, future_fade, 0, 1),
-};
+size_t kick_theme_key_size(const struct kick_theme_key *key)
+{
+    return key->kind == KICK_THEME_COLOR || key->kind == KICK_THEME_COLORS
+               ? sizeof(struct kick_color)
+               : sizeof(double);
+}
+
+void kick_theme_default(struct kick_theme *t)
+{
+    memset(t, 0, sizeof *t);
+    for (size_t i = 0; i < sizeof keys / sizeof keys[0]; i++) {
+        const struct kick_theme_key *k = &keys[i];
+        char *at = (char *)t + k->offset;
+        if (k->kind == KICK_THEME_LENGTH || k->kind == KICK_THEME_NUMBER) {
+            memcpy(at, &k->value, sizeof k->value);
+            continue;
+        }
+        for (size_t j = 0; j < k->count; j++) {
+            const struct kick_color c = rgb(k->rgb[j]);
+            memcpy(at + j * sizeof c, &c, sizeof c);
+        }
+    }
+}
 
 struct loader {
     struct kick_theme *t;
@@ -183,20 +175,41 @@ static void problem(struct loader *ld, const char *section, const char *name, co
         snprintf(ld->warn, ld->warnlen, "%s: [%s] %s: %s", ld->path, section, name, what);
 }
 
+/* KEY's colours from VALUE (COUNT of them, apart by blanks) into AT. 0, or -1. */
+static int read_colors(const char *value, const struct kick_theme_key *key, char *at)
+{
+    char buf[512];
+    snprintf(buf, sizeof buf, "%s", value);
+    size_t n = 0;
+    struct kick_color c[KICK_THEME_MAP_STOPS > KICK_THEME_CATEGORIES ? KICK_THEME_MAP_STOPS
+                                                                     : KICK_THEME_CATEGORIES];
+    for (char *save = NULL, *w = strtok_r(buf, " \t", &save); w; w = strtok_r(NULL, " \t", &save))
+        if (n >= key->count || n >= sizeof c / sizeof c[0] || kick_color_parse(w, &c[n++]))
+            return -1;
+    if (n != key->count)
+        return -1;
+    memcpy(at, c, n * sizeof c[0]);
+    return 0;
+}
+
 static int on_key(void *user, const char *section, const char *name, const char *value)
 {
     struct loader *ld = user;
     for (size_t i = 0; i < sizeof keys / sizeof keys[0]; i++) {
-        const struct key *k = &keys[i];
+        const struct kick_theme_key *k = &keys[i];
         if (strcasecmp(k->section, section) || strcasecmp(k->name, name))
             continue;
         char *base = (char *)ld->t + k->offset;
-        if (k->kind == COLOR) {
+        if (k->kind == KICK_THEME_COLOR) {
             struct kick_color c;
             if (kick_color_parse(value, &c))
                 problem(ld, section, name, "not a colour (#rrggbb or #rrggbbaa); kept the default");
             else
                 memcpy(base, &c, sizeof c);
+        } else if (k->kind == KICK_THEME_COLORS) {
+            if (read_colors(value, k, base))
+                problem(ld, section, name, "not the right number of colours (#rrggbb or "
+                                           "#rrggbbaa, apart by blanks); kept the default");
         } else {
             char *end;
             double v = strtod(value, &end);

@@ -27,9 +27,11 @@
 #include "gl_group.h"
 #include "lesson/lesson.h"
 #include "render/canvas.h"
+#include "render/fixpoint_plot.h"
 #include "render/plot.h"
 #include "render/render.h"
 #include "render/scene.h"
+#include "render/sweep_plot.h"
 #include "render/text.h"
 #include "render/theme.h"
 #include "render/walker.h"
@@ -1872,16 +1874,21 @@ static void test_theme_file(void **state)
     snprintf(path, sizeof path, "%s/theme.ini", dir);
     FILE *f = fopen(path, "w");
     fputs("[color]\nswing = #00ff00\nstance = black\n[line]\nleg = -3\ncurve = 4.5\n"
-          "[font]\nwhat = 3\n",
+          "[font]\nwhat = 3\n[figure]\ncategory = #000000 #111111\n"
+          "map = #000000 #111111 #222222 #333333 #444444 #555555 #666666 #777777 #888888\n",
           f);
     fclose(f);
-    assert_int_equal(kick_theme_load(&t, path, warn, sizeof warn), 3);
+    assert_int_equal(kick_theme_load(&t, path, warn, sizeof warn), 4);
     assert_non_null(strstr(warn, "stance"));
     assert_int_equal(t.color.swing.g, 255);
     assert_int_equal(t.color.swing.r, 0);
     assert_memory_equal(&t.color.stance, &def.color.stance, sizeof t.color.stance);
     assert_true(t.line.leg == def.line.leg);
     assert_true(t.line.curve == 4.5);
+    /* A palette takes all its colours or none. */
+    assert_memory_equal(t.figure.category, def.figure.category, sizeof t.figure.category);
+    assert_int_equal(t.figure.map[8].r, 0x88);
+    assert_int_equal(t.figure.map[0].g, 0);
     /* Not INI at all: the built-in theme. */
     f = fopen(path, "w");
     fputs("this is [not\n an ini file\n", f);
@@ -1894,6 +1901,55 @@ static void test_theme_file(void **state)
     assert_int_equal(kick_color_parse("#12345678", &c), 0);
     assert_int_equal(c.a, 0x78);
     assert_int_equal(kick_color_parse("#1234", &c), -1);
+}
+
+/* The theme's fields are listed once, in its table, and every field has a
+ * row: sorted by where they are, the rows' values follow each other with
+ * no room between them but a double's alignment, to the struct's end. */
+static void test_theme_table_has_every_field(void **state)
+{
+    (void)state;
+    size_t n = 0;
+    const struct kick_theme_key *k = kick_theme_keys(&n);
+    assert_true(n > 0);
+    size_t at = 0, done = 0;
+    while (done < n) {
+        const struct kick_theme_key *next = NULL;
+        for (size_t i = 0; i < n; i++)
+            if (k[i].offset >= at && (!next || k[i].offset < next->offset))
+                next = &k[i];
+        assert_non_null(next);
+        const size_t size = kick_theme_key_size(next);
+        const size_t align = size == sizeof(double) ? _Alignof(double) : 1;
+        assert_true(next->offset - at < align); /* nothing between two rows */
+        at = next->offset + size * next->count;
+        done++;
+    }
+    assert_true(sizeof(struct kick_theme) - at < _Alignof(double));
+}
+
+/* The figures' colours are the theme's: a theme with other palettes gives
+ * the sweep picture and the gait picture other colours. */
+static void test_figure_colours_follow_the_theme(void **state)
+{
+    (void)state;
+    struct kick_theme th;
+    kick_theme_default(&th);
+    th.figure.category[1] = (struct kick_color){1, 2, 3, 255};
+    th.figure.map[0] = (struct kick_color){4, 5, 6, 255};
+    th.figure.undefined = (struct kick_color){7, 8, 9, 255};
+    th.figure.point = (struct kick_color){10, 11, 12, 255};
+    const struct kick_theme *was = kick_render_theme();
+    kick_render_set_theme(&th);
+    const struct kick_color c = kick_sweep_plot_palette(1 + KICK_THEME_CATEGORIES);
+    const struct kick_color m = kick_sweep_plot_colormap(0);
+    const struct kick_color u = kick_sweep_plot_undefined_color();
+    const struct kick_color p = kick_fixpoint_plot_point_color();
+    kick_render_set_theme(was);
+    assert_int_equal(c.b, 3);
+    assert_int_equal(m.b, 6);
+    assert_int_equal(u.b, 9);
+    assert_int_equal(p.b, 12);
 }
 
 /* The picture kinds are listed once: each kind's bit is the lesson's bit of
@@ -1957,6 +2013,8 @@ int main(void)
         cmocka_unit_test(test_camera_is_smooth),
         cmocka_unit_test(test_theme_file),
         cmocka_unit_test(test_picture_kinds_match_the_lesson_words),
+        cmocka_unit_test(test_theme_table_has_every_field),
+        cmocka_unit_test(test_figure_colours_follow_the_theme),
         cmocka_unit_test(test_follow_camera_keeps_the_hip_in_the_middle),
         cmocka_unit_test(test_legs_swap_roles_not_colours_at_a_strike),
         cmocka_unit_test(test_legs_at_a_small_angle_stay_two_lines),
