@@ -51,8 +51,9 @@
     O("lesson", "try", TEXT, TEXT, 0, 0, "", "", "",                                            \
       "suggested edits, each as a student would make it in this file and kick check checks "    \
       "it: RUN.SECTION.KEY = VALUE (the run called RUN) or SECTION.KEY = VALUE (every run), "   \
-      "several made together separated by `,`; edits separated by `|` or on lines of their "    \
-      "own. The page lists them, and each runs as kick run LESSON --set RUN.SECTION.KEY=VALUE") \
+      "several made together separated by `,` (a line ending with `,` goes on); suggestions "   \
+      "separated by `|` or on lines of their own. The page lists them, and each runs as "      \
+      "kick run LESSON --set RUN.SECTION.KEY=VALUE")                                           \
     P("model", "hip_mass", NUMBER, model.hip_mass, GT, 0, 0, "", "0.1", "kg",                   \
       "M, the point mass at the hip")                                                           \
     P("model", "foot_mass", NUMBER, model.foot_mass, GT, 0, 0, "", "1.0", "kg",                 \

@@ -875,6 +875,11 @@ static const char *span_trim(const char *s, size_t *n)
 static int read_edit(struct parser *ps, struct kick_try *t, const char *s, size_t n, int line)
 {
     s = span_trim(s, &n);
+    if (!n) {
+        report(ps, line, "try: an empty edit (two `,` in a row, or a `,` that ends the last "
+                         "line): remove the `,` or write the edit after it");
+        return -1;
+    }
     const char *eq = memchr(s, '=', n);
     size_t nl = eq ? (size_t)(eq - s) : 0, vl = eq ? n - nl - 1 : 0;
     const char *name = eq ? span_trim(s, &nl) : s, *value = eq ? span_trim(eq + 1, &vl) : s;
@@ -903,48 +908,75 @@ static int read_edit(struct parser *ps, struct kick_try *t, const char *s, size_
     return 0;
 }
 
-/* The tries of E (`try = A | B`, one or more per line, each one or more
- * edits separated by `,`) into l->tries. */
+/* The tries of one logical line of [lesson] try, s[0..len) (`A | B`, each
+ * one or more edits separated by `,`), at LINE, into l->tries. Returns -1
+ * when there is no room for more. */
+static int read_try_line(struct parser *ps, struct kick_lesson *l, const char *s, size_t len,
+                         int line)
+{
+    for (const char *a = s; a <= s + len;) {
+        const char *bar = memchr(a, '|', (size_t)(s + len - a));
+        const char *b = bar ? bar : s + len;
+        size_t n = (size_t)(b - a);
+        span_trim(a, &n);
+        if (n) {
+            if (l->n_tries == KICK_MAX_TRIES) {
+                report(ps, line, "try: at most %d suggested edits per lesson; move the others "
+                                 "into another lesson", KICK_MAX_TRIES);
+                return -1;
+            }
+            struct kick_try *t = &l->tries[l->n_tries];
+            *t = (struct kick_try){.line = line};
+            int bad = 0;
+            for (const char *c = a; c <= b && !bad;) {
+                const char *comma = memchr(c, ',', (size_t)(b - c));
+                const char *d = comma ? comma : b;
+                bad = read_edit(ps, t, c, (size_t)(d - c), line) != 0;
+                c = d + 1;
+            }
+            if (!bad)
+                l->n_tries++;
+        }
+        a = b + 1;
+    }
+    return 0;
+}
+
+/* The tries of E (`try = A | B`, or one per line; a line that ends with
+ * `,` goes on with more edits of its last try on the next) into l->tries. */
 static void read_tries(struct parser *ps, struct kick_lesson *l, const struct entry *e)
 {
     free(l->tries);
     l->tries = calloc(KICK_MAX_TRIES, sizeof *l->tries);
     l->n_tries = 0;
-    if (!l->tries) {
+    char *joined = malloc(strlen(e->value) + 1);
+    if (!l->tries || !joined) {
+        free(joined);
         ps->out_of_memory = 1;
         return;
     }
+    size_t used = 0;
+    int first = 0; /* the line the logical line starts at */
     const char *line = e->value;
     for (size_t k = 0; k < e->n_lines && line; k++) {
         const char *end = strchr(line, '\n');
-        const size_t len = end ? (size_t)(end - line) : strlen(line);
-        for (const char *a = line; a <= line + len;) {
-            const char *bar = memchr(a, '|', (size_t)(line + len - a));
-            const char *b = bar ? bar : line + len;
-            size_t n = (size_t)(b - a);
-            span_trim(a, &n);
-            if (n) {
-                if (l->n_tries == KICK_MAX_TRIES) {
-                    report(ps, e->lines[k], "try: at most %d suggested edits per lesson; move "
-                                            "the others into another lesson", KICK_MAX_TRIES);
-                    return;
-                }
-                struct kick_try *t = &l->tries[l->n_tries];
-                *t = (struct kick_try){.line = e->lines[k]};
-                int bad = 0;
-                for (const char *c = a; c < b && !bad;) {
-                    const char *comma = memchr(c, ',', (size_t)(b - c));
-                    const char *d = comma ? comma : b;
-                    bad = read_edit(ps, t, c, (size_t)(d - c), t->line) != 0;
-                    c = d + 1;
-                }
-                if (!bad)
-                    l->n_tries++;
-            }
-            a = b + 1;
+        size_t len = end ? (size_t)(end - line) : strlen(line);
+        const char *text = span_trim(line, &len);
+        if (!used)
+            first = e->lines[k];
+        else
+            joined[used++] = ' ';
+        memcpy(joined + used, text, len);
+        used += len;
+        const int more = len && text[len - 1] == ',' && end; /* the try goes on */
+        if (!more) {
+            if (read_try_line(ps, l, joined, used, first))
+                break;
+            used = 0;
         }
         line = end ? end + 1 : NULL;
     }
+    free(joined);
 }
 
 static void build(struct parser *ps, struct kick_lesson *l)

@@ -44,7 +44,7 @@ import tempfile
 COMMENT = re.compile(r"<!--(.*?)-->", re.S)
 # Lessons whose answer key is still to be written (issue 32): each is listed
 # when the test runs; every other lesson must have one.
-KEYLESS = {"05-when-and-where"}
+KEYLESS = set()
 WORD = re.compile(r"[0-9A-Za-z_.%+\-]+$")
 
 
@@ -77,8 +77,14 @@ def lesson_section(path):
 
 def tries(path):
     """The suggested edits: [(line, text, sorted edits as --set takes them)]."""
-    out = []
+    out, lines, pending = [], [], None
     for no, text in lesson_section(path).get("try", []):
+        # a line that ends with `,` goes on with the same try on the next
+        pending = (pending[0], pending[1] + " " + text) if pending else (no, text)
+        if not text.endswith(","):
+            lines.append(pending)
+            pending = None
+    for no, text in lines + ([pending] if pending else []):
         for one in text.split("|"):
             if one.strip():
                 edits = sorted(re.sub(r"\s*=\s*", "=", e.strip(), count=1)

@@ -267,11 +267,18 @@ static void lesson4_paper_setting_falls_and_the_kicked_walker_walks_30_steps(voi
     assert_true(csv("04-actuated-gait/pushed_off/fixpoint.csv", 1, "lambda_max") < 0.6);
 }
 
-/* Lesson 5: stable gaits need the kick late in the step; kicking only the
- * swing leg gives none; the paper's sine keeps nothing walking. */
+/* Lesson 5: with a scuff a fall, the hip-heavy biped walks on a bump that
+ * lengthens the new stance leg early in the step: its swing foot stays
+ * clear of the floor (at least 5 mm), stable gaits need the bump to start
+ * 0.15 to 0.45 s after the strike, lengthening both legs or the swing leg
+ * gives no gait at any delay, and the paper's sine keeps nothing walking. */
 static void lesson5_sweeps_answer_when_and_where(void **state)
 {
     (void)state;
+    assert_int_equal(kick("run lessons/05-when-and-where.lesson --run gait --no-frames"), 0);
+    assert_string_equal(summary("05-when-and-where/gait", "events.scuffing"), "fall");
+    assert_string_equal(summary("05-when-and-where/gait", "steps"), "30");
+    assert_true(atof(summary("05-when-and-where/gait", "foot_clearance_min")) > 0.005);
     assert_int_equal(kick("sweep lessons/05-when-and-where.lesson --sweep delay_amplitude"), 0);
     int stable = 0;
     for (int row = 1; row <= 21 * 16; row++) {
@@ -279,15 +286,20 @@ static void lesson5_sweeps_answer_when_and_where(void **state)
         double lm = csv(f, row, "lambda_max");
         if (lm < 1) {
             stable++;
-            assert_true(csv(f, row, "actuation.delay") >= 0.45);
+            assert_true(csv(f, row, "actuation.delay") >= 0.15 - 1e-9);
+            assert_true(csv(f, row, "actuation.delay") <= 0.45 + 1e-9);
         }
     }
     assert_true(stable >= 50);
     assert_int_equal(kick("sweep lessons/05-when-and-where.lesson --sweep legs"), 0);
     const char *legs = "05-when-and-where/sweep-legs/sweep.csv";
-    assert_true(csv(legs, 1, "lambda_max") < 1);  /* both */
-    assert_true(csv(legs, 2, "lambda_max") < 1);  /* stance */
-    assert_true(isnan(csv(legs, 3, "lambda_max"))); /* swing: no gait */
+    int gaits[3] = {0, 0, 0}; /* both, stance, swing: rows cycle through them along x */
+    for (int row = 1; row <= 3 * 11; row++)
+        gaits[(row - 1) % 3] += !isnan(csv(legs, row, "lambda_max"));
+    assert_int_equal(gaits[0], 0);
+    assert_true(gaits[1] >= 2);
+    assert_int_equal(gaits[2], 0);
+    assert_true(csv(legs, 3 * 3 + 2, "lambda_max") < 1); /* stance at 0.3 s */
     assert_int_equal(kick("sweep lessons/05-when-and-where.lesson --sweep sine"), 0);
     for (int row = 1; row <= 100; row++)
         assert_true(csv("05-when-and-where/sweep-sine/sweep.csv", row, "steps") < 30);

@@ -362,10 +362,13 @@ static void suggested_edits_are_read_with_their_lines(void **state)
                          "\n"
                          "  ; a comment\n"
                          "  | render.pictures = slide poster |\n"
+                         "  walk.run.steps = 3,\n"
+                         "    ; a comment inside a try that goes on\n"
+                         "    walk.run.duration = 4 | run.steps = 5\n"
                          "[run walk]\n"
                          "[run a.b]\n"),
               &l);
-    assert_int_equal(l.n_tries, 3);
+    assert_int_equal(l.n_tries, 5);
     assert_int_equal(l.tries[0].line, 3);
     assert_int_equal(l.tries[0].n_edits, 1);
     assert_string_equal(l.tries[0].edit[0], "walk.run.dphi1=-2.1");
@@ -377,6 +380,12 @@ static void suggested_edits_are_read_with_their_lines(void **state)
     assert_string_equal(l.tries[1].text, "run.steps = 2, a.b.model.slope = 0.01");
     assert_int_equal(l.tries[2].line, 6);
     assert_string_equal(l.tries[2].edit[0], "render.pictures=slide poster");
+    /* a line that ends with `,` goes on with the same try on the next */
+    assert_int_equal(l.tries[3].line, 7);
+    assert_int_equal(l.tries[3].n_edits, 2);
+    assert_string_equal(l.tries[3].text, "walk.run.steps = 3, walk.run.duration = 4");
+    assert_int_equal(l.tries[4].line, 7);
+    assert_string_equal(l.tries[4].edit[0], "run.steps=5");
     /* the edits change nothing of the lesson itself */
     assert_int_equal(l.runs[0].params.run.steps, 10);
     kick_lesson_free(&l);
