@@ -896,7 +896,9 @@ static void write_lesson_page(FILE *f, const struct page_lesson *pl)
     write_tries(f, L);
     if (pl->answers) {
         fputs("<section class=\"answers\" id=\"answers\">\n<h2>Answers</h2>\n"
-              "<details>\n<summary>Show answers</summary>\n<div class=\"answer-key\">\n", f);
+              "<details>\n<summary><span class=\"when-closed\">Show answers</span>"
+              "<span class=\"when-open\">Hide answers</span></summary>\n"
+              "<div class=\"answer-key\">\n", f);
         kick_html_markdown(f, pl->answers);
         fputs("</div>\n</details>\n</section>\n", f);
     }

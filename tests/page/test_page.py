@@ -325,7 +325,7 @@ def test_suggested_edits_are_listed_with_their_commands(c):
 def test_answers_are_behind_a_switch_and_are_text(c):
     b = c.browser
     b.open(c.page_url(), 1920, 1080, False)
-    check(b.js("document.querySelector('.answers summary').textContent") == "Show answers",
+    check(b.js("document.querySelector('.answers summary').innerText") == "Show answers",
           "no `Show answers` switch")
     check(b.js("document.querySelector('.answers details').open") is False,
           "the answers are open before the switch is used")
@@ -340,6 +340,8 @@ def test_answers_are_behind_a_switch_and_are_text(c):
         b.call("Input.dispatchMouseEvent", {"type": kind, "x": x, "y": y, "button": "left",
                                             "clickCount": 1})
     check(b.until("document.querySelector('.answers details').open"), "the switch did not open them")
+    check(b.js("document.querySelector('.answers summary').innerText") == "Hide answers",
+          "the open switch does not say `Hide answers`")
     opened = b.js("document.querySelector('.answers details').getBoundingClientRect().height")
     check(b.js("document.querySelector('.answer-key').checkVisibility()") is True
           and opened > closed + 200, "the open answers are not shown (%r px)" % opened)
