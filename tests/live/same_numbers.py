@@ -50,22 +50,16 @@ REL = 1e-9
 ABS = 1e-12
 # (lesson stem, run) -> (relative tolerance, why); measured largest in brackets
 WIDER = {
-    ("05-when-and-where", "gait"): (
-        5e-7, "its actuator_work (1e-4 J per step) and friction_needed are small differences "
-        "of terms of about 1 J and of impulses that nearly cancel, so they carry the state's "
-        "2e-10 as 7e-8"),
     ("06-downhill", "gait"): (
         1e-7, "the passive gait converges slowly (stride map's |lambda| near 1), so every "
         "strike carries the difference on; it reaches 1.5e-8"),
     ("06-downhill", "long"): (
-        1e-5, "chaotic to its fall: it starts on the 0.0146 gait at the lesson's 0.009 slope, "
-        "where it is unstable, and each stride multiplies a difference about tenfold (1e-8, "
-        "4e-8, 3e-7, 7e-7, then 1.4e-6 at the fall after 6 strides); steps, outcome and reason "
-        "stay identical"),
+        2e-7, "200 strides on the gait of the slope 0.0146, whose |lambda| (0.886) is near 1, "
+        "so every stride carries the difference on: it reaches 7.2e-8"),
     ("06-downhill", "short"): (
-        1e-2, "Garcia's short-period gait is unstable (lambda +4.8): each stride multiplies the "
-        "maths library's 1e-10 about fivefold, to 3e-3 of the small swing rates (dphi2 about "
-        "0.008 rad per time unit) by its 12th stride; steps, outcome and reason stay identical"),
+        1e-2, "it starts on the slope's unstable short-period gait (|lambda| 4.0), which "
+        "multiplies any difference by 4 every stride, to 3e-3 when it falls after 12 strides; "
+        "steps, outcome and reason stay identical"),
     ("08-push-off", "before"): (5e-8, "the push-off gait carries the difference on: 8e-9"),
     ("08-push-off", "after"): (5e-8, "the push-off gait carries the difference on: 6e-9"),
     ("09-feedback", "feedback"): (2e-7, "30 strides of a gait held by feedback: 3.6e-8"),
