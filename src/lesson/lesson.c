@@ -669,14 +669,20 @@ struct run_report {
 static void report_run_problem(void *ctx, const char *message)
 {
     struct run_report *r = ctx;
-    report(r->ps, r->line, "run `%s`%s%s: %s", r->name,
+    /* an override meant for another run that this one cannot take: say how
+     * to give it to one run only */
+    const int every_run = r->with_sets == 1 && r->ps->n_runs > 1;
+    report(r->ps, r->line, "run `%s`%s%s: %s%s", r->name,
            r->with_sets == 2 ? " (with the suggested edit)"
            : r->with_sets ? " (with the --set overrides)"
                           : "",
            r->side_by_side ? " (the lesson's side-by-side, drawn at its settings in [render] "
                              "pictures)"
                            : "",
-           message);
+           message,
+           every_run ? " (--set SECTION.KEY=VALUE changes every run; --set "
+                       "RUN.SECTION.KEY=VALUE changes the run called RUN only)"
+                     : "");
 }
 
 /* Applies the entries of SCOPE to p; returns how many failed. */

@@ -444,6 +444,35 @@ static void the_best_says_when_it_is_a_tie_or_at_the_edge(void **state)
     free(se);
 }
 
+/* Item 11: lesson 5's edit `legs = stance` for every run breaks its sine
+ * run (a sine on one role is refused); given to the run gait alone
+ * (--set RUN.SECTION.KEY=VALUE) it keeps every run valid, and the refusal
+ * of the other says how to do that. */
+static void a_set_may_name_one_run(void **state)
+{
+    (void)state;
+    char *so = NULL, *se = NULL;
+    const char *l = "lessons/05-when-and-where.lesson";
+    for (int k = 0; k < 2; k++) {
+        const char *legs = k ? "swing" : "stance";
+        if (kick(&so, &se, "check %s --set gait.actuation.legs=%s", l, legs) != 0)
+            fail_msg("--set gait.actuation.legs=%s: %s", legs, se);
+        free(so);
+        free(se);
+        assert_int_equal(kick(&so, &se, "check %s --set actuation.legs=%s", l, legs), 2);
+        if (!strstr(se, "run `sine` (with the --set overrides): actuation.legs = ")
+            || !strstr(se, "--set RUN.SECTION.KEY=VALUE changes the run called RUN only"))
+            fail_msg("--set actuation.legs=%s: %s", legs, se);
+        free(so);
+        free(se);
+    }
+    /* and it runs: the legs sweep with the gait's kick on the stance leg */
+    assert_int_equal(kick(&so, &se, "sweep %s --sweep legs --set gait.actuation.legs=stance "
+                          "--out '%s/one'", l, tmp_root), 0);
+    free(so);
+    free(se);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -456,6 +485,7 @@ int main(void)
         cmocka_unit_test(a_lone_cell_finds_its_gait_from_a_scaled_start),
         cmocka_unit_test(a_fixpoint_sweep_is_the_same_however_it_is_split),
         cmocka_unit_test(the_best_says_when_it_is_a_tie_or_at_the_edge),
+        cmocka_unit_test(a_set_may_name_one_run),
     };
     return cmocka_run_group_tests(tests, setup, teardown);
 }
