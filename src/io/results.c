@@ -39,6 +39,18 @@ static int close_checked(FILE *f, const char *name, char *err, size_t errlen)
     return 0;
 }
 
+/* The column of what feedback sets: "feedback_" and the setting's word,
+ * its dot an underscore (feedback_hip_torque, feedback_pushoff_impulse,
+ * feedback_actuation_amplitude). */
+static const char *feedback_column(enum kick_feedback_setting fs, char *buf, size_t n)
+{
+    snprintf(buf, n, "feedback_%s", kick_feedback_setting_word(fs));
+    for (char *c = buf; *c; c++)
+        if (*c == '.')
+            *c = '_';
+    return buf;
+}
+
 static int write_steps(const char *dir, const struct kick_trajectory *tr, char *err, size_t n)
 {
     FILE *f = open_in(dir, KICK_FILE_STEPS, err, n);
@@ -50,6 +62,10 @@ static int write_steps(const char *dir, const struct kick_trajectory *tr, char *
     fputs(kick_steps_header, f);
     for (int k = 0; k < tr->n_work; k++)
         fprintf(f, ",work_%s", kick_drive_type_of(tr->work_id[k])->name);
+    if (tr->feedback != KICK_FEEDBACK_NONE) {
+        char col[64];
+        fprintf(f, ",%s", feedback_column(tr->feedback, col, sizeof col));
+    }
     fputc('\n', f);
     for (size_t i = 0; i < tr->n_strikes; i++) {
         const struct kick_strike *s = &tr->strikes[i];
@@ -61,6 +77,8 @@ static int write_steps(const char *dir, const struct kick_trajectory *tr, char *
                 s->friction_needed);
         for (int k = 0; k < tr->n_work; k++)
             fprintf(f, ",%.12g", s->work[tr->work_id[k]]);
+        if (tr->feedback != KICK_FEEDBACK_NONE)
+            fprintf(f, ",%.12g", s->feedback_value);
         fputc('\n', f);
     }
     return close_checked(f, KICK_FILE_STEPS, err, n);
@@ -202,6 +220,11 @@ static int write_summary(const char *dir, const struct kick_provenance *how,
     fprintf(f, "actuator_work = %.9g\n", tr->actuator_work + tr->work_unfinished);
     if (tr->work_unfinished != 0.0)
         fprintf(f, "actuator_work_unfinished_step = %.9g\n", tr->work_unfinished);
+    if (tr->feedback != KICK_FEEDBACK_NONE) {
+        char col[64];
+        fprintf(f, "%s_start = %.9g\n", feedback_column(tr->feedback, col, sizeof col),
+                tr->feedback_start);
+    }
     for (int k = 0; k < tr->n_work; k++) { /* adding up to actuator_work */
         const enum kick_drive_id id = tr->work_id[k];
         fprintf(f, "work_%s = %.9g\n", kick_drive_type_of(id)->name,

@@ -166,6 +166,11 @@ extern const struct kick_drive_type kick_drive_sine_type, kick_drive_pulse_type,
 /* The drive of each id, and the id of a name ("sine", "pushoff", ...; -1 if none). */
 const struct kick_drive_type *kick_drive_type_of(enum kick_drive_id id);
 
+/* The word of feedback setting S, as feedback.setting writes it
+ * ("hip.torque"; "none" for KICK_FEEDBACK_NONE): drive_feedback.c's list,
+ * the key table's choices in the enum's order (tests/lesson/test_keys.c). */
+const char *kick_feedback_setting_word(enum kick_feedback_setting s);
+
 /* The drive that owns feedback setting S (NULL for KICK_FEEDBACK_NONE). */
 const struct kick_drive_type *kick_drive_owner_of(enum kick_feedback_setting s);
 

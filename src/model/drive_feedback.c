@@ -15,6 +15,17 @@
 
 #include <math.h>
 
+const char *kick_feedback_setting_word(enum kick_feedback_setting s)
+{
+    switch (s) {
+    case KICK_FEEDBACK_NONE: return "none";
+    case KICK_FEEDBACK_PUSHOFF_IMPULSE: return "pushoff.impulse";
+    case KICK_FEEDBACK_AMPLITUDE: return "actuation.amplitude";
+    case KICK_FEEDBACK_HIP_TORQUE: return "hip.torque";
+    }
+    return "?";
+}
+
 static int feedback_active(const struct kick_drive_settings *p)
 {
     return p->feedback->setting != KICK_FEEDBACK_NONE;

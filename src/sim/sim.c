@@ -693,7 +693,10 @@ static enum stretch_end heel_strike(struct sim *s, struct kick_integrator *mem, 
         y[k] = 0.0;
     if (o->record_samples && record(s, tr, t, -1, step + 1, &res.post))
         return failed(s, NULL, tr, t, 1);
-    if (kick_drives_strike(&s->drv, t, s->stance_leg, &res.post)) {
+    const int fed = kick_drives_strike(&s->drv, t, s->stance_leg, &res.post);
+    /* the value feedback just set (the hook above), for the step that starts */
+    ks->feedback_value = tr->feedback != KICK_FEEDBACK_NONE ? s->drv.feedback.value : NAN;
+    if (fed) {
         end_run(tr, KICK_OUTCOME_SOLVER_FAILED, t,
                 "more than %d kicks overlap: shorten actuation.width", KICK_MAX_BUMPS);
         return STRETCH_FAILED;
@@ -788,6 +791,8 @@ int kick_simulate(const struct kick_params *p, const struct kick_sim_options *o,
     /* the start of the run counts as a strike */
     kick_drives_strike(&s.drv, 0.0, 0, &st0);
     kick_drives_restart(&s.drv, 0.0);
+    tr->feedback = p->feedback.setting;
+    tr->feedback_start = tr->feedback != KICK_FEEDBACK_NONE ? s.drv.feedback.value : NAN;
 
     tr->energy_start = total_energy(&s, 0.0, &st0);
 

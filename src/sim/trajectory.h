@@ -50,6 +50,9 @@ struct kick_strike {
                               the push-offs at this strike included: the sum of
                               work[] over the drives on record, in table order */
     double work[KICK_N_DRIVES]; /* J, of that each drive's (enum kick_drive_id) */
+    double feedback_value; /* the value the feedback set at this strike, from its
+                              post-strike state, for the step that starts here (in the
+                              setting's unit); NaN without feedback */
     double push_work;      /* J, of that the push-offs' at this strike */
     double impulse_normal; /* N s, the floor's normal impulse on the striking foot */
     double friction_needed; /* |tangential| / normal impulse: the friction coefficient
@@ -93,6 +96,8 @@ struct kick_trajectory {
     enum kick_drive_id work_id[KICK_N_DRIVES];
     double drive_work[KICK_N_DRIVES];            /* J, each drive's over the finished steps */
     double drive_work_unfinished[KICK_N_DRIVES]; /* J, and over the step the end cut short */
+    enum kick_feedback_setting feedback; /* what the feedback sets (NONE: no feedback) */
+    double feedback_start; /* its value at the run's start, set from the initial state */
     /* m, the lowest the swing foot came: the least of its height at the
      * lowest points of its path (gait analysis's minimum foot clearance,
      * in mid-swing) and at the run's end if that came mid-swing; < 0 where

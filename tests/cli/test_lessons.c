@@ -105,6 +105,28 @@ static void check_through_the_floor(const char *rel)
     assert_true(csv_min(traj, "foot_y") >= -KICK_SCUFF_DEPTH - 1e-9);
 }
 
+/* Row ROW (0: the header) of OUT/REL split at its commas into F (at most
+ * N fields); the number of fields, 0 past the end. LINE holds the text. */
+static int csv_row(const char *rel, int row, char *line, size_t len, char **f, int n)
+{
+    char path[2000];
+    snprintf(path, sizeof path, "%s/%s", out, rel);
+    FILE *in = fopen(path, "r");
+    if (!in)
+        fail_msg("no %s", path);
+    int r = 0, got = 0;
+    while (fgets(line, (int)len, in))
+        if (r++ == row) {
+            line[strcspn(line, "\n")] = '\0';
+            for (char *save = NULL, *t = strtok_r(line, ",", &save); t && got < n;
+                 t = strtok_r(NULL, ",", &save))
+                f[got++] = t;
+            break;
+        }
+    fclose(in);
+    return got;
+}
+
 static void every_lesson_passes_check(void **state)
 {
     (void)state;
@@ -480,6 +502,37 @@ static void lesson9_feedback_makes_the_unstable_gait_stable(void **state)
     assert_true(walk[1] > 2 * walk[0]);
 }
 
+/* Lesson 9's steps.csv records the torque its feedback sets after each
+ * strike (issue 31): a last column feedback_hip_torque, gain_dphi1 x
+ * (dphi1 after the strike - the open-loop gait's), 5e-7 N m per rad/s, to
+ * the 12 digits of the rates and the gait's own tolerance (its rates found
+ * to 1e-9 of each other: 5e-16 N m of torques of 1e-11 N m); the run
+ * without feedback has no such column. */
+static void lesson9_steps_record_the_torque_feedback_sets(void **state)
+{
+    (void)state;
+    assert_int_equal(kick("fixpoint lessons/09-feedback.lesson --run open_loop"), 0);
+    assert_int_equal(kick("run lessons/09-feedback.lesson --no-frames"), 0);
+    const char *sf = "09-feedback/feedback/steps.csv", *so = "09-feedback/open_loop/steps.csv";
+    const double target = csv("09-feedback/open_loop/fixpoint.csv", 1, "dphi1");
+    char head[4096], *h[64];
+    const int nh = csv_row(sf, 0, head, sizeof head, h, 64);
+    assert_string_equal(h[nh - 1], "feedback_hip_torque");
+    const int no = csv_row(so, 0, head, sizeof head, h, 64);
+    for (int i = 0; i < no; i++)
+        assert_null(strstr(h[i], "feedback"));
+    double lo = INFINITY, hi = -INFINITY;
+    for (int row = 1; row <= 30; row++) {
+        const double v = csv(sf, row, "feedback_hip_torque");
+        const double want = 5e-7 * (csv(sf, row, "dphi1_post") - target);
+        if (!(fabs(v - want) <= 1e-15))
+            fail_msg("row %d: feedback_hip_torque %.12g N m, gain x error %.12g", row, v, want);
+        lo = fmin(lo, v);
+        hi = fmax(hi, v);
+    }
+    assert_true(hi - lo > 1e-11); /* it does change from strike to strike */
+}
+
 /* Every lesson's every run: summary.txt's totals balance, energy_end -
  * energy_start = actuator_work - impact_loss (the pushes and an unfinished
  * last step included), to what the integrator's rtol = 1e-9 and the
@@ -523,28 +576,6 @@ static void every_runs_energy_ledger_balances(void **state)
         closedir(d);
     }
     assert_int_equal(runs, 19);
-}
-
-/* Row ROW (0: the header) of OUT/REL split at its commas into F (at most
- * N fields); the number of fields, 0 past the end. LINE holds the text. */
-static int csv_row(const char *rel, int row, char *line, size_t len, char **f, int n)
-{
-    char path[2000];
-    snprintf(path, sizeof path, "%s/%s", out, rel);
-    FILE *in = fopen(path, "r");
-    if (!in)
-        fail_msg("no %s", path);
-    int r = 0, got = 0;
-    while (fgets(line, (int)len, in))
-        if (r++ == row) {
-            line[strcspn(line, "\n")] = '\0';
-            for (char *save = NULL, *t = strtok_r(line, ",", &save); t && got < n;
-                 t = strtok_r(NULL, ",", &save))
-                f[got++] = t;
-            break;
-        }
-    fclose(in);
-    return got;
 }
 
 /* Every lesson's every run: steps.csv has one work_<drive> column per drive
@@ -632,6 +663,7 @@ int main(void)
         cmocka_unit_test(lesson7_printed_equations_fall_derived_step),
         cmocka_unit_test(lesson8_push_before_the_strike_costs_four_cos4_less),
         cmocka_unit_test(lesson9_feedback_makes_the_unstable_gait_stable),
+        cmocka_unit_test(lesson9_steps_record_the_torque_feedback_sets),
         cmocka_unit_test(every_runs_energy_ledger_balances),
         cmocka_unit_test(every_runs_work_adds_up_by_drive),
     };

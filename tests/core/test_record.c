@@ -249,6 +249,55 @@ static void every_drive_s_work_is_on_record(void **state)
     kick_trajectory_free(&tr);
 }
 
+/* ---- what feedback set ------------------------------------------------------- */
+
+/* Lesson 5's kicked hip-heavy walker near its gait, with a hip torque
+ * pulse (0.3 s, 0.1 s after each strike) whose size feedback sets from the
+ * post-strike stance rate: 0.5 N m per rad/s off -0.141 rad/s, up to
+ * 8e-4 N m here. Each strike records the value set there, which is
+ * base + gain x (dphi1+ - target), clamped (recomputed here from the
+ * strike's own post-strike state), and is the torque the next step
+ * applies: the pulse's peak in the samples of that step (every 0.1 ms,
+ * sin^2 within 3e-6 of 1 at the sample nearest the middle) is it. */
+static void each_strike_records_what_feedback_set(void **state)
+{
+    (void)state;
+    struct kick_params p;
+    kicked_hip_heavy(&p, 0.5, KICK_LEGS_BOTH, 0.09, 0.6, 0.25);
+    p.run = (struct kick_start){.phi1 = 0.0385, .dphi1 = -0.141, .phi2 = 0.0385,
+                                .dphi2 = 0.141, .steps = 5, .duration = 40.0,
+                                .start = KICK_START_INITIAL};
+    p.hip.delay = 0.1;
+    p.hip.width = 0.3;
+    p.feedback = (struct kick_feedback){
+        .setting = KICK_FEEDBACK_HIP_TORQUE, .gain_dphi1 = 0.5,
+        .target = {.fixpoint = 0, .value = {0.0385, -0.141, 0.141}, .resolved = 1},
+        .min = -1.0, .max = 1.0};
+    struct kick_trajectory tr;
+    simulate(&p, 1e-4, &tr);
+    assert_int_equal(tr.n_strikes, 5);
+    assert_int_equal(tr.feedback, KICK_FEEDBACK_HIP_TORQUE);
+    assert_near(tr.feedback_start, 0.5 * (p.run.dphi1 - -0.141), 1e-15);
+    int distinct = 0;
+    for (size_t k = 0; k < tr.n_strikes; k++) {
+        const struct kick_strike *st = &tr.strikes[k];
+        const double want = fmin(fmax(0.0 + 0.5 * (st->post.dphi1 - -0.141), -1.0), 1.0);
+        assert_near(st->feedback_value, want, 1e-15);
+        distinct += k > 0 && st->feedback_value != tr.strikes[k - 1].feedback_value;
+        if (k + 1 == tr.n_strikes)
+            break;
+        double peak = 0.0; /* the pulse's torque, the hip_torque less the spring's (none) */
+        for (size_t i = 0; i < tr.n_samples; i++)
+            if (tr.samples[i].step == (int)k + 1 && fabs(tr.samples[i].hip_torque) > fabs(peak))
+                peak = tr.samples[i].hip_torque;
+        print_message("strike %zu: feedback set %.6g N m, the next step's pulse peaks at %.6g\n",
+                      k + 1, st->feedback_value, -peak);
+        assert_near(-peak, st->feedback_value, 1e-5 * fabs(st->feedback_value));
+    }
+    assert_true(distinct >= 3);
+    kick_trajectory_free(&tr);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -258,6 +307,7 @@ int main(void)
         cmocka_unit_test(a_scuff_is_seen_whether_or_not_the_run_is_sampled),
         cmocka_unit_test(foot_clearance_min_is_the_lowest_point_of_the_swing),
         cmocka_unit_test(every_drive_s_work_is_on_record),
+        cmocka_unit_test(each_strike_records_what_feedback_set),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

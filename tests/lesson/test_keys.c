@@ -12,6 +12,7 @@
 
 #include "kick_config.h"
 #include "lesson/lesson.h"
+#include "model/drive.h"
 
 #define ERR_LEN 1024
 
@@ -272,6 +273,25 @@ static void the_scuffing_help_states_how_deep_a_scuff_may_go(void **state)
     fail_msg("no events.scuffing in the key table");
 }
 
+/* The words steps.csv's feedback column is named by (feedback_hip_torque)
+ * are feedback.setting's choices, in the enum's order. */
+static void feedback_setting_words_are_the_key_table_s(void **state)
+{
+    (void)state;
+    size_t n;
+    const struct kick_key_doc *d = kick_key_docs(&n);
+    for (size_t i = 0; i < n; i++)
+        if (!strcmp(d[i].section, "feedback") && !strcmp(d[i].key, "setting")) {
+            char want[200] = "";
+            for (int s = KICK_FEEDBACK_NONE; s <= KICK_FEEDBACK_HIP_TORQUE; s++)
+                snprintf(want + strlen(want), sizeof want - strlen(want), "%s%s",
+                         s ? " | " : "", kick_feedback_setting_word((enum kick_feedback_setting)s));
+            assert_string_equal(d[i].range, want);
+            return;
+        }
+    fail_msg("no feedback.setting in the key table");
+}
+
 static void an_unknown_key_suggests_the_closest_and_lists_the_allowed(void **state)
 {
     (void)state;
@@ -522,6 +542,7 @@ int main(void)
         cmocka_unit_test(every_documented_default_is_accepted),
         cmocka_unit_test(the_docs_spell_ranges_and_units),
         cmocka_unit_test(the_scuffing_help_states_how_deep_a_scuff_may_go),
+        cmocka_unit_test(feedback_setting_words_are_the_key_table_s),
         cmocka_unit_test(an_unknown_key_suggests_the_closest_and_lists_the_allowed),
         cmocka_unit_test(lookup_tells_the_type_of_a_key),
         cmocka_unit_test(choices_map_to_their_enum_values),
