@@ -51,18 +51,26 @@ config_inc = include_directories('.')
 web_cli_link_args = ['-sNODERAWFS=1', '-sENVIRONMENT=node', '-sALLOW_MEMORY_GROWTH=1',
   '-sEXIT_RUNTIME=1']
 
-subdir('src/lesson')
+# The core: model/, sim/, lesson/ and analysis/, one library that opens no
+# file and knows no OpenGL or FFmpeg (tests/layers): a lesson comes in as
+# text, results go out as structs.
 subdir('src/model')
 subdir('src/sim')
-subdir('src/io')
+subdir('src/lesson')
 subdir('src/analysis')
-subdir('src/cli')
-
-core_deps = [m_dep, thread_dep, sundials_dep, nettle_dep, lapacke_dep]
+core_deps = [m_dep, thread_dep, sundials_dep, lapacke_dep]
 kickcore = static_library('kickcore', core_src,
   include_directories : [inc, config_inc], dependencies : core_deps)
 kickcore_dep = declare_dependency(link_with : kickcore,
   include_directories : [inc, config_inc], dependencies : core_deps)
+
+# io/: every file kick reads and writes.
+subdir('src/io')
+kickio = static_library('kickio', io_src,
+  include_directories : [inc, config_inc], dependencies : [kickcore_dep, nettle_dep])
+kickio_dep = declare_dependency(link_with : kickio, dependencies : [kickcore_dep, nettle_dep])
+
+subdir('src/cli')
 
 # Rendering is optional at configure time so the core builds without GL.
 render_src = []
@@ -100,9 +108,9 @@ kickfigure_dep = declare_dependency(link_with : kickfigure, dependencies : [kick
 
 kickcli = static_library('kickcli', cli_src,
   include_directories : [inc, config_inc],
-  dependencies : [kickfigure_dep, kickcore_dep] + kick_render_dep)
+  dependencies : [kickfigure_dep, kickio_dep] + kick_render_dep)
 kickcli_dep = declare_dependency(link_with : kickcli, include_directories : inc,
-  dependencies : [kickfigure_dep, kickcore_dep] + kick_render_dep)
+  dependencies : [kickfigure_dep, kickio_dep] + kick_render_dep)
 
 # The program itself does not link the renderer: it loads kick-render.so,
 # built beside it, when a command first draws (src/cli/render_gate.h), so
@@ -116,7 +124,7 @@ if render_src.length() > 0
     name_prefix : '')
   kick = executable('kick', cli_main + cli_src,
     include_directories : [inc, config_inc],
-    dependencies : [kickfigure_dep, kickcore_dep, cc.find_library('dl')],
+    dependencies : [kickfigure_dep, kickio_dep, cc.find_library('dl')],
     c_args : ['-DKICK_RENDER_DLOPEN=1'], link_depends : kick_render_module)
 else
   kick = executable('kick', cli_main,

@@ -7,6 +7,7 @@
 #include <string.h>
 #include <sys/stat.h>
 
+#include "io/lesson_file.h"
 #include "io/outdir.h"
 #include "io/paths.h"
 #include "lesson/integer.h"

@@ -1,7 +1,8 @@
-# io: every output path (paths.c), atomic output folders, the CSV and summary
-# writers, the lesson page. May include lesson/ up to render/ and io/
-# (tests/layers); io/paths.h is also used by render. (The PNG and video
-# writers are media/'s.)
+# io: the files: every output path (paths.c), atomic output folders, the
+# CSV and summary writers, the lesson page (and its digest of the lesson
+# file). Its own library, kickio, above the core (model/ to analysis/),
+# which opens no file: io/ may include the core and itself (tests/layers);
+# render/ may include io/paths.h. (The PNG and video writers are media/'s.)
 
 # The lesson page's style, controls and script (assets/page/), compiled in
 # as text so a page needs nothing of the source tree.
@@ -13,6 +14,6 @@ page_assets = custom_target('page_assets',
              'kick_page_css=@INPUT1@', 'kick_page_player_html=@INPUT2@',
              'kick_page_js=@INPUT3@'])
 
-core_src += files('digest.c', 'fastfmt.c', 'html.c', 'markdown.c', 'outdir.c', 'page.c', 'page_file.c',
+io_src = files('digest.c', 'fastfmt.c', 'html.c', 'lesson_file.c', 'markdown.c', 'outdir.c', 'page.c', 'page_file.c',
                   'page_index.c', 'paths.c', 'results.c', 'sweep_files.c')
-core_src += page_assets
+io_src += page_assets

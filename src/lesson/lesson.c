@@ -25,7 +25,6 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
 
 #include "lesson/ini.h"
 #include "lesson/lesson.h"
@@ -1072,61 +1071,6 @@ static char *file_stem(const char *path)
     return s;
 }
 
-/* Reads the whole file into *buf (at most KICK_LESSON_MAX_BYTES), or
- * reports why not. Returns the size, or -1. */
-static long read_file(struct parser *ps, char **buf)
-{
-    FILE *f = fopen(ps->path, "rb");
-    if (!f) {
-        report(ps, 0, "cannot open the file: %s; check the path", strerror(errno));
-        return -1;
-    }
-    struct stat st;
-    if (fstat(fileno(f), &st) == 0 && S_ISDIR(st.st_mode)) {
-        report(ps, 0, "this is a folder, not a lesson file: give the path of a .lesson file");
-        fclose(f);
-        return -1;
-    }
-    if (fstat(fileno(f), &st) == 0 && S_ISREG(st.st_mode) && st.st_size > KICK_LESSON_MAX_BYTES) {
-        report(ps, 0, "the file is %.1f MiB; a lesson is at most 1 MiB: split it into several "
-                      "lessons",
-               (double)st.st_size / (1024.0 * 1024.0));
-        fclose(f);
-        return -1;
-    }
-    char *b = malloc(KICK_LESSON_MAX_BYTES + 1);
-    if (!b) {
-        ps->out_of_memory = 1;
-        fclose(f);
-        return -1;
-    }
-    size_t n = fread(b, 1, KICK_LESSON_MAX_BYTES + 1, f);
-    int failed = ferror(f);
-    int err = errno;
-    fclose(f);
-    if (failed) {
-        report(ps, 0, "cannot read the file: %s; check that it is a readable text file",
-               strerror(err));
-        free(b);
-        return -1;
-    }
-    if (n > KICK_LESSON_MAX_BYTES) { /* not a regular file, or it grew */
-        report(ps, 0, "the file is more than 1 MiB; a lesson is at most 1 MiB: split it into "
-                      "several lessons");
-        free(b);
-        return -1;
-    }
-    if (memchr(b, '\0', n)) {
-        report(ps, 0, "the file contains NUL bytes, so it is not a text file: give the path of "
-                      "a .lesson text file");
-        free(b);
-        return -1;
-    }
-    b[n] = '\0';
-    *buf = b;
-    return (long)n;
-}
-
 /* Parses TEXT (n bytes, NUL-terminated at n) as the lesson at ps->path. */
 static void load_text(struct parser *ps, struct kick_lesson *l, char *text, long n)
 {
@@ -1177,39 +1121,31 @@ static void load_text(struct parser *ps, struct kick_lesson *l, char *text, long
     build(ps, l);
 }
 
+/* Parses N bytes of TEXT_IN, checked to be a lesson's text first. */
 static void load(struct parser *ps, struct kick_lesson *l, const char *text_in, size_t n_in)
 {
-    char *text = NULL;
-    long n;
-    if (text_in) {
-        if (memchr(text_in, '\0', n_in)) {
-            report(ps, 0, "the file contains NUL bytes, so it is not a text file: give the "
-                          "path of a .lesson text file");
-            return;
-        }
-        if (n_in > KICK_LESSON_MAX_BYTES) {
-            report(ps, 0, "the file is more than 1 MiB; a lesson is at most 1 MiB: split it "
-                          "into several lessons");
-            return;
-        }
-        text = malloc(n_in + 1);
-        if (!text) {
-            ps->out_of_memory = 1;
-            return;
-        }
-        memcpy(text, text_in, n_in);
-        text[n_in] = '\0';
-        n = (long)n_in;
-    } else {
-        n = read_file(ps, &text);
-        if (n < 0)
-            return;
+    if (n_in > KICK_LESSON_MAX_BYTES) {
+        report(ps, 0, "the file is more than 1 MiB; a lesson is at most 1 MiB: split it into "
+                      "several lessons");
+        return;
     }
-    load_text(ps, l, text, n);
+    if (memchr(text_in, '\0', n_in)) {
+        report(ps, 0, "the file contains NUL bytes, so it is not a text file: give the path of "
+                      "a .lesson text file");
+        return;
+    }
+    char *text = malloc(n_in + 1);
+    if (!text) {
+        ps->out_of_memory = 1;
+        return;
+    }
+    memcpy(text, text_in, n_in);
+    text[n_in] = '\0';
+    load_text(ps, l, text, (long)n_in);
     /* kept: what was parsed is what summary.txt's SHA-256 is of (a second
      * read of the path may give other bytes, or none from a pipe) */
     l->text = text;
-    l->text_len = (size_t)n;
+    l->text_len = n_in;
 }
 
 /* Stable sort of the diagnostics added by this load, by line. */
@@ -1319,15 +1255,11 @@ static int load_lesson(const char *path, const char *text, size_t n,
     return ps.errors;
 }
 
-int kick_lesson_load(const char *path, struct kick_lesson *out, struct kick_diags *diags)
+int kick_lesson_load_text_with(const char *name, const char *text, size_t n,
+                               const struct kick_load_options *o, struct kick_lesson *out,
+                               struct kick_diags *diags)
 {
-    return load_lesson(path, NULL, 0, NULL, out, diags);
-}
-
-int kick_lesson_load_with(const char *path, const struct kick_load_options *o,
-                          struct kick_lesson *out, struct kick_diags *diags)
-{
-    return load_lesson(path, NULL, 0, o, out, diags);
+    return load_lesson(name, text, n, o, out, diags);
 }
 
 int kick_lesson_load_text(const char *name, const char *text, size_t n,

@@ -1,7 +1,7 @@
 /* lesson.h - a lesson file, parsed, validated and expanded into runs.
  *
  * A lesson is an INI file (read by kick's own reader, ini.h). Its sections
- * fill a struct kick_params (see params.h); each [run NAME] section copies
+ * fill a struct kick_params (sim/params.h); each [run NAME] section copies
  * those settings, sets its initial state and may override any setting as
  * `section.key = value`.
  * Every problem found is collected as a diagnostic `FILE:LINE: message`
@@ -180,13 +180,6 @@ struct kick_lesson {
     size_t n_sweeps;
 };
 
-/* Reads and validates PATH. Returns 0 and fills *out when the lesson is
- * good; otherwise returns the number of errors, all added to *diags, and
- * *out is left empty (safe to free). Same as kick_lesson_load_with with
- * NULL options. */
-int kick_lesson_load(const char *path, struct kick_lesson *out,
-                     struct kick_diags *diags);
-
 /* 1 when NAME may not be used (then the reason, a sentence, in why). */
 typedef int (*kick_name_rule_fn)(const char *name, char *why, size_t n);
 
@@ -208,23 +201,29 @@ struct kick_load_options {
                                            be another sweep's) */
 };
 
-/* kick_lesson_load with options. The edits, then the overrides, are
- * applied to each run they are for after its own lines and before the
- * settings are checked together, exactly as if each run section ended with
- * them, in the order given; one that names no setting, no run of the
- * lesson or has a bad value is reported once, as `FILE: --set S.K=V:
- * message` (`FILE: the suggested edit S.K=V: message` for an edit).
- * A good lesson's suggested edits ([lesson] try) are each checked too, as
- * though the file were edited so (with the same options): one that names
- * no setting or run, or makes any run invalid, is an error at its line. */
-int kick_lesson_load_with(const char *path, const struct kick_load_options *o,
-                          struct kick_lesson *out, struct kick_diags *diags);
-void kick_lesson_free(struct kick_lesson *l);
-
-/* The same for a lesson already in memory (n bytes of TEXT, named NAME in
- * messages and for the stem): for the fuzzer and for tests. */
+/* Reads and validates the lesson in N bytes of TEXT (at most
+ * KICK_LESSON_MAX_BYTES, no NUL bytes), named NAME in every message; NAME's
+ * file name without folder and extension is its stem (its output folder).
+ * The parser opens no file: io/lesson_file.h reads one from disk
+ * (kick_lesson_load) and hands it here. Returns 0 and fills *out when the
+ * lesson is good; otherwise returns the number of errors, all added to
+ * *diags (may be NULL), and *out is left empty (safe to free).
+ * Options O (NULL: none): the edits, then the overrides, are applied to
+ * each run they are for after its own lines and before the settings are
+ * checked together, exactly as if each run section ended with them, in the
+ * order given; one that names no setting, no run of the lesson or has a
+ * bad value is reported once, as `NAME: --set S.K=V: message` (`NAME: the
+ * suggested edit S.K=V: message` for an edit). A good lesson's suggested
+ * edits ([lesson] try) are each checked too, as though the text were
+ * edited so (with the same options): one that names no setting or run, or
+ * makes any run invalid, is an error at its line. */
+int kick_lesson_load_text_with(const char *name, const char *text, size_t n,
+                               const struct kick_load_options *o, struct kick_lesson *out,
+                               struct kick_diags *diags);
+/* The same with NULL options: for the fuzzer and for tests. */
 int kick_lesson_load_text(const char *name, const char *text, size_t n,
                           struct kick_lesson *out, struct kick_diags *diags);
+void kick_lesson_free(struct kick_lesson *l);
 
 /* The run called NAME, or NULL. */
 const struct kick_run *kick_lesson_find_run(const struct kick_lesson *l,

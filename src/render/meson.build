@@ -1,6 +1,7 @@
 # render: pictures from trajectories and plain figure descriptions (OSMesa,
-# FreeType). May include every layer below it but analysis/ (tests/layers;
-# render.h says why); its frames go to files through media/.
+# FreeType). May include every layer below it but analysis/, and of io/ only
+# paths.h (tests/layers; render.h says why); its frames go to files through
+# media/.
 # Rendering (OSMesa, FreeType, fontconfig, and libpng for media/) appends to
 # render_src and render_deps only when every library is found, so the core
 # builds without GL.

@@ -13,6 +13,7 @@
 #include <unistd.h>
 
 #include "analysis/sweep.h"
+#include "io/lesson_file.h"
 #include "lesson/lesson.h"
 
 static double cpu_seconds(void)

@@ -16,6 +16,7 @@
 
 #include "analysis/fixpoint.h"
 #include "analysis/stride.h"
+#include "io/lesson_file.h"
 #include "lesson/lesson.h"
 
 int main(int argc, char **argv)

@@ -12,10 +12,10 @@ test_sweep = executable('test_sweep', 'test_sweep.c',
 # time that valgrind cannot execute (SIGILL); ASan and UBSan still run it.
 test('sweep', test_sweep, env : test_env, suite : 'sweep', timeout : 300)
 
-bench_sweep = executable('bench_sweep', 'bench_sweep.c', dependencies : [kickcore_dep])
+bench_sweep = executable('bench_sweep', 'bench_sweep.c', dependencies : [kickio_dep])
 benchmark('sweep', bench_sweep, env : test_env, suite : 'analysis', timeout : 600)
 
 # Not a test: the multi-start gait search behind issue 4's findings
 # (tests/analysis/search-*.lesson hold the walkers it was run on).
-search_gaits = executable('search_gaits', 'search_gaits.c', dependencies : [kickcore_dep])
-continue_gait = executable('continue_gait', 'continue_gait.c', dependencies : [kickcore_dep])
+search_gaits = executable('search_gaits', 'search_gaits.c', dependencies : [kickio_dep])
+continue_gait = executable('continue_gait', 'continue_gait.c', dependencies : [kickio_dep])

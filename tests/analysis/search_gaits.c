@@ -30,6 +30,7 @@
 
 #include "analysis/fixpoint.h"
 #include "analysis/stride.h"
+#include "io/lesson_file.h"
 #include "lesson/lesson.h"
 #include "sim/sim.h"
 

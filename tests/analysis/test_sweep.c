@@ -19,6 +19,7 @@
 #include "cli/commands.h"
 #include "analysis/fixpoint.h"
 #include "analysis/sweep.h"
+#include "io/lesson_file.h"
 #include "lesson/lesson.h"
 #include "sim/sim.h"
 

@@ -1,11 +1,10 @@
 #!/bin/sh
 # check_includes.sh SOURCE_ROOT - every file under src/ includes only kick
-# headers of its own folder or of the folders below it in the pipeline
-# (docs/design.md, "The layers"). This is the one place the rule is
-# written; each src/FOLDER/meson.build says in its first comment what the
-# folder owns and may include.
+# headers of its own folder or of the folders below it (docs/design.md,
+# "The layers"). This is the one place the rules are written; each
+# src/FOLDER/meson.build says in its first comment what the folder owns.
 #
-#   model < sim < lesson < analysis < media < render < figure < io < cli
+#   model < sim < lesson < analysis < io < media < render < figure < cli
 #
 # model/ is the lowest: the physics and its own parameter types
 # (model/params.h); sim/ integrates it, taking every setting of a run as
@@ -13,14 +12,20 @@
 # neither includes anything of the parser, and the equations and the
 # integrator read and build without it. sim/ carries the [render] settings
 # but reads none of them (the frame clock is the caller's: lesson.h).
+# model/ to analysis/ are the core, one library; io/ does its files.
 # figure/ turns analysis results into render's plain descriptions (the
 # pictures that combine the two), so that neither cli/ nor render/ does.
-# media/ (the PNG and video writers and their encoder threads, linked only
-# into the renderer) includes nothing of kick's but media/.
-# Exceptions: render draws from plain descriptions, so it may not include
-# analysis/ (src/render/render.h says why), but it may include io/paths.h
-# (output names, a header that includes nothing).
-# Any layer may include the generated kick_config.h (what the build has).
+#
+# Besides the order:
+# - media/ (the PNG and video writers and their encoder threads, linked
+#   only into the renderer) includes nothing of kick's but media/;
+# - render/ draws from plain descriptions, so it includes nothing of
+#   analysis/ (src/render/render.h says why), and of io/ only paths.h
+#   (output names, a header that includes nothing: the rest of io/ includes
+#   analysis/);
+# - the core opens no file and includes no GL, video or image header (the
+#   check after the includes);
+# - any layer may include the generated kick_config.h (what the build has).
 #
 # Within a folder, its files' includes form no circle: a file X.c and its
 # header X.h are one part X, which uses part Y when either includes Y.h,
@@ -33,18 +38,20 @@
 # kick_sweep_cell, the cell holds the measures' enum).
 # Prints every include that breaks a rule and exits 1 if there was one.
 root=${1:-.}
-order="model sim lesson analysis media render figure io cli"
+order="model sim lesson analysis io media render figure cli"
 allowed_circles="analysis/measures analysis/sweep"
 status=0
 edges=$(mktemp) || exit 1
 trap 'rm -f "$edges"' EXIT
 # rank NAME: sets r to NAME's place in the order (0 lowest), -1 when not a layer
 rank() { r=-1; i=0; for l in $order; do [ "$l" = "$1" ] && r=$i; i=$((i + 1)); done; }
+# broken FILE LINE INCLUDE WHY: reports one include that breaks a rule
+broken() { echo "src/$layer/${1##*/}:$2: includes $3: $4"; status=1; }
 for dir in "$root"/src/*/; do
   layer=${dir%/}; layer=${layer##*/}
   rank "$layer"; mine=$r
   if [ "$mine" -lt 0 ]; then
-    echo "src/$layer/: not a layer of the pipeline ($order): add it to the order here"
+    echo "src/$layer/: not a layer ($order): add it to the order here"
     status=1
     continue
   fi
@@ -60,10 +67,8 @@ for dir in "$root"/src/*/; do
         kick_config.h) continue ;;
         *) to=$layer ;; # a header beside the file
       esac
-      [ "$layer" = render ] && [ "$inc" = io/paths.h ] && continue
       if [ "$layer" = media ] && [ "$to" != media ]; then
-        echo "src/$layer/${f##*/}:$line: includes $inc: media/ is linked only into the renderer and includes nothing of kick's but media/"
-        status=1
+        broken "$f" "$line" "$inc" "media/ is linked only into the renderer and includes nothing of kick's but media/"
         continue
       fi
       if [ "$to" = "$layer" ]; then # a part of this folder: for the circles below
@@ -71,14 +76,16 @@ for dir in "$root"/src/*/; do
         [ "$part" = "$used" ] || echo "$layer/$part $layer/$used" >>"$edges"
       fi
       if [ "$layer" = render ] && [ "$to" = analysis ]; then
-        echo "src/$layer/${f##*/}:$line: includes $inc: render draws from plain descriptions and includes nothing of analysis"
-        status=1
+        broken "$f" "$line" "$inc" "render draws from plain descriptions and includes nothing of analysis"
+        continue
+      fi
+      if [ "$layer" = render ] && [ "$to" = io ] && [ "$inc" != io/paths.h ]; then
+        broken "$f" "$line" "$inc" "of io/, render includes only io/paths.h (the rest of io/ includes analysis/)"
         continue
       fi
       rank "$to"; theirs=$r
       if [ "$theirs" -lt 0 ] || [ "$theirs" -gt "$mine" ]; then
-        echo "src/$layer/${f##*/}:$line: includes $inc: $layer may include only $(echo "$order" | cut -d' ' -f1-$((mine + 1)))"
-        status=1
+        broken "$f" "$line" "$inc" "$layer may include only $(echo "$order" | cut -d' ' -f1-$((mine + 1)))"
       fi
     done <<EOF_HITS
 $hits
@@ -109,6 +116,26 @@ if [ -n "$circles" ]; then
   echo "$circles" | sed 's#^#src/: a circle of includes: #; s#$# (move what both need into a header below them)#'
   status=1
 fi
+# The core (model/ to analysis/) builds for a second target, the browser:
+# it opens no file and touches no file system (io/ does: a lesson comes in
+# as text, results go out as structs or onto a stream the caller opened),
+# and knows no OpenGL, OSMesa, FFmpeg, libpng or FreeType.
+core="model sim lesson analysis"
+for l in $core; do
+  for f in "$root"/src/$l/*.c "$root"/src/$l/*.h; do
+    [ -e "$f" ] || continue
+    grep -n '^[[:space:]]*#[[:space:]]*include[[:space:]]*<' "$f" \
+      | grep -E '<(sys/stat|fcntl|dirent|dlfcn|png|zlib|ft2build)\.h>|<(GL|EGL|GLES[23]?|fontconfig|freetype|isa-l|libav[a-z]*|libswscale)/' \
+      | while IFS= read -r hit; do
+          echo "src/$l/${f##*/}:${hit%%:*}: includes ${hit#*#include }: the core includes no file-system, GL, video or image header (io/, render/ and media/ do)"
+        done | grep . && status=1
+    grep -nE '(^|[^a-z_.>])(fopen|freopen|fdopen|tmpfile|open|openat|creat|stat|fstat|lstat|access|mkdir|rmdir|unlink|remove|rename|opendir|readdir|realpath|chdir|getcwd|dlopen)[[:space:]]*\(' "$f" \
+      | grep -v '^[0-9]*:[[:space:]]*\(/\*\|\*\)' \
+      | while IFS= read -r hit; do
+          echo "src/$l/${f##*/}:${hit%%:*}: calls the file system ($(echo "${hit#*:}" | sed 's/^[[:space:]]*//' | cut -c1-60)): the core opens no file; io/ does (io/lesson_file.c reads lesson files)"
+        done | grep . && status=1
+  done
+done
 # The simulator reads no picture setting: no code of src/sim/*.c says
 # render.X (sim/params.h defines them, for the layers above).
 hits=$(grep -n 'render\.[a-z_]' "$root"/src/sim/*.c | grep -v '^[^:]*:[0-9]*:[[:space:]]*\(/\*\|\*\)')

@@ -3,7 +3,7 @@
 # and the reader of whole numbers (lesson/integer.h).
 foreach t : ['keys', 'lesson', 'bad_lessons', 'integer']
   exe = executable('test_lesson_' + t, 'test_' + t + '.c',
-    dependencies : [kickcore_dep, cmocka_dep])
+    dependencies : [kickio_dep, cmocka_dep])
   test('lesson_' + t, exe, env : test_env, suite : 'lesson')
 endforeach
 

@@ -15,6 +15,7 @@
 
 #include <cmocka.h>
 
+#include "io/lesson_file.h"
 #include "lesson/lesson.h"
 
 #define MAX_EXPECT 32

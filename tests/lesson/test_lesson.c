@@ -15,6 +15,7 @@
 
 #include <cmocka.h>
 
+#include "io/lesson_file.h"
 #include "lesson/lesson.h"
 
 /* A scratch folder for the files the tests write, removed at the end. */

@@ -2,7 +2,7 @@
 if kick_render_dep.length() > 0
   render_synth = static_library('render_synth', 'synth.c',
     dependencies : [kickcore_dep])
-  render_test_deps = [kickcore_dep, cmocka_dep] + kick_render_dep
+  render_test_deps = [kickio_dep, cmocka_dep] + kick_render_dep
 
   test_render = executable('test_render', 'test_render.c',
     link_with : render_synth, dependencies : render_test_deps)

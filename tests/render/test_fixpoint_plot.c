@@ -27,6 +27,7 @@
 #include "analysis/stride.h"
 #include "figure/fixpoint_figure.h"
 #include "media/png.h"
+#include "io/lesson_file.h"
 #include "lesson/lesson.h"
 #include "render/fixpoint_plot.h"
 #include "render/render.h"

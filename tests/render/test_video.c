@@ -30,6 +30,7 @@
 
 #include "media/png.h"
 #include "media/video.h"
+#include "io/lesson_file.h"
 #include "lesson/lesson.h"
 #include "render/render.h"
 #include "synth.h"
