@@ -130,16 +130,16 @@
     P("feedback", "max", NUMBER, feedback.max, ANY, 0, 0, "", "1000", "",                       \
       "the setting is kept <= max (in the setting's unit)")                                     \
     P("solver", "rtol", NUMBER, solver.rtol, IN, 1e-14, 1e-2, "", "1e-9", "",                   \
-      "CVODE's relative tolerance")                                                             \
+      "the integrator's relative tolerance")                                                    \
     P("solver", "atol", NUMBER, solver.atol, IN, 1e-16, 1e-2, "", "1e-9", "",                   \
-      "CVODE's absolute tolerance on angles (rad) and rates (rad/s)")                           \
+      "the integrator's absolute tolerance on angles (rad) and rates (rad/s)")                  \
     P("solver", "max_time", NUMBER, solver.max_time, GT_LE, 0, 1e5, "", "600", "s",             \
       "hard cap on a run's simulated time")                                                     \
     P("solver", "max_steps", INTEGER, solver.max_steps, IN, 10, 100000000, "", "500000", "",    \
       "CVODE steps allowed between two outputs before it gives up (its mxstep)")                \
-    P("solver", "method", CHOICE, solver.method, CHOICE, 0, 0, "adams | dopri", "adams", "",    \
-      "adams: CVODE's Adams-Moulton; dopri: ARKODE's explicit Dormand-Prince 5(4), about "      \
-      "twice as fast on a step, the last digits of the results differ")                        \
+    P("solver", "method", CHOICE, solver.method, CHOICE, 0, 0, "adams | dopri", "dopri", "",    \
+      "dopri: ARKODE's explicit Dormand-Prince 5(4), the faster at rtol >= 1e-9; adams: "       \
+      "CVODE's variable-order Adams-Moulton, the faster at rtol <= 1e-10 (docs/performance.md)") \
     P("render", "width", INTEGER, render.width, IN, 16, 8192, "", "1920", "px",                 \
       "width of every picture")                                                                 \
     P("render", "height", INTEGER, render.height, IN, 16, 8192, "", "1080", "px",               \

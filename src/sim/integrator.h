@@ -1,17 +1,19 @@
 /* integrator.h - the ODE integrator behind the simulator: CVODE or ARKODE.
  *
  * One small interface over the SUNDIALS calls sim.c makes, so that the
- * integration method is a setting (solver.method): CVODE's variable-order
- * Adams-Moulton with fixed-point iteration (adams, the default, which every
- * published check was made with), or one of ARKODE's explicit Runge-Kutta
- * pairs (ERKStep) with the same tolerances, root functions and stop times.
- * Both locate roots to their own tolerance and restart the same way, so
- * the simulator does not know which one runs.
+ * integration method is a setting (solver.method): ARKODE's explicit
+ * Dormand-Prince 5(4) pair (ERKStep; dopri, the default since issue 34), or
+ * CVODE's variable-order Adams-Moulton with fixed-point iteration (adams,
+ * with which the published checks were first made), with the same
+ * tolerances, root functions and stop times. Both locate roots to their
+ * own tolerance and restart the same way, so the simulator does not know
+ * which one runs.
  *
- * Options weighed (issue 14): per strike of the paper's biped at rtol 1e-9,
- * CVODE takes about twice as many steps as Dormand-Prince 7(4)5 but half
- * the RHS evaluations; which is faster is measured by bench_sim, not
- * assumed (see its output and docs/performance.md).
+ * Options weighed (issues 14, 34): per strike of the paper's biped at rtol
+ * 1e-9, CVODE takes about twice as many steps as Dormand-Prince but half
+ * the RHS evaluations, and dopri is about twice as fast; at rtol 1e-10 and
+ * tighter Adams' higher orders win (lessons 6 and 9). Which is faster is
+ * measured by bench_sim, not assumed (docs/performance.md).
  */
 #ifndef KICK_INTEGRATOR_H
 #define KICK_INTEGRATOR_H

@@ -109,10 +109,10 @@ enum kick_method {
 };
 
 struct kick_solver {
-    double rtol;     /* CVODE relative tolerance */
-    double atol;     /* CVODE absolute tolerance (rad, rad/s) */
+    double rtol;     /* the integrator's relative tolerance */
+    double atol;     /* its absolute tolerance (rad, rad/s) */
     double max_time; /* s, hard cap on a run's simulated time */
-    int max_steps;   /* CVODE steps allowed between two outputs (mxstep) */
+    int max_steps;   /* integrator steps allowed between two outputs (mxstep) */
     enum kick_method method;
 };
 

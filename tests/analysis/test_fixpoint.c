@@ -409,6 +409,10 @@ static void hopeless_searches_stop_early(void **state)
     };
     for (size_t k = 0; k < sizeof none / sizeof none[0]; k++) {
         hip_heavy_kicked(&p);
+        /* the cells and their step counts are adams' (with dopri, the
+         * default, the third stops first on KINSOL's failed line search,
+         * after 258 steps, and so checks no rule of ours) */
+        p.solver.method = KICK_METHOD_ADAMS;
         p.actuation.delay = none[k].delay;
         p.actuation.amplitude = none[k].amplitude;
         assert_int_equal(kick_fixpoint_find(&p, NULL, &fp), 1);

@@ -314,8 +314,9 @@ static void a_fixpoint_sweep_continues_from_its_neighbours(void **state)
                     "along x, 0 from the cell after, 0 from scaled starts; 5 cells needed more "
                     "than one start\n")
         || !strstr(so, "  no gait found in 1 cell, from ")
-        || !strstr(so, "most stable gait (smallest |\u03bb|) (lambda_max): 0.48304 at "
-                       "actuation.width = 0.55\n")
+        /* printed to 6 digits; held to its 1e-4 like the CSV's */
+        || !strstr(so, "most stable gait (smallest |\u03bb|) (lambda_max): 0.4830")
+        || !strstr(so, " at actuation.width = 0.55\n")
         || !strstr(so, " cells/s"))
         fail_msg("kick sweep said\n%s", so);
     free(csv);

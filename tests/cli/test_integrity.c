@@ -150,7 +150,7 @@ static void shards_of_another_solver_do_not_merge(void **state)
     lesson_file(lesson, sizeof lesson, "method", SMALL_SWEEP("initial"));
     snprintf(out, sizeof out, "%s/method-out", tmp_root);
     assert_int_equal(kick(NULL, NULL, "sweep '%s' --shard 1/2 --out '%s'", lesson, out), 0);
-    assert_int_equal(kick(NULL, NULL, "sweep '%s' --shard 2/2 --set solver.method=dopri --out "
+    assert_int_equal(kick(NULL, NULL, "sweep '%s' --shard 2/2 --set solver.method=adams --out "
                                       "'%s'", lesson, out), 0);
     int st = kick(NULL, &err, "sweep '%s' --merge --out '%s'", lesson, out);
     if (st != 1 || !strstr(err, "sweep-2-of-2.csv was computed from other settings"))

@@ -19,14 +19,15 @@
                      t_);                                                           \
     } while (0)
 
-/* The integrator the tests use: CVODE's Adams (the default), or the one
- * KICK_TEST_METHOD names (dopri), so that meson runs the physics and the
- * drives once more with ARKODE's Dormand-Prince at the same tolerances
- * (tests/core/meson.build). */
+/* The integrator the tests use: ARKODE's Dormand-Prince (the default), or
+ * the one KICK_TEST_METHOD names (adams), so that meson runs the physics,
+ * the drives and the records once more with CVODE's Adams at the same
+ * tolerances (tests/core/meson.build): every method a user can choose
+ * holds every physics test. */
 static inline enum kick_method test_method(void)
 {
     const char *m = getenv("KICK_TEST_METHOD");
-    return m && !strcmp(m, "dopri") ? KICK_METHOD_DOPRI : KICK_METHOD_ADAMS;
+    return m && !strcmp(m, "adams") ? KICK_METHOD_ADAMS : KICK_METHOD_DOPRI;
 }
 
 /* The paper's biped: M = 0.1 kg, m = 1 kg, l = 1 m, g = 9.8, eta = 0.5,

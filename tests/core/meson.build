@@ -1,8 +1,9 @@
 test_physics = executable('test_physics', 'test_physics.c',
   dependencies : [kickcore_dep, cmocka_dep])
 test('physics', test_physics, env : test_env, suite : 'core', timeout : 120)
-# The same physics with solver.method = dopri (tests/core/common.h).
-test('physics-dopri', test_physics, env : ['KICK_TEST_METHOD=dopri'], suite : 'core',
+# The same physics with solver.method = adams (tests/core/common.h; the
+# default, dopri, runs in 'physics').
+test('physics-adams', test_physics, env : ['KICK_TEST_METHOD=adams'], suite : 'core',
   timeout : 120)
 
 bench_sim = executable('bench_sim', 'bench_sim.c', dependencies : [kickcore_dep],
@@ -14,7 +15,7 @@ benchmark('simulator', bench_sim, suite : 'core', timeout : 300)
 test_drives = executable('test_drives', 'test_drives.c',
   dependencies : [kickcore_dep, cmocka_dep])
 test('drives', test_drives, env : test_env, suite : 'drives', timeout : 300)
-test('drives-dopri', test_drives, env : ['KICK_TEST_METHOD=dopri'], suite : 'drives',
+test('drives-adams', test_drives, env : ['KICK_TEST_METHOD=adams'], suite : 'drives',
   timeout : 300)
 
 # The simulator's own vector operations against SUNDIALS' serial ones, bit for bit.
@@ -27,5 +28,5 @@ test('small_vector', test_small_vector, env : test_env, suite : 'core', timeout 
 test_record = executable('test_record', 'test_record.c',
   dependencies : [kickcore_dep, cmocka_dep])
 test('record', test_record, env : test_env, suite : 'core', timeout : 120)
-test('record-dopri', test_record, env : ['KICK_TEST_METHOD=dopri'], suite : 'core',
+test('record-adams', test_record, env : ['KICK_TEST_METHOD=adams'], suite : 'core',
   timeout : 120)

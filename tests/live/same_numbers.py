@@ -50,6 +50,13 @@ REL = 1e-9
 ABS = 1e-12
 # (lesson stem, run) -> (relative tolerance, why); measured largest in brackets
 WIDER = {
+    ("04-actuated-gait", "pushed_off"): (
+        1e-8, "its friction_needed and actuator_work are ratios and sums of impulses and "
+        "works that nearly cancel; with dopri the steps move with the last bit (see "
+        "SOLVER_COUNTS) and they reach 4.5e-9"),
+    ("05-when-and-where", "gait"): (
+        5e-8, "its friction_needed is a ratio of impulses that nearly cancel (2.4e-3); with "
+        "dopri the steps move with the last bit (see SOLVER_COUNTS), and it reaches 1.4e-8"),
     ("06-downhill", "gait"): (
         1e-7, "the passive gait converges slowly (stride map's |lambda| near 1), so every "
         "strike carries the difference on; it reaches 1.5e-8"),
@@ -67,7 +74,17 @@ WIDER = {
         1e-5, "the open-loop gait is unstable (|lambda| > 1): the difference grows each stride "
         "to 9e-7 at the 30th"),
 }
-COUNTS = ("cvode_steps", "rhs_evals", "steps", "step")
+COUNTS = ("steps", "step")
+# The integrator's work: with solver.method = dopri (the default) ARKODE's
+# step-size controller changes h at every step from its error estimate, a
+# small difference of numbers of order 1, so the maths library's last bit
+# moves h by about 1e-9 relative; now and then that moves a step or the
+# iterations of a root's search (each of which evaluates the right-hand
+# side in ARKODE's quartic interpolant) and the counts differ by a few: by
+# up to 1.4 % (lesson 7's `printed`, 424 RHS evaluations against 418) and 2
+# steps in 3,381 (lesson 5's `gait`). They must agree to SOLVER_COUNTS_REL.
+SOLVER_COUNTS = ("cvode_steps", "rhs_evals")
+SOLVER_COUNTS_REL = 0.03
 # summary.txt keys that say WHERE a minimum is, over values that tie in exact
 # arithmetic, so the last digits choose: foot_clearance_min_t is the time of
 # the least foot clearance, which on a gait whose foot touches the floor at
@@ -114,6 +131,10 @@ class Run:
             if not (0 <= float(b) <= self.t_end + last_digit(b)):
                 self.problems.append(f"{where}: wasm {b} is no time of the run (0 to "
                                      f"{self.t_end:g} s)")
+        elif key in SOLVER_COUNTS and NUMBER.match(a) and NUMBER.match(b):
+            if abs(float(a) - float(b)) > SOLVER_COUNTS_REL * max(float(a), float(b)):
+                self.problems.append(f"{where}: native {a}, wasm {b} (more than "
+                                     f"{SOLVER_COUNTS_REL:.0%} apart)")
         elif NUMBER.match(a) and NUMBER.match(b) and key not in COUNTS:
             r = difference(a, b)
             if r > self.worst[0]:
