@@ -99,6 +99,7 @@ REAL(energy, energy_per_step)
 REAL(cot, cost_of_transport)
 REAL(settled, settled)
 REAL(clearance, foot_clearance_min)
+REAL(lambda2, lambda_2)
 #undef REAL
 
 static double alpha_value(const struct kick_sweep_cell *c)
@@ -193,6 +194,13 @@ static const struct kick_measure_info table[KICK_MEASURE_COUNT] = {
                                      .best_walking_only = 1, .limit = 0.0, .columns = 1,
                                      .value = clearance_value, .write = clearance_write,
                                      .read = clearance_read},
+    [KICK_MEASURE_LAMBDA_2] = {.id = KICK_MEASURE_LAMBDA_2, .name = "lambda_2", .unit = "",
+                               .about = "second |\u03bb| of the stride map at the periodic "
+                                        "gait; equals lambda_max for a complex pair",
+                               .tail = "", .values = KICK_VALUES_REAL,
+                               .best = KICK_BEST_NONE, .limit = NAN, .log_scale = 1,
+                               .columns = 1, .value = lambda2_value, .write = lambda2_write,
+                               .read = lambda2_read},
 };
 
 const struct kick_measure_info *kick_measure_info(enum kick_measure m)

@@ -38,6 +38,9 @@ enum kick_measure {
     KICK_MEASURE_FOOT_CLEARANCE,    /* m, the lowest the swing foot came in mid-swing
                                        (sim/trajectory.h's foot_clearance_min); < 0: it
                                        passed below the floor */
+    KICK_MEASURE_LAMBDA_2,          /* the second largest eigenvalue modulus there (the
+                                       same as lambda_max's when the two are a complex
+                                       pair); NaN when there is no gait */
     KICK_MEASURE_COUNT
 };
 

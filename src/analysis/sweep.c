@@ -127,6 +127,8 @@ static int set_axis(struct kick_sweep_grid_axis *g, const struct kick_sweep_axis
     return 0;
 }
 
+static int wants(const struct kick_sweep_result *r, enum kick_measure m);
+
 int kick_sweep_prepare(const struct kick_sweep *sw, const struct kick_params *base,
                        const char *run, struct kick_sweep_result *r, char *err,
                        size_t errlen)
@@ -167,6 +169,24 @@ int kick_sweep_prepare(const struct kick_sweep *sw, const struct kick_params *ba
     }
     if (r->n_measures == 0)
         r->measure[r->n_measures++] = KICK_MEASURE_STEPS;
+    /* how sweep.png draws them: measures the sweep records */
+    const char *draw_key[2] = {"target", "against"};
+    const char *draw_word[2] = {sw->target, sw->against};
+    int *draw_at[2] = {&r->target, &r->against};
+    for (int d = 0; d < 2; d++) {
+        if (!draw_word[d][0])
+            continue;
+        const int k = kick_measure_from_name(draw_word[d]);
+        if (k < 0 || !wants(r, (enum kick_measure)k)) {
+            snprintf(err, errlen, "sweep.%s: `%s` is not one of sweep.measure: list it there",
+                     draw_key[d], draw_word[d]);
+            kick_sweep_result_free(r);
+            return -1;
+        }
+        *draw_at[d] = 1 + k;
+    }
+    r->target_lo = sw->target_lo;
+    r->target_hi = sw->target_hi;
     r->n_cells = (size_t)r->axis[0].count * (size_t)r->axis[1].count;
     r->cells = calloc(r->n_cells, sizeof *r->cells);
     if (!r->cells) {
@@ -225,7 +245,7 @@ static int wants(const struct kick_sweep_result *r, enum kick_measure m)
 
 static void undefined_cell(struct kick_sweep_cell *c)
 {
-    c->lambda_max = c->speed = c->step_length = NAN;
+    c->lambda_max = c->lambda_2 = c->speed = c->step_length = NAN;
     c->energy_per_step = c->cost_of_transport = NAN;
     c->settled = NAN;
     c->foot_clearance_min = NAN;
@@ -369,7 +389,7 @@ static long compute_cell(const struct kick_sweep_result *r, const struct kick_pa
         hand_on(&q, &tr, to);
     kick_trajectory_free(&tr);
 
-    if (wants(r, KICK_MEASURE_LAMBDA_MAX)) {
+    if (wants(r, KICK_MEASURE_LAMBDA_MAX) || wants(r, KICK_MEASURE_LAMBDA_2)) {
         if (!have_fp) {
             /* from the state the cell started from, before any fixpoint start */
             struct kick_params g;
@@ -381,6 +401,9 @@ static long compute_cell(const struct kick_sweep_result *r, const struct kick_pa
             }
         }
         c->lambda_max = have_fp && fp.found ? fp.lambda_max : NAN;
+        /* the next eigenvalue by modulus: lambda_max's own when they are a
+         * complex pair */
+        c->lambda_2 = have_fp && fp.found && fp.n >= 2 ? hypot(fp.eig_re[1], fp.eig_im[1]) : NAN;
     }
     return (long)n;
 }

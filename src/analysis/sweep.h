@@ -103,6 +103,7 @@ struct kick_sweep_cell {
     double foot_clearance_min;        /* m (sim/trajectory.h), NaN when undefined */
     enum kick_cell_gait gait;         /* start = fixpoint: how its gait was found */
     int gait_starts;                  /* start = fixpoint: Newton searches it took */
+    double lambda_2;                  /* the second |eigenvalue| by modulus, NaN when undefined */
 };
 
 /* One axis of the grid, values resolved. */
@@ -124,6 +125,10 @@ struct kick_sweep_result {
     struct kick_sweep_cell *cells;     /* cell i at (i % nx, i / nx) */
     enum kick_sweep_start start;       /* how the cells start (lesson.h) */
     char run[KICK_NAME_MAX];           /* the run every cell starts from */
+    int target;                        /* 1 + sweep.target's measure (enum kick_measure),
+                                          0: none (a result zeroed has none) */
+    double target_lo, target_hi;       /* its band */
+    int against;                       /* 1 + sweep.against's measure, 0: plots against x */
     uint64_t fingerprint;              /* of the run's settings and the grid */
     long strikes;                      /* heel strikes simulated, all cells */
     double wall_seconds;               /* time the computation took */

@@ -26,7 +26,7 @@ static const char usage_sweep[] =
     "a named sweep writes to sweep-NAME/ instead of sweep/): every cell is the sweep's run with the axis\n"
     "values set, started from its initial state or its periodic gait, simulated and\n"
     "measured (steps, outcome, lambda_max, speed, step_length, energy_per_step,\n"
-    "cost_of_transport, alpha, settled, foot_clearance_min). Writes\n"
+    "cost_of_transport, alpha, settled, foot_clearance_min, lambda_2). Writes\n"
     "OUT/<lesson>/sweep/sweep.csv, one row per cell, and sweep.png when the build has\n"
     "the renderer.\n"
     "\n"

@@ -19,6 +19,8 @@ struct panel_store {
     unsigned char *why;                /* each undefined cell's reason (enum reason) */
     struct kick_figure_points *points; /* alpha: each cell's stance angles */
     char vlabel[200];                  /* the measure's "name (unit)" */
+    char series_name[KICK_FIGURE_MAX_SERIES][120]; /* against: each line's y value */
+    char band_legend[200];             /* target: the band and how many cells lie in it */
     char points_legend[80];            /* alpha: "α after each of the last N heel strikes" */
 };
 
@@ -31,6 +33,10 @@ struct kick_sweep_figure {
     char gait_legend[200];             /* the gait's mark: where it is */
     char no_gait[120];                 /* the no-gait reason's legend: from how many starts */
     char best_label[KICK_FIGURE_MAX_PANELS][160]; /* each panel's best, where it lies */
+    double *axis_value[2];             /* an axis' values in the lesson's units, when scaled */
+    double axis_size[2];               /* how many SI units one of the axis' unit is */
+    double *against;                   /* sweep.against: its measure's value of each cell */
+    char against_label[200];           /* its "name (unit)", the x axis' label */
 };
 
 /* The outcomes of a run, as kick_sweep_value gives them, in the legend's
@@ -57,6 +63,7 @@ enum reason {
     REASON_NO_STRIKE, /* the run ended without a heel strike, not by falling */
     REASON_INVALID,   /* the cell's settings were refused */
     REASON_PENDING,   /* not computed (another shard's, or interrupted) */
+    REASON_DOUBLE,    /* its first heel strike needed a double support */
     N_REASONS
 };
 
@@ -64,6 +71,8 @@ static const struct kick_figure_reason reasons[N_REASONS] = {
     [REASON_NO_GAIT] = {.label = "no gait", .color = {0xc4, 0xc4, 0xc4, 255}, .hatch = 0},
     [REASON_FELL] = {.label = "fell before its first strike", .color = {0xdc, 0xdc, 0xdc, 255},
                      .hatch = 1},
+    [REASON_DOUBLE] = {.label = "its first strike needed double support",
+                       .color = {0xcc, 0x79, 0xa7, 255}, .hatch = 0},
     [REASON_NO_STRIKE] = {.label = "no heel strike", .color = {0xea, 0xea, 0xea, 255},
                           .hatch = 1},
     [REASON_INVALID] = {.label = "invalid settings", .color = {0xdc, 0xdc, 0xdc, 255},
@@ -80,9 +89,11 @@ static enum reason reason_of(const struct kick_sweep_cell *c, enum kick_measure 
     case KICK_CELL_NO_GAIT: return REASON_NO_GAIT;
     case KICK_CELL_DONE: break;
     }
-    if (m == KICK_MEASURE_LAMBDA_MAX)
+    if (m == KICK_MEASURE_LAMBDA_MAX || m == KICK_MEASURE_LAMBDA_2)
         return REASON_NO_GAIT;
-    return c->outcome == KICK_OUTCOME_WALKING ? REASON_NO_STRIKE : REASON_FELL;
+    return c->outcome == KICK_OUTCOME_WALKING          ? REASON_NO_STRIKE
+           : c->outcome == KICK_OUTCOME_DOUBLE_SUPPORT ? REASON_DOUBLE
+                                                       : REASON_FELL;
 }
 
 /* What a measure's limit says, where it is drawn. */
@@ -110,8 +121,33 @@ static const double paper_a = 0.1, paper_w = 10.0; /* m, rad/s */
 
 static int is_value(double a, double b) { return fabs(a - b) <= 1e-9 * fmax(1, fabs(b)); }
 
-/* "section.key (unit)" from the key table. */
-static void key_label(char *buf, size_t n, const char *key)
+/* UNIT (an SI unit of the key table or of a measure) in BASE's units
+ * (render.units, lesson/lesson.h): *NAME gets its name there, and the
+ * return is how many SI units one of it is (1 in SI, or for a unit kick
+ * does not scale). */
+static double unit_in(const struct kick_params *base, const char *unit, const char **name)
+{
+    static const struct {
+        const char *si;
+        enum kick_dimension d;
+    } dims[] = {{"s", KICK_DIM_TIME},       {"m", KICK_DIM_LENGTH},  {"m/s", KICK_DIM_SPEED},
+                {"rad/s", KICK_DIM_RATE},   {"J", KICK_DIM_ENERGY},  {"N m", KICK_DIM_ENERGY},
+                {"N s", KICK_DIM_IMPULSE}};
+    *name = unit;
+    if (!base || !unit || !kick_params_scaled_units(base))
+        return 1;
+    for (size_t i = 0; i < sizeof dims / sizeof dims[0]; i++)
+        if (!strcmp(unit, dims[i].si)) {
+            *name = kick_params_unit_name(base, dims[i].d);
+            return kick_params_unit_size(base, dims[i].d);
+        }
+    return 1;
+}
+
+/* "section.key (unit)" from the key table, the unit in BASE's units;
+ * *SIZE (when given) how many SI units one of it is. */
+static void key_label(char *buf, size_t n, const char *key, const struct kick_params *base,
+                      double *size)
 {
     const char *dot = strchr(key, '.');
     const char *unit = "";
@@ -126,21 +162,37 @@ static void key_label(char *buf, size_t n, const char *key)
                 break;
             }
     }
+    const double u = unit_in(base, unit, &unit);
+    if (size)
+        *size = u;
     if (unit[0] && strcmp(unit, "-") != 0)
         snprintf(buf, n, "%s (%s)", key, unit);
     else
         snprintf(buf, n, "%s", key);
 }
 
-static void axis_of(struct kick_figure_axis *a, const struct kick_sweep_grid_axis *g, char *label,
-                    size_t n)
+/* Axis A of grid axis G in BASE's units (its values copied into *STORE
+ * when they are scaled). 0, or -1 out of memory. */
+static int axis_of(struct kick_figure_axis *a, const struct kick_sweep_grid_axis *g, char *label,
+                   size_t n, const struct kick_params *base, double **store, double *size_out)
 {
-    key_label(label, n, g->key);
+    double size = 1;
+    key_label(label, n, g->key, base, &size);
+    *size_out = size;
     a->kind = g->numeric ? KICK_FIGURE_AXIS_NUMERIC : KICK_FIGURE_AXIS_CHOICE;
     a->label = label;
     a->count = g->count;
     a->value = g->value;
     a->name = (const char *const *)g->text;
+    if (g->numeric && size != 1) {
+        *store = malloc((size_t)g->count * sizeof **store);
+        if (!*store)
+            return -1;
+        for (int i = 0; i < g->count; i++)
+            (*store)[i] = g->value[i] / size;
+        a->value = *store;
+    }
+    return 0;
 }
 
 /* The run, its start, the grid, how many cells kept walking. */
@@ -241,8 +293,8 @@ static int gait_point(struct kick_sweep_figure *f, const struct kick_sweep_resul
     if (kick_feedback_resolve(&q, err, sizeof err) || kick_fixpoint_find(&q, NULL, &fp) != 0
         || !fp.found)
         return -1;
-    const double x = *gait_value(r->axis[0].key, &fp);
-    const double y = r->n_axes == 2 ? *gait_value(r->axis[1].key, &fp) : 0.0;
+    const double x = *gait_value(r->axis[0].key, &fp) / f->axis_size[0];
+    const double y = r->n_axes == 2 ? *gait_value(r->axis[1].key, &fp) / f->axis_size[1] : 0.0;
     if (r->n_axes == 2)
         snprintf(f->gait_legend, sizeof f->gait_legend,
                  "periodic gait, %s = %.3g, %s = %.3g (%s)",
@@ -258,6 +310,34 @@ static int gait_point(struct kick_sweep_figure *f, const struct kick_sweep_resul
     return 0;
 }
 
+/* 1 when cell I has a neighbour along an axis without a value of M: a
+ * best there lies at the edge of the cells that have one. */
+static int beside_undefined(const struct kick_sweep_result *r, size_t i, enum kick_measure m)
+{
+    const size_t nx = (size_t)r->axis[0].count, ny = (size_t)r->axis[1].count;
+    const size_t ix = i % nx, iy = i / nx;
+    const size_t nb[4] = {ix > 0 ? i - 1 : i, ix + 1 < nx ? i + 1 : i, iy > 0 ? i - nx : i,
+                          iy + 1 < ny ? i + nx : i};
+    for (int k = 0; k < 4; k++)
+        if (nb[k] != i && !isfinite(kick_sweep_value(r, nb[k], m)))
+            return 1;
+    return 0;
+}
+
+/* "name (unit)" of measure MI, the unit in BASE's units; the return: how
+ * many SI units one of it is. */
+static double measure_label(char *buf, size_t n, const struct kick_measure_info *mi,
+                            const struct kick_params *base)
+{
+    const char *unit;
+    const double size = unit_in(base, mi->unit, &unit);
+    if (unit[0])
+        snprintf(buf, n, "%s (%s)", mi->name, unit);
+    else
+        snprintf(buf, n, "%s", mi->name);
+    return size;
+}
+
 /* Panel K: measure M of every cell. */
 static int describe_panel(struct kick_sweep_figure *f, size_t k, const struct kick_sweep_result *r,
                           enum kick_measure m, const struct kick_params *base,
@@ -267,7 +347,10 @@ static int describe_panel(struct kick_sweep_figure *f, size_t k, const struct ki
     struct panel_store *st = &f->store[k];
     const struct kick_measure_info *mi = kick_measure_info(m);
     const int categories = mi->values == KICK_VALUES_CATEGORY;
-    if (r->n_axes == 2 || categories)
+    const int against = f->against && !categories;
+    if (against)
+        pn->kind = KICK_SWEEP_PLOT_LINE;
+    else if (r->n_axes == 2 || categories)
         pn->kind = KICK_SWEEP_PLOT_HEATMAP;
     else if (mi->values == KICK_VALUES_PER_STRIDE)
         pn->kind = KICK_SWEEP_PLOT_BIFURCATION;
@@ -298,13 +381,19 @@ static int describe_panel(struct kick_sweep_figure *f, size_t k, const struct ki
     if (pn->kind == KICK_SWEEP_PLOT_BIFURCATION)
         snprintf(st->vlabel, sizeof st->vlabel, "%s (%s): post-strike stance angle", mi->name,
                  mi->unit);
-    else if (mi->unit[0])
-        snprintf(st->vlabel, sizeof st->vlabel, "%s (%s)", mi->name, mi->unit);
     else
-        snprintf(st->vlabel, sizeof st->vlabel, "%s", mi->name);
+        measure_label(st->vlabel, sizeof st->vlabel, mi, base);
+    /* its values in the lesson's units (the CSV keeps SI) */
+    const char *tail = mi->tail;
+    const double size = unit_in(base, mi->unit, &tail);
+    if (strcmp(mi->tail, mi->unit) != 0)
+        tail = mi->tail;
+    if (size != 1)
+        for (size_t i = 0; i < r->n_cells; i++)
+            st->values[i] /= size;
     pn->values = (struct kick_figure_values){
         .v = st->values, .name = mi->name, .label = st->vlabel, .about = mi->about,
-        .tail = mi->tail, .tail_one = mi->tail_one, .count = mi->values == KICK_VALUES_COUNT,
+        .tail = tail, .tail_one = mi->tail_one, .count = mi->values == KICK_VALUES_COUNT,
         .log_ok = mi->log_scale};
 
     if (categories) {
@@ -344,6 +433,42 @@ static int describe_panel(struct kick_sweep_figure *f, size_t k, const struct ki
         pn->faded_legend = "run did not keep walking";
     }
 
+    /* Against another measure: a line for each value of y (its row). */
+    if (against) {
+        const size_t nx = (size_t)r->axis[0].count, ny = (size_t)r->axis[1].count;
+        for (size_t k = 0; k < ny; k++) {
+            struct kick_figure_series *se = &pn->series[pn->n_series++];
+            const struct kick_sweep_grid_axis *y = &r->axis[1];
+            const char *dot = strchr(y->key, '.');
+            if (r->n_axes == 2)
+                snprintf(st->series_name[k], sizeof st->series_name[k], "%.50s = %.60s",
+                         dot ? dot + 1 : y->key, y->text[k]);
+            else
+                snprintf(st->series_name[k], sizeof st->series_name[k], "%.100s", mi->name);
+            *se = (struct kick_figure_series){.name = st->series_name[k],
+                                              .x = f->against + k * nx,
+                                              .v = st->values + k * nx, .n = nx};
+        }
+        pn->xlabel = f->against_label;
+    }
+    /* The band to aim for, and how many cells lie in it. */
+    if (r->target == 1 + (int)m) {
+        size_t in = 0;
+        const double blo = r->target_lo / size, bhi = r->target_hi / size;
+        for (size_t i = 0; i < r->n_cells; i++)
+            in += st->values[i] >= blo && st->values[i] <= bhi;
+        char lo[32], hi[32];
+        const char *unit;
+        unit_in(base, mi->unit, &unit);
+        snprintf(lo, sizeof lo, "%.4g", blo);
+        snprintf(hi, sizeof hi, "%.4g", bhi);
+        snprintf(st->band_legend, sizeof st->band_legend, "target %s to %s%s%s: %zu cell%s in it",
+                 lo, hi, unit[0] ? " " : "", unit, in, in == 1 ? "" : "s");
+        pn->band_lo = blo;
+        pn->band_hi = bhi;
+        pn->band_legend = st->band_legend;
+    }
+
     /* The marks, in the legend's order: the limit, the best cell, the
      * paper's point, the gait. */
     for (size_t q = 0; q < sizeof limits / sizeof limits[0]; q++)
@@ -357,16 +482,27 @@ static int describe_panel(struct kick_sweep_figure *f, size_t k, const struct ki
      * cell alone at it (a tie of many, as of every cell that survived the
      * step budget, says nothing). */
     struct kick_sweep_best best;
+    if (against)
+        return 0; /* the lines are their own story: no best, no point on x */
     if (kick_sweep_best_info(r, m, &best) == 0 && best.ties == 1) {
-        /* at the grid's edge, the best may lie beyond it: the label says so */
+        /* at the grid's edge, the best may lie beyond it, and beside cells
+         * without a value it is where they stop: the label says so */
         char *label = f->best_label[k];
         const int edge = best.edge[0] || best.edge[1];
+        const int beside = !edge && beside_undefined(r, best.cell, m);
         snprintf(label, sizeof f->best_label[k], "%s%s", mi->best_words,
-                 edge ? ", at the grid's edge" : "");
+                 edge     ? ", at the grid's edge"
+                 : beside ? ", where the cells with a value end"
+                          : "");
         pn->marks[pn->n_marks++] = (struct kick_figure_mark){
             .kind = KICK_MARK_BEST, .cell = best.cell, .label = label};
     }
+    const size_t before = pn->n_marks;
     paper_point(pn, r, base);
+    for (size_t q = before; q < pn->n_marks; q++) { /* in the axes' units */
+        pn->marks[q].x /= f->axis_size[0];
+        pn->marks[q].y /= r->n_axes == 2 ? f->axis_size[1] : 1.0;
+    }
     if (gait)
         pn->marks[pn->n_marks++] = *gait;
     return 0;
@@ -388,10 +524,16 @@ static int describe(struct kick_sweep_figure *f, const struct kick_render_module
     fig->title = title;
     subtitle(f->subtitle, sizeof f->subtitle, r);
     fig->subtitle = f->subtitle;
-    axis_of(&fig->x, &r->axis[0], f->xlabel, sizeof f->xlabel);
-    if (r->n_axes == 2)
-        axis_of(&fig->y, &r->axis[1], f->ylabel, sizeof f->ylabel);
-    else
+    f->axis_size[0] = f->axis_size[1] = 1;
+    if (axis_of(&fig->x, &r->axis[0], f->xlabel, sizeof f->xlabel, base, &f->axis_value[0],
+                &f->axis_size[0])
+        || (r->n_axes == 2
+            && axis_of(&fig->y, &r->axis[1], f->ylabel, sizeof f->ylabel, base,
+                       &f->axis_value[1], &f->axis_size[1]))) {
+        snprintf(err, errlen, "out of memory");
+        return -1;
+    }
+    if (r->n_axes != 2)
         fig->y = (struct kick_figure_axis){.kind = KICK_FIGURE_AXIS_NONE, .count = 1};
     fig->n_cells = r->n_cells;
     for (size_t k = 0; k < N_OUTCOMES; k++)
@@ -414,9 +556,29 @@ static int describe(struct kick_sweep_figure *f, const struct kick_render_module
     }
     struct kick_figure_mark gait;
     const int have_gait = gait_point(f, r, base, &gait) == 0;
-    /* every measure listed, a panel each, in the lesson's order */
+    /* sweep.against: its values, the x of the other measures' lines */
+    if (r->against > 0) {
+        if (r->axis[1].count > KICK_FIGURE_MAX_SERIES) {
+            snprintf(err, errlen, "sweep.against draws a line for each value of y: at most %d",
+                     KICK_FIGURE_MAX_SERIES);
+            return -1;
+        }
+        const enum kick_measure am = (enum kick_measure)(r->against - 1);
+        f->against = malloc(r->n_cells * sizeof *f->against);
+        if (!f->against) {
+            snprintf(err, errlen, "out of memory");
+            return -1;
+        }
+        const double size =
+            measure_label(f->against_label, sizeof f->against_label, kick_measure_info(am), base);
+        for (size_t i = 0; i < r->n_cells; i++)
+            f->against[i] = r->cells[i].status != KICK_CELL_DONE ? NAN
+                                                                 : kick_sweep_value(r, i, am) / size;
+    }
+    /* every measure listed, a panel each, in the lesson's order (not the
+     * one the others are drawn against) */
     for (int k = 0; k < r->n_measures && k < KICK_FIGURE_MAX_PANELS; k++) {
-        if (!kick_measure_info(r->measure[k]))
+        if (!kick_measure_info(r->measure[k]) || 1 + (int)r->measure[k] == r->against)
             continue;
         if (describe_panel(f, fig->n_panels, r, r->measure[k], base, have_gait ? &gait : NULL,
                            err, errlen))
@@ -461,6 +623,9 @@ void kick_sweep_figure_free(struct kick_sweep_figure *f)
         free(f->store[k].why);
         free(f->store[k].points);
     }
+    free(f->against);
+    free(f->axis_value[0]);
+    free(f->axis_value[1]);
     free(f);
 }
 

@@ -174,8 +174,8 @@
       "in SI or in scaled units (time in sqrt(l/g), lengths in l, rates in sqrt(g/l), speeds "  \
       "in sqrt(g l), energy in M g l, impulses in M sqrt(g l): each number divided by its "     \
       "unit, in the sentence that says why a run ended too); auto: scaled when model.gravity "  \
-      "= model.leg_length = 1. The CSV files, summary.txt, sweep.png and what kick prints "     \
-      "stay in SI")                                                                             \
+      "= model.leg_length = 1; sweep.png too (the sweep's run's units). The CSV files, "       \
+      "summary.txt and what kick prints stay in SI")                                                                             \
     P("run", "phi1", NUMBER, run.phi1, IN, -1.5, 1.5, "", "0.2", "rad",                         \
       "initial stance-leg angle (the paper's phi1)")                                            \
     P("run", "dphi1", NUMBER, run.dphi1, IN, -1000, 1000, "", "-2.165", "rad/s",                \
@@ -205,8 +205,15 @@
       "from the run's state), following a branch")                                              \
     O("sweep", "measure", LIST, LIST, 0, 0,                                                     \
       "steps | outcome | lambda_max | speed | step_length | energy_per_step | "                 \
-      "cost_of_transport | alpha | settled | foot_clearance_min",                                         \
-      "steps", "", "what each cell records, separated by spaces; the first is drawn")
+      "cost_of_transport | alpha | settled | foot_clearance_min | lambda_2",                              \
+      "steps", "", "what each cell records, separated by spaces; the first is drawn")          \
+    O("sweep", "target", TEXT, TEXT, 0, 0, "MEASURE LO HI", "", "",                             \
+      "sweep.png: a band of values to aim for, LO to HI, shaded on the panel of MEASURE (one "  \
+      "of sweep.measure), e.g. alpha 0.19 0.21")                                                \
+    O("sweep", "against", TEXT, TEXT, 0, 0, "MEASURE", "", "",                                  \
+      "sweep.png: the other measures drawn against MEASURE (one of sweep.measure) instead of "  \
+      "against x, one line for each value of y (e.g. cost_of_transport against speed for "     \
+      "each pushoff.timing)")
 
 enum bound { B_NONE, B_OPEN, B_CLOSED };
 

@@ -150,6 +150,11 @@ struct kick_sweep {
     enum kick_sweep_start start;     /* initial | fixpoint | continue */
     int n_measures;
     char measures[KICK_SWEEP_MAX_MEASURES][32]; /* the first one is drawn */
+    /* How sweep.png draws them (no cell changes): */
+    char target[32];                 /* target: the measure with a band to aim for ("": none) */
+    double target_lo, target_hi;     /* its band */
+    char against[32];                /* against: line plots of the measures against this
+                                        one, a line per y value ("": against x) */
 };
 
 /* A suggested edit of the lesson (a line of [lesson] try): one or more

@@ -339,6 +339,48 @@ done:
     return rc;
 }
 
+/* target = MEASURE LO HI: a band of values to aim for on MEASURE's panel. */
+static int set_target(struct kick_sweep *s, const char *value, char *err, size_t errlen)
+{
+    char copy[256];
+    snprintf(copy, sizeof copy, "%s", value);
+    char *w[4];
+    const int n = split_words(copy, w, 3);
+    char *e1 = NULL, *e2 = NULL;
+    double lo = 0, hi = 0;
+    if (n == 3) {
+        lo = strtod(w[1], &e1);
+        hi = strtod(w[2], &e2);
+    }
+    if (n != 3 || *e1 || *e2 || !isfinite(lo) || !isfinite(hi) || !(lo < hi)) {
+        snprintf(err, errlen, "sweep.target = `%s`: write MEASURE LO HI, two numbers with "
+                              "LO < HI (alpha 0.19 0.21)", value);
+        return -1;
+    }
+    if (kick_key_choice("sweep", "measure", w[0], err, errlen) < 0)
+        return -1;
+    snprintf(s->target, sizeof s->target, "%s", w[0]);
+    s->target_lo = lo;
+    s->target_hi = hi;
+    return 0;
+}
+
+/* against = MEASURE: line plots against it. */
+static int set_against(struct kick_sweep *s, const char *value, char *err, size_t errlen)
+{
+    char copy[256];
+    snprintf(copy, sizeof copy, "%s", value);
+    char *w[2];
+    if (split_words(copy, w, 1) != 1) {
+        snprintf(err, errlen, "sweep.against = `%s`: name one measure (speed)", value);
+        return -1;
+    }
+    if (kick_key_choice("sweep", "measure", w[0], err, errlen) < 0)
+        return -1;
+    snprintf(s->against, sizeof s->against, "%s", w[0]);
+    return 0;
+}
+
 int kick_lesson_sweep_set(struct kick_sweep *s, const struct kick_lesson *l, const char *key,
                           const char *value, char *err, size_t errlen)
 {
@@ -355,6 +397,10 @@ int kick_lesson_sweep_set(struct kick_sweep *s, const struct kick_lesson *l, con
         return set_run(s, l, value, err, errlen);
     if (!strcmp(key, "measure"))
         return set_measures(s, value, err, errlen);
+    if (!strcmp(key, "target"))
+        return set_target(s, value, err, errlen);
+    if (!strcmp(key, "against"))
+        return set_against(s, value, err, errlen);
     if (!strcmp(key, "start")) {
         char word[64];
         const char *v = value;

@@ -470,6 +470,13 @@ void kick_legend_draw(struct kick_canvas *c, const struct kick_legend_item *item
         case 4:
             kick_canvas_ring(c, (x0 + x1) * 0.5, y_mid, 0.36 * fs, 0.12 * fs, it->color);
             break;
+        case 6: /* a filled box: a shaded band or column */
+            kick_canvas_rect(c, x0 + 0.3 * fs, y_mid - 0.45 * fs, x1 - x0 - 0.6 * fs, 0.9 * fs,
+                             0, it->color);
+            kick_canvas_rect_outline(c, x0 + 0.3 * fs, y_mid - 0.45 * fs, x1 - x0 - 0.6 * fs,
+                                     0.9 * fs, 0, 0.06 * fs,
+                                     kick_color_mix(it->color, th->color.text, 0.35));
+            break;
         case 5: {
             double w = th->line.curve * s, hd = 0.35 * fs;
             kick_canvas_line(c, x0, y_mid, x1 - 0.6 * hd, y_mid, w, KICK_CAP_BUTT, it->color);

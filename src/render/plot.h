@@ -108,7 +108,8 @@ int kick_values_round(const double *v, int n);
 struct kick_legend_item {
     const char *label;
     struct kick_color color;
-    int style; /* 0 line, 1 dashed line, 2 dot, 3 glow (wide faint line), 4 ring, 5 arrow */
+    int style; /* 0 line, 1 dashed line, 2 dot, 3 glow (wide faint line), 4 ring, 5 arrow,
+                  6 filled box (a shaded band) */
 };
 
 /* Width of a one-row legend at the theme's legend size, and the legend

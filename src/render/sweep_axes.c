@@ -183,11 +183,19 @@ void kick_sweep_xy_layout(struct sweep_fig *f)
     double s = sc(f);
     const struct kick_figure_axis *g = &d->x;
     int points = f->kind->points;
-    const char *xlabel = g->label ? g->label : "";
+    const struct kick_figure_panel *pn = f->p;
+    const int own_x = kick_sweep_own_x(pn);
+    const char *xlabel = own_x ? (pn->xlabel ? pn->xlabel : "") : g->label ? g->label : "";
     const char *ylabel = f->p->values.label ? f->p->values.label : "";
-    /* y: every value drawn (bifurcation: every point). */
+    /* y: every value drawn (bifurcation: every point; several lines: theirs). */
     double lo = INFINITY, hi = -INFINITY;
-    for (size_t i = 0; i < d->n_cells; i++) {
+    for (size_t k = 0; k < pn->n_series; k++)
+        for (size_t i = 0; i < pn->series[k].n; i++)
+            if (isfinite(pn->series[k].v[i])) {
+                lo = fmin(lo, pn->series[k].v[i]);
+                hi = fmax(hi, pn->series[k].v[i]);
+            }
+    for (size_t i = 0; i < d->n_cells && !pn->n_series; i++) {
         if (points) {
             const struct kick_figure_points *pt = &f->p->points[i];
             for (int k = 0; k < pt->n; k++)
@@ -212,6 +220,10 @@ void kick_sweep_xy_layout(struct sweep_fig *f)
         lo = fmin(lo, f->limit->x); /* the limit is always in view */
         hi = fmax(hi, f->limit->x);
     }
+    if (kick_sweep_has_band(pn)) {
+        lo = fmin(lo, pn->band_lo); /* and so is the band */
+        hi = fmax(hi, pn->band_hi);
+    }
     struct kick_axis ya;
     kick_axis_nice(&ya, lo, hi, 0.08, 6);
     if (f->kind->from_zero && lo >= 0)
@@ -233,23 +245,40 @@ void kick_sweep_xy_layout(struct sweep_fig *f)
         if (faded)
             lg[f->nlegend++] = (struct kick_legend_item){
                 f->p->faded_legend, kick_color_mix(th->color.hip, th->color.background, 0.7), 2};
+    } else if (pn->n_series) {
+        for (size_t k = 0; k < pn->n_series && f->nlegend < MAX_XY_LEGEND; k++)
+            lg[f->nlegend++] = (struct kick_legend_item){pn->series[k].name,
+                                                         kick_sweep_series_color(f, k), 0};
+        if (f->limit)
+            lg[f->nlegend++] = (struct kick_legend_item){f->limit->legend_xy, th->color.fall, 1};
     } else {
         lg[f->nlegend++] = (struct kick_legend_item){f->p->values.name, th->color.hip,
                                                      is_numeric(g) ? 0 : 3};
         if (f->limit)
             lg[f->nlegend++] = (struct kick_legend_item){f->limit->legend_xy, th->color.fall, 1};
     }
-    /* Undefined values: a dot under the axis in their reason's grey. */
+    if (kick_sweep_has_band(pn) && f->nlegend < MAX_XY_LEGEND)
+        lg[f->nlegend++] = (struct kick_legend_item){
+            pn->band_legend ? pn->band_legend : "target", kick_sweep_band_color(f), 6};
+    /* Undefined values: a column of their reason's grey (a line plot, a
+     * bifurcation diagram) or a dot under the axis (bars); none among
+     * several lines. */
+    const int columns = f->kind->kind == KICK_SWEEP_PLOT_LINE
+                        || f->kind->kind == KICK_SWEEP_PLOT_BIFURCATION;
     size_t with = 0;
-    for (size_t k = 0; k < f->p->n_reasons && f->nlegend < MAX_XY_LEGEND; k++) {
+    for (size_t k = 0; k < f->p->n_reasons && f->nlegend < MAX_XY_LEGEND && !pn->n_series; k++) {
         with += f->n_why[k];
         if (f->n_why[k])
             lg[f->nlegend++] = (struct kick_legend_item){
-                f->p->reasons[k].label, kick_sweep_reason_dot(&f->p->reasons[k]), 2};
+                f->p->reasons[k].label,
+                columns ? kick_sweep_column_color(&f->p->reasons[k])
+                        : kick_sweep_reason_dot(&f->p->reasons[k]),
+                columns ? 6 : 2};
     }
-    if (f->n_undefined > with && f->nlegend < MAX_XY_LEGEND)
+    if (f->n_undefined > with && f->nlegend < MAX_XY_LEGEND && !pn->n_series)
         lg[f->nlegend++] = (struct kick_legend_item){"undefined",
-                                                     kick_sweep_plot_undefined_color(), 2};
+                                                     kick_sweep_plot_undefined_color(),
+                                                     columns ? 6 : 2};
     if (f->kind->from_zero && f->best != (size_t)-1) {
         /* bars: the best one outlined, its value bold; the legend says of what */
         kick_sweep_best_label(f, f->best_legend, sizeof f->best_legend);
@@ -260,6 +289,26 @@ void kick_sweep_xy_layout(struct sweep_fig *f)
         lg[f->nlegend++] = (struct kick_legend_item){f->points[k]->legend_xy,
                                                      kick_sweep_plot_mark_color(), 1};
 
+    if (own_x) {
+        /* the lines' own x values: every defined point in view */
+        double vl = INFINITY, vh = -INFINITY;
+        for (size_t k = 0; k < pn->n_series; k++)
+            for (size_t i = 0; i < pn->series[k].n; i++)
+                if (isfinite(pn->series[k].x[i]) && isfinite(pn->series[k].v[i])) {
+                    vl = fmin(vl, pn->series[k].x[i]);
+                    vh = fmax(vh, pn->series[k].x[i]);
+                }
+        if (!(vl <= vh)) {
+            vl = 0;
+            vh = 1;
+        }
+        struct kick_axis xa;
+        kick_axis_nice(&xa, vl, vh, 0.05, 8);
+        f->own_frame = 0;
+        kick_plot_layout(&f->L.plot, f->body, xa, ya, xlabel, ylabel, f->legend, f->nlegend, th,
+                         s);
+        return;
+    }
     if (is_numeric(g)) {
         struct kick_axis xa;
         double xl, xh;
@@ -292,6 +341,55 @@ void kick_sweep_xy_layout(struct sweep_fig *f)
     f->y.hi = ya.hi;
     snprintf(f->y.label, sizeof f->y.label, "%s", ylabel);
     kick_sweep_frame_layout(f, f->body);
+}
+
+/* The cells without a value: a column of their reason's grey over each
+ * cell's span of x, the plot's full height, under the line (no point of
+ * its own, so that nothing reads as a value). */
+static void undefined_columns(struct kick_canvas *c, const struct sweep_fig *f)
+{
+    const struct kick_figure *d = f->d;
+    const struct kick_plot *p = &f->L.plot;
+    const struct kick_rect *a = &p->area;
+    for (size_t i = 0; i < d->n_cells; i++) {
+        if (isfinite(f->val[i]))
+            continue;
+        double e0, e1, x0, x1, py;
+        kick_sweep_cell_edges(&d->x, (int)i, &e0, &e1);
+        kick_plot_project(p, e0, p->y.lo, &x0, &py);
+        kick_plot_project(p, e1, p->y.lo, &x1, &py);
+        x0 = fmax(round(x0), a->x);
+        x1 = fmin(round(x1), a->x + a->w);
+        const int w = kick_sweep_why(f, i);
+        const struct kick_color col =
+            w >= 0 ? kick_sweep_column_color(&f->p->reasons[w]) : kick_sweep_plot_undefined_color();
+        if (x1 > x0)
+            kick_canvas_rect(c, x0, a->y, x1 - x0, a->h, 0, col);
+    }
+}
+
+/* The band of values to aim for: shaded across the plot, under the lines. */
+static void draw_band(struct kick_canvas *c, const struct sweep_fig *f)
+{
+    const struct kick_figure_panel *pn = f->p;
+    if (!kick_sweep_has_band(pn))
+        return;
+    const struct kick_plot *p = &f->L.plot;
+    const struct kick_rect *a = &p->area;
+    double px, y0, y1;
+    kick_plot_project(p, p->x.lo, pn->band_hi, &px, &y0);
+    kick_plot_project(p, p->x.lo, pn->band_lo, &px, &y1);
+    y0 = fmax(y0, a->y);
+    y1 = fmin(y1, a->y + a->h);
+    if (y1 > y0)
+        kick_canvas_rect(c, a->x, y0, a->w, y1 - y0, 0, kick_sweep_band_color(f));
+}
+
+void kick_sweep_xy_under(struct kick_canvas *c, const struct sweep_fig *f)
+{
+    if (!f->p->n_series)
+        undefined_columns(c, f);
+    draw_band(c, f);
 }
 
 void kick_sweep_xy_frame(struct kick_canvas *c, const struct sweep_fig *f, double *base_y,

@@ -1,7 +1,8 @@
 /* sweep_bifurcation.c - a bifurcation diagram: for each value of the one
  * axis, a dot for each of the cell's points (a settled walk's values of a
  * measure stride after stride), faded cells' first, under the others;
- * cells without points as a dot under the axis in their reason's grey. */
+ * cells without points a column of their reason's grey; a band of values
+ * to aim for shaded under them. */
 #include "render/sweep_kind.h"
 
 #include <math.h>
@@ -23,19 +24,15 @@ static void draw_bifurcation(struct kick_canvas *c, struct sweep_fig *f)
     double s = sc(f), px, py;
     struct kick_color line = th->color.hip;
     double base_y, ymark;
+    kick_sweep_xy_under(c, f);
     kick_sweep_xy_frame(c, f, &base_y, &ymark);
     struct kick_color faded = kick_color_mix(line, th->color.background, 0.7);
     for (int pass = 0; pass < 2; pass++)
         for (size_t i = 0; i < d->n_cells; i++) {
             const struct kick_figure_points *pt = &f->p->points[i];
             double xv = is_numeric(g) ? g->value[i] : (double)i;
-            if (pt->n <= 0) {
-                if (pass == 1) {
-                    kick_plot_project(p, xv, p->y.lo, &px, &py);
-                    kick_canvas_disc(c, px, ymark, 4 * s, kick_sweep_undefined_dot(f, i));
-                }
-                continue;
-            }
+            if (pt->n <= 0)
+                continue; /* its column says why */
             int walk = !pt->faded;
             if (walk != pass)
                 continue; /* faded ones first, under the rest */

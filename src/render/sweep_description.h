@@ -98,7 +98,18 @@ struct kick_figure_points {
     int faded;       /* 1: drawn faded, under the others */
 };
 
+/* One line of a line panel that draws several (n_series > 0): a measure
+ * over the grid's x, or a measure against another, one line per value of
+ * the second axis. */
+struct kick_figure_series {
+    const char *name; /* its legend item ("before", "lambda_2") */
+    const double *x;  /* n x values (NULL: the grid's x values, n = x.count) */
+    const double *v;  /* n values (NaN: undefined, the line broken there) */
+    size_t n;
+};
+
 #define KICK_FIGURE_MAX_MARKS 5
+#define KICK_FIGURE_MAX_SERIES 4
 #define KICK_FIGURE_MAX_REASONS 6
 #define KICK_FIGURE_MAX_PANELS 8
 
@@ -117,6 +128,16 @@ struct kick_figure_panel {
     size_t n_reasons;
     struct kick_figure_mark marks[KICK_FIGURE_MAX_MARKS]; /* in legend order */
     size_t n_marks;
+    /* LINE: several lines (n_series > 0) instead of values.v's one, each in
+     * a colour of its own; values.v stays every cell's value of the first.
+     * Series with their own x may stand on a grid of two axes. */
+    struct kick_figure_series series[KICK_FIGURE_MAX_SERIES];
+    size_t n_series;
+    const char *xlabel;          /* series with their own x: the x axis' label */
+    /* LINE, BIFURCATION: a band of values to aim for, lo..hi on y, shaded
+     * across the plot with its legend item (band_lo < band_hi; else none) */
+    double band_lo, band_hi;
+    const char *band_legend;
 };
 
 /* Everything the picture shows. Pointers are the caller's and must live

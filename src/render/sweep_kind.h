@@ -138,6 +138,23 @@ void kick_sweep_value_text(char *buf, size_t n, const struct kick_figure_values 
 struct kick_color kick_sweep_reason_dot(const struct kick_figure_reason *w);
 /* The dot of undefined cell I in a plot: its reason's, or plain grey. */
 struct kick_color kick_sweep_undefined_dot(const struct sweep_fig *f, size_t i);
+/* 1 when panel P draws several lines on x values of their own. */
+static inline int kick_sweep_own_x(const struct kick_figure_panel *p)
+{
+    return p->n_series > 0 && p->series[0].x != NULL;
+}
+/* 1 when panel P has a band of values to shade. */
+static inline int kick_sweep_has_band(const struct kick_figure_panel *p)
+{
+    return p->band_lo < p->band_hi;
+}
+/* The colour of line K of a panel of several (the first: the one line's). */
+struct kick_color kick_sweep_series_color(const struct sweep_fig *f, size_t k);
+/* The shade of a panel's band of values. */
+struct kick_color kick_sweep_band_color(const struct sweep_fig *f);
+/* The shade of a line plot's column of undefined cells of reason W: its
+ * grey, lighter, so that the line and the grid read over it. */
+struct kick_color kick_sweep_column_color(const struct kick_figure_reason *w);
 /* What the best cell is best at, and its value: "lowest cost of
  * transport: 0.012" (the mark's label; none given: "best"). */
 void kick_sweep_best_label(const struct sweep_fig *f, char *buf, size_t n);
@@ -170,5 +187,10 @@ void kick_sweep_xy_layout(struct sweep_fig *f);
  * values are shown. */
 void kick_sweep_xy_frame(struct kick_canvas *c, const struct sweep_fig *f, double *base_y,
                          double *ymark);
+/* What lies under a line plot's or a bifurcation diagram's frame and
+ * values (drawn before kick_sweep_xy_frame): the band of values to aim
+ * for, and the cells without a value as columns of their reason's shade
+ * over each cell's span of x, the plot's full height. */
+void kick_sweep_xy_under(struct kick_canvas *c, const struct sweep_fig *f);
 
 #endif

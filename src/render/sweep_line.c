@@ -1,7 +1,9 @@
 /* sweep_line.c - a line plot: the values against a numeric axis, a line
- * broken where a value is undefined, a marker at each value (undefined ones
- * under the axis in their reason's grey), the best one ringed and labelled
- * where its label covers the least of the line. */
+ * broken where a value is undefined, a marker at each value (the undefined
+ * cells a column of their reason's grey), the best one ringed and labelled
+ * where its label covers the least of the line; a band of values to aim
+ * for shaded under it. Or several lines, each in its colour, over the grid's
+ * x or against x values of their own (a measure against another). */
 #include "render/sweep_kind.h"
 
 #include <math.h>
@@ -47,8 +49,53 @@ static long line_hits(const struct sweep_fig *f, const struct kick_rect *b)
 
 static int line_fits(const struct kick_figure *d, const struct kick_figure_panel *p)
 {
-    (void)p;
-    return is_numeric(&d->x);
+    return is_numeric(&d->x) || kick_sweep_own_x(p);
+}
+
+/* Several lines, each in its colour, markers discs, squares, ... in turn. */
+static void draw_series(struct kick_canvas *c, const struct sweep_fig *f)
+{
+    const struct kick_figure *d = f->d;
+    const struct kick_theme *th = f->th;
+    const struct kick_plot *p = &f->L.plot;
+    const double s = sc(f);
+    for (size_t k = 0; k < f->p->n_series; k++) {
+        const struct kick_figure_series *se = &f->p->series[k];
+        const struct kick_color col = kick_sweep_series_color(f, k);
+        double qx = 0, qy = 0, px, py;
+        int have = 0;
+        for (size_t i = 0; i < se->n; i++) {
+            const double x = se->x ? se->x[i] : d->x.value[i];
+            if (!isfinite(x) || !isfinite(se->v[i])) {
+                have = 0;
+                continue;
+            }
+            kick_plot_project(p, x, se->v[i], &px, &py);
+            /* the first line widest: where lines coincide, each shows */
+            if (have)
+                kick_canvas_line(c, qx, qy, px, py, th->line.curve * s * (k == 0 ? 2.2 : 1.0),
+                                 KICK_CAP_ROUND, col);
+            qx = px;
+            qy = py;
+            have = 1;
+        }
+        const double mr = (se->n > 120 ? 3 * s : 5.5 * s) * (k == 0 ? 1.3 : 0.75);
+        for (size_t i = 0; i < se->n; i++) {
+            const double x = se->x ? se->x[i] : d->x.value[i];
+            if (!isfinite(x) || !isfinite(se->v[i]))
+                continue;
+            kick_plot_project(p, x, se->v[i], &px, &py);
+            if (k % 2 == 0) {
+                kick_canvas_disc(c, px, py, mr + 1.5 * s, th->color.background);
+                kick_canvas_disc(c, px, py, mr, col);
+            } else {
+                const double h = 0.9 * mr;
+                kick_canvas_rect(c, px - h - 1.5 * s, py - h - 1.5 * s, 2 * h + 3 * s,
+                                 2 * h + 3 * s, 0, th->color.background);
+                kick_canvas_rect(c, px - h, py - h, 2 * h, 2 * h, 0, col);
+            }
+        }
+    }
 }
 
 static void draw_line(struct kick_canvas *c, struct sweep_fig *f)
@@ -61,6 +108,13 @@ static void draw_line(struct kick_canvas *c, struct sweep_fig *f)
     double s = sc(f), px, py;
     struct kick_color line = th->color.hip, dark = kick_sweep_plot_mark_color();
     double base_y, ymark;
+    kick_sweep_xy_under(c, f);
+    if (f->p->n_series) {
+        kick_sweep_xy_frame(c, f, &base_y, &ymark);
+        draw_series(c, f);
+        kick_canvas_unclip(c);
+        return;
+    }
     kick_sweep_xy_frame(c, f, &base_y, &ymark);
     /* A line through the defined values, broken where one is undefined. */
     double prev_x = 0, prev_y = 0;
@@ -79,11 +133,8 @@ static void draw_line(struct kick_canvas *c, struct sweep_fig *f)
     }
     double mr = d->n_cells > 120 ? 3 * s : 5.5 * s;
     for (size_t i = 0; i < d->n_cells; i++) {
-        if (!isfinite(f->val[i])) {
-            kick_plot_project(p, g->value[i], p->y.lo, &px, &py);
-            kick_canvas_disc(c, px, ymark, 4 * s, kick_sweep_undefined_dot(f, i));
-            continue;
-        }
+        if (!isfinite(f->val[i]))
+            continue; /* its column says why */
         kick_plot_project(p, g->value[i], f->val[i], &px, &py);
         kick_canvas_disc(c, px, py, mr + 1.5 * s, th->color.background);
         kick_canvas_disc(c, px, py, mr, line);

@@ -216,6 +216,22 @@ struct kick_color kick_sweep_undefined_dot(const struct sweep_fig *f, size_t i)
     return w >= 0 ? kick_sweep_reason_dot(&f->p->reasons[w]) : kick_sweep_plot_undefined_color();
 }
 
+struct kick_color kick_sweep_series_color(const struct sweep_fig *f, size_t k)
+{
+    /* the one line's blue, then the palette's orange, pink, brown */
+    return k == 0 ? f->th->color.hip : kick_sweep_plot_palette(k);
+}
+
+struct kick_color kick_sweep_band_color(const struct sweep_fig *f)
+{
+    return kick_color_mix(f->th->color.background, kick_sweep_plot_palette(0), 0.3);
+}
+
+struct kick_color kick_sweep_column_color(const struct kick_figure_reason *w)
+{
+    return kick_color_mix(kick_sweep_reason_dot(w), white, 0.5);
+}
+
 void kick_sweep_best_label(const struct sweep_fig *f, char *buf, size_t n)
 {
     char v[96];
@@ -314,7 +330,17 @@ static int check(const struct kick_figure *d, char *err, size_t errlen)
             snprintf(err, errlen, "panel %zu of the sweep picture is of no kind kick draws", q + 1);
             return -1;
         }
-        if (!k->two_axes && d->y.kind != KICK_FIGURE_AXIS_NONE) {
+        if (p->n_series > KICK_FIGURE_MAX_SERIES) {
+            snprintf(err, errlen, "a panel has more than %d lines", KICK_FIGURE_MAX_SERIES);
+            return -1;
+        }
+        for (size_t j = 0; j < p->n_series; j++)
+            if (!p->series[j].v || (!p->series[j].x) != (!p->series[0].x)
+                || (!p->series[j].x && p->series[j].n != (size_t)d->x.count)) {
+                snprintf(err, errlen, "line %zu of panel %zu has no values", j + 1, q + 1);
+                return -1;
+            }
+        if (!k->two_axes && d->y.kind != KICK_FIGURE_AXIS_NONE && !kick_sweep_own_x(p)) {
             snprintf(err, errlen, "only a heatmap has a second axis");
             return -1;
         }

@@ -452,13 +452,15 @@ static void lesson8_push_before_the_strike_costs_four_cos4_less(void **state)
     assert_near(wa / wb, 4 * pow(cos(alpha), 4), 1e-4);
     /* before the strike: the push's work is what the strike takes */
     assert_near(csv("08-push-off/before/steps.csv", 5, "impact_loss"), wb, 1e-6 * wb);
-    /* the sweeps: at every impulse the same speed, and the push after costs more */
+    /* one sweep over impulse x timing (rows 1-8 before, 9-16 after): at every
+     * impulse the same speed, and the push after costs more */
     assert_int_equal(kick("sweep lessons/08-push-off.lesson"), 0);
+    const char *sw = "08-push-off/sweep/sweep.csv";
     for (int row = 1; row <= 8; row++) {
-        const char *sb = "08-push-off/sweep-before/sweep.csv";
-        const char *sa = "08-push-off/sweep-after/sweep.csv";
-        assert_near(csv(sa, row, "speed"), csv(sb, row, "speed"), 1e-6);
-        assert_true(csv(sa, row, "cost_of_transport") > 3.0 * csv(sb, row, "cost_of_transport"));
+        assert_near(csv(sw, row + 8, "pushoff.impulse"), csv(sw, row, "pushoff.impulse"), 1e-12);
+        assert_near(csv(sw, row + 8, "speed"), csv(sw, row, "speed"), 1e-6);
+        assert_true(csv(sw, row + 8, "cost_of_transport")
+                    > 3.0 * csv(sw, row, "cost_of_transport"));
     }
 }
 
@@ -486,6 +488,12 @@ static void lesson9_feedback_makes_the_unstable_gait_stable(void **state)
     assert_true(csv(g, 6, "lambda_max") > 1.0);
     for (int row = 7; row <= 17; row++)
         assert_true(csv(g, row, "lambda_max") < 1.0);
+    /* both moduli: two real eigenvalues apart below 4e-7 (row 9), a complex
+     * pair of one modulus from there on */
+    for (int row = 1; row <= 8; row++)
+        assert_true(csv(g, row, "lambda_2") < csv(g, row, "lambda_max") - 0.1);
+    for (int row = 9; row <= 17; row++)
+        assert_near(csv(g, row, "lambda_2"), csv(g, row, "lambda_max"), 1e-9);
     /* the basins: open loop no start settles onto the gait, with feedback many do,
      * and more starts keep walking */
     int walk[2] = {0, 0}, settled[2] = {0, 0};

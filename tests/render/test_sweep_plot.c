@@ -424,6 +424,129 @@ static void test_line(void **state)
     kick_sweep_result_free(&r);
 }
 
+/* A line plot's cells without a value are columns of their reason's shade
+ * (not dots at a value's height), a first strike that needed double support
+ * has a reason of its own, the best beside them says it is where the values
+ * end, and sweep.target's band is shaded and counts its cells. */
+static void test_line_reasons_and_band(void **state)
+{
+    (void)state;
+    const struct kick_theme *th = kick_render_theme();
+    struct kick_sweep_result r;
+    memset(&r, 0, sizeof r);
+    r.n_axes = 1;
+    numeric_axis(&r.axis[0], "run.dphi1", -2.6, -1.8, 9);
+    single_y(&r.axis[1]);
+    cells(&r, KICK_MEASURE_STEP_LENGTH);
+    const double v[9] = {NAN, NAN, 0.3, 0.34, 0.37, 0.39, 0.4, NAN, NAN};
+    for (size_t i = 0; i < 9; i++) {
+        r.cells[i].step_length = v[i];
+        if (isnan(v[i])) {
+            r.cells[i].steps = 0;
+            r.cells[i].outcome = i < 2 ? KICK_OUTCOME_FELL : KICK_OUTCOME_DOUBLE_SUPPORT;
+        }
+    }
+    r.target = 1 + KICK_MEASURE_STEP_LENGTH;
+    r.target_lo = 0.29;
+    r.target_hi = 0.35;
+    struct kick_params base;
+    base_params(&base, 1920, 1080);
+    struct kick_sweep_plot_layout L;
+    struct kick_sweep_figure *sf = describe(&r, &base);
+    const struct kick_figure *F = kick_sweep_figure_get(sf);
+    const struct kick_figure_panel *P = &F->panels[0];
+    layout(F, &L);
+    assert_int_equal(L.kind, KICK_SWEEP_PLOT_LINE);
+    assert_string_equal(P->reasons[P->why[0]].label, "fell before its first strike");
+    assert_non_null(strstr(P->reasons[P->why[8]].label, "double support"));
+    assert_true(P->why[0] != P->why[8]);
+    assert_true(P->band_lo == 0.29 && P->band_hi == 0.35);
+    assert_non_null(strstr(P->band_legend, "2 cells in it"));
+    int said = 0;
+    for (size_t k = 0; k < P->n_marks; k++)
+        if (P->marks[k].kind == KICK_MARK_BEST)
+            said = strstr(P->marks[k].label, "where the cells with a value end") != NULL;
+    assert_true(said);
+    struct picture pic;
+    draw(F, &pic);
+    /* the columns: the plot's full height shaded, low and high, each reason
+     * its own shade, no dot at the bottom that reads as a value */
+    const double mid_y = L.plot.area.y + 0.3 * L.plot.area.h; /* above the band, below labels */
+    double x0, x8, py;
+    kick_plot_project(&L.plot, r.axis[0].value[0], 0, &x0, &py);
+    kick_plot_project(&L.plot, r.axis[0].value[8], 0, &x8, &py);
+    const uint8_t *a = at(&pic, x0, mid_y), *b = at(&pic, x8, mid_y);
+    assert_false(near_color(a, th->color.background, 6));
+    assert_false(near_color(b, th->color.background, 6));
+    print_message("columns #%02x%02x%02x and #%02x%02x%02x\n", a[0], a[1], a[2], b[0], b[1], b[2]);
+    assert_false(near_color(a, (struct kick_color){b[0], b[1], b[2], 255}, 6));
+    assert_true(near_color(at(&pic, x0, L.plot.area.y + 0.03 * L.plot.area.h),
+                           (struct kick_color){a[0], a[1], a[2], 255}, 2));
+    assert_true(near_color(at(&pic, x0, L.plot.area.y + 0.3 * L.plot.area.h),
+                           (struct kick_color){a[0], a[1], a[2], 255}, 2));
+    /* the band: between two markers, at a value inside it, not background */
+    double bx, by, cx;
+    kick_plot_project(&L.plot, r.axis[0].value[4], 0.32, &bx, &by);
+    kick_plot_project(&L.plot, r.axis[0].value[5], 0.32, &cx, &by);
+    const uint8_t *band = at(&pic, 0.5 * (bx + cx), by);
+    assert_false(near_color(band, th->color.background, 6));
+    double ox, oy;
+    kick_plot_project(&L.plot, r.axis[0].value[4], 0.25, &ox, &oy); /* below the band */
+    assert_false(near_color(at(&pic, 0.5 * (ox + cx), oy),
+                            (struct kick_color){band[0], band[1], band[2], 255}, 6));
+    free(pic.rgb);
+    kick_sweep_figure_free(sf);
+    kick_sweep_result_free(&r);
+}
+
+/* sweep.against: the measures against another, one line per value of the
+ * second axis (lesson 8's cost of transport against speed for both
+ * timings), and no panel of the measure they are drawn against. */
+static void test_against(void **state)
+{
+    (void)state;
+    struct kick_sweep_result r;
+    memset(&r, 0, sizeof r);
+    r.n_axes = 2;
+    numeric_axis(&r.axis[0], "pushoff.impulse", 0.01, 0.04, 4);
+    static const char *const timing[2] = {"before", "after"};
+    choice_axis(&r.axis[1], "pushoff.timing", timing, 2);
+    cells(&r, KICK_MEASURE_COST_OF_TRANSPORT);
+    r.n_measures = 2;
+    r.measure[1] = KICK_MEASURE_SPEED;
+    r.against = 1 + KICK_MEASURE_SPEED;
+    for (size_t i = 0; i < 8; i++) {
+        r.cells[i].speed = 0.05 + 0.02 * (double)(i % 4);
+        r.cells[i].cost_of_transport = (i < 4 ? 1.0 : 3.7) * 0.001 * (double)(1 + i % 4);
+    }
+    struct kick_params base;
+    base_params(&base, 1920, 1080);
+    struct kick_sweep_plot_layout L;
+    struct kick_sweep_figure *sf = describe(&r, &base);
+    const struct kick_figure *F = kick_sweep_figure_get(sf);
+    assert_int_equal(F->n_panels, 1);
+    const struct kick_figure_panel *P = &F->panels[0];
+    assert_int_equal(P->kind, KICK_SWEEP_PLOT_LINE);
+    assert_int_equal(P->n_series, 2);
+    assert_string_equal(P->series[1].name, "timing = after");
+    assert_non_null(strstr(P->xlabel, "speed"));
+    for (size_t k = 0; k < 4; k++) {
+        assert_true(P->series[1].x[k] == r.cells[4 + k].speed);
+        assert_true(P->series[1].v[k] == r.cells[4 + k].cost_of_transport);
+    }
+    layout(F, &L);
+    struct picture pic;
+    draw(F, &pic);
+    double px, py;
+    kick_plot_project(&L.plot, r.cells[7].speed, r.cells[7].cost_of_transport, &px, &py);
+    assert_color(&pic, px, py, kick_sweep_plot_palette(1), 30);
+    kick_plot_project(&L.plot, r.cells[3].speed, r.cells[3].cost_of_transport, &px, &py);
+    assert_color(&pic, px, py, kick_render_theme()->color.hip, 30);
+    free(pic.rgb);
+    kick_sweep_figure_free(sf);
+    kick_sweep_result_free(&r);
+}
+
 static void test_bars(void **state)
 {
     (void)state;
@@ -799,6 +922,8 @@ int main(void)
         cmocka_unit_test(test_outcome_colours_are_not_on_the_colour_map),
         cmocka_unit_test(test_basin_marks_the_gait),
         cmocka_unit_test(test_refuses_empty),
+        cmocka_unit_test(test_line_reasons_and_band),
+        cmocka_unit_test(test_against),
     };
     return cmocka_run_group_tests(tests, group_setup, group_teardown);
 }
