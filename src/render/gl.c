@@ -1,14 +1,16 @@
-/* gl.c - OSMesa context, framebuffer object, the shader (see gl.h). */
+/* gl.c - frame buffer objects, the shader, the atlas (see gl.h), drawn
+ * through the platform's context (gl_context.h). */
 #include "render/gl.h"
 
-#include <GL/osmesa.h>
 #include <GL/gl.h>
 #include <GL/glext.h>
+#include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "lesson/integer.h"
+#include "render/gl_context.h"
 
 #define ATLAS_SIZE 2048
 #define MAX_LAYERS 16
@@ -19,15 +21,14 @@ struct layer {
 };
 
 static struct {
-    OSMesaContext ctx;
-    uint8_t dummy[4 * 4 * 4];
+    int context;              /* kick_gl_context_create succeeded */
     GLuint prog, atlas;
+    GLuint vbo, ibo;          /* the quads' vertices, their indices */
     GLint loc_size, loc_tex;
     GLuint fbo, rbo;          /* what is drawn into */
     GLuint fbo_res, rbo_res;  /* resolve target when multisampled */
     int w, h, samples, want_samples;
-    uint16_t *index;          /* 6 indices per quad */
-    size_t index_quads;
+    size_t index_quads;       /* how many quads the index buffer holds */
     struct layer layers[MAX_LAYERS + 1]; /* [0] unused */
 } g;
 
@@ -62,6 +63,10 @@ static PFNGLUNIFORM1IPROC pUniform1i;
 static PFNGLVERTEXATTRIBPOINTERPROC pVertexAttribPointer;
 static PFNGLENABLEVERTEXATTRIBARRAYPROC pEnableVertexAttribArray;
 static PFNGLBLENDFUNCSEPARATEPROC pBlendFuncSeparate;
+static PFNGLGENBUFFERSPROC pGenBuffers;
+static PFNGLBINDBUFFERPROC pBindBuffer;
+static PFNGLBUFFERDATAPROC pBufferData;
+static PFNGLDELETEBUFFERSPROC pDeleteBuffers;
 
 struct proc {
     const char *name;
@@ -76,19 +81,41 @@ static const struct proc procs[] = {
     P(GetShaderInfoLog), P(CreateProgram), P(AttachShader), P(BindAttribLocation),
     P(LinkProgram), P(GetProgramiv), P(GetProgramInfoLog), P(UseProgram), P(DeleteProgram),
     P(DeleteShader), P(GetUniformLocation), P(Uniform2f), P(Uniform1i), P(VertexAttribPointer),
-    P(EnableVertexAttribArray), P(BlendFuncSeparate),
+    P(EnableVertexAttribArray), P(BlendFuncSeparate), P(GenBuffers), P(BindBuffer),
+    P(BufferData), P(DeleteBuffers),
 };
 
-static const char *vs_src =
+/* The shaders are written once for both dialects: each begins with the
+ * prelude of the context's (kick_gl_context_es), which names what differs
+ * between GLSL 1.20 and GLSL ES 3.00. */
+static const char *const prelude_gl21 =
     "#version 120\n"
-    "attribute vec2 a_pos;\n"
-    "attribute vec2 a_local;\n"
-    "attribute vec4 a_shape;\n"
-    "attribute vec4 a_color;\n"
+    "#define VS_IN attribute\n"
+    "#define VS_OUT varying\n"
+    "#define FS_IN varying\n"
+    "#define FS_OUT\n"
+    "#define FRAG_COLOR gl_FragColor\n"
+    "#define TEXTURE texture2D\n";
+/* highp: distances reach 1920 px. */
+static const char *const prelude_es3 =
+    "#version 300 es\n"
+    "precision highp float;\n"
+    "#define VS_IN in\n"
+    "#define VS_OUT out\n"
+    "#define FS_IN in\n"
+    "#define FS_OUT out vec4 frag_color;\n"
+    "#define FRAG_COLOR frag_color\n"
+    "#define TEXTURE texture\n";
+
+static const char *vs_src =
+    "VS_IN vec2 a_pos;\n"
+    "VS_IN vec2 a_local;\n"
+    "VS_IN vec4 a_shape;\n"
+    "VS_IN vec4 a_color;\n"
     "uniform vec2 u_size;\n"
-    "varying vec2 v_local;\n"
-    "varying vec4 v_shape;\n"
-    "varying vec4 v_color;\n"
+    "VS_OUT vec2 v_local;\n"
+    "VS_OUT vec4 v_shape;\n"
+    "VS_OUT vec4 v_color;\n"
     "void main() {\n"
     "  v_local = a_local; v_shape = a_shape; v_color = a_color;\n"
     "  gl_Position = vec4(a_pos / u_size * 2.0 - 1.0, 0.0, 1.0);\n"
@@ -96,30 +123,31 @@ static const char *vs_src =
 
 /* Rounded box distance: negative inside; coverage is a one-pixel ramp. */
 static const char *fs_src =
-    "#version 120\n"
     "uniform sampler2D u_tex;\n"
-    "varying vec2 v_local;\n"
-    "varying vec4 v_shape;\n"
-    "varying vec4 v_color;\n"
+    "FS_IN vec2 v_local;\n"
+    "FS_IN vec4 v_shape;\n"
+    "FS_IN vec4 v_color;\n"
+    "FS_OUT\n"
     "void main() {\n"
     "  float cov;\n"
     "  if (v_shape.w < -1.5) {\n"
     "    cov = 1.0;\n"
     "  } else if (v_shape.w < 0.0) {\n"
-    "    cov = texture2D(u_tex, v_local).r;\n"
+    "    cov = TEXTURE(u_tex, v_local).r;\n"
     "  } else {\n"
     "    vec2 q = abs(v_local) - v_shape.xy + v_shape.z;\n"
     "    float d = length(max(q, 0.0)) + min(max(q.x, q.y), 0.0) - v_shape.z;\n"
     "    if (v_shape.w > 0.0) d = abs(d + v_shape.w) - v_shape.w;\n"
     "    cov = clamp(0.5 - d, 0.0, 1.0);\n"
     "  }\n"
-    "  gl_FragColor = vec4(v_color.rgb, v_color.a * cov);\n"
+    "  FRAG_COLOR = vec4(v_color.rgb, v_color.a * cov);\n"
     "}\n";
 
 static GLuint compile(GLenum type, const char *src, char *err, size_t errlen)
 {
     GLuint s = pCreateShader(type);
-    pShaderSource(s, 1, &src, NULL);
+    const char *parts[2] = {kick_gl_context_es() ? prelude_es3 : prelude_gl21, src};
+    pShaderSource(s, 2, parts, NULL);
     pCompileShader(s);
     GLint ok = 0;
     pGetShaderiv(s, GL_COMPILE_STATUS, &ok);
@@ -133,43 +161,21 @@ static GLuint compile(GLenum type, const char *src, char *err, size_t errlen)
     return s;
 }
 
-int kick_gl_ready(void) { return g.ctx != NULL; }
+int kick_gl_ready(void) { return g.context; }
 int kick_gl_samples(void) { return g.samples; }
 int kick_gl_atlas_size(void) { return ATLAS_SIZE; }
 
 int kick_gl_init(char *err, size_t errlen)
 {
-    if (g.ctx)
+    if (g.context)
         return 0;
-    /* llvmpipe rasterizes in this thread, not in threads of its own (one per
-     * core by default), unless the user's environment says otherwise. While
-     * frames are drawn, the encoder threads keep every core busy, so
-     * llvmpipe's threads only added hand-overs (a barrier each frame) and
-     * contention. PNG frames without video, 4 alternating rounds: lesson 4
-     * 3.41 s against 3.75 s, lesson 9 9.74 s against 10.32 s; drawing and
-     * reading back alone (bench slide) 528 frames/s against 434; the default
-     * pictures, with MP4, within the noise. The pixels do not depend on it.
-     * The commands call this before they start threads of their own: getenv
-     * elsewhere is not safe against a setenv. */
-    (void)setenv("LP_NUM_THREADS", "0", 0);
-    const int attribs[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 0,
-                           OSMESA_STENCIL_BITS, 0, OSMESA_PROFILE, OSMESA_COMPAT_PROFILE,
-                           OSMESA_CONTEXT_MAJOR_VERSION, 2, OSMESA_CONTEXT_MINOR_VERSION, 1, 0};
-    g.ctx = OSMesaCreateContextAttribs(attribs, NULL);
-    if (!g.ctx) {
-        snprintf(err, errlen, "OSMesa: cannot create a GL 2.1 context");
+    if (kick_gl_context_create(err, errlen))
         return -1;
-    }
-    /* The context's own buffer is never drawn into: a frame buffer object is. */
-    if (!OSMesaMakeCurrent(g.ctx, g.dummy, GL_UNSIGNED_BYTE, 4, 4)) {
-        snprintf(err, errlen, "OSMesa: cannot make the context current");
-        kick_gl_shutdown();
-        return -1;
-    }
+    g.context = 1;
     for (size_t i = 0; i < sizeof procs / sizeof procs[0]; i++) {
-        *procs[i].slot = (void *)OSMesaGetProcAddress(procs[i].name);
+        *procs[i].slot = (void *)kick_gl_context_proc(procs[i].name);
         if (!*procs[i].slot) {
-            snprintf(err, errlen, "OSMesa: %s is missing", procs[i].name);
+            snprintf(err, errlen, "%s: %s is missing", kick_gl_context_name(), procs[i].name);
             kick_gl_shutdown();
             return -1;
         }
@@ -234,6 +240,11 @@ int kick_gl_init(char *err, size_t errlen)
     pBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
     for (GLuint i = 0; i < 4; i++)
         pEnableVertexAttribArray(i);
+    /* Vertices go through buffer objects (WebGL has no client arrays). */
+    pGenBuffers(1, &g.vbo);
+    pGenBuffers(1, &g.ibo);
+    pBindBuffer(GL_ARRAY_BUFFER, g.vbo);
+    pBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.ibo);
 
     const char *ms = getenv("KICK_MSAA");
     if (!ms || kick_int_parse_int(ms, 0, 64, &g.want_samples) != KICK_INT_OK)
@@ -259,7 +270,7 @@ static void drop_target(void)
 
 void kick_gl_shutdown(void)
 {
-    if (!g.ctx)
+    if (!g.context)
         return;
     if (pDeleteFramebuffers) {
         drop_target();
@@ -270,8 +281,11 @@ void kick_gl_shutdown(void)
         glDeleteTextures(1, &g.atlas);
     if (g.prog && pDeleteProgram)
         pDeleteProgram(g.prog);
-    OSMesaDestroyContext(g.ctx);
-    free(g.index);
+    if (g.vbo && pDeleteBuffers)
+        pDeleteBuffers(1, &g.vbo);
+    if (g.ibo && pDeleteBuffers)
+        pDeleteBuffers(1, &g.ibo);
+    kick_gl_context_destroy();
     memset(&g, 0, sizeof g);
 }
 
@@ -331,7 +345,7 @@ static void bind_for_drawing(GLuint fbo, int w, int h, const uint8_t *rgb)
 
 int kick_gl_begin(int w, int h, const uint8_t rgb[3], char *err, size_t errlen)
 {
-    if (!g.ctx) {
+    if (!g.context) {
         snprintf(err, errlen, "rendering is not initialised");
         return -1;
     }
@@ -343,7 +357,7 @@ int kick_gl_begin(int w, int h, const uint8_t rgb[3], char *err, size_t errlen)
 
 int kick_gl_layer_new(int w, int h, char *err, size_t errlen)
 {
-    if (!g.ctx) {
+    if (!g.context) {
         snprintf(err, errlen, "rendering is not initialised");
         return -1;
     }
@@ -376,7 +390,7 @@ int kick_gl_layer_new(int w, int h, char *err, size_t errlen)
 
 void kick_gl_layer_free(int id)
 {
-    if (id < 1 || id > MAX_LAYERS || !g.ctx)
+    if (id < 1 || id > MAX_LAYERS || !g.context)
         return;
     struct layer *l = &g.layers[id];
     if (l->fbo)
@@ -418,6 +432,7 @@ int kick_gl_begin_from_layer(int id, int w, int h, char *err, size_t errlen)
     return 0;
 }
 
+/* The index buffer: quad q is triangles (4q, 4q+1, 4q+2) and (4q, 4q+2, 4q+3). */
 static int ensure_index(size_t nquads)
 {
     if (nquads <= g.index_quads)
@@ -425,7 +440,7 @@ static int ensure_index(size_t nquads)
     size_t n = nquads < 16384 ? 16384 : nquads;
     if (n > 16384)
         return -1; /* 16-bit indices: the canvas never sends more */
-    uint16_t *ix = realloc(g.index, n * 6 * sizeof *ix);
+    uint16_t *ix = malloc(n * 6 * sizeof *ix);
     if (!ix)
         return -1;
     for (size_t q = 0; q < n; q++) {
@@ -434,7 +449,8 @@ static int ensure_index(size_t nquads)
         p[0] = b; p[1] = (uint16_t)(b + 1); p[2] = (uint16_t)(b + 2);
         p[3] = b; p[4] = (uint16_t)(b + 2); p[5] = (uint16_t)(b + 3);
     }
-    g.index = ix;
+    pBufferData(GL_ELEMENT_ARRAY_BUFFER, (GLsizeiptr)(n * 6 * sizeof *ix), ix, GL_STATIC_DRAW);
+    free(ix);
     g.index_quads = n;
     return 0;
 }
@@ -444,11 +460,12 @@ void kick_gl_draw(const struct kick_vertex *v, size_t nquads)
     if (!nquads || ensure_index(nquads))
         return;
     const GLsizei st = sizeof *v;
-    pVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, st, &v->x);
-    pVertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, st, &v->u);
-    pVertexAttribPointer(2, 4, GL_FLOAT, GL_FALSE, st, &v->hx);
-    pVertexAttribPointer(3, 4, GL_UNSIGNED_BYTE, GL_TRUE, st, v->rgba);
-    glDrawElements(GL_TRIANGLES, (GLsizei)(nquads * 6), GL_UNSIGNED_SHORT, g.index);
+    pBufferData(GL_ARRAY_BUFFER, (GLsizeiptr)(nquads * 4 * sizeof *v), v, GL_STREAM_DRAW);
+    pVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, st, (const void *)offsetof(struct kick_vertex, x));
+    pVertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, st, (const void *)offsetof(struct kick_vertex, u));
+    pVertexAttribPointer(2, 4, GL_FLOAT, GL_FALSE, st, (const void *)offsetof(struct kick_vertex, hx));
+    pVertexAttribPointer(3, 4, GL_UNSIGNED_BYTE, GL_TRUE, st, (const void *)offsetof(struct kick_vertex, rgba));
+    glDrawElements(GL_TRIANGLES, (GLsizei)(nquads * 6), GL_UNSIGNED_SHORT, NULL);
 }
 
 void kick_gl_blend(int on)

@@ -1,4 +1,6 @@
-/* gl.h - the one OSMesa context of the process and its off-screen target.
+/* gl.h - drawing through the process's one GL context (gl_context.h says
+ * what a platform provides: OSMesa's, gl_osmesa.c, today), into off-screen
+ * targets of its own.
  *
  * Everything is drawn as quads of one vertex format through one shader:
  * each quad carries its own signed-distance shape (a rounded box in the

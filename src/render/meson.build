@@ -16,6 +16,9 @@ if osmesa_dep.found() and png_dep.found() and freetype_dep.found() and fontconfi
     'curve.c',
     'fixpoint_plot.c',
     'gl.c',
+    # The GL context: one backend file per platform (gl_context.h says what
+    # it implements); the browser's build takes gl_webgl.c instead.
+    'gl_osmesa.c',
     'module.c',
     'picture.c',
     'picture_angles.c',

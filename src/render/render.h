@@ -1,6 +1,7 @@
 /* render.h - pictures of runs: frame sequences and posters as PNG files.
  *
- * What render/ owns: the OSMesa context (gl.c), primitives (canvas.c),
+ * What render/ owns: GL drawing (gl.c) through one context interface
+ * (gl_context.h, OSMesa's in gl_osmesa.c), primitives (canvas.c),
  * text (text.c), the theme (theme.c), the figure toolkit of rectangles,
  * margins, title bars, wrapped text, axes, ticks and legends (plot.c), a
  * run's curves (curve.c), the stick figure (walker.c), the scene of
@@ -15,7 +16,7 @@
  * above turns its results into a description (figure/sweep_figure.c for
  * sweeps). tests/layers checks it.
  *
- * Off-screen through one OSMesa context per process; PNG encoding runs on
+ * Off-screen through one GL context per process (OSMesa's, gl_osmesa.c); PNG encoding runs on
  * encoder threads while the next frame renders, with a fixed number of
  * frame buffers in flight, so memory stays bounded however long the run.
  * Frames are deterministic: the same input gives byte-identical files.

@@ -25,6 +25,10 @@
 #   analysis/);
 # - the core opens no file and includes no GL, video or image header (the
 #   check after the includes);
+# - render/ reaches the platform's GL only through gl_context.h: its
+#   backends (render/gl_<platform>.c, OSMesa's gl_osmesa.c) alone include a
+#   platform's header (GL/osmesa.h, EGL, emscripten) or call it, and only
+#   gl.c and the backends include GL's own headers;
 # - any layer may include the generated kick_config.h (what the build has).
 #
 # Within a folder, its files' includes form no circle: a file X.c and its
@@ -135,6 +139,28 @@ for l in $core; do
           echo "src/$l/${f##*/}:${hit%%:*}: calls the file system ($(echo "${hit#*:}" | sed 's/^[[:space:]]*//' | cut -c1-60)): the core opens no file; io/ does (io/lesson_file.c reads lesson files)"
         done | grep . && status=1
   done
+done
+# The renderer reaches GL through one context interface (render/gl_context.h):
+# a platform is one backend file, gl_<platform>.c, which alone includes the
+# platform's header or calls it; GL itself only gl.c and the backends see.
+for f in "$root"/src/render/*.c "$root"/src/render/*.h; do
+  [ -e "$f" ] || continue
+  name=${f##*/}
+  case "$name" in gl_*.c) continue ;; esac
+  grep -nE '^[[:space:]]*#[[:space:]]*include[[:space:]]*<(GL/osmesa|EGL/|emscripten)' "$f" \
+    | while IFS= read -r hit; do
+        echo "src/render/$name:${hit%%:*}: includes ${hit#*#include }: only a GL context backend (render/gl_<platform>.c, see gl_context.h) includes a platform's header"
+      done | grep . && status=1
+  grep -nE '(OSMesa|emscripten_webgl|eglCreate|eglMake)[A-Za-z_]*[[:space:]]*\(' "$f" \
+    | grep -v '^[0-9]*:[[:space:]]*\(/\*\|\*\( \|/\|$\)\)' \
+    | while IFS= read -r hit; do
+        echo "src/render/$name:${hit%%:*}: calls the platform ($(echo "${hit#*:}" | sed 's/^[[:space:]]*//' | cut -c1-60)): only a GL context backend (render/gl_<platform>.c) does; gl.c asks gl_context.h"
+      done | grep . && status=1
+  [ "$name" = gl.c ] && continue
+  grep -nE '^[[:space:]]*#[[:space:]]*include[[:space:]]*<(GL|GLES[23]?)/' "$f" \
+    | while IFS= read -r hit; do
+        echo "src/render/$name:${hit%%:*}: includes ${hit#*#include }: only gl.c and the context backends include GL's headers (draw through gl.h)"
+      done | grep . && status=1
 done
 # The simulator reads no picture setting: no code of src/sim/*.c says
 # render.X (sim/params.h defines them, for the layers above).
