@@ -95,15 +95,16 @@ double kick_params_unit_size(const struct kick_params *p, enum kick_dimension d)
     case KICK_DIM_RATE: u = sqrt(m->gravity / m->leg_length); break;
     case KICK_DIM_ENERGY: u = m->hip_mass * m->gravity * m->leg_length; break;
     case KICK_DIM_IMPULSE: u = m->hip_mass * sqrt(m->gravity * m->leg_length); break;
+    case KICK_DIM_TORQUE: u = m->hip_mass * m->gravity * m->leg_length; break;
     }
     return u > 0 && isfinite(u) ? u : 1;
 }
 
 const char *kick_params_unit_name(const struct kick_params *p, enum kick_dimension d)
 {
-    static const char *const si[] = {"s", "m", "m/s", "rad/s", "J", "N s"};
+    static const char *const si[] = {"s", "m", "m/s", "rad/s", "J", "N s", "N m"};
     static const char *const scaled[] = {"\u221a(l/g)", "l",     "\u221a(g l)", "rad/\u221a(l/g)",
-                                         "M g l",        "M \u221a(g l)"};
+                                         "M g l",        "M \u221a(g l)", "M g l"};
     const unsigned i = (unsigned)d < sizeof si / sizeof si[0] ? (unsigned)d : 0;
     return p && kick_params_scaled_units(p) ? scaled[i] : si[i];
 }

@@ -96,19 +96,20 @@ enum kick_dimension {
     KICK_DIM_SPEED,
     KICK_DIM_RATE,
     KICK_DIM_ENERGY,
-    KICK_DIM_IMPULSE
+    KICK_DIM_IMPULSE,
+    KICK_DIM_TORQUE
 };
 
 /* How much one unit of P's labels for a number of kind D is, in SI units
- * (s, m, m/s, rad/s, J, N s): 1 in SI; in scaled units sqrt(l0/g), l0,
- * sqrt(g l0), sqrt(g/l0), M g l0 and M sqrt(g l0), so that the number
+ * (s, m, m/s, rad/s, J, N s, N m): 1 in SI; in scaled units sqrt(l0/g), l0,
+ * sqrt(g l0), sqrt(g/l0), M g l0, M sqrt(g l0) and M g l0, so that the number
  * shown is the SI number divided by it (exactly the SI number in a lesson
  * written with g = l0 = 1, M = 1). 1 where P's model gives no finite
  * positive size, and for P NULL (SI). */
 double kick_params_unit_size(const struct kick_params *p, enum kick_dimension d);
-/* That unit's name: "s", "m", "m/s", "rad/s", "J", "N s" (SI, and P NULL),
- * or in scaled units "\u221a(l/g)", "l", "\u221a(g l)", "rad/\u221a(l/g)",
- * "M g l", "M \u221a(g l)". */
+/* That unit's name: "s", "m", "m/s", "rad/s", "J", "N s", "N m" (SI, and P
+ * NULL), or in scaled units "\u221a(l/g)", "l", "\u221a(g l)",
+ * "rad/\u221a(l/g)", "M g l", "M \u221a(g l)", "M g l". */
 const char *kick_params_unit_name(const struct kick_params *p, enum kick_dimension d);
 /* TEXT, a sentence of the simulator's (a run's reason: "fell: tipped
  * backwards at t = 0.441 s ..."), with each number it gives in s, m, m/s or

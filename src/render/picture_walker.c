@@ -132,15 +132,23 @@ void kick_scene_pose_style(const struct kick_scene *sc, struct kick_pose_style *
     ps->mark_actuated = 1;
 }
 
-/* A mass for people: 0.1, 2.5, 1×10⁻⁷ (not 1e-07). */
-static void fmt_mass(char *buf, size_t n, double v)
+/* A number for people: V to PLAIN significant digits between 1e-3 and
+ * 1e5, else as M×10ⁿ with M to MANT digits (2.5×10⁻⁷, 10⁻⁷; not 2.5e-07),
+ * a negative one with a minus sign (U+2212). */
+static void fmt_sci(char *buf, size_t n, double v, int plain, int mant)
 {
-    if (v == 0 || (fabs(v) >= 1e-3 && fabs(v) < 1e5)) {
-        snprintf(buf, n, "%g", v);
+    const char *minus = v < 0 ? "\u2212" : "";
+    v = fabs(v);
+    if (v == 0 || (v >= 1e-3 && v < 1e5)) {
+        snprintf(buf, n, "%s%.*g", minus, plain, v);
         return;
     }
-    int e = (int)floor(log10(fabs(v)));
+    int e = (int)floor(log10(v));
     double m = v / pow(10, e);
+    if (m >= 10 - 0.5 * pow(10, 1 - mant)) { /* 9.99... shown as 10: one more power */
+        e++;
+        m /= 10;
+    }
     static const char *sup[10] = {"\u2070", "\u00b9", "\u00b2", "\u00b3", "\u2074",
                                   "\u2075", "\u2076", "\u2077", "\u2078", "\u2079"};
     char ex[40] = "";
@@ -151,10 +159,13 @@ static void fmt_mass(char *buf, size_t n, double v)
     for (char *d = digits; *d; d++)
         strcat(ex, sup[*d - '0']);
     if (fabs(m - 1) < 1e-9)
-        snprintf(buf, n, "10%s", ex);
+        snprintf(buf, n, "%s10%s", minus, ex);
     else
-        snprintf(buf, n, "%.3g\u00d710%s", m, ex);
+        snprintf(buf, n, "%s%.*g\u00d710%s", minus, mant, m, ex);
 }
+
+/* A mass for people: 0.1, 2.5, 1×10⁻⁷ (not 1e-07). */
+static void fmt_mass(char *buf, size_t n, double v) { fmt_sci(buf, n, v, 6, 3); }
 
 static int actuated(const struct kick_params *p)
 {
@@ -226,6 +237,82 @@ static void draw_hip_torque(struct kick_canvas *c, const struct kick_scene *sc, 
     kick_canvas_clip(c, wv->r.x, wv->r.y, wv->r.w, wv->r.h);
     kick_walker_arc(c, hx, hy, R, am - 0.5 * span, am + 0.5 * span, q > 0, th->line.arrow * s * 0.7,
                     th->color.torque);
+    kick_canvas_unclip(c);
+}
+
+/* What feedback setting S is drawn as: the symbol of its label beside the
+ * hip, its legend entry and the dimension of its unit. */
+static const struct feedback_mark {
+    const char *symbol, *legend;
+    enum kick_dimension dim;
+} *feedback_mark(enum kick_feedback_setting s)
+{
+    static const struct feedback_mark torque = {"\u03c4", "hip torque set by feedback",
+                                                KICK_DIM_TORQUE},
+                                      push = {"P", "push-off set by feedback", KICK_DIM_IMPULSE},
+                                      amp = {"A", "kick's size set by feedback", KICK_DIM_LENGTH};
+    switch (s) {
+    case KICK_FEEDBACK_HIP_TORQUE: return &torque;
+    case KICK_FEEDBACK_PUSHOFF_IMPULSE: return &push;
+    case KICK_FEEDBACK_AMPLITUDE: return &amp;
+    case KICK_FEEDBACK_NONE: break;
+    }
+    return NULL;
+}
+
+/* The colour of feedback setting S's label and legend entry: that of the
+ * mark of what it sets (the hip torque's arc, the push-off's arrow, the
+ * extending leg's glow). */
+static struct kick_color feedback_color(const struct kick_theme *th, enum kick_feedback_setting s)
+{
+    return s == KICK_FEEDBACK_HIP_TORQUE        ? th->color.torque
+           : s == KICK_FEEDBACK_PUSHOFF_IMPULSE ? th->color.push
+                                                : th->color.actuated;
+}
+
+int kick_scene_feedback_label(const struct kick_scene *sc, size_t run, double t, char *buf,
+                              size_t n)
+{
+    const struct kick_track *tk = &sc->tracks[run];
+    const struct kick_trajectory *tr = tk->in.tr;
+    const struct feedback_mark *fm = feedback_mark(tr->feedback);
+    if (!fm) {
+        if (n)
+            buf[0] = 0;
+        return 0;
+    }
+    /* the value set at the last strike by T (at the run's start before the
+     * first): each strike's is for the step that starts there */
+    double v = tr->feedback_start;
+    for (size_t k = 0; k < tr->n_strikes && tr->strikes[k].t <= t + 1e-9 * sc->dt; k++)
+        v = tr->strikes[k].feedback_value;
+    char val[48];
+    fmt_sci(val, sizeof val, v / kick_params_unit_size(tk->in.params, fm->dim), 2, 2);
+    snprintf(buf, n, "feedback %s = %s %s", fm->symbol, val,
+             kick_params_unit_name(tk->in.params, fm->dim));
+    return 1;
+}
+
+/* The feedback's label: what it set at the step's strike, beside the hip
+ * on the side ahead (behind it when the panel has no room there), in the
+ * colour of what it sets. */
+static void draw_feedback(struct kick_canvas *c, const struct kick_scene *sc, size_t run,
+                          const struct kick_walker_view *wv, const struct kick_sample *smp)
+{
+    char txt[128];
+    if (!kick_scene_feedback_label(sc, run, smp->t, txt, sizeof txt))
+        return;
+    const struct kick_theme *th = sc->th;
+    const double fs = th->font.legend * kick_scene_scale(sc);
+    const double gap = 0.24 * sc->tracks[run].l_max * wv->scale;
+    double hx, hy;
+    kick_walker_project(wv, smp->hip_x, smp->hip_y, &hx, &hy);
+    const double w = kick_text_width(KICK_FACE_BOLD, fs, txt);
+    const int ahead = hx + gap + w <= wv->r.x + wv->r.w - 0.3 * fs;
+    kick_canvas_clip(c, wv->r.x, wv->r.y, wv->r.w, wv->r.h);
+    kick_text_draw(c, KICK_FACE_BOLD, fs, ahead ? hx + gap : hx - gap, hy,
+                   ahead ? KICK_LEFT : KICK_RIGHT, KICK_MIDDLE,
+                   feedback_color(th, sc->tracks[run].in.tr->feedback), txt, NULL);
     kick_canvas_unclip(c);
 }
 
@@ -429,13 +516,26 @@ void kick_picture_walker_panel(struct kick_canvas *c, const struct kick_scene *s
         items[n++] = (struct kick_legend_item){foot, th->color.floor, 2};
         if (tr->n_strikes > 0)
             items[n++] = (struct kick_legend_item){"strike impulse", th->color.impulse, 5};
-        if (kick_picture_has_push(tr))
+        /* what feedback sets replaces its mark's entry (it is drawn in its
+         * colour, its value beside the hip) and is the last to go */
+        const enum kick_feedback_setting fb = tr->feedback;
+        if (kick_picture_has_push(tr) && fb != KICK_FEEDBACK_PUSHOFF_IMPULSE)
             items[n++] = (struct kick_legend_item){"push-off", th->color.push, 5};
-        if (sc->torque_max > 0 && has_torque(tr))
+        if (sc->torque_max > 0 && has_torque(tr) && fb != KICK_FEEDBACK_HIP_TORQUE)
             items[n++] = (struct kick_legend_item){"hip torque", th->color.torque, 0};
         if (actuated(tk->in.params))
             items[n++] = (struct kick_legend_item){"leg extending", glow, 3};
-        while (n > 1 && kick_legend_width(items, n, th, s) > r->x + r->w - lx - inset)
+        const struct feedback_mark *fm = feedback_mark(fb);
+        const struct kick_legend_item fed = {fm ? fm->legend : "", feedback_color(th, fb),
+                                             fb == KICK_FEEDBACK_PUSHOFF_IMPULSE ? 5 : 0};
+        const double room = r->x + r->w - lx - inset;
+        if (fm) {
+            items[n] = fed;
+            while (n > 1 && kick_legend_width(items, n + 1, th, s) > room)
+                items[--n] = fed;
+            n++;
+        }
+        while (n > 1 && kick_legend_width(items, n, th, s) > room)
             n--;
         double lw = kick_legend_width(items, n, th, s);
         kick_legend_draw(c, items, n, th, s, lx + lw, y_bottom);
@@ -454,6 +554,7 @@ void kick_picture_walker_panel(struct kick_canvas *c, const struct kick_scene *s
     kick_scene_pose_style(sc, &ps);
     kick_walker_pose(c, &wv, th, s, &tk->in.params->model, smp, &ps);
     draw_hip_torque(c, sc, run, &wv, smp);
+    draw_feedback(c, sc, run, &wv, smp);
     draw_impulses(c, sc, run, frame, &wv);
 
     /* Readout, top left, at one size for the whole run (and for all runs

@@ -181,6 +181,13 @@ void kick_scene_poster_caption(const struct kick_scene *sc, size_t run, char *bu
 /* The line under a poster's title: why run RUN ended, its strikes, how far
  * it went in how long and how fast, in its labels' units. */
 void kick_scene_poster_summary(const struct kick_scene *sc, size_t run, char *buf, size_t n);
+/* Run RUN's feedback label at time T (s) into BUF: what its feedback set at
+ * the last strike by T (at the run's start before the first), in its
+ * labels' units ("feedback \u03c4 = 3.1\u00d710\u207b\u00b9\u00b9 M g l"); 1, or
+ * 0 (and "") when the run has no feedback. The walker panel draws it
+ * beside the hip. */
+int kick_scene_feedback_label(const struct kick_scene *sc, size_t run, double t, char *buf,
+                              size_t n);
 /* An impulse arrow's label: J (N s) in run RUN's labels' units, "push "
  * before it for a push-off (PUSH 1), else "total " (the floor's impulse at a
  * strike, normal and friction together: more than steps.csv's

@@ -182,7 +182,7 @@ static void scaled_units_have_the_sizes_of_the_lesson_s_walker(void **state)
     } want[] = {
         {KICK_DIM_TIME, sqrt(l0 / g)},  {KICK_DIM_LENGTH, l0}, {KICK_DIM_SPEED, sqrt(g * l0)},
         {KICK_DIM_RATE, sqrt(g / l0)},  {KICK_DIM_ENERGY, M * g * l0},
-        {KICK_DIM_IMPULSE, M * sqrt(g * l0)},
+        {KICK_DIM_IMPULSE, M * sqrt(g * l0)}, {KICK_DIM_TORQUE, M * g * l0},
     };
     assert_false(kick_params_scaled_units(&l.runs[0].params));
     assert_true(kick_params_scaled_units(&l.runs[1].params));
@@ -194,6 +194,9 @@ static void scaled_units_have_the_sizes_of_the_lesson_s_walker(void **state)
             fail_msg("dimension %d: %.17g, expected %.17g", (int)want[i].d, got, want[i].scaled);
         assert_true(kick_params_unit_size(&l.runs[2].params, want[i].d) == 1);
     }
+    /* a torque is not an energy by name: N m, scaled M g l */
+    assert_string_equal(kick_params_unit_name(&l.runs[0].params, KICK_DIM_TORQUE), "N m");
+    assert_string_equal(kick_params_unit_name(&l.runs[1].params, KICK_DIM_TORQUE), "M g l");
     kick_lesson_free(&l);
 }
 

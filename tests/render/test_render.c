@@ -1289,6 +1289,71 @@ static void test_impulse_arrows_at_a_push_off_and_torque_arc(void **state)
     synth_free(&tr);
 }
 
+/* Feedback (issue 31 item 5): the value it set at each strike is written
+ * beside the hip, in its unit and the colour of what it sets, for the step
+ * that starts there, and the slide's legend keeps its entry when it has no
+ * room for every one (the hip torque's was the first to go). */
+static void test_feedback_s_value_is_labelled_at_the_hip(void **state)
+{
+    (void)state;
+    const struct kick_theme *th = kick_render_theme();
+    struct kick_params p;
+    synth_params(&p, 1920, 1080, 30, 1);
+    struct kick_trajectory tr, open;
+    assert_int_equal(synth_walk(&tr, &p, &(struct synth_opts){3, 0.36, 0, 0}), 0);
+    assert_int_equal(synth_walk(&open, &p, &(struct synth_opts){3, 0.36, 0, 0}), 0);
+    tr.feedback = KICK_FEEDBACK_HIP_TORQUE;
+    tr.feedback_start = 0.25;
+    const double set[3] = {-0.0376, 1.5e-9, 0};
+    const char *want[4] = {"feedback \u03c4 = 0.25 N m", "feedback \u03c4 = \u22120.038 N m",
+                           "feedback \u03c4 = 1.5\u00d710\u207b\u2079 N m",
+                           "feedback \u03c4 = 0 N m"};
+    for (size_t k = 0; k < 3; k++)
+        tr.strikes[k].feedback_value = set[k];
+    for (size_t i = 0; i < tr.n_samples; i++)
+        tr.samples[i].hip_torque = 0.25 * cos(tr.samples[i].t);
+    struct kick_render_run_input in[2] = {{"open_loop", &p, &open, NULL}, {"feedback", &p, &tr, NULL}};
+    struct kick_scene sc;
+    char err[512], line[128];
+    assert_int_equal(kick_scene_init(&sc, "Feedback", in, 2, err, sizeof err), 0);
+    assert_int_equal(kick_scene_feedback_label(&sc, 0, 0.1, line, sizeof line), 0);
+    assert_string_equal(line, "");
+    for (size_t k = 0; k <= 3; k++) {
+        const double t = k == 0 ? 0.1 : tr.strikes[k - 1].t + 0.05;
+        assert_int_equal(kick_scene_feedback_label(&sc, 1, t, line, sizeof line), 1);
+        if (strcmp(line, want[k]))
+            fail_msg("at t = %.2f s: \"%s\", expected \"%s\"", t, line, want[k]);
+    }
+    /* at the strike's own instant it is that strike's value already */
+    assert_int_equal(kick_scene_feedback_label(&sc, 1, tr.strikes[0].t, line, sizeof line), 1);
+    assert_string_equal(line, want[1]);
+    /* drawn: torque-coloured text beside the hip, ahead of the arc (none
+     * in the run without feedback), and the legend's entry in the ground */
+    const size_t frame = (size_t)ceil((tr.strikes[0].t + 0.05) / sc.dt);
+    struct picture pic;
+    render(&sc, KICK_VIEW_SLIDE, 0, frame, &pic);
+    for (size_t run = 0; run < 2; run++) {
+        struct kick_walker_view wv;
+        kick_scene_walker_view(&sc, KICK_VIEW_SLIDE, run, frame, &wv);
+        const struct kick_sample *s = &in[run].tr->samples[kick_scene_sample(&sc, run, frame)];
+        double hx, hy;
+        kick_walker_project(&wv, s->hip_x, s->hip_y, &hx, &hy);
+        const double fs = th->font.legend * kick_scene_scale(&sc), gap = 0.24 * wv.scale;
+        long text = count_in(&pic, hx + gap, hy - fs, wv.r.x + wv.r.w, hy + fs, th->color.torque, 30);
+        long legend = count_in(&pic, wv.r.x, wv.ay + 2 * fs, wv.r.x + wv.r.w, wv.r.y + wv.r.h,
+                               th->color.torque, 30);
+        print_message("run %zu: %ld label, %ld legend pixels in the torque's colour\n", run, text,
+                      legend);
+        if (run == 0 ? text != 0 || legend != 0 : text < 150 || legend < 20)
+            fail_msg("run %zu: %ld label, %ld legend pixels in the torque's colour", run, text,
+                     legend);
+    }
+    free(pic.px);
+    kick_scene_free(&sc);
+    synth_free(&tr);
+    synth_free(&open);
+}
+
 /* A synthetic walk with the energies the energy picture reads. */
 static void energy_walk(struct kick_trajectory *tr, const struct kick_params *p)
 {
@@ -2020,6 +2085,7 @@ int main(void)
         cmocka_unit_test(test_legs_at_a_small_angle_stay_two_lines),
         cmocka_unit_test(test_kick_shading_where_a_leg_kicks),
         cmocka_unit_test(test_impulse_arrows_at_a_push_off_and_torque_arc),
+        cmocka_unit_test(test_feedback_s_value_is_labelled_at_the_hip),
         cmocka_unit_test(test_a_short_impulse_arrow_s_label_stays_off_the_floor),
         cmocka_unit_test(test_the_readout_keeps_one_size),
         cmocka_unit_test(test_energy_picture_curves_steps_and_bars),
