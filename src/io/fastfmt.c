@@ -96,9 +96,13 @@ size_t kick_fmt_g12(double x, char *buf)
         m = 100000000000ULL;
         e++;
     }
-    char d[DIGITS];
+    /* the digits, then the text in copies of a fixed 16 bytes (the buffer
+     * holds KICK_FMT_G12_MAX = 32: what lies past the number's end is
+     * overwritten by what comes next or left unused) rather than byte loops */
+    char d[32];
     put6(d, (uint32_t)(m / 1000000));
     put6(d + 6, (uint32_t)(m % 1000000));
+    memset(d + DIGITS, '0', sizeof d - DIGITS);
     int nd = DIGITS; /* %g drops trailing zeros */
     while (nd > 1 && d[nd - 1] == '0')
         nd--;
@@ -110,7 +114,7 @@ size_t kick_fmt_g12(double x, char *buf)
         buf[len++] = d[0];
         if (nd > 1) {
             buf[len++] = '.';
-            memcpy(buf + len, d + 1, (size_t)nd - 1);
+            memcpy(buf + len, d + 1, 16);
             len += (size_t)nd - 1;
         }
         buf[len++] = 'e';
@@ -121,22 +125,23 @@ size_t kick_fmt_g12(double x, char *buf)
         buf[len++] = (char)('0' + ae / 10 % 10);
         buf[len++] = (char)('0' + ae % 10);
     } else if (e >= 0) {
-        /* the integer part is d[0..e], then the fraction if any */
-        for (int i = 0; i <= e; i++)
-            buf[len++] = i < nd ? d[i] : '0';
+        /* the integer part is d[0..e] (its zeros are digits of m), then the
+         * fraction if any */
+        char *o = buf + len;
+        memcpy(o, d, 16);
         if (nd > e + 1) {
-            buf[len++] = '.';
-            memcpy(buf + len, d + e + 1, (size_t)(nd - e - 1));
-            len += (size_t)(nd - e - 1);
+            o[e + 1] = '.';
+            memcpy(o + e + 2, d + e + 1, 16);
+            len += (size_t)nd + 1;
+        } else {
+            len += (size_t)e + 1;
         }
     } else {
-        /* 0.000ddd */
-        buf[len++] = '0';
-        buf[len++] = '.';
-        for (int i = 0; i < -e - 1; i++)
-            buf[len++] = '0';
-        memcpy(buf + len, d, (size_t)nd);
-        len += (size_t)nd;
+        /* 0.000ddd: -e - 1 zeros after the point (at most 3) */
+        char *o = buf + len;
+        memcpy(o, "0.000000", 8);
+        memcpy(o + 1 - e, d, 16);
+        len += (size_t)(1 - e + nd);
     }
     buf[len] = '\0';
     return len;

@@ -82,20 +82,27 @@ int kick_integrator_set_stop(struct kick_integrator *it, double t_stop)
 }
 
 enum kick_integrate_status kick_integrator_step(struct kick_integrator *it, double tout,
-                                                N_Vector y, double *t_reached)
+                                                N_Vector y, double *t_reached, int one_step)
 {
     sunrealtype tret = 0.0;
     int flag;
     if (it->method == KICK_METHOD_ADAMS) {
-        flag = CVode(it->mem, tout, y, &tret, CV_NORMAL);
+        flag = CVode(it->mem, tout, y, &tret, one_step ? CV_ONE_STEP : CV_NORMAL);
         *t_reached = tret;
         return flag < 0 ? KICK_INTEGRATE_FAILED
              : flag == CV_ROOT_RETURN ? KICK_INTEGRATE_ROOT : KICK_INTEGRATE_REACHED;
     }
-    flag = ERKStepEvolve(it->mem, tout, y, &tret, ARK_NORMAL);
+    flag = ERKStepEvolve(it->mem, tout, y, &tret, one_step ? ARK_ONE_STEP : ARK_NORMAL);
     *t_reached = tret;
     return flag < 0 ? KICK_INTEGRATE_FAILED
          : flag == ARK_ROOT_RETURN ? KICK_INTEGRATE_ROOT : KICK_INTEGRATE_REACHED;
+}
+
+int kick_integrator_dense(struct kick_integrator *it, double t, N_Vector y)
+{
+    if (it->method == KICK_METHOD_ADAMS)
+        return CVodeGetDky(it->mem, t, 0, y) == CV_SUCCESS ? 0 : -1;
+    return ERKStepGetDky(it->mem, t, 0, y) == ARK_SUCCESS ? 0 : -1;
 }
 
 int kick_integrator_roots(struct kick_integrator *it, int *info)

@@ -62,9 +62,19 @@ int kick_integrator_create(struct kick_integrator *it, enum kick_method method, 
 int kick_integrator_reinit(struct kick_integrator *it, double t, N_Vector y);
 int kick_integrator_set_stop(struct kick_integrator *it, double t_stop);
 
-/* Integrates towards tout; *t_reached is where it stopped. */
+/* Integrates towards tout; *t_reached is where it stopped. With one_step,
+ * it takes one internal step at most (tout gives only the direction) and
+ * returns there, at a root or at the stop time: the caller then samples
+ * that step with kick_integrator_dense. Without, it steps on to tout, a
+ * root or the stop time (and interpolates y at tout). Either way the steps
+ * and the roots are the same: the root search covers whole steps. */
 enum kick_integrate_status kick_integrator_step(struct kick_integrator *it, double tout,
-                                                N_Vector y, double *t_reached);
+                                                N_Vector y, double *t_reached, int one_step);
+
+/* y at t from the integrator's own interpolant over its last step (CVODE's
+ * Nordsieck history, ARKODE's Hermite interpolant): t must lie within that
+ * step. The same numbers a tout of t returns, to the last bit. */
+int kick_integrator_dense(struct kick_integrator *it, double t, N_Vector y);
 
 /* Which root functions have a root at the last ROOT return (n_roots ints). */
 int kick_integrator_roots(struct kick_integrator *it, int *info);

@@ -38,6 +38,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/mman.h>
 
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
@@ -73,6 +74,7 @@ struct sim {
     const struct kick_params *p;
     int stance_leg;  /* physical leg 0 or 1 */
     const sunrealtype *y; /* CVODE's state; y[Y_WORK + k] drive k's work of the step so far */
+    N_Vector dense;       /* the state at a sample inside the last step (sampled runs) */
     double work_done; /* J, the drives' work over the finished steps, pushes included */
     /* The drives whose work is on record, in table order: every active
      * drive that moves a leg, has a force or pushes at strikes (not
@@ -246,6 +248,12 @@ void kick_trajectory_free(struct kick_trajectory *tr)
     memset(tr, 0, sizeof *tr);
 }
 
+/* Grows the array *v of *cap elements of SIZE bytes to hold NEED. From
+ * 2 MiB on it lies in 2 MiB pages where the kernel gives them (transparent
+ * huge pages, asked for with madvise): a sampled run's samples (160 bytes
+ * each, 10 MB for 2000 strikes of the simplest walker at 30 fps) then cost
+ * a few page faults instead of one every 4 KiB, which on this project's
+ * shared machine took 40 us each (issue 34). free() frees either kind. */
 static int grow(void **v, size_t *cap, size_t need, size_t size)
 {
     if (need <= *cap)
@@ -253,8 +261,21 @@ static int grow(void **v, size_t *cap, size_t need, size_t size)
     size_t nc = *cap ? *cap * 2 : 256;
     while (nc < need)
         nc *= 2;
-    void *nv = realloc(*v, nc * size);
-    if (!nv)
+    const size_t huge = (size_t)2 << 20;
+    void *nv = NULL;
+#ifdef MADV_HUGEPAGE
+    if (nc * size >= huge) {
+        const size_t bytes = (nc * size + huge - 1) / huge * huge;
+        nv = aligned_alloc(huge, bytes);
+        if (!nv)
+            return -1;
+        (void)madvise(nv, bytes, MADV_HUGEPAGE); /* a hint: without it, small pages */
+        if (*v)
+            memcpy(nv, *v, *cap * size);
+        free(*v);
+    }
+#endif
+    if (!nv && !(nv = realloc(*v, nc * size)))
         return -1;
     *v = nv;
     *cap = nc;
@@ -296,8 +317,10 @@ static double total_energy(struct sim *s, double t, const struct kick_state *st)
          + kick_drives_stored(&s->drv, st);
 }
 
+/* Records the sample at t in state st; yw holds the step's work so far
+ * (the integrator's state at t, or the dense output's at a sample). */
 static int record(struct sim *s, struct kick_trajectory *tr, double t, long tick, int step,
-                  const struct kick_state *st)
+                  const struct kick_state *st, const sunrealtype *yw)
 {
     if (grow((void **)&tr->samples, &tr->cap_samples, tr->n_samples + 1,
              sizeof *tr->samples))
@@ -331,7 +354,7 @@ static int record(struct sim *s, struct kick_trajectory *tr, double t, long tick
     if (s->drv.has_force)
         kick_drives_force(&s->drv, t, st, Q);
     o->hip_torque = Q[0];
-    o->work = s->work_done + (s->y ? step_work(s, s->y) : 0.0);
+    o->work = s->work_done + (yw ? step_work(s, yw) : 0.0);
     return 0;
 }
 
@@ -472,7 +495,7 @@ static enum stretch_end classify_root(struct sim *s, struct kick_integrator *mem
     if (info[ROOT_FOOT_MIN])
         lowest_point(s, tr, t, &st);
     if (info[ROOT_HIP] || info[ROOT_TIP] || info[ROOT_DEEP]) {
-        if (o->record_samples && record(s, tr, t, -1, step, &st))
+        if (o->record_samples && record(s, tr, t, -1, step, &st, s->y))
             return failed(s, mem, tr, t, 1);
         if (info[ROOT_HIP])
             finish(s, mem, tr, y, t, KICK_OUTCOME_FELL,
@@ -502,7 +525,7 @@ static enum stretch_end classify_root(struct sim *s, struct kick_integrator *mem
     if (pt.foot[0] < 0.0 && st.phi2 < 0.0 && st.phi1 <= -p->events.min_step)
         return STRETCH_STRIKE;
     if (p->events.scuffing == KICK_SCUFF_FALL) {
-        if (o->record_samples && record(s, tr, t, -1, step, &st))
+        if (o->record_samples && record(s, tr, t, -1, step, &st, s->y))
             return failed(s, mem, tr, t, 1);
         finish(s, mem, tr, y, t, KICK_OUTCOME_FELL,
                "fell: the swing foot scuffed the floor at t = %.3f s "
@@ -528,6 +551,7 @@ static enum stretch_end integrate_step(struct sim *s, struct kick_integrator *me
     const int sampling = o->record_samples && dt > 0.0;
     const double t_fail = s->no_events ? INFINITY : *tp + p->events.max_step_time;
     double t = *tp;
+    long steps_taken = 0; /* sampled: since the last sample or root (solver.max_steps) */
 
     for (;;) {
         if (o->stop && *o->stop) {
@@ -536,31 +560,59 @@ static enum stretch_end integrate_step(struct sim *s, struct kick_integrator *me
         }
         const double t_break = kick_drives_next_break(&s->drv, t);
         const double t_limit = fmin(fmin(t_fail, t_run_end), t_break);
-        double tout = t_limit;
-        if (sampling && *k_sample * dt < tout)
-            tout = *k_sample * dt;
         if (kick_integrator_set_stop(mem, t_limit) != 0)
             return failed(s, mem, tr, t, 0);
+        /* Sampled, the integrator takes one step a call and the samples in
+         * it come from its interpolant (kick_integrator_dense): the steps
+         * and the roots are those of an unsampled run, whatever the frame
+         * clock, and a sample costs no call of the integrator, nor a root
+         * function's evaluation (a tout would split the root search at
+         * every sample, and so move the strikes in their last bits with
+         * the frame clock). Unsampled, it steps on to the stop time. */
         double tret;
-        const enum kick_integrate_status flag = kick_integrator_step(mem, tout, yv, &tret);
+        const enum kick_integrate_status flag =
+            kick_integrator_step(mem, t_limit, yv, &tret, sampling);
         if (flag == KICK_INTEGRATE_FAILED)
             return failed(s, mem, tr, t, 0);
+        /* the samples due up to here: strictly before a root, and at the
+         * stop time within rounding (a kick's start may fall on the frame
+         * clock: the sample takes the state there rather than ask for one
+         * a few ulps ahead) */
+        const double t_last = flag == KICK_INTEGRATE_ROOT || tret < t_limit
+                            ? tret : tret + 1e-9 * dt;
+        while (sampling && (*k_sample * dt < tret
+                            || (*k_sample * dt <= t_last && flag != KICK_INTEGRATE_ROOT))) {
+            const double ts = *k_sample * dt;
+            const sunrealtype *ys = y;
+            double at = tret;
+            if (ts < tret) {
+                if (kick_integrator_dense(mem, ts, s->dense) != 0)
+                    return failed(s, mem, tr, t, 0);
+                ys = N_VGetArrayPointer(s->dense);
+                at = ts;
+            }
+            const struct kick_state st = {ys[0], ys[1], ys[2], ys[3]};
+            if (record(s, tr, at, *k_sample, step, &st, ys))
+                return failed(s, mem, tr, t, 1);
+            (*k_sample)++;
+            steps_taken = 0;
+        }
+        /* sampled, solver.max_steps bounds the steps between two samples
+         * (or roots), as the integrator's mxstep does between two returns */
+        if (sampling && flag != KICK_INTEGRATE_ROOT && ++steps_taken > p->solver.max_steps) {
+            snprintf(s->cvode_msg, sizeof s->cvode_msg, "At t = %.17g, mxstep steps taken "
+                     "before the next sample (solver.max_steps = %d)", tret,
+                     p->solver.max_steps);
+            return failed(s, mem, tr, tret, 0);
+        }
         t = *tp = tret;
 
         if (flag == KICK_INTEGRATE_ROOT) {
+            steps_taken = 0;
             const enum stretch_end e = classify_root(s, mem, o, tr, y, t, step);
             if (e != STRETCH_ON)
                 return e;
             continue;
-        }
-        /* samples due now (a kick's start may fall on the frame clock
-         * within rounding: take it here rather than ask CVODE for a tout
-         * a few ulps ahead) */
-        const struct kick_state st = {y[0], y[1], y[2], y[3]};
-        while (sampling && *k_sample * dt <= t + 1e-9 * dt) {
-            if (record(s, tr, t, *k_sample, step, &st))
-                return failed(s, mem, tr, t, 1);
-            (*k_sample)++;
         }
         if (t < t_limit)
             continue;
@@ -598,7 +650,7 @@ static enum stretch_end heel_strike(struct sim *s, struct kick_integrator *mem, 
     struct kick_impact_result res;
     kick_drives_lengths(&s->drv, t, s->stance_leg, &L);
     const double e_pre = total_energy(s, t, &pre);
-    if (o->record_samples && record(s, tr, t, -1, step, &pre))
+    if (o->record_samples && record(s, tr, t, -1, step, &pre, s->y))
         return failed(s, NULL, tr, t, 1);
     double push_work = 0.0;
     if (s->drv.has_pushoff) {
@@ -691,7 +743,7 @@ static enum stretch_end heel_strike(struct sim *s, struct kick_integrator *mem, 
     y[3] = res.post.dphi2;
     for (int k = 4; k < Y_WORK + s->n_slots; k++)
         y[k] = 0.0;
-    if (o->record_samples && record(s, tr, t, -1, step + 1, &res.post))
+    if (o->record_samples && record(s, tr, t, -1, step + 1, &res.post, s->y))
         return failed(s, NULL, tr, t, 1);
     const int fed = kick_drives_strike(&s->drv, t, s->stance_leg, &res.post);
     /* the value feedback just set (the hook above), for the step that starts */
@@ -813,7 +865,7 @@ int kick_simulate(const struct kick_params *p, const struct kick_sim_options *o,
     yv[3] = st0.dphi2;
     for (int k = 4; k < Y_WORK + s.n_slots; k++)
         yv[k] = 0.0;
-    if (o->record_samples && record(&s, tr, 0.0, 0, 0, &st0)) {
+    if (o->record_samples && record(&s, tr, 0.0, 0, 0, &st0, s.y)) {
         end_run(tr, KICK_OUTCOME_SOLVER_FAILED, 0.0, "out of memory");
         goto out;
     }
@@ -822,9 +874,17 @@ int kick_simulate(const struct kick_params *p, const struct kick_sim_options *o,
                 s.cvode_msg[0] ? s.cvode_msg : "invalid settings");
         goto out;
     }
+    /* cloned once the integrator has set y's operations (kick's own and
+     * the fused ones): its interpolant sums into this vector with them */
+    if (o->record_samples && o->sample_dt > 0.0 && !(s.dense = N_VClone(y))) {
+        end_run(tr, KICK_OUTCOME_SOLVER_FAILED, 0.0, "out of memory");
+        goto out;
+    }
     rc = run_steps(&s, &integ, y, o, tr);
 out:
     kick_integrator_free(&integ);
+    if (s.dense)
+        N_VDestroy(s.dense);
     if (y)
         N_VDestroy(y);
     SUNContext_Free(&ctx);

@@ -5,7 +5,10 @@
  * (tests/cli/bench_scipy_garcia.py, Debian's python3-scipy), in the same
  * run. Prints strikes per second both ways, the ratio (aim: >= 10x), and
  * where kick's time goes: starting the program (loading its libraries,
- * timed with `kick --version`) and the rest. kick and scipy take ROUNDS
+ * timed with `kick --version`), the trajectory rows (the same run at
+ * render.fps = 1, with a thirtieth of the rows: the difference over the
+ * rows it leaves out is what sampling and writing a row costs; aim: <=
+ * 0.25 us, issue 34) and the rest. kick and scipy take ROUNDS
  * turns, kick REPEATS runs a turn, and each side keeps its best, so a drift
  * in the machine's speed slows both alike. Prints; asserts nothing. */
 #include <math.h>
@@ -38,6 +41,22 @@ static double scipy_rate(const char *root, double *th, double *dth)
     return rate;
 }
 
+/* The rows of OUT's trajectory.csv, its header left out; -1 if unread. */
+static long trajectory_rows(const char *out)
+{
+    char csv[700];
+    snprintf(csv, sizeof csv, "%s/06-downhill/gait/trajectory.csv", out);
+    FILE *f = fopen(csv, "r");
+    if (!f)
+        return -1;
+    long rows = 0;
+    int ch;
+    while ((ch = fgetc(f)) != EOF)
+        rows += ch == '\n';
+    fclose(f);
+    return rows - 1;
+}
+
 int main(void)
 {
     const char *kick = getenv("KICK_BIN"), *root = getenv("KICK_SOURCE_ROOT");
@@ -53,8 +72,21 @@ int main(void)
                          "--set", steps, "--set", "run.duration=9000", "--set",
                          "solver.max_time=9000", NULL};
     char *const version[] = {(char *)kick, "--version", NULL};
-    double t_run = -1.0, scipy = 0.0, th = NAN, dth = NAN;
+    char *const run_fps1[] = {(char *)kick, "run", lesson, "--run", "gait", "--no-frames",
+                              "--out", out, "--set", steps, "--set", "run.duration=9000",
+                              "--set", "solver.max_time=9000", "--set", "render.fps=1", NULL};
+    double t_run = -1.0, t_fps1 = -1.0, scipy = 0.0, th = NAN, dth = NAN;
+    long rows_fps1 = -1;
     for (int round = 0; round < ROUNDS; round++) {
+        const double t1 = best_of(REPEATS, kick, run_fps1);
+        if (t1 < 0) {
+            printf("kick run at render.fps = 1 failed\n");
+            return 1;
+        }
+        if (t_fps1 < 0 || t1 < t_fps1)
+            t_fps1 = t1;
+        if (round == 0)
+            rows_fps1 = trajectory_rows(out);
         const double t = best_of(REPEATS, kick, run);
         if (t < 0) {
             printf("kick run failed\n");
@@ -75,23 +107,17 @@ int main(void)
         printf("kick --version failed\n");
         return 1;
     }
-    char csv[700];
-    snprintf(csv, sizeof csv, "%s/06-downhill/gait/trajectory.csv", out);
-    FILE *f = fopen(csv, "r");
-    long rows = -1;
-    if (f) {
-        int ch;
-        rows = 0;
-        while ((ch = fgetc(f)) != EOF)
-            rows += ch == '\n';
-        fclose(f);
-    }
+    const long rows = trajectory_rows(out);
     printf("kick run, %d strikes of Garcia's walker, CSVs written (%ld trajectory rows): "
            "%.3f s, %.0f strikes/s (best of %d)\n",
-           STRIKES, rows - 1, t_run, STRIKES / t_run, ROUNDS * REPEATS);
+           STRIKES, rows, t_run, STRIKES / t_run, ROUNDS * REPEATS);
     printf("  of that, starting kick (kick --version: loading its shared libraries) %.3f s; "
            "the run itself %.3f s, %.0f strikes/s\n",
            t_start, t_run - t_start, STRIKES / (t_run - t_start));
+    if (rows > rows_fps1 && rows_fps1 > 0)
+        printf("  the trajectory rows: at render.fps = 1 (%ld rows) the run takes %.3f s, so "
+               "sampling and writing a row costs %.2f us (aim: <= 0.25 us)\n",
+               rows_fps1, t_fps1, 1e6 * (t_run - t_fps1) / (double)(rows - rows_fps1));
     if (scipy > 0) {
         printf("scipy solve_ivp DOP853, the same %d strikes, nothing written: %.0f strikes/s "
                "(its gait: theta+ %.6f, theta'+ %.6f; Garcia: 0.20031, -0.19983)\n",

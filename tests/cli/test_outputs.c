@@ -873,6 +873,40 @@ static void sweeps_measure_the_swing_foot_s_lowest_point(void **state)
     free(csv);
 }
 
+/* issue 34: the frame clock (render.fps, render.slowdown) chooses the
+ * instants trajectory.csv shows, and nothing else: steps.csv is the same
+ * byte for byte at 30 and at 7 frames a second, and with either method
+ * (the samples come from the integrator's interpolant over the steps it
+ * takes anyway; before, each sample stopped the integrator and its root
+ * search, and the strikes moved in their last digits with the clock). */
+static void the_frame_clock_changes_no_strike(void **state)
+{
+    (void)state;
+    char lesson[512];
+    lesson_file(lesson, sizeof lesson, "clock", QUICK_WALKER "[solver]\nrtol = 1e-10\n"
+                "atol = 1e-10\n[run walk]\nsteps = 12\nduration = 60\nphi1 = 0.2\n"
+                "dphi1 = -0.2\nphi2 = 0.2\ndphi2 = 0.18\n");
+    static const char *const methods[] = {"dopri", "adams"};
+    for (int m = 0; m < 2; m++) {
+        char *csv[2];
+        static const char *const fps[] = {"30", "7"};
+        for (int k = 0; k < 2; k++) {
+            char path[700];
+            assert_int_equal(kick(NULL, NULL, "run '%s' --no-frames --set solver.method=%s "
+                                  "--set render.fps=%s --out '%s/clock-%s'", lesson,
+                                  methods[m], fps[k], tmp_root, fps[k]), 0);
+            snprintf(path, sizeof path, "%s/clock-%s/clock/walk/steps.csv", tmp_root, fps[k]);
+            csv[k] = slurp(path);
+            assert_non_null(csv[k]);
+        }
+        if (strcmp(csv[0], csv[1]))
+            fail_msg("solver.method = %s: steps.csv at 30 fps\n%s\nand at 7 fps\n%s",
+                     methods[m], csv[0], csv[1]);
+        free(csv[0]);
+        free(csv[1]);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -893,6 +927,7 @@ int main(void)
         cmocka_unit_test(summary_says_whether_the_walk_settled),
         cmocka_unit_test(sweeps_measure_whether_the_walk_settled),
         cmocka_unit_test(sweeps_measure_the_swing_foot_s_lowest_point),
+        cmocka_unit_test(the_frame_clock_changes_no_strike),
     };
     return cmocka_run_group_tests(tests, setup, teardown);
 }

@@ -298,6 +298,87 @@ static void each_strike_records_what_feedback_set(void **state)
     kick_trajectory_free(&tr);
 }
 
+/* ---- the frame clock changes no number ------------------------------------- */
+
+static void same_strike(const struct kick_strike *a, const struct kick_strike *b)
+{
+    const double x[] = {a->t, a->pre.phi1, a->pre.phi2, a->pre.dphi1, a->pre.dphi2,
+                        a->post.phi1, a->post.phi2, a->post.dphi1, a->post.dphi2,
+                        a->energy_pre, a->energy_post, a->actuator_work, a->impulse_normal,
+                        a->friction_needed, a->step_length};
+    const double y[] = {b->t, b->pre.phi1, b->pre.phi2, b->pre.dphi1, b->pre.dphi2,
+                        b->post.phi1, b->post.phi2, b->post.dphi1, b->post.dphi2,
+                        b->energy_pre, b->energy_post, b->actuator_work, b->impulse_normal,
+                        b->friction_needed, b->step_length};
+    for (size_t i = 0; i < sizeof x / sizeof x[0]; i++)
+        if (memcmp(&x[i], &y[i], sizeof x[i]))
+            fail_msg("strike %d, number %zu: %.17g against %.17g", a->step, i, x[i], y[i]);
+}
+
+/* The samples come from the integrator's interpolant over the steps it
+ * takes anyway (issue 34), so the frame clock chooses only where a run is
+ * looked at: the strikes, the end and the integrator's work are those of
+ * the unsampled run (a sweep's, a fixpoint search's) to the last bit, for
+ * either method, and a sample at an instant two frame clocks share is the
+ * same in both (1/30 s is 4 x 1/120 s exactly, so every fourth tick of
+ * the one is a tick of the other). Before, each sample was a tout of the
+ * integrator's, whose root search then stopped there too: the strikes
+ * moved in their last bits with the frame clock (and steps.csv with
+ * render.fps). */
+static void the_frame_clock_moves_no_strike(void **state)
+{
+    (void)state;
+    for (int w = 0; w < 2; w++)
+        for (int m = 0; m < 2; m++) {
+            struct kick_params p;
+            if (w == 0) {
+                simplest_walker(&p);
+                p.solver.rtol = p.solver.atol = 1e-10;
+            } else {
+                lesson4_gait(&p); /* a pulse: restarts at its ends, on the frame clock or not */
+            }
+            p.solver.method = m ? KICK_METHOD_ADAMS : KICK_METHOD_DOPRI;
+            struct kick_trajectory none, fine, coarse;
+            simulate(&p, 0.0, &none);
+            simulate(&p, 1.0 / 120.0, &fine);
+            simulate(&p, 1.0 / 30.0, &coarse);
+            print_message("walk %d, %s: %zu strikes, %s; %zu and %zu samples\n", w,
+                          m ? "adams" : "dopri", none.n_strikes, none.reason, fine.n_samples,
+                          coarse.n_samples);
+            assert_true(none.n_strikes >= 3);
+            const struct kick_trajectory *tr[2] = {&fine, &coarse};
+            for (int k = 0; k < 2; k++) {
+                assert_int_equal(tr[k]->n_strikes, none.n_strikes);
+                for (size_t i = 0; i < none.n_strikes; i++)
+                    same_strike(&none.strikes[i], &tr[k]->strikes[i]);
+                assert_int_equal(tr[k]->outcome, none.outcome);
+                assert_true(tr[k]->t_end == none.t_end);
+                assert_true(tr[k]->cvode_steps == none.cvode_steps);
+                assert_true(tr[k]->foot_clearance_min == none.foot_clearance_min);
+            }
+            size_t matched = 0;
+            for (size_t i = 0, j = 0; i < coarse.n_samples; i++) {
+                const struct kick_sample *c = &coarse.samples[i];
+                if (c->tick < 0)
+                    continue;
+                while (j < fine.n_samples && fine.samples[j].tick != 4 * c->tick)
+                    j++;
+                assert_true(j < fine.n_samples);
+                const struct kick_sample *f = &fine.samples[j];
+                if (f->t != c->t || f->phi1 != c->phi1 || f->phi2 != c->phi2
+                    || f->dphi1 != c->dphi1 || f->dphi2 != c->dphi2 || f->energy != c->energy
+                    || f->work != c->work)
+                    fail_msg("tick %ld at %.17g s: phi1 %.17g against %.17g", c->tick, c->t,
+                             c->phi1, f->phi1);
+                matched++;
+            }
+            assert_true(matched > 10);
+            kick_trajectory_free(&none);
+            kick_trajectory_free(&fine);
+            kick_trajectory_free(&coarse);
+        }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -308,6 +389,7 @@ int main(void)
         cmocka_unit_test(foot_clearance_min_is_the_lowest_point_of_the_swing),
         cmocka_unit_test(every_drive_s_work_is_on_record),
         cmocka_unit_test(each_strike_records_what_feedback_set),
+        cmocka_unit_test(the_frame_clock_moves_no_strike),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

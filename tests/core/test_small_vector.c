@@ -325,7 +325,7 @@ static long toy_run_n(enum kick_method method, int weights, int extra, sunrealty
     struct kick_integrator it;
     assert_int_equal(kick_integrator_create(&it, method, ctx, y, &pb), 0);
     double t = 0.0;
-    assert_int_equal(kick_integrator_step(&it, 20.0, y, &t), KICK_INTEGRATE_REACHED);
+    assert_int_equal(kick_integrator_step(&it, 20.0, y, &t, 0), KICK_INTEGRATE_REACHED);
     long steps, rhs, roots;
     kick_integrator_stats(&it, &steps, &rhs, &roots);
     memcpy(y_end, NV_DATA_S(y), (size_t)n * sizeof *y_end);
