@@ -41,6 +41,22 @@ static double scipy_rate(const char *root, double *th, double *dth)
     return rate;
 }
 
+/* The least CPU time (user and system) of REPEATS runs of KICK with ARGV,
+ * or -1 when one fails: the row cost is a small difference of two runs, and
+ * CPU time drifts less with the machine's load than wall time does. */
+static double best_cpu(int repeats, const char *kick, char *const argv[])
+{
+    double best = -1.0;
+    for (int i = 0; i < repeats; i++) {
+        double cpu = 0.0;
+        if (timed_cpu(kick, argv, &cpu) < 0)
+            return -1.0;
+        if (best < 0 || cpu < best)
+            best = cpu;
+    }
+    return best;
+}
+
 /* The rows of OUT's trajectory.csv, its header left out; -1 if unread. */
 static long trajectory_rows(const char *out)
 {
@@ -75,18 +91,25 @@ int main(void)
     char *const run_fps1[] = {(char *)kick, "run", lesson, "--run", "gait", "--no-frames",
                               "--out", out, "--set", steps, "--set", "run.duration=9000",
                               "--set", "solver.max_time=9000", "--set", "render.fps=1", NULL};
-    double t_run = -1.0, t_fps1 = -1.0, scipy = 0.0, th = NAN, dth = NAN;
+    double t_run = -1.0, cpu_fps1 = -1.0, cpu_run = -1.0, scipy = 0.0, th = NAN, dth = NAN;
     long rows_fps1 = -1;
     for (int round = 0; round < ROUNDS; round++) {
-        const double t1 = best_of(REPEATS, kick, run_fps1);
-        if (t1 < 0) {
+        const double c1 = best_cpu(REPEATS, kick, run_fps1);
+        if (c1 < 0) {
             printf("kick run at render.fps = 1 failed\n");
             return 1;
         }
-        if (t_fps1 < 0 || t1 < t_fps1)
-            t_fps1 = t1;
+        if (cpu_fps1 < 0 || c1 < cpu_fps1)
+            cpu_fps1 = c1;
         if (round == 0)
             rows_fps1 = trajectory_rows(out);
+        const double c30 = best_cpu(REPEATS, kick, run);
+        if (c30 < 0) {
+            printf("kick run failed\n");
+            return 1;
+        }
+        if (cpu_run < 0 || c30 < cpu_run)
+            cpu_run = c30;
         const double t = best_of(REPEATS, kick, run);
         if (t < 0) {
             printf("kick run failed\n");
@@ -115,9 +138,10 @@ int main(void)
            "the run itself %.3f s, %.0f strikes/s\n",
            t_start, t_run - t_start, STRIKES / (t_run - t_start));
     if (rows > rows_fps1 && rows_fps1 > 0)
-        printf("  the trajectory rows: at render.fps = 1 (%ld rows) the run takes %.3f s, so "
-               "sampling and writing a row costs %.2f us (aim: <= 0.25 us)\n",
-               rows_fps1, t_fps1, 1e6 * (t_run - t_fps1) / (double)(rows - rows_fps1));
+        printf("  the trajectory rows, in CPU time: the run takes %.3f s, at render.fps = 1 "
+               "(%ld rows) %.3f s, so sampling and writing a row costs %.2f us "
+               "(aim: <= 0.25 us)\n", cpu_run, rows_fps1, cpu_fps1,
+               1e6 * (cpu_run - cpu_fps1) / (double)(rows - rows_fps1));
     if (scipy > 0) {
         printf("scipy solve_ivp DOP853, the same %d strikes, nothing written: %.0f strikes/s "
                "(its gait: theta+ %.6f, theta'+ %.6f; Garcia: 0.20031, -0.19983)\n",
