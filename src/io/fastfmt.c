@@ -139,7 +139,7 @@ size_t kick_fmt_g12(double x, char *buf)
     } else {
         /* 0.000ddd: -e - 1 zeros after the point (at most 3) */
         char *o = buf + len;
-        memcpy(o, "0.000000", 8);
+        memcpy(o, "0.000000", sizeof "0.000000"); /* its NUL too: overwritten next */
         memcpy(o + 1 - e, d, 16);
         len += (size_t)(1 - e + nd);
     }
