@@ -57,6 +57,8 @@ static void edit_first_row(const char *path, int col, const char *value)
         at = strchr(at, ',') + 1;
     const size_t old = strcspn(at, ",\n");
     char *edited = malloc(strlen(text) + strlen(value) + 1);
+    if (!edited)
+        abort(); /* for gcc -O2: cmocka's asserts are not noreturn */
     sprintf(edited, "%.*s%s%s", (int)(at - text), text, value, at + old);
     write_file(path, edited);
     free(edited);

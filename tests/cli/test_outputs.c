@@ -808,6 +808,8 @@ static void sweeps_measure_whether_the_walk_settled(void **state)
     char *text = slurp(src);
     assert_non_null(text);
     char *with = malloc(strlen(text) + 200);
+    if (!with)
+        abort(); /* for gcc -O2: cmocka's asserts are not noreturn */
     sprintf(with, "%s[sweep]\nx = actuation.delay 0.3 0.6 2\nstart = initial\n"
                   "measure = settled steps\n", text);
     lesson_file(lesson, sizeof lesson, "settle-sweep", with);
@@ -842,6 +844,8 @@ static void sweeps_measure_the_swing_foot_s_lowest_point(void **state)
     char *text = slurp(src);
     assert_non_null(text);
     char *with = malloc(strlen(text) + 200);
+    if (!with)
+        abort(); /* for gcc -O2: cmocka's asserts are not noreturn */
     sprintf(with, "%s[sweep]\nrun = pushed_off\nx = actuation.amplitude -0.06 -0.02 3\n"
                   "start = initial\nmeasure = foot_clearance_min steps\n", text);
     lesson_file(lesson, sizeof lesson, "clearance", with);

@@ -741,9 +741,15 @@ def test_the_video_plays_with_the_same_controls_when_kick_made_one(c):
     speed = (s["t"] - 3.5 / 30) / (time.time() - t0)
     check(s["playing"] == "1" and 0.7 < speed < 1.4,
           "the video advanced %.2f s a second at 1.25x: %r" % (speed, s))
-    check(abs(s["frame"] - s["t"] * 30) <= 2, "the frame counter is not the video's: %r" % s)
+    # While it plays the counter follows the video on the page's animation frames, so it
+    # may trail the video's clock by the frames a busy machine delays them (never leads it);
+    # paused, it shows exactly the frame of the video's time.
+    lag = s["t"] * 30 - s["frame"]
+    check(-1 < lag <= 9, "the frame counter is not the video's: %r" % s)
     b.key("k")
     check(b.until("document.querySelector('#player video').paused"), "k did not pause the video")
+    s = video_state(b)
+    check(s["frame"] == int(s["t"] * 30), "paused, the frame counter is not the video's: %r" % s)
     band_and_screen(c, b, "video.png", 1280, 720, False,
                     "document.querySelector('#player video').readyState >= 2")
     b.key("End")
