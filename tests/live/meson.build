@@ -10,6 +10,9 @@ musl_math = custom_target('musl-math', output : 'libkick-musl-math.so',
   command : [files('musl_math.sh'), musl_libc, '@OUTPUT@'])
 live_env = environment({'KICK_SOURCE_ROOT' : meson.project_source_root(),
                         'KICK_BIN' : kick.full_path(), 'KICK_JS' : kick_js,
-                        'KICK_MUSL_MATH' : musl_math.full_path()})
+                        'KICK_MUSL_MATH' : musl_math.full_path(),
+                        'KICK_LIVE_JS' : kick_live_js})
 test('live_same_numbers', import('python').find_installation(), args : [files('same_numbers.py')],
   env : live_env, suite : 'live', timeout : 600, depends : [kick, web_build, musl_math])
+test('live_api', import('python').find_installation(), args : [files('live_api.py')],
+  env : live_env, suite : 'live', timeout : 120, depends : [kick, web_build, musl_math])
