@@ -39,6 +39,10 @@ conf = configuration_data()
 conf.set_quoted('KICK_VERSION', meson.project_version())
 conf.set_quoted('KICK_SOURCE_ROOT', meson.project_source_root())
 conf.set10('KICK_HAVE_LAPACKE', lapacke_dep.found())
+# the live panel's module, which kick run copies beside the lesson pages
+# (io/page_live.c): the WebAssembly build's, made with -Dlive=enabled
+conf.set_quoted('KICK_LIVE_BUNDLE', get_option('live').enabled() and host_machine.system() != 'emscripten'
+                ? meson.project_build_root() / 'wasm' / 'web' / 'kick-live.js' : '')
 
 core_src = []
 inc = include_directories('src')

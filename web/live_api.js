@@ -14,6 +14,9 @@
 //   await kick.results(lessonText, runName[, {name}])
 //     -> {summary, summaryText, steps: {columns, rows}, stepsText} or {errors}
 //   await kick.check(lessonText[, {name}]) -> {errors: [...]} (empty: good)
+//   await kick.edit(lessonText, edits) -> {text}: the text edited as the
+//     overrides EDITS (`[RUN.]SECTION.KEY=VALUE`, a suggested edit's) say,
+//     or {errors: [{line: 0, message}]}
 //
 // name is the lesson's file name (default "lesson.lesson"): the messages
 // start with it and summary.txt's `lesson` key gives it, as the command line
@@ -98,6 +101,15 @@
     const r = await results(lessonText, runName, opts);
     return r.errors ? {errors: r.errors} : r.summary;
   }
+  // the lesson's text edited as the overrides say ([RUN.]SECTION.KEY=VALUE,
+  // a suggested edit's), by kick's C (lesson/edit.c): {text} or {errors}
+  async function edit(lessonText, edits) {
+    const M = await instance();
+    const at = M.ccall('kick_live_edit', 'number', ['string', 'string'],
+      [String(lessonText), [].concat(edits).join('\n')]);
+    if (!at) return {errors: [{line: 0, message: M.ccall('kick_live_messages', 'string', [], [])}]};
+    return {text: M.UTF8ToString(at)};
+  }
   async function check(lessonText, opts) {
     const M = await instance();
     const name = nameOf(opts);
@@ -105,7 +117,7 @@
     return {errors: rc > 0 ? parseMessages(name, messages) : []};
   }
 
-  const api = {run, results, check, parseSummary, parseCsv, ready: () => instance().then(() => api)};
+  const api = {run, results, check, edit, parseSummary, parseCsv, ready: () => instance().then(() => api)};
   if (typeof window !== 'undefined') window.kick = api;
   else if (typeof self !== 'undefined') self.kick = api;
   if (typeof module === 'object' && module.exports) module.exports = api;

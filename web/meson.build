@@ -11,9 +11,9 @@ if web_target
     name_suffix : 'js', link_depends : files('live_api.js'),
     link_args : ['-sMODULARIZE=1', '-sEXPORT_NAME=KickLive', '-sSINGLE_FILE=1',
                  '-sENVIRONMENT=web,worker,node', '-sALLOW_MEMORY_GROWTH=1',
-                 '-sFILESYSTEM=1', '--no-entry',
-                 '-sEXPORTED_FUNCTIONS=[_kick_live_run,_kick_live_messages]',
-                 '-sEXPORTED_RUNTIME_METHODS=[ccall,FS]',
+                 '-sFILESYSTEM=1', '--no-entry', '-O3', '-sINITIAL_MEMORY=67108864',
+                 '-sEXPORTED_FUNCTIONS=[_kick_live_run,_kick_live_edit,_kick_live_messages]',
+                 '-sEXPORTED_RUNTIME_METHODS=[ccall,FS,UTF8ToString]',
                  '--extern-post-js', meson.current_source_dir() / 'live_api.js'])
   subdir_done()
 endif

@@ -90,6 +90,33 @@ static int simulate(const struct kick_lesson *L, const struct kick_run *r, const
     return rc;
 }
 
+const char *kick_live_edit(const char *text, const char *edits)
+{
+    static char *edited;
+    free(edited);
+    edited = NULL;
+    say("%s%s%s", "", "", "");
+    enum { MAX = KICK_TRY_MAX_EDITS * 4 };
+    const char *list[MAX];
+    char *copy = strdup(edits), *next = copy;
+    size_t n = 0;
+    while (next && n < MAX) {
+        list[n++] = next;
+        next = strchr(next, '\n');
+        if (next)
+            *next++ = '\0';
+    }
+    char err[512];
+    if (!copy)
+        say("out of memory%s%s%s", "", "", "");
+    else if (next)
+        say("too many edits at once (at most %s)%s%s", "32", "", "");
+    else if ((edited = kick_lesson_edit_text(text, list, n, err, sizeof err)) == NULL)
+        say("%s%s%s", err, "", "");
+    free(copy);
+    return edited;
+}
+
 int kick_live_run(const char *name, const char *text, const char *run, const char *dir)
 {
     say("%s%s%s", "", "", "");

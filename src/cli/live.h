@@ -22,7 +22,14 @@
  *        kick_live_messages() says why, as one line. */
 int kick_live_run(const char *name, const char *text, const char *run, const char *dir);
 
-/* The messages of the last kick_live_run ("" after a good one). */
+/* TEXT edited as the overrides in EDITS (`[RUN.]SECTION.KEY=VALUE`, one a
+ * line: a suggested edit's) say, by kick_lesson_edit_text: the new text,
+ * kept until the next call; NULL when an edit cannot be made, and then
+ * kick_live_messages() says why. */
+const char *kick_live_edit(const char *text, const char *edits);
+
+/* The messages of the last kick_live_run or kick_live_edit ("" after a
+ * good one). */
 const char *kick_live_messages(void);
 
 #endif

@@ -8,12 +8,13 @@
 # as text so a page needs nothing of the source tree.
 page_assets = custom_target('page_assets',
   input : files('embed_text.py', '../../assets/page/page.css',
-                '../../assets/page/player.html', '../../assets/page/page.js'),
+                '../../assets/page/player.html', '../../assets/page/page.js',
+                '../../assets/page/live.js'),
   output : 'page_assets.c',
   command : [import('python').find_installation(), '@INPUT0@', '@OUTPUT@',
              'kick_page_css=@INPUT1@', 'kick_page_player_html=@INPUT2@',
-             'kick_page_js=@INPUT3@'])
+             'kick_page_js=@INPUT3@', 'kick_page_live_js=@INPUT4@'])
 
 io_src = files('digest.c', 'fastfmt.c', 'html.c', 'lesson_file.c', 'markdown.c', 'outdir.c', 'page.c', 'page_file.c',
-                  'page_index.c', 'paths.c', 'results.c', 'sweep_files.c')
+                  'page_index.c', 'page_live.c', 'paths.c', 'results.c', 'sweep_files.c')
 io_src += page_assets

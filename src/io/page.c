@@ -838,6 +838,67 @@ static void write_tries(FILE *f, const struct kick_lesson *L)
     fputs("</ul>\n</section>\n", f);
 }
 
+/* The live panel (assets/page/live.js, docs/live.md): the lesson's text in
+ * an editor, kick's parser and simulator run in the page by kick-live.js,
+ * which kick writes beside the lesson pages (io/page_live.c). Without
+ * JavaScript, or without kick-live.js, the panel stays hidden and says why;
+ * the pictures kick made are on the page either way. */
+static void write_live(FILE *f, const struct page_lesson *pl)
+{
+    const struct kick_lesson *L = pl->L;
+    const struct page_run *pr = poster_run(pl);
+    fputs("<section class=\"live\" id=\"live\" data-state=\"off\" aria-label=\"Live\">\n"
+          "<h2>Edit it and run it here</h2>\n"
+          "<p class=\"live-off\">The live panel is off: it needs JavaScript, which this "
+          "browser does not run for this page. The pictures and numbers on the page are those "
+          "kick made.</p>\n"
+          "<div class=\"live-panel\" hidden>\n"
+          "<p>Edit the lesson below: kick checks it as you type and runs the chosen run again "
+          "on every edit it can read, here in the browser (nothing is sent anywhere).</p>\n"
+          "<div class=\"live-bar\"><label>Run <select class=\"live-run\">", f);
+    for (size_t i = 0; i < L->n_runs; i++) {
+        const char *name = L->runs[i].name;
+        fputs("<option value=\"", f);
+        kick_html_text(f, name);
+        fputs(pr && !strcmp(pr->name, name) ? "\" selected>" : "\">", f);
+        kick_html_text(f, name);
+        fputs("</option>", f);
+    }
+    fputs("</select></label>\n<button type=\"button\" class=\"live-reset\">Reset to the lesson"
+          "</button>\n<button type=\"button\" class=\"live-download\">Download the lesson</button>\n"
+          "<span class=\"live-status\" aria-live=\"polite\"></span></div>\n", f);
+    if (L->n_tries) {
+        fputs("<div class=\"live-tries\" role=\"group\" aria-label=\"Suggested edits\">", f);
+        for (size_t k = 0; k < L->n_tries; k++) {
+            const struct kick_try *t = &L->tries[k];
+            fputs("<button type=\"button\" class=\"live-try\" data-edits=\"", f);
+            for (size_t i = 0; i < t->n_edits; i++) {
+                if (i)
+                    fputs("&#10;", f);
+                kick_html_text(f, t->edit[i]);
+            }
+            fputs("\">", f);
+            kick_html_text(f, t->text);
+            fputs("</button>", f);
+        }
+        fputs("</div>\n", f);
+    }
+    /* the parser drops one line end right after <textarea>: this one */
+    fputs("<div class=\"live-editor\"><pre class=\"live-marks\" aria-hidden=\"true\"></pre>"
+          "<textarea class=\"live-text\" spellcheck=\"false\" wrap=\"off\" autocomplete=\"off\" "
+          "autocapitalize=\"off\" aria-label=\"The lesson file\" data-name=\"", f);
+    kick_html_text(f, base_name(L->path));
+    fputs("\">\n", f);
+    kick_html_text_n(f, L->text, L->text_len);
+    fputs("</textarea></div>\n<ul class=\"live-errors\" hidden></ul>\n"
+          "<div class=\"live-results\">\n<div><h3>Summary</h3><div class=\"live-summary\"></div>"
+          "<details><summary>Every line of summary.txt</summary><div class=\"live-all\"></div>"
+          "</details></div>\n<div><h3>Steps</h3><div class=\"live-steps\"></div></div>\n</div>\n"
+          "<p class=\"live-downloads\"><button type=\"button\" class=\"live-summary-csv\">Download "
+          "summary.txt</button> <button type=\"button\" class=\"live-steps-csv\">Download "
+          "steps.csv</button></p>\n</div>\n</section>\n", f);
+}
+
 static void write_lesson_page(FILE *f, const struct page_lesson *pl)
 {
     const struct kick_lesson *L = pl->L;
@@ -894,6 +955,7 @@ static void write_lesson_page(FILE *f, const struct page_lesson *pl)
     }
 
     write_tries(f, L);
+    write_live(f, pl);
     if (pl->answers) {
         fputs("<section class=\"answers\" id=\"answers\">\n<h2>Answers</h2>\n"
               "<details>\n<summary><span class=\"when-closed\">Show answers</span>"
@@ -935,7 +997,8 @@ static void write_lesson_page(FILE *f, const struct page_lesson *pl)
     kick_html_text(f, base_name(L->path));
     fputs("</code>. Run it again to bring this page up to date.</footer>\n", f);
     write_data(f, pl);
-    fprintf(f, "<script>\n%s</script>\n</body>\n</html>\n", kick_page_js);
+    fprintf(f, "<script>\n%s</script>\n<script src=\"../" KICK_PAGE_LIVE_NAME "\"></script>\n"
+               "<script>\n%s</script>\n</body>\n</html>\n", kick_page_js, kick_page_live_js);
 }
 
 int kick_page_write_lesson(const char *out_root, const struct kick_lesson *L,

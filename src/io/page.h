@@ -39,6 +39,15 @@ int kick_page_write_lesson(const char *out_root, const struct kick_lesson *L,
  * message. */
 int kick_page_write_index(const char *out_root, char *err, size_t errlen);
 
+#define KICK_PAGE_LIVE_NAME "kick-live.js" /* OUT's copy of the live panel's module */
+
+/* Writes OUT/kick-live.js, the module the pages' live panel runs (kick's
+ * WebAssembly build, docs/live.md), when this kick was built with
+ * -Dlive=enabled and it differs from the one there; nothing otherwise (the
+ * pages then say that their live panel is off, and why). The index calls
+ * it. Returns 0, or -1 with a message. */
+int kick_page_write_live(const char *out_root, char *err, size_t errlen);
+
 /* What `kick run` calls after it wrote a lesson's pictures: both pages,
  * when any of the N runs it made asked for pictures (render.pictures not
  * empty); otherwise only a page that is already there, as kick_page_refresh

@@ -8,5 +8,6 @@
 extern const char kick_page_css[];         /* assets/page/page.css */
 extern const char kick_page_player_html[]; /* assets/page/player.html */
 extern const char kick_page_js[];          /* assets/page/page.js */
+extern const char kick_page_live_js[];     /* assets/page/live.js: the live panel */
 
 #endif

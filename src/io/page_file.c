@@ -68,12 +68,19 @@ int kick_page_lesson_dir(const char *out_root, const char *stem, char *err, size
 int kick_page_file_begin(int dirfd, const char *shown, struct kick_page_file *pf, char *err,
                          size_t errlen)
 {
+    return kick_page_file_begin_as(dirfd, KICK_PAGE_NAME, shown, pf, err, errlen);
+}
+
+int kick_page_file_begin_as(int dirfd, const char *name, const char *shown,
+                            struct kick_page_file *pf, char *err, size_t errlen)
+{
     pf->dirfd = dirfd;
+    pf->name = name;
     pf->f = NULL;
     snprintf(pf->shown, sizeof pf->shown, "%s", shown);
     int fd = -1;
     for (int attempt = 0; attempt < 100 && fd < 0; attempt++) {
-        snprintf(pf->tmp, sizeof pf->tmp, ".%s.tmp-%ld-%d", KICK_PAGE_NAME, (long)getpid(), attempt);
+        snprintf(pf->tmp, sizeof pf->tmp, ".%s.tmp-%ld-%d", name, (long)getpid(), attempt);
         fd = openat(dirfd, pf->tmp, O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0666);
         if (fd < 0 && errno != EEXIST)
             break;
@@ -102,7 +109,7 @@ int kick_page_file_commit(struct kick_page_file *pf, char *err, size_t errlen)
         close(pf->dirfd);
         return -1;
     }
-    if (renameat(pf->dirfd, pf->tmp, pf->dirfd, KICK_PAGE_NAME)) {
+    if (renameat(pf->dirfd, pf->tmp, pf->dirfd, pf->name)) {
         snprintf(err, errlen, "%s: cannot put the page in place: %s", pf->shown, strerror(errno));
         unlinkat(pf->dirfd, pf->tmp, 0);
         close(pf->dirfd);

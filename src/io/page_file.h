@@ -34,6 +34,7 @@ int kick_page_lesson_dir(const char *out_root, const char *stem, char *err, size
 /* A page being written: a temporary file beside its final name. */
 struct kick_page_file {
     int dirfd;                 /* the folder that holds the page (owned) */
+    const char *name;          /* its final name (KICK_PAGE_NAME, or _begin_as's) */
     char tmp[64];              /* the temporary file's name in it */
     FILE *f;                   /* open on the temporary file */
     char shown[KICK_PATH_MAX]; /* the final path, for messages */
@@ -43,6 +44,10 @@ struct kick_page_file {
  * here on failure). SHOWN names the page in messages. 0, or -1. */
 int kick_page_file_begin(int dirfd, const char *shown, struct kick_page_file *pf, char *err,
                          size_t errlen);
+
+/* The same for the file NAME (a constant string) in DIRFD. */
+int kick_page_file_begin_as(int dirfd, const char *name, const char *shown,
+                            struct kick_page_file *pf, char *err, size_t errlen);
 
 /* Closes the temporary file and renames it over the page. 0, or -1 with a
  * message (the temporary file is removed, the earlier page stays). */

@@ -189,5 +189,5 @@ int kick_page_write_index(const char *out_root, char *err, size_t errlen)
         free(es[i].goal);
     }
     free(es);
-    return rc;
+    return rc == 0 ? kick_page_write_live(out_root, err, errlen) : rc;
 }

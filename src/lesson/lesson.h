@@ -231,6 +231,17 @@ int kick_lesson_load_text(const char *name, const char *text, size_t n,
                           struct kick_lesson *out, struct kick_diags *diags);
 void kick_lesson_free(struct kick_lesson *l);
 
+/* TEXT, a lesson, edited so that it says what the overrides EDITS[0..n)
+ * (`[RUN.]SECTION.KEY=VALUE`, as a kick_try's or --set's) do when
+ * kick_lesson_load_with applies them: in each [run NAME] section they are
+ * for, the line that sets SECTION.KEY (KEY for the run's own keys) gets the
+ * value, its comment kept; one without it gets the line after its last. A
+ * new string (free it), or NULL with a message in err (an edit of another
+ * form, a run the text has no section for). The values are not checked:
+ * reading the new text does that. For kick live's try buttons (edit.c). */
+char *kick_lesson_edit_text(const char *text, const char *const *edits, size_t n, char *err,
+                            size_t errlen);
+
 /* The run called NAME, or NULL. */
 const struct kick_run *kick_lesson_find_run(const struct kick_lesson *l,
                                             const char *name);

@@ -1,7 +1,8 @@
 # tests for lesson: the key table, good lessons and file-level problems, and
 # every bad lesson in bad/ (each announces its diagnostics in `; expect:` lines),
-# and the reader of whole numbers (lesson/integer.h).
-foreach t : ['keys', 'lesson', 'bad_lessons', 'integer']
+# the reader of whole numbers (lesson/integer.h), and kick live's edits of a
+# lesson's text (lesson/edit.c) against the same edits as overrides.
+foreach t : ['keys', 'lesson', 'bad_lessons', 'integer', 'edit']
   exe = executable('test_lesson_' + t, 'test_' + t + '.c',
     dependencies : [kickio_dep, cmocka_dep])
   test('lesson_' + t, exe, env : test_env, suite : 'lesson')

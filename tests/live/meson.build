@@ -16,3 +16,6 @@ test('live_same_numbers', import('python').find_installation(), args : [files('s
   env : live_env, suite : 'live', timeout : 600, depends : [kick, web_build, musl_math])
 test('live_api', import('python').find_installation(), args : [files('live_api.py')],
   env : live_env, suite : 'live', timeout : 120, depends : [kick, web_build, musl_math])
+# the live panel in Debian's headless chromium (skipped without it)
+test('live_page', import('python').find_installation(), args : [files('test_live_page.py')],
+  env : live_env, suite : 'live', timeout : 300, depends : [kick, web_build])

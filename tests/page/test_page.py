@@ -291,8 +291,11 @@ def test_title_goal_and_notes_are_text_not_markup(c):
     check(b.js("document.title") == TITLE, "the document title is not the lesson's title")
     check(b.js("typeof window.kickPwned") == "undefined",
           "a script from the lesson file ran: kickPwned = %r" % b.js("window.kickPwned"))
-    check(b.js("document.querySelectorAll('script').length") == 2,
-          "the page has other scripts than its data and its player")
+    # its data, its player, and the live panel: kick-live.js and its script
+    check(b.js("document.querySelectorAll('script').length") == 4
+          and b.js("[...document.querySelectorAll('script[src]')].map(s => s.getAttribute('src'))")
+          == ["../kick-live.js"],
+          "the page has other scripts than its data, its player and its live panel")
     check(b.js("document.querySelectorAll('img[src=\"x\"], b, textarea').length") == 0,
           "markup from the lesson file became elements")
     goal = b.js("document.querySelector('.goal').textContent")
@@ -470,8 +473,10 @@ def test_the_page_loads_nothing_from_the_network(c):
     urls = [e["params"]["request"]["url"] for e in b.events
             if e.get("method") == "Network.requestWillBeSent"]
     check(urls, "no request was seen at all (the check itself is broken)")
-    bad = [u for u in urls if not u.startswith("file://")]
-    check(not bad, "requests that are not file://: %r" % bad)
+    # data: is the page's own memory: the live panel's kick-live.js carries
+    # its wasm so, and emscripten reads it back with fetch()
+    bad = [u[:80] for u in urls if not u.startswith(("file://", "data:"))]
+    check(not bad, "requests that are neither file:// nor data: %r" % bad)
 
 
 def state(b):
