@@ -19,3 +19,5 @@ test('live_api', import('python').find_installation(), args : [files('live_api.p
 # the live panel in Debian's headless chromium (skipped without it)
 test('live_page', import('python').find_installation(), args : [files('test_live_page.py')],
   env : live_env, suite : 'live', timeout : 300, depends : [kick, web_build])
+benchmark('live_speed', import('python').find_installation(), args : [files('bench_live.py')],
+  env : live_env, suite : 'live', timeout : 300, depends : [kick, web_build])
