@@ -124,8 +124,9 @@
     allEl.appendChild(table(['key', 'value'], Object.keys(s).map(function (k) { return [k, s[k]]; }), 'kv'));
     stepsEl.textContent = '';
     stepsEl.appendChild(table(r.steps.columns, r.steps.rows, 'steps'));
-    status.textContent = s.steps + (s.steps === 1 ? ' step' : ' steps') + ', ' + s.distance +
-      ' m in ' + s.t_end + ' s: ' + s.reason;
+    /* summary.txt's keys as they are (in the lesson's own units) */
+    status.textContent = s.steps + (s.steps === 1 ? ' step' : ' steps') + ', distance ' +
+      s.distance + ', t_end ' + s.t_end + ': ' + s.reason;
   }
 
   function download(data, file, type) {
