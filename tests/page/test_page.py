@@ -296,8 +296,11 @@ def test_title_goal_and_notes_are_text_not_markup(c):
           and b.js("[...document.querySelectorAll('script[src]')].map(s => s.getAttribute('src'))")
           == ["../kick-live.js"],
           "the page has other scripts than its data, its player and its live panel")
-    check(b.js("document.querySelectorAll('img[src=\"x\"], b, textarea').length") == 0,
-          "markup from the lesson file became elements")
+    check(b.js("document.querySelectorAll('img[src=\"x\"], b, textarea:not(.live-text)').length")
+          == 0, "markup from the lesson file became elements")
+    # the live panel's editor holds the lesson file's text, whatever markup it has
+    check(b.js("[...document.querySelectorAll('textarea.live-text')].map(t => t.value)")
+          == [open(c.lesson).read()], "the live panel's editor does not hold the lesson file")
     goal = b.js("document.querySelector('.goal').textContent")
     check("<b>Not bold</b>" in goal, "the goal's markup is not shown as text: %r" % goal)
     check(b.js("document.querySelector('.goal code').textContent") == "walks",
