@@ -166,9 +166,10 @@
     P("render", "view", CHOICE, render.view, CHOICE, 0, 0, "follow | fixed", "follow", "",      \
       "follow: the camera follows the walker smoothly; fixed: it stands still, the whole "      \
       "path in view")                                                                           \
-    P("render", "axes", CHOICE, render.axes, CHOICE, 0, 0, "own | shared", "own", "",           \
-      "side-by-side slides: own: each run's plots fit its own ranges; shared: one range for "  \
-      "all runs")                                                                               \
+    P("render", "axes", CHOICE, render.axes, CHOICE, 0, 0, "own | time | shared", "time", "",   \
+      "side-by-side slides: own: each run's plots fit its own ranges; time: their own ranges "  \
+      "but one time axis (a run that shows only its last steps keeps its window); shared: one " \
+      "range for all runs")                                                                     \
     P("render", "units", CHOICE, render.units, CHOICE, 0, 0, "auto | SI | scaled", "auto", "",  \
       "the numbers on the slides, posters, energy pictures, fixpoint.png and the lesson page "  \
       "in SI or in scaled units (time in sqrt(l/g), lengths in l, rates in sqrt(g/l), speeds "  \

@@ -15,6 +15,7 @@ void kick_curve_point(enum kick_curve k, const struct kick_sample *s, double *x,
     case KICK_CURVE_ANGLE2: *x = s->t; *y = s->phi2; break;
     case KICK_CURVE_LENGTH_A: *x = s->t; *y = s->stance_leg == 1 ? s->l2 : s->l1; break;
     case KICK_CURVE_LENGTH_B: *x = s->t; *y = s->stance_leg == 1 ? s->l1 : s->l2; break;
+    case KICK_CURVE_FOOT: *x = s->t; *y = s->foot_y; break;
     }
 }
 
@@ -62,6 +63,11 @@ static void tangent(enum kick_curve k, const struct kick_sample *s, size_t n, si
     case KICK_CURVE_ANGLE2: *mx = 1; *my = s[i].dphi2; break;
     case KICK_CURVE_LENGTH_A: *mx = 1; *my = s[i].stance_leg == 1 ? s[i].dl2 : s[i].dl1; break;
     case KICK_CURVE_LENGTH_B: *mx = 1; *my = s[i].stance_leg == 1 ? s[i].dl1 : s[i].dl2; break;
+    case KICK_CURVE_FOOT: /* d/dt of l1 cos phi1 - l2 cos phi2 (the stance foot at y = 0) */
+        *mx = 1;
+        *my = s[i].dl1 * cos(s[i].phi1) - s[i].l1 * sin(s[i].phi1) * s[i].dphi1 -
+              s[i].dl2 * cos(s[i].phi2) + s[i].l2 * sin(s[i].phi2) * s[i].dphi2;
+        break;
     }
 }
 

@@ -18,7 +18,8 @@ enum kick_curve {
     KICK_CURVE_ANGLE1, /* (t, phi1) */
     KICK_CURVE_ANGLE2, /* (t, phi2) */
     KICK_CURVE_LENGTH_A, /* (t, length of physical leg A, stance_leg 0) */
-    KICK_CURVE_LENGTH_B  /* (t, length of physical leg B) */
+    KICK_CURVE_LENGTH_B, /* (t, length of physical leg B) */
+    KICK_CURVE_FOOT      /* (t, the swing foot's height above the floor, foot_y) */
 };
 void kick_curve_point(enum kick_curve k, const struct kick_sample *s, double *x, double *y);
 /* The point of curve K a fraction F (0..1) of the way from sample I to

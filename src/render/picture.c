@@ -168,7 +168,11 @@ void kick_picture_title(struct kick_canvas *c, const struct kick_scene *sc,
                         const struct kick_rect *t, const char *right, int legend)
 {
     size_t nl = 0;
-    const struct kick_legend_item *items = kick_picture_plot_legend(sc->th, -1, &nl);
+    const struct kick_legend_item *plot = kick_picture_plot_legend(sc->th, -1, &nl);
+    struct kick_legend_item items[8];
+    memcpy(items, plot, nl * sizeof *items);
+    /* The bands of the legs' kicks, where some run's plots have them. */
+    nl += kick_picture_kick_legend(sc, -1, items + nl, 2);
     kick_title_line_draw(c, t, sc->th, kick_scene_scale(sc), sc->title[0] ? sc->title : "kick",
                          right, items, legend ? nl : 0);
 }

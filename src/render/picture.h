@@ -69,6 +69,12 @@ void kick_picture_reason(const struct kick_scene *sc, size_t run, char *buf, siz
  * slide), none over the plots (V < 0: the whole legend, for that bar). */
 const struct kick_legend_item *kick_picture_plot_legend(const struct kick_theme *th, int v,
                                                         size_t *n);
+/* The colour of physical leg LEG's kick band over the background, and the
+ * legend of the bands drawn for run RUN (RUN < 0: any run of the scene),
+ * up to MAX items in IT; the count returned (picture_angles.c). */
+struct kick_color kick_picture_kick_band(const struct kick_theme *th, int leg);
+size_t kick_picture_kick_legend(const struct kick_scene *sc, long run,
+                                struct kick_legend_item *it, size_t max);
 /* The state of sample S on plot P: a dot of radius R on each of the curves
  * K (swing leg, then stance leg), edged in the background. */
 void kick_picture_state_dots(struct kick_canvas *c, const struct kick_plot *p,

@@ -21,15 +21,30 @@ static void layout_walker(const struct kick_scene *sc, size_t run, struct kick_l
 
 /* A walker panel from the top: the readout line, the walker, the floor,
  * then in the ground the metre labels and the legend line. */
-static void walker_bands(const struct kick_scene *sc, double *top_h, double *ground_h)
+static double legend_line(const struct kick_theme *th, double s)
+{
+    return kick_text_line_height(KICK_FACE_REGULAR, fmax(th->font.legend, th->font.note) * s);
+}
+
+static double label_line(const struct kick_theme *th, double s)
+{
+    return kick_text_line_height(KICK_FACE_BOLD, th->font.legend * s);
+}
+
+/* The readout's band (with the runs' labels' lines under it) and the
+ * ground's (the metre labels, the legend's rows) of view V. */
+static void walker_bands(const struct kick_scene *sc, enum kick_view v, double *top_h,
+                         double *ground_h)
 {
     const struct kick_theme *th = sc->th;
     double s = kick_scene_scale(sc), pad = 18 * s;
     double tick_fs = th->font.tick * s * 0.9, major = th->line.tick_length * s * 1.8;
-    *top_h = pad + kick_text_line_height(KICK_FACE_REGULAR, th->font.readout * s) + pad;
+    const int rows = sc->legend_rows[v] > 1 ? sc->legend_rows[v] : 1;
+    *top_h = pad + kick_text_line_height(KICK_FACE_REGULAR, th->font.readout * s) + pad +
+             sc->label_lines[v] * label_line(th, s);
     *ground_h = th->line.floor * s * 0.5 + major + 0.4 * tick_fs +
                 kick_text_line_height(KICK_FACE_REGULAR, tick_fs) + 0.5 * pad +
-                kick_text_line_height(KICK_FACE_REGULAR, fmax(th->font.legend, th->font.note) * s) + 0.6 * pad;
+                rows * legend_line(th, s) + 0.6 * pad;
 }
 
 void kick_scene_walker_view(const struct kick_scene *sc, enum kick_view v, size_t run, size_t frame,
@@ -84,7 +99,7 @@ void kick_scene_walker_view(const struct kick_scene *sc, enum kick_view v, size_
         return;
     }
     double top_h, ground_h;
-    walker_bands(sc, &top_h, &ground_h);
+    walker_bands(sc, v, &top_h, &ground_h);
     wv->ax = r->x + r->w * 0.5;
     wv->ay = r->y + r->h - ground_h;
     double mid = wv->ay - (r->y + top_h);
@@ -174,13 +189,13 @@ static int actuated(const struct kick_params *p)
 
 /* The end-of-run note: a box at the bottom of a walker panel, over the
  * ground, with the reason on one or two lines. */
-static void draw_note(struct kick_canvas *c, const struct kick_scene *sc, int bad, const char *text,
-                      double x, double bottom, double w)
+static void draw_note(struct kick_canvas *c, const struct kick_scene *sc, enum kick_view v,
+                      int bad, const char *text, double x, double bottom, double w)
 {
     const struct kick_theme *th = sc->th;
     double s = kick_scene_scale(sc), fs = th->font.note * s, pad = 0.45 * fs;
     double top_h, ground_h;
-    walker_bands(sc, &top_h, &ground_h);
+    walker_bands(sc, v, &top_h, &ground_h);
     char lines[2][KICK_WRAP_LEN];
     int n = 1;
     double lh = 0;
@@ -196,14 +211,18 @@ static void draw_note(struct kick_canvas *c, const struct kick_scene *sc, int ba
         fs *= 0.93;
         pad = 0.45 * fs;
     }
-    double bh = n * lh + 1.2 * pad, by = bottom - bh - 4 * s;
+    /* At least as tall as the legend's rows, which it covers. */
+    const int rows = sc->legend_rows[v] > 1 ? sc->legend_rows[v] : 1;
+    double bh = fmax(n * lh + 1.2 * pad, rows * legend_line(th, s) + 18 * s * 0.6);
+    double by = bottom - bh - 4 * s;
     struct kick_color bg = bad ? th->color.note_bg : th->color.background;
     struct kick_color edge = bad ? th->color.fall : th->color.rule;
     struct kick_color col = bad ? th->color.fall : th->color.text;
     kick_canvas_rect(c, x, by, w, bh, 6 * s, bg);
     kick_canvas_rect_outline(c, x, by, w, bh, 6 * s, 2 * s, edge);
+    const double ty = by + 0.5 * (bh - n * lh); /* the lines in the middle of the box */
     for (int i = 0; i < n; i++)
-        kick_text_fit(c, KICK_FACE_BOLD, fs, x + pad, by + 0.6 * pad + i * lh, KICK_LEFT, KICK_TOP, col,
+        kick_text_fit(c, KICK_FACE_BOLD, fs, x + pad, ty + i * lh, KICK_LEFT, KICK_TOP, col,
                  lines[i], w - 2 * pad);
 }
 
@@ -436,11 +455,7 @@ static double readout_x(const struct kick_scene *sc, size_t run, const struct ki
     if (!with_name)
         return x;
     x += kick_text_width(KICK_FACE_BOLD, fs, tk->in.name ? tk->in.name : "run") + fs;
-    if (sc->n > 1 && tk->in.label && tk->in.label[0]) {
-        const double room = r->x + r->w - inset - x;
-        *label_w = fmin(kick_text_width(KICK_FACE_BOLD, fs, tk->in.label), 0.55 * room);
-        x += *label_w + fs;
-    }
+    (void)r;
     return x;
 }
 
@@ -466,6 +481,93 @@ static double readout_size(const struct kick_scene *sc, enum kick_view v, int wi
     return size;
 }
 
+/* The walker panel's legend of run RUN: the legs by their own colours (the
+ * plots' are by role), what marks the stance foot, the masses, then the
+ * drives' marks that its run draws. */
+#define KICK_WALKER_LEGEND_MAX 10
+struct walker_legend {
+    struct kick_legend_item items[KICK_WALKER_LEGEND_MAX];
+    char hip[64], foot[64];
+};
+
+static size_t walker_legend(const struct kick_scene *sc, size_t run, struct walker_legend *wl)
+{
+    const struct kick_theme *th = sc->th;
+    const struct kick_track *tk = &sc->tracks[run];
+    const struct kick_trajectory *tr = tk->in.tr;
+    char mh[40], mf[40];
+    const struct kick_model *md = &tk->in.params->model;
+    if (tk->scaled) { /* masses in the hip's mass M, the unit of M g l */
+        fmt_mass(mf, sizeof mf, md->foot_mass / md->hip_mass);
+        snprintf(wl->hip, sizeof wl->hip, "hip M");
+        snprintf(wl->foot, sizeof wl->foot, "each foot %s M", mf);
+    } else {
+        fmt_mass(mh, sizeof mh, md->hip_mass);
+        fmt_mass(mf, sizeof mf, md->foot_mass);
+        snprintf(wl->hip, sizeof wl->hip, "hip %s kg", mh);
+        snprintf(wl->foot, sizeof wl->foot, "each foot %s kg", mf);
+    }
+    struct kick_color glow = th->color.actuated;
+    glow.a = (uint8_t)(glow.a * 0.6);
+    struct kick_legend_item *items = wl->items;
+    size_t n = 0;
+    items[n++] = (struct kick_legend_item){"leg A", th->color.leg_a, 0};
+    items[n++] = (struct kick_legend_item){"leg B", th->color.leg_b, 0};
+    items[n++] = (struct kick_legend_item){"stance foot", th->color.floor, 4};
+    items[n++] = (struct kick_legend_item){wl->hip, th->color.hip, 2};
+    items[n++] = (struct kick_legend_item){wl->foot, th->color.floor, 2};
+    if (tr->n_strikes > 0)
+        items[n++] = (struct kick_legend_item){"strike impulse", th->color.impulse, 5};
+    /* what feedback sets replaces its mark's entry (it is drawn in its
+     * colour, its value beside the hip) */
+    const enum kick_feedback_setting fb = tr->feedback;
+    if (kick_picture_has_push(tr) && fb != KICK_FEEDBACK_PUSHOFF_IMPULSE)
+        items[n++] = (struct kick_legend_item){"push-off", th->color.push, 5};
+    if (sc->torque_max > 0 && has_torque(tr) && fb != KICK_FEEDBACK_HIP_TORQUE)
+        items[n++] = (struct kick_legend_item){"hip torque", th->color.torque, 0};
+    if (actuated(tk->in.params))
+        items[n++] = (struct kick_legend_item){"leg extending", glow, 3};
+    const struct feedback_mark *fm = feedback_mark(fb);
+    if (fm)
+        items[n++] = (struct kick_legend_item){fm->legend, feedback_color(th, fb),
+                                               fb == KICK_FEEDBACK_PUSHOFF_IMPULSE ? 5 : 0};
+    return n;
+}
+
+/* ITEMS[0..N) on rows at most ROOM px wide, greedily: row k is
+ * START[k]..START[k+1]; the count of rows returned (at least 1). */
+static int legend_wrap(const struct kick_scene *sc, const struct kick_legend_item *items, size_t n,
+                       double room, size_t *start)
+{
+    const double s = kick_scene_scale(sc);
+    int rows = 0;
+    size_t i = 0;
+    start[0] = 0;
+    while (i < n) {
+        size_t j = i + 1;
+        while (j < n && kick_legend_width(items + i, j + 1 - i, sc->th, s) <= room)
+            j++;
+        start[++rows] = j;
+        i = j;
+    }
+    if (rows == 0)
+        start[++rows] = 0;
+    return rows;
+}
+
+/* Run RUN's label (what it changes) wrapped to the walker panel R's width
+ * in view V, up to two lines; the count returned. */
+static int label_wrap(const struct kick_scene *sc, enum kick_view v, size_t run,
+                      const struct kick_rect *r, char lines[2][KICK_WRAP_LEN])
+{
+    const struct kick_track *tk = &sc->tracks[run];
+    if (sc->n <= 1 || !tk->in.label || !tk->in.label[0])
+        return 0;
+    const double s = kick_scene_scale(sc), inset = kick_picture_kind(v)->walker_inset * s;
+    return kick_text_wrap(KICK_FACE_BOLD, sc->th->font.legend * s, tk->in.label,
+                          r->w - 2 * inset - 0.3 * sc->th->font.legend * s, lines, 2);
+}
+
 void kick_picture_walker_panel(struct kick_canvas *c, const struct kick_scene *sc, enum kick_view v,
                                size_t run, size_t frame, int with_name, enum kick_pass pass)
 {
@@ -489,56 +591,20 @@ void kick_picture_walker_panel(struct kick_canvas *c, const struct kick_scene *s
     double lx = r->x + inset + (kind->walker_inset > 0 ? 0 : 0.3 * lfs);
     if (pass == KICK_PASS_STATIC) {
         kick_walker_ground(c, &wv, th);
-        /* The legend, on the ground's bottom line (the end-of-run note
-         * covers it when the run is over). */
-        char hip[64], foot[64], mh[40], mf[40];
-        const struct kick_model *md = &tk->in.params->model;
-        if (tk->scaled) { /* masses in the hip's mass M, the unit of M g l */
-            fmt_mass(mf, sizeof mf, md->foot_mass / md->hip_mass);
-            snprintf(hip, sizeof hip, "hip M");
-            snprintf(foot, sizeof foot, "each foot %s M", mf);
-        } else {
-            fmt_mass(mh, sizeof mh, md->hip_mass);
-            fmt_mass(mf, sizeof mf, md->foot_mass);
-            snprintf(hip, sizeof hip, "hip %s kg", mh);
-            snprintf(foot, sizeof foot, "each foot %s kg", mf);
+        /* The legend, on the ground's bottom rows (the end-of-run note
+         * covers it when the run is over): every item, on as many rows as
+         * the view's runs need. */
+        struct walker_legend wl;
+        size_t n = walker_legend(sc, run, &wl);
+        size_t start[KICK_WALKER_LEGEND_MAX + 1];
+        int rows = legend_wrap(sc, wl.items, n, r->x + r->w - lx - inset, start);
+        const int below = (sc->legend_rows[v] > 1 ? sc->legend_rows[v] : 1) - rows;
+        for (int k = 0; k < rows; k++) {
+            const size_t m = start[k + 1] - start[k];
+            double lw = kick_legend_width(wl.items + start[k], m, th, s);
+            double y = y_bottom - (rows - 1 - k + below) * legend_line(th, s);
+            kick_legend_draw(c, wl.items + start[k], m, th, s, lx + lw, y);
         }
-        struct kick_color glow = th->color.actuated;
-        glow.a = (uint8_t)(glow.a * 0.6);
-        /* The legs by their own colours (the plots' are by role), what
-         * marks the stance foot, then the masses, the drives' marks. */
-        struct kick_legend_item items[10];
-        size_t n = 0;
-        items[n++] = (struct kick_legend_item){"leg A", th->color.leg_a, 0};
-        items[n++] = (struct kick_legend_item){"leg B", th->color.leg_b, 0};
-        items[n++] = (struct kick_legend_item){"stance foot", th->color.floor, 4};
-        items[n++] = (struct kick_legend_item){hip, th->color.hip, 2};
-        items[n++] = (struct kick_legend_item){foot, th->color.floor, 2};
-        if (tr->n_strikes > 0)
-            items[n++] = (struct kick_legend_item){"strike impulse", th->color.impulse, 5};
-        /* what feedback sets replaces its mark's entry (it is drawn in its
-         * colour, its value beside the hip) and is the last to go */
-        const enum kick_feedback_setting fb = tr->feedback;
-        if (kick_picture_has_push(tr) && fb != KICK_FEEDBACK_PUSHOFF_IMPULSE)
-            items[n++] = (struct kick_legend_item){"push-off", th->color.push, 5};
-        if (sc->torque_max > 0 && has_torque(tr) && fb != KICK_FEEDBACK_HIP_TORQUE)
-            items[n++] = (struct kick_legend_item){"hip torque", th->color.torque, 0};
-        if (actuated(tk->in.params))
-            items[n++] = (struct kick_legend_item){"leg extending", glow, 3};
-        const struct feedback_mark *fm = feedback_mark(fb);
-        const struct kick_legend_item fed = {fm ? fm->legend : "", feedback_color(th, fb),
-                                             fb == KICK_FEEDBACK_PUSHOFF_IMPULSE ? 5 : 0};
-        const double room = r->x + r->w - lx - inset;
-        if (fm) {
-            items[n] = fed;
-            while (n > 1 && kick_legend_width(items, n + 1, th, s) > room)
-                items[--n] = fed;
-            n++;
-        }
-        while (n > 1 && kick_legend_width(items, n, th, s) > room)
-            n--;
-        double lw = kick_legend_width(items, n, th, s);
-        kick_legend_draw(c, items, n, th, s, lx + lw, y_bottom);
         return;
     }
     kick_walker_floor(c, &wv, th, s, tr, smp->t, 1);
@@ -567,9 +633,15 @@ void kick_picture_walker_panel(struct kick_canvas *c, const struct kick_scene *s
         const char *name = tk->in.name ? tk->in.name : "run";
         kick_text_draw(c, KICK_FACE_BOLD, fs, r->x + inset, y, KICK_LEFT, KICK_TOP,
                        th->color.text, name, NULL);
-        if (label_w > 0) /* what the run changes, so side-by-side runs say how they differ */
-            kick_text_fit(c, KICK_FACE_BOLD, fs, x - label_w - fs, y, KICK_LEFT, KICK_TOP,
-                          th->color.hip, tk->in.label, label_w);
+        /* What the run changes, so side-by-side runs say how they differ:
+         * under the readout, wrapped. */
+        char lines[2][KICK_WRAP_LEN];
+        int nl = label_wrap(sc, v, run, r, lines);
+        const double lfs = th->font.legend * s, ly = y + fs * 1.25;
+        for (int i = 0; i < nl; i++)
+            kick_text_fit(c, KICK_FACE_BOLD, lfs, r->x + inset, ly + i * label_line(th, s),
+                          KICK_LEFT, KICK_TOP, th->color.hip, lines[i],
+                          r->w - 2 * inset);
     }
     const double rfs = sc->readout_fs[v];
     kick_text_fit(c, KICK_FACE_REGULAR, rfs, x, y, KICK_LEFT, KICK_TOP, th->color.text, line,
@@ -592,13 +664,38 @@ void kick_picture_walker_panel(struct kick_canvas *c, const struct kick_scene *s
     if (kick_scene_ended(sc, run, frame)) {
         char why[300];
         kick_picture_reason(sc, run, why, sizeof why);
-        draw_note(c, sc, tr->outcome != KICK_OUTCOME_WALKING, why, r->x + inset * 0.5,
+        draw_note(c, sc, v, tr->outcome != KICK_OUTCOME_WALKING, why, r->x + inset * 0.5,
                   r->y + r->h, r->w - inset);
     }
 }
 
 void kick_picture_readouts(struct kick_scene *sc)
 {
+    /* The legend's rows and the labels' lines first: the walker's place
+     * depends on them. */
+    const enum kick_view views[2] = {KICK_VIEW_WALKER, KICK_VIEW_SLIDE};
+    for (int k = 0; k < 2; k++) {
+        enum kick_view v = views[k];
+        const struct kick_picture_kind *kind = kick_picture_kind(v);
+        const double s = kick_scene_scale(sc), inset = kind->walker_inset * s;
+        const double lfs = sc->th->font.legend * s;
+        sc->legend_rows[v] = 1;
+        sc->label_lines[v] = 0;
+        for (size_t run = 0; run < sc->n && (run == 0 || kind->all_runs); run++) {
+            struct kick_layout L;
+            kick_scene_layout(sc, v, run, &L);
+            const struct kick_rect *r = &L.walker;
+            double lx = r->x + inset + (kind->walker_inset > 0 ? 0 : 0.3 * lfs);
+            struct walker_legend wl;
+            size_t start[KICK_WALKER_LEGEND_MAX + 1];
+            size_t n = walker_legend(sc, run, &wl);
+            int rows = legend_wrap(sc, wl.items, n, r->x + r->w - lx - inset, start);
+            sc->legend_rows[v] = rows > sc->legend_rows[v] ? rows : sc->legend_rows[v];
+            char lines[2][KICK_WRAP_LEN];
+            int nl = v == KICK_VIEW_SLIDE ? label_wrap(sc, v, run, r, lines) : 0;
+            sc->label_lines[v] = nl > sc->label_lines[v] ? nl : sc->label_lines[v];
+        }
+    }
     /* The pictures with walker panels: the walker alone, and the slide with
      * each run's name. */
     sc->readout_fs[KICK_VIEW_WALKER] = readout_size(sc, KICK_VIEW_WALKER, 0);

@@ -62,6 +62,18 @@ static void track_ranges(const struct kick_sample *s, double *pmin, double *pmax
     }
 }
 
+/* Time from 0 to T (s; at least one frame's DT), ticks 1-2-5 in UNIT. */
+static struct kick_axis time_axis(double T, double dt, double unit)
+{
+    struct kick_axis a;
+    if (!(T > 0))
+        T = dt;
+    kick_axis_nice_in(&a, 0, T, 0, 8, unit);
+    a.lo = 0;
+    a.hi = T;
+    return a;
+}
+
 /* A track's plot axes from its ranges; time from 0 to T_LAST (s), ticks
  * 1-2-5 in the units of its labels. */
 static void set_axes(struct kick_track *tk, double pmin, double pmax, double dmin, double dmax,
@@ -71,10 +83,44 @@ static void set_axes(struct kick_track *tk, double pmin, double pmax, double dmi
     kick_axis_nice_in(&tk->dphi, dmin, dmax, 0.06, 6, tk->r_unit);
     kick_axis_nice(&tk->angle, pmin, pmax, 0.08, 5);
     kick_axis_nice_in(&tk->length, lmin, lmax, 0.12, 3, tk->l_unit);
-    double T = t_last > 0 ? t_last : dt;
-    kick_axis_nice_in(&tk->time, 0, T, 0, 8, tk->t_unit);
-    tk->time.lo = 0;
-    tk->time.hi = T;
+    tk->time = time_axis(t_last, dt, tk->t_unit);
+}
+
+/* A run of more strikes than this shows the last KICK_WINDOW_STEPS of its
+ * steps in its plots against time (a window that moves with the frame):
+ * thirty steps on one axis are a solid stripe. */
+#define KICK_WINDOW_STRIKES 6
+#define KICK_WINDOW_STEPS 4
+
+/* The swing foot's height panel's axis (the floor always in it), whether
+ * the foot matters (it dips below the floor mid-step, or touching it there
+ * is a fall), and the window of a many-step run. */
+static void foot_and_window(struct kick_track *tk, const struct kick_trajectory *tr, double t_last)
+{
+    const struct kick_params *p = tk->in.params;
+    const double l0 = p->model.leg_length;
+    double lo = 0, hi = 0;
+    int dips = 0;
+    for (size_t i = 0; i < tr->n_samples; i++) {
+        double y = tr->samples[i].foot_y;
+        if (!isfinite(y))
+            continue;
+        lo = fmin(lo, y);
+        hi = fmax(hi, y);
+        dips |= y < -1e-6 * l0;
+    }
+    tk->foot_matters = dips || p->events.scuffing == KICK_SCUFF_FALL;
+    if (!(hi - lo > 1e-4 * l0))
+        hi = lo + 1e-2 * l0;
+    kick_axis_nice_in(&tk->foot, lo, hi, 0.12, 3, tk->l_unit);
+    tk->window = 0;
+    size_t n = tr->n_strikes;
+    if (n > KICK_WINDOW_STRIKES) {
+        double step = (tr->strikes[n - 1].t - tr->strikes[0].t) / (double)(n - 1);
+        double w = KICK_WINDOW_STEPS * step;
+        if (w > 0 && w < 0.8 * t_last)
+            tk->window = w;
+    }
 }
 
 static int build_track(struct kick_track *tk, const struct kick_render_run_input *in, double dt,
@@ -148,6 +194,7 @@ static int build_track(struct kick_track *tk, const struct kick_render_run_input
     tk->widest_t = t_last;
     set_axes(tk, pmin, pmax, dmin, dmax, lmin, lmax, t_last, dt);
     tk->lengths_vary = lmax - lmin > 1e-6 * m->leg_length;
+    foot_and_window(tk, tr, t_last);
     return 0;
 }
 
@@ -225,20 +272,38 @@ int kick_scene_init(struct kick_scene *sc, const char *title,
     sc->angle = all.angle;
     sc->time = all.time;
     sc->shared_axes = r->axes == KICK_AXES_SHARED;
+    /* Time (render.axes = time, the default, or shared): one axis over the
+     * runs that show the whole of theirs, so runs of one lesson compare at
+     * a glance; a windowed run keeps its window. */
+    double t_whole = 0, f_lo = 0, f_hi = 0;
+    int lengths_vary = 0, foot_matters = 0;
+    for (size_t i = 0; i < n; i++) {
+        const struct kick_track *tk = &sc->tracks[i];
+        const struct kick_trajectory *tr = tk->in.tr;
+        if (tk->window == 0)
+            t_whole = fmax(t_whole, tr->samples[tr->n_samples - 1].t);
+        f_lo = fmin(f_lo, tk->foot.lo);
+        f_hi = fmax(f_hi, tk->foot.hi);
+        lengths_vary |= tk->lengths_vary;
+        foot_matters |= tk->foot_matters;
+    }
+    for (size_t i = 0; i < n && r->axes != KICK_AXES_OWN; i++)
+        if (sc->tracks[i].window == 0)
+            sc->tracks[i].time = time_axis(t_whole, sc->dt, sc->tracks[i].t_unit);
     for (size_t i = 0; i < n && sc->shared_axes; i++) {
         struct kick_track *tk = &sc->tracks[i];
         tk->phi = all.phi;
         tk->dphi = all.dphi;
         tk->angle = all.angle;
-        tk->time = all.time;
         tk->length = all.length;
-        tk->lengths_vary = 0;
-        for (size_t j = 0; j < n; j++)
-            tk->lengths_vary |= sc->tracks[j].lengths_vary;
+        tk->lengths_vary = lengths_vary;
+        kick_axis_nice_in(&tk->foot, f_lo, f_hi, 0, 3, tk->l_unit);
+        tk->foot_matters = foot_matters;
     }
     size_t hold = (size_t)lround(sc->th->anim.hold * sc->fps);
     sc->n_frames = longest + hold;
     kick_picture_readouts(sc);
+    kick_picture_kick_shading(sc);
     return 0;
 }
 

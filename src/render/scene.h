@@ -40,6 +40,14 @@ struct kick_track {
     struct kick_axis phi, dphi, angle, time; /* its plot axes: its own, or the scene's shared */
     struct kick_axis length; /* m: the legs' lengths panel under the angle plot */
     int lengths_vary;     /* 1: a leg changes length, so the angle plot has a lengths panel */
+    struct kick_axis foot; /* m: the swing foot's height panel under the angle plot */
+    int foot_matters;     /* 1: the swing foot touches the floor mid-step (it dips below it,
+                             or events.scuffing = fall): the angle plot has a foot panel */
+    double window;        /* s of the plots against time a many-step run shows, up to the
+                             frame's time (the last few steps); 0: the whole run */
+    int kick_windows[2];  /* 1: physical leg A's, B's length-change windows are shaded (it
+                             changes length, but not all through the run) */
+    int kick_shaded[2];   /* 1: its kicks are shaded at all (those windows or its push-offs) */
     int scaled;           /* 1: labels in scaled units (render.units) */
     double t_unit;        /* s per unit of its time labels: 1, or sqrt(l0/g) scaled */
     double e_unit;        /* J per unit of its energy labels: 1, or M g l0 scaled */
@@ -50,8 +58,9 @@ struct kick_track {
     double widest_w[KICK_VIEW_COUNT]; /* px: that readout's width at the scene's readout_fs */
 };
 
-/* Curves a run keeps in a layer: phase phi2, phi1; angles phi2, phi1; lengths A, B. */
-#define KICK_CURVES_PER_RUN 6
+/* Curves a run keeps in a layer: phase phi2, phi1; angles phi2, phi1; lengths A, B;
+ * the swing foot's height. */
+#define KICK_CURVES_PER_RUN 7
 
 /* A picture kept between frames (see enum kick_pass below). */
 struct kick_base {
@@ -77,6 +86,10 @@ struct kick_scene {
     struct kick_canvas canvas;
     struct kick_base base[4];        /* phase, angles, slide, walker pictures */
     int shared_axes;                 /* 1: render.axes = shared (the tracks' axes are the scene's) */
+    int legend_rows[KICK_VIEW_COUNT];   /* rows of the walker panels' legend in view V (every
+                                         * item on one of them; the most any run needs) */
+    int label_lines[KICK_VIEW_COUNT];   /* lines under the readout for the runs' labels (what
+                                         * each changes, wrapped; 0: none) */
     double readout_fs[KICK_VIEW_COUNT]; /* px of the walker panels' readouts in the walker
                                          * picture and the slide, one size for every frame */
 };
@@ -128,8 +141,11 @@ extern const struct kick_picture_kind kick_picture_energy_kind; /* picture_energ
  * each run's widest readout at it (picture_walker.c; kick_scene_init calls
  * it once per scene). */
 void kick_picture_readouts(struct kick_scene *sc);
+/* Which legs' kicks the plots against time shade (kick_track.kick_windows,
+ * kick_shaded; picture_angles.c; kick_scene_init calls it once). */
+void kick_picture_kick_shading(struct kick_scene *sc);
 /* The curves run RUN keeps in view V's kept picture (KICK_CURVES_PER_RUN:
- * phase phi2, phi1; angles phi2, phi1; lengths A, B), NULL for a still. */
+ * phase phi2, phi1; angles phi2, phi1; lengths A, B; foot), NULL for a still. */
 struct kick_curve_state *kick_scene_curves(struct kick_scene *sc, enum kick_view v, size_t run);
 
 /* Builds a scene over RUNS (the first run's params give size and clock).
@@ -164,6 +180,20 @@ void kick_scene_angles_plot(const struct kick_scene *sc, enum kick_view v, size_
  * length, so there is no such panel). */
 int kick_scene_lengths_plot(const struct kick_scene *sc, enum kick_view v, size_t run,
                             struct kick_plot *p);
+/* The angle plot and the panels under it at FRAME: a windowed run's
+ * (kick_track.window) time axis moves with the frame's time, the others'
+ * are the same at every frame (what the functions above give). The lengths
+ * panel when the legs change length, the swing foot's height when it
+ * matters (kick_track.foot_matters), as room allows (the foot first). */
+struct kick_angle_plots {
+    struct kick_plot angles, lengths, foot;
+    int has_lengths, has_foot;
+};
+void kick_scene_angle_plots(const struct kick_scene *sc, enum kick_view v, size_t run,
+                            size_t frame, struct kick_angle_plots *out);
+/* The instants the swing foot of run RUN goes down through the floor
+ * mid-step (a scuff), up to MAX of them in T[]; the count returned. */
+size_t kick_scene_scuffs(const struct kick_scene *sc, size_t run, double *t, size_t max);
 /* The energy picture's plots of run RUN: energies against time, the
  * ledger per step, the first strike's energy per mass. */
 void kick_scene_energy_plots(const struct kick_scene *sc, size_t run, struct kick_plot *energy,

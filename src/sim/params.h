@@ -80,6 +80,7 @@ enum kick_render_view {
 /* Axes of the runs of a side-by-side slide (render.axes). */
 enum kick_render_axes {
     KICK_AXES_OWN,   /* each run's plots fitted to its own ranges */
+    KICK_AXES_TIME,  /* its own ranges, but one time axis for the runs that show all of theirs */
     KICK_AXES_SHARED /* one range for all runs, so they compare at a glance */
 };
 
@@ -125,7 +126,7 @@ struct kick_render {
     int gif_width;     /* px of slide.gif, 0: half of width */
     double gif_fps;    /* frames per second of slide.gif (at most fps) */
     enum kick_render_view view;   /* the walker's camera */
-    enum kick_render_axes axes;   /* own or shared plot ranges on side-by-side slides */
+    enum kick_render_axes axes;   /* own, time or shared plot ranges on side-by-side slides */
     enum kick_render_units units; /* SI or scaled labels */
 };
 

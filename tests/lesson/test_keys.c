@@ -68,7 +68,7 @@ static const struct {
     { "render", "gif_width", "480", "-1", "it must be between 0 and 8192 px" },
     { "render", "gif_fps", "50", "60", "it must be between 1 and 50 frames/s" },
     { "render", "view", "fixed", "static", "write one of follow, fixed" },
-    { "render", "axes", "shared", "same", "write one of own, shared" },
+    { "render", "axes", "shared", "same", "write one of own, time, shared" },
     { "render", "units", "scaled", "si", "did you mean `SI`?" },
     { "run", "phi1", "-0.3", "0.2rad", "is not a number" },
     { "run", "dphi1", "-2.165", "", "has no value" },

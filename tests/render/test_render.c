@@ -1565,6 +1565,262 @@ static void test_own_or_shared_axes(void **state)
     synth_free(&b);
 }
 
+/* Runs of one lesson that end at different times share one time axis by
+ * default (render.axes = time), not three (issue 32, lesson 3: 0-0.46,
+ * 0-0.42, 0-0.38 s); own keeps each run's. */
+static void test_runs_share_the_time_axis_by_default(void **state)
+{
+    (void)state;
+    struct kick_params p;
+    synth_params(&p, 1280, 720, 30, 1);
+    kick_params_default(&p);
+    assert_int_equal(p.render.axes, KICK_AXES_TIME);
+    synth_params(&p, 1280, 720, 30, 1);
+    struct kick_trajectory a, b;
+    assert_int_equal(synth_walk(&a, &p, &(struct synth_opts){3, 0.36, 0, 0}), 0);
+    assert_int_equal(synth_walk(&b, &p, &(struct synth_opts){1, 0.36, 0, 0}), 0);
+    struct kick_render_run_input in[2] = {{"long", &p, &a, NULL}, {"short", &p, &b, NULL}};
+    struct kick_scene sc;
+    char err[512];
+    for (int k = 0; k < 2; k++) {
+        p.render.axes = k ? KICK_AXES_TIME : KICK_AXES_OWN;
+        assert_int_equal(kick_scene_init(&sc, "Time", in, 2, err, sizeof err), 0);
+        struct kick_plot p0, p1;
+        kick_scene_angles_plot(&sc, KICK_VIEW_SLIDE, 0, &p0);
+        kick_scene_angles_plot(&sc, KICK_VIEW_SLIDE, 1, &p1);
+        double end_a = a.samples[a.n_samples - 1].t, end_b = b.samples[b.n_samples - 1].t;
+        assert_true(fabs(p0.x.hi - end_a) < 1e-12);
+        if (k)
+            assert_true(fabs(p1.x.hi - end_a) < 1e-12); /* the longer run's end */
+        else
+            assert_true(fabs(p1.x.hi - end_b) < 1e-12);
+        /* Its angles keep their own range: only time is shared. */
+        assert_true(p1.y.lo == sc.tracks[1].angle.lo);
+        kick_scene_free(&sc);
+    }
+    synth_free(&a);
+    synth_free(&b);
+}
+
+/* A synthetic walk whose swing foot goes down through the floor half-way
+ * through each step (a scuff at (k + 1/2) T) and lands from below. */
+static void scuffing_walk(struct kick_trajectory *tr, const struct kick_params *p, int steps,
+                          double T)
+{
+    assert_int_equal(synth_walk(tr, p, &(struct synth_opts){steps, T, 0, 0}), 0);
+    for (size_t i = 0; i < tr->n_samples; i++) {
+        struct kick_sample *s = &tr->samples[i];
+        double x = (s->t - s->step * T) / T;
+        s->foot_y = 0.02 * sin(M_PI * x) * (0.5 - x);
+    }
+}
+
+/* Lesson 1's Q2: the swing foot's height under the angle plot, on its time
+ * axis, with the floor (its line at height 0, the ground under it) and
+ * each scuff marked (a ring in the fall colour on the floor line). */
+static void test_the_foot_panel_marks_the_floor_and_the_scuffs(void **state)
+{
+    (void)state;
+    const struct kick_theme *th = kick_render_theme();
+    struct kick_params p;
+    synth_params(&p, 1920, 1080, 30, 1);
+    struct kick_trajectory tr;
+    const double T = 0.36;
+    scuffing_walk(&tr, &p, 2, T);
+    struct kick_render_run_input in = {"foot", &p, &tr, NULL};
+    struct kick_scene sc;
+    char err[512];
+    assert_int_equal(kick_scene_init(&sc, "Foot", &in, 1, err, sizeof err), 0);
+    assert_true(sc.tracks[0].foot_matters);
+    double t[8];
+    assert_int_equal(kick_scene_scuffs(&sc, 0, t, 8), 3); /* two steps and the half after */
+    for (int k = 0; k < 3; k++)
+        if (fabs(t[k] - (k + 0.5) * T) > 0.01 * T)
+            fail_msg("scuff %d at %.4f s, expected %.4f", k, t[k], (k + 0.5) * T);
+    struct kick_angle_plots P;
+    kick_scene_angle_plots(&sc, KICK_VIEW_POSTER, 0, sc.n_frames - 1, &P);
+    assert_true(P.has_foot);
+    assert_true(P.foot.area.y > P.angles.area.y + P.angles.area.h);
+    assert_true(fabs(P.foot.area.x - P.angles.area.x) < 1e-9 &&
+                fabs(P.foot.area.w - P.angles.area.w) < 1e-9);
+    assert_true(P.foot.y.lo < 0 && P.foot.y.hi > 0.004);
+    struct picture pic;
+    render(&sc, KICK_VIEW_POSTER, 0, 0, &pic);
+    double px, py, gx, gy;
+    /* The floor line at y = 0, away from the curve and the rings. */
+    kick_plot_project(&P.foot, 0.25 * T, 0, &px, &py);
+    assert_color(&pic, px, py, th->color.floor, 40);
+    /* The ground under it. */
+    kick_plot_project(&P.foot, 0.25 * T, 0.5 * P.foot.y.lo, &gx, &gy);
+    if (gy - py > 3)
+        assert_color(&pic, gx, gy, th->color.ground, 6);
+    /* A ring at each scuff: the fall colour around the point. */
+    for (int k = 0; k < 2; k++) {
+        kick_plot_project(&P.foot, t[k], 0, &px, &py);
+        double r = 0.45 * th->font.legend * P.foot.s;
+        long n = count_in(&pic, px - 1.5 * r, py - 1.5 * r, px + 1.5 * r, py + 1.5 * r,
+                          th->color.fall, 40);
+        if (n < 20)
+            fail_msg("scuff %d: %ld px of the ring at (%.0f, %.0f)", k, n, px, py);
+    }
+    /* Elsewhere on the floor line no ring. */
+    kick_plot_project(&P.foot, 0.2 * T, 0, &px, &py);
+    assert_true(count_in(&pic, px - 8, py - 8, px + 8, py + 8, th->color.fall, 40) == 0);
+    free(pic.px);
+    kick_scene_free(&sc);
+    /* A foot that never touches the floor mid-step with scuffing ignored
+     * does not matter: no panel. */
+    for (size_t i = 0; i < tr.n_samples; i++)
+        tr.samples[i].foot_y = fabs(tr.samples[i].foot_y);
+    assert_int_equal(kick_scene_init(&sc, "Foot", &in, 1, err, sizeof err), 0);
+    assert_false(sc.tracks[0].foot_matters);
+    kick_scene_angle_plots(&sc, KICK_VIEW_POSTER, 0, 0, &P);
+    assert_false(P.has_foot);
+    kick_scene_free(&sc);
+    /* With scuffing a fall it does. */
+    p.events.scuffing = KICK_SCUFF_FALL;
+    assert_int_equal(kick_scene_init(&sc, "Foot", &in, 1, err, sizeof err), 0);
+    assert_true(sc.tracks[0].foot_matters);
+    kick_scene_free(&sc);
+    synth_free(&tr);
+}
+
+/* Thirty steps on one time axis are a solid stripe (issue 32, lesson 4):
+ * a run of many steps shows its last few, the window ending at the frame's
+ * time; the still shows the run's end. Few steps: the whole run. */
+static void test_many_steps_show_a_window(void **state)
+{
+    (void)state;
+    const struct kick_theme *th = kick_render_theme();
+    struct kick_params p;
+    synth_params(&p, 1920, 1080, 30, 1);
+    p.actuation.profile = KICK_PROFILE_PULSE;
+    p.actuation.amplitude = 0.05;
+    struct kick_trajectory tr;
+    const double T = 0.36;
+    assert_int_equal(synth_walk(&tr, &p, &(struct synth_opts){30, T, 0.05, 0}), 0);
+    struct kick_render_run_input in = {"many", &p, &tr, NULL};
+    struct kick_scene sc;
+    char err[512];
+    assert_int_equal(kick_scene_init(&sc, "Many", &in, 1, err, sizeof err), 0);
+    const double w = sc.tracks[0].window, end = tr.samples[tr.n_samples - 1].t;
+    if (!(w > 3 * T && w < 5 * T))
+        fail_msg("window %.3f s for steps of %.3f s", w, T);
+    struct kick_angle_plots P;
+    kick_scene_angle_plots(&sc, KICK_VIEW_POSTER, 0, sc.n_frames - 1, &P);
+    assert_true(fabs(P.angles.x.hi - end) < 1e-9 && fabs(P.angles.x.lo - (end - w)) < 1e-9);
+    assert_true(P.has_lengths || P.has_foot);
+    assert_true((P.has_foot ? P.foot : P.lengths).x.lo == P.angles.x.lo);
+    /* Mid-run, the window ends at the frame's time; at the start it is [0, w]. */
+    size_t mid = sc.tracks[0].n_clock / 2;
+    double t_mid = tr.samples[kick_scene_sample(&sc, 0, mid)].t;
+    kick_scene_angle_plots(&sc, KICK_VIEW_SLIDE, 0, mid, &P);
+    assert_true(fabs(P.angles.x.hi - t_mid) < 1e-9);
+    kick_scene_angle_plots(&sc, KICK_VIEW_SLIDE, 0, 1, &P);
+    assert_true(P.angles.x.lo == 0 && fabs(P.angles.x.hi - w) < 1e-9);
+    /* The still: each column of the angle plot crosses the swing curve a
+     * few times at most, not a stripe of it (about 8 px a column, not 60). */
+    struct picture pic;
+    render(&sc, KICK_VIEW_POSTER, 0, 0, &pic);
+    kick_scene_angle_plots(&sc, KICK_VIEW_POSTER, 0, sc.n_frames - 1, &P);
+    struct kick_rect a = P.angles.area;
+    long red = count_color(&pic, a, th->color.swing, 40);
+    double per_column = (double)red / a.w;
+    if (per_column > 16)
+        fail_msg("%.1f swing-curve px per column of the angle plot: a stripe", per_column);
+    /* Frames keep the same pixels however they are asked for. */
+    struct picture f1, f2;
+    render(&sc, KICK_VIEW_SLIDE, 0, mid, &f1);
+    render(&sc, KICK_VIEW_SLIDE, 0, 2, &f2);
+    free(f2.px);
+    render(&sc, KICK_VIEW_SLIDE, 0, mid, &f2);
+    assert_memory_equal(f1.px, f2.px, (size_t)f1.w * f1.h * CH);
+    free(f1.px);
+    free(f2.px);
+    free(pic.px);
+    kick_scene_free(&sc);
+    synth_free(&tr);
+}
+
+/* Every mark has a legend entry (issue 32, lesson 4): the walker's legend
+ * wraps onto more rows instead of dropping the hip torque and the glow of
+ * an extending leg; the run's label wraps under its readout instead of
+ * being cut; the kick bands' swatches are the bands' colours, and a leg
+ * that kicks all through its run is not shaded (lesson 4's paper_figure5
+ * was a grey plot under a light-green swatch). */
+static void test_every_mark_has_its_legend_entry(void **state)
+{
+    (void)state;
+    const struct kick_theme *th = kick_render_theme();
+    struct kick_params p;
+    synth_params(&p, 1920, 1080, 30, 1);
+    p.actuation.profile = KICK_PROFILE_PULSE;
+    p.actuation.amplitude = 0.05;
+    struct kick_trajectory a, b;
+    assert_int_equal(synth_walk(&a, &p, &(struct synth_opts){3, 0.36, 0.05, 0}), 0);
+    assert_int_equal(synth_walk(&b, &p, &(struct synth_opts){3, 0.36, 0.05, 0}), 0);
+    a.strikes[0].push_impulse = 0.5;
+    for (size_t i = 0; i < a.n_samples; i++)
+        a.samples[i].hip_torque = 1.0;
+    /* Run b's legs both change length all through the run. */
+    for (size_t i = 0; i < b.n_samples; i++) {
+        b.samples[i].dl1 = 0.1;
+        b.samples[i].dl2 = -0.1;
+    }
+    const char *label = "P = 0.6 N s, timing = before, k = 60 N m/rad, profile = pulse, legs = "
+                        "swing, A = \u22120.04 m, delay = 0.1 s, width = 0.2 s";
+    struct kick_render_run_input in[2] = {{"pushed_off", &p, &a, label}, {"sine", &p, &b, "x"}};
+    struct kick_scene sc;
+    char err[512];
+    assert_int_equal(kick_scene_init(&sc, "Legend", in, 2, err, sizeof err), 0);
+    assert_true(sc.legend_rows[KICK_VIEW_SLIDE] >= 2);
+    assert_int_equal(sc.label_lines[KICK_VIEW_SLIDE], 2);
+    struct picture pic;
+    render(&sc, KICK_VIEW_SLIDE, 0, 0, &pic);
+    struct kick_walker_view wv;
+    kick_scene_walker_view(&sc, KICK_VIEW_SLIDE, 0, 0, &wv);
+    /* In the ground: the torque's swatch and the glow's. */
+    double g0 = wv.ay + 4, g1 = wv.r.y + wv.r.h;
+    long torque = count_in(&pic, wv.r.x, g0, wv.r.x + wv.r.w, g1, th->color.torque, 12);
+    struct kick_color glow = kick_color_mix(th->color.actuated, th->color.background,
+                                            1.0 - 0.6 * th->color.actuated.a / 255.0);
+    long glowing = count_in(&pic, wv.r.x, g0, wv.r.x + wv.r.w, g1, glow, 16);
+    if (!(torque > 20 && glowing > 20))
+        fail_msg("legend swatches in the ground: %ld px torque, %ld px glow", torque, glowing);
+    /* The label's second line: bold ink under the first. */
+    double s = kick_scene_scale(&sc), fs = th->font.readout * s;
+    double ly = wv.r.y + 18 * s + 1.25 * fs;
+    double lh = kick_text_line_height(KICK_FACE_BOLD, th->font.legend * s);
+    long second = count_in(&pic, wv.r.x, ly + lh, wv.r.x + wv.r.w * 0.5, ly + 2 * lh,
+                           th->color.hip, 40);
+    if (second < 50)
+        fail_msg("%ld px of the label's second line", second);
+    /* The title bar's band swatches are the colours of the bands drawn. */
+    struct kick_layout L;
+    kick_scene_layout(&sc, KICK_VIEW_SLIDE, 0, &L);
+    struct kick_color band_a = kick_color_mix(th->color.leg_a, th->color.background,
+                                              1.0 - 0x38 / 255.0);
+    long in_title = count_color(&pic, L.title, band_a, 3);
+    struct kick_angle_plots P;
+    kick_scene_angle_plots(&sc, KICK_VIEW_SLIDE, 0, 0, &P);
+    double px, py;
+    kick_plot_project(&P.angles, 0.35 * 0.36, P.angles.y.hi, &px, &py);
+    const uint8_t *c = pixel_at(&pic, px, py + 3);
+    if (!(in_title > 50 && near_color(c, band_a, 3)))
+        fail_msg("%ld px of leg A's band swatch in the title; the band is #%02x%02x%02x", in_title,
+                 c[0], c[1], c[2]);
+    /* Run b: no band over its angle plot (background between the curves). */
+    kick_scene_angle_plots(&sc, KICK_VIEW_SLIDE, 1, 0, &P);
+    struct kick_rect top = {P.angles.area.x + 4, P.angles.area.y + 2, P.angles.area.w - 8, 6};
+    long bg = count_color(&pic, top, th->color.background, 2);
+    if (bg < (long)(0.8 * top.w * top.h))
+        fail_msg("run b's angle plot is shaded: %ld of %.0f px background", bg, top.w * top.h);
+    free(pic.px);
+    kick_scene_free(&sc);
+    synth_free(&a);
+    synth_free(&b);
+}
+
 static void test_a_run_without_pictures_is_left_off_the_slide(void **state)
 {
     (void)state;
@@ -1764,8 +2020,10 @@ static void test_scaled_units_label_time_and_energy(void **state)
         assert_string_equal(floor_label, k ? "\u22122 l" : "\u22122 m");
         struct picture pic;
         render(&sc, KICK_VIEW_ANGLES, 0, 0, &pic);
-        struct kick_plot ap;
-        kick_scene_angles_plot(&sc, KICK_VIEW_ANGLES, 0, &ap);
+        /* The lowest of the angle plot's panels has the time axis's label. */
+        struct kick_angle_plots P;
+        kick_scene_angle_plots(&sc, KICK_VIEW_ANGLES, 0, 0, &P);
+        struct kick_plot ap = P.has_foot ? P.foot : P.has_lengths ? P.lengths : P.angles;
         /* The x label: the row under the tick numbers, its ink as wide as
          * the label's text. */
         double s = kick_scene_scale(&sc), tfs = th->font.tick * s;
@@ -2092,6 +2350,10 @@ int main(void)
         cmocka_unit_test(test_energy_per_mass_bars),
         cmocka_unit_test(test_energy_push_and_strike_drawn_apart),
         cmocka_unit_test(test_own_or_shared_axes),
+        cmocka_unit_test(test_runs_share_the_time_axis_by_default),
+        cmocka_unit_test(test_the_foot_panel_marks_the_floor_and_the_scuffs),
+        cmocka_unit_test(test_many_steps_show_a_window),
+        cmocka_unit_test(test_every_mark_has_its_legend_entry),
         cmocka_unit_test(test_a_run_without_pictures_is_left_off_the_slide),
         cmocka_unit_test(test_a_one_run_side_by_side_is_the_run_s_slide),
         cmocka_unit_test(test_scaled_units_label_time_and_energy),
