@@ -180,7 +180,7 @@ static const struct kick_measure_info table[KICK_MEASURE_COUNT] = {
                             .value = alpha_value, .write = alpha_write, .read = alpha_read},
     [KICK_MEASURE_SETTLED] = {.id = KICK_MEASURE_SETTLED, .name = "settled", .unit = "",
                               .about = "1: the post-strike state stopped changing, 0: not",
-                              .tail = "", .values = KICK_VALUES_COUNT,
+                              .tail = "", .values = KICK_VALUES_COUNT, .yes_no = 1,
                               .best = KICK_BEST_NONE, .limit = NAN, .columns = 1,
                               .value = settled_value, .write = settled_write,
                               .read = settled_read},

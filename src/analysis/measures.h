@@ -74,6 +74,7 @@ struct kick_measure_info {
     enum kick_measure_best best;     /* which cell is best */
     int best_walking_only;           /* 1: the best among the cells that kept walking, if any did */
     int log_scale;                   /* 1: positive values spanning decades read better on a log scale */
+    int yes_no;                      /* 1: its values are 1 (yes) or 0 (no): two colours, not a map */
     int columns;                     /* CSV columns it takes (alpha: KICK_SWEEP_ALPHA) */
     double limit;                    /* a value that divides good from bad (NaN: none) */
     /* The value of a computed cell (not pending) as a number, NaN when undefined. */

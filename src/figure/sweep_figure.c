@@ -28,6 +28,7 @@ struct kick_sweep_figure {
     struct kick_figure fig;            /* what render/sweep_plot.h draws */
     struct panel_store store[KICK_FIGURE_MAX_PANELS]; /* one per measure drawn */
     struct kick_figure_category categories[8]; /* the outcomes */
+    struct kick_figure_category yes_no[2];     /* a yes/no measure's: yes, no */
     char xlabel[200], ylabel[200];     /* "section.key (unit)" of the axes */
     char subtitle[400];                /* the run, its start, the grid, how many kept walking */
     char gait_legend[200];             /* the gait's mark: where it is */
@@ -348,9 +349,10 @@ static int describe_panel(struct kick_sweep_figure *f, size_t k, const struct ki
     const struct kick_measure_info *mi = kick_measure_info(m);
     const int categories = mi->values == KICK_VALUES_CATEGORY;
     const int against = f->against && !categories;
+    const int yes_no = mi->yes_no && !against; /* two colours, not a colour bar from 0 to 1 */
     if (against)
         pn->kind = KICK_SWEEP_PLOT_LINE;
-    else if (r->n_axes == 2 || categories)
+    else if (r->n_axes == 2 || categories || yes_no)
         pn->kind = KICK_SWEEP_PLOT_HEATMAP;
     else if (mi->values == KICK_VALUES_PER_STRIDE)
         pn->kind = KICK_SWEEP_PLOT_BIFURCATION;
@@ -396,7 +398,10 @@ static int describe_panel(struct kick_sweep_figure *f, size_t k, const struct ki
         .tail = tail, .tail_one = mi->tail_one, .count = mi->values == KICK_VALUES_COUNT,
         .log_ok = mi->log_scale};
 
-    if (categories) {
+    if (yes_no) {
+        pn->categories = f->yes_no;
+        pn->n_categories = 2;
+    } else if (categories) {
         pn->categories = f->categories;
         pn->n_categories = N_OUTCOMES;
     }
@@ -540,6 +545,11 @@ static int describe(struct kick_sweep_figure *f, const struct kick_render_module
         f->categories[k] = (struct kick_figure_category){
             .value = outcomes[k].value, .label = outcomes[k].label,
             .color = R->sweep_palette(k), .always = outcomes[k].always};
+    /* A yes/no measure's: yes in walking's colour, no in a fall's. */
+    f->yes_no[0] = (struct kick_figure_category){.value = 1, .label = "yes",
+                                                 .color = R->sweep_palette(0), .always = 1};
+    f->yes_no[1] = (struct kick_figure_category){.value = 0, .label = "no",
+                                                 .color = R->sweep_palette(1), .always = 1};
 
     /* No gait: from how many starts (sweep.h), or from the cell's own state */
     if (r->start == KICK_SWEEP_START_FIXPOINT) {

@@ -358,6 +358,44 @@ static void draw_categories(struct kick_canvas *c, const struct sweep_fig *f, do
     draw_rows(c, f, f->rows, f->n_rows, P->x, y, P->w, 1);
 }
 
+/* 1 when every cell with a value has the same one, *V (at least two
+ * such cells, *N of them): a colour bar would spread one number over a
+ * made-up range. */
+static int constant_value(const struct sweep_fig *f, double *v, size_t *n)
+{
+    *n = 0;
+    *v = NAN;
+    for (size_t i = 0; i < f->d->n_cells; i++) {
+        if (!isfinite(f->val[i]))
+            continue;
+        if (*n > 0 && f->val[i] != *v)
+            return 0;
+        *v = f->val[i];
+        (*n)++;
+    }
+    return *n > 1;
+}
+
+/* A constant measure's value written under the heading, from Y, with the
+ * cells' colour as its swatch and their count, then the legend of the
+ * marks. */
+static void draw_constant(struct kick_canvas *c, const struct sweep_fig *f, double y, double v,
+                          size_t n)
+{
+    const struct kick_rect *P = &f->panel;
+    const double tick_fs = f->th->font.tick * sc(f), pad = 0.45 * tick_fs;
+    struct sweep_row item;
+    memset(&item, 0, sizeof item);
+    item.kind = SWATCH_FILL;
+    item.color = cell_color(f, v);
+    char num[100];
+    kick_sweep_value_text(num, sizeof num, &f->p->values, v);
+    snprintf(item.text, sizeof item.text, "%s in every cell%s \u00b7 %zu", num,
+             n < f->d->n_cells ? " with a value" : "", n);
+    y += draw_rows(c, f, &item, 1, P->x, y, P->w, 1) + pad;
+    draw_rows(c, f, f->rows, f->n_rows, P->x, y, P->w, 1);
+}
+
 /* The colour bar from Y down to the legend of the marks, its ticks and the
  * limit's mark on it, then that legend (DRAW 0: only sets where the bar
  * goes). */
@@ -438,6 +476,14 @@ static void draw_colorbar(struct kick_canvas *c, struct sweep_fig *f, double y, 
 static void draw_panel(struct kick_canvas *c, struct sweep_fig *f, int draw)
 {
     const double y = panel_heading(c, f, draw);
+    double v = NAN;
+    size_t nv = 0;
+    if (!f->p->n_categories && constant_value(f, &v, &nv)) {
+        f->L.colorbar = (struct kick_rect){0, 0, 0, 0};
+        if (draw)
+            draw_constant(c, f, y, v, nv);
+        return;
+    }
     if (!f->p->n_categories) {
         draw_colorbar(c, f, y, draw);
         return;

@@ -642,6 +642,24 @@ def test_projector_screenshot_shows_band_frame_and_controls(c):
     bottom = b.js("document.querySelector('#player .scrubber').getBoundingClientRect().bottom")
     top = b.js("document.querySelector('#player .screen').getBoundingClientRect().top")
     check(bottom - top <= 1080, "the frame and its scrubber do not fit on one screen")
+    # The whole player, frame to the keys' legend, on one screen once scrolled
+    # to: at 1920 x 1080, and in a browser window on such a screen (its
+    # toolbars take some 120 px).
+    for height in (1080, 960):
+        b.open(c.page_url(), 1920, height, False)
+        b.until(SCREEN + ".complete")
+        r = b.js("(() => { const p = document.querySelector('#player');"
+                 " p.scrollIntoView({block: 'start'});"
+                 " const s = p.querySelector('.screen').getBoundingClientRect(),"
+                 " k = p.querySelector('.controls').getBoundingClientRect(),"
+                 " play = p.querySelector('.play').getBoundingClientRect();"
+                 " return [s.top, s.bottom, k.bottom, play.bottom, innerHeight]; })()")
+        s_top, s_bottom, k_bottom, play_bottom, inner = r
+        check(s_top >= 0 and k_bottom <= inner + 0.5,
+              "1920 x %d: the player runs from %.0f to %.0f px, not within the %d px screen"
+              % (height, s_top, k_bottom, inner))
+        check(s_bottom - s_top >= 0.6 * inner,
+              "1920 x %d: the frame is only %.0f px high" % (height, s_bottom - s_top))
 
 
 def test_phone_layout_fits_its_width(c):

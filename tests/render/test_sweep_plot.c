@@ -368,6 +368,81 @@ static void test_heatmap_outcome(void **state)
     kick_sweep_result_free(&r);
 }
 
+/* The pixels of panel rectangle P near colour C. */
+static long count_near(const struct picture *pic, struct kick_rect P, struct kick_color c, int tol)
+{
+    long n = 0;
+    for (double y = P.y; y < P.y + P.h; y += 1)
+        for (double x = P.x; x < P.x + P.w; x += 1)
+            n += near_color(at(pic, x, y), c, tol);
+    return n;
+}
+
+/* A measure that is the same in every cell (lesson 5's steps, 30 in every
+ * cell that ran) is written beside the map, not drawn on a colour bar of a
+ * made-up range (27 to 33); a yes/no measure (settled) gets two colours,
+ * yes and no, with their counts, not a colour bar from 0 to 1. */
+static void test_constant_written_yes_no_two_colours(void **state)
+{
+    (void)state;
+    struct kick_sweep_result r;
+    memset(&r, 0, sizeof r);
+    r.n_axes = 2;
+    numeric_axis(&r.axis[0], "run.dphi1", -0.38, -0.34, 9);
+    numeric_axis(&r.axis[1], "run.dphi2", 0.2, 0.5, 7);
+    cells(&r, KICK_MEASURE_STEPS); /* 30 in every cell */
+    r.cells[3].status = KICK_CELL_NO_GAIT;
+    struct kick_params base;
+    base_params(&base, 1920, 1080);
+    struct kick_sweep_figure *sf = describe(&r, &base);
+    const struct kick_figure *F = kick_sweep_figure_get(sf);
+    struct kick_sweep_plot_layout L;
+    layout(F, &L);
+    assert_int_equal(L.colorbar.w, 0);
+    struct picture pic;
+    draw(F, &pic);
+    /* Right of the map: none of the map's ends (a bar has both), the
+     * cells' colour as the written value's swatch. */
+    struct kick_rect panel = {L.plot.area.x + L.plot.area.w + 20, L.plot.area.y,
+                              pic.w - (L.plot.area.x + L.plot.area.w + 20), L.plot.area.h};
+    double x, y;
+    inside_cell(&L, F, 0, &x, &y);
+    const uint8_t *cell = at(&pic, x, y);
+    struct kick_color cc = {cell[0], cell[1], cell[2], 255};
+    long low = count_near(&pic, panel, kick_sweep_plot_colormap(0.0), 2);
+    long high = count_near(&pic, panel, kick_sweep_plot_colormap(1.0), 2);
+    long swatch = count_near(&pic, panel, cc, 1);
+    if (!(low < 20 && high < 20 && swatch > 100))
+        fail_msg("beside a constant map: %ld px of the map's low end, %ld of its high, %ld of the "
+                 "cells' colour", low, high, swatch);
+    free(pic.rgb);
+    kick_sweep_figure_free(sf);
+
+    /* settled: 1 in the left half of the cells, 0 elsewhere */
+    r.measure[0] = KICK_MEASURE_SETTLED;
+    for (size_t i = 0; i < r.n_cells; i++)
+        r.cells[i].settled = (i % 9) < 4 ? 1 : 0;
+    sf = describe(&r, &base);
+    F = kick_sweep_figure_get(sf);
+    assert_int_equal(F->panels[0].n_categories, 2);
+    layout(F, &L);
+    assert_int_equal(L.colorbar.w, 0);
+    draw(F, &pic);
+    const struct kick_color yes = kick_sweep_plot_palette(0), no = kick_sweep_plot_palette(1);
+    inside_cell(&L, F, 0, &x, &y);
+    assert_color(&pic, x, y, yes, 1);
+    inside_cell(&L, F, 6, &x, &y);
+    assert_color(&pic, x, y, no, 1);
+    panel = (struct kick_rect){L.plot.area.x + L.plot.area.w + 20, L.plot.area.y,
+                               pic.w - (L.plot.area.x + L.plot.area.w + 20), L.plot.area.h};
+    if (!(count_near(&pic, panel, yes, 1) > 100 && count_near(&pic, panel, no, 1) > 100 &&
+          count_near(&pic, panel, kick_sweep_plot_colormap(1.0), 2) < 20))
+        fail_msg("the settled panel's legend is not two swatches");
+    free(pic.rgb);
+    kick_sweep_figure_free(sf);
+    kick_sweep_result_free(&r);
+}
+
 /* ---- one axis ------------------------------------------------------ */
 
 static void test_line(void **state)
@@ -913,6 +988,7 @@ int main(void)
         cmocka_unit_test(test_heatmap),
         cmocka_unit_test(test_heatmap_no_paper_small),
         cmocka_unit_test(test_heatmap_outcome),
+        cmocka_unit_test(test_constant_written_yes_no_two_colours),
         cmocka_unit_test(test_line),
         cmocka_unit_test(test_bars),
         cmocka_unit_test(test_bifurcation),
