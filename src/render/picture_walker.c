@@ -422,6 +422,26 @@ static void draw_impulses(struct kick_canvas *c, const struct kick_scene *sc, si
 }
 
 /* Run RUN's readout at time T (s), STEP and ENERGY (J), in its units. */
+/* The decimals run RUN's work per step is written with (3 significant
+ * digits of the largest), or -1 when its actuators do no work worth
+ * showing (none, or a feedback's vanishing torques: under 1e-9 of its
+ * energy); *WIDEST gets the work of the most digits. */
+static int work_decimals(const struct kick_track *tk, double *widest)
+{
+    const struct kick_trajectory *tr = tk->in.tr;
+    double w_max = 0;
+    int negative = 0;
+    for (size_t k = 0; k < tr->n_strikes; k++) {
+        w_max = fmax(w_max, fabs(tr->strikes[k].actuator_work));
+        negative |= tr->strikes[k].actuator_work < 0;
+    }
+    *widest = negative ? -w_max : w_max;
+    if (!(w_max > 1e-9 * fmax(fabs(tk->widest_e), 1e-300)) || !isfinite(w_max))
+        return -1;
+    const int d = 2 - (int)floor(log10(w_max / tk->e_unit));
+    return d < 0 ? 0 : d > 9 ? 9 : d;
+}
+
 static void readout_line(const struct kick_scene *sc, size_t run, double t, int step, double energy,
                          char *buf, size_t n)
 {
@@ -432,6 +452,28 @@ static void readout_line(const struct kick_scene *sc, size_t run, double t, int 
     snprintf(buf, n, "t = %s %s    step %d    E = %s %s", t_s,
              kick_scene_unit(sc, run, KICK_Q_TIME), step, e_s,
              kick_scene_unit(sc, run, KICK_Q_ENERGY));
+}
+
+/* The readout's second line, for a run whose actuators work: the work of
+ * the last step done by time T (lesson 8: what each timing's push costs),
+ * "work per step -" before the first. 0, or -1 when the run shows none. */
+static int work_line(const struct kick_scene *sc, size_t run, double t, char *buf, size_t n)
+{
+    const struct kick_track *tk = &sc->tracks[run];
+    const struct kick_trajectory *tr = tk->in.tr;
+    double widest;
+    const int dec = work_decimals(tk, &widest);
+    if (dec < 0)
+        return -1;
+    double work = NAN;
+    for (size_t k = 0; k < tr->n_strikes && tr->strikes[k].t <= t; k++)
+        work = tr->strikes[k].actuator_work;
+    char w_s[32] = "\u2013";
+    if (isfinite(work))
+        kick_picture_number(w_s, sizeof w_s, work / tk->e_unit, dec);
+    snprintf(buf, n, "actuator work of the last step %s %s", w_s,
+             kick_scene_unit(sc, run, KICK_Q_ENERGY));
+    return 0;
 }
 
 /* The longest readout run RUN shows: its last time and step, its energy
@@ -646,6 +688,10 @@ void kick_picture_walker_panel(struct kick_canvas *c, const struct kick_scene *s
     const double rfs = sc->readout_fs[v];
     kick_text_fit(c, KICK_FACE_REGULAR, rfs, x, y, KICK_LEFT, KICK_TOP, th->color.text, line,
                   r->x + r->w - x - inset);
+    if (work_line(sc, run, smp->t, line, sizeof line) == 0) /* under it, at its size */
+        kick_text_fit(c, KICK_FACE_REGULAR, rfs, x,
+                      y + 1.25 * kick_text_line_height(KICK_FACE_REGULAR, rfs), KICK_LEFT,
+                      KICK_TOP, th->color.text, line, r->x + r->w - x - inset);
     const double lw_line = tk->widest_w[v];
     const struct kick_render *rp = &tk->in.params->render;
     if (rp->slowdown != 1) {

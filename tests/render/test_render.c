@@ -1971,6 +1971,54 @@ static void test_the_readout_keeps_one_size(void **state)
     synth_free(&b);
 }
 
+/* A run whose actuators work says under its readout how much the last
+ * step took (lesson 8: the two timings' cost side by side); a run without
+ * that work has no second line. Measured as text-coloured ink in the row
+ * under the readout's. */
+static void test_the_readout_says_the_work_per_step(void **state)
+{
+    (void)state;
+    const struct kick_theme *th = kick_render_theme();
+    struct kick_params p;
+    synth_params(&p, 1280, 720, 10, 1);
+    struct kick_trajectory a, b;
+    assert_int_equal(synth_walk(&a, &p, &(struct synth_opts){6, 0.36, 0, 0}), 0);
+    assert_int_equal(synth_walk(&b, &p, &(struct synth_opts){6, 0.36, 0, 0}), 0);
+    assert_true(a.n_strikes > 2);
+    for (size_t k = 0; k < a.n_strikes; k++)
+        a.strikes[k].actuator_work = 0.25;
+    for (size_t k = 0; k < b.n_strikes; k++)
+        b.strikes[k].actuator_work = 0;
+    const struct kick_render_run_input in[2] = {{"a", &p, &a, NULL}, {"b", &p, &b, NULL}};
+    struct kick_scene sc;
+    char err[512];
+    assert_int_equal(kick_scene_init(&sc, "Work", in, 2, err, sizeof err), 0);
+    const size_t frame = sc.tracks[0].n_clock - 1;
+    struct picture pic;
+    render(&sc, KICK_VIEW_SLIDE, 0, frame, &pic);
+    long ink[2] = {0, 0};
+    for (size_t run = 0; run < 2; run++) {
+        struct kick_walker_view wv;
+        kick_scene_walker_view(&sc, KICK_VIEW_SLIDE, run, frame, &wv);
+        const double rfs = sc.readout_fs[KICK_VIEW_SLIDE];
+        const double lh = kick_text_line_height(KICK_FACE_REGULAR, rfs);
+        /* the readout's row, then the one under it */
+        const struct kick_rect row = {wv.r.x + 0.15 * wv.r.w, wv.r.y + 0.1 * rfs + 1.3 * lh,
+                                      0.85 * wv.r.w, 0.9 * lh};
+        for (int y = (int)row.y; y < (int)(row.y + row.h); y++)
+            for (int x = (int)row.x; x < (int)(row.x + row.w); x++)
+                ink[run] += near_color(at(&pic, x, y), th->color.text, 60);
+    }
+    print_message("ink under the readout: %ld px (work 0.25 J a step), %ld px (none)\n", ink[0],
+                  ink[1]);
+    assert_true(ink[0] > 200);
+    assert_true(ink[0] > 4 * ink[1]);
+    free(pic.px);
+    kick_scene_free(&sc);
+    synth_free(&a);
+    synth_free(&b);
+}
+
 /* Left and right ink columns of rows Y0..Y1 (not background). */
 static void ink_span(const struct picture *p, int x0, int x1, int y0, int y1, int *l, int *r)
 {
@@ -2346,6 +2394,7 @@ int main(void)
         cmocka_unit_test(test_feedback_s_value_is_labelled_at_the_hip),
         cmocka_unit_test(test_a_short_impulse_arrow_s_label_stays_off_the_floor),
         cmocka_unit_test(test_the_readout_keeps_one_size),
+        cmocka_unit_test(test_the_readout_says_the_work_per_step),
         cmocka_unit_test(test_energy_picture_curves_steps_and_bars),
         cmocka_unit_test(test_energy_per_mass_bars),
         cmocka_unit_test(test_energy_push_and_strike_drawn_apart),
