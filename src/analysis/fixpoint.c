@@ -244,21 +244,6 @@ static int stability_jacobian(struct solve_ctx *c, const double *x, double *jac)
     return rc;
 }
 
-int kick_stride_jacobian(const struct kick_stride_map *m, const double *x, double *jac,
-                         double *px)
-{
-    struct solve_ctx c;
-    memset(&c, 0, sizeof c);
-    c.m = m;
-    if (px) {
-        struct kick_stride s;
-        if (eval_map(&c, x, &s) != 0)
-            return 1;
-        memcpy(px, s.x_next, (size_t)m->n * sizeof *px);
-    }
-    return stability_jacobian(&c, x, jac);
-}
-
 /* KINSOL wants dG/dx = dP/dx - I, column-major in a dense SUNMatrix. */
 static int kin_jac(N_Vector u, N_Vector fu, SUNMatrix J, void *user, N_Vector t1, N_Vector t2)
 {

@@ -89,13 +89,6 @@ int kick_fixpoint_find(const struct kick_params *p, const struct kick_fixpoint_o
 int kick_fixpoint_solve(const struct kick_stride_map *m, const double *x0,
                         const struct kick_fixpoint_options *o, struct kick_fixpoint *out);
 
-/* The map's Jacobian at x as the stability test forms it (see above:
- * integrated to 1e-12, delta = 1e-4), row-major, and P(x) in px (at the
- * map's own tolerance) when px is not NULL. Returns 0, or 1 when P or a
- * pair of neighbours is undefined there. */
-int kick_stride_jacobian(const struct kick_stride_map *m, const double *x, double *jac,
-                         double *px);
-
 /* Fills the stability fields of fp (eig_*, lambda_max, stable) from fp->jac.
  * Returns 0, or -1 when the eigenvalues could not be computed. */
 int kick_fixpoint_stability(struct kick_fixpoint *fp);

@@ -239,8 +239,6 @@ oom:
     return NULL;
 }
 
-int kick_encoder_threads(const struct kick_encoder *e) { return e->nthreads; }
-
 uint8_t *kick_encoder_acquire(struct kick_encoder *e)
 {
     pthread_mutex_lock(&e->mu);
@@ -321,14 +319,6 @@ void kick_encoder_submit_job(struct kick_encoder *e, uint8_t *buf,
     pthread_mutex_unlock(&e->mu);
 }
 
-void kick_encoder_submit(struct kick_encoder *e, uint8_t *buf, const char *path, int w, int h,
-                         int channels, int level, enum kick_png_filter filter)
-{
-    const struct kick_encode_job j = {.png_path = path, .w = w, .h = h, .channels = channels,
-                                      .level = level, .filter = filter, .video = NULL};
-    kick_encoder_submit_job(e, buf, &j);
-}
-
 void kick_encoder_repeat(struct kick_encoder *e, struct kick_video *video, size_t repeat)
 {
     if (!repeat || !video)
@@ -347,14 +337,6 @@ void kick_encoder_release(struct kick_encoder *e, uint8_t *buf)
     pthread_mutex_lock(&e->mu);
     unref_buf(e, buf);
     pthread_mutex_unlock(&e->mu);
-}
-
-int kick_encoder_failed(struct kick_encoder *e)
-{
-    pthread_mutex_lock(&e->mu);
-    int f = e->failed;
-    pthread_mutex_unlock(&e->mu);
-    return f;
 }
 
 int kick_encoder_finish(struct kick_encoder *e, char *err, size_t errlen)

@@ -35,14 +35,8 @@ struct kick_encode_job {
  * each (0: threads + 2). NULL with a message on failure. */
 struct kick_encoder *kick_encoder_new(int threads, int buffers, size_t frame_bytes, char *err,
                                       size_t errlen);
-/* The encoder threads it runs. */
-int kick_encoder_threads(const struct kick_encoder *e);
 /* A free buffer (waits for one). NULL once an encoder has failed. */
 uint8_t *kick_encoder_acquire(struct kick_encoder *e);
-/* Queues BUF (from acquire: W x H pixels of CHANNELS bytes) to be written
- * to PATH. */
-void kick_encoder_submit(struct kick_encoder *e, uint8_t *buf, const char *path, int w, int h,
-                         int channels, int level, enum kick_png_filter filter);
 /* Queues BUF (from acquire) for what JOB says; BUF is free again when the
  * PNG is written and the video has taken the frame. */
 void kick_encoder_submit_job(struct kick_encoder *e, uint8_t *buf,
@@ -52,8 +46,6 @@ void kick_encoder_submit_job(struct kick_encoder *e, uint8_t *buf,
 void kick_encoder_repeat(struct kick_encoder *e, struct kick_video *video, size_t repeat);
 /* Gives back a buffer that will not be submitted. */
 void kick_encoder_release(struct kick_encoder *e, uint8_t *buf);
-/* Nonzero once a write has failed. */
-int kick_encoder_failed(struct kick_encoder *e);
 /* Waits for every queued frame, stops the threads, frees everything.
  * 0, or -1 with the first failure's message. */
 int kick_encoder_finish(struct kick_encoder *e, char *err, size_t errlen);

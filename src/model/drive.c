@@ -44,14 +44,6 @@ void kick_drives_init(struct kick_drives *d, const struct kick_drive_settings *p
     }
 }
 
-int kick_drives_any(const struct kick_drive_settings *p)
-{
-    for (int i = 0; i < KICK_N_DRIVES; i++)
-        if (drive_table[i]->active(p))
-            return 1;
-    return 0;
-}
-
 void kick_drives_leg(const struct kick_drives *d, double t, int leg, double *l, double *dl,
                      double *ddl)
 {

@@ -212,7 +212,4 @@ int kick_drives_strike(struct kick_drives *d, double t, int stance_leg,
 /* What the run's drives carry across the section (the first that carries). */
 enum kick_carry kick_drives_carry(const struct kick_drive_settings *p);
 
-/* 1 when the settings switch some drive on. */
-int kick_drives_any(const struct kick_drive_settings *p);
-
 #endif

@@ -162,7 +162,6 @@ static GLuint compile(GLenum type, const char *src, char *err, size_t errlen)
 }
 
 int kick_gl_ready(void) { return g.context; }
-int kick_gl_samples(void) { return g.samples; }
 int kick_gl_atlas_size(void) { return ATLAS_SIZE; }
 
 int kick_gl_init(char *err, size_t errlen)

@@ -61,7 +61,4 @@ void kick_gl_read(uint8_t *rgba);
 int kick_gl_atlas_size(void);
 void kick_gl_atlas_upload(int x, int y, int w, int h, const uint8_t *pixels);
 
-/* How many samples the target has (0: analytic anti-aliasing only). */
-int kick_gl_samples(void);
-
 #endif

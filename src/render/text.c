@@ -130,8 +130,6 @@ void kick_text_shutdown(void)
     memset(&t, 0, sizeof t);
 }
 
-const char *kick_text_font_file(enum kick_face face) { return t.file[face]; }
-
 static int size_px(double px)
 {
     int p = (int)lround(px);

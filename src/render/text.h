@@ -30,8 +30,6 @@ struct kick_text_box {
 /* Needs kick_gl_init first. 0, or -1 with a message. */
 int kick_text_init(char *err, size_t errlen);
 void kick_text_shutdown(void);
-/* The font files fontconfig found (for messages). */
-const char *kick_text_font_file(enum kick_face face);
 
 double kick_text_width(enum kick_face face, double px, const char *s);
 /* Ascender, descender (positive, below the baseline) and cap height, px. */
