@@ -28,26 +28,18 @@ int kick_cmd_check(int argc, char **argv)
     }
     struct kick_cli_sets sets = {.n = 0};
     const char *lessons[64];
-    int n = 0, no_pictures = 0;
-    for (int i = 0; i < argc; i++) {
-        const char *a = argv[i];
-        if (!strcmp(a, "--set")) {
-            if (i + 1 >= argc)
-                return kick_cli_usage_error(usage_check, "%s needs a value", a);
-            if (kick_cli_add_set(&sets, argv[++i]))
-                return kick_cli_usage_error(usage_check, "too many --set options, at `%s`",
-                                            argv[i]);
-        } else if (!strcmp(a, "--no-frames")) {
-            no_pictures = 1;
-        } else if (a[0] == '-' && a[1]) {
-            return kick_cli_usage_error(usage_check, "unknown option `%s`", a);
-        } else if (n < 64) {
-            lessons[n++] = a;
-        } else {
-            return kick_cli_usage_error(usage_check, "too many lessons at once (at most 64), "
-                                                     "at `%s`", a);
-        }
-    }
+    int no_pictures = 0;
+    const struct kick_cli_option opts[] = {
+        {.name = "--set", .type = KICK_CLI_SET, .to = &sets},
+        {.name = "--no-frames", .type = KICK_CLI_FLAG, .to = &no_pictures, .value = 1},
+    };
+    struct kick_cli_words words = {.word = lessons, .max = 64,
+                                   .too_many = "too many lessons at once (at most 64), at `%s`"};
+    const int bad = kick_cli_parse(usage_check, opts, sizeof opts / sizeof opts[0], argc, argv,
+                                   &words);
+    if (bad)
+        return bad;
+    const int n = words.n;
     if (n == 0)
         return kick_cli_usage_error(usage_check, "%s", "check needs a lesson file");
     int status = KICK_EXIT_OK;

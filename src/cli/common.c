@@ -53,6 +53,61 @@ int kick_cli_usage_error(const char *usage, const char *fmt, const char *arg)
     return KICK_EXIT_USAGE;
 }
 
+static const struct kick_cli_option *find_option(const struct kick_cli_option *opts, size_t n,
+                                                 const char *a)
+{
+    for (size_t i = 0; i < n; i++)
+        if (!strcmp(opts[i].name, a))
+            return &opts[i];
+    return NULL;
+}
+
+/* Stores V, the value of option O. 0, or the usage error's status. */
+static int take_value(const char *usage, const struct kick_cli_option *o, const char *v)
+{
+    switch (o->type) {
+    case KICK_CLI_TEXT:
+        *(const char **)o->to = v;
+        return 0;
+    case KICK_CLI_INT:
+        return kick_cli_int_option(usage, o->name, v, o->lo, o->hi, o->to) ? KICK_EXIT_USAGE : 0;
+    case KICK_CLI_SET:
+        if (kick_cli_add_set(o->to, v))
+            return kick_cli_usage_error(usage, "too many --set options, at `%s`", v);
+        return 0;
+    case KICK_CLI_CALL:
+        return o->read(usage, v, o->to);
+    case KICK_CLI_FLAG:
+        break;
+    }
+    return 0;
+}
+
+int kick_cli_parse(const char *usage, const struct kick_cli_option *opts, size_t n, int argc,
+                   char **argv, struct kick_cli_words *words)
+{
+    for (int i = 0; i < argc; i++) {
+        const char *a = argv[i];
+        const struct kick_cli_option *o = find_option(opts, n, a);
+        if (o && o->type == KICK_CLI_FLAG) {
+            *(int *)o->to = o->value;
+        } else if (o) {
+            if (i + 1 >= argc)
+                return kick_cli_usage_error(usage, "%s needs a value", a);
+            const int rc = take_value(usage, o, argv[++i]);
+            if (rc)
+                return rc;
+        } else if (a[0] == '-' && a[1]) {
+            return kick_cli_usage_error(usage, "unknown option `%s`", a);
+        } else if (words->n < words->max) {
+            words->word[words->n++] = a;
+        } else {
+            return kick_cli_usage_error(usage, words->too_many, a);
+        }
+    }
+    return 0;
+}
+
 int kick_cli_int_option(const char *usage, const char *opt, const char *v, int lo, int hi,
                         int *out)
 {

@@ -46,6 +46,38 @@ struct kick_cli_sets {
 /* Adds V to S. 0, or -1 when there are too many. */
 int kick_cli_add_set(struct kick_cli_sets *s, const char *v);
 
+/* The command line's options, one table per command: each row names an
+ * option and where its value goes, and kick_cli_parse reads argv by it. */
+enum kick_cli_option_type {
+    KICK_CLI_FLAG, /* --merge: *(int *)to = value */
+    KICK_CLI_TEXT, /* --out DIR: *(const char **)to = DIR */
+    KICK_CLI_INT,  /* --jobs N: a whole number lo..hi into *(int *)to */
+    KICK_CLI_SET,  /* --set S.K=V: added to *(struct kick_cli_sets *)to */
+    KICK_CLI_CALL  /* --shard K/N: read(USAGE, VALUE, to), 0 or the usage error's status */
+};
+struct kick_cli_option {
+    const char *name; /* "--out" */
+    enum kick_cli_option_type type;
+    void *to;
+    int value;        /* FLAG: what it stores */
+    int lo, hi;       /* INT: the range */
+    int (*read)(const char *usage, const char *value, void *to); /* CALL */
+};
+
+/* What a command takes besides its options: lesson files, at most MAX. */
+struct kick_cli_words {
+    const char **word; /* MAX of them */
+    int max, n;
+    const char *too_many; /* the usage error for one more (a format with one %s) */
+};
+
+/* Reads ARGV by the N options OPTS: an option's value is the next
+ * argument; a word that starts with '-' (but "-" alone) and is no option is
+ * an error, any other goes into WORDS. 0, or the usage error printed with
+ * USAGE and KICK_EXIT_USAGE returned. */
+int kick_cli_parse(const char *usage, const struct kick_cli_option *opts, size_t n, int argc,
+                   char **argv, struct kick_cli_words *words);
+
 /* Loads PATH with the overrides SETS (may be NULL), refusing run names and
  * lesson stems that io/paths.h reserves; no_pictures lifts the limits only
  * pictures need. Prints every diagnostic to stderr. 0, or -1 (L is empty). */

@@ -133,28 +133,18 @@ int kick_cmd_fixpoint(int argc, char **argv)
         fputs(usage_fixpoint, stdout);
         return KICK_EXIT_OK;
     }
-    for (int i = 0; i < argc; i++) {
-        const char *a = argv[i];
-        if (!strcmp(a, "--run") || !strcmp(a, "--out") || !strcmp(a, "--set")) {
-            if (i + 1 >= argc)
-                return kick_cli_usage_error(usage_fixpoint, "%s needs a value", a);
-            if (!strcmp(a, "--run"))
-                only = argv[++i];
-            else if (!strcmp(a, "--out"))
-                out = argv[++i];
-            else if (kick_cli_add_set(&sets, argv[++i]))
-                return kick_cli_usage_error(usage_fixpoint, "too many --set options, at `%s`",
-                                            argv[i]);
-        } else if (!strcmp(a, "--verbose")) {
-            verbose = 1;
-        } else if (a[0] == '-' && a[1]) {
-            return kick_cli_usage_error(usage_fixpoint, "unknown option `%s`", a);
-        } else if (lesson) {
-            return kick_cli_usage_error(usage_fixpoint, "one lesson at a time, not also `%s`", a);
-        } else {
-            lesson = a;
-        }
-    }
+    const struct kick_cli_option opts[] = {
+        {.name = "--run", .type = KICK_CLI_TEXT, .to = &only},
+        {.name = "--out", .type = KICK_CLI_TEXT, .to = &out},
+        {.name = "--set", .type = KICK_CLI_SET, .to = &sets},
+        {.name = "--verbose", .type = KICK_CLI_FLAG, .to = &verbose, .value = 1},
+    };
+    struct kick_cli_words words = {.word = &lesson, .max = 1,
+                                   .too_many = "one lesson at a time, not also `%s`"};
+    const int bad = kick_cli_parse(usage_fixpoint, opts, sizeof opts / sizeof opts[0], argc,
+                                   argv, &words);
+    if (bad)
+        return bad;
     if (!lesson)
         return kick_cli_usage_error(usage_fixpoint, "%s", "fixpoint needs a lesson file");
     if (!out[0])

@@ -421,39 +421,26 @@ int kick_cmd_run(int argc, char **argv)
 {
     struct run_opts o = {.only_run = NULL, .out = "out", .frames = 1, .sets = {.n = 0}};
     const char *lessons[64];
-    int n = 0, jobs = 1;
+    int jobs = 1;
 
     if (kick_cli_wants_help(argc, argv)) {
         fputs(usage_run, stdout);
         return KICK_EXIT_OK;
     }
-    for (int i = 0; i < argc; i++) {
-        const char *a = argv[i];
-        if (!strcmp(a, "--no-frames")) {
-            o.frames = 0;
-        } else if (!strcmp(a, "--run") || !strcmp(a, "--out") || !strcmp(a, "--jobs")
-                   || !strcmp(a, "--set")) {
-            if (i + 1 >= argc)
-                return kick_cli_usage_error(usage_run, "%s needs a value", a);
-            const char *v = argv[++i];
-            if (!strcmp(a, "--run"))
-                o.only_run = v;
-            else if (!strcmp(a, "--set") && kick_cli_add_set(&o.sets, v))
-                return kick_cli_usage_error(usage_run, "too many --set options, at `%s`", v);
-            else if (!strcmp(a, "--set"))
-                continue;
-            else if (!strcmp(a, "--out"))
-                o.out = v;
-            else if (kick_cli_int_option(usage_run, "--jobs", v, 1, KICK_CLI_MAX_JOBS, &jobs))
-                return KICK_EXIT_USAGE;
-        } else if (a[0] == '-') {
-            return kick_cli_usage_error(usage_run, "unknown option `%s`", a);
-        } else if (n < 64) {
-            lessons[n++] = a;
-        } else {
-            return kick_cli_usage_error(usage_run, "too many lessons at once (at most 64), at `%s`", a);
-        }
-    }
+    const struct kick_cli_option opts[] = {
+        {.name = "--no-frames", .type = KICK_CLI_FLAG, .to = &o.frames, .value = 0},
+        {.name = "--run", .type = KICK_CLI_TEXT, .to = &o.only_run},
+        {.name = "--out", .type = KICK_CLI_TEXT, .to = &o.out},
+        {.name = "--jobs", .type = KICK_CLI_INT, .to = &jobs, .lo = 1, .hi = KICK_CLI_MAX_JOBS},
+        {.name = "--set", .type = KICK_CLI_SET, .to = &o.sets},
+    };
+    struct kick_cli_words words = {.word = lessons, .max = 64,
+                                   .too_many = "too many lessons at once (at most 64), at `%s`"};
+    const int bad = kick_cli_parse(usage_run, opts, sizeof opts / sizeof opts[0], argc, argv,
+                                   &words);
+    if (bad)
+        return bad;
+    const int n = words.n;
     if (n == 0)
         return kick_cli_usage_error(usage_run, "%s", "run needs a lesson file");
     if (!o.out[0])

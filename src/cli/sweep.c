@@ -59,6 +59,23 @@ static int parse_shard(const char *v, int *k, int *n)
     return 0;
 }
 
+/* --shard K/N as a kick_cli_option reads it. */
+struct shard_option {
+    int k, n;
+};
+
+static int read_shard(const char *usage, const char *v, void *to)
+{
+    struct shard_option *sh = to;
+    if (parse_shard(v, &sh->k, &sh->n) == 0)
+        return 0;
+    char what[128];
+    snprintf(what, sizeof what,
+             "--shard needs K/N, whole numbers with 1 <= K <= N <= %d, not `%%s`",
+             KICK_SWEEP_MAX_SHARDS);
+    return kick_cli_usage_error(usage, what, v);
+}
+
 static void print_sweep_summary(const struct kick_sweep_result *r, size_t computed)
 {
     size_t walking = 0, done = 0;
@@ -209,40 +226,23 @@ int kick_cmd_sweep(int argc, char **argv)
         fputs(usage_sweep, stdout);
         return KICK_EXIT_OK;
     }
-    for (int i = 0; i < argc; i++) {
-        const char *a = argv[i];
-        if (!strcmp(a, "--shard") || !strcmp(a, "--jobs") || !strcmp(a, "--out")
-            || !strcmp(a, "--sweep") || !strcmp(a, "--set")) {
-            if (i + 1 >= argc)
-                return kick_cli_usage_error(usage_sweep, "%s needs a value", a);
-            const char *v = argv[++i];
-            if (!strcmp(a, "--set")) {
-                if (kick_cli_add_set(&sets, v))
-                    return kick_cli_usage_error(usage_sweep, "too many --set options, at `%s`",
-                                                v);
-            } else if (!strcmp(a, "--out")) {
-                out = v;
-            } else if (!strcmp(a, "--sweep")) {
-                only = v;
-            } else if (!strcmp(a, "--jobs")) {
-                if (kick_cli_int_option(usage_sweep, "--jobs", v, 1, KICK_CLI_MAX_JOBS, &jobs))
-                    return KICK_EXIT_USAGE;
-            } else if (parse_shard(v, &shard, &shards)) {
-                char what[128];
-                snprintf(what, sizeof what, "--shard needs K/N, whole numbers with 1 <= K <= N "
-                                            "<= %d, not `%%s`", KICK_SWEEP_MAX_SHARDS);
-                return kick_cli_usage_error(usage_sweep, what, v);
-            }
-        } else if (!strcmp(a, "--merge")) {
-            merge = 1;
-        } else if (a[0] == '-' && a[1]) {
-            return kick_cli_usage_error(usage_sweep, "unknown option `%s`", a);
-        } else if (lesson) {
-            return kick_cli_usage_error(usage_sweep, "one lesson at a time, not also `%s`", a);
-        } else {
-            lesson = a;
-        }
-    }
+    struct shard_option sh = {0, 0};
+    const struct kick_cli_option opts[] = {
+        {.name = "--shard", .type = KICK_CLI_CALL, .to = &sh, .read = read_shard},
+        {.name = "--jobs", .type = KICK_CLI_INT, .to = &jobs, .lo = 1, .hi = KICK_CLI_MAX_JOBS},
+        {.name = "--out", .type = KICK_CLI_TEXT, .to = &out},
+        {.name = "--sweep", .type = KICK_CLI_TEXT, .to = &only},
+        {.name = "--set", .type = KICK_CLI_SET, .to = &sets},
+        {.name = "--merge", .type = KICK_CLI_FLAG, .to = &merge, .value = 1},
+    };
+    struct kick_cli_words words = {.word = &lesson, .max = 1,
+                                   .too_many = "one lesson at a time, not also `%s`"};
+    const int bad = kick_cli_parse(usage_sweep, opts, sizeof opts / sizeof opts[0], argc, argv,
+                                   &words);
+    if (bad)
+        return bad;
+    shard = sh.k;
+    shards = sh.n;
     if (!lesson)
         return kick_cli_usage_error(usage_sweep, "%s", "sweep needs a lesson file");
     if (merge && shards)

@@ -34,16 +34,23 @@
 #define KICK_LINE_CHARS 197 /* characters of a line (what libinih's 200-byte buffer took) */
 #define KICK_LINE_BYTES (4 * KICK_LINE_CHARS + 3) /* its buffer: with "\r\n" and the NUL */
 
-/* The sections a lesson file may have besides [run NAME]. */
-static const char *const base_sections[] = {
-    "lesson", "model", "impact", "events", "actuation", "pushoff", "hip", "feedback",
-    "solver", "render", "sweep",
+/* The sections a lesson file may have, in the order messages list them:
+ * the one list of them (which keys each holds is the key table's, keys.c). */
+enum section_naming {
+    NAME_NONE,    /* [model] */
+    NAME_NEEDED,  /* [run NAME] */
+    NAME_OPTIONAL /* [sweep] or [sweep NAME] */
 };
-#define N_BASE_SECTIONS (sizeof base_sections / sizeof base_sections[0])
-#define SECTIONS_ALLOWED                                                                    \
-    "[lesson], [model], [impact], [events], [actuation], [pushoff], [hip], [feedback], "    \
-    "[solver], [render], [run NAME], "                                                      \
-    "[sweep] or [sweep NAME]"
+static const struct section_info {
+    const char *name;
+    enum section_naming naming;
+} sections[] = {
+    {"lesson", NAME_NONE},  {"model", NAME_NONE},  {"impact", NAME_NONE},
+    {"events", NAME_NONE},  {"actuation", NAME_NONE}, {"pushoff", NAME_NONE},
+    {"hip", NAME_NONE},     {"feedback", NAME_NONE}, {"solver", NAME_NONE},
+    {"render", NAME_NONE},  {"run", NAME_NEEDED},  {"sweep", NAME_OPTIONAL},
+};
+#define N_SECTIONS (sizeof sections / sizeof sections[0])
 /* Scope of the entries of sweep k (runs are k >= 0, the lesson's sections -1). */
 #define SWEEP_SCOPE(k) (-2 - (int)(k))
 
@@ -89,7 +96,7 @@ struct parser {
 
     /* where we are */
     enum section_kind kind;
-    const char *section; /* SEC_BASE: one of base_sections */
+    const char *section; /* SEC_BASE: a name of sections[] */
     int run;             /* SEC_RUN: index into runs */
     int have_prev;       /* the reader has a previous key, so indented lines continue it */
     int last_entry;      /* the entry continuation lines extend, -1: none */
@@ -400,6 +407,23 @@ static int on_key(void *user, const char *section, const char *name, const char 
     return 1;
 }
 
+/* "[lesson], [model], ..., [run NAME], [sweep] or [sweep NAME]". */
+static void sections_allowed(char *buf, size_t n)
+{
+    size_t at = 0;
+    for (size_t i = 0; i < N_SECTIONS && at < n; i++) {
+        const char *s = sections[i].name, *sep = i ? ", " : "";
+        int w;
+        if (sections[i].naming == NAME_NEEDED)
+            w = snprintf(buf + at, n - at, "%s[%s NAME]", sep, s);
+        else if (sections[i].naming == NAME_OPTIONAL)
+            w = snprintf(buf + at, n - at, "%s[%s] or [%s NAME]", sep, s, s);
+        else
+            w = snprintf(buf + at, n - at, "%s[%s]", sep, s);
+        at += w > 0 ? (size_t)w : 0;
+    }
+}
+
 /* `[...]` with its brackets removed and trimmed. */
 static void section_header(struct parser *ps, char *name)
 {
@@ -485,35 +509,36 @@ static void section_header(struct parser *ps, char *name)
         snprintf(w->name, sizeof w->name, "%s", rest);
         w->line = line;
         ps->kind = SEC_BASE;
-        ps->section = base_sections[N_BASE_SECTIONS - 1];
+        ps->section = "sweep";
         ps->sweep = (int)ps->n_sweeps++;
         return;
     }
-    for (size_t i = 0; i < N_BASE_SECTIONS; i++) {
-        if (strcmp(word, base_sections[i]))
+    for (size_t i = 0; i < N_SECTIONS; i++) {
+        if (sections[i].naming != NAME_NONE || strcmp(word, sections[i].name))
             continue;
         if (*rest)
             report(ps, line, "[%s %s]: only [run NAME] and [sweep NAME] sections take a name; "
                              "write `[%s]`", word, rest, word);
         ps->kind = SEC_BASE;
-        ps->section = base_sections[i];
+        ps->section = sections[i].name;
         return;
     }
-    const char *names[N_BASE_SECTIONS + 1];
-    for (size_t i = 0; i < N_BASE_SECTIONS; i++)
-        names[i] = base_sections[i];
-    names[N_BASE_SECTIONS] = "run";
-    const char *close = kick_closest_word(word, names, N_BASE_SECTIONS + 1);
+    const char *names[N_SECTIONS];
+    for (size_t i = 0; i < N_SECTIONS; i++)
+        names[i] = sections[i].name;
+    char allowed[256];
+    sections_allowed(allowed, sizeof allowed);
+    const char *close = kick_closest_word(word, names, N_SECTIONS);
     if (!*name)
-        report(ps, line, "`[]` names no section: write one of " SECTIONS_ALLOWED);
+        report(ps, line, "`[]` names no section: write one of %s", allowed);
     else if (close && !strcmp(close, "run"))
-        report(ps, line, "unknown section [%s]; did you mean [run %s]? Allowed: " SECTIONS_ALLOWED,
-               name, *rest ? rest : "NAME");
+        report(ps, line, "unknown section [%s]; did you mean [run %s]? Allowed: %s", name,
+               *rest ? rest : "NAME", allowed);
     else if (close)
-        report(ps, line, "unknown section [%s]; did you mean [%s]? Allowed: " SECTIONS_ALLOWED,
-               name, close);
+        report(ps, line, "unknown section [%s]; did you mean [%s]? Allowed: %s", name, close,
+               allowed);
     else
-        report(ps, line, "unknown section [%s]; Allowed: " SECTIONS_ALLOWED, name);
+        report(ps, line, "unknown section [%s]; Allowed: %s", name, allowed);
 }
 
 /* The current line, copied from raw, after the reader is done with it: a

@@ -2,9 +2,10 @@
  *
  * A drive is one actuator. Each is one file (drive_sine.c, drive_pulse.c,
  * drive_pushoff.c, drive_hip.c, drive_feedback.c) that fills one constant
- * struct kick_drive_type, in the manner of REBOUND's integrators: its name,
- * its documentation, the lesson keys it reads, and the contributions it can
- * make, any of which may be NULL:
+ * struct kick_drive_type, in the manner of REBOUND's integrators: its name
+ * and the contributions it can make, any of which may be NULL (its keys and
+ * their documentation are rows of the one key table, lesson/keys.c, which
+ * lies above model/):
  *
  *   leg        lengths of the physical legs l, l', l'' (added to l0; the
  *              lengths and rates must stay continuous, docs/physics.md)
@@ -141,8 +142,6 @@ struct kick_drives {
 
 struct kick_drive_type {
     const char *name; /* as in lesson files: the section or profile that turns it on */
-    const char *doc;  /* one line: what it does */
-    const char *keys; /* the lesson keys it reads */
     int (*active)(const struct kick_drive_settings *p);
     void (*init)(struct kick_drives *d, const struct kick_drive_settings *p);
     void (*leg)(const struct kick_drives *d, double t, int leg, double *l, double *dl,

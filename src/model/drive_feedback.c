@@ -68,8 +68,6 @@ static int feedback_strike(struct kick_drives *d, double t, int stance_leg,
 
 const struct kick_drive_type kick_drive_feedback_type = {
     .name = "feedback",
-    .doc = "after each strike, one drive setting from the post-strike state's error",
-    .keys = "feedback.setting, gain_alpha, gain_dphi1, gain_dphi2, target, min, max",
     .active = feedback_active,
     .init = feedback_init,
     .strike = feedback_strike,

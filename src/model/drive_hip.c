@@ -114,8 +114,6 @@ static void hip_set(struct kick_drives *d, double torque)
 
 const struct kick_drive_type kick_drive_hip_type = {
     .name = "hip",
-    .doc = "a spring between the legs and a sin^2 torque pulse after each strike",
-    .keys = "hip.stiffness, rest_angle, torque, delay, width",
     .active = hip_active,
     .init = hip_init,
     .force = hip_force,

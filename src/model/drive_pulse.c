@@ -129,8 +129,6 @@ static void pulse_set(struct kick_drives *d, double amplitude)
 
 const struct kick_drive_type kick_drive_pulse_type = {
     .name = "pulse",
-    .doc = "a sin^2 bump of the legs' length after each heel strike, on the chosen roles",
-    .keys = "actuation.profile = pulse, amplitude, delay, width, legs",
     .active = pulse_active,
     .init = pulse_init,
     .leg = pulse_leg,

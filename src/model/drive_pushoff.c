@@ -39,8 +39,6 @@ static void pushoff_set(struct kick_drives *d, double impulse)
 
 const struct kick_drive_type kick_drive_pushoff_type = {
     .name = "pushoff",
-    .doc = "an impulse P along the trailing leg just before or just after each heel strike",
-    .keys = "pushoff.impulse, pushoff.timing",
     .active = pushoff_active,
     .init = pushoff_init,
     .pushoff = pushoff_impulse,

@@ -42,8 +42,6 @@ static enum kick_carry sine_carry(const struct kick_drive_settings *p)
 
 const struct kick_drive_type kick_drive_sine_type = {
     .name = "sine",
-    .doc = "the paper's l(t) = l0 + A sin(omega t + phase) on both legs, one clock",
-    .keys = "actuation.profile = sine, amplitude, omega, phase",
     .active = sine_active,
     .init = sine_init,
     .leg = sine_leg,

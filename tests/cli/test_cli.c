@@ -124,6 +124,31 @@ static void usage_errors_exit_2_and_help_has_an_example(void **state)
     free(out);
 }
 
+/* The four commands read their options by one table (cli/common.h): the
+ * same words for an option without its value and for one they do not
+ * take, and a lone `-` is a file name to each (kick run took it for an
+ * option). */
+static void every_command_reads_options_alike(void **state)
+{
+    (void)state;
+    const char *cmds[] = {"run", "check", "fixpoint", "sweep"};
+    for (size_t i = 0; i < sizeof cmds / sizeof *cmds; i++) {
+        char *err = NULL;
+        assert_int_equal(kick(NULL, &err, "%s lessons/02-first-step.lesson --set", cmds[i]), 2);
+        if (!strstr(err, "kick: --set needs a value"))
+            fail_msg("kick %s ... --set: %s", cmds[i], err);
+        free(err);
+        assert_int_equal(kick(NULL, &err, "%s lessons/02-first-step.lesson --bogus", cmds[i]), 2);
+        if (!strstr(err, "kick: unknown option `--bogus`"))
+            fail_msg("kick %s ... --bogus: %s", cmds[i], err);
+        free(err);
+        assert_int_equal(kick(NULL, &err, "%s -", cmds[i]), 2);
+        if (!strstr(err, "-: cannot open the file"))
+            fail_msg("kick %s -: %s", cmds[i], err);
+        free(err);
+    }
+}
+
 /* Each `NAME` after OPTION in the example line LINE (`--run gait`) is a
  * section `[KIND NAME]` of LESSON's text. */
 static void example_names_exist(const char *line, const char *lesson, const char *text,
@@ -426,6 +451,7 @@ int main(void)
         cmocka_unit_test(bad_lessons_exit_2_with_their_messages_and_write_nothing),
         cmocka_unit_test(missing_file_and_directory_are_refused),
         cmocka_unit_test(usage_errors_exit_2_and_help_has_an_example),
+        cmocka_unit_test(every_command_reads_options_alike),
         cmocka_unit_test(help_examples_name_what_exists),
         cmocka_unit_test(run_writes_the_stable_output_files),
         cmocka_unit_test(renderer_is_loaded_only_to_draw),
