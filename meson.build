@@ -145,6 +145,11 @@ if get_option('tests')
   subdir('tests')
 endif
 
+# Research tools behind docs/findings.md (not tests, not installed).
+if not web_target
+  subdir('tools')
+endif
+
 # Static analysis over src/: `ninja -C build lint` (cppcheck, then clang-tidy
 # with the checks in .clang-tidy); clean means no output and exit 0.
 lint = find_program('.ci/lint')

@@ -8,15 +8,16 @@
 #include "lesson/lesson.h"
 
 static const char usage_check[] =
-    "usage: kick check LESSON... [--set S.K=V]... [--no-frames]\n"
+    "usage: kick check LESSON... [--set S.K=V]... [--no-pictures]\n"
     "\n"
     "Reads and validates each lesson without simulating, as `kick run` with the\n"
-    "same --set and --no-frames would; prints every problem as FILE:LINE: message\n"
-    "and exits 2 if there was any, 0 otherwise.\n"
+    "same --set and --no-pictures would; prints every problem as FILE:LINE:\n"
+    "message and exits 2 if there was any, 0 otherwise.\n"
     "\n"
     "  --set SECTION.KEY=VALUE  override a setting in every run, RUN.SECTION.KEY=VALUE\n"
     "               in the run called RUN only (see kick run --help)\n"
-    "  --no-frames  check as for a run that draws no pictures (no frame-count limit)\n"
+    "  --no-pictures  check as for a run that draws no pictures (no frame-count\n"
+    "               limit); --no-frames is its old name\n"
     "\n"
     "example: kick check lessons/*.lesson\n";
 
@@ -31,6 +32,7 @@ int kick_cmd_check(int argc, char **argv)
     int no_pictures = 0;
     const struct kick_cli_option opts[] = {
         {.name = "--set", .type = KICK_CLI_SET, .to = &sets},
+        {.name = "--no-pictures", .type = KICK_CLI_FLAG, .to = &no_pictures, .value = 1},
         {.name = "--no-frames", .type = KICK_CLI_FLAG, .to = &no_pictures, .value = 1},
     };
     struct kick_cli_words words = {.word = lessons, .max = 64,

@@ -9,7 +9,7 @@
 #ifndef KICK_CLI_COMMANDS_H
 #define KICK_CLI_COMMANDS_H
 
-/* kick run LESSON... [--run NAME] [--out DIR] [--no-frames] [--set S.K=V]... */
+/* kick run LESSON... [--run NAME] [--out DIR] [--no-pictures] [--set S.K=V]... */
 int kick_cmd_run(int argc, char **argv);
 
 /* kick check LESSON... */

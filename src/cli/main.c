@@ -2,7 +2,7 @@
  * cli/ (docs/design.md, "Command line (stable)").
  *
  *   kick                         runs the default lesson into out/
- *   kick run LESSON... [--run NAME] [--out DIR] [--no-frames] [--set S.K=V]...
+ *   kick run LESSON... [--run NAME] [--out DIR] [--no-pictures] [--set S.K=V]...
  *   kick check LESSON...
  *   kick fixpoint LESSON [--run NAME] [--out DIR]
  *   kick sweep LESSON [--shard K/N] [--merge] [--jobs N] [--out DIR]
@@ -26,7 +26,7 @@ static const char usage_main[] =
     "kick " KICK_VERSION " - a quasi-passive bipedal walker, simulated and drawn for a class\n"
     "\n"
     "usage: kick                        render the default lesson into out/\n"
-    "       kick run LESSON... [--run NAME] [--out DIR] [--no-frames] [--set S.K=V]\n"
+    "       kick run LESSON... [--run NAME] [--out DIR] [--no-pictures] [--set S.K=V]\n"
     "       kick check LESSON...        validate lesson files, print every error\n"
     "       kick fixpoint LESSON [--run NAME] [--out DIR]   periodic gait and its stability\n"
     "       kick sweep LESSON [--shard K/N] [--merge] [--jobs N] [--out DIR]\n"
@@ -34,7 +34,7 @@ static const char usage_main[] =
     "       kick keys [--markdown]      every lesson key with unit, range and default\n"
     "       kick --version | --help | COMMAND --help\n"
     "\n"
-    "example: kick run lessons/02-first-step.lesson --no-frames\n";
+    "example: kick run lessons/02-first-step.lesson --no-pictures\n";
 
 static const char *default_lesson(void)
 {

@@ -22,34 +22,34 @@
 #endif
 
 static const char usage_run[] =
-    "usage: kick run LESSON... [--run NAME] [--out DIR] [--no-frames] [--set S.K=V]...\n"
+    "usage: kick run LESSON... [--run NAME] [--out DIR] [--no-pictures] [--set S.K=V]...\n"
     "\n"
     "Simulates every run of each lesson (or only --run NAME) and writes\n"
     "OUT/<lesson>/<run>/steps.csv, trajectory.csv, summary.txt and, unless\n"
-    "--no-frames, the pictures render.pictures asks for: the PNG sequences walker/\n"
+    "--no-pictures, the pictures render.pictures asks for: the PNG sequences walker/\n"
     "phase/ angles/ slide/, poster.png, and slide.mp4, slide.webm, slide.gif.\n"
     "A lesson with several runs also gets OUT/<lesson>/slide/ and slide.mp4 ...,\n"
     "the runs side by side, as its [render] pictures asks (a run whose own are\n"
     "only `poster` is still on them); a run that replaces one of them without\n"
-    "drawing them again (--run NAME, --no-frames) removes them, and says so.\n"
+    "drawing them again (--run NAME, --no-pictures) removes them, and says so.\n"
     "A failed or interrupted run leaves the previous output as it was, and says so.\n"
     "\n"
     "  --run NAME   only the run called NAME\n"
     "  --out DIR    output folder (default out)\n"
-    "  --no-frames  numbers only, no pictures (and no limit on the frame count)\n"
+    "  --no-pictures  numbers only, no pictures (and no limit on the frame count);\n"
+    "               --no-frames is its old name\n"
     "  --set SECTION.KEY=VALUE  override a setting in every run, as a last line\n"
     "               `section.key = value` of each run section would (e.g. --set\n"
     "               render.width=640); all are applied before the settings are checked\n"
     "  --set RUN.SECTION.KEY=VALUE  the same for the run called RUN only (e.g. --set\n"
     "               figure3.run.dphi1=-2.1)\n"
-    "  --jobs N     accepted for symmetry with sweep; runs are simulated in turn\n"
     "\n"
     "example: kick run lessons/03-heel-strike.lesson --run plastic --out /tmp/kick\n";
 
 struct run_opts {
     const char *only_run;     /* --run NAME, or NULL for every run */
     const char *out;          /* --out DIR */
-    int frames;               /* 0 with --no-frames (or a build without the renderer) */
+    int frames;               /* 0 with --no-pictures (or a build without the renderer) */
     struct kick_cli_sets sets; /* --set SECTION.KEY=VALUE, applied to every run at load */
 };
 
@@ -137,7 +137,7 @@ static const struct {
 };
 
 #if KICK_HAVE_RENDER
-/* With one run drawn (kick_params_on_slide: render.c leaves the runs with
+/* With one run drawn (kick_params_draws: render.c leaves the runs with
  * render.pictures = none off it), the side-by-side is that run's slide
  * again, frame for frame and pixel for pixel (test_render holds the two
  * equal). When the run has just written the slide/ frames and videos the
@@ -194,7 +194,7 @@ static int write_lesson_slide(const struct kick_lesson *L, struct kick_trajector
         kick_run_label(runs[i], labels[i], sizeof labels[i]);
         in[i].name = runs[i]->name;
         shown[i] = params[i];
-        if (kick_params_on_slide(&params[i]))
+        if (kick_params_draws(&params[i]))
             shown[i].render.pictures = want;
         in[i].params = &shown[i];
         in[i].tr = &trs[i];
@@ -208,7 +208,7 @@ static int write_lesson_slide(const struct kick_lesson *L, struct kick_trajector
     const int videos = (want & KICK_PIC_VIDEOS) != 0;
     size_t drawn = 0, one = 0;
     for (size_t i = 0; i < n; i++)
-        if (kick_params_on_slide(&params[i])) {
+        if (kick_params_draws(&params[i])) {
             drawn++;
             one = i;
         }
@@ -374,11 +374,11 @@ static int run_lesson(const char *path, const struct run_opts *o, char *page_ste
      * out those with render.pictures = none), in the slide and videos that
      * the lesson's [render] pictures lists, even where a run asks only for its
      * poster; a run replaced now that was on it (one that draws pictures, or
-     * any when --no-frames or --set render.pictures changed what it draws)
+     * any when --no-pictures or --set render.pictures changed what it draws)
      * makes the earlier one stale. */
     int drawn = 0;
     for (size_t i = 0; i < n; i++)
-        drawn += kick_params_on_slide(&runs[i]->params);
+        drawn += kick_params_draws(&runs[i]->params);
     const int replaced = drawn > 0 || !o->frames || sets_pictures(&o->sets);
     const unsigned want = L.base.render.pictures & (KICK_PIC_SLIDE | KICK_PIC_VIDEOS);
     const int slide = status == KICK_EXIT_OK && o->frames && n > 1 && drawn > 0 && want;
@@ -389,7 +389,7 @@ static int run_lesson(const char *path, const struct run_opts *o, char *page_ste
     if (status == KICK_EXIT_OK && (slide || replaced))
         status = drop_lesson_slide(&L, slide ? want : 0u, o);
     /* the lesson's page and the index of pages, from what OUT now holds
-     * (with --no-frames, only a page that is already there) */
+     * (with --no-pictures, only a page that is already there) */
     char perr[512];
     if (status == KICK_EXIT_OK
         && (o->frames ? kick_page_update(o->out, &L, runs, params, n, perr, sizeof perr)
@@ -417,21 +417,33 @@ static void say_where_to_look(const char *out, const char *page_stem, int pages)
     printf("\n");
 }
 
+/* kick run took --jobs N and did nothing with it: its runs are simulated
+ * one after another (a run takes milliseconds), and its pictures are
+ * encoded on every core already. */
+static int refuse_jobs(const char *usage, const char *value, void *to)
+{
+    (void)value;
+    (void)to;
+    return kick_cli_usage_error(usage, "%s",
+                                "--jobs is kick sweep's: kick run simulates its runs in turn "
+                                "and encodes their pictures on every core; leave it out");
+}
+
 int kick_cmd_run(int argc, char **argv)
 {
     struct run_opts o = {.only_run = NULL, .out = "out", .frames = 1, .sets = {.n = 0}};
     const char *lessons[64];
-    int jobs = 1;
 
     if (kick_cli_wants_help(argc, argv)) {
         fputs(usage_run, stdout);
         return KICK_EXIT_OK;
     }
     const struct kick_cli_option opts[] = {
+        {.name = "--no-pictures", .type = KICK_CLI_FLAG, .to = &o.frames, .value = 0},
         {.name = "--no-frames", .type = KICK_CLI_FLAG, .to = &o.frames, .value = 0},
         {.name = "--run", .type = KICK_CLI_TEXT, .to = &o.only_run},
         {.name = "--out", .type = KICK_CLI_TEXT, .to = &o.out},
-        {.name = "--jobs", .type = KICK_CLI_INT, .to = &jobs, .lo = 1, .hi = KICK_CLI_MAX_JOBS},
+        {.name = "--jobs", .type = KICK_CLI_CALL, .read = refuse_jobs},
         {.name = "--set", .type = KICK_CLI_SET, .to = &o.sets},
     };
     struct kick_cli_words words = {.word = lessons, .max = 64,
@@ -450,7 +462,7 @@ int kick_cmd_run(int argc, char **argv)
     char err[512];
     const struct kick_render_module *R = o.frames ? kick_cli_renderer(err, sizeof err) : NULL;
     if (o.frames && (!R || R->init(err, sizeof err))) {
-        fprintf(stderr, "kick: cannot render: %s (use --no-frames for numbers only)\n", err);
+        fprintf(stderr, "kick: cannot render: %s (use --no-pictures for numbers only)\n", err);
         return KICK_EXIT_FAILED;
     }
 #else

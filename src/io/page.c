@@ -433,11 +433,11 @@ static const struct page_run *poster_run(const struct page_lesson *pl)
 }
 
 /* 1 when run R is on the lesson's side-by-side: it is in OUT and draws
- * pictures (kick_params_on_slide), as the lesson asks even when this
+ * pictures (kick_params_draws), as the lesson asks even when this
  * command read it without pictures (kick fixpoint, kick sweep). */
 static int on_slide(const struct page_run *r)
 {
-    return r->present && kick_params_on_slide(&r->shown);
+    return r->present && kick_params_draws(&r->shown);
 }
 
 static void write_run_names(FILE *f, const struct page_lesson *pl, int json)

@@ -56,7 +56,7 @@ int kick_page_update(const char *out_root, const struct kick_lesson *L,
                      const struct kick_run *const *runs, const struct kick_params *params,
                      size_t n, char *err, size_t errlen);
 
-/* What `kick fixpoint`, `kick sweep` and `kick run --no-frames` call after
+/* What `kick fixpoint`, `kick sweep` and `kick run --no-pictures` call after
  * they wrote into OUT:
  * when OUT/<lesson>/index.html exists, both pages again (with the lesson's
  * settings for the frame clock), so the page shows the new fixpoint.csv or

@@ -682,7 +682,7 @@ static int parse_list(const struct key_desc *d, const char *v, size_t n, unsigne
                 return -1;
             }
             special = 1;
-            bits = len == 3 ? KICK_PIC_ALL : 0;
+            bits = len == 3 ? KICK_PIC_PNGS : 0;
             continue;
         }
         int i = choice_index(d, w, len);
@@ -704,7 +704,7 @@ static int parse_list(const struct key_desc *d, const char *v, size_t n, unsigne
 
 static_assert(KICK_PIC_WALKER == 1u << 0 && KICK_PIC_PHASE == 1u << 1 &&
                   KICK_PIC_ANGLES == 1u << 2 && KICK_PIC_SLIDE == 1u << 3 &&
-                  KICK_PIC_POSTER == 1u << 4 && KICK_PIC_ALL == 0x11fu &&
+                  KICK_PIC_POSTER == 1u << 4 && KICK_PIC_PNGS == 0x11fu &&
                   KICK_PIC_MP4 == 1u << 5 && KICK_PIC_WEBM == 1u << 6 &&
                   KICK_PIC_GIF == 1u << 7 && KICK_PIC_VIDEOS == 0xe0u && KICK_PIC_ENERGY == 1u << 8,
               "render.pictures lists the pictures in the order of their bits");

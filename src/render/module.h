@@ -3,7 +3,7 @@
  * The kick program loads the renderer (OSMesa with LLVM, FreeType, and
  * FFmpeg's codecs: over 140 shared libraries, 0.2 s to load) only when it
  * first draws, from the module kick-render.so beside it
- * (cli/render_gate.h); a run with --no-frames, `kick check` or `kick keys`
+ * (cli/render_gate.h); a run with --no-pictures, `kick check` or `kick keys`
  * never loads it. The module exports this table and nothing else is looked
  * up in it, so the cli calls the renderer through these pointers whether it
  * was loaded or linked in (the tests link it). */

@@ -395,7 +395,7 @@ int kick_render_lesson(const char *lesson_title, const struct kick_render_run_in
     struct kick_render_run_input shown[KICK_SLIDE_MAX_RUNS];
     size_t m = 0;
     for (size_t i = 0; i < n && m < KICK_SLIDE_MAX_RUNS; i++)
-        if (runs[i].params && kick_params_on_slide(runs[i].params))
+        if (runs[i].params && kick_params_draws(runs[i].params))
             shown[m++] = runs[i];
     if (m == 0)
         return 0;

@@ -63,7 +63,7 @@ enum kick_picture {
     KICK_PIC_ANGLES = 1u << 2, /* angles/ */
     KICK_PIC_SLIDE = 1u << 3,  /* slide/ */
     KICK_PIC_POSTER = 1u << 4, /* poster.png */
-    KICK_PIC_ALL = 0x11fu,     /* `all`: every PNG picture (videos are asked by name) */
+    KICK_PIC_PNGS = 0x11fu,    /* `all`: every PNG picture (videos are asked by name) */
     KICK_PIC_MP4 = 1u << 5,    /* slide.mp4: the slide as H.264 */
     KICK_PIC_WEBM = 1u << 6,   /* slide.webm: VP9 */
     KICK_PIC_GIF = 1u << 7,    /* slide.gif: scaled to render.gif_width at render.gif_fps */
@@ -162,12 +162,12 @@ static inline struct kick_drive_settings kick_params_drives(const struct kick_pa
     };
 }
 
-/* 1 when a run with settings P is on its lesson's side-by-side slide: it
- * draws pictures (render.pictures = none leaves a run off it, as lesson 6's
- * run for its sweep only). The renderer draws by it, `kick run` links the
+/* 1 when a run with settings P draws any picture, and so is on its
+ * lesson's side-by-side slide (render.pictures = none leaves a run off it,
+ * as lesson 6's run for its sweep only). The renderer draws by it, `kick run` links the
  * side-by-side of one such run to that run's files by it, and the page
  * marks the side-by-side's timeline by it. */
-static inline int kick_params_on_slide(const struct kick_params *p)
+static inline int kick_params_draws(const struct kick_params *p)
 {
     return p->render.pictures != 0;
 }

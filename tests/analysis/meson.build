@@ -14,8 +14,3 @@ test('sweep', test_sweep, env : test_env, suite : 'sweep', timeout : 300)
 
 bench_sweep = executable('bench_sweep', 'bench_sweep.c', dependencies : [kickio_dep])
 benchmark('sweep', bench_sweep, env : test_env, suite : 'analysis', timeout : 600)
-
-# Not a test: the multi-start gait search behind issue 4's findings
-# (tests/analysis/search-*.lesson hold the walkers it was run on).
-search_gaits = executable('search_gaits', 'search_gaits.c', dependencies : [kickio_dep])
-continue_gait = executable('continue_gait', 'continue_gait.c', dependencies : [kickio_dep])

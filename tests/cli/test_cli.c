@@ -149,6 +149,32 @@ static void every_command_reads_options_alike(void **state)
     }
 }
 
+/* --no-pictures turns off every picture (its old name --no-frames still
+ * works: docs/commands.md), and kick run refuses --jobs, which it used to
+ * accept and ignore. */
+static void no_pictures_draws_nothing_and_run_refuses_jobs(void **state)
+{
+    (void)state;
+    char *err = NULL, path[700];
+    const char *names[] = {"--no-pictures", "--no-frames"};
+    for (int k = 0; k < 2; k++) {
+        assert_int_equal(kick(NULL, &err, "run lessons/02-first-step.lesson %s --out '%s/np%d'",
+                              names[k], tmp_root, k), 0);
+        free(err);
+        snprintf(path, sizeof path, "%s/np%d/02-first-step/figure3/summary.txt", tmp_root, k);
+        assert_int_equal(access(path, F_OK), 0);
+        snprintf(path, sizeof path, "%s/np%d/02-first-step/figure3/poster.png", tmp_root, k);
+        assert_int_equal(access(path, F_OK), -1);
+    }
+    assert_int_equal(kick(NULL, &err, "check lessons/02-first-step.lesson --no-pictures"), 0);
+    free(err);
+    assert_int_equal(kick(NULL, &err, "run lessons/02-first-step.lesson --no-pictures --jobs 2 "
+                                      "--out '%s/jobs'", tmp_root), 2);
+    if (!strstr(err, "--jobs is kick sweep's"))
+        fail_msg("kick run --jobs 2: %s", err);
+    free(err);
+}
+
 /* Each `NAME` after OPTION in the example line LINE (`--run gait`) is a
  * section `[KIND NAME]` of LESSON's text. */
 static void example_names_exist(const char *line, const char *lesson, const char *text,
@@ -275,7 +301,7 @@ static void renderer_is_loaded_only_to_draw(void **state)
     assert_non_null(steps);
     free(steps);
     assert_non_null(strstr(err, "kick-render.so could not be loaded"));
-    assert_non_null(strstr(err, "--no-frames"));
+    assert_non_null(strstr(err, "--no-pictures"));
     free(err);
     snprintf(path, sizeof path, "%s/f/02-first-step/figure3", tmp_root);
     struct stat st;
@@ -452,6 +478,7 @@ int main(void)
         cmocka_unit_test(missing_file_and_directory_are_refused),
         cmocka_unit_test(usage_errors_exit_2_and_help_has_an_example),
         cmocka_unit_test(every_command_reads_options_alike),
+        cmocka_unit_test(no_pictures_draws_nothing_and_run_refuses_jobs),
         cmocka_unit_test(help_examples_name_what_exists),
         cmocka_unit_test(run_writes_the_stable_output_files),
         cmocka_unit_test(renderer_is_loaded_only_to_draw),

@@ -127,8 +127,7 @@ static void options_take_whole_numbers_in_range(void **state)
     lesson_file(lesson, sizeof lesson, "opts", SMALL_SWEEP("initial"));
     const char *cmds[] = {"sweep '%s' --shard 1/4294967297", "sweep '%s' --shard 1/0",
                           "sweep '%s' --shard 2/1", "sweep '%s' --shard 1/", "sweep '%s' --jobs 1abc",
-                          "sweep '%s' --jobs 99999999999", "run '%s' --jobs 1abc --no-frames",
-                          "run '%s' --jobs 0 --no-frames"};
+                          "sweep '%s' --jobs 99999999999"};
     for (size_t i = 0; i < sizeof cmds / sizeof cmds[0]; i++) {
         char args[900];
         snprintf(args, sizeof args, cmds[i], lesson);

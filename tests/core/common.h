@@ -49,7 +49,7 @@ static inline void paper_biped(struct kick_params *p)
         .solver = {.rtol = 1e-9, .atol = 1e-9, .max_time = 600.0, .max_steps = 500000,
                    .method = test_method()},
         .render = {.width = 1920, .height = 1080, .fps = 30.0, .slowdown = 1.0,
-                   .pictures = KICK_PIC_ALL, .compression = 1, .gif_width = 0,
+                   .pictures = KICK_PIC_PNGS, .compression = 1, .gif_width = 0,
                    .gif_fps = 15.0},
         .run = {.phi1 = 0.2, .dphi1 = -2.165, .phi2 = 0.2, .dphi2 = 0.0, .steps = 10,
                 .duration = 10.0, .start = KICK_START_INITIAL},

@@ -32,7 +32,7 @@ void synth_params(struct kick_params *p, int w, int h, double fps, double slowdo
     p->render.height = h;
     p->render.fps = fps;
     p->render.slowdown = slowdown;
-    p->render.pictures = KICK_PIC_ALL;
+    p->render.pictures = KICK_PIC_PNGS;
     p->render.compression = 1;
     p->run.phi1 = 0.2;
     p->run.dphi1 = -1.1;

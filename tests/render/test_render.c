@@ -2357,7 +2357,7 @@ static void test_picture_kinds_match_the_lesson_words(void **state)
         }
         assert_int_equal(k->base < 0, k->still);
     }
-    assert_int_equal(all, KICK_PIC_ALL);
+    assert_int_equal(all, KICK_PIC_PNGS);
 }
 
 int main(void)
