@@ -21,7 +21,7 @@
  *   without either before a comment is an error.
  * In a key's line `;` after white space starts a comment that runs to the
  * end of the line. A line is what the reader hands over in one call,
- * at most KICK_INI_LINE - 1 bytes: lesson.c reports longer lines itself.
+ * at most KICK_INI_LINE - 1 bytes: parse.c reports longer lines itself.
  */
 #ifndef KICK_LESSON_INI_H
 #define KICK_LESSON_INI_H
@@ -47,7 +47,7 @@ int kick_ini_parse(kick_ini_reader reader, void *stream, kick_ini_handler handle
 
 /* The same with lines of up to LINE_SIZE - 1 bytes handed to READER's
  * buffer (KICK_INI_LINE above: libinih's). The lesson reader takes more
- * bytes, so that its limit is one of characters (lesson.c). Returns -1 when
+ * bytes, so that its limit is one of characters (parse.c). Returns -1 when
  * the buffers cannot be had. */
 int kick_ini_parse_lines(kick_ini_reader reader, void *stream, kick_ini_handler handler,
                          void *user, size_t line_size);

@@ -7,7 +7,7 @@
  * `:`, carriage returns, byte-order marks, lines longer than the buffer)
  * go through both, and every handler call (section, name, value) and the
  * first error line must be the same. libinih cuts the section and the
- * previous key's name at 49 bytes, which lesson.c never reads; only those
+ * previous key's name at 49 bytes, which parse.c never reads; only those
  * 49 are compared. Prints how many texts it read. */
 #include <ini.h>
 #include <stdio.h>
