@@ -57,11 +57,11 @@ enum kick_cli_option_type {
 };
 struct kick_cli_option {
     const char *name; /* "--out" */
-    enum kick_cli_option_type type;
     void *to;
+    int (*read)(const char *usage, const char *value, void *to); /* CALL */
+    enum kick_cli_option_type type;
     int value;        /* FLAG: what it stores */
     int lo, hi;       /* INT: the range */
-    int (*read)(const char *usage, const char *value, void *to); /* CALL */
 };
 
 /* What a command takes besides its options: lesson files, at most MAX. */

@@ -234,7 +234,7 @@ static int apply_sets(struct parser *ps, struct kick_params *p, const char *run,
 /* S[0..n) without the blanks around it. */
 static const char *span_trim(const char *s, size_t *n)
 {
-    while (*n && isspace((unsigned char)*s)) {
+    while (*n && isspace((unsigned char)*s)) { // NOLINT(clang-analyzer-core.uninitialized.ArraySubscript)
         s++;
         (*n)--;
     }

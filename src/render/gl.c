@@ -460,10 +460,11 @@ void kick_gl_draw(const struct kick_vertex *v, size_t nquads)
         return;
     const GLsizei st = sizeof *v;
     pBufferData(GL_ARRAY_BUFFER, (GLsizeiptr)(nquads * 4 * sizeof *v), v, GL_STREAM_DRAW);
-    pVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, st, (const void *)offsetof(struct kick_vertex, x));
-    pVertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, st, (const void *)offsetof(struct kick_vertex, u));
-    pVertexAttribPointer(2, 4, GL_FLOAT, GL_FALSE, st, (const void *)offsetof(struct kick_vertex, hx));
-    pVertexAttribPointer(3, 4, GL_UNSIGNED_BYTE, GL_TRUE, st, (const void *)offsetof(struct kick_vertex, rgba));
+    /* With a buffer bound, GL reads a "pointer" as an offset into it. */
+    pVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, st, (const void *)offsetof(struct kick_vertex, x)); // NOLINT(performance-no-int-to-ptr)
+    pVertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, st, (const void *)offsetof(struct kick_vertex, u)); // NOLINT(performance-no-int-to-ptr)
+    pVertexAttribPointer(2, 4, GL_FLOAT, GL_FALSE, st, (const void *)offsetof(struct kick_vertex, hx)); // NOLINT(performance-no-int-to-ptr)
+    pVertexAttribPointer(3, 4, GL_UNSIGNED_BYTE, GL_TRUE, st, (const void *)offsetof(struct kick_vertex, rgba)); // NOLINT(performance-no-int-to-ptr)
     glDrawElements(GL_TRIANGLES, (GLsizei)(nquads * 6), GL_UNSIGNED_SHORT, NULL);
 }
 
