@@ -51,7 +51,7 @@ static int simulate(const struct kick_lesson *L, const struct kick_run *r, const
 {
     char err[700];
     struct kick_params p = r->params;
-    /* as kick run --no-frames samples it: on the frame clock */
+    /* as kick run --no-pictures samples it: on the frame clock */
     const int spf = 1;
     const struct kick_sim_options so = {kick_sample_dt(&p) / spf, 1, NULL, 0, NULL, 0};
     const int search = p.run.start == KICK_START_FIXPOINT;
@@ -120,7 +120,7 @@ const char *kick_live_edit(const char *text, const char *edits)
 int kick_live_run(const char *name, const char *text, const char *run, const char *dir)
 {
     say("%s%s%s", "", "", "");
-    /* as kick run --no-frames reads a lesson (cli/common.c's kick_cli_load_lesson) */
+    /* as kick run --no-pictures reads a lesson (cli/common.c's kick_cli_load_lesson) */
     const struct kick_load_options o = {
         .no_pictures = 1,
         .run_name_rule = kick_path_reserved_run_name,

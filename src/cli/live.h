@@ -2,7 +2,7 @@
  * text in, one run's results out, for the lesson page's live panel. The
  * WebAssembly module kick-live.js exports these; the page's script
  * (web/live_api.js, window.kick) calls them. Natively they are what
- * `kick run LESSON --run NAME --no-frames` does, without the command line:
+ * `kick run LESSON --run NAME --no-pictures` does, without the command line:
  * the same parser, messages, simulation and files.
  */
 #ifndef KICK_CLI_LIVE_H
@@ -10,7 +10,7 @@
 
 /* Reads TEXT, a lesson named NAME (a file name such as
  * "04-actuated-gait.lesson": the messages say it, summary.txt's `lesson`
- * key gives it, its stem must be a lesson's), as `kick run NAME --no-frames`
+ * key gives it, its stem must be a lesson's), as `kick run NAME --no-pictures`
  * reads the file, and when RUN is not NULL simulates the run called RUN and
  * writes its steps.csv, trajectory.csv and summary.txt into DIR (made if
  * missing; the same bytes as kick run writes). Returns
