@@ -46,6 +46,15 @@ enum kick_scuffing {
  * (sim.c). events.scuffing's help in lesson/keys.c states this number. */
 #define KICK_SCUFF_DEPTH 0.05
 
+/* Lowest points of the swing foot's path that lie within this fraction of
+ * l0 of one another tie: foot_clearance_min_t is the first lowest point
+ * within KICK_CLEARANCE_TIE l0 of foot_clearance_min (sim.c). A gait's steps
+ * have lowest points equal but for the integrator's and the maths
+ * library's last digits (lesson 8's are zeros, -7e-19 against -6.5e-19),
+ * which differ between machines by far less than 1 um a metre of leg and
+ * picked any step as "the" lowest; a class reads clearances in mm. */
+#define KICK_CLEARANCE_TIE 1e-6
+
 enum kick_events_backward {
     KICK_BACKWARD_FALL, /* the stance leg rotating back past its start ends the run */
     KICK_BACKWARD_ALLOW /* it may rock back and walk on */

@@ -89,6 +89,14 @@ struct sim {
     double stance_x; /* m, floor frame */
     double phi1_start;
     double scuff_depth; /* m below the floor an ignored scuff may reach (KICK_SCUFF_DEPTH l0) */
+    /* The candidates for foot_clearance_min_t (lowest_point): lowest points
+     * each lower than all before them, within clearance_tie of the least
+     * so far, earliest first, from lows[low_first] to lows[n_lows - 1]. */
+    double clearance_tie; /* m, KICK_CLEARANCE_TIE l0 */
+    struct low {
+        double t, h;
+    } *lows;
+    size_t low_first, n_lows, cap_lows;
     int on_floor;     /* 1 from a heel strike on: the run ends with the swing foot on the floor */
     int no_events;   /* integrate only: no root functions, no step time limit */
     char cvode_msg[200];
@@ -366,15 +374,38 @@ static double foot_height(struct sim *s, double t, const struct kick_state *st)
     return kick_swing_foot_height(st, &L);
 }
 
-/* A lowest point of the swing foot's path at t: the run's lowest so far? */
+/* A lowest point of the swing foot's path at t. foot_clearance_min is the
+ * least height of them all; foot_clearance_min_t the first of them within
+ * KICK_CLEARANCE_TIE l0 of it, so that a gait's equal steps give their
+ * first on every machine (not whichever the last digits made lowest). Only
+ * a point lower than every one before it can be that first (an earlier
+ * one is at least as low), and once it is more than the tie above the
+ * least so far it never will be again: the candidates are those points
+ * within the tie, the earliest of them the time. */
 static void lowest_point(struct sim *s, struct kick_trajectory *tr, double t,
                          const struct kick_state *st)
 {
     const double h = foot_height(s, t, st);
-    if (!(h >= tr->foot_clearance_min)) { /* NaN: the first */
-        tr->foot_clearance_min = h;
-        tr->foot_clearance_min_t = t;
+    if (isnan(h) || h >= tr->foot_clearance_min) /* the first: min is NaN */
+        return;
+    tr->foot_clearance_min = h;
+    while (s->low_first < s->n_lows && s->lows[s->low_first].h > h + s->clearance_tie)
+        s->low_first++;
+    if (s->low_first > 0 && s->low_first >= s->n_lows / 2) { /* reuse the room in front */
+        memmove(s->lows, s->lows + s->low_first, (s->n_lows - s->low_first) * sizeof *s->lows);
+        s->n_lows -= s->low_first;
+        s->low_first = 0;
     }
+    if (grow((void **)&s->lows, &s->cap_lows, s->n_lows + 1, sizeof *s->lows)) {
+        /* no memory for one more: this one stands alone (it is the least) */
+        s->low_first = s->n_lows = 0;
+        if (!s->lows) {
+            tr->foot_clearance_min_t = t;
+            return;
+        }
+    }
+    s->lows[s->n_lows++] = (struct low){t, h};
+    tr->foot_clearance_min_t = s->lows[s->low_first].t;
 }
 
 static void end_run_v(struct kick_trajectory *tr, enum kick_outcome o, double t,
@@ -819,6 +850,7 @@ int kick_simulate(const struct kick_params *p, const struct kick_sim_options *o,
     s.p = p;
     s.no_events = o->no_events;
     s.scuff_depth = KICK_SCUFF_DEPTH * p->model.leg_length;
+    s.clearance_tie = KICK_CLEARANCE_TIE * p->model.leg_length;
     kick_biped_init(&s.biped, &p->model);
     const struct kick_drive_settings ds = kick_params_drives(p);
     kick_drives_init(&s.drv, &ds, p->model.leg_length);
@@ -882,6 +914,7 @@ int kick_simulate(const struct kick_params *p, const struct kick_sim_options *o,
     }
     rc = run_steps(&s, &integ, y, o, tr);
 out:
+    free(s.lows);
     kick_integrator_free(&integ);
     if (s.dense)
         N_VDestroy(s.dense);

@@ -186,6 +186,87 @@ static void foot_clearance_min_is_the_lowest_point_of_the_swing(void **state)
     check_lowest_point(&p);
 }
 
+/* Garcia's gait (lesson 6's, slope 0.009) from its post-strike state to 12
+ * digits (kick fixpoint): every step's lowest point is the same to about
+ * 1e-9 m, and the last digits decided which step was "the" lowest (the
+ * second here, at 5.74 s; lesson 8's zeros gave 24.9 s or 9.6 s with or
+ * without glibc's FMA code paths). The first of the ties is the time now. */
+static void garcia_gait(struct kick_params *p, int steps)
+{
+    simplest_walker(p);
+    p->solver.rtol = 1e-10;
+    p->solver.atol = 1e-10;
+    p->run.phi1 = p->run.phi2 = 0.200310795939;
+    p->run.dphi1 = -0.199832408543;
+    p->run.dphi2 = 0.184009430019;
+    p->run.steps = steps;
+}
+
+static void tied_lowest_points_give_the_first_time(void **state)
+{
+    (void)state;
+    struct kick_params p;
+    struct kick_trajectory tr, one;
+    garcia_gait(&p, 20);
+    simulate(&p, 0, &tr);
+    assert_int_equal(tr.n_strikes, 20);
+    garcia_gait(&p, 1);
+    simulate(&p, 0, &one);
+    print_message("20 steps: lowest %.12g m at %.6f s; the first step's %.12g m at %.6f s "
+                  "(strike at %.6f s)\n", tr.foot_clearance_min, tr.foot_clearance_min_t,
+                  one.foot_clearance_min, one.foot_clearance_min_t, tr.strikes[0].t);
+    /* the ties are real: the first step's lowest point is within 1e-8 m of the
+     * run's (the 12 digits of the start and the gait's slow drift onto it:
+     * 1.2e-9 m), a hundredth of the tie, and the time is the first step's */
+    assert_true(fabs(one.foot_clearance_min - tr.foot_clearance_min) < 1e-8);
+    assert_true(one.foot_clearance_min >= tr.foot_clearance_min);
+    assert_true(tr.foot_clearance_min_t < tr.strikes[0].t);
+    assert_near(tr.foot_clearance_min_t, one.foot_clearance_min_t, 0.0);
+    kick_trajectory_free(&tr);
+    kick_trajectory_free(&one);
+}
+
+/* Off the gait, the steps' lowest points differ by more than the tie: the
+ * time is in the first step whose lowest point comes within
+ * KICK_CLEARANCE_TIE l0 of the run's least. The runs cut short after k
+ * strikes give the least of the first k steps (the same integration, bit
+ * for bit, up to there), so that step is found without the rule. */
+static void a_clearly_lower_point_later_is_the_time(void **state)
+{
+    (void)state;
+    struct kick_params p;
+    struct kick_trajectory tr;
+    enum { N = 12 };
+    simplest_walker(&p); /* the gait's rough start: it converges over the steps */
+    p.run.steps = N;
+    simulate(&p, 0, &tr);
+    assert_int_equal(tr.n_strikes, N);
+    const double least = tr.foot_clearance_min, tie = KICK_CLEARANCE_TIE * p.model.leg_length;
+    int first = -1;
+    double first_least = NAN, prev = INFINITY;
+    for (int k = 1; k <= N; k++) {
+        struct kick_trajectory cut;
+        p.run.steps = k;
+        simulate(&p, 0, &cut);
+        print_message("first %2d steps: least %.12g m\n", k, cut.foot_clearance_min);
+        assert_true(cut.foot_clearance_min <= prev);
+        prev = cut.foot_clearance_min;
+        if (first < 0 && cut.foot_clearance_min <= least + tie) {
+            first = k;
+            first_least = cut.foot_clearance_min;
+        }
+        kick_trajectory_free(&cut);
+    }
+    assert_near(prev, least, 0.0);
+    /* the steps differ by more than the tie (else this case shows nothing) */
+    assert_true(first > 1);
+    const double from = tr.strikes[first - 2].t, to = tr.strikes[first - 1].t;
+    print_message("the time: %.6f s, in step %d (%.6f to %.6f s, least %.12g m)\n",
+                  tr.foot_clearance_min_t, first, from, to, first_least);
+    assert_true(tr.foot_clearance_min_t > from && tr.foot_clearance_min_t < to);
+    kick_trajectory_free(&tr);
+}
+
 /* ---- which drive did the work ---------------------------------------------- */
 
 /* Lesson 4's gait with a hip torque pulse too (1.5 N m, 0.05 s after the
@@ -387,6 +468,8 @@ int main(void)
         cmocka_unit_test(a_shallow_scuff_is_ignored),
         cmocka_unit_test(a_scuff_is_seen_whether_or_not_the_run_is_sampled),
         cmocka_unit_test(foot_clearance_min_is_the_lowest_point_of_the_swing),
+        cmocka_unit_test(tied_lowest_points_give_the_first_time),
+        cmocka_unit_test(a_clearly_lower_point_later_is_the_time),
         cmocka_unit_test(every_drive_s_work_is_on_record),
         cmocka_unit_test(each_strike_records_what_feedback_set),
         cmocka_unit_test(the_frame_clock_moves_no_strike),

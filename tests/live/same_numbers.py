@@ -85,15 +85,6 @@ COUNTS = ("steps", "step")
 # steps in 3,381 (lesson 5's `gait`). They must agree to SOLVER_COUNTS_REL.
 SOLVER_COUNTS = ("cvode_steps", "rhs_evals")
 SOLVER_COUNTS_REL = 0.03
-# summary.txt keys that say WHERE a minimum is, over values that tie in exact
-# arithmetic, so the last digits choose: foot_clearance_min_t is the time of
-# the least foot clearance, which on a gait whose foot touches the floor at
-# every strike is a tie of zeros (-7e-19 against -6.5e-19), so any strike may
-# be it. Native kick itself gives 24.9 s or 9.6 s for lesson 8's `before` with
-# glibc's FMA or other code paths. Such a value must be a time of the run
-# (0 to t_end), or NaN in both; if every run comes to agree to REL, the entry
-# is stale.
-WHERE_MIN = ("foot_clearance_min_t",)
 NUMBER = re.compile(r"^[-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?$")
 
 
@@ -121,17 +112,9 @@ class Run:
         self.name, self.rel = name, rel
         self.problems = []
         self.worst = (0.0, "")
-        self.t_end = math.inf
-        self.where_min_differs = False
 
     def value(self, where, key, a, b):
-        if key in WHERE_MIN and NUMBER.match(a) and NUMBER.match(b):
-            if difference(a, b) > REL:
-                self.where_min_differs = True
-            if not (0 <= float(b) <= self.t_end + last_digit(b)):
-                self.problems.append(f"{where}: wasm {b} is no time of the run (0 to "
-                                     f"{self.t_end:g} s)")
-        elif key in SOLVER_COUNTS and NUMBER.match(a) and NUMBER.match(b):
+        if key in SOLVER_COUNTS and NUMBER.match(a) and NUMBER.match(b):
             if abs(float(a) - float(b)) > SOLVER_COUNTS_REL * max(float(a), float(b)):
                 self.problems.append(f"{where}: native {a}, wasm {b} (more than "
                                      f"{SOLVER_COUNTS_REL:.0%} apart)")
@@ -158,7 +141,6 @@ class Run:
         def pairs(path):
             return [line.rstrip("\n").partition(" = ")[::2] for line in open(path)]
         a, b = pairs(native), pairs(wasm)
-        self.t_end = float(dict(b).get("t_end", "inf"))  # wasm's own run
         if [k for k, _ in a] != [k for k, _ in b]:
             self.problems.append("summary.txt: the keys differ")
             return
@@ -215,7 +197,6 @@ def main():
     n_runs = n_rows = n_exact = 0
     seconds = {"native": 0.0, "wasm": 0.0}
     seen = set()
-    where_min_differs = False
     work = tempfile.mkdtemp(prefix="kick-live-")
     try:
         for f in lessons:
@@ -261,7 +242,6 @@ def main():
                     elif name == "summary.txt":
                         check.summary(a, b)
                 n_runs += 1
-                where_min_differs |= check.where_min_differs
                 if check.worst[0] > REL:
                     print(f"{check.name}: largest difference {check.worst[0]:.2g} "
                           f"(tolerance {rel:g}) at {check.worst[1]}")
@@ -273,9 +253,6 @@ def main():
                 shutil.rmtree(o, ignore_errors=True)
     finally:
         shutil.rmtree(work, ignore_errors=True)
-    if not where_min_differs and not failures:
-        failures.append(f"{', '.join(WHERE_MIN)} agree to {REL:g} in every run now: "
-                        "compare them as numbers (remove WHERE_MIN)")
     for key in sorted(set(WIDER) - seen):
         failures.append(f"WIDER names {key[0]}/{key[1]}, which no lesson has: remove it")
     print(f"{len(lessons)} lessons, {n_runs} runs, {n_rows} heel strikes; native "
