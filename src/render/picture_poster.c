@@ -27,7 +27,7 @@ static double chrono_interval(const struct kick_scene *sc, size_t run,
     const struct kick_trajectory *tr = tk->in.tr;
     const size_t last = tr->n_samples - 1;
     const double t_end = tr->samples[last].t / tk->t_unit; /* in the labels' units */
-    double dist_px = fabs(-tr->samples[last].hip_x + tr->samples[0].hip_x) * wv->scale;
+    double dist_px = fabs(tr->samples[last].hip_x - tr->samples[0].hip_x) * wv->scale;
     double spacing = fmax(0.3 * sc->l_max * wv->scale, 36 * s);
     int n = (int)lround(dist_px / spacing) + 1;
     if (n < 4) n = 4;

@@ -66,7 +66,7 @@ void kick_scene_walker_view(const struct kick_scene *sc, enum kick_view v, size_
         double umin = 0, umax = 0;
         for (size_t i = 0; i < tr->n_samples; i++) {
             const struct kick_sample *s = &tr->samples[i];
-            const double u[3] = {-s->hip_x, -s->foot_x, -s->stance_x};
+            const double u[3] = {s->hip_x, s->foot_x, s->stance_x};
             for (int k = 0; k < 3; k++)
                 if (isfinite(u[k])) {
                     umin = fmin(umin, u[k]);
@@ -110,7 +110,7 @@ void kick_scene_walker_view(const struct kick_scene *sc, enum kick_view v, size_
     double cam = tk->cam_u[k];
     /* Keep the walker well inside the panel whatever the smoothing did. */
     const struct kick_sample *s = &tr->samples[kick_scene_sample(sc, run, frame)];
-    double lim = 0.32 * r->w / wv->scale, hu = -s->hip_x;
+    double lim = 0.32 * r->w / wv->scale, hu = s->hip_x;
     if (isfinite(hu)) {
         if (cam < hu - lim) cam = hu - lim;
         if (cam > hu + lim) cam = hu + lim;

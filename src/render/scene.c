@@ -15,7 +15,7 @@
 /* ------------------------------------------------------------------ */
 /* Building the scene                                                  */
 
-static double hip_u(const struct kick_sample *s) { return -s->hip_x; }
+static double hip_u(const struct kick_sample *s) { return s->hip_x; }
 
 /* Camera: a local linear fit of the hip's forward position over a Gaussian
  * window (no lag at constant speed, none of the step-to-step wobble, no

@@ -10,7 +10,7 @@
 void kick_walker_project(const struct kick_walker_view *v, double x, double y, double *px,
                          double *py)
 {
-    double u = -x - v->cam_u, cg = cos(v->slope), sg = sin(v->slope);
+    double u = x - v->cam_u, cg = cos(v->slope), sg = sin(v->slope);
     double X = u * cg + y * sg, Y = -u * sg + y * cg;
     *px = v->ax + v->scale * X;
     *py = v->ay - v->scale * Y;
@@ -59,7 +59,7 @@ void kick_walker_floor(struct kick_canvas *c, const struct kick_walker_view *v,
         if (sparse && !metre)
             continue;
         double px, py;
-        kick_walker_project(v, -(k * tenth), 0, &px, &py);
+        kick_walker_project(v, k * tenth, 0, &px, &py);
         if (px < r->x - 50 || px > r->x + r->w + 50)
             continue;
         double len = metre ? major : minor;
@@ -98,10 +98,11 @@ void kick_walker_floor(struct kick_canvas *c, const struct kick_walker_view *v,
     kick_canvas_unclip(c);
 }
 
-/* The hip's velocity in the floor frame (from the stance leg's rates). */
+/* The hip's velocity in the floor frame, forward +x as the samples' x (from
+ * the stance leg's rates, in the paper's angles: its x is mirrored). */
 static void hip_velocity(const struct kick_sample *s, double *vx, double *vy)
 {
-    *vx = s->dl1 * sin(s->phi1) + s->l1 * s->dphi1 * cos(s->phi1);
+    *vx = -(s->dl1 * sin(s->phi1) + s->l1 * s->dphi1 * cos(s->phi1));
     *vy = s->dl1 * cos(s->phi1) - s->l1 * s->dphi1 * sin(s->phi1);
 }
 

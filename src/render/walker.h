@@ -1,9 +1,9 @@
 /* walker.h - the stick figure, the floor and what the walker leaves on it.
  *
  * World points are in the floor frame of trajectory.h (x along the floor,
- * the walker going toward -x; y up from the floor). The view mirrors x, so
- * the walker goes to the right, and tilts the floor by the slope (downhill
- * to the right). Pixel coordinates as in gl.h (y down).
+ * forward +x; y up from the floor). The view puts forward to the right and
+ * tilts the floor by the slope (downhill to the right). Pixel coordinates
+ * as in gl.h (y down).
  */
 #ifndef KICK_RENDER_WALKER_H
 #define KICK_RENDER_WALKER_H
@@ -18,7 +18,7 @@ struct kick_walker_view {
     struct kick_rect r; /* panel (drawing is clipped to it) */
     double scale;       /* px per m */
     double slope;       /* rad, gamma */
-    double cam_u;       /* m: forward floor coordinate (u = -x) drawn at the anchor */
+    double cam_u;       /* m: the floor coordinate x (forward) drawn at the anchor */
     double ax, ay;      /* px: the anchor, where floor point cam_u appears */
     const char *length_unit; /* the floor labels' unit: "m", or "l" in scaled units */
     double length_size;      /* m in one of it (0: 1) */

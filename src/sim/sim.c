@@ -256,6 +256,12 @@ void kick_trajectory_free(struct kick_trajectory *tr)
     memset(tr, 0, sizeof *tr);
 }
 
+/* x as the outputs give it (struct kick_sample, kick_strike; docs/physics.md,
+ * section 1): kick integrates in the paper's frame, where the walker
+ * advances toward -x, and every output has forward +x. 0.0 - x, not -x,
+ * so that a zero stays +0 (a CSV never says "-0"). */
+static double forward_x(double x) { return 0.0 - x; }
+
 /* Grows the array *v of *cap elements of SIZE bytes to hold NEED. From
  * 2 MiB on it lies in 2 MiB pages where the kernel gives them (transparent
  * huge pages, asked for with madvise): a sampled run's samples (160 bytes
@@ -350,10 +356,10 @@ static int record(struct sim *s, struct kick_trajectory *tr, double t, long tick
     o->l2 = L.l2;
     o->dl1 = L.dl1;
     o->dl2 = L.dl2;
-    o->stance_x = s->stance_x;
-    o->hip_x = s->stance_x + pt.hip[0];
+    o->stance_x = forward_x(s->stance_x);
+    o->hip_x = forward_x(s->stance_x + pt.hip[0]);
     o->hip_y = pt.hip[1];
-    o->foot_x = s->stance_x + pt.foot[0];
+    o->foot_x = forward_x(s->stance_x + pt.foot[0]);
     o->foot_y = pt.foot[1];
     o->kinetic = kick_kinetic_energy(&s->biped, st, &L);
     o->energy = o->kinetic + kick_potential_energy(&s->biped, st, &L, s->stance_x)
@@ -741,7 +747,7 @@ static enum stretch_end heel_strike(struct sim *s, struct kick_integrator *mem, 
         .step_length = -res.foot_step[0],
         .impulse_normal = res.impulse[1],
         .friction_needed = res.impulse[1] > 0.0 ? fabs(res.impulse[0]) / res.impulse[1] : INFINITY,
-        .impulse_tangential = res.impulse[0],
+        .impulse_tangential = forward_x(res.impulse[0]),
         .push_impulse = res.push_work_before != 0.0 || res.push_work_after != 0.0
                             ? kick_drives_pushoff(&s->drv, KICK_PUSH_BEFORE)
                                   + kick_drives_pushoff(&s->drv, KICK_PUSH_AFTER)
@@ -758,7 +764,7 @@ static enum stretch_end heel_strike(struct sim *s, struct kick_integrator *mem, 
     s->work_done += actuator_work;
     s->stance_x += res.foot_step[0];
     s->stance_leg = 1 - s->stance_leg;
-    ks->stance_x = s->stance_x;
+    ks->stance_x = forward_x(s->stance_x);
     ks->post = res.post;
     ks->energy_pre = e_pre;
     ks->energy_post = total_energy(s, t, &res.post);
@@ -766,7 +772,7 @@ static enum stretch_end heel_strike(struct sim *s, struct kick_integrator *mem, 
      * it took out */
     ks->impact_loss = strike_work != 0.0 ? ks->energy_pre + strike_work - ks->energy_post
                                          : ks->energy_pre - ks->energy_post;
-    tr->distance = -s->stance_x;
+    tr->distance = forward_x(s->stance_x);
 
     y[0] = res.post.phi1;
     y[1] = res.post.phi2;

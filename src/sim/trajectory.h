@@ -25,6 +25,8 @@ struct kick_sample {
     double dphi1, dphi2; /* rad/s */
     double l1, l2;       /* m, stance and swing leg lengths */
     double dl1, dl2;     /* m/s, their rates (> 0: the leg extends) */
+    /* positions in the floor frame, forward +x (the paper's x mirrored:
+     * docs/physics.md), from the first stance foot */
     double stance_x;     /* m, stance foot (on the floor, y = 0) */
     double hip_x, hip_y; /* m */
     double foot_x, foot_y; /* m, swing foot */
@@ -57,7 +59,8 @@ struct kick_strike {
     double impulse_normal; /* N s, the floor's normal impulse on the striking foot */
     double friction_needed; /* |tangential| / normal impulse: the friction coefficient
                                the no-slip strike needs */
-    double impulse_tangential; /* N s, the floor's impulse along it on the striking foot */
+    double impulse_tangential; /* N s, the floor's impulse along it on the striking foot
+                                  (> 0: forward, +x) */
     double push_impulse;   /* N s, the push-off at this strike (0: none) */
     int push_after;        /* 1: the push came just after the strike, 0: before */
     /* kinetic energy per mass, J: [0] hip, [1] striking foot, [2] trailing
@@ -65,7 +68,7 @@ struct kick_strike {
      * stance foot), and after the pin (model/impact.h) */
     double ke_pre[3], ke_free[3], ke_post[3];
     double step_length;    /* m, old stance foot to new stance foot */
-    double stance_x;       /* m, where the new stance foot is */
+    double stance_x;       /* m, where the new stance foot is (forward +x) */
 };
 
 enum kick_outcome {

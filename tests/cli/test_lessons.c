@@ -275,7 +275,7 @@ static void lesson4_paper_setting_falls_and_the_kicked_walker_walks_30_steps(voi
             step = (int)v[1];
             prev_dx = NAN;
         }
-        if (step >= 1 && prev_dx > 0 && dx <= 0) {
+        if (step >= 1 && prev_dx < 0 && dx >= 0) { /* forward +x: behind, then ahead */
             clearance_min = fmin(clearance_min, v[11]);
             crossings++;
         }

@@ -267,6 +267,47 @@ static void a_clearly_lower_point_later_is_the_time(void **state)
     kick_trajectory_free(&tr);
 }
 
+/* ---- forward is +x ------------------------------------------------------------ */
+
+/* Every output has forward +x (issue 31 item 7; docs/physics.md): the
+ * samples' and strikes' x are the paper's mirrored, its angles kept, so the
+ * hip starts behind the stance foot at -l sin(phi1(0)), each strike puts
+ * the new stance foot step_length further on, and distance is where the
+ * last one stands. Garcia's walker on its slope, three steps. */
+static void forward_is_plus_x(void **state)
+{
+    (void)state;
+    struct kick_params p;
+    struct kick_trajectory tr;
+    simplest_walker(&p);
+    p.run.steps = 3;
+    simulate(&p, 0.05, &tr);
+    assert_int_equal(tr.n_strikes, 3);
+    const double l = p.model.leg_length;
+    assert_near(tr.samples[0].hip_x, -l * sin(p.run.phi1), 1e-12);
+    assert_true(tr.samples[0].hip_x < 0);
+    double worst = 0;
+    for (size_t i = 0; i < tr.n_samples; i++) {
+        const struct kick_sample *s = &tr.samples[i];
+        worst = fmax(worst, fabs(s->hip_x - (s->stance_x - s->l1 * sin(s->phi1))));
+        worst = fmax(worst, fabs(s->foot_x - (s->hip_x - s->l2 * sin(s->phi2))));
+        worst = fmax(worst, fabs(s->hip_y - s->l1 * cos(s->phi1)));
+    }
+    assert_true(worst < 1e-12);
+    double stance = 0;
+    for (size_t k = 0; k < tr.n_strikes; k++) {
+        const struct kick_strike *st = &tr.strikes[k];
+        assert_true(st->step_length > 0.3);
+        assert_near(st->stance_x, stance + st->step_length, 1e-12);
+        stance = st->stance_x;
+    }
+    assert_near(tr.distance, stance, 0.0);
+    assert_true(tr.samples[tr.n_samples - 1].hip_x > stance - 0.3 * l);
+    print_message("hip from %.4f to %.4f m, distance %.4f m\n", tr.samples[0].hip_x,
+                  tr.samples[tr.n_samples - 1].hip_x, tr.distance);
+    kick_trajectory_free(&tr);
+}
+
 /* ---- which drive did the work ---------------------------------------------- */
 
 /* Lesson 4's gait with a hip torque pulse too (1.5 N m, 0.05 s after the
@@ -470,6 +511,7 @@ int main(void)
         cmocka_unit_test(foot_clearance_min_is_the_lowest_point_of_the_swing),
         cmocka_unit_test(tied_lowest_points_give_the_first_time),
         cmocka_unit_test(a_clearly_lower_point_later_is_the_time),
+        cmocka_unit_test(forward_is_plus_x),
         cmocka_unit_test(every_drive_s_work_is_on_record),
         cmocka_unit_test(each_strike_records_what_feedback_set),
         cmocka_unit_test(the_frame_clock_moves_no_strike),

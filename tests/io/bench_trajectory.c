@@ -36,7 +36,7 @@ static void fill(struct kick_trajectory *tr)
             .t = t, .tick = (long)i, .step = (int)(i / 118),
             .phi1 = 0.2 * cos(t), .phi2 = 0.2 * sin(1.3 * t), .dphi1 = -2.165 * sin(t),
             .dphi2 = 0.26 * cos(1.3 * t), .l1 = 1.0 + 0.05 * sin(10 * t), .l2 = 1.0,
-            .hip_x = -0.35 * t, .hip_y = 0.98 + 0.01 * cos(t), .foot_x = -0.35 * t - 0.1,
+            .hip_x = 0.35 * t, .hip_y = 0.98 + 0.01 * cos(t), .foot_x = 0.35 * t + 0.1,
             .foot_y = 0.02 * sin(t), .energy = 19.6 - 1e-6 * t,
         };
     }

@@ -44,9 +44,10 @@ void synth_params(struct kick_params *p, int w, int h, double fps, double slowdo
 
 void synth_positions(struct kick_sample *s)
 {
-    s->hip_x = s->stance_x + s->l1 * sin(s->phi1);
+    /* the paper's positions, x mirrored: forward +x, as the simulator's samples */
+    s->hip_x = s->stance_x - s->l1 * sin(s->phi1);
     s->hip_y = s->l1 * cos(s->phi1);
-    s->foot_x = s->hip_x + s->l2 * sin(s->phi2);
+    s->foot_x = s->hip_x - s->l2 * sin(s->phi2);
     s->foot_y = s->hip_y - s->l2 * cos(s->phi2);
 }
 
@@ -207,7 +208,7 @@ int synth_walk(struct kick_trajectory *tr, const struct kick_params *p,
             return -1;
     }
     tr->t_end = t_end;
-    tr->distance = -stance_x;
+    tr->distance = stance_x;
     tr->energy_start = tr->samples[0].energy;
     tr->outcome = o->fall ? KICK_OUTCOME_FELL : KICK_OUTCOME_WALKING;
     if (o->fall)

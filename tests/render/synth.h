@@ -4,8 +4,9 @@
  * `period`, the stance angle goes from 0.2 to -0.2 rad, the swing leg swings
  * from 0.2 to -0.2 rad, positions follow the paper's convention (hip =
  * stance + l1 (sin phi1, cos phi1), foot = hip + l2 (sin phi2, -cos phi2)),
- * the walker goes toward -x. Samples lie on the frame clock plus a pre/post
- * pair at every heel strike, as the simulator writes them.
+ * then x mirrored as the simulator records it: the walker goes toward +x.
+ * Samples lie on the frame clock plus a pre/post pair at every heel
+ * strike, as the simulator writes them.
  */
 #ifndef KICK_TEST_SYNTH_H
 #define KICK_TEST_SYNTH_H

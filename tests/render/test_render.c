@@ -35,6 +35,7 @@
 #include "render/text.h"
 #include "render/theme.h"
 #include "render/walker.h"
+#include "sim/sim.h"
 #include "synth.h"
 
 #define CH KICK_SCENE_CHANNELS
@@ -189,7 +190,7 @@ static void check_floor(double slope)
         double d = side * 0.35 * wv.r.w / wv.scale; /* well inside the picture */
         double ex = wv.ax + wv.scale * d * cos(slope), ey = wv.ay + wv.scale * d * sin(slope);
         double px, py;
-        kick_walker_project(&wv, -(wv.cam_u + d), 0, &px, &py);
+        kick_walker_project(&wv, wv.cam_u + d, 0, &px, &py); /* forward +x */
         assert_true(fabs(px - ex) < 1e-6 && fabs(py - ey) < 1e-6);
         int row = floor_row(&pic, (int)floor(ex), (int)wv.r.y, (int)(wv.r.y + wv.r.h),
                             th->color.floor);
@@ -1003,7 +1004,7 @@ static void test_follow_camera_keeps_the_hip_in_the_middle(void **state)
         kick_walker_project(&wv, s->hip_x, s->hip_y, &hx, &hy);
         worst = fmax(worst, fabs(hx - (wv.r.x + 0.5 * wv.r.w)) / wv.r.w);
     }
-    assert_true(-tr.samples[tr.n_samples - 1].hip_x > 4.0);
+    assert_true(tr.samples[tr.n_samples - 1].hip_x > 4.0);
     if (!(worst < 1.0 / 12))
         fail_msg("the hip strays %.3f of the panel's width from its middle", worst);
     kick_scene_free(&sc);
@@ -1020,6 +1021,60 @@ static void test_follow_camera_keeps_the_hip_in_the_middle(void **state)
     assert_true(x0 > a.r.x && x1 < a.r.x + a.r.w && x1 - x0 > 0.6 * a.r.w);
     kick_scene_free(&sc);
     synth_free(&tr);
+}
+
+/* The pictures and the CSVs agree on forward (issue 31 item 7): a walk the
+ * simulator records with growing x (trajectory.csv's hip_x) is drawn going
+ * to the right, its footprints at the strikes' stance_x in order left to
+ * right, and the floor's labels count up to the right. Garcia's walker,
+ * three steps, the whole path in one fixed view. */
+static void test_forward_is_to_the_right(void **state)
+{
+    (void)state;
+    struct kick_params p;
+    synth_params(&p, 960, 540, 30, 1);
+    p.model = (struct kick_model){.hip_mass = 1.0, .foot_mass = 1e-7, .leg_length = 1.0,
+                                  .gravity = 1.0, .slope = 0.009, .equations = KICK_EQ_DERIVED};
+    p.impact.restitution = 0.0;
+    p.events.max_step_time = 10.0;
+    p.run = (struct kick_start){.phi1 = 0.2, .dphi1 = -0.2, .phi2 = 0.2, .dphi2 = 0.18,
+                                .steps = 3, .duration = 100.0, .start = KICK_START_INITIAL};
+    p.render.slowdown = 0.25;
+    p.render.view = KICK_RENDER_FIXED;
+    struct kick_trajectory tr;
+    const struct kick_sim_options o = {.sample_dt = 0.05, .record_samples = 1};
+    assert_int_equal(kick_simulate(&p, &o, &tr), 0);
+    assert_int_equal(tr.n_strikes, 3);
+    const struct kick_sample *first = &tr.samples[0], *last = &tr.samples[tr.n_samples - 1];
+    assert_true(last->hip_x > first->hip_x + 0.9);
+    struct kick_render_run_input in = {"forward", &p, &tr, NULL};
+    struct kick_scene sc;
+    char err[512];
+    assert_int_equal(kick_scene_init(&sc, "Forward", &in, 1, err, sizeof err), 0);
+    struct kick_walker_view wv;
+    kick_scene_walker_view(&sc, KICK_VIEW_WALKER, 0, 0, &wv);
+    double x0, y0, x1, y1;
+    kick_walker_project(&wv, first->hip_x, first->hip_y, &x0, &y0);
+    kick_walker_project(&wv, last->hip_x, last->hip_y, &x1, &y1);
+    print_message("hip_x %.3f -> %.3f m: drawn at x = %.0f -> %.0f px\n", first->hip_x,
+                  last->hip_x, x0, x1);
+    assert_true(x1 > x0 + 0.9 * wv.scale);
+    double prev = -INFINITY;
+    for (size_t k = 0; k < tr.n_strikes; k++) {
+        double fx, fy;
+        kick_walker_project(&wv, tr.strikes[k].stance_x, 0, &fx, &fy);
+        assert_true(fx > prev);
+        prev = fx;
+    }
+    /* the picture: the hip disc where the last sample's hip_x puts it */
+    struct picture pic;
+    render(&sc, KICK_VIEW_WALKER, 0, sc.tracks[0].n_clock - 1, &pic);
+    const struct kick_sample *s = &tr.samples[kick_scene_sample(&sc, 0, sc.tracks[0].n_clock - 1)];
+    kick_walker_project(&wv, s->hip_x, s->hip_y, &x1, &y1);
+    assert_color(&pic, x1, y1, kick_render_theme()->color.hip, 40);
+    free(pic.px);
+    kick_scene_free(&sc);
+    kick_trajectory_free(&tr);
 }
 
 /* The leg that stands is where the sample says; its colour is its leg's. */
@@ -2392,6 +2447,7 @@ int main(void)
         cmocka_unit_test(test_kick_shading_where_a_leg_kicks),
         cmocka_unit_test(test_impulse_arrows_at_a_push_off_and_torque_arc),
         cmocka_unit_test(test_feedback_s_value_is_labelled_at_the_hip),
+        cmocka_unit_test(test_forward_is_to_the_right),
         cmocka_unit_test(test_a_short_impulse_arrow_s_label_stays_off_the_floor),
         cmocka_unit_test(test_the_readout_keeps_one_size),
         cmocka_unit_test(test_the_readout_says_the_work_per_step),
