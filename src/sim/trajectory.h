@@ -86,6 +86,7 @@ struct kick_trajectory {
     struct kick_strike *strikes;
     size_t n_strikes, cap_strikes;
     enum kick_outcome outcome;
+    enum kick_feedback_setting feedback; /* what the feedback sets (NONE: no feedback) */
     char reason[256];      /* one sentence for a person: why the run ended */
     double t_end;          /* s */
     double distance;       /* m walked forward (positive), first to last stance foot */
@@ -99,7 +100,6 @@ struct kick_trajectory {
     enum kick_drive_id work_id[KICK_N_DRIVES];
     double drive_work[KICK_N_DRIVES];            /* J, each drive's over the finished steps */
     double drive_work_unfinished[KICK_N_DRIVES]; /* J, and over the step the end cut short */
-    enum kick_feedback_setting feedback; /* what the feedback sets (NONE: no feedback) */
     double feedback_start; /* its value at the run's start, set from the initial state */
     /* m, the lowest the swing foot came: the least of its height at the
      * lowest points of its path (gait analysis's minimum foot clearance,
