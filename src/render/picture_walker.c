@@ -671,6 +671,7 @@ void kick_picture_walker_panel(struct kick_canvas *c, const struct kick_scene *s
     readout_line(sc, run, smp->t, smp->step, smp->energy, line, sizeof line);
     double y = r->y + pad, label_w;
     double x = readout_x(sc, run, r, inset, with_name, &label_w);
+    int n_label = 0; /* the label's lines under the readout */
     if (with_name) {
         const char *name = tk->in.name ? tk->in.name : "run";
         kick_text_draw(c, KICK_FACE_BOLD, fs, r->x + inset, y, KICK_LEFT, KICK_TOP,
@@ -680,6 +681,7 @@ void kick_picture_walker_panel(struct kick_canvas *c, const struct kick_scene *s
         char lines[2][KICK_WRAP_LEN];
         int nl = label_wrap(sc, v, run, r, lines);
         const double lfs = th->font.legend * s, ly = y + fs * 1.25;
+        n_label = nl;
         for (int i = 0; i < nl; i++)
             kick_text_fit(c, KICK_FACE_BOLD, lfs, r->x + inset, ly + i * label_line(th, s),
                           KICK_LEFT, KICK_TOP, th->color.hip, lines[i],
@@ -688,10 +690,12 @@ void kick_picture_walker_panel(struct kick_canvas *c, const struct kick_scene *s
     const double rfs = sc->readout_fs[v];
     kick_text_fit(c, KICK_FACE_REGULAR, rfs, x, y, KICK_LEFT, KICK_TOP, th->color.text, line,
                   r->x + r->w - x - inset);
-    if (work_line(sc, run, smp->t, line, sizeof line) == 0) /* under it, at its size */
-        kick_text_fit(c, KICK_FACE_REGULAR, rfs, x,
-                      y + 1.25 * kick_text_line_height(KICK_FACE_REGULAR, rfs), KICK_LEFT,
-                      KICK_TOP, th->color.text, line, r->x + r->w - x - inset);
+    /* The work of the last step, under the label's lines, in their room
+     * (kick_picture_readouts counts it among them) */
+    if (work_line(sc, run, smp->t, line, sizeof line) == 0)
+        kick_text_fit(c, KICK_FACE_REGULAR, lfs, r->x + inset,
+                      y + fs * 1.25 + n_label * label_line(th, s), KICK_LEFT, KICK_TOP,
+                      th->color.text, line, r->w - 2 * inset);
     const double lw_line = tk->widest_w[v];
     const struct kick_render *rp = &tk->in.params->render;
     if (rp->slowdown != 1) {
@@ -739,6 +743,8 @@ void kick_picture_readouts(struct kick_scene *sc)
             sc->legend_rows[v] = rows > sc->legend_rows[v] ? rows : sc->legend_rows[v];
             char lines[2][KICK_WRAP_LEN];
             int nl = v == KICK_VIEW_SLIDE ? label_wrap(sc, v, run, r, lines) : 0;
+            double work;
+            nl += work_decimals(&sc->tracks[run], &work) >= 0; /* the work line under them */
             sc->label_lines[v] = nl > sc->label_lines[v] ? nl : sc->label_lines[v];
         }
     }
