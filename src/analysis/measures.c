@@ -100,6 +100,8 @@ REAL(cot, cost_of_transport)
 REAL(settled, settled)
 REAL(clearance, foot_clearance_min)
 REAL(lambda2, lambda_2)
+REAL(rock_share, rock_back_share)
+REAL(rock_distance, rock_back_distance)
 #undef REAL
 
 static double alpha_value(const struct kick_sweep_cell *c)
@@ -201,6 +203,27 @@ static const struct kick_measure_info table[KICK_MEASURE_COUNT] = {
                                .best = KICK_BEST_NONE, .limit = NAN, .log_scale = 1,
                                .columns = 1, .value = lambda2_value, .write = lambda2_write,
                                .read = lambda2_read},
+    [KICK_MEASURE_ROCK_BACK_SHARE] = {.id = KICK_MEASURE_ROCK_BACK_SHARE,
+                                      .name = "rock_back_share", .unit = "",
+                                      .about = "share of the run's time with the stance leg "
+                                               "rotating backwards (0: never)",
+                                      .tail = "", .values = KICK_VALUES_REAL,
+                                      .best = KICK_BEST_LOWEST,
+                                      .best_words = "least rocking back",
+                                      .best_walking_only = 1, .limit = NAN, .columns = 1,
+                                      .value = rock_share_value, .write = rock_share_write,
+                                      .read = rock_share_read},
+    [KICK_MEASURE_ROCK_BACK_DISTANCE] = {.id = KICK_MEASURE_ROCK_BACK_DISTANCE,
+                                         .name = "rock_back_distance", .unit = "m",
+                                         .about = "the hip's travel against the walking "
+                                                  "direction per step (0: never back)",
+                                         .tail = "m", .values = KICK_VALUES_REAL,
+                                         .best = KICK_BEST_LOWEST,
+                                         .best_words = "least backward travel of the hip",
+                                         .best_walking_only = 1, .limit = NAN, .columns = 1,
+                                         .value = rock_distance_value,
+                                         .write = rock_distance_write,
+                                         .read = rock_distance_read},
 };
 
 const struct kick_measure_info *kick_measure_info(enum kick_measure m)

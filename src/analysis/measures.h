@@ -41,6 +41,10 @@ enum kick_measure {
     KICK_MEASURE_LAMBDA_2,          /* the second largest eigenvalue modulus there (the
                                        same as lambda_max's when the two are a complex
                                        pair); NaN when there is no gait */
+    KICK_MEASURE_ROCK_BACK_SHARE,   /* the share of the run's time with the stance leg
+                                       rotating backwards (dphi1 > 0; sim/trajectory.h) */
+    KICK_MEASURE_ROCK_BACK_DISTANCE, /* m per heel strike, the hip's travel against the
+                                       walking direction (mean over the strikes) */
     KICK_MEASURE_COUNT
 };
 

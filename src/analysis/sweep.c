@@ -249,6 +249,7 @@ static void undefined_cell(struct kick_sweep_cell *c)
     c->energy_per_step = c->cost_of_transport = NAN;
     c->settled = NAN;
     c->foot_clearance_min = NAN;
+    c->rock_back_share = c->rock_back_distance = NAN;
     c->steps = 0;
     c->n_alpha = 0;
     for (int k = 0; k < KICK_SWEEP_ALPHA; k++)
@@ -385,6 +386,13 @@ static long compute_cell(const struct kick_sweep_result *r, const struct kick_pa
     kick_settle_assess(&tr, &settle);
     c->settled = settle.settled ? 1.0 : 0.0;
     c->foot_clearance_min = tr.foot_clearance_min;
+    c->rock_back_share = tr.t_end > 0.0 ? tr.rock_back_time / tr.t_end : NAN;
+    if (tr.n_strikes > 0) {
+        double back = 0.0;
+        for (size_t k = 0; k < tr.n_strikes; k++)
+            back += tr.strikes[k].rock_back_distance;
+        c->rock_back_distance = back / (double)tr.n_strikes;
+    }
     if (to)
         hand_on(&q, &tr, to);
     kick_trajectory_free(&tr);

@@ -101,6 +101,8 @@ struct kick_sweep_cell {
     double alpha[KICK_SWEEP_ALPHA];
     double settled;                   /* 1 or 0 (analysis/settle.h), NaN when undefined */
     double foot_clearance_min;        /* m (sim/trajectory.h), NaN when undefined */
+    double rock_back_share;           /* of the run's time (sim/trajectory.h), NaN: undefined */
+    double rock_back_distance;        /* m per strike, NaN when undefined */
     enum kick_cell_gait gait;         /* start = fixpoint: how its gait was found */
     int gait_starts;                  /* start = fixpoint: Newton searches it took */
     double lambda_2;                  /* the second |eigenvalue| by modulus, NaN when undefined */

@@ -2,6 +2,7 @@
 #include "io/results.h"
 
 #include <errno.h>
+#include <math.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -58,7 +59,8 @@ static int write_steps(const char *dir, const struct kick_trajectory *tr, char *
         return -1;
     /* the stable columns, then one work_<drive> per drive on record
      * (docs/design.md, "Output (stable)": appended, never inserted):
-     * work_sine, work_pulse, work_pushoff, work_hip in table order */
+     * work_sine, work_pulse, work_pushoff, work_hip in table order, the
+     * feedback's column, then the step's rocking back (sim/trajectory.h) */
     fputs(kick_steps_header, f);
     for (int k = 0; k < tr->n_work; k++)
         fprintf(f, ",work_%s", kick_drive_type_of(tr->work_id[k])->name);
@@ -66,7 +68,7 @@ static int write_steps(const char *dir, const struct kick_trajectory *tr, char *
         char col[64];
         fprintf(f, ",%s", feedback_column(tr->feedback, col, sizeof col));
     }
-    fputc('\n', f);
+    fputs(",rock_back_share,rock_back_distance\n", f);
     for (size_t i = 0; i < tr->n_strikes; i++) {
         const struct kick_strike *s = &tr->strikes[i];
         fprintf(f, "%d,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,"
@@ -79,7 +81,7 @@ static int write_steps(const char *dir, const struct kick_trajectory *tr, char *
             fprintf(f, ",%.12g", s->work[tr->work_id[k]]);
         if (tr->feedback != KICK_FEEDBACK_NONE)
             fprintf(f, ",%.12g", s->feedback_value);
-        fputc('\n', f);
+        fprintf(f, ",%.12g,%.12g\n", s->rock_back_share, s->rock_back_distance);
     }
     return close_checked(f, KICK_FILE_STEPS, err, n);
 }
@@ -186,6 +188,26 @@ static void write_settled(FILE *f, const struct kick_trajectory *tr)
     fprintf(f, "settled_last_change = %.3g\n", st.last_change);
 }
 
+/* How much the walker rocked back (sim/trajectory.h): the share of the
+ * run with the stance leg rotating backwards, that time, and the hip's
+ * travel against the walking direction, per finished step and in all. */
+static void write_rock_back(FILE *f, const struct kick_trajectory *tr)
+{
+    double per_step = 0.0;
+    for (size_t i = 0; i < tr->n_strikes; i++)
+        per_step += tr->strikes[i].rock_back_distance;
+    per_step = tr->n_strikes ? per_step / (double)tr->n_strikes : NAN;
+    fprintf(f, "rock_back_share = %.9g\n",
+            tr->t_end > 0.0 ? tr->rock_back_time / tr->t_end : NAN);
+    fprintf(f, "rock_back_time = %.9g\n", tr->rock_back_time);
+    fprintf(f, "rock_back_distance = %.9g\n", per_step);
+    fprintf(f, "rock_back_distance_total = %.9g\n", tr->rock_back_distance);
+    fprintf(f, "rock_back_definition = the stance leg rotating backwards (dphi1 > 0): "
+               "rock_back_share of the run's time (rock_back_time s); the hip moving "
+               "against the walking direction: rock_back_distance m per finished step "
+               "(steps.csv's rows), rock_back_distance_total m in all\n");
+}
+
 static int write_summary(const char *dir, const struct kick_provenance *how,
                          const struct kick_params *p, const struct kick_trajectory *tr,
                          char *err, size_t n)
@@ -212,6 +234,7 @@ static int write_summary(const char *dir, const struct kick_provenance *how,
     fprintf(f, "speed = %.9g\n", tr->t_end > 0 ? tr->distance / tr->t_end : 0.0);
     fprintf(f, "foot_clearance_min = %.9g\n", tr->foot_clearance_min);
     fprintf(f, "foot_clearance_min_t = %.9g\n", tr->foot_clearance_min_t);
+    write_rock_back(f, tr);
     fprintf(f, "energy_definition = kinetic + gravitational + hip spring (J; the spring "
                "stores energy, its work is not actuator_work)\n");
     fprintf(f, "energy_start = %.9g\n", tr->energy_start);

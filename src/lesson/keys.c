@@ -206,7 +206,8 @@
       "from the run's state), following a branch")                                              \
     O("sweep", "measure", LIST, LIST, 0, 0,                                                     \
       "steps | outcome | lambda_max | speed | step_length | energy_per_step | "                 \
-      "cost_of_transport | alpha | settled | foot_clearance_min | lambda_2",                              \
+      "cost_of_transport | alpha | settled | foot_clearance_min | lambda_2 | rock_back_share | " \
+      "rock_back_distance",                                                                     \
       "steps", "", "what each cell records, separated by spaces; the first is drawn")          \
     O("sweep", "target", TEXT, TEXT, 0, 0, "MEASURE LO HI", "", "",                             \
       "sweep.png: a band of values to aim for, LO to HI, shaded on the panel of MEASURE (one "  \

@@ -57,6 +57,16 @@ double kick_swing_foot_rise_rate(const struct kick_state *s, const struct kick_l
          - L->dl2 * cos(s->phi2) + L->l2 * s->dphi2 * sin(s->phi2);
 }
 
+double kick_hip_behind(const struct kick_state *s, const struct kick_leg_lengths *L)
+{
+    return L->l1 * sin(s->phi1);
+}
+
+double kick_hip_back_rate(const struct kick_state *s, const struct kick_leg_lengths *L)
+{
+    return L->dl1 * sin(s->phi1) + L->l1 * cos(s->phi1) * s->dphi1;
+}
+
 double kick_kinetic_energy(const struct kick_biped *b, const struct kick_state *s,
                            const struct kick_leg_lengths *L)
 {

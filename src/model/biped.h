@@ -56,6 +56,16 @@ double kick_swing_foot_height(const struct kick_state *s, const struct kick_leg_
  * vertical velocity (zero at the lowest and highest points of its path). */
 double kick_swing_foot_rise_rate(const struct kick_state *s, const struct kick_leg_lengths *L);
 
+/* How far the hip is behind the stance foot along the floor, m: l1 sin phi1,
+ * against the walking direction (the walker advances as phi1 decreases), so
+ * it does not depend on which way x points in an output. */
+double kick_hip_behind(const struct kick_state *s, const struct kick_leg_lengths *L);
+
+/* Its rate, m/s: dl1 sin phi1 + l1 cos phi1 dphi1, the hip's velocity
+ * against the walking direction (> 0: it moves back; rock_back_distance in
+ * sim/trajectory.h). */
+double kick_hip_back_rate(const struct kick_state *s, const struct kick_leg_lengths *L);
+
 /* Kinetic energy (J) with the stance foot at rest. */
 double kick_kinetic_energy(const struct kick_biped *b, const struct kick_state *s,
                            const struct kick_leg_lengths *L);

@@ -13,7 +13,8 @@
  * are left out of that test (error weight 0, sim/small_vector.h): they
  * follow the same steps, so the angles, W and every event are the same
  * whatever drives are on record, bit for bit. CVODE (Adams-Moulton, fixed-point iteration: the problem is not
- * stiff) integrates each step with three root functions:
+ * stiff) integrates each step with root functions (enum sim_root lists them
+ * all; these three end a step or the run):
  *   g0 = swing foot height, falling through zero: a heel strike when the
  *        foot is ahead of the stance foot (x < 0), the swing angle past
  *        vertical (phi2 < 0) and phi1 <= -min_step; anywhere else the foot
@@ -63,8 +64,13 @@
  *                 went through the floor (events.scuffing = ignore; else
  *                 a constant)
  *   ROOT_FOOT_MIN the swing foot's vertical velocity, rising: a lowest
- *                 point of its path (foot_clearance_min) */
-enum sim_root { ROOT_FOOT, ROOT_HIP, ROOT_TIP, ROOT_DEEP, ROOT_FOOT_MIN, N_ROOTS };
+ *                 point of its path (foot_clearance_min)
+ *   ROOT_ROCK     dphi1, either way: the stance leg starts or stops
+ *                 rotating backwards (rock_back_time)
+ *   ROOT_HIP_BACK the hip's velocity against the walking direction, either
+ *                 way: it starts or stops moving back (rock_back_distance) */
+enum sim_root { ROOT_FOOT, ROOT_HIP, ROOT_TIP, ROOT_DEEP, ROOT_FOOT_MIN, ROOT_ROCK,
+                ROOT_HIP_BACK, N_ROOTS };
 #define KICK_FIRST_STEP 1e-6 /* s, CVODE's first step after every (re)start */
 #define Y_WORK 5             /* y[Y_WORK + k]: drive k's work (see the header) */
 
@@ -98,6 +104,15 @@ struct sim {
     } *lows;
     size_t low_first, n_lows, cap_lows;
     int on_floor;     /* 1 from a heel strike on: the run ends with the swing foot on the floor */
+    /* Rocking back in the step so far (trajectory.h's rock_back_*): since
+     * rock_t the stance leg rotates backwards (rocking = 1), since
+     * back_from (kick_hip_behind) the hip moves back (hip_back = 1); what
+     * the finished stretches of the step added up to. */
+    double t_step;       /* s, when the step began */
+    int rocking, hip_back;
+    int rock_booked;     /* 1: the step's rocking back is in the trajectory's totals */
+    double rock_t, back_from;
+    double step_rock_time, step_back_distance;
     int no_events;   /* integrate only: no root functions, no step time limit */
     char cvode_msg[200];
     /* The leg lengths last asked for by the integrator, at len_t with that
@@ -226,6 +241,8 @@ static int roots(sunrealtype t, N_Vector yv, sunrealtype *g, void *user)
                 ? st.phi1 - s->phi1_start - TIP_MARGIN : -1.0;
     g[ROOT_DEEP] = s->p->events.scuffing == KICK_SCUFF_IGNORE ? h + s->scuff_depth : 1.0;
     g[ROOT_FOOT_MIN] = kick_swing_foot_rise_rate(&st, &L);
+    g[ROOT_ROCK] = st.dphi1;
+    g[ROOT_HIP_BACK] = kick_hip_back_rate(&st, &L);
     return 0;
 }
 
@@ -414,6 +431,59 @@ static void lowest_point(struct sim *s, struct kick_trajectory *tr, double t,
     tr->foot_clearance_min_t = s->lows[s->low_first].t;
 }
 
+/* Rocking back: a step begins at t in state st. */
+static void rock_begin(struct sim *s, double t, const struct kick_state *st)
+{
+    struct kick_leg_lengths L;
+    kick_drives_lengths(&s->drv, t, s->stance_leg, &L);
+    s->t_step = t;
+    s->rocking = st->dphi1 > 0.0;
+    s->rock_t = t;
+    s->hip_back = kick_hip_back_rate(st, &L) > 0.0;
+    s->back_from = kick_hip_behind(st, &L);
+    s->step_rock_time = s->step_back_distance = 0.0;
+    s->rock_booked = 0;
+}
+
+/* A root of dphi1 (rock) or of the hip's backward velocity (back) at t,
+ * DIR the way it crossed zero (+1 rising, -1 falling, 0 none). */
+static void rock_root(struct sim *s, double t, const struct kick_state *st, int rock, int back)
+{
+    if (rock > 0 && !s->rocking) {
+        s->rocking = 1;
+        s->rock_t = t;
+    } else if (rock < 0 && s->rocking) {
+        s->rocking = 0;
+        s->step_rock_time += t - s->rock_t;
+    }
+    if (back == 0)
+        return;
+    struct kick_leg_lengths L;
+    kick_drives_lengths(&s->drv, t, s->stance_leg, &L);
+    const double behind = kick_hip_behind(st, &L);
+    if (back > 0 && !s->hip_back) {
+        s->hip_back = 1;
+        s->back_from = behind;
+    } else if (back < 0 && s->hip_back) {
+        s->hip_back = 0;
+        s->step_back_distance += behind - s->back_from;
+    }
+}
+
+/* The step's rocking back up to t (state st), the stretches still open
+ * counted up to t. */
+static void rock_so_far(struct sim *s, double t, const struct kick_state *st, double *time,
+                        double *distance)
+{
+    *time = s->step_rock_time + (s->rocking ? t - s->rock_t : 0.0);
+    *distance = s->step_back_distance;
+    if (s->hip_back) {
+        struct kick_leg_lengths L;
+        kick_drives_lengths(&s->drv, t, s->stance_leg, &L);
+        *distance += kick_hip_behind(st, &L) - s->back_from;
+    }
+}
+
 static void end_run_v(struct kick_trajectory *tr, enum kick_outcome o, double t,
                       const char *fmt, va_list ap) __attribute__((format(printf, 4, 0)));
 static void end_run_v(struct kick_trajectory *tr, enum kick_outcome o, double t,
@@ -456,7 +526,7 @@ static int integrator_setup(struct sim *s, SUNContext ctx, N_Vector y, struct ki
 {
     static const int dirs[N_ROOTS] = {
         [ROOT_FOOT] = -1, [ROOT_HIP] = -1, [ROOT_TIP] = +1, [ROOT_DEEP] = -1,
-        [ROOT_FOOT_MIN] = +1,
+        [ROOT_FOOT_MIN] = +1, [ROOT_ROCK] = 0, [ROOT_HIP_BACK] = 0,
     };
     const struct kick_integrator_problem pb = {
         .f = rhs,
@@ -504,6 +574,14 @@ static void finish(struct sim *s, struct kick_integrator *mem, struct kick_traje
     tr->energy_end = total_energy(s, t, &st);
     if (!s->on_floor && !s->no_events) /* a run that ends mid-swing: its last height counts */
         lowest_point(s, tr, t, &st);
+    if (s->no_events) {
+        tr->rock_back_time = tr->rock_back_distance = NAN;
+    } else if (!s->rock_booked) { /* the step the end cut short */
+        double time, distance;
+        rock_so_far(s, t, &st, &time, &distance);
+        tr->rock_back_time += time;
+        tr->rock_back_distance += distance;
+    }
 }
 
 static enum stretch_end failed(struct sim *s, struct kick_integrator *mem, struct kick_trajectory *tr,
@@ -531,6 +609,8 @@ static enum stretch_end classify_root(struct sim *s, struct kick_integrator *mem
         return failed(s, mem, tr, t, 0);
     if (info[ROOT_FOOT_MIN])
         lowest_point(s, tr, t, &st);
+    if (info[ROOT_ROCK] || info[ROOT_HIP_BACK])
+        rock_root(s, t, &st, info[ROOT_ROCK], info[ROOT_HIP_BACK]);
     if (info[ROOT_HIP] || info[ROOT_TIP] || info[ROOT_DEEP]) {
         if (o->record_samples && record(s, tr, t, -1, step, &st, s->y))
             return failed(s, mem, tr, t, 1);
@@ -737,6 +817,11 @@ static enum stretch_end heel_strike(struct sim *s, struct kick_integrator *mem, 
     }
     for (int i = 0; i < s->n_work; i++)
         actuator_work += work[s->work_id[i]];
+    double rock_time, rock_distance;
+    rock_so_far(s, t, &pre, &rock_time, &rock_distance);
+    tr->rock_back_time += rock_time;
+    tr->rock_back_distance += rock_distance;
+    s->rock_booked = 1;
     struct kick_strike *ks = &tr->strikes[tr->n_strikes++];
     *ks = (struct kick_strike){
         .step = step + 1,
@@ -753,6 +838,9 @@ static enum stretch_end heel_strike(struct sim *s, struct kick_integrator *mem, 
                                   + kick_drives_pushoff(&s->drv, KICK_PUSH_AFTER)
                             : 0.0,
         .push_after = res.push_work_after != 0.0,
+        .rock_back_time = rock_time,
+        .rock_back_share = t > s->t_step ? rock_time / (t - s->t_step) : 0.0,
+        .rock_back_distance = rock_distance,
     };
     memcpy(ks->ke_pre, res.ke_pre, sizeof ks->ke_pre);
     memcpy(ks->ke_free, res.ke_free, sizeof ks->ke_free);
@@ -818,6 +906,7 @@ static int run_steps(struct sim *s, struct kick_integrator *mem, N_Vector yv, co
     for (int step = 0;; step++) {
         s->phi1_start = y[0];
         s->on_floor = 0;
+        rock_begin(s, t, &(const struct kick_state){y[0], y[1], y[2], y[3]});
         for (int k = 4; k < Y_WORK + s->n_slots; k++)
             y[k] = 0.0;
         if (step > 0 && kick_integrator_reinit(mem, t, yv) != 0)

@@ -69,6 +69,15 @@ struct kick_strike {
     double ke_pre[3], ke_free[3], ke_post[3];
     double step_length;    /* m, old stance foot to new stance foot */
     double stance_x;       /* m, where the new stance foot is (forward +x) */
+    /* Rocking back over the step ending here (the walker advances as phi1
+     * decreases, so these do not depend on which way x points): the time
+     * the stance leg rotated backwards (dphi1 > 0), that time's share of
+     * the step, and the hip's travel against the walking direction (the sum
+     * of every stretch where it moved back, m), each found from the roots
+     * of dphi1 and of the hip's velocity, not from samples. */
+    double rock_back_time;     /* s */
+    double rock_back_share;    /* rock_back_time / the step's duration */
+    double rock_back_distance; /* m */
 };
 
 enum kick_outcome {
@@ -109,6 +118,11 @@ struct kick_trajectory {
      * count. */
     double foot_clearance_min;
     double foot_clearance_min_t; /* s, when (NaN with it) */
+    /* Rocking back over the whole run, the step the end cut short included
+     * (kick_strike's rock_back_* for each finished step); NaN without
+     * events (no_events). */
+    double rock_back_time;     /* s with the stance leg rotating backwards */
+    double rock_back_distance; /* m the hip travelled against the walking direction */
     double energy_start;   /* J at t = 0 */
     double energy_end;     /* J at t_end */
     /* Solver statistics, for the benchmark and summary.txt. */

@@ -245,10 +245,10 @@ static void run_writes_the_stable_output_files(void **state)
     assert_true(!strncmp(steps,
         "step,t,phi1_pre,phi2_pre,dphi1_pre,dphi2_pre,phi1_post,phi2_post,dphi1_post,"
         "dphi2_post,energy_pre,energy_post,impact_loss,actuator_work,step_length,"
-        "impulse_normal,friction_needed\n1,0.36",
+        "impulse_normal,friction_needed,rock_back_share,rock_back_distance\n1,0.36",
         sizeof "step,t,phi1_pre,phi2_pre,dphi1_pre,dphi2_pre,phi1_post,phi2_post,dphi1_post,"
                "dphi2_post,energy_pre,energy_post,impact_loss,actuator_work,step_length,"
-        "impulse_normal,friction_needed\n1,0.36" - 1));
+        "impulse_normal,friction_needed,rock_back_share,rock_back_distance\n1,0.36" - 1));
     free(steps);
     snprintf(path, sizeof path, "%s/o/02-first-step/figure3/trajectory.csv", tmp_root);
     char *traj = slurp(path);

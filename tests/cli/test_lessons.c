@@ -289,6 +289,115 @@ static void lesson4_paper_setting_falls_and_the_kicked_walker_walks_30_steps(voi
     assert_true(csv("04-actuated-gait/pushed_off/fixpoint.csv", 1, "lambda_max") < 0.6);
 }
 
+/* Column NAME's index in the header LINE (comma-separated), -1 when absent. */
+static int header_column(const char *line, const char *name)
+{
+    const size_t n = strlen(name);
+    int i = 0;
+    for (const char *c = line; *c; i++) {
+        const size_t len = strcspn(c, ",\n");
+        if (len == n && !strncmp(c, name, n))
+            return i;
+        c += len;
+        if (*c == ',')
+            c++;
+        else
+            break;
+    }
+    return -1;
+}
+
+/* Lesson 4's gait rocks back (issue 31 item 6): for about a third of each
+ * step the stance leg rotates backwards (dphi1 > 0, up to +0.63 rad/s) and
+ * the hip moves back about 6 cm. steps.csv's rock_back_share and
+ * rock_back_distance (from the roots of dphi1 and of the hip's velocity)
+ * agree with trajectory.csv sampled every 1/2400 s: the share within two
+ * samples, the distance (the hip's backward travel along the walking
+ * direction, whichever way x points) within 1e-5 m; summary.txt's
+ * rock_back_share is the run's, its rock_back_distance the steps' mean. */
+static void lesson4_the_gait_rocks_back_a_third_of_each_step(void **state)
+{
+    (void)state;
+    enum { STEPS = 4 };
+    const double dt = 1.0 / 2400.0;
+    assert_int_equal(kick("run lessons/04-actuated-gait.lesson --run pushed_off --no-frames "
+                          "--set render.fps=240 --set render.slowdown=10 --set run.steps=%d",
+                          STEPS),
+                     0);
+    const char *r = "04-actuated-gait/pushed_off";
+    assert_string_equal(summary(r, "steps"), "4");
+    char path[800], line[4096];
+    snprintf(path, sizeof path, "%s/%s/trajectory.csv", out, r);
+    FILE *f = fopen(path, "r");
+    assert_non_null(f);
+    assert_non_null(fgets(line, sizeof line, f));
+    const int c_t = header_column(line, "t"), c_step = header_column(line, "step");
+    const int c_w = header_column(line, "dphi1"), c_x = header_column(line, "hip_x");
+    assert_true(c_t >= 0 && c_step >= 0 && c_w >= 0 && c_x >= 0);
+    /* per step: time with dphi1 > 0 (crossings interpolated), the hip's
+     * moves +x and -x (which one is back is the walking direction's) */
+    double back_time[STEPS] = {0}, plus_x[STEPS] = {0}, minus_x[STEPS] = {0};
+    double w_max = -INFINITY, x_first = NAN, x_last = NAN;
+    double pt = NAN, pw = NAN, px = NAN;
+    int pstep = -1;
+    while (fgets(line, sizeof line, f)) {
+        double v[16];
+        int n = 0;
+        for (char *save = NULL, *tok = strtok_r(line, ",\n", &save); tok && n < 16;
+             tok = strtok_r(NULL, ",\n", &save))
+            v[n++] = strtod(tok, NULL);
+        assert_true(n > c_x && n > c_w);
+        const double t = v[c_t], w = v[c_w], x = v[c_x];
+        const int step = (int)v[c_step];
+        if (isnan(x_first))
+            x_first = x;
+        x_last = x;
+        if (step == pstep && step < STEPS) {
+            const double h = t - pt;
+            if (pw > 0.0 && w > 0.0)
+                back_time[step] += h;
+            else if (pw > 0.0 || w > 0.0) /* a crossing: the part with dphi1 > 0 */
+                back_time[step] += h * fmax(pw, w) / fabs(w - pw);
+            if (x > px)
+                plus_x[step] += x - px;
+            else
+                minus_x[step] += px - x;
+            if (w > w_max)
+                w_max = w;
+        }
+        pt = t;
+        pw = w;
+        px = x;
+        pstep = step;
+    }
+    fclose(f);
+    const int forward_is_plus = x_last > x_first;
+    double t_prev = 0.0, mean = 0.0;
+    for (int k = 0; k < STEPS; k++) {
+        const double t_strike = csv("04-actuated-gait/pushed_off/steps.csv", k + 1, "t");
+        const double dur = t_strike - t_prev;
+        const double share = csv("04-actuated-gait/pushed_off/steps.csv", k + 1, "rock_back_share");
+        const double dist = csv("04-actuated-gait/pushed_off/steps.csv", k + 1,
+                                "rock_back_distance");
+        const double back = forward_is_plus ? minus_x[k] : plus_x[k];
+        print_message("step %d: rock_back_share %.6f (samples %.6f), rock_back_distance "
+                      "%.6f m (samples %.6f m)\n",
+                      k + 1, share, back_time[k] / dur, dist, back);
+        assert_true(share > 0.30 && share < 0.40);
+        assert_near(share, back_time[k] / dur, 2.0 * dt / dur);
+        assert_true(dist > 0.05 && dist < 0.08);
+        assert_near(dist, back, 1e-5);
+        mean += dist / STEPS;
+        t_prev = t_strike;
+    }
+    assert_true(w_max > 0.6 && w_max < 0.65);
+    assert_near(atof(summary(r, "rock_back_distance")), mean, 1e-8);
+    assert_near(atof(summary(r, "rock_back_share")),
+                atof(summary(r, "rock_back_time")) / atof(summary(r, "t_end")), 1e-8);
+    assert_near(atof(summary(r, "rock_back_share")),
+                csv("04-actuated-gait/pushed_off/steps.csv", 1, "rock_back_share"), 1e-6);
+}
+
 /* Lesson 5: with a scuff a fall, the hip-heavy biped walks on a bump that
  * lengthens the new stance leg early in the step: its swing foot stays
  * clear of the floor (at least 5 mm), stable gaits need the bump to start
@@ -511,8 +620,9 @@ static void lesson9_feedback_makes_the_unstable_gait_stable(void **state)
 }
 
 /* Lesson 9's steps.csv records the torque its feedback sets after each
- * strike (issue 31): a last column feedback_hip_torque, gain_dphi1 x
- * (dphi1 after the strike - the open-loop gait's), 5e-7 N m per rad/s, to
+ * strike (issue 31): a column feedback_hip_torque (after the work_
+ * columns), gain_dphi1 x (dphi1 after the strike - the open-loop gait's),
+ * 5e-7 N m per rad/s, to
  * the 12 digits of the rates and the gait's own tolerance (its rates found
  * to 1e-9 of each other: 5e-16 N m of torques of 1e-11 N m); the run
  * without feedback has no such column. */
@@ -525,7 +635,11 @@ static void lesson9_steps_record_the_torque_feedback_sets(void **state)
     const double target = csv("09-feedback/open_loop/fixpoint.csv", 1, "dphi1");
     char head[4096], *h[64];
     const int nh = csv_row(sf, 0, head, sizeof head, h, 64);
-    assert_string_equal(h[nh - 1], "feedback_hip_torque");
+    /* after the work_ columns, before the rock_back ones (appended later) */
+    assert_true(nh >= 3);
+    assert_string_equal(h[nh - 3], "feedback_hip_torque");
+    assert_string_equal(h[nh - 2], "rock_back_share");
+    assert_string_equal(h[nh - 1], "rock_back_distance");
     const int no = csv_row(so, 0, head, sizeof head, h, 64);
     for (int i = 0; i < no; i++)
         assert_null(strstr(h[i], "feedback"));
@@ -666,6 +780,7 @@ int main(void)
         cmocka_unit_test(lesson2_first_step_lands_at_the_mirror_angle),
         cmocka_unit_test(lesson3_strikes_lose_energy_elastic_most),
         cmocka_unit_test(lesson4_paper_setting_falls_and_the_kicked_walker_walks_30_steps),
+        cmocka_unit_test(lesson4_the_gait_rocks_back_a_third_of_each_step),
         cmocka_unit_test(lesson5_sweeps_answer_when_and_where),
         cmocka_unit_test(lesson6_agrees_with_garcia_and_doubles_its_period),
         cmocka_unit_test(lesson7_printed_equations_fall_derived_step),

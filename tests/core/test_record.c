@@ -308,6 +308,129 @@ static void forward_is_plus_x(void **state)
     kick_trajectory_free(&tr);
 }
 
+/* ---- rocking back ------------------------------------------------------------ */
+
+/* From the samples: for each step (the samples with .step = k, k < n), the
+ * time with dphi1 > 0 (zero crossings interpolated linearly) and the hip's
+ * hip's moves in the direction BACK (+1: +x is backwards, -1: -x is),
+ * summed. */
+static void sampled_rock_back(const struct kick_trajectory *tr, double back, int n,
+                              double *time, double *distance)
+{
+    for (int k = 0; k < n; k++)
+        time[k] = distance[k] = 0.0;
+    for (size_t i = 1; i < tr->n_samples; i++) {
+        const struct kick_sample *a = &tr->samples[i - 1], *b = &tr->samples[i];
+        if (a->step != b->step || a->step >= n)
+            continue;
+        const double h = b->t - a->t;
+        if (a->dphi1 > 0.0 && b->dphi1 > 0.0)
+            time[a->step] += h;
+        else if (a->dphi1 > 0.0 || b->dphi1 > 0.0)
+            time[a->step] += h * fmax(a->dphi1, b->dphi1) / fabs(b->dphi1 - a->dphi1);
+        distance[a->step] += fmax(0.0, back * (b->hip_x - a->hip_x));
+    }
+}
+
+/* Lesson 4's gait: each step's rock_back_time, _share and _distance (from
+ * the roots of dphi1 and of the hip's backward velocity) are what a
+ * trajectory sampled every 0.1 ms shows: the time to 1e-6 s (the linear
+ * interpolation of a crossing: |dphi1''| h^2 / 8 / |dphi1'| ~ 1e-9 s), the
+ * distance to 1e-7 m (the samples miss the part of a turn of the hip inside
+ * one interval: |a| h^2 / 8 with |a| ~ 10 m/s^2); the run's totals are the steps' sums (it ends at a
+ * strike). The stance leg rotates back for about a third of each step and
+ * the hip goes back about 6 cm (issue 31 item 6). */
+static void rock_back_is_what_the_samples_show(void **state)
+{
+    (void)state;
+    struct kick_params p;
+    struct kick_trajectory tr;
+    lesson4_gait(&p);
+    simulate(&p, 1e-4, &tr);
+    assert_int_equal((int)tr.n_strikes, 6);
+    /* backwards is the way the stance foot does not go */
+    const double back = tr.strikes[tr.n_strikes - 1].stance_x > tr.samples[0].stance_x ? -1.0
+                                                                                        : 1.0;
+    double time[6], distance[6], sum_t = 0.0, sum_d = 0.0;
+    sampled_rock_back(&tr, back, 6, time, distance);
+    for (int k = 0; k < 6; k++) {
+        const struct kick_strike *s = &tr.strikes[k];
+        const double dur = s->t - (k ? tr.strikes[k - 1].t : 0.0);
+        print_message("step %d: rock_back_time %.9f s (samples %.9f), share %.6f, distance "
+                      "%.9f m (samples %.9f)\n",
+                      k + 1, s->rock_back_time, time[k], s->rock_back_share,
+                      s->rock_back_distance, distance[k]);
+        assert_near(s->rock_back_time, time[k], 1e-6);
+        assert_near(s->rock_back_share, s->rock_back_time / dur, 1e-12);
+        assert_near(s->rock_back_distance, distance[k], 1e-7);
+        assert_true(s->rock_back_share > 0.3 && s->rock_back_share < 0.4);
+        assert_true(s->rock_back_distance > 0.05);
+        sum_t += s->rock_back_time;
+        sum_d += s->rock_back_distance;
+    }
+    assert_near(tr.rock_back_time, sum_t, 1e-12);
+    assert_near(tr.rock_back_distance, sum_d, 1e-12);
+    kick_trajectory_free(&tr);
+}
+
+/* Garcia's gait never rocks back (the stance leg is an inverted pendulum
+ * that only goes forward): zero time and distance, as the samples say. */
+static void the_simplest_walker_does_not_rock_back(void **state)
+{
+    (void)state;
+    struct kick_params p;
+    struct kick_trajectory tr;
+    simplest_walker(&p);
+    p.run.steps = 3;
+    simulate(&p, 1e-3, &tr);
+    assert_int_equal((int)tr.n_strikes, 3);
+    for (size_t i = 0; i < tr.n_samples; i++)
+        assert_true(tr.samples[i].dphi1 < 0.0);
+    for (size_t k = 0; k < tr.n_strikes; k++) {
+        assert_true(tr.strikes[k].rock_back_time == 0.0);
+        assert_true(tr.strikes[k].rock_back_distance == 0.0);
+    }
+    assert_true(tr.rock_back_time == 0.0 && tr.rock_back_distance == 0.0);
+    kick_trajectory_free(&tr);
+}
+
+/* A run that stops and tips back before its first strike: the run's
+ * totals count the step the end cut short, from the instant dphi1 turned
+ * positive to the end, and the hip's travel back is l (sin phi1_end -
+ * sin phi1_turn) with the legs' constant length. */
+static void a_tip_back_rocks_back_until_the_end(void **state)
+{
+    (void)state;
+    struct kick_params p;
+    struct kick_trajectory tr;
+    paper_biped(&p);
+    p.run.dphi1 = -0.8; /* too slow to get over the top */
+    simulate(&p, 1e-4, &tr);
+    assert_int_equal((int)tr.n_strikes, 0);
+    assert_non_null(strstr(tr.reason, "tipped backwards"));
+    /* phi1 > 0 at the start: the hip is behind the stance foot */
+    const double back = tr.samples[0].hip_x > tr.samples[0].stance_x ? 1.0 : -1.0;
+    double time[1], distance[1];
+    sampled_rock_back(&tr, back, 1, time, distance);
+    double t_turn = NAN, phi_turn = NAN;
+    for (size_t i = 1; i < tr.n_samples && isnan(t_turn); i++)
+        if (tr.samples[i - 1].dphi1 <= 0.0 && tr.samples[i].dphi1 > 0.0) {
+            t_turn = tr.samples[i].t;
+            phi_turn = tr.samples[i].phi1;
+        }
+    const double phi_end = tr.samples[tr.n_samples - 1].phi1;
+    print_message("rock_back_time %.9f s (samples %.9f, t_end - t_turn %.9f), distance "
+                  "%.9f m (samples %.9f, l (sin - sin) %.9f)\n",
+                  tr.rock_back_time, time[0], tr.t_end - t_turn, tr.rock_back_distance,
+                  distance[0], sin(phi_end) - sin(phi_turn));
+    assert_true(tr.rock_back_time > 0.02);
+    assert_near(tr.rock_back_time, time[0], 1e-6);
+    assert_near(tr.rock_back_time, tr.t_end - t_turn, 1e-4);
+    assert_near(tr.rock_back_distance, distance[0], 1e-8);
+    assert_near(tr.rock_back_distance, sin(phi_end) - sin(phi_turn), 1e-6);
+    kick_trajectory_free(&tr);
+}
+
 /* ---- which drive did the work ---------------------------------------------- */
 
 /* Lesson 4's gait with a hip torque pulse too (1.5 N m, 0.05 s after the
@@ -515,6 +638,9 @@ int main(void)
         cmocka_unit_test(every_drive_s_work_is_on_record),
         cmocka_unit_test(each_strike_records_what_feedback_set),
         cmocka_unit_test(the_frame_clock_moves_no_strike),
+        cmocka_unit_test(rock_back_is_what_the_samples_show),
+        cmocka_unit_test(the_simplest_walker_does_not_rock_back),
+        cmocka_unit_test(a_tip_back_rocks_back_until_the_end),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

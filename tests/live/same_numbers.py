@@ -51,9 +51,12 @@ ABS = 1e-12
 # (lesson stem, run) -> (relative tolerance, why); measured largest in brackets
 WIDER = {
     ("04-actuated-gait", "pushed_off"): (
-        1e-8, "its friction_needed and actuator_work are ratios and sums of impulses and "
+        3e-8, "its friction_needed and actuator_work are ratios and sums of impulses and "
         "works that nearly cancel; with dopri the steps move with the last bit (see "
-        "SOLVER_COUNTS) and they reach 4.5e-9"),
+        "SOLVER_COUNTS) and they reach 4.5e-9; its rock_back_distance (6 cm) is a "
+        "difference of the hip's positions at two roots, each read off the integrator's "
+        "interpolant to its 1e-9 tolerance, so it moves by 6e-10 m (1.1e-8) with the "
+        "push 0.7 N s of live_api's edit"),
     ("05-when-and-where", "gait"): (
         5e-8, "its friction_needed is a ratio of impulses that nearly cancel (2.4e-3); with "
         "dopri the steps move with the last bit (see SOLVER_COUNTS), and it reaches 1.4e-8"),
