@@ -13,6 +13,7 @@
 #include "cli/common.h"
 #include "cli/render_gate.h"
 #include "figure/fixpoint_figure.h"
+#include "io/commit.h"
 #include "io/outdir.h"
 #include "io/paths.h"
 #include "io/results.h"

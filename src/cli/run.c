@@ -1,17 +1,22 @@
 /* run.c - `kick run`: simulate each run of a lesson and write its numbers
  * and pictures into OUT/<lesson>/<run>/ (docs/design.md, "Output (stable)"). */
 #include <errno.h>
+#include <fcntl.h>
+#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include "kick_config.h"
 #include "analysis/start.h"
 #include "cli/commands.h"
 #include "cli/common.h"
+#include "io/commit.h"
 #include "io/outdir.h"
 #include "io/page.h"
+#include "io/page_file.h"
 #include "io/paths.h"
 #include "io/digest.h"
 #include "io/results.h"
@@ -32,7 +37,8 @@ static const char usage_run[] =
     "the runs side by side, as its [render] pictures asks (a run whose own are\n"
     "only `poster` is still on them); a run that replaces one of them without\n"
     "drawing them again (--run NAME, --no-pictures) removes them, and says so.\n"
-    "A failed or interrupted run leaves the previous output as it was, and says so.\n"
+    "A lesson's runs, side-by-side and page are put in place together: a failed\n"
+    "or interrupted run leaves the lesson's previous output as it was, and says so.\n"
     "\n"
     "  --run NAME   only the run called NAME\n"
     "  --out DIR    output folder (default out)\n"
@@ -53,12 +59,33 @@ struct run_opts {
     struct kick_cli_sets sets; /* --set SECTION.KEY=VALUE, applied to every run at load */
 };
 
-/* Writes one run's folder whole, or leaves the earlier one as it was and
- * says so. */
+/* What one lesson's `kick run` is putting in place: its commit (io/commit.h)
+ * and the lines that say what was made, printed once it is in place. */
+struct lesson_commit {
+    struct kick_commit *c;
+    char said[KICK_MAX_RUNS + 2][1024];
+    size_t n_said;
+};
+
+/* Keeps LINE (printf FMT) to print once the lesson is in place. */
+static void say_later(struct lesson_commit *lc, const char *fmt, ...)
+    __attribute__((format(printf, 2, 3)));
+static void say_later(struct lesson_commit *lc, const char *fmt, ...)
+{
+    if (lc->n_said == sizeof lc->said / sizeof lc->said[0])
+        return;
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(lc->said[lc->n_said++], sizeof lc->said[0], fmt, ap);
+    va_end(ap);
+}
+
+/* Writes one run's folder whole into its temporary and adds it to the
+ * lesson's commit; nothing is in place yet. */
 static int write_run(const struct kick_lesson *L, const struct kick_run *r,
                      const struct kick_params *p, const struct kick_trajectory *tr,
                      int ticks_per_frame, const struct run_opts *o, const char *sha256,
-                     const char *start)
+                     const char *start, struct lesson_commit *lc)
 {
     char err[512];
     struct kick_outdir od;
@@ -67,7 +94,6 @@ static int write_run(const struct kick_lesson *L, const struct kick_run *r,
 
     if (kick_outdir_begin(o->out, folder.part, folder.n, &od, err, sizeof err)) {
         fprintf(stderr, "kick: %s\n", err);
-        kick_cli_say_kept(o->out, &folder);
         return KICK_EXIT_FAILED;
     }
     const struct kick_provenance how = {
@@ -81,7 +107,6 @@ static int write_run(const struct kick_lesson *L, const struct kick_run *r,
     if (kick_write_results(od.tmp_path, &how, p, tr, ticks_per_frame, err, sizeof err)) {
         fprintf(stderr, "kick: %s: %s\n", od.final_path, err);
         kick_outdir_abort(&od);
-        kick_cli_say_kept(o->out, &folder);
         return KICK_EXIT_FAILED;
     }
 #if KICK_HAVE_RENDER
@@ -99,7 +124,6 @@ static int write_run(const struct kick_lesson *L, const struct kick_run *r,
             if (rc > 0 || kick_stop_signal)
                 return kick_cli_interrupted_status();
             fprintf(stderr, "kick: %s/%s: rendering failed: %s\n", L->stem, r->name, err);
-            kick_cli_say_kept(o->out, &folder);
             return KICK_EXIT_FAILED;
         }
     }
@@ -114,12 +138,10 @@ static int write_run(const struct kick_lesson *L, const struct kick_run *r,
         fprintf(stderr, "kick: %s/" KICK_FILE_FIXPOINT " could not be kept: %s\n",
                 od.final_path, strerror(errno));
         kick_outdir_abort(&od);
-        kick_cli_say_kept(o->out, &folder);
         return KICK_EXIT_FAILED;
     }
-    if (kick_outdir_commit(&od, err, sizeof err)) {
+    if (kick_commit_add_dir(lc->c, &od, L->stem, err, sizeof err)) {
         fprintf(stderr, "kick: %s\n", err);
-        kick_cli_say_kept(o->out, &folder);
         return KICK_EXIT_FAILED;
     }
     return KICK_EXIT_OK;
@@ -135,48 +157,58 @@ static const struct {
     {KICK_PIC_WEBM, KICK_FILE_SLIDE_WEBM},
     {KICK_PIC_GIF, KICK_FILE_SLIDE_GIF},
 };
+#define N_SLIDE_OUTPUTS (sizeof lesson_slide_outputs / sizeof lesson_slide_outputs[0])
 
 #if KICK_HAVE_RENDER
 /* With one run drawn (kick_params_draws: render.c leaves the runs with
  * render.pictures = none off it), the side-by-side is that run's slide
  * again, frame for frame and pixel for pixel (test_render holds the two
  * equal). When the run has just written the slide/ frames and videos the
- * side-by-side asks for (WANT), they are hard-linked into the side-by-side's
- * places instead of being drawn and encoded a second time; its frames go into
- * OD. 0 when done; -1 when a file could not be linked (a file system without
- * hard links, or a run that did not write one of them), and OD may then hold
- * some of them: the caller draws the side-by-side after all. */
-static int link_lesson_slide(const struct kick_lesson *L, const struct kick_run *run,
-                             const struct kick_params *p, const struct kick_outdir *od,
-                             unsigned want, const struct run_opts *o)
+ * side-by-side asks for (WANT), they are hard-linked from its temporary
+ * folder into the side-by-side's (frames into OD, videos into the staging
+ * folder STAGE_FD) instead of being drawn and encoded a second time. 0 when
+ * done; -1 when a file could not be linked (a file system without hard
+ * links, or a run that did not write one of them), and OD and the staging
+ * folder may then hold some of them: the caller draws the side-by-side after
+ * all. */
+static int link_lesson_slide(const struct kick_run *run, const struct kick_params *p,
+                             const struct kick_outdir *od, int stage_fd, unsigned want,
+                             struct lesson_commit *lc, const char *stem)
 {
     if ((want & ~p->render.pictures) != 0)
         return -1;
+    const char *run_dir = kick_commit_view(lc->c, stem, run->name); /* its temporary */
     if (want & KICK_PIC_SLIDE) {
-        const char *from[2] = {run->name, KICK_DIR_SLIDE};
+        const char *from[2] = {run_dir, KICK_DIR_SLIDE};
         if (kick_outdir_link_from(od, from, 2))
             return -1;
     }
+    if (!(want & KICK_PIC_VIDEOS))
+        return 0;
+    /* the lesson folder: where the staging folder is */
+    int run_fd = kick_outdir_open_below(lc->c->stage.parent_fd, &run_dir, 1);
+    if (run_fd < 0)
+        return -1;
+    int rc = 0;
     /* the videos: the table's entries after the frames' */
-    for (size_t k = 1; k < sizeof lesson_slide_outputs / sizeof lesson_slide_outputs[0]; k++) {
-        if (!(want & lesson_slide_outputs[k].picture))
-            continue;
-        char err[512];
-        const char *to[2] = {L->stem, lesson_slide_outputs[k].name};
-        const char *from[2] = {run->name, lesson_slide_outputs[k].name};
-        if (kick_outdir_link_file(o->out, to, 2, from, 2, err, sizeof err))
-            return -1;
-    }
-    return 0;
+    for (size_t k = 1; k < N_SLIDE_OUTPUTS && rc == 0; k++)
+        if (want & lesson_slide_outputs[k].picture) {
+            unlinkat(stage_fd, lesson_slide_outputs[k].name, 0);
+            rc = linkat(run_fd, lesson_slide_outputs[k].name, stage_fd,
+                        lesson_slide_outputs[k].name, 0);
+        }
+    close(run_fd);
+    return rc;
 }
 
 /* The lesson's side-by-side, the pictures of WANT (the lesson's [render]
- * pictures, whatever its runs override for their own): PNG frames in
- * OUT/<lesson>/slide/ (swapped in whole) and OUT/<lesson>/slide.mp4, .webm,
- * .gif (each replaced once complete). */
+ * pictures, whatever its runs override for their own): PNG frames for
+ * OUT/<lesson>/slide/ and OUT/<lesson>/slide.mp4, .webm, .gif, made whole
+ * into temporaries and added to the lesson's commit. */
 static int write_lesson_slide(const struct kick_lesson *L, struct kick_trajectory *trs,
                               const struct kick_run **runs, const struct kick_params *params,
-                              size_t n, unsigned want, const struct run_opts *o)
+                              size_t n, unsigned want, const struct run_opts *o,
+                              struct lesson_commit *lc)
 {
     char err[512];
     struct kick_outdir od;
@@ -186,8 +218,7 @@ static int write_lesson_slide(const struct kick_lesson *L, struct kick_trajector
     /* each run as drawn on the side-by-side: with its pictures, not its own */
     struct kick_params shown[KICK_MAX_RUNS];
     const int frames = (want & KICK_PIC_SLIDE) != 0;
-    char video_dir[KICK_PATH_MAX];
-    snprintf(video_dir, sizeof video_dir, "%s/%s", o->out, L->stem); /* the runs made it */
+    const int videos = (want & KICK_PIC_VIDEOS) != 0;
     char labels[KICK_MAX_RUNS][256];
 
     for (size_t i = 0; i < n; i++) {
@@ -200,26 +231,35 @@ static int write_lesson_slide(const struct kick_lesson *L, struct kick_trajector
         in[i].tr = &trs[i];
         in[i].label = labels[i];
     }
-    if (frames && kick_outdir_begin(o->out, folder.part, folder.n, &od, err, sizeof err)) {
+    /* the videos are made in the commit's staging folder */
+    char video_dir[KICK_PATH_MAX];
+    int stage_fd = -1;
+    if (videos && kick_commit_stage(lc->c, L->stem, video_dir, &stage_fd, err, sizeof err)) {
         fprintf(stderr, "kick: %s\n", err);
-        kick_cli_say_kept(o->out, &folder);
         return KICK_EXIT_FAILED;
     }
-    const int videos = (want & KICK_PIC_VIDEOS) != 0;
+    if (frames && kick_outdir_begin(o->out, folder.part, folder.n, &od, err, sizeof err)) {
+        fprintf(stderr, "kick: %s\n", err);
+        if (stage_fd >= 0)
+            close(stage_fd);
+        return KICK_EXIT_FAILED;
+    }
     size_t drawn = 0, one = 0;
     for (size_t i = 0; i < n; i++)
         if (kick_params_draws(&params[i])) {
             drawn++;
             one = i;
         }
-    int rc = drawn == 1 ? link_lesson_slide(L, runs[one], &params[one], &od, want, o)
-                        : -1;
+    int rc = drawn == 1
+                 ? link_lesson_slide(runs[one], &params[one], &od, stage_fd, want, lc, L->stem)
+                 : -1;
     if (rc != 0) {
         if (drawn == 1 && frames) { /* drawn after all, into a clean folder */
             kick_outdir_abort(&od);
             if (kick_outdir_begin(o->out, folder.part, folder.n, &od, err, sizeof err)) {
                 fprintf(stderr, "kick: %s\n", err);
-                kick_cli_say_kept(o->out, &folder);
+                if (stage_fd >= 0)
+                    close(stage_fd);
                 return KICK_EXIT_FAILED;
             }
         }
@@ -232,35 +272,57 @@ static int write_lesson_slide(const struct kick_lesson *L, struct kick_trajector
     if (rc != 0 || kick_stop_signal) {
         if (frames)
             kick_outdir_abort(&od);
+        if (stage_fd >= 0)
+            close(stage_fd);
         if (rc > 0 || kick_stop_signal)
             return kick_cli_interrupted_status();
         fprintf(stderr, "kick: %s/" KICK_DIR_SLIDE ": rendering failed: %s\n", L->stem, err);
-        kick_cli_say_kept(o->out, &folder);
         return KICK_EXIT_FAILED;
     }
-    if (frames && kick_outdir_commit(&od, err, sizeof err)) {
+    int status = KICK_EXIT_OK;
+    if (frames && kick_commit_add_dir(lc->c, &od, L->stem, err, sizeof err)) {
         fprintf(stderr, "kick: %s\n", err);
-        kick_cli_say_kept(o->out, &folder);
-        return KICK_EXIT_FAILED;
+        status = KICK_EXIT_FAILED;
     }
-    return KICK_EXIT_OK;
+    if (videos) {
+        int lesson_fd = dup(lc->c->stage.parent_fd); /* where the staging folder is */
+        for (size_t k = 1; k < N_SLIDE_OUTPUTS && status == KICK_EXIT_OK; k++) {
+            if (!(want & lesson_slide_outputs[k].picture))
+                continue;
+            char shown_path[KICK_PATH_MAX];
+            snprintf(shown_path, sizeof shown_path, "%s/%s/%s", o->out, L->stem,
+                     lesson_slide_outputs[k].name);
+            if (lesson_fd < 0
+                || kick_commit_add_file(lc->c, stage_fd, lesson_slide_outputs[k].name, lesson_fd,
+                                        lesson_slide_outputs[k].name, L->stem, shown_path, err,
+                                        sizeof err)) {
+                fprintf(stderr, "kick: %s\n", lesson_fd < 0 ? strerror(errno) : err);
+                status = KICK_EXIT_FAILED;
+            }
+        }
+        if (lesson_fd >= 0)
+            close(lesson_fd);
+        close(stage_fd);
+    }
+    return status;
 }
 #endif
 
 /* The side-by-side shows the lesson's runs as they were when it was drawn.
  * Once one of them is replaced, its earlier outputs that this command did
- * not write again (all but KEPT, the pictures it wrote) are removed, so that
- * neither the page nor a student takes them for the runs just made; says
- * which on stdout. */
-static int drop_lesson_slide(const struct kick_lesson *L, unsigned kept, const struct run_opts *o)
+ * not write again (all but KEPT, the pictures it wrote) are removed with the
+ * commit, so that neither the page nor a student takes them for the runs
+ * just made; says which on stdout once done. */
+static int drop_lesson_slide(const struct kick_lesson *L, unsigned kept, const struct run_opts *o,
+                             struct lesson_commit *lc)
 {
     char err[512], removed[128] = "";
     size_t len = 0;
-    for (size_t k = 0; k < sizeof lesson_slide_outputs / sizeof lesson_slide_outputs[0]; k++) {
+    for (size_t k = 0; k < N_SLIDE_OUTPUTS; k++) {
         if (kept & lesson_slide_outputs[k].picture)
             continue;
         const char *dirs[2] = {L->stem, lesson_slide_outputs[k].name};
-        const int rc = kick_outdir_remove(o->out, dirs, 2, err, sizeof err);
+        const int rc = kick_commit_add_removal(lc->c, dirs, 2, L->stem, err, sizeof err);
         if (rc < 0) {
             fprintf(stderr, "kick: %s\n", err);
             return KICK_EXIT_FAILED;
@@ -269,11 +331,48 @@ static int drop_lesson_slide(const struct kick_lesson *L, unsigned kept, const s
             len += (size_t)snprintf(removed + len, sizeof removed - len, "%s%s%s",
                                     len ? ", " : "", dirs[1], k == 0 ? "/" : "");
     }
+    (void)o;
     if (len)
-        printf("%s: removed %s, the runs side by side as they were before; `kick run %s` "
-               "draws them again\n",
-               L->stem, removed, L->path);
+        say_later(lc, "%s: removed %s, the runs side by side as they were before; `kick run %s` "
+                      "draws them again",
+                  L->stem, removed, L->path);
     return KICK_EXIT_OK;
+}
+
+/* After a lesson that failed or was interrupted before it was put in place:
+ * says that nothing of it was replaced, naming what OUT/<lesson>/ still
+ * holds from before of what this command would have written (the runs
+ * RUNS, the side-by-side, the page). */
+static void say_nothing_replaced(const char *out, const struct kick_lesson *L,
+                                 const struct kick_run *const *runs, size_t n)
+{
+    char dir[KICK_PATH_MAX], kept[1024] = "", none[1024] = "";
+    size_t lk = 0, ln = 0;
+    snprintf(dir, sizeof dir, "%s/%s", out, L->stem);
+    const int fd = open(dir, O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    for (size_t i = 0; i < n + N_SLIDE_OUTPUTS + 1; i++) {
+        const char *name = i < n                     ? runs[i]->name
+                           : i < n + N_SLIDE_OUTPUTS ? lesson_slide_outputs[i - n].name
+                                                     : KICK_FILE_INDEX;
+        struct stat st;
+        const int there = fd >= 0 && fstatat(fd, name, &st, AT_SYMLINK_NOFOLLOW) == 0;
+        const int folder = i < n || i == n; /* the runs and slide/ */
+        if (there && lk < sizeof kept)
+            lk += (size_t)snprintf(kept + lk, sizeof kept - lk, "%s%s%s", lk ? ", " : "", name,
+                                   folder ? "/" : "");
+        else if (!there && i < n && ln < sizeof none)
+            ln += (size_t)snprintf(none + ln, sizeof none - ln, "%s%s/", ln ? ", " : "", name);
+    }
+    if (fd >= 0)
+        close(fd);
+    if (lk)
+        fprintf(stderr, "kick: nothing in %s/ was replaced: %s %s as %s, from the earlier "
+                        "run%s%s%s\n",
+                dir, kept, strchr(kept, ',') ? "are" : "is", strchr(kept, ',') ? "they were" : "it was",
+                ln ? " (" : "", none,
+                ln ? (strchr(none, ',') ? " were not written)" : " was not written)") : "");
+    else
+        fprintf(stderr, "kick: nothing was written to %s/\n", dir);
 }
 
 /* 1 when --set gives render.pictures (to every run). */
@@ -287,12 +386,35 @@ static int sets_pictures(const struct kick_cli_sets *s)
     return 0;
 }
 
-static void print_outcome(const struct kick_lesson *L, const struct kick_run *r,
-                          const struct kick_trajectory *tr, const struct run_opts *o)
+static void say_outcome(const struct kick_lesson *L, const struct kick_run *r,
+                        const struct kick_trajectory *tr, const struct run_opts *o,
+                        struct lesson_commit *lc)
 {
-    printf("%s/%s: %zu step%s in %.3f s, %.3f m: %s -> %s/%s/%s/\n", L->stem, r->name,
-           tr->n_strikes, tr->n_strikes == 1 ? "" : "s", tr->t_end, tr->distance, tr->reason,
-           o->out, L->stem, r->name);
+    say_later(lc, "%s/%s: %zu step%s in %.3f s, %.3f m: %s -> %s/%s/%s/", L->stem, r->name,
+              tr->n_strikes, tr->n_strikes == 1 ? "" : "s", tr->t_end, tr->distance, tr->reason,
+              o->out, L->stem, r->name);
+}
+
+/* Removes what a killed kick left in OUT/<lesson>/ and OUT/ (temporaries of
+ * processes no longer running), and says so. */
+static void clean_stale(const char *out, const char *stem)
+{
+    struct kick_stale st = {0};
+    int root = open(out, O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    if (root < 0)
+        return;
+    int fd = kick_page_dir_at(root, stem);
+    if (fd >= 0) {
+        kick_outdir_clean_stale(fd, NULL, NULL, &st);
+        close(fd);
+    }
+    kick_outdir_clean_stale(root, KICK_FILE_INDEX, NULL, &st);
+    close(root);
+    if (st.count)
+        printf("%s: removed %d temporar%s that a kick killed while writing (process %ld) left "
+               "in %s/%s/ (%s%s)\n",
+               stem, st.count, st.count == 1 ? "y" : "ies", st.pid, out, stem, st.first,
+               st.count > 1 ? ", ..." : "");
 }
 
 /* Runs one lesson; when it leaves OUT/<lesson>/index.html, the lesson's
@@ -323,6 +445,16 @@ static int run_lesson(const char *path, const struct run_opts *o, char *page_ste
         return KICK_EXIT_USAGE;
     }
 
+    clean_stale(o->out, L.stem);
+    struct lesson_commit *lc = calloc(1, sizeof *lc);
+    if (lc)
+        lc->c = kick_commit_new(o->out);
+    if (!lc || !lc->c) {
+        fprintf(stderr, "kick: %s: out of memory\n", path);
+        free(lc);
+        kick_lesson_free(&L);
+        return KICK_EXIT_FAILED;
+    }
     struct kick_trajectory trs[KICK_MAX_RUNS];
     memset(trs, 0, sizeof trs);
     struct kick_params params[KICK_MAX_RUNS];
@@ -330,8 +462,6 @@ static int run_lesson(const char *path, const struct run_opts *o, char *page_ste
     for (size_t i = 0; i < n && status == KICK_EXIT_OK; i++) {
         params[i] = runs[i]->params;
         const struct kick_params *p = &params[i];
-        struct kick_folder folder;
-        kick_folder_run(&folder, L.stem, runs[i]->name);
         char ferr[512];
         /* denser than the frame clock when drawing, so curves are smooth */
         spf[i] = o->frames ? kick_samples_per_frame(p) : 1;
@@ -355,20 +485,18 @@ static int run_lesson(const char *path, const struct run_opts *o, char *page_ste
         if (rc != 0) {
             /* a failed simulation never replaces a good earlier output */
             fprintf(stderr, "%s: [run %s]: %s\n", path, runs[i]->name, trs[i].reason);
-            kick_cli_say_kept(o->out, &folder);
             status = KICK_EXIT_FAILED;
             break;
         }
-        /* the success line only once the folder is in place */
         char how[700];
         kick_start_describe(&st, how, sizeof how);
-        status = write_run(&L, runs[i], p, &trs[i], spf[i], o, sha256, search ? how : NULL);
+        status = write_run(&L, runs[i], p, &trs[i], spf[i], o, sha256, search ? how : NULL, lc);
         if (status == KICK_EXIT_OK && st.from == KICK_GAIT_NONE)
-            printf("%s/%s: start = fixpoint, but %s; it started from the lesson's own state "
-                   "instead\n",
-                   L.stem, runs[i]->name, st.why);
+            say_later(lc, "%s/%s: start = fixpoint, but %s; it started from the lesson's own "
+                          "state instead",
+                      L.stem, runs[i]->name, st.why);
         if (status == KICK_EXIT_OK)
-            print_outcome(&L, runs[i], &trs[i], o);
+            say_outcome(&L, runs[i], &trs[i], o, lc);
     }
     /* The lesson's slide shows the runs that draw pictures (render.c leaves
      * out those with render.pictures = none), in the slide and videos that
@@ -384,19 +512,35 @@ static int run_lesson(const char *path, const struct run_opts *o, char *page_ste
     const int slide = status == KICK_EXIT_OK && o->frames && n > 1 && drawn > 0 && want;
 #if KICK_HAVE_RENDER
     if (slide)
-        status = write_lesson_slide(&L, trs, runs, params, n, want, o);
+        status = write_lesson_slide(&L, trs, runs, params, n, want, o, lc);
 #endif
     if (status == KICK_EXIT_OK && (slide || replaced))
-        status = drop_lesson_slide(&L, slide ? want : 0u, o);
-    /* the lesson's page and the index of pages, from what OUT now holds
-     * (with --no-pictures, only a page that is already there) */
+        status = drop_lesson_slide(&L, slide ? want : 0u, o, lc);
+    /* the lesson's page and the index of pages, from what OUT will hold
+     * (with --no-pictures, only a page that is already there): part of the
+     * same commit */
     char perr[512];
     if (status == KICK_EXIT_OK
-        && (o->frames ? kick_page_update(o->out, &L, runs, params, n, perr, sizeof perr)
-                      : kick_page_refresh(o->out, &L, perr, sizeof perr))) {
+        && (o->frames ? kick_page_update_in(lc->c, o->out, &L, runs, params, n, perr, sizeof perr)
+                      : kick_page_refresh_in(lc->c, o->out, &L, perr, sizeof perr))) {
         fprintf(stderr, "kick: %s\n", perr);
         status = KICK_EXIT_FAILED;
     }
+    if (status == KICK_EXIT_OK && kick_stop_signal)
+        status = kick_cli_interrupted_status();
+    /* everything in place together, or nothing; the success lines after */
+    if (status == KICK_EXIT_OK && kick_commit_apply(lc->c, perr, sizeof perr)) {
+        fprintf(stderr, "kick: %s\n", perr);
+        status = KICK_EXIT_FAILED;
+    }
+    kick_commit_free(lc->c);
+    if (status == KICK_EXIT_OK) {
+        for (size_t i = 0; i < lc->n_said; i++)
+            printf("%s\n", lc->said[i]);
+    } else {
+        say_nothing_replaced(o->out, &L, runs, n);
+    }
+    free(lc);
     char page[KICK_PATH_MAX];
     snprintf(page, sizeof page, "%s/%s/" KICK_FILE_INDEX, o->out, L.stem);
     if (status == KICK_EXIT_OK && access(page, F_OK) == 0)
@@ -471,12 +615,13 @@ int kick_cmd_run(int argc, char **argv)
                         "writing numbers only\n");
     o.frames = 0;
 #endif
-    int status = KICK_EXIT_OK, pages = 0;
+    int status = KICK_EXIT_OK, pages = 0, done = 0;
     char page_stem[KICK_PATH_MAX], stem[KICK_PATH_MAX];
     for (int i = 0; i < n && !kick_stop_signal; i++) {
         int rc = run_lesson(lessons[i], &o, stem, sizeof stem);
         if (rc > status)
             status = rc;
+        done += rc == KICK_EXIT_OK;
         if (stem[0]) {
             pages++;
             snprintf(page_stem, sizeof page_stem, "%s", stem);
@@ -487,7 +632,11 @@ int kick_cmd_run(int argc, char **argv)
         R->shutdown();
 #endif
     if (kick_stop_signal) {
-        fprintf(stderr, "kick: interrupted; the previous output was left as it was\n");
+        if (done)
+            fprintf(stderr, "kick: interrupted; the %d lesson%s before it %s written whole\n",
+                    done, done == 1 ? "" : "s", done == 1 ? "was" : "were");
+        else
+            fprintf(stderr, "kick: interrupted\n");
         return kick_cli_interrupted_status();
     }
     if (status == KICK_EXIT_OK && o.frames && pages > 0)

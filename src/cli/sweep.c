@@ -12,6 +12,7 @@
 #include "cli/common.h"
 #include "cli/render_gate.h"
 #include "figure/sweep_figure.h"
+#include "io/commit.h"
 #include "io/outdir.h"
 #include "io/paths.h"
 #include "io/sweep_files.h"

@@ -1,28 +1,18 @@
 /* outdir.c - atomic output folders; see outdir.h. */
-#define _GNU_SOURCE /* renameat2 */
 #include "io/outdir.h"
+
+#include "lesson/integer.h"
 
 #include <dirent.h>
 #include <errno.h>
 #include <fcntl.h>
+#include <limits.h>
+#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
 #include <unistd.h>
-
-#ifdef __EMSCRIPTEN__
-/* emscripten's libc (the web build) has no renameat2: as on a file system
- * without RENAME_EXCHANGE, kick_outdir_commit moves the old output aside. */
-#define RENAME_EXCHANGE (1 << 1)
-static int renameat2(int olddirfd, const char *oldpath, int newdirfd, const char *newpath,
-                     unsigned flags)
-{
-    (void)olddirfd, (void)oldpath, (void)newdirfd, (void)newpath, (void)flags;
-    errno = ENOSYS;
-    return -1;
-}
-#endif
 
 int kick_safe_name(const char *name)
 {
@@ -36,6 +26,89 @@ int kick_safe_name(const char *name)
             return 0;
     }
     return 1;
+}
+
+/* The PID of ENTRY when it is a temporary `.NAME.tmp-PID[-...]` (the last
+ * ".tmp-" a number follows), NAME's length into *name_len; else -1. */
+static long tmp_of(const char *entry, size_t *name_len)
+{
+    if (entry[0] != '.')
+        return -1;
+    const char *t = NULL;
+    for (const char *p = entry + 2; (p = strstr(p, ".tmp-")); p++)
+        if (p[5] >= '0' && p[5] <= '9')
+            t = p;
+    if (!t)
+        return -1;
+    const char *at = t + 5;
+    const size_t digits = strspn(at, "0123456789");
+    long long pid;
+    if ((at[digits] != '\0' && at[digits] != '-')
+        || kick_int_parse_n(at, digits, 1, LONG_MAX, &pid) != KICK_INT_OK)
+        return -1;
+    *name_len = (size_t)(t - entry - 1);
+    return (long)pid;
+}
+
+long kick_outdir_tmp_pid(const char *entry, const char *name)
+{
+    size_t len;
+    const long pid = tmp_of(entry, &len);
+    if (pid < 0 || (name && (strlen(name) != len || strncmp(entry + 1, name, len) != 0)))
+        return -1;
+    return pid;
+}
+
+/* 1 when process PID is running on this machine (or may be: one of another
+ * user's, or this very process). */
+static int running(long pid)
+{
+    if (pid == (long)getpid())
+        return 1;
+    return kill((pid_t)pid, 0) == 0 || errno != ESRCH;
+}
+
+void kick_outdir_clean_stale(int dirfd, const char *name, int (*skip)(const char *name),
+                             struct kick_stale *st)
+{
+    DIR *d = fdopendir(dup(dirfd));
+    if (!d)
+        return;
+    /* names first, removal after: readdir and unlinking do not mix */
+    char (*found)[256] = NULL;
+    size_t n = 0, cap = 0;
+    const struct dirent *e;
+    while ((e = readdir(d))) {
+        const long pid = kick_outdir_tmp_pid(e->d_name, name);
+        if (pid < 0 || running(pid))
+            continue;
+        if (skip) {
+            size_t len;
+            char stands_for[256];
+            tmp_of(e->d_name, &len);
+            snprintf(stands_for, sizeof stands_for, "%.*s", (int)len, e->d_name + 1);
+            if (skip(stands_for))
+                continue;
+        }
+        if (n == cap) {
+            const size_t ncap = cap ? 2 * cap : 8;
+            char (*g)[256] = realloc(found, ncap * sizeof *g);
+            if (!g)
+                break;
+            found = g;
+            cap = ncap;
+        }
+        memcpy(found[n++], e->d_name, strlen(e->d_name) + 1);
+    }
+    closedir(d);
+    for (size_t i = 0; i < n; i++) {
+        kick_outdir_remove_tree(dirfd, found[i]);
+        if (st && st->count++ == 0) {
+            st->pid = kick_outdir_tmp_pid(found[i], NULL);
+            snprintf(st->first, sizeof st->first, "%s", found[i]);
+        }
+    }
+    free(found);
 }
 
 /* 1 when PATH has a ".." component. */
@@ -106,8 +179,10 @@ static int open_subdir(int dirfd, const char *name, const char *shown, int *made
     return fd;
 }
 
-static void remove_tree_at(int dirfd, const char *name)
+void kick_outdir_remove_tree(int dirfd, const char *name)
 {
+    if (unlinkat(dirfd, name, 0) == 0 || (errno != EISDIR && errno != EPERM))
+        return; /* a file (or a link), or nothing there */
     int fd = openat(dirfd, name, O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
     if (fd >= 0) {
         DIR *d = fdopendir(fd);
@@ -117,7 +192,7 @@ static void remove_tree_at(int dirfd, const char *name)
                 if (!strcmp(e->d_name, ".") || !strcmp(e->d_name, ".."))
                     continue;
                 if (unlinkat(fd, e->d_name, 0) && (errno == EISDIR || errno == EPERM))
-                    remove_tree_at(fd, e->d_name);
+                    kick_outdir_remove_tree(fd, e->d_name);
             }
             closedir(d); /* closes fd */
         } else {
@@ -143,9 +218,8 @@ static void remove_made(const struct kick_outdir *od)
     }
 }
 
-/* The names below OUT must be plain, and OUT may not climb. */
-static int check_names(const char *out_root, const char *const *dirs, size_t n, char *err,
-                       size_t errlen)
+int kick_outdir_check_names(const char *out_root, const char *const *dirs, size_t n,
+                            char *err, size_t errlen)
 {
     if (n == 0) {
         snprintf(err, errlen, "internal error: no output folder named");
@@ -172,7 +246,7 @@ int kick_outdir_begin(const char *out_root, const char *const *dirs, size_t n,
 {
     memset(od, 0, sizeof *od);
     od->parent_fd = -1;
-    if (check_names(out_root, dirs, n, err, errlen))
+    if (kick_outdir_check_names(out_root, dirs, n, err, errlen))
         return -1;
     size_t made_root;
     if (make_root(out_root, &made_root, err, errlen))
@@ -210,6 +284,8 @@ int kick_outdir_begin(const char *out_root, const char *const *dirs, size_t n,
         remove_made(od);
         return -1;
     }
+    /* what a killed kick left while writing this output */
+    kick_outdir_clean_stale(fd, od->name, NULL, NULL);
     for (int attempt = 0; attempt < 100; attempt++) {
         snprintf(od->tmp_name, sizeof od->tmp_name, ".%s.tmp-%ld-%d", od->name,
                  (long)getpid(), attempt);
@@ -302,9 +378,7 @@ int kick_outdir_keep_all_but(const struct kick_outdir *od, const char *skip)
     return keep_old(od, NULL, skip);
 }
 
-/* Opens the real folder names[0]/.../names[n-1] below folder FD (FD itself,
- * duplicated, when n is 0), following no symbolic link. -1 with errno set. */
-static int open_below(int fd, const char *const *names, size_t n)
+int kick_outdir_open_below(int fd, const char *const *names, size_t n)
 {
     int cur = dup(fd);
     for (size_t i = 0; i < n && cur >= 0; i++) {
@@ -319,7 +393,7 @@ static int open_below(int fd, const char *const *names, size_t n)
 
 int kick_outdir_link_from(const struct kick_outdir *od, const char *const *from, size_t n)
 {
-    int src = open_below(od->parent_fd, from, n);
+    int src = kick_outdir_open_below(od->parent_fd, from, n);
     if (src < 0)
         return -1;
     int to = openat(od->parent_fd, od->tmp_name, O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
@@ -344,12 +418,12 @@ static void shown_path(char *shown, size_t len, const char *out_root, const char
 int kick_outdir_link_file(const char *out_root, const char *const *dirs, size_t n,
                           const char *const *from, size_t nfrom, char *err, size_t errlen)
 {
-    if (check_names(out_root, dirs, n, err, errlen)
-        || check_names(out_root, from, nfrom, err, errlen))
+    if (kick_outdir_check_names(out_root, dirs, n, err, errlen)
+        || kick_outdir_check_names(out_root, from, nfrom, err, errlen))
         return -1;
     int root = open(out_root, O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-    int fd = root < 0 ? -1 : open_below(root, dirs, n - 1);
-    int src = fd < 0 ? -1 : open_below(fd, from, nfrom - 1);
+    int fd = root < 0 ? -1 : kick_outdir_open_below(root, dirs, n - 1);
+    int src = fd < 0 ? -1 : kick_outdir_open_below(fd, from, nfrom - 1);
     const char *name = from[nfrom - 1];
     char tmp[128];
     snprintf(tmp, sizeof tmp, ".%s.link-%ld", dirs[n - 1], (long)getpid());
@@ -381,46 +455,11 @@ int kick_outdir_link_file(const char *out_root, const char *const *dirs, size_t 
     return rc;
 }
 
-int kick_outdir_commit(struct kick_outdir *od, char *err, size_t errlen)
-{
-    int rc = renameat2(od->parent_fd, od->tmp_name, od->parent_fd, od->name, RENAME_EXCHANGE);
-    if (rc == 0) {
-        /* the old output now sits under the temporary name */
-        remove_tree_at(od->parent_fd, od->tmp_name);
-    } else if (errno == ENOENT) {
-        rc = renameat(od->parent_fd, od->tmp_name, od->parent_fd, od->name);
-    } else if (errno == EINVAL || errno == ENOSYS) {
-        /* a file system without RENAME_EXCHANGE: move the old one aside first */
-        char aside[300];
-        snprintf(aside, sizeof aside, "%s.old", od->tmp_name);
-        rc = renameat(od->parent_fd, od->name, od->parent_fd, aside);
-        if (rc != 0 && errno == ENOENT) {
-            /* no old output to move aside */
-            rc = renameat(od->parent_fd, od->tmp_name, od->parent_fd, od->name);
-        } else if (rc == 0) {
-            rc = renameat(od->parent_fd, od->tmp_name, od->parent_fd, od->name);
-            if (rc == 0)
-                remove_tree_at(od->parent_fd, aside);
-            else
-                renameat(od->parent_fd, aside, od->parent_fd, od->name);
-        }
-    }
-    if (rc != 0) {
-        snprintf(err, errlen, "%s: cannot put the new output in place: %s", od->final_path,
-                 strerror(errno));
-        kick_outdir_abort(od);
-        return -1;
-    }
-    close(od->parent_fd);
-    od->parent_fd = -1;
-    return 0;
-}
-
 void kick_outdir_abort(struct kick_outdir *od)
 {
     if (od->parent_fd < 0)
         return;
-    remove_tree_at(od->parent_fd, od->tmp_name);
+    kick_outdir_remove_tree(od->parent_fd, od->tmp_name);
     close(od->parent_fd);
     od->parent_fd = -1;
     remove_made(od);
@@ -429,7 +468,7 @@ void kick_outdir_abort(struct kick_outdir *od)
 int kick_outdir_remove(const char *out_root, const char *const *dirs, size_t n, char *err,
                        size_t errlen)
 {
-    if (check_names(out_root, dirs, n, err, errlen))
+    if (kick_outdir_check_names(out_root, dirs, n, err, errlen))
         return -1;
     int fd = open(out_root, O_RDONLY | O_DIRECTORY | O_CLOEXEC);
     if (fd < 0) {
@@ -438,7 +477,7 @@ int kick_outdir_remove(const char *out_root, const char *const *dirs, size_t n, 
         snprintf(err, errlen, "%s: cannot open the output folder: %s", out_root, strerror(errno));
         return -1;
     }
-    int sub = open_below(fd, dirs, n - 1);
+    int sub = kick_outdir_open_below(fd, dirs, n - 1);
     close(fd);
     if (sub < 0)
         return 0; /* not there, or not a real folder: nothing of ours below */
@@ -450,10 +489,10 @@ int kick_outdir_remove(const char *out_root, const char *const *dirs, size_t n, 
         rc = errno == ENOENT ? 0 : -1;
     } else if (S_ISDIR(st.st_mode)) {
         char aside[128];
-        snprintf(aside, sizeof aside, ".kick-removed-%ld-%s", (long)getpid(), name);
+        snprintf(aside, sizeof aside, ".%s.tmp-%ld-removed", name, (long)getpid());
         rc = renameat(fd, name, fd, aside) == 0 ? 1 : -1;
         if (rc == 1)
-            remove_tree_at(fd, aside);
+            kick_outdir_remove_tree(fd, aside);
     } else {
         rc = unlinkat(fd, name, 0) == 0 ? 1 : -1;
     }

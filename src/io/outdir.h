@@ -3,7 +3,10 @@
  * A run's results go to OUT/<lesson stem>/<run name>/. They are written into
  * a fresh temporary folder beside the final one and swapped into place at
  * the end (renameat2 RENAME_EXCHANGE, then the old folder is removed), so a
- * failed or interrupted run leaves the previous output exactly as it was.
+ * failed or interrupted run leaves the previous output exactly as it was;
+ * several such folders and files go in place together through a commit
+ * (io/commit.h), which also makes them durable first. Beginning a folder
+ * removes the temporaries of the same name that a killed kick left.
  *
  * Only OUT itself is taken as given (it is the user's choice on the command
  * line), and even it may not climb through "..". Every folder below it is opened relative to its parent with
@@ -68,9 +71,7 @@ int kick_outdir_link_from(const struct kick_outdir *od, const char *const *from,
 int kick_outdir_link_file(const char *out_root, const char *const *dirs, size_t n,
                           const char *const *from, size_t nfrom, char *err, size_t errlen);
 
-/* Swaps the temporary folder into place. Returns 0, or -1 with a message
- * (the temporary folder is then removed and the old output stays). */
-int kick_outdir_commit(struct kick_outdir *od, char *err, size_t errlen);
+/* (kick_outdir_commit, which swaps it into place, is in io/commit.h.) */
 
 /* Removes OUT/dirs[0]/.../dirs[n-1], a file or a folder with all it holds,
  * when it is there: an earlier output that no longer matches the outputs
@@ -86,5 +87,45 @@ int kick_outdir_remove(const char *out_root, const char *const *dirs, size_t n, 
 /* Throws the temporary folder away, and the folders above it that
  * kick_outdir_begin made if they are empty; the old output stays. */
 void kick_outdir_abort(struct kick_outdir *od);
+
+/* ---- temporaries ----
+ * Every temporary kick makes below OUT is named `.NAME.tmp-PID-...` (or
+ * `.NAME.tmp-PID`), NAME the final name it stands for and PID the process
+ * that made it, so that one left by a killed process (kill -9, a power cut)
+ * can be told apart and removed. */
+
+/* The PID in ENTRY when it is a temporary of NAME (of any name when NAME is
+ * NULL), else -1. */
+long kick_outdir_tmp_pid(const char *entry, const char *name);
+
+/* What a clean-up removed, for the message. */
+struct kick_stale {
+    int count;          /* temporaries removed */
+    long pid;           /* the process of the first */
+    char first[160];    /* the first one's name */
+};
+
+/* Removes from folder DIRFD every temporary of NAME (of any name when NAME
+ * is NULL, but never one of a name SKIP says to keep) whose process is no
+ * longer running on this machine, with all it holds; adds them to *st. A
+ * temporary of a running process (this one, or another kick writing now)
+ * is left alone. */
+void kick_outdir_clean_stale(int dirfd, const char *name, int (*skip)(const char *name),
+                             struct kick_stale *st);
+
+/* ---- for io/commit.c ---- */
+
+/* Removes NAME in DIRFD, a file or a folder with all it holds, following no
+ * symbolic link. */
+void kick_outdir_remove_tree(int dirfd, const char *name);
+
+/* The real folder names[0]/.../names[n-1] below folder FD (FD itself,
+ * duplicated, when n is 0), following no symbolic link. -1 with errno set. */
+int kick_outdir_open_below(int fd, const char *const *names, size_t n);
+
+/* 0 when OUT may be written below (it does not climb through "..") and
+ * every name of DIRS is plain (kick_safe_name); else -1 with a message. */
+int kick_outdir_check_names(const char *out_root, const char *const *dirs, size_t n,
+                            char *err, size_t errlen);
 
 #endif

@@ -228,9 +228,9 @@ static void read_strikes(int run_fd, struct page_run *r)
     free(text);
 }
 
-static void read_run(int lesson_fd, struct page_run *r)
+static void read_run(int lesson_fd, const char *dir, struct page_run *r)
 {
-    int fd = kick_page_dir_at(lesson_fd, r->name);
+    int fd = kick_page_dir_at(lesson_fd, dir);
     if (fd < 0)
         return;
     r->present = 1;
@@ -281,10 +281,11 @@ static void sweep_dir(const struct kick_sweep *s, char *buf, size_t n)
 }
 
 /* Fills PL from OUT/<lesson> (LESSON_FD). */
-static void read_lesson(int lesson_fd, const struct kick_lesson *L,
+static void read_lesson(int lesson_fd, const struct kick_commit *c, const struct kick_lesson *L,
                         const struct kick_run *const *runs, const struct kick_params *params,
                         size_t n, struct page_lesson *pl)
 {
+    const char *stem = L->stem;
     memset(pl, 0, sizeof *pl);
     pl->L = L;
     for (size_t i = 0; i < L->n_runs && i < KICK_MAX_RUNS; i++) {
@@ -299,12 +300,13 @@ static void read_lesson(int lesson_fd, const struct kick_lesson *L,
                 r->shown = params[k];
             }
         if (kick_safe_name(r->name))
-            read_run(lesson_fd, r);
+            read_run(lesson_fd, kick_page_view(c, stem, r->name), r);
     }
-    pl->slide_frames = count_frames(lesson_fd, KICK_DIR_SLIDE);
+    pl->slide_frames = count_frames(lesson_fd, kick_page_view(c, stem, KICK_DIR_SLIDE));
     pl->answers = read_answers(L->path, L->stem);
     for (int v = 0; v < 3; v++)
-        pl->has_video[v] = kick_page_file_at(lesson_fd, run_file_name[RF_MP4 + v]);
+        pl->has_video[v] =
+            kick_page_file_at(lesson_fd, kick_page_view(c, stem, run_file_name[RF_MP4 + v]));
     for (size_t i = 0; i < L->n_sweeps; i++) {
         char dir[KICK_NAME_MAX + 8];
         sweep_dir(&L->sweeps[i], dir, sizeof dir);
@@ -1001,10 +1003,11 @@ static void write_lesson_page(FILE *f, const struct page_lesson *pl)
                "<script>\n%s</script>\n</body>\n</html>\n", kick_page_js, kick_page_live_js);
 }
 
-int kick_page_write_lesson(const char *out_root, const struct kick_lesson *L,
-                           const struct kick_run *const *runs,
-                           const struct kick_params *params, size_t n, char *err,
-                           size_t errlen)
+/* The lesson page, from what OUT holds, or (with C) will hold once C is
+ * applied; with C its page goes into C. */
+static int write_lesson(struct kick_commit *c, const char *out_root, const struct kick_lesson *L,
+                        const struct kick_run *const *runs, const struct kick_params *params,
+                        size_t n, char *err, size_t errlen)
 {
     int fd = kick_page_lesson_dir(out_root, L->stem, err, errlen);
     if (fd < 0)
@@ -1015,46 +1018,67 @@ int kick_page_write_lesson(const char *out_root, const struct kick_lesson *L,
         close(fd);
         return -1;
     }
-    read_lesson(fd, L, runs, params, n, pl);
+    read_lesson(fd, c, L, runs, params, n, pl);
     char shown[KICK_PATH_MAX];
     snprintf(shown, sizeof shown, "%s/%s/%s", out_root, L->stem, KICK_PAGE_NAME);
     struct kick_page_file pf;
     int rc = kick_page_file_begin(fd, shown, &pf, err, errlen);
     if (rc == 0) {
         write_lesson_page(pf.f, pl);
-        rc = kick_page_file_commit(&pf, err, errlen);
+        rc = kick_page_file_stage(&pf, c, L->stem, err, errlen);
     }
     free_lesson(pl);
     free(pl);
     return rc;
 }
 
-int kick_page_update(const char *out_root, const struct kick_lesson *L,
-                     const struct kick_run *const *runs, const struct kick_params *params,
-                     size_t n, char *err, size_t errlen)
+int kick_page_write_lesson(const char *out_root, const struct kick_lesson *L,
+                           const struct kick_run *const *runs,
+                           const struct kick_params *params, size_t n, char *err,
+                           size_t errlen)
+{
+    return write_lesson(NULL, out_root, L, runs, params, n, err, errlen);
+}
+
+int kick_page_update_in(struct kick_commit *c, const char *out_root,
+                        const struct kick_lesson *L, const struct kick_run *const *runs,
+                        const struct kick_params *params, size_t n, char *err, size_t errlen)
 {
     int pictures = 0;
     for (size_t i = 0; i < n; i++)
         pictures |= params[i].render.pictures != 0;
     if (!pictures)
-        return kick_page_refresh(out_root, L, err, errlen); /* only a page already there */
-    if (kick_page_write_lesson(out_root, L, runs, params, n, err, errlen))
+        return kick_page_refresh_in(c, out_root, L, err, errlen); /* only a page already there */
+    if (write_lesson(c, out_root, L, runs, params, n, err, errlen))
         return -1;
-    return kick_page_write_index(out_root, err, errlen);
+    return kick_page_write_index_in(c, out_root, err, errlen);
 }
 
-int kick_page_refresh(const char *out_root, const struct kick_lesson *L, char *err,
-                      size_t errlen)
+int kick_page_update(const char *out_root, const struct kick_lesson *L,
+                     const struct kick_run *const *runs, const struct kick_params *params,
+                     size_t n, char *err, size_t errlen)
+{
+    return kick_page_update_in(NULL, out_root, L, runs, params, n, err, errlen);
+}
+
+int kick_page_refresh_in(struct kick_commit *c, const char *out_root, const struct kick_lesson *L,
+                         char *err, size_t errlen)
 {
     char ignored[8];
     int fd = kick_page_lesson_dir(out_root, L->stem, ignored, sizeof ignored);
     if (fd < 0)
         return 0; /* no lesson folder: no page to bring up to date */
-    const int has_page = kick_page_file_at(fd, KICK_PAGE_NAME);
+    const int has_page = kick_page_file_at(fd, kick_page_view(c, L->stem, KICK_PAGE_NAME));
     close(fd);
     if (!has_page)
         return 0;
-    if (kick_page_write_lesson(out_root, L, NULL, NULL, 0, err, errlen))
+    if (write_lesson(c, out_root, L, NULL, NULL, 0, err, errlen))
         return -1;
-    return kick_page_write_index(out_root, err, errlen);
+    return kick_page_write_index_in(c, out_root, err, errlen);
+}
+
+int kick_page_refresh(const char *out_root, const struct kick_lesson *L, char *err,
+                      size_t errlen)
+{
+    return kick_page_refresh_in(NULL, out_root, L, err, errlen);
 }

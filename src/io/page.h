@@ -22,6 +22,7 @@
 
 #include <stddef.h>
 
+#include "io/commit.h"
 #include "lesson/lesson.h"
 
 /* Writes OUT/<L->stem>/index.html (the folder exists: the runs were
@@ -64,5 +65,18 @@ int kick_page_update(const char *out_root, const struct kick_lesson *L,
  * draws pictures makes one). Returns 0, or -1 with a message. */
 int kick_page_refresh(const char *out_root, const struct kick_lesson *L, char *err,
                       size_t errlen);
+
+/* ---- within a commit (io/commit.h) ----
+ * The same three, for `kick run`: each page is written from what OUT will
+ * hold once C is applied (the runs, side-by-side and removals C holds, read
+ * where kick_commit_view says), and goes into C instead of in place, so the
+ * runs and their pages are replaced together. C NULL: as above. */
+int kick_page_update_in(struct kick_commit *c, const char *out_root,
+                        const struct kick_lesson *L, const struct kick_run *const *runs,
+                        const struct kick_params *params, size_t n, char *err, size_t errlen);
+int kick_page_refresh_in(struct kick_commit *c, const char *out_root, const struct kick_lesson *L,
+                         char *err, size_t errlen);
+int kick_page_write_index_in(struct kick_commit *c, const char *out_root, char *err,
+                             size_t errlen);
 
 #endif

@@ -11,6 +11,8 @@
 
 int kick_page_dir_at(int dirfd, const char *name)
 {
+    if (!name)
+        return -1;
     return openat(dirfd, name, O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
 }
 
@@ -18,14 +20,14 @@ int kick_page_dir_at(int dirfd, const char *name)
 int kick_page_file_at(int dirfd, const char *name)
 {
     struct stat st;
-    return fstatat(dirfd, name, &st, AT_SYMLINK_NOFOLLOW) == 0 && S_ISREG(st.st_mode);
+    return name && fstatat(dirfd, name, &st, AT_SYMLINK_NOFOLLOW) == 0 && S_ISREG(st.st_mode);
 }
 
 /* The whole of NAME in DIRFD, NUL-terminated (malloc'd), or NULL when it is
  * missing, not a regular file or longer than KICK_PAGE_MAX_TEXT. */
 char *kick_page_read_at(int dirfd, const char *name)
 {
-    int fd = openat(dirfd, name, O_RDONLY | O_NOFOLLOW | O_CLOEXEC);
+    int fd = name ? openat(dirfd, name, O_RDONLY | O_NOFOLLOW | O_CLOEXEC) : -1;
     if (fd < 0)
         return NULL;
     struct stat st;
@@ -100,21 +102,50 @@ int kick_page_file_begin_as(int dirfd, const char *name, const char *shown,
     return 0;
 }
 
-int kick_page_file_commit(struct kick_page_file *pf, char *err, size_t errlen)
+/* Closes the temporary file, its bytes on disk first (a power loss after
+ * the rename cannot leave an empty page). 0, or -1 with a message (the
+ * temporary file is then removed and DIRFD closed). */
+static int page_file_close(struct kick_page_file *pf, char *err, size_t errlen)
 {
-    int bad = ferror(pf->f);
+    int bad = fflush(pf->f) != 0 || ferror(pf->f) || fsync(fileno(pf->f)) != 0;
     if (fclose(pf->f) || bad) {
         snprintf(err, errlen, "%s: write failed: %s", pf->shown, strerror(errno));
         unlinkat(pf->dirfd, pf->tmp, 0);
         close(pf->dirfd);
         return -1;
     }
+    return 0;
+}
+
+int kick_page_file_commit(struct kick_page_file *pf, char *err, size_t errlen)
+{
+    if (page_file_close(pf, err, errlen))
+        return -1;
     if (renameat(pf->dirfd, pf->tmp, pf->dirfd, pf->name)) {
         snprintf(err, errlen, "%s: cannot put the page in place: %s", pf->shown, strerror(errno));
         unlinkat(pf->dirfd, pf->tmp, 0);
         close(pf->dirfd);
         return -1;
     }
+    fsync(pf->dirfd); /* the rename itself */
     close(pf->dirfd);
     return 0;
+}
+
+int kick_page_file_stage(struct kick_page_file *pf, struct kick_commit *c, const char *level,
+                         char *err, size_t errlen)
+{
+    if (!c)
+        return kick_page_file_commit(pf, err, errlen);
+    if (page_file_close(pf, err, errlen))
+        return -1;
+    int rc = kick_commit_add_file(c, pf->dirfd, pf->tmp, pf->dirfd, pf->name, level,
+                                  pf->shown, err, errlen);
+    close(pf->dirfd);
+    return rc;
+}
+
+const char *kick_page_view(const struct kick_commit *c, const char *level, const char *name)
+{
+    return c ? kick_commit_view(c, level, name) : name;
 }

@@ -12,12 +12,14 @@
 #include <stddef.h>
 #include <stdio.h>
 
+#include "io/commit.h"
 #include "io/outdir.h"
 
 #define KICK_PAGE_NAME "index.html"  /* every page's file name */
 #define KICK_PAGE_MAX_TEXT (4L << 20) /* bytes of a file the pages read back */
 
-/* The real folder NAME in DIRFD (not a link), or -1. */
+/* The real folder NAME in DIRFD (not a link), or -1 (also for NAME NULL,
+ * as the next two: a name kick_page_view says is being removed). */
 int kick_page_dir_at(int dirfd, const char *name);
 
 /* 1 when NAME in DIRFD is a regular file (not a link). */
@@ -52,5 +54,17 @@ int kick_page_file_begin_as(int dirfd, const char *name, const char *shown,
 /* Closes the temporary file and renames it over the page. 0, or -1 with a
  * message (the temporary file is removed, the earlier page stays). */
 int kick_page_file_commit(struct kick_page_file *pf, char *err, size_t errlen);
+
+/* With a commit C: closes the temporary file and adds it to C, to go in
+ * place as index.html of the folder LEVEL ("" for OUT, or the lesson's
+ * stem) when C is applied; without (C NULL), kick_page_file_commit. 0, or
+ * -1 with a message (the temporary file is then removed). DIRFD is closed
+ * either way. */
+int kick_page_file_stage(struct kick_page_file *pf, struct kick_commit *c, const char *level,
+                         char *err, size_t errlen);
+
+/* Where NAME of the folder LEVEL below OUT is read while C is being made
+ * (kick_commit_view): NAME itself without a commit, NULL when C removes it. */
+const char *kick_page_view(const struct kick_commit *c, const char *level, const char *name);
 
 #endif

@@ -45,7 +45,8 @@ static char *meta_content(const char *page, const char *name)
 
 /* 1 when POSTER is RUN/poster.png with RUN a safe name and a regular file
  * there, inside the lesson folder LESSON_FD. */
-static int poster_ok(int lesson_fd, const char *poster)
+static int poster_ok(const struct kick_commit *c, const char *stem, int lesson_fd,
+                     const char *poster)
 {
     const char *slash = strchr(poster, '/');
     if (!slash || strcmp(slash, "/poster.png") != 0 || slash - poster >= KICK_NAME_MAX)
@@ -54,7 +55,7 @@ static int poster_ok(int lesson_fd, const char *poster)
     snprintf(run, sizeof run, "%.*s", (int)(slash - poster), poster);
     if (!kick_safe_name(run))
         return 0;
-    int fd = kick_page_dir_at(lesson_fd, run);
+    int fd = kick_page_dir_at(lesson_fd, kick_page_view(c, stem, run));
     if (fd < 0)
         return 0;
     int ok = kick_page_file_at(fd, "poster.png");
@@ -68,7 +69,7 @@ static int entry_cmp(const void *a, const void *b)
 }
 
 /* The lesson pages in OUT (OUT_FD), sorted by folder; *n of them. */
-static struct index_entry *find_pages(int out_fd, size_t *n)
+static struct index_entry *find_pages(const struct kick_commit *c, int out_fd, size_t *n)
 {
     *n = 0;
     int fd = dup(out_fd);
@@ -87,7 +88,7 @@ static struct index_entry *find_pages(int out_fd, size_t *n)
         int lfd = kick_page_dir_at(out_fd, e->d_name);
         if (lfd < 0)
             continue;
-        char *page = kick_page_read_at(lfd, KICK_PAGE_NAME);
+        char *page = kick_page_read_at(lfd, kick_page_view(c, e->d_name, KICK_PAGE_NAME));
         /* only pages kick wrote */
         if (page && strstr(page, "<meta name=\"generator\" content=\"kick\">")) {
             if (*n == cap) {
@@ -107,7 +108,7 @@ static struct index_entry *find_pages(int out_fd, size_t *n)
             x->title = meta_content(page, "kick-title");
             x->goal = meta_content(page, "kick-goal");
             char *poster = meta_content(page, "kick-poster");
-            if (poster && poster_ok(lfd, poster))
+            if (poster && poster_ok(c, e->d_name, lfd, poster))
                 snprintf(x->poster, sizeof x->poster, "%s/%s", x->name, poster);
             free(poster);
         }
@@ -139,13 +140,19 @@ static void write_first_sentence(FILE *f, const char *s)
 
 int kick_page_write_index(const char *out_root, char *err, size_t errlen)
 {
+    return kick_page_write_index_in(NULL, out_root, err, errlen);
+}
+
+int kick_page_write_index_in(struct kick_commit *c, const char *out_root, char *err,
+                             size_t errlen)
+{
     int fd = open(out_root, O_RDONLY | O_DIRECTORY | O_CLOEXEC);
     if (fd < 0) {
         snprintf(err, errlen, "%s: cannot open the output folder: %s", out_root, strerror(errno));
         return -1;
     }
     size_t n;
-    struct index_entry *es = find_pages(fd, &n);
+    struct index_entry *es = find_pages(c, fd, &n);
     char shown[KICK_PATH_MAX];
     snprintf(shown, sizeof shown, "%s/%s", out_root, KICK_PAGE_NAME);
     struct kick_page_file pf;
@@ -182,7 +189,7 @@ int kick_page_write_index(const char *out_root, char *err, size_t errlen)
         }
         fputs("</ul>\n</main>\n<footer>Made by kick: every lesson page in this folder, "
               "listed again by each <code>kick run</code>.</footer>\n</body>\n</html>\n", f);
-        rc = kick_page_file_commit(&pf, err, errlen);
+        rc = kick_page_file_stage(&pf, c, "", err, errlen);
     }
     for (size_t i = 0; i < n; i++) {
         free(es[i].title);

@@ -330,8 +330,8 @@ static void failed_run_keeps_the_previous_output(void **state)
     assert_non_null(strstr(err, "mxstep"));
     /* and says what was kept, and where */
     char kept[700];
-    snprintf(kept, sizeof kept, "the previous output in %s/k/keep/r/ was kept as it was",
-             tmp_root);
+    snprintf(kept, sizeof kept, "nothing in %s/k/keep/ was replaced: r/ is as it was, from the "
+             "earlier run", tmp_root);
     assert_non_null(strstr(err, kept));
     free(err);
     char *after = slurp(steps);

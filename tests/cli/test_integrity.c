@@ -289,6 +289,183 @@ static void summary_values_cannot_add_lines(void **state)
     free(sum);
 }
 
+/* ---- runs that commit all or none ------------------------------------------ */
+
+/* A lesson of two runs, a and b, drawn small (the side-by-side, posters and,
+ * with video, slide.mp4); EXTRA_B is more of b's section. */
+#define TWO_RUNS(a_steps, extra_b)                                                      \
+    QUICK_SLIDES "[run a]\nsteps = " a_steps "\n[run b]\nsteps = 1\n" extra_b
+
+/* What the first run of two.lesson leaves, to compare after a failed one. */
+struct lesson_state {
+    char *a, *b, *page, *index;
+};
+
+static void read_state(const char *out, struct lesson_state *st)
+{
+    char p[700];
+    snprintf(p, sizeof p, "%s/two/a/summary.txt", out);
+    st->a = slurp(p);
+    snprintf(p, sizeof p, "%s/two/b/summary.txt", out);
+    st->b = slurp(p);
+    snprintf(p, sizeof p, "%s/two/index.html", out);
+    st->page = slurp(p);
+    snprintf(p, sizeof p, "%s/index.html", out);
+    st->index = slurp(p);
+    assert_non_null(st->a);
+    assert_non_null(st->b);
+    assert_non_null(st->page);
+    assert_non_null(st->index);
+}
+
+static void free_state(struct lesson_state *st)
+{
+    free(st->a);
+    free(st->b);
+    free(st->page);
+    free(st->index);
+}
+
+/* After a failed or interrupted `kick run`: the lesson as BEFORE, byte for
+ * byte, with nothing left behind, and stderr saying nothing was replaced. */
+static void assert_nothing_replaced(const char *out, const struct lesson_state *before,
+                                    const char *std_out, const char *std_err)
+{
+    struct lesson_state now;
+    read_state(out, &now);
+    if (strcmp(now.a, before->a) || strcmp(now.b, before->b) || strcmp(now.page, before->page)
+        || strcmp(now.index, before->index))
+        fail_msg("the lesson was half replaced; stderr:\n%s", std_err);
+    free_state(&now);
+    if (strstr(std_out, "->"))
+        fail_msg("a success line for a run that was not put in place:\n%s", std_out);
+    char want[700];
+    snprintf(want, sizeof want, "nothing in %s/two/ was replaced: a/, b/, slide/", out);
+    if (!strstr(std_err, want) || strstr(std_err, "left as it was"))
+        fail_msg("stderr does not say what was kept:\n%s", std_err);
+    char *left = NULL;
+    sh(&left, NULL, "find '%s' -name '.*tmp*'", out);
+    assert_string_equal(left, "");
+    free(left);
+}
+
+/* Run b fails (CVODE gives up) after run a was made again with other
+ * settings: exit 1, and a/, the side-by-side and both pages are the earlier
+ * ones, byte for byte (a/ was replaced and its line printed, under an old
+ * side-by-side and page, before). */
+static void a_failed_run_replaces_none_of_the_lesson(void **state)
+{
+    (void)state;
+    char lesson[600], out[600], *o = NULL, *e = NULL;
+    snprintf(out, sizeof out, "%s/fail", tmp_root);
+    snprintf(lesson, sizeof lesson, "%s/two.lesson", tmp_root);
+    write_file(lesson, TWO_RUNS("1", ""));
+    assert_int_equal(kick(NULL, NULL, "run '%s' --out '%s'", lesson, out), 0);
+    struct lesson_state before;
+    read_state(out, &before);
+    write_file(lesson, TWO_RUNS("2", "solver.max_steps = 10\nsolver.rtol = 1e-13\n"
+                                     "solver.atol = 1e-13\n"));
+    assert_int_equal(kick(&o, &e, "run '%s' --out '%s'", lesson, out), 1);
+    assert_non_null(strstr(e, "mxstep"));
+    assert_nothing_replaced(out, &before, o, e);
+    free(o);
+    free(e);
+    free_state(&before);
+}
+
+/* The page is part of the commit: a page that cannot be written (a file
+ * limit the runs' files fit under and the 40 KB page does not: sh's ulimit
+ * counts 512-byte blocks) leaves the new runs out too (the run folder was
+ * in place under the old page, after its success line). */
+static void a_page_that_cannot_be_written_replaces_none_of_the_lesson(void **state)
+{
+    (void)state;
+    char lesson[600], out[600], *o = NULL, *e = NULL;
+    snprintf(out, sizeof out, "%s/page", tmp_root);
+    snprintf(lesson, sizeof lesson, "%s/two.lesson", tmp_root);
+    write_file(lesson, TWO_RUNS("1", ""));
+    assert_int_equal(kick(NULL, NULL, "run '%s' --out '%s'", lesson, out), 0);
+    struct lesson_state before;
+    read_state(out, &before);
+    write_file(lesson, TWO_RUNS("2", ""));
+    assert_int_equal(sh(&o, &e, "ulimit -f 60; '%s' run '%s' --out '%s'", kick_bin, lesson, out),
+                     1);
+    assert_non_null(strstr(e, "index.html: write failed"));
+    assert_nothing_replaced(out, &before, o, e);
+    free(o);
+    free(e);
+    free_state(&before);
+}
+
+/* Starts `kick run` of LESSON into OUT, waits until b's temporary folder
+ * holds FILE (b is drawing its pictures), then sends SIGNAL; the exit status. */
+static int signal_during_b(char **o, char **e, const char *lesson, const char *out,
+                           const char *file, const char *signal)
+{
+    return sh(o, e,
+              "'%s' run '%s' --out '%s' & p=$!; i=0; "
+              "while [ $i -lt 3000 ] && ! ls '%s'/two/.b.tmp-*/%s >/dev/null 2>&1; do "
+              "sleep 0.01; i=$((i+1)); done; kill -%s $p; wait $p",
+              kick_bin, lesson, out, out, file, signal);
+}
+
+/* SIGINT while b draws its pictures: exit 130, nothing of the lesson
+ * replaced (a/ was, with its success line, under the old page). */
+static void an_interrupted_run_replaces_none_of_the_lesson(void **state)
+{
+    (void)state;
+    char lesson[600], out[600], *o = NULL, *e = NULL;
+    snprintf(out, sizeof out, "%s/int", tmp_root);
+    snprintf(lesson, sizeof lesson, "%s/two.lesson", tmp_root);
+    write_file(lesson, TWO_RUNS("1", ""));
+    assert_int_equal(kick(NULL, NULL, "run '%s' --out '%s'", lesson, out), 0);
+    struct lesson_state before;
+    read_state(out, &before);
+    /* b long enough to be caught drawing */
+    write_file(lesson, QUICK_SLIDES "[run a]\nsteps = 2\n[run b]\nsteps = 6\nduration = 30\n"
+                                    "render.width = 320\nrender.height = 240\n");
+    assert_int_equal(signal_during_b(&o, &e, lesson, out, "slide/frame_00003.png", "INT"), 130);
+    assert_nothing_replaced(out, &before, o, e);
+    free(o);
+    free(e);
+    free_state(&before);
+}
+
+/* kill -9 while b draws leaves its temporary folder (and a's, made whole):
+ * the next run of the lesson removes them and says so; one of a live kick
+ * is left alone. */
+static void a_killed_runs_temporaries_are_removed_by_the_next(void **state)
+{
+    (void)state;
+    char lesson[600], out[600], *o = NULL, *e = NULL;
+    snprintf(out, sizeof out, "%s/kill", tmp_root);
+    snprintf(lesson, sizeof lesson, "%s/two.lesson", tmp_root);
+    write_file(lesson, QUICK_SLIDES "[run a]\nsteps = 1\n[run b]\nsteps = 6\nduration = 30\n"
+                                    "render.width = 320\nrender.height = 240\n");
+    assert_int_equal(signal_during_b(NULL, NULL, lesson, out, "slide/frame_00003.png", "KILL"),
+                     137);
+    char *left = NULL;
+    sh(&left, NULL, "cd '%s/two' && ls -d .*tmp-*", out);
+    if (!strstr(left, ".b.tmp-"))
+        fail_msg("kill -9 left no temporary to clean (%s)", left);
+    free(left);
+    /* a temporary of a process still running (this test's) stays */
+    char live[800];
+    snprintf(live, sizeof live, "%s/two/.b.tmp-%ld-7", out, (long)getpid());
+    assert_int_equal(mkdir(live, 0777), 0);
+    assert_int_equal(kick(&o, &e, "run '%s' --out '%s' --run a", lesson, out), 0);
+    if (!strstr(o, "two: removed ") || !strstr(o, "that a kick killed while writing"))
+        fail_msg("does not say what it removed:\n%s", o);
+    sh(&left, NULL, "cd '%s' && find . -name '.*tmp*'", out);
+    char want[100];
+    snprintf(want, sizeof want, "./two/.b.tmp-%ld-7\n", (long)getpid());
+    assert_string_equal(left, want);
+    free(left);
+    rmdir(live);
+    free(o);
+    free(e);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -301,6 +478,10 @@ int main(void)
         cmocka_unit_test(a_repeated_error_is_said_once_with_the_count),
         cmocka_unit_test(lesson_sha256_is_of_the_bytes_parsed),
         cmocka_unit_test(summary_values_cannot_add_lines),
+        cmocka_unit_test(a_failed_run_replaces_none_of_the_lesson),
+        cmocka_unit_test(a_page_that_cannot_be_written_replaces_none_of_the_lesson),
+        cmocka_unit_test(an_interrupted_run_replaces_none_of_the_lesson),
+        cmocka_unit_test(a_killed_runs_temporaries_are_removed_by_the_next),
     };
     return cmocka_run_group_tests(tests, setup, teardown);
 }

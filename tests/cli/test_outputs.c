@@ -577,7 +577,8 @@ static void assert_clean_failure(int st, const char *out, const char *err, const
         fail_msg("a success line after a failed write:\n%s", out);
     if (!strstr(err, reason))
         fail_msg("no reason `%s` in:\n%s", reason, err);
-    if (!strstr(err, "was kept as it was") && !strstr(err, "nothing was written to"))
+    if (!strstr(err, "was kept as it was") && !strstr(err, "nothing was written to")
+        && !strstr(err, "was replaced: "))
         fail_msg("stderr does not say what was kept:\n%s", err);
     char *left = NULL;
     sh(&left, NULL, "find '%s' -name '.*tmp*' 2>/dev/null", outdir);
@@ -633,7 +634,7 @@ static void full_disk_fails_cleanly_and_keeps_the_previous_output(void **state)
             outdir);
     assert_clean_failure(st, out, err, "File too large", outdir);
     char want[800];
-    snprintf(want, sizeof want, "the previous output in %s/hip-heavy/hip_heavy/ was kept",
+    snprintf(want, sizeof want, "nothing in %s/hip-heavy/ was replaced: hip_heavy/ is as it was",
              outdir);
     assert_non_null(strstr(err, want));
     free(out);
