@@ -363,8 +363,8 @@ static void a_failed_run_replaces_none_of_the_lesson(void **state)
     assert_int_equal(kick(NULL, NULL, "run '%s' --out '%s'", lesson, out), 0);
     struct lesson_state before;
     read_state(out, &before);
-    write_file(lesson, TWO_RUNS("2", "solver.max_steps = 10\nsolver.rtol = 1e-13\n"
-                                     "solver.atol = 1e-13\n"));
+    write_file(lesson, TWO_RUNS("2", "solver.method = adams\nsolver.max_steps = 10\n"
+                                     "solver.rtol = 1e-13\nsolver.atol = 1e-13\n"));
     assert_int_equal(kick(&o, &e, "run '%s' --out '%s'", lesson, out), 1);
     assert_non_null(strstr(e, "mxstep"));
     assert_nothing_replaced(out, &before, o, e);
