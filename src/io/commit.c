@@ -107,6 +107,17 @@ int kick_commit_add_file(struct kick_commit *c, int from_fd, const char *from, i
         unlinkat(from_fd, from, 0);
         return -1;
     }
+    /* a file replaces only a file: never a folder or a link of the user's */
+    struct stat st;
+    if (fstatat(to_fd, name, &st, AT_SYMLINK_NOFOLLOW) == 0 && !S_ISREG(st.st_mode)) {
+        snprintf(err, errlen, "%s: cannot put the new output in place: %s is there and is not "
+                              "a file: remove it",
+                 shown, S_ISDIR(st.st_mode) ? "a folder" : "something else");
+        close(e->from_fd);
+        close(e->od.parent_fd);
+        unlinkat(from_fd, from, 0);
+        return -1;
+    }
     snprintf(e->from, sizeof e->from, "%s", from);
     snprintf(e->od.name, sizeof e->od.name, "%s", name);
     snprintf(e->od.final_path, sizeof e->od.final_path, "%s", shown);
@@ -295,8 +306,12 @@ static int step(struct kick_commit_entry *e)
         return -1;
     /* a file system without RENAME_EXCHANGE: move the old one aside first */
     snprintf(e->aside, sizeof e->aside, ".%s.tmp-%ld-old", e->od.name, (long)getpid());
-    if (renameat(to, e->od.name, to, e->aside) != 0)
-        return -1;
+    if (renameat(to, e->od.name, to, e->aside) != 0) {
+        if (errno != ENOENT || renameat(e->from_fd, e->from, to, e->od.name) != 0)
+            return -1;
+        e->done = 2; /* there was none */
+        return 0;
+    }
     if (renameat(e->from_fd, e->from, to, e->od.name) != 0) {
         const int saved = errno;
         renameat(to, e->aside, to, e->od.name);

@@ -139,6 +139,15 @@ int kick_page_file_stage(struct kick_page_file *pf, struct kick_commit *c, const
         return kick_page_file_commit(pf, err, errlen);
     if (page_file_close(pf, err, errlen))
         return -1;
+    struct stat st;
+    if (fstatat(pf->dirfd, pf->name, &st, AT_SYMLINK_NOFOLLOW) == 0 && !S_ISREG(st.st_mode)) {
+        snprintf(err, errlen, "%s: cannot put the page in place: %s is there, not a file: "
+                              "remove it",
+                 pf->shown, S_ISDIR(st.st_mode) ? "a folder" : "something else");
+        unlinkat(pf->dirfd, pf->tmp, 0);
+        close(pf->dirfd);
+        return -1;
+    }
     int rc = kick_commit_add_file(c, pf->dirfd, pf->tmp, pf->dirfd, pf->name, level,
                                   pf->shown, err, errlen);
     close(pf->dirfd);
