@@ -47,7 +47,7 @@ int kick_cmd_check(int argc, char **argv)
     int status = KICK_EXIT_OK;
     for (int i = 0; i < n; i++) {
         struct kick_lesson L;
-        if (kick_cli_load_lesson(lessons[i], &sets, no_pictures, &L)) {
+        if (kick_cli_load_lesson(lessons[i], &sets, no_pictures, 1, &L)) {
             status = KICK_EXIT_USAGE;
             continue;
         }

@@ -127,12 +127,13 @@ int kick_cli_add_set(struct kick_cli_sets *s, const char *v)
 }
 
 int kick_cli_load_lesson(const char *path, const struct kick_cli_sets *sets, int no_pictures,
-                         struct kick_lesson *L)
+                         int records, struct kick_lesson *L)
 {
     const struct kick_load_options o = {
         .sets = sets ? sets->set : NULL,
         .n_sets = sets ? sets->n : 0,
         .no_pictures = no_pictures,
+        .records = records,
         .run_name_rule = kick_path_reserved_run_name,
         .lesson_stem_rule = kick_path_reserved_lesson_stem,
         .sweep_name_rule = kick_path_reserved_sweep_name,
@@ -154,6 +155,21 @@ void kick_cli_list_runs(FILE *to, const struct kick_lesson *L)
     for (size_t i = 0; i < L->n_runs; i++)
         fprintf(to, " %s", L->runs[i].name);
     fprintf(to, "\n");
+}
+
+void kick_cli_say_solver_fix(const struct kick_params *p)
+{
+    char far[1024];
+    const int n = kick_params_extremes(p, far, sizeof far);
+    if (n)
+        fprintf(stderr, "kick: the solver could not follow this run: %s %s far from the walker's "
+                        "own scale, which makes its motion faster than the solver can resolve "
+                        "(each is within its key's range, but not together with the rest): "
+                        "bring %s nearer 1 in those units\n",
+                far, n == 1 ? "is" : "are", n == 1 ? "it" : "them");
+    else
+        fprintf(stderr, "kick: the solver could not follow this run: raise solver.max_steps, "
+                        "loosen solver.rtol and solver.atol, or try solver.method = dopri\n");
 }
 
 void kick_cli_say_kept(const char *out, const struct kick_folder *f)

@@ -82,10 +82,16 @@ int kick_cli_parse(const char *usage, const struct kick_cli_option *opts, size_t
  * lesson stems that io/paths.h reserves; no_pictures lifts the limits only
  * pictures need. Prints every diagnostic to stderr. 0, or -1 (L is empty). */
 int kick_cli_load_lesson(const char *path, const struct kick_cli_sets *sets, int no_pictures,
+                         int records,
                          struct kick_lesson *L);
 
 /* Prints " NAME" for each of L's runs and a newline, after "the runs are:". */
 void kick_cli_list_runs(FILE *to, const struct kick_lesson *L);
+
+/* After the solver gave up on a run with settings P (each in its key's
+ * range): says on stderr what to change, the settings far from the
+ * walker's scale (kick_params_extremes) or, with none, the solver's own. */
+void kick_cli_say_solver_fix(const struct kick_params *p);
 
 /* After a failure: tells stderr that OUT/<folder>/ was left as it was, or
  * that there was none and nothing was written there. */

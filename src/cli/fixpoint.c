@@ -152,7 +152,7 @@ int kick_cmd_fixpoint(int argc, char **argv)
         return kick_cli_usage_error(usage_fixpoint, "%s", "--out needs a folder name");
 
     struct kick_lesson L;
-    if (kick_cli_load_lesson(lesson, &sets, 1, &L))
+    if (kick_cli_load_lesson(lesson, &sets, 1, 0, &L))
         return KICK_EXIT_USAGE;
     int status = KICK_EXIT_OK, any = 0;
     for (size_t i = 0; i < L.n_runs; i++) {

@@ -425,7 +425,7 @@ static int run_lesson(const char *path, const struct run_opts *o, char *page_ste
     struct kick_lesson L;
     int status = KICK_EXIT_OK;
 
-    if (kick_cli_load_lesson(path, &o->sets, !o->frames, &L))
+    if (kick_cli_load_lesson(path, &o->sets, !o->frames, 1, &L))
         return KICK_EXIT_USAGE;
     /* of the bytes parsed, not of a second read of the path */
     char sha256[KICK_SHA256_HEX];
@@ -484,7 +484,9 @@ static int run_lesson(const char *path, const struct run_opts *o, char *page_ste
         }
         if (rc != 0) {
             /* a failed simulation never replaces a good earlier output */
-            fprintf(stderr, "%s: [run %s]: %s\n", path, runs[i]->name, trs[i].reason);
+            fprintf(stderr, "%s:%d: [run %s]: %s\n", path, runs[i]->line, runs[i]->name,
+                    trs[i].reason);
+            kick_cli_say_solver_fix(p);
             status = KICK_EXIT_FAILED;
             break;
         }

@@ -253,7 +253,7 @@ int kick_cmd_sweep(int argc, char **argv)
         return kick_cli_usage_error(usage_sweep, "%s", "--out needs a folder name");
 
     struct kick_lesson L;
-    if (kick_cli_load_lesson(lesson, &sets, 1, &L))
+    if (kick_cli_load_lesson(lesson, &sets, 1, 0, &L))
         return KICK_EXIT_USAGE;
     if (L.n_sweeps == 0) {
         fprintf(stderr, "%s: the lesson has no [sweep] section: add one, e.g.\n", lesson);

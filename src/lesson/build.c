@@ -414,6 +414,9 @@ void kick_parse_build(struct parser *ps, struct kick_lesson *l)
                 rr.side_by_side = 1;
                 kick_params_check(&shown, report_run_problem, &rr);
             }
+            rr.side_by_side = 0;
+            if (ps->opts->records)
+                kick_params_check_record(&r->params, report_run_problem, &rr);
         }
     }
     l->n_runs = ps->n_runs;

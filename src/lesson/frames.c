@@ -11,6 +11,14 @@ double kick_sample_dt(const struct kick_params *p)
     return 1.0 / (p->render.fps * p->render.slowdown);
 }
 
+double kick_recorded_samples(const struct kick_params *p)
+{
+    const double duration = fmin(p->run.duration, p->solver.max_time);
+    const double per_s = 1.0 / kick_sample_dt(p);
+    /* drawing: every frame's samples; numbers only: the frame clock */
+    return ceil(duration * per_s - 1e-9) * (p->render.pictures ? kick_samples_per_frame(p) : 1) + 1;
+}
+
 int kick_samples_per_frame(const struct kick_params *p)
 {
     const double frame_dt = kick_sample_dt(p);

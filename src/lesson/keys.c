@@ -58,9 +58,9 @@
       "M, the point mass at the hip")                                                           \
     P("model", "foot_mass", NUMBER, model.foot_mass, GT, 0, 0, "", "1.0", "kg",                 \
       "m, the point mass of each foot")                                                         \
-    P("model", "leg_length", NUMBER, model.leg_length, GT, 0, 0, "", "1.0", "m",                \
+    P("model", "leg_length", NUMBER, model.leg_length, IN, 0.001, 1000, "", "1.0", "m",         \
       "l0, the length of both legs when not actuated")                                          \
-    P("model", "gravity", NUMBER, model.gravity, GT, 0, 0, "", "9.8", "m/s^2",                  \
+    P("model", "gravity", NUMBER, model.gravity, IN, 0.001, 1000, "", "9.8", "m/s^2",           \
       "g, the acceleration of gravity")                                                         \
     P("model", "slope", NUMBER, model.slope, ABS_LT, 0, 0.5, "", "0", "rad",                    \
       "gamma, the floor's tilt, downhill in the walking direction")                             \
@@ -93,7 +93,7 @@
       "sine: phase at t = 0")                                                                   \
     P("actuation", "delay", NUMBER, actuation.delay, GE, 0, 0, "", "0", "s",                    \
       "pulse: time from the heel strike to the start of the bump")                              \
-    P("actuation", "width", NUMBER, actuation.width, GT, 0, 0, "", "0.2", "s",                  \
+    P("actuation", "width", NUMBER, actuation.width, GE, 1e-6, 0, "", "0.2", "s",               \
       "pulse: how long the bump lasts")                                                         \
     P("actuation", "legs", CHOICE, actuation.legs, CHOICE, 0, 0, "both | stance | swing",       \
       "both", "",                                                                               \
@@ -111,7 +111,7 @@
       "peak of a sin^2 torque pulse after each strike; > 0 swings the swing leg forward")       \
     P("hip", "delay", NUMBER, hip.delay, GE, 0, 0, "", "0", "s",                                \
       "time from the heel strike to the start of the torque pulse")                             \
-    P("hip", "width", NUMBER, hip.width, GT, 0, 0, "", "0.2", "s",                              \
+    P("hip", "width", NUMBER, hip.width, GE, 1e-6, 0, "", "0.2", "s",                           \
       "how long the torque pulse lasts (the next strike cuts it short)")                        \
     P("feedback", "setting", CHOICE, feedback.setting, CHOICE, 0, 0,                            \
       "none | pushoff.impulse | actuation.amplitude | hip.torque", "none", "",                  \

@@ -201,6 +201,9 @@ struct kick_load_options {
     int no_pictures;          /* 1: no picture will be drawn: every run's render.pictures
                                  becomes none, so the limits only pictures need (the frame
                                  count) do not apply */
+    int records;              /* 1: the runs are recorded on the sampling clock (kick run,
+                                 and kick check for it): the bound on what a run records
+                                 applies (kick_params_check_record) */
     kick_name_rule_fn run_name_rule;    /* names a run may not take (io's reserved names) */
     kick_name_rule_fn lesson_stem_rule; /* stems a lesson file may not have */
     kick_name_rule_fn sweep_name_rule;  /* names a [sweep NAME] may not take (its folder would
@@ -308,6 +311,28 @@ int kick_key_choice(const char *section, const char *key, const char *word,
 typedef void (*kick_report_fn)(void *ctx, const char *message);
 int kick_params_check(const struct kick_params *p, kick_report_fn report,
                       void *ctx);
+
+/* After a solver failure: the settings of P far from the walker's own
+ * scale (time sqrt(l0/g), energy M g l0, impulse M sqrt(g l0), M the hip
+ * mass), which make the motion faster or slower than the solver can follow
+ * although each is in its key's range, as "hip.stiffness = 1e+05 N m/rad
+ * (1e+05 M g l0 per rad)", joined with "; ", into BUF; "" when there is
+ * none. Returns how many. */
+int kick_params_extremes(const struct kick_params *p, char *buf, size_t n);
+
+/* What a run records (trajectory.csv, and the samples in memory): one
+ * sample every kick_sample_dt(p) / kick_samples_per_frame(p) s of its
+ * duration when drawing, one on each tick of the frame clock without
+ * pictures (--no-frames, render.pictures = none), and one at each event.
+ * At most KICK_MAX_SAMPLES samples, a struct kick_sample of memory and about
+ * KICK_ROW_BYTES of trajectory.csv each. The samples on the clock a run
+ * with P records over its duration (within solver.max_time). */
+#define KICK_ROW_BYTES 160.0 /* a row of trajectory.csv, about (155-157 in the lessons) */
+double kick_recorded_samples(const struct kick_params *p);
+
+/* Reports (as kick_params_check) when a run with P would record more than
+ * KICK_MAX_SAMPLES, saying how to get it lower; returns how many problems. */
+int kick_params_check_record(const struct kick_params *p, kick_report_fn report, void *ctx);
 
 /* The word among words[0..n) closest to WORD (edit distance, a swapped pair
  * of letters counts once), or NULL when none is reasonably close. */

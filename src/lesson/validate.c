@@ -7,6 +7,9 @@
 #include <string.h>
 
 #include "lesson/lesson.h"
+#include "sim/trajectory.h"
+
+#define KICK_SAMPLE_BYTES ((double)sizeof(struct kick_sample))
 
 #define MSG_LEN 512
 #define MAX_PIXELS (8192.0 * 8192.0)
@@ -121,6 +124,79 @@ int kick_params_check(const struct kick_params *p, kick_report_fn report, void *
                re->gif_width, re->width, re->width);
 #undef REPORT
     return n;
+}
+
+int kick_params_extremes(const struct kick_params *p, char *buf, size_t n)
+{
+    const struct kick_model *mo = &p->model;
+    const double T = sqrt(mo->leg_length / mo->gravity);  /* s */
+    const double E = mo->hip_mass * mo->gravity * mo->leg_length; /* J */
+    const double I = mo->hip_mass * sqrt(mo->gravity * mo->leg_length); /* N s */
+    const struct {
+        const char *key, *unit, *scale;
+        double value, ratio; /* ratio: the value in the walker's units */
+        int small;           /* 1: too small is the trouble (a duration) */
+    } s[] = {
+        {"hip.stiffness", "N m/rad", "M g l0 per rad", p->hip.stiffness, p->hip.stiffness / E, 0},
+        {"hip.torque", "N m", "M g l0", p->hip.torque, fabs(p->hip.torque) / E, 0},
+        {"pushoff.impulse", "N s", "M sqrt(g l0)", p->pushoff.impulse, p->pushoff.impulse / I, 0},
+        {"actuation.omega", "rad/s", "per sqrt(l0/g)", p->actuation.omega,
+         p->actuation.profile == KICK_PROFILE_SINE ? p->actuation.omega * T : 0, 0},
+        {"actuation.width", "s", "sqrt(l0/g)", p->actuation.width,
+         p->actuation.profile == KICK_PROFILE_PULSE ? p->actuation.width / T : 1, 1},
+        {"hip.width", "s", "sqrt(l0/g)", p->hip.width, p->hip.torque != 0 ? p->hip.width / T : 1,
+         1},
+        {"model.foot_mass", "kg", "M", mo->foot_mass, mo->foot_mass / mo->hip_mass, 0},
+    };
+    const double far = 1e3;
+    int count = 0;
+    size_t at = 0;
+    buf[0] = '\0';
+    for (size_t i = 0; i < sizeof s / sizeof s[0]; i++) {
+        const int out = s[i].small ? s[i].ratio < 1 / far : s[i].ratio > far;
+        if (!out || at >= n)
+            continue;
+        at += (size_t)snprintf(buf + at, n - at, "%s%s = %g %s (%.3g %s)", count ? "; " : "",
+                               s[i].key, s[i].value, s[i].unit, s[i].ratio, s[i].scale);
+        count++;
+    }
+    return count;
+}
+
+/* "370 GB", "12 MB": BYTES rounded, for a message. */
+static void say_bytes(char *buf, size_t n, double bytes)
+{
+    static const char *const unit[] = {"bytes", "KB", "MB", "GB", "TB", "PB"};
+    int u = 0;
+    while (bytes >= 1000 && u < 5) {
+        bytes /= 1000;
+        u++;
+    }
+    snprintf(buf, n, "%.*f %s", bytes < 10 && u ? 1 : 0, bytes, unit[u]);
+}
+
+int kick_params_check_record(const struct kick_params *p, kick_report_fn report, void *ctx)
+{
+    /* drawing, the frame count's limit and kick_samples_per_frame bound it */
+    const double samples = kick_recorded_samples(p);
+    if (p->render.pictures || !(samples > KICK_MAX_SAMPLES))
+        return 0;
+    char mem[32], csv[32], mem_max[32], csv_max[32], m[MSG_LEN];
+    say_bytes(mem, sizeof mem, samples * KICK_SAMPLE_BYTES);
+    say_bytes(csv, sizeof csv, samples * KICK_ROW_BYTES);
+    say_bytes(mem_max, sizeof mem_max, KICK_MAX_SAMPLES * KICK_SAMPLE_BYTES);
+    say_bytes(csv_max, sizeof csv_max, KICK_MAX_SAMPLES * KICK_ROW_BYTES);
+    const double duration = fmin(p->run.duration, p->solver.max_time);
+    snprintf(m, sizeof m,
+             "run.duration %g s x render.fps %g x render.slowdown %g records %.3g samples "
+             "(about %s in memory and %s of trajectory.csv); a run records at most %.0f (%s, "
+             "%s): lower render.fps or render.slowdown (a sample every 1 / (fps x slowdown) s "
+             "of the walker's time, pictures or not) or run.duration, to at most %.4g s here",
+             duration, p->render.fps, p->render.slowdown, samples, mem, csv, KICK_MAX_SAMPLES,
+             mem_max, csv_max, KICK_MAX_SAMPLES * kick_sample_dt(p));
+    if (report)
+        report(ctx, m);
+    return 1;
 }
 
 struct first_message {

@@ -466,6 +466,71 @@ static void a_killed_runs_temporaries_are_removed_by_the_next(void **state)
     free(e);
 }
 
+/* ---- work with a bound ------------------------------------------------------ */
+
+/* A run records a sample on every tick of the frame clock, pictures or not:
+ * render.fps 240 x slowdown 100 over 100,000 s is 2.4e9 samples (about
+ * 380 GB of CSV). kick check refuses it at the run's line, with --no-frames
+ * and with render.pictures = none too, saying how far to lower it; kick
+ * sweep, which records no samples, takes it. */
+static void what_a_run_records_is_bounded_at_check_time(void **state)
+{
+    (void)state;
+    char lesson[600], *err = NULL;
+    lesson_file(lesson, sizeof lesson, "long",
+                QUICK_WALKER "[solver]\nmax_time = 100000\n"
+                             "[render]\nfps = 240\nslowdown = 100\n"
+                             "[run r]\nsteps = 2\nduration = 100000\nphi1 = 0.2\n"
+                             "dphi1 = -0.2\nphi2 = 0.2\ndphi2 = 0.18\n"
+                             "[sweep]\nx = model.slope 0.006 0.009 2\n");
+    const char *how[] = {"--no-frames", "--set render.pictures=none"};
+    for (int i = 0; i < 2; i++) {
+        assert_int_equal(kick(NULL, &err, "check '%s' %s", lesson, how[i]), 2);
+        if (!strstr(err, "long.lesson:15: run `r`") || !strstr(err, "records 2.4e+09 samples")
+            || !strstr(err, "GB of trajectory.csv") || !strstr(err, "lower render.fps or "
+                                                               "render.slowdown")
+            || !strstr(err, "to at most 83.33 s here"))
+            fail_msg("%s", err);
+        free(err);
+        assert_int_equal(kick(NULL, &err, "run '%s' %s --out '%s/long'", lesson, how[i],
+                              tmp_root), 2);
+        assert_non_null(strstr(err, "records 2.4e+09 samples"));
+        free(err);
+    }
+    assert_int_equal(kick(NULL, NULL, "sweep '%s' --out '%s/long'", lesson, tmp_root), 0);
+}
+
+/* ---- values the solver cannot follow ---------------------------------------- */
+
+/* A hip spring of 1e5 M g l0 per rad is within hip.stiffness's range, but
+ * its motion is faster than the solver can follow: CVODE's text comes
+ * with the run's FILE:LINE and what to change (it was CVODE's text alone). */
+static void a_solver_failure_names_the_line_and_the_fix(void **state)
+{
+    (void)state;
+    char lesson[600], *err = NULL;
+    lesson_file(lesson, sizeof lesson, "stiff", QUICK_WALKER "[hip]\nstiffness = 1e5\n"
+                                                QUICK_RUN("r"));
+    assert_int_equal(kick(NULL, &err, "run '%s' --no-frames --out '%s/stiff'", lesson, tmp_root),
+                     1);
+    if (!strstr(err, "stiff.lesson:12: [run r]: solver failure: CVODE")
+        || !strstr(err, "hip.stiffness = 100000 N m/rad (1e+05 M g l0 per rad) is far from the "
+                        "walker's own scale")
+        || !strstr(err, "bring it nearer 1 in those units"))
+        fail_msg("%s", err);
+    free(err);
+    /* the solver's own settings, when nothing is far from the walker's scale */
+    lesson_file(lesson, sizeof lesson, "mxstep",
+                QUICK_WALKER "[solver]\nmax_steps = 10\nrtol = 1e-13\natol = 1e-13\n"
+                             QUICK_RUN("r"));
+    assert_int_equal(kick(NULL, &err, "run '%s' --no-frames --out '%s/stiff'", lesson, tmp_root),
+                     1);
+    if (!strstr(err, "mxstep.lesson:14: [run r]: solver failure")
+        || !strstr(err, "raise solver.max_steps"))
+        fail_msg("%s", err);
+    free(err);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -482,6 +547,8 @@ int main(void)
         cmocka_unit_test(a_page_that_cannot_be_written_replaces_none_of_the_lesson),
         cmocka_unit_test(an_interrupted_run_replaces_none_of_the_lesson),
         cmocka_unit_test(a_killed_runs_temporaries_are_removed_by_the_next),
+        cmocka_unit_test(what_a_run_records_is_bounded_at_check_time),
+        cmocka_unit_test(a_solver_failure_names_the_line_and_the_fix),
     };
     return cmocka_run_group_tests(tests, setup, teardown);
 }
