@@ -548,12 +548,14 @@ int kick_fixpoint_find(const struct kick_params *p_in, const struct kick_fixpoin
     return kick_fixpoint_solve(&m, x0, o, out);
 }
 
-void kick_fixpoint_write_rows(FILE *f, const struct kick_fixpoint *fp)
+void kick_fixpoint_write_rows(FILE *f, const struct kick_fixpoint *fp, const char *extra_name,
+                              const char *extra_value)
 {
-    fprintf(f, "%s\n", kick_fixpoint_header);
-    fprintf(f, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%d\n", fp->alpha, fp->dphi1,
+    fprintf(f, "%s%s%s\n", kick_fixpoint_header, extra_name ? "," : "",
+            extra_name ? extra_name : "");
+    fprintf(f, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%d%s%s\n", fp->alpha, fp->dphi1,
             fp->dphi2, fp->period, fp->step_length, fp->speed, fp->lambda_max,
-            fp->stable ? 1 : 0);
+            fp->stable ? 1 : 0, extra_name ? "," : "", extra_name ? extra_value : "");
 }
 
 void kick_fixpoint_print(FILE *to, const struct kick_stride_map *m,

@@ -102,9 +102,11 @@ int kick_fixpoint_stability(struct kick_fixpoint *fp);
 int kick_feedback_resolve(struct kick_params *p, char *err, size_t errlen);
 
 /* Writes fixpoint.csv's text (docs/design.md, "Output (stable)": header
- * alpha,dphi1,dphi2,period,step_length,speed,lambda_max,stable and one row)
- * to F; io/results.c names, opens and checks the file. */
-void kick_fixpoint_write_rows(FILE *f, const struct kick_fixpoint *fp);
+ * alpha,dphi1,dphi2,period,step_length,speed,lambda_max,stable and one row,
+ * then the column EXTRA_NAME of value EXTRA_VALUE unless it is NULL) to F;
+ * io/results.c names, opens and checks the file. */
+void kick_fixpoint_write_rows(FILE *f, const struct kick_fixpoint *fp, const char *extra_name,
+                              const char *extra_value);
 
 /* Prints a readable summary (the gait, eigenvalues, stable or not; or why
  * none was found). */

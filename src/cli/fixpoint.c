@@ -96,7 +96,7 @@ static int fixpoint_one(const struct kick_lesson *L, const struct kick_run *r,
         kick_cli_say_kept(out, &folder);
         return KICK_EXIT_FAILED;
     }
-    if (kick_write_fixpoint(od.tmp_path, &fp, err, sizeof err)) {
+    if (kick_write_fixpoint(od.tmp_path, &fp, &r->params, err, sizeof err)) {
         fprintf(stderr, "kick: %s: %s\n", od.final_path, err);
         kick_outdir_abort(&od);
         kick_cli_say_kept(out, &folder);
@@ -121,6 +121,24 @@ static int fixpoint_one(const struct kick_lesson *L, const struct kick_run *r,
     }
     printf("  -> %s/" KICK_FILE_FIXPOINT "%s\n", od.final_path,
            drawn == 0 ? ", " KICK_FILE_FIXPOINT_PNG : "");
+    /* the run beside it, when it was made at other settings */
+    char summary[4200], hash[KICK_GAIT_HASH_LEN], key[64];
+    snprintf(summary, sizeof summary, "%s/" KICK_FILE_SUMMARY, od.final_path);
+    snprintf(key, sizeof key, "\n" KICK_GAIT_HASH_KEY " = ");
+    kick_params_gait_hash(&r->params, hash);
+    FILE *f = fopen(summary, "r");
+    if (f) {
+        char text[16384];
+        const size_t got = fread(text, 1, sizeof text - 1, f);
+        text[got] = '\0';
+        fclose(f);
+        const char *at = strstr(text, key);
+        if (!at || strncmp(at + strlen(key), hash, KICK_GAIT_HASH_LEN - 1) != 0)
+            printf("  note: the run's own files there (%s and its pictures) are of other "
+                   "settings: the lesson page does not show this gait as that run's; `kick run` "
+                   "of the run at these settings makes them match\n",
+                   KICK_FILE_SUMMARY);
+    }
     return KICK_EXIT_OK;
 }
 

@@ -80,6 +80,24 @@ static void say_later(struct lesson_commit *lc, const char *fmt, ...)
     va_end(ap);
 }
 
+/* What the run's earlier folder (OD's final place) holds of `kick fixpoint`:
+ * 1 a fixpoint.csv found at the settings P (kick_params_gait_hash), -1 one
+ * found at others or of unknown settings, 0 none. */
+static int old_fixpoint(const struct kick_outdir *od, const struct kick_params *p)
+{
+    int fd = kick_page_dir_at(od->parent_fd, od->name);
+    char *text = fd >= 0 ? kick_page_read_at(fd, KICK_FILE_FIXPOINT) : NULL;
+    if (fd >= 0)
+        close(fd);
+    if (!text)
+        return 0;
+    char was[KICK_GAIT_HASH_LEN], now[KICK_GAIT_HASH_LEN];
+    kick_params_gait_hash(p, now);
+    const int same = kick_fixpoint_hash_of(text, was) == 0 && !strcmp(was, now);
+    free(text);
+    return same ? 1 : -1;
+}
+
 /* Writes one run's folder whole into its temporary and adds it to the
  * lesson's commit; nothing is in place yet. */
 static int write_run(const struct kick_lesson *L, const struct kick_run *r,
@@ -132,9 +150,17 @@ static int write_run(const struct kick_lesson *L, const struct kick_run *r,
         kick_outdir_abort(&od);
         return kick_cli_interrupted_status();
     }
-    /* what `kick fixpoint` wrote beside the run's results stays */
-    if (kick_outdir_keep_file(&od, KICK_FILE_FIXPOINT)
-        || kick_outdir_keep_file(&od, KICK_FILE_FIXPOINT_PNG)) {
+    /* what `kick fixpoint` wrote beside the run's results stays when it was
+     * found at these settings, and goes (said once in place) when not */
+    const int fix = old_fixpoint(&od, &r->params);
+    if (fix < 0)
+        say_later(lc, "%s/%s: removed " KICK_FILE_FIXPOINT " and " KICK_FILE_FIXPOINT_PNG
+                      ": kick fixpoint found that gait at other settings than this run's; "
+                      "`kick fixpoint %s --run %s%s` finds this one's",
+                  L->stem, r->name, L->path, r->name, o->sets.n ? " --set ..." : "");
+    if (fix > 0
+        && (kick_outdir_keep_file(&od, KICK_FILE_FIXPOINT)
+            || kick_outdir_keep_file(&od, KICK_FILE_FIXPOINT_PNG))) {
         fprintf(stderr, "kick: %s/" KICK_FILE_FIXPOINT " could not be kept: %s\n",
                 od.final_path, strerror(errno));
         kick_outdir_abort(&od);

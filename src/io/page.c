@@ -23,6 +23,7 @@
 #include "io/page_assets.h"
 #include "io/page_file.h"
 #include "io/paths.h"
+#include "io/results.h"
 #include "lesson/integer.h"
 
 #define MAX_KV 256          /* summary.txt lines kept */
@@ -96,6 +97,8 @@ struct page_run {
     char *fixpoint;               /* fixpoint.csv's text (owns fix's strings), or NULL */
     struct kv fix[MAX_FIX];       /* header names with the first row's values */
     size_t n_fix;
+    int fix_stale;                /* fixpoint.csv was found at other settings than the run's
+                                     summary.txt records (gait_settings_hash) */
     struct strike *strikes;       /* from steps.csv, in order */
     size_t n_strikes;
     int fell;                     /* outcome = fell */
@@ -247,8 +250,14 @@ static void read_run(int lesson_fd, const char *dir, struct page_run *r)
     if (!isfinite(r->t_end) || r->t_end < 0)
         r->t_end = 0.0;
     r->fixpoint = kick_page_read_at(fd, KICK_FILE_FIXPOINT);
-    if (r->fixpoint)
+    if (r->fixpoint) {
+        /* the gait is the run's only when both record the same settings */
+        const char *run_hash = kv_get(r->kv, r->n_kv, KICK_GAIT_HASH_KEY);
+        char fix_hash[KICK_GAIT_HASH_LEN];
+        r->fix_stale = run_hash && (kick_fixpoint_hash_of(r->fixpoint, fix_hash) != 0
+                                    || strcmp(run_hash, fix_hash) != 0);
         parse_fixpoint(r);
+    }
     read_strikes(fd, r);
     close(fd);
 }
@@ -685,7 +694,13 @@ static void write_run(FILE *f, const struct page_run *r)
         write_picture(f, r->name, KICK_FILE_ENERGY, "Energy of run",
                       "kinetic, potential and total energy over time, what each step lost at "
                       "its heel strike, and each mass's kinetic energy at the first strike");
-    if (r->has[RF_FIXPOINT_PNG])
+    if (r->fix_stale)
+        fprintf(f, "<p class=\"muted\">This folder's <code>" KICK_FILE_FIXPOINT "</code> is "
+                   "of a gait <code>kick fixpoint</code> found at other settings than this "
+                   "run's, so it is not shown as this run's gait: <code>kick fixpoint --run "
+                   "%s</code> finds this one's.</p>\n",
+                r->name);
+    if (r->has[RF_FIXPOINT_PNG] && !r->fix_stale)
         write_picture(f, r->name, KICK_FILE_FIXPOINT_PNG, "The periodic gait of run",
                       "the eigenvalues of its step-to-step map against the unit circle (kick "
                       "fixpoint), the return map from a nudged start, and the gait's step in "
@@ -693,7 +708,7 @@ static void write_run(FILE *f, const struct page_run *r)
     if (r->n_kv)
         write_table(f, KICK_FILE_SUMMARY, summary_rows, sizeof summary_rows / sizeof summary_rows[0],
                     r->kv, r->n_kv, "summary", r->p);
-    if (r->n_fix)
+    if (r->n_fix && !r->fix_stale)
         write_table(f, "The periodic gait (" KICK_FILE_FIXPOINT ")", fixpoint_rows,
                     sizeof fixpoint_rows / sizeof fixpoint_rows[0], r->fix, r->n_fix,
                     "fixpoint", r->p);

@@ -37,6 +37,7 @@
 #define KICK_FILE_SUMMARY "summary.txt"
 #define KICK_FILE_FIXPOINT "fixpoint.csv"
 #define KICK_FILE_FIXPOINT_PNG "fixpoint.png"
+#define KICK_GAIT_HASH_KEY "gait_settings_hash" /* summary.txt key, fixpoint.csv column */
 #define KICK_FILE_POSTER "poster.png"
 #define KICK_FILE_ENERGY "energy.png" /* render.pictures energy */
 #define KICK_DIR_WALKER "walker"

@@ -169,6 +169,11 @@ static void write_how(FILE *f, const struct kick_provenance *how)
         if (kick_params_format(p, i, v, sizeof v) == 0)
             put_kv(f, key, v);
     }
+    {
+        char hash[KICK_GAIT_HASH_LEN];
+        kick_params_gait_hash(p, hash);
+        put_kv(f, KICK_GAIT_HASH_KEY, hash);
+    }
 }
 
 /* Whether the walk settled (analysis/settle.h states the rule). */
@@ -272,12 +277,47 @@ int kick_write_results(const char *dir, const struct kick_provenance *how,
     return 0;
 }
 
-int kick_write_fixpoint(const char *dir, const struct kick_fixpoint *fp, char *err,
-                        size_t errlen)
+int kick_fixpoint_hash_of(const char *text, char hex[KICK_GAIT_HASH_LEN])
+{
+    /* the column's place in the header, then the same field of the first row */
+    const char *row = strchr(text, '\n');
+    if (!row)
+        return -1;
+    int col = 0;
+    const char *at = text;
+    const size_t klen = strlen(KICK_GAIT_HASH_KEY);
+    for (;;) {
+        const size_t len = strcspn(at, ",\n");
+        if (len == klen && !strncmp(at, KICK_GAIT_HASH_KEY, klen))
+            break;
+        if (at[len] != ',')
+            return -1;
+        at += len + 1;
+        col++;
+    }
+    at = row + 1;
+    for (int c = 0; c < col; c++) {
+        at += strcspn(at, ",\n");
+        if (*at != ',')
+            return -1;
+        at++;
+    }
+    const size_t len = strcspn(at, ",\n\r");
+    if (len != KICK_GAIT_HASH_LEN - 1)
+        return -1;
+    memcpy(hex, at, len);
+    hex[len] = '\0';
+    return 0;
+}
+
+int kick_write_fixpoint(const char *dir, const struct kick_fixpoint *fp,
+                        const struct kick_params *p, char *err, size_t errlen)
 {
     FILE *f = open_in(dir, KICK_FILE_FIXPOINT, err, errlen);
     if (!f)
         return -1;
-    kick_fixpoint_write_rows(f, fp);
+    char hash[KICK_GAIT_HASH_LEN];
+    kick_params_gait_hash(p, hash);
+    kick_fixpoint_write_rows(f, fp, KICK_GAIT_HASH_KEY, hash);
     return close_checked(f, KICK_FILE_FIXPOINT, err, errlen);
 }

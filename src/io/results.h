@@ -13,6 +13,7 @@
 
 #include "analysis/fixpoint.h"
 #include "sim/params.h"
+#include "lesson/lesson.h"
 #include "sim/trajectory.h"
 
 /* The header lines, exactly as docs/design.md fixes them. */
@@ -43,8 +44,14 @@ int kick_write_results(const char *dir, const struct kick_provenance *how,
                        const struct kick_params *p, const struct kick_trajectory *tr,
                        long ticks_per_frame, char *err, size_t errlen);
 
-/* Writes fixpoint.csv into DIR. Returns 0, or -1 with a message. */
-int kick_write_fixpoint(const char *dir, const struct kick_fixpoint *fp, char *err,
-                        size_t errlen);
+/* Writes fixpoint.csv into DIR, found at the settings P (its last column,
+ * gait_settings_hash: kick_params_gait_hash). Returns 0, or -1 with a
+ * message. */
+int kick_write_fixpoint(const char *dir, const struct kick_fixpoint *fp,
+                        const struct kick_params *p, char *err, size_t errlen);
+
+/* The gait_settings_hash that fixpoint.csv's TEXT records into HEX; 0, or
+ * -1 when it records none (a fixpoint.csv of an older kick). */
+int kick_fixpoint_hash_of(const char *text, char hex[KICK_GAIT_HASH_LEN]);
 
 #endif

@@ -18,6 +18,7 @@
 #include <math.h>
 #include <stdarg.h>
 #include <stddef.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -830,6 +831,33 @@ static void format_exact(double x, char *buf, size_t n)
         if (strtod(buf, NULL) == x)
             return;
     }
+}
+
+static void fnv_text(uint64_t *h, const char *s)
+{
+    for (; *s; s++) {
+        *h ^= (unsigned char)*s;
+        *h *= 1099511628211ull;
+    }
+    *h ^= 0xff; /* separator */
+    *h *= 1099511628211ull;
+}
+
+void kick_params_gait_hash(const struct kick_params *p, char hex[KICK_GAIT_HASH_LEN])
+{
+    uint64_t h = 14695981039346656037ull;
+    for (size_t i = 0; i < N_KEYS; i++) {
+        const struct kick_key_doc *k = &doc_table[i];
+        char v[256];
+        if (!strcmp(k->section, "render")
+            || (!strcmp(k->section, "run") && (!strcmp(k->key, "steps") || !strcmp(k->key, "duration")))
+            || kick_params_format(p, i, v, sizeof v) != 0)
+            continue;
+        fnv_text(&h, k->section);
+        fnv_text(&h, k->key);
+        fnv_text(&h, v);
+    }
+    snprintf(hex, KICK_GAIT_HASH_LEN, "%016llx", (unsigned long long)h);
 }
 
 int kick_params_format(const struct kick_params *p, size_t i, char *buf, size_t n)

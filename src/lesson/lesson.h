@@ -277,6 +277,15 @@ const struct kick_key_doc *kick_key_docs(size_t *count);
  * of a run (the [lesson] and [sweep] keys). */
 int kick_params_format(const struct kick_params *p, size_t i, char *buf, size_t n);
 
+/* What the periodic gait `kick fixpoint` finds for a run depends on: every
+ * setting of the key table but [render]'s and the run's length (run.steps,
+ * run.duration), as their text, hashed (FNV-1a, 64 bits) into 16 hexadecimal
+ * digits and a NUL at HEX. summary.txt and fixpoint.csv both record it
+ * (gait_settings_hash), so a fixpoint.csv found at other settings than the
+ * run beside it is told apart. */
+#define KICK_GAIT_HASH_LEN 17
+void kick_params_gait_hash(const struct kick_params *p, char hex[KICK_GAIT_HASH_LEN]);
+
 /* ---- Added by the lesson parser: helpers shared by the parser's files and
  * useful to the sweep and the command line. ---- */
 

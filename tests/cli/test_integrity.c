@@ -521,14 +521,63 @@ static void a_solver_failure_names_the_line_and_the_fix(void **state)
     free(err);
     /* the solver's own settings, when nothing is far from the walker's scale */
     lesson_file(lesson, sizeof lesson, "mxstep",
-                QUICK_WALKER "[solver]\nmax_steps = 10\nrtol = 1e-13\natol = 1e-13\n"
-                             QUICK_RUN("r"));
+                QUICK_WALKER "[solver]\nmethod = adams\nmax_steps = 10\nrtol = 1e-13\n"
+                             "atol = 1e-13\n" QUICK_RUN("r"));
     assert_int_equal(kick(NULL, &err, "run '%s' --no-frames --out '%s/stiff'", lesson, tmp_root),
                      1);
-    if (!strstr(err, "mxstep.lesson:14: [run r]: solver failure")
+    if (!strstr(err, "mxstep.lesson:15: [run r]: solver failure")
         || !strstr(err, "raise solver.max_steps"))
         fail_msg("%s", err);
     free(err);
+}
+
+/* ---- provenance ------------------------------------------------------------- */
+
+/* fixpoint.csv records the settings its gait was found at: a kick run at
+ * other settings removes it (and says so) instead of keeping it beside a
+ * run it is not the gait of; a kick fixpoint beside a run made at other
+ * settings says so, and the page does not show that gait as the run's
+ * (both were kept and shown as this run's gait). */
+static void a_gait_of_other_settings_is_not_shown_as_the_runs(void **state)
+{
+    (void)state;
+    char lesson[600], out[600], fix[800], page[800], *o = NULL;
+    lesson_file(lesson, sizeof lesson, "gait", QUICK_WALKER QUICK_SLIDES QUICK_RUN("g"));
+    snprintf(out, sizeof out, "%s/gait-out", tmp_root);
+    snprintf(fix, sizeof fix, "%s/gait/g/fixpoint.csv", out);
+    snprintf(page, sizeof page, "%s/gait/index.html", out);
+    assert_int_equal(kick(NULL, NULL, "run '%s' --out '%s'", lesson, out), 0);
+    assert_int_equal(kick(NULL, NULL, "fixpoint '%s' --out '%s'", lesson, out), 0);
+    char *text = slurp(fix);
+    assert_non_null(strstr(text, ",gait_settings_hash\n"));
+    free(text);
+    /* the same settings: kept */
+    assert_int_equal(kick(&o, NULL, "run '%s' --out '%s' --set run.steps=3", lesson, out), 0);
+    assert_int_equal(access(fix, F_OK), 0);
+    assert_null(strstr(o, "removed fixpoint.csv"));
+    free(o);
+    text = slurp(page);
+    assert_non_null(strstr(text, "The periodic gait (fixpoint.csv)"));
+    free(text);
+    /* another slope: gone, and said */
+    assert_int_equal(kick(&o, NULL, "run '%s' --out '%s' --set model.slope=0.012", lesson, out),
+                     0);
+    assert_int_equal(access(fix, F_OK), -1);
+    if (!strstr(o, "gait/g: removed fixpoint.csv and fixpoint.png: kick fixpoint found that "
+                   "gait at other settings than this run's"))
+        fail_msg("%s", o);
+    free(o);
+    /* the gait at the lesson's slope beside the run at 0.012: said, and marked */
+    assert_int_equal(kick(&o, NULL, "fixpoint '%s' --out '%s'", lesson, out), 0);
+    if (!strstr(o, "note: the run's own files there (summary.txt and its pictures) are of "
+                   "other settings"))
+        fail_msg("%s", o);
+    free(o);
+    text = slurp(page);
+    if (strstr(text, "The periodic gait (fixpoint.csv)") || strstr(text, "The periodic gait of run")
+        || !strstr(text, "found at other settings than this run's"))
+        fail_msg("the page shows another settings' gait as the run's");
+    free(text);
 }
 
 int main(void)
@@ -549,6 +598,7 @@ int main(void)
         cmocka_unit_test(a_killed_runs_temporaries_are_removed_by_the_next),
         cmocka_unit_test(what_a_run_records_is_bounded_at_check_time),
         cmocka_unit_test(a_solver_failure_names_the_line_and_the_fix),
+        cmocka_unit_test(a_gait_of_other_settings_is_not_shown_as_the_runs),
     };
     return cmocka_run_group_tests(tests, setup, teardown);
 }
