@@ -48,6 +48,9 @@ int kick_page_write_index(const char *out_root, char *err, size_t errlen);
  * pages then say that their live panel is off, and why). The index calls
  * it. Returns 0, or -1 with a message. */
 int kick_page_write_live(const char *out_root, char *err, size_t errlen);
+/* The same within a commit (below): it goes in place with the pages. */
+int kick_page_write_live_in(struct kick_commit *c, const char *out_root, char *err,
+                            size_t errlen);
 
 /* What `kick run` calls after it wrote a lesson's pictures: both pages,
  * when any of the N runs it made asked for pictures (render.pictures not

@@ -196,5 +196,5 @@ int kick_page_write_index_in(struct kick_commit *c, const char *out_root, char *
         free(es[i].goal);
     }
     free(es);
-    return rc == 0 ? kick_page_write_live(out_root, err, errlen) : rc;
+    return rc == 0 ? kick_page_write_live_in(c, out_root, err, errlen) : rc;
 }

@@ -13,7 +13,8 @@
 #include "io/page_file.h"
 #include "kick_config.h"
 
-int kick_page_write_live(const char *out_root, char *err, size_t errlen)
+int kick_page_write_live_in(struct kick_commit *c, const char *out_root, char *err,
+                            size_t errlen)
 {
     const char *from = KICK_LIVE_BUNDLE;
     if (!from[0])
@@ -40,9 +41,14 @@ int kick_page_write_live(const char *out_root, char *err, size_t errlen)
         rc = kick_page_file_begin_as(fd, KICK_PAGE_LIVE_NAME, shown, &pf, err, errlen);
         if (rc == 0) {
             fputs(bundle, pf.f);
-            rc = kick_page_file_commit(&pf, err, errlen);
+            rc = kick_page_file_stage(&pf, c, "", err, errlen);
         }
     }
     free(bundle);
     return rc;
+}
+
+int kick_page_write_live(const char *out_root, char *err, size_t errlen)
+{
+    return kick_page_write_live_in(NULL, out_root, err, errlen);
 }
