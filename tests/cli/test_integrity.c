@@ -580,6 +580,49 @@ static void a_gait_of_other_settings_is_not_shown_as_the_runs(void **state)
     free(text);
 }
 
+/* ---- durable before renamed ------------------------------------------------- */
+
+/* Every output is on disk before it is renamed into place (a power loss
+ * after the rename could leave an empty file under the final name): under
+ * strace, each rename onto a final name (the runs, the side-by-side, its
+ * video, the page) comes after an fsync or syncfs. The old code renamed
+ * with none. Skipped where strace cannot trace. */
+static void outputs_are_durable_before_they_are_renamed_into_place(void **state)
+{
+    (void)state;
+    if (sh(NULL, NULL, "strace -qq -e trace=none true") != 0) {
+        printf("  (no strace here: skipped)\n");
+        skip();
+    }
+    char lesson[600], out[600], *o = NULL;
+    snprintf(out, sizeof out, "%s/durable", tmp_root);
+    snprintf(lesson, sizeof lesson, "%s/two.lesson", tmp_root);
+    write_file(lesson, TWO_RUNS("1", ""));
+    /* twice: the second run replaces every output */
+    for (int i = 0; i < 2; i++)
+        assert_int_equal(sh(NULL, NULL,
+                            "strace -f -qq -e trace=fsync,fdatasync,syncfs,rename,renameat,"
+                            "renameat2 -o '%s/strace.log' '%s' run '%s' --out '%s'",
+                            tmp_root, kick_bin, lesson, out),
+                         0);
+    int st = sh(&o, NULL,
+                "awk -v names='a b slide index.html' '"
+                "BEGIN { n = split(names, want, \" \"); for (i = 1; i <= n; i++) "
+                "w[\"\\\"\" want[i] \"\\\"\"] = 1 }"
+                "/ (fsync|fdatasync|syncfs)\\(/ && / = 0$/ { synced++ }"
+                "/ (rename|renameat|renameat2)\\(/ && / = 0$/ { line = $0; "
+                "sub(/^[0-9]+ +/, \"\", line); split(line, a, \", \"); "
+                "to = (line ~ /^rename\\(/) ? a[2] : a[4]; sub(/\\).*/, \"\", to); "
+                "if (to in w) { if (!synced) { print \"renamed before any fsync: \" to; bad = 1 } "
+                "seen[to] = 1 } }"
+                "END { for (k in w) if (!(k in seen)) { print \"never renamed: \" k; bad = 1 }; "
+                "exit bad }' '%s/strace.log'",
+                tmp_root);
+    if (st != 0)
+        fail_msg("%s", o);
+    free(o);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -599,6 +642,7 @@ int main(void)
         cmocka_unit_test(what_a_run_records_is_bounded_at_check_time),
         cmocka_unit_test(a_solver_failure_names_the_line_and_the_fix),
         cmocka_unit_test(a_gait_of_other_settings_is_not_shown_as_the_runs),
+        cmocka_unit_test(outputs_are_durable_before_they_are_renamed_into_place),
     };
     return cmocka_run_group_tests(tests, setup, teardown);
 }
