@@ -606,7 +606,8 @@ static void fixpoint_command(void **state)
     char *nl = strchr(csv, '\n');
     assert_non_null(nl);
     *nl = '\0';
-    assert_string_equal(csv, "alpha,dphi1,dphi2,period,step_length,speed,lambda_max,stable");
+    assert_string_equal(csv, "alpha,dphi1,dphi2,period,step_length,speed,lambda_max,stable,"
+                             "gait_settings_hash");
     double v[7];
     int stable = -1;
     assert_int_equal(sscanf(nl + 1, "%lf,%lf,%lf,%lf,%lf,%lf,%lf,%d", &v[0], &v[1], &v[2],
