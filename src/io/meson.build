@@ -15,6 +15,6 @@ page_assets = custom_target('page_assets',
              'kick_page_css=@INPUT1@', 'kick_page_player_html=@INPUT2@',
              'kick_page_js=@INPUT3@', 'kick_page_live_js=@INPUT4@'])
 
-io_src = files('commit.c', 'digest.c', 'fastfmt.c', 'html.c', 'lesson_file.c', 'markdown.c', 'outdir.c', 'page.c', 'page_file.c',
+io_src = files('commit.c', 'digest.c', 'fastfmt.c', 'html.c', 'lesson_file.c', 'markdown.c', 'outdir.c', 'page.c', 'page_file.c', 'page_read.c',
                   'page_index.c', 'page_live.c', 'paths.c', 'results.c', 'sweep_files.c')
 io_src += page_assets

@@ -22,321 +22,10 @@
 #include "io/outdir.h"
 #include "io/page_assets.h"
 #include "io/page_file.h"
+#include "io/page_read.h"
 #include "io/paths.h"
 #include "io/results.h"
 #include "lesson/integer.h"
-
-#define MAX_KV 256          /* summary.txt lines kept */
-#define MAX_FIX 16          /* fixpoint.csv columns kept */
-
-/* Files of a run folder the page shows or links to, in the order of its
- * list; the names are io/paths.h's. */
-enum run_file {
-    RF_STEPS,
-    RF_TRAJECTORY,
-    RF_SUMMARY,
-    RF_FIXPOINT,
-    RF_POSTER,
-    RF_ENERGY,
-    RF_FIXPOINT_PNG,
-    RF_MP4,
-    RF_WEBM,
-    RF_GIF,
-    RF_COUNT
-};
-static const char *const run_file_name[RF_COUNT] = {
-    [RF_STEPS] = KICK_FILE_STEPS,        [RF_TRAJECTORY] = KICK_FILE_TRAJECTORY,
-    [RF_SUMMARY] = KICK_FILE_SUMMARY,    [RF_FIXPOINT] = KICK_FILE_FIXPOINT,
-    [RF_POSTER] = KICK_FILE_POSTER,      [RF_ENERGY] = KICK_FILE_ENERGY,
-    [RF_FIXPOINT_PNG] = KICK_FILE_FIXPOINT_PNG,
-    [RF_MP4] = KICK_FILE_SLIDE_MP4,      [RF_WEBM] = KICK_FILE_SLIDE_WEBM,
-    [RF_GIF] = KICK_FILE_SLIDE_GIF,
-};
-
-/* The name of a picture folder's first frame (KICK_FILE_FRAME's frame 1),
- * what the page links a folder by. */
-static void first_frame(char *buf, size_t n)
-{
-    snprintf(buf, n, KICK_FILE_FRAME, (size_t)1);
-}
-
-/* Picture sequences, in the order the player offers them. */
-enum view { VIEW_SLIDE, VIEW_WALKER, VIEW_PHASE, VIEW_ANGLES, VIEW_COUNT };
-static const char *const view_dir[VIEW_COUNT] = {
-    [VIEW_SLIDE] = KICK_DIR_SLIDE, [VIEW_WALKER] = KICK_DIR_WALKER,
-    [VIEW_PHASE] = KICK_DIR_PHASE, [VIEW_ANGLES] = KICK_DIR_ANGLES,
-};
-static const char *const view_label[VIEW_COUNT] = {"slide", "walker", "phase portrait",
-                                                   "leg angles"};
-
-/* One `key = value` line of summary.txt, or one column of fixpoint.csv. */
-struct kv {
-    const char *key;   /* points into the file's text */
-    const char *value; /* likewise, trimmed */
-};
-
-/* A heel strike as steps.csv gives it. */
-struct strike {
-    int step;  /* 1 for the first strike */
-    double t;  /* s of simulated time */
-};
-
-/* What OUT holds of one run of the lesson. */
-struct page_run {
-    const char *name;             /* the run's name (a safe folder name) */
-    const struct kick_params *p;  /* its settings: as just made, or the lesson's */
-    struct kick_params shown;     /* those with the pictures the run draws (kick_run's
-                                     pictures for a run not made now: a command that reads
-                                     the lesson without pictures has none in p) */
-    int present;                  /* OUT/<lesson>/<run>/ is a folder */
-    int has[RF_COUNT];            /* which of run_file_name it holds */
-    long frames[VIEW_COUNT];      /* frame_00001.png ... in each picture folder, 0: none */
-    char *summary;                /* summary.txt's text (owns kv's strings), or NULL */
-    struct kv kv[MAX_KV];         /* its lines */
-    size_t n_kv;
-    char *fixpoint;               /* fixpoint.csv's text (owns fix's strings), or NULL */
-    struct kv fix[MAX_FIX];       /* header names with the first row's values */
-    size_t n_fix;
-    int fix_stale;                /* fixpoint.csv was found at other settings than the run's
-                                     summary.txt records (gait_settings_hash) */
-    struct strike *strikes;       /* from steps.csv, in order */
-    size_t n_strikes;
-    int fell;                     /* outcome = fell */
-    double t_end;                 /* s, from summary.txt (0 when absent) */
-};
-
-/* What OUT holds of the lesson as a whole. */
-struct page_lesson {
-    const struct kick_lesson *L;
-    struct page_run runs[KICK_MAX_RUNS]; /* in the lesson's order */
-    size_t n_runs;
-    long slide_frames;          /* OUT/<lesson>/slide/ frames */
-    int has_video[3];           /* slide.mp4, slide.webm, slide.gif at the lesson level */
-    int sweep_png[KICK_MAX_SWEEPS]; /* sweep folder i has sweep.png */
-    int sweep_csv[KICK_MAX_SWEEPS]; /* ... and sweep.csv */
-    char *answers;              /* the lesson's answer key (its Markdown), or NULL */
-};
-
-/* ---- reading OUT -------------------------------------------------------- */
-
-/* The frames of the picture folder NAME in DIRFD: N when it holds exactly
- * frame_00001.png .. frame_N.png (what the renderer writes), 0 otherwise. */
-static long count_frames(int dirfd, const char *name)
-{
-    int fd = kick_page_dir_at(dirfd, name);
-    if (fd < 0)
-        return 0;
-    DIR *d = fdopendir(fd);
-    if (!d) {
-        close(fd);
-        return 0;
-    }
-    long count = 0, last = 0;
-    const struct dirent *e;
-    while ((e = readdir(d))) {
-        /* frame_NNNNN.png: five digits or more, from 1 */
-        if (strncmp(e->d_name, "frame_", 6) != 0)
-            continue;
-        const char *digits = e->d_name + 6;
-        const size_t nd = strspn(digits, "0123456789");
-        long long k;
-        if (nd >= 5 && !strcmp(digits + nd, ".png")
-            && kick_int_parse_n(digits, nd, 1, LONG_MAX, &k) == KICK_INT_OK) {
-            count++;
-            if (k > last)
-                last = (long)k;
-        }
-    }
-    closedir(d);
-    return count == last ? count : 0;
-}
-
-static char *trim(char *s)
-{
-    while (*s == ' ' || *s == '\t')
-        s++;
-    char *e = s + strlen(s);
-    while (e > s && (e[-1] == ' ' || e[-1] == '\t' || e[-1] == '\r'))
-        e--;
-    *e = '\0';
-    return s;
-}
-
-/* Splits summary.txt's text into its `key = value` lines, in place. */
-static void parse_summary(struct page_run *r)
-{
-    for (char *line = r->summary; line && *line && r->n_kv < MAX_KV;) {
-        char *end = strchr(line, '\n');
-        if (end)
-            *end = '\0';
-        char *eq = strstr(line, " = ");
-        if (eq) {
-            *eq = '\0';
-            r->kv[r->n_kv++] = (struct kv){.key = trim(line), .value = trim(eq + 3)};
-        }
-        line = end ? end + 1 : NULL;
-    }
-}
-
-/* fixpoint.csv: its header's names with the first row's values. */
-static void parse_fixpoint(struct page_run *r)
-{
-    char *header = r->fixpoint, *row = strchr(header, '\n');
-    if (!row)
-        return;
-    *row++ = '\0';
-    char *end = strchr(row, '\n');
-    if (end)
-        *end = '\0';
-    char *hs = NULL, *rs = NULL;
-    for (char *h = strtok_r(header, ",", &hs), *v = strtok_r(row, ",", &rs);
-         h && v && r->n_fix < MAX_FIX; h = strtok_r(NULL, ",", &hs), v = strtok_r(NULL, ",", &rs))
-        r->fix[r->n_fix++] = (struct kv){.key = trim(h), .value = trim(v)};
-}
-
-static const char *kv_get(const struct kv *kv, size_t n, const char *key)
-{
-    for (size_t i = 0; i < n; i++)
-        if (!strcmp(kv[i].key, key))
-            return kv[i].value;
-    return NULL;
-}
-
-/* The heel strikes of steps.csv (step and t, its first two columns). */
-static void read_strikes(int run_fd, struct page_run *r)
-{
-    char *text = kick_page_read_at(run_fd, KICK_FILE_STEPS);
-    if (!text)
-        return;
-    size_t cap = 0;
-    char *line = strchr(text, '\n'); /* past the header */
-    while (line && *++line) {
-        /* step,t,...: a whole number, then a number */
-        const size_t nd = strcspn(line, ",\n");
-        long long step;
-        const double t = line[nd] == ',' ? strtod(line + nd + 1, NULL) : NAN;
-        if (kick_int_parse_n(line, nd, 0, INT_MAX, &step) == KICK_INT_OK && isfinite(t)) {
-            if (r->n_strikes == cap) {
-                size_t ncap = cap ? 2 * cap : 64;
-                struct strike *g = realloc(r->strikes, ncap * sizeof *g);
-                if (!g)
-                    break;
-                r->strikes = g;
-                cap = ncap;
-            }
-            r->strikes[r->n_strikes++] = (struct strike){.step = (int)step, .t = t};
-        }
-        line = strchr(line, '\n');
-    }
-    free(text);
-}
-
-static void read_run(int lesson_fd, const char *dir, struct page_run *r)
-{
-    int fd = kick_page_dir_at(lesson_fd, dir);
-    if (fd < 0)
-        return;
-    r->present = 1;
-    for (int i = 0; i < RF_COUNT; i++)
-        r->has[i] = kick_page_file_at(fd, run_file_name[i]);
-    for (int v = 0; v < VIEW_COUNT; v++)
-        r->frames[v] = count_frames(fd, view_dir[v]);
-    r->summary = kick_page_read_at(fd, KICK_FILE_SUMMARY);
-    parse_summary(r);
-    const char *outcome = kv_get(r->kv, r->n_kv, "outcome");
-    const char *t_end = kv_get(r->kv, r->n_kv, "t_end");
-    r->fell = outcome && !strcmp(outcome, "fell");
-    r->t_end = t_end ? strtod(t_end, NULL) : 0.0;
-    if (!isfinite(r->t_end) || r->t_end < 0)
-        r->t_end = 0.0;
-    r->fixpoint = kick_page_read_at(fd, KICK_FILE_FIXPOINT);
-    if (r->fixpoint) {
-        /* the gait is the run's only when both record the same settings */
-        const char *run_hash = kv_get(r->kv, r->n_kv, KICK_GAIT_HASH_KEY);
-        char fix_hash[KICK_GAIT_HASH_LEN];
-        r->fix_stale = run_hash && (kick_fixpoint_hash_of(r->fixpoint, fix_hash) != 0
-                                    || strcmp(run_hash, fix_hash) != 0);
-        parse_fixpoint(r);
-    }
-    read_strikes(fd, r);
-    close(fd);
-}
-
-/* The answer key of the lesson at PATH: answers/<stem>.md beside it
- * (lessons/answers/02-first-step.md), or NULL. */
-static char *read_answers(const char *path, const char *stem)
-{
-    const char *slash = strrchr(path, '/');
-    char dir[KICK_PATH_MAX], name[KICK_NAME_MAX + 8];
-    if (slash)
-        snprintf(dir, sizeof dir, "%.*s/answers", (int)(slash - path), path);
-    else
-        snprintf(dir, sizeof dir, "answers");
-    snprintf(name, sizeof name, "%s.md", stem);
-    const int fd = open(dir, O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-    if (fd < 0)
-        return NULL;
-    char *text = kick_page_read_at(fd, name);
-    close(fd);
-    return text;
-}
-
-static void sweep_dir(const struct kick_sweep *s, char *buf, size_t n)
-{
-    if (s->name[0])
-        snprintf(buf, n, KICK_DIR_SWEEP_PREFIX "%s", s->name);
-    else
-        snprintf(buf, n, KICK_DIR_SWEEP);
-}
-
-/* Fills PL from OUT/<lesson> (LESSON_FD). */
-static void read_lesson(int lesson_fd, const struct kick_commit *c, const struct kick_lesson *L,
-                        const struct kick_run *const *runs, const struct kick_params *params,
-                        size_t n, struct page_lesson *pl)
-{
-    const char *stem = L->stem;
-    memset(pl, 0, sizeof *pl);
-    pl->L = L;
-    for (size_t i = 0; i < L->n_runs && i < KICK_MAX_RUNS; i++) {
-        struct page_run *r = &pl->runs[pl->n_runs++];
-        r->name = L->runs[i].name;
-        r->p = &L->runs[i].params;
-        r->shown = L->runs[i].params;
-        r->shown.render.pictures = L->runs[i].pictures;
-        for (size_t k = 0; k < n; k++)
-            if (!strcmp(runs[k]->name, r->name)) {
-                r->p = &params[k];
-                r->shown = params[k];
-            }
-        if (kick_safe_name(r->name))
-            read_run(lesson_fd, kick_page_view(c, stem, r->name), r);
-    }
-    pl->slide_frames = count_frames(lesson_fd, kick_page_view(c, stem, KICK_DIR_SLIDE));
-    pl->answers = read_answers(L->path, L->stem);
-    for (int v = 0; v < 3; v++)
-        pl->has_video[v] =
-            kick_page_file_at(lesson_fd, kick_page_view(c, stem, run_file_name[RF_MP4 + v]));
-    for (size_t i = 0; i < L->n_sweeps; i++) {
-        char dir[KICK_NAME_MAX + 8];
-        sweep_dir(&L->sweeps[i], dir, sizeof dir);
-        int fd = kick_safe_name(dir) ? kick_page_dir_at(lesson_fd, dir) : -1;
-        if (fd >= 0) {
-            pl->sweep_png[i] = kick_page_file_at(fd, KICK_FILE_SWEEP_PNG);
-            pl->sweep_csv[i] = kick_page_file_at(fd, KICK_FILE_SWEEP_CSV);
-            close(fd);
-        }
-    }
-}
-
-static void free_lesson(struct page_lesson *pl)
-{
-    free(pl->answers);
-    for (size_t i = 0; i < pl->n_runs; i++) {
-        free(pl->runs[i].summary);
-        free(pl->runs[i].fixpoint);
-        free(pl->runs[i].strikes);
-    }
-}
 
 /* ---- the lesson page ---------------------------------------------------- */
 
@@ -394,7 +83,7 @@ static void json_marks(FILE *f, const struct page_run *r, int *first)
     if (r->fell) {
         fputs(*first ? "" : ",", f);
         *first = 0;
-        const char *reason = kv_get(r->kv, r->n_kv, "reason");
+        const char *reason = kick_page_kv_get(r->kv, r->n_kv, "reason");
         fputs("{\"kind\":\"fall\",\"run\":", f);
         kick_json_string(f, r->name);
         fputs(",\"t\":", f);
@@ -434,7 +123,7 @@ static const struct page_run *poster_run(const struct page_lesson *pl)
         const struct page_run *r = &pl->runs[i];
         if (!r->has[RF_POSTER])
             continue;
-        const char *outcome = kv_get(r->kv, r->n_kv, "outcome");
+        const char *outcome = kick_page_kv_get(r->kv, r->n_kv, "outcome");
         if (outcome && !strcmp(outcome, "walking"))
             return r;
         if (!first)
@@ -517,9 +206,9 @@ static int write_data(FILE *f, const struct page_lesson *pl)
             if (r->frames[v] == 0 && !video)
                 continue;
             fputs(n_sources ? ",{" : "{", f);
-            fprintf(f, "\"label\":\"Run %s: %s\",\"dir\":\"%s/%s/\"", r->name, view_label[v],
-                    r->name, view_dir[v]);
-            fprintf(f, ",\"alt\":\"Run %s, %s: ", r->name, view_label[v]);
+            fprintf(f, "\"label\":\"Run %s: %s\",\"dir\":\"%s/%s/\"", r->name, kick_page_view_label[v],
+                    r->name, kick_page_view_dir[v]);
+            fprintf(f, ",\"alt\":\"Run %s, %s: ", r->name, kick_page_view_label[v]);
             fputs(v == VIEW_SLIDE ? "the walker, its phase portrait and its leg angles over "
                                     "time\""
                   : v == VIEW_WALKER ? "the walker stepping along the floor\""
@@ -627,7 +316,7 @@ static void write_table(FILE *f, const char *caption, const struct row *rows, si
     kick_html_text(f, caption);
     fputs("</caption>\n", f);
     for (size_t i = 0; i < n_rows; i++) {
-        const char *v = kv_get(kv, n_kv, rows[i].key);
+        const char *v = kick_page_kv_get(kv, n_kv, rows[i].key);
         if (!v)
             continue;
         fprintf(f, "<tr data-key=\"%s\">", rows[i].key);
@@ -638,7 +327,7 @@ static void write_table(FILE *f, const char *caption, const struct row *rows, si
             fputs("</td>", f);
         } else if (!strcmp(rows[i].key, "reason")) { /* a sentence with its own units */
             char said[512];
-            const char *t_end = kv_get(kv, n_kv, "t_end");
+            const char *t_end = kick_page_kv_get(kv, n_kv, "t_end");
             kick_params_say(p, v, t_end ? strtod(t_end, NULL) : NAN, said, sizeof said);
             write_value(f, said, unit_of("", p));
         } else {
@@ -671,7 +360,7 @@ static void write_picture(FILE *f, const char *run, const char *file, const char
 static void write_run(FILE *f, const struct page_run *r)
 {
     fprintf(f, "<article class=\"card run\" id=\"run-%s\">\n<h3>Run %s", r->name, r->name);
-    const char *outcome = kv_get(r->kv, r->n_kv, "outcome");
+    const char *outcome = kick_page_kv_get(r->kv, r->n_kv, "outcome");
     if (outcome) {
         fprintf(f, ": <span class=\"outcome-%s\">", r->fell ? "fell" : "walking");
         kick_html_text(f, outcome);
@@ -727,13 +416,13 @@ static void write_run(FILE *f, const struct page_run *r)
     };
     for (int i = 0; i < RF_COUNT; i++)
         if (r->has[i])
-            write_link(f, r->name, run_file_name[i], what[i]);
+            write_link(f, r->name, kick_page_run_file_name[i], what[i]);
     char first[32];
-    first_frame(first, sizeof first);
+    kick_page_first_frame(first, sizeof first);
     for (int v = 0; v < VIEW_COUNT; v++)
         if (r->frames[v])
             fprintf(f, "<li><a href=\"%s/%s/%s\">%s/</a> %ld frame%s</li>\n", r->name,
-                    view_dir[v], first, view_dir[v], r->frames[v], r->frames[v] == 1 ? "" : "s");
+                    kick_page_view_dir[v], first, kick_page_view_dir[v], r->frames[v], r->frames[v] == 1 ? "" : "s");
     fputs("</ul>\n", f);
     if (r->n_kv) {
         fputs("<details><summary>All of " KICK_FILE_SUMMARY "</summary>\n<table class=\"all\">\n",
@@ -763,7 +452,7 @@ static void write_sweeps(FILE *f, const struct page_lesson *pl)
             continue;
         const struct kick_sweep *s = &pl->L->sweeps[i];
         char dir[KICK_NAME_MAX + 8];
-        sweep_dir(s, dir, sizeof dir);
+        kick_page_sweep_dir(s, dir, sizeof dir);
         fprintf(f, "<figure class=\"card sweep\" id=\"%s\">\n", dir);
         if (pl->sweep_png[i]) {
             fprintf(f, "<a href=\"%s/" KICK_FILE_SWEEP_PNG "\"><img src=\"%s/" KICK_FILE_SWEEP_PNG
@@ -1002,9 +691,9 @@ static void write_lesson_page(FILE *f, const struct page_lesson *pl)
                                             "video (VP9)", "animated GIF"};
         for (int v = 0; v < 3; v++)
             if (pl->has_video[v])
-                write_link(f, ".", run_file_name[RF_MP4 + v], what[v]);
+                write_link(f, ".", kick_page_run_file_name[RF_MP4 + v], what[v]);
         char first[32];
-        first_frame(first, sizeof first);
+        kick_page_first_frame(first, sizeof first);
         if (pl->slide_frames)
             fprintf(f, "<li><a href=\"%s/%s\">%s/</a> %ld frame%s</li>\n", KICK_DIR_SLIDE,
                     first, KICK_DIR_SLIDE, pl->slide_frames, pl->slide_frames == 1 ? "" : "s");
@@ -1033,7 +722,7 @@ static int write_lesson(struct kick_commit *c, const char *out_root, const struc
         close(fd);
         return -1;
     }
-    read_lesson(fd, c, L, runs, params, n, pl);
+    kick_page_read_lesson(fd, c, L, runs, params, n, pl);
     char shown[KICK_PATH_MAX];
     snprintf(shown, sizeof shown, "%s/%s/%s", out_root, L->stem, KICK_PAGE_NAME);
     struct kick_page_file pf;
@@ -1042,7 +731,7 @@ static int write_lesson(struct kick_commit *c, const char *out_root, const struc
         write_lesson_page(pf.f, pl);
         rc = kick_page_file_stage(&pf, c, L->stem, err, errlen);
     }
-    free_lesson(pl);
+    kick_page_free_lesson(pl);
     free(pl);
     return rc;
 }
