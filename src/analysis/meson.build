@@ -8,4 +8,4 @@ analysis_conf.set10('KICK_ANALYSIS_LAPACKE', lapacke_dep.found())
 configure_file(output : 'analysis_config.h', configuration : analysis_conf)
 
 core_src += files('eigen.c', 'stride.c', 'fixpoint.c', 'measures.c', 'settle.c', 'start.c',
-  'sweep.c')
+  'sweep.c', 'sweep_csv.c')
