@@ -48,84 +48,9 @@
 #include "model/biped.h"
 #include "model/impact.h"
 #include "sim/integrator.h"
+#include "sim/sim_state.h"
 #include "sim/small_vector.h"
 
-#define TIP_MARGIN 1e-6 /* rad past the starting stance angle that is a tip-back */
-
-/* The root functions, in CVODE's order. The first four end a step or the
- * run; the others only observe (they stop the integrator at their root,
- * which is recorded, and it goes on: CVODE keeps its steps through a root
- * return, so they move no other event).
- *   ROOT_FOOT     swing foot height, falling: a heel strike or a scuff
- *   ROOT_HIP      hip height, falling: the hip is on the floor
- *   ROOT_TIP      phi1 - phi1(step start), rising: tipped backwards
- *                 (events.backward = fall; else a constant)
- *   ROOT_DEEP     swing foot height + the scuff depth, falling: the foot
- *                 went through the floor (events.scuffing = ignore; else
- *                 a constant)
- *   ROOT_FOOT_MIN the swing foot's vertical velocity, rising: a lowest
- *                 point of its path (foot_clearance_min)
- *   ROOT_ROCK     dphi1, either way: the stance leg starts or stops
- *                 rotating backwards (rock_back_time)
- *   ROOT_HIP_BACK the hip's velocity against the walking direction, either
- *                 way: it starts or stops moving back (rock_back_distance) */
-enum sim_root { ROOT_FOOT, ROOT_HIP, ROOT_TIP, ROOT_DEEP, ROOT_FOOT_MIN, ROOT_ROCK,
-                ROOT_HIP_BACK, N_ROOTS };
-#define KICK_FIRST_STEP 1e-6 /* s, CVODE's first step after every (re)start */
-#define Y_WORK 5             /* y[Y_WORK + k]: drive k's work (see the header) */
-
-struct sim {
-    struct kick_biped biped;
-    struct kick_drives drv;
-    const struct kick_params *p;
-    int stance_leg;  /* physical leg 0 or 1 */
-    const sunrealtype *y; /* CVODE's state; y[Y_WORK + k] drive k's work of the step so far */
-    N_Vector dense;       /* the state at a sample inside the last step (sampled runs) */
-    double work_done; /* J, the drives' work over the finished steps, pushes included */
-    /* The drives whose work is on record, in table order: every active
-     * drive that moves a leg, has a force or pushes at strikes (not
-     * feedback, which only sets another drive's value). slot[k] is the
-     * component of y that integrates drive k's work between strikes (-1:
-     * it works only at strikes). */
-    int n_work;
-    enum kick_drive_id work_id[KICK_N_DRIVES];
-    int slot[KICK_N_DRIVES];
-    int n_slots;             /* components of y after Y_WORK */
-    int n_leg_drives;        /* of those, drives that move a leg */
-    double stance_x; /* m, floor frame */
-    double phi1_start;
-    double scuff_depth; /* m below the floor an ignored scuff may reach (KICK_SCUFF_DEPTH l0) */
-    /* The candidates for foot_clearance_min_t (lowest_point): lowest points
-     * each lower than all before them, within clearance_tie of the least
-     * so far, earliest first, from lows[low_first] to lows[n_lows - 1]. */
-    double clearance_tie; /* m, KICK_CLEARANCE_TIE l0 */
-    struct low {
-        double t, h;
-    } *lows;
-    size_t low_first, n_lows, cap_lows;
-    int on_floor;     /* 1 from a heel strike on: the run ends with the swing foot on the floor */
-    /* Rocking back in the step so far (trajectory.h's rock_back_*): since
-     * rock_t the stance leg rotates backwards (rocking = 1), since
-     * back_from (kick_hip_behind) the hip moves back (hip_back = 1); what
-     * the finished stretches of the step added up to. */
-    double t_step;       /* s, when the step began */
-    int rocking, hip_back;
-    int rock_booked;     /* 1: the step's rocking back is in the trajectory's totals */
-    double rock_t, back_from;
-    double step_rock_time, step_back_distance;
-    int no_events;   /* integrate only: no root functions, no step time limit */
-    char cvode_msg[200];
-    /* The leg lengths last asked for by the integrator, at len_t with that
-     * stance leg and drives' generation: CVODE asks for the derivatives two
-     * or three times at one t (its corrector's iterations, then the root
-     * functions at the step's end), and the lengths are the same each time
-     * (bit for bit: the same function of the same numbers). */
-    int len_ok;
-    double len_t;
-    int len_stance;
-    unsigned long len_generation;
-    struct kick_leg_lengths len;
-};
 
 /* The leg lengths at t, for the integrator's calls. */
 static void lengths_at(struct sim *s, double t, struct kick_leg_lengths *L)
@@ -279,39 +204,6 @@ void kick_trajectory_free(struct kick_trajectory *tr)
  * so that a zero stays +0 (a CSV never says "-0"). */
 static double forward_x(double x) { return 0.0 - x; }
 
-/* Grows the array *v of *cap elements of SIZE bytes to hold NEED. From
- * 2 MiB on it lies in 2 MiB pages where the kernel gives them (transparent
- * huge pages, asked for with madvise): a sampled run's samples (160 bytes
- * each, 10 MB for 2000 strikes of the simplest walker at 30 fps) then cost
- * a few page faults instead of one every 4 KiB, which on this project's
- * shared machine took 40 us each (issue 34). free() frees either kind. */
-static int grow(void **v, size_t *cap, size_t need, size_t size)
-{
-    if (need <= *cap)
-        return 0;
-    size_t nc = *cap ? *cap * 2 : 256;
-    while (nc < need)
-        nc *= 2;
-    const size_t huge = (size_t)2 << 20;
-    void *nv = NULL;
-#ifdef MADV_HUGEPAGE
-    if (nc * size >= huge) {
-        const size_t bytes = (nc * size + huge - 1) / huge * huge;
-        nv = aligned_alloc(huge, bytes);
-        if (!nv)
-            return -1;
-        (void)madvise(nv, bytes, MADV_HUGEPAGE); /* a hint: without it, small pages */
-        if (*v)
-            memcpy(nv, *v, *cap * size);
-        free(*v);
-    }
-#endif
-    if (!nv && !(nv = realloc(*v, nc * size)))
-        return -1;
-    *v = nv;
-    *cap = nc;
-    return 0;
-}
 
 /* The drives' work over the step so far, J, their sum in table order. */
 static double step_work(const struct sim *s, const sunrealtype *y)
@@ -353,7 +245,7 @@ static double total_energy(struct sim *s, double t, const struct kick_state *st)
 static int record(struct sim *s, struct kick_trajectory *tr, double t, long tick, int step,
                   const struct kick_state *st, const sunrealtype *yw)
 {
-    if (grow((void **)&tr->samples, &tr->cap_samples, tr->n_samples + 1,
+    if (kick_sim_grow((void **)&tr->samples, &tr->cap_samples, tr->n_samples + 1,
              sizeof *tr->samples))
         return -1;
     struct kick_leg_lengths L;
@@ -389,100 +281,6 @@ static int record(struct sim *s, struct kick_trajectory *tr, double t, long tick
     return 0;
 }
 
-/* The swing foot's height at t, m. */
-static double foot_height(struct sim *s, double t, const struct kick_state *st)
-{
-    struct kick_leg_lengths L;
-    kick_drives_lengths(&s->drv, t, s->stance_leg, &L);
-    return kick_swing_foot_height(st, &L);
-}
-
-/* A lowest point of the swing foot's path at t. foot_clearance_min is the
- * least height of them all; foot_clearance_min_t the first of them within
- * KICK_CLEARANCE_TIE l0 of it, so that a gait's equal steps give their
- * first on every machine (not whichever the last digits made lowest). Only
- * a point lower than every one before it can be that first (an earlier
- * one is at least as low), and once it is more than the tie above the
- * least so far it never will be again: the candidates are those points
- * within the tie, the earliest of them the time. */
-static void lowest_point(struct sim *s, struct kick_trajectory *tr, double t,
-                         const struct kick_state *st)
-{
-    const double h = foot_height(s, t, st);
-    if (isnan(h) || h >= tr->foot_clearance_min) /* the first: min is NaN */
-        return;
-    tr->foot_clearance_min = h;
-    while (s->low_first < s->n_lows && s->lows[s->low_first].h > h + s->clearance_tie)
-        s->low_first++;
-    if (s->low_first > 0 && s->low_first >= s->n_lows / 2) { /* reuse the room in front */
-        memmove(s->lows, s->lows + s->low_first, (s->n_lows - s->low_first) * sizeof *s->lows);
-        s->n_lows -= s->low_first;
-        s->low_first = 0;
-    }
-    if (grow((void **)&s->lows, &s->cap_lows, s->n_lows + 1, sizeof *s->lows)) {
-        /* no memory for one more: this one stands alone (it is the least) */
-        s->low_first = s->n_lows = 0;
-        if (!s->lows) {
-            tr->foot_clearance_min_t = t;
-            return;
-        }
-    }
-    s->lows[s->n_lows++] = (struct low){t, h};
-    tr->foot_clearance_min_t = s->lows[s->low_first].t;
-}
-
-/* Rocking back: a step begins at t in state st. */
-static void rock_begin(struct sim *s, double t, const struct kick_state *st)
-{
-    struct kick_leg_lengths L;
-    kick_drives_lengths(&s->drv, t, s->stance_leg, &L);
-    s->t_step = t;
-    s->rocking = st->dphi1 > 0.0;
-    s->rock_t = t;
-    s->hip_back = kick_hip_back_rate(st, &L) > 0.0;
-    s->back_from = kick_hip_behind(st, &L);
-    s->step_rock_time = s->step_back_distance = 0.0;
-    s->rock_booked = 0;
-}
-
-/* A root of dphi1 (rock) or of the hip's backward velocity (back) at t,
- * DIR the way it crossed zero (+1 rising, -1 falling, 0 none). */
-static void rock_root(struct sim *s, double t, const struct kick_state *st, int rock, int back)
-{
-    if (rock > 0 && !s->rocking) {
-        s->rocking = 1;
-        s->rock_t = t;
-    } else if (rock < 0 && s->rocking) {
-        s->rocking = 0;
-        s->step_rock_time += t - s->rock_t;
-    }
-    if (back == 0)
-        return;
-    struct kick_leg_lengths L;
-    kick_drives_lengths(&s->drv, t, s->stance_leg, &L);
-    const double behind = kick_hip_behind(st, &L);
-    if (back > 0 && !s->hip_back) {
-        s->hip_back = 1;
-        s->back_from = behind;
-    } else if (back < 0 && s->hip_back) {
-        s->hip_back = 0;
-        s->step_back_distance += behind - s->back_from;
-    }
-}
-
-/* The step's rocking back up to t (state st), the stretches still open
- * counted up to t. */
-static void rock_so_far(struct sim *s, double t, const struct kick_state *st, double *time,
-                        double *distance)
-{
-    *time = s->step_rock_time + (s->rocking ? t - s->rock_t : 0.0);
-    *distance = s->step_back_distance;
-    if (s->hip_back) {
-        struct kick_leg_lengths L;
-        kick_drives_lengths(&s->drv, t, s->stance_leg, &L);
-        *distance += kick_hip_behind(st, &L) - s->back_from;
-    }
-}
 
 static void end_run_v(struct kick_trajectory *tr, enum kick_outcome o, double t,
                       const char *fmt, va_list ap) __attribute__((format(printf, 4, 0)));
@@ -573,12 +371,12 @@ static void finish(struct sim *s, struct kick_integrator *mem, struct kick_traje
         tr->drive_work_unfinished[k] = drive_step_work(s, y, k);
     tr->energy_end = total_energy(s, t, &st);
     if (!s->on_floor && !s->no_events) /* a run that ends mid-swing: its last height counts */
-        lowest_point(s, tr, t, &st);
+        kick_sim_lowest_point(s, tr, t, &st);
     if (s->no_events) {
         tr->rock_back_time = tr->rock_back_distance = NAN;
     } else if (!s->rock_booked) { /* the step the end cut short */
         double time, distance;
-        rock_so_far(s, t, &st, &time, &distance);
+        kick_sim_rock_so_far(s, t, &st, &time, &distance);
         tr->rock_back_time += time;
         tr->rock_back_distance += distance;
     }
@@ -608,9 +406,9 @@ static enum stretch_end classify_root(struct sim *s, struct kick_integrator *mem
     if (kick_integrator_roots(mem, info) != 0)
         return failed(s, mem, tr, t, 0);
     if (info[ROOT_FOOT_MIN])
-        lowest_point(s, tr, t, &st);
+        kick_sim_lowest_point(s, tr, t, &st);
     if (info[ROOT_ROCK] || info[ROOT_HIP_BACK])
-        rock_root(s, t, &st, info[ROOT_ROCK], info[ROOT_HIP_BACK]);
+        kick_sim_rock_root(s, t, &st, info[ROOT_ROCK], info[ROOT_HIP_BACK]);
     if (info[ROOT_HIP] || info[ROOT_TIP] || info[ROOT_DEEP]) {
         if (o->record_samples && record(s, tr, t, -1, step, &st, s->y))
             return failed(s, mem, tr, t, 1);
@@ -801,7 +599,7 @@ static enum stretch_end heel_strike(struct sim *s, struct kick_integrator *mem, 
                "no double-support phase", t, -res.trailing_vy);
         return STRETCH_DONE;
     }
-    if (grow((void **)&tr->strikes, &tr->cap_strikes, tr->n_strikes + 1, sizeof *tr->strikes))
+    if (kick_sim_grow((void **)&tr->strikes, &tr->cap_strikes, tr->n_strikes + 1, sizeof *tr->strikes))
         return failed(s, NULL, tr, t, 1);
     /* each drive's work over the step, its push and the jump of its stored
      * energy at the swap (a spring between the legs by role, theta -> -theta:
@@ -818,7 +616,7 @@ static enum stretch_end heel_strike(struct sim *s, struct kick_integrator *mem, 
     for (int i = 0; i < s->n_work; i++)
         actuator_work += work[s->work_id[i]];
     double rock_time, rock_distance;
-    rock_so_far(s, t, &pre, &rock_time, &rock_distance);
+    kick_sim_rock_so_far(s, t, &pre, &rock_time, &rock_distance);
     tr->rock_back_time += rock_time;
     tr->rock_back_distance += rock_distance;
     s->rock_booked = 1;
@@ -906,7 +704,7 @@ static int run_steps(struct sim *s, struct kick_integrator *mem, N_Vector yv, co
     for (int step = 0;; step++) {
         s->phi1_start = y[0];
         s->on_floor = 0;
-        rock_begin(s, t, &(const struct kick_state){y[0], y[1], y[2], y[3]});
+        kick_sim_rock_begin(s, t, &(const struct kick_state){y[0], y[1], y[2], y[3]});
         for (int k = 4; k < Y_WORK + s->n_slots; k++)
             y[k] = 0.0;
         if (step > 0 && kick_integrator_reinit(mem, t, yv) != 0)
