@@ -601,6 +601,9 @@ static void outputs_are_durable_before_they_are_renamed_into_place(void **state)
     /* twice: the second run replaces every output */
     for (int i = 0; i < 2; i++)
         assert_int_equal(sh(NULL, NULL,
+                            /* LeakSanitizer stops threads with ptrace, which strace
+                             * holds: under strace an ASan build checks no leaks */
+                            "ASAN_OPTIONS=\"${ASAN_OPTIONS:-}:detect_leaks=0\" "
                             "strace -f -qq -e trace=fsync,fdatasync,syncfs,rename,renameat,"
                             "renameat2 -o '%s/strace.log' '%s' run '%s' --out '%s'",
                             tmp_root, kick_bin, lesson, out),

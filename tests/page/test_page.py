@@ -461,6 +461,13 @@ def test_every_link_is_relative_and_resolves(c):
             check(":" not in ref and not ref.startswith("/"), "%s: a link that is not relative: %s" % (rel, ref))
             path = os.path.normpath(os.path.join(base, ref))
             check(path.startswith(c.out + os.sep), "%s: a link out of OUT: %s" % (rel, ref))
+            if ref == "../kick-live.js" and not os.path.isfile(path):
+                # the one script a kick built without -Dlive=enabled does not write: the
+                # page then says why its live panel is off
+                off = b.js("(document.querySelector('.live-off') || {}).textContent || ''")
+                check("kick-live.js" in off and "-Dlive=enabled" in off,
+                      "%s: no kick-live.js and the page does not say why: %r" % (rel, off))
+                continue
             check(os.path.isfile(path), "%s: a link to nothing: %s" % (rel, ref))
         alts = b.js("[...document.querySelectorAll('img')].map(i => i.getAttribute('alt') || '')")
         check(alts and all(len(a) > 10 for a in alts), "%s: an image without alt text: %r" % (rel, alts))
